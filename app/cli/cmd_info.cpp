@@ -1,0 +1,9 @@
+// Placeholder until the owning module lands; replaced by the real command.
+#include <cstdio>
+
+#include "cli/commands.h"
+
+int cli::runInfo(const Args&) {
+  std::fprintf(stderr, "error: 'info' is not available yet\n");
+  return 1;
+}

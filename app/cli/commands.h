@@ -1,0 +1,17 @@
+// Subcommands of sightline-cli. Each takes the arguments after its name and returns the
+// process exit code; errors are printed as one "error: ..." line on stderr.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace cli {
+
+using Args = std::vector<std::string>;
+
+int runInfo(const Args& args);       // cmd_info.cpp     (io)
+int runPick(const Args& args);       // cmd_pick.cpp     (picking)
+int runBenchPick(const Args& args);  // cmd_bench_pick.cpp
+int runDemo(const Args& args);       // cmd_demo.cpp     (phantom generator)
+int runStudy(const Args& args);      // cmd_study.cpp    (evaluation)
+
+}  // namespace cli

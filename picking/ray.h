@@ -1,0 +1,28 @@
+// Rays in patient space, and the camera model the GUI's pick shares with the tests.
+#pragma once
+#include "picking/vec3.h"
+
+namespace picking {
+
+struct Ray {
+  Vec3 originLps;
+  Vec3 direction;  // need not be unit length; the picker normalises it
+};
+
+// Mirrors vtkCamera: position, focal point, view up, view angle (vertical, degrees)
+// or parallel scale (half the viewport height in mm).
+struct Camera {
+  Vec3 positionLps;
+  Vec3 focalPointLps;
+  Vec3 viewUp{0, 0, 1};
+  double viewAngleDeg = 30.0;
+  bool parallel = false;
+  double parallelScaleMm = 100.0;
+};
+
+// The ray through a pixel centre. Pixel coordinates are device pixels with the origin
+// at the top-left of the viewport (Qt convention); the centre of pixel (i, j) is
+// (i + 0.5, j + 0.5). widthPx/heightPx are the viewport's size in device pixels.
+Ray rayThroughPixel(const Camera& camera, int widthPx, int heightPx, double xPx, double yPx);
+
+}  // namespace picking

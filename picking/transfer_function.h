@@ -1,0 +1,30 @@
+// Transfer functions in stored, rescaled units (HU for CT), as in docs/design.md.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+namespace picking {
+
+// Piecewise-linear function, clamped outside its points (as vtkPiecewiseFunction).
+struct PiecewiseLinear {
+  std::vector<std::array<double, 2>> points;  // (x, y), sorted by x
+  double operator()(double x) const;
+};
+
+struct TransferFunction {
+  std::string name;
+  PiecewiseLinear scalarOpacity;
+  std::vector<std::array<double, 4>> color;  // (x, r, g, b); does not affect picking
+  PiecewiseLinear gradientOpacity;           // empty = none
+  double opacityUnitDistanceMm = 1.0;
+  bool shade = false;                        // does not affect picking
+  double sampleDistanceMm = 0.0;             // 0 = not specified by the TF
+};
+
+// Built-in presets: ct-bone, ct-soft-tissue, ct-angio, ct-foggy, mr-default (at least).
+std::vector<std::string> presetNames();
+// Throws std::invalid_argument naming the unknown preset.
+TransferFunction preset(const std::string& name);
+
+}  // namespace picking

@@ -1,0 +1,33 @@
+// Small value types for patient-space geometry (DICOM LPS, millimetres).
+#pragma once
+#include <array>
+#include <cmath>
+
+namespace picking {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+  double& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+  double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+};
+
+inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(Vec3 a, Vec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+inline Vec3 normalized(Vec3 a) { double n = norm(a); return n > 0 ? (1.0 / n) * a : a; }
+
+// Row-major 3x3 matrix. For a volume's direction matrix the columns are the
+// LPS directions of the i, j, k voxel axes (DICOM/ITK convention).
+using Mat3 = std::array<double, 9>;
+constexpr Mat3 kIdentity3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+inline Vec3 mul(const Mat3& m, Vec3 v) {
+  return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
+          m[6] * v.x + m[7] * v.y + m[8] * v.z};
+}
+
+}  // namespace picking

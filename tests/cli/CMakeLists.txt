@@ -1,0 +1,6 @@
+# Smoke tests of the real executables.
+add_test(NAME cli_help COMMAND sightline-cli --help)
+add_test(NAME cli_version COMMAND sightline-cli --version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "^sightline-cli ${PROJECT_VERSION}")
+set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "sightline-cli pick")
+set_tests_properties(cli_help cli_version PROPERTIES LABELS unit)

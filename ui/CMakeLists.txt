@@ -1,0 +1,13 @@
+# Qt widgets and VTK views. Adapts io's volume and picking's scene to VTK.
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonTransforms ImagingCore InteractionStyle
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  RenderingAnnotation RenderingFreeType GUISupportQt IOImage)
+set(CMAKE_AUTOMOC ON)
+add_library(sightline_ui STATIC
+  main_window.cpp)
+target_include_directories(sightline_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sightline_ui PUBLIC sightline_io sightline_picking sightline_phantom Qt5::Widgets ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS sightline_ui MODULES ${VTK_LIBRARIES})
+sightline_warnings(sightline_ui)
