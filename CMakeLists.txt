@@ -11,6 +11,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache only speeds up rebuilds; the build does not depend on it.
+find_program(SIGHTLINE_CCACHE ccache)
+if(SIGHTLINE_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SIGHTLINE_CCACHE})
+endif()
+
 option(SIGHTLINE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SIGHTLINE_GUI "Build the Qt/VTK workstation (ui/, sightline, GUI tests)" ON)
 option(SIGHTLINE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
