@@ -6,7 +6,11 @@ find_package(VTK REQUIRED COMPONENTS
   RenderingAnnotation RenderingFreeType GUISupportQt IOImage)
 set(CMAKE_AUTOMOC ON)
 add_library(sightline_ui STATIC
-  main_window.cpp)
+  main_window.cpp
+  markups_export.cpp
+  profile_plot.cpp
+  tf_editor.cpp
+  load_worker.cpp)
 target_include_directories(sightline_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_ui PUBLIC sightline_io sightline_picking sightline_phantom Qt5::Widgets ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS sightline_ui MODULES ${VTK_LIBRARIES})

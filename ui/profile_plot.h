@@ -1,0 +1,36 @@
+// The ray-profile plot (as the paper's figures 11 and 12): accumulated opacity A(s) and its
+// derivatives along the picked ray, the candidate intervals, the chosen one, and where each
+// method would pick. Plain QPainter; no data, no plot.
+#pragma once
+#include <QString>
+#include <QWidget>
+#include <vector>
+
+#include "picking/pick.h"
+
+namespace ui {
+
+struct ProfileMarker {
+  QString method;   // e.g. "first-hit"
+  bool hit = false;
+  double sMm = 0;   // ray parameter of that method's pick
+};
+
+class ProfilePlot : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ProfilePlot(QWidget* parent = nullptr);
+  void setProfile(const picking::Profile& profile, const std::vector<ProfileMarker>& markers);
+  void clear();
+  bool hasProfile() const { return !profile_.s.empty(); }
+  QSize sizeHint() const override { return {420, 220}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  picking::Profile profile_;
+  std::vector<ProfileMarker> markers_;
+};
+
+}  // namespace ui

@@ -1,0 +1,183 @@
+#include "ui/tf_editor.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+
+#include "io/volume.h"
+
+namespace ui {
+
+namespace {
+constexpr double kGrabRadiusPx = 7;
+
+template <typename T>
+Histogram histogramOf(const std::vector<T>& voxels, int bins) {
+  Histogram h;
+  h.counts.assign(static_cast<size_t>(bins), 0.0);
+  bool any = false;
+  double lo = 0, hi = 0;
+  for (T v : voxels) {
+    const double d = static_cast<double>(v);
+    if (!std::isfinite(d)) continue;
+    if (!any) { lo = hi = d; any = true; }
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  if (!any) return h;
+  if (hi <= lo) hi = lo + 1;
+  h.minValue = lo;
+  h.maxValue = hi;
+  const double scale = bins / (hi - lo);
+  for (T v : voxels) {
+    const double d = static_cast<double>(v);
+    if (!std::isfinite(d)) continue;
+    const int b = std::min(bins - 1, static_cast<int>((d - lo) * scale));
+    h.counts[static_cast<size_t>(b)] += 1;
+  }
+  return h;
+}
+}  // namespace
+
+Histogram computeHistogram(const io::Volume& volume, int bins) {
+  return volume.type == io::VoxelType::Int16 ? histogramOf(volume.int16Voxels, bins)
+                                             : histogramOf(volume.floatVoxels, bins);
+}
+
+TfEditor::TfEditor(QWidget* parent) : QWidget(parent) {
+  setMinimumSize(200, 110);
+  setMouseTracking(false);
+  setToolTip("Opacity over the histogram: drag a point, double-click to add, right-click to remove");
+}
+
+void TfEditor::setHistogram(const Histogram& histogram) {
+  histogram_ = histogram;
+  minValue_ = histogram.minValue;
+  maxValue_ = histogram.maxValue > histogram.minValue ? histogram.maxValue : histogram.minValue + 1;
+  update();
+}
+
+void TfEditor::setTransferFunction(const picking::TransferFunction& tf) {
+  tf_ = tf;
+  update();
+}
+
+QRectF TfEditor::plotRect() const { return QRectF(rect()).adjusted(6, 6, -6, -20); }
+
+double TfEditor::xAt(double value) const {
+  const QRectF r = plotRect();
+  return r.left() + (value - minValue_) / (maxValue_ - minValue_) * r.width();
+}
+
+double TfEditor::valueAt(double xPx) const {
+  const QRectF r = plotRect();
+  return minValue_ + (xPx - r.left()) / r.width() * (maxValue_ - minValue_);
+}
+
+QPointF TfEditor::pointPx(const std::array<double, 2>& p) const {
+  const QRectF r = plotRect();
+  return {xAt(p[0]), r.bottom() - p[1] * r.height()};
+}
+
+int TfEditor::pointNear(const QPointF& pos) const {
+  const auto& pts = tf_.scalarOpacity.points;
+  int best = -1;
+  double bestD = kGrabRadiusPx;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const QPointF d = pointPx(pts[i]) - pos;
+    const double dist = std::hypot(d.x(), d.y());
+    if (dist <= bestD) { bestD = dist; best = static_cast<int>(i); }
+  }
+  return best;
+}
+
+void TfEditor::sortAndEmit() {
+  auto& pts = tf_.scalarOpacity.points;
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  update();
+  emit opacityEdited(tf_.scalarOpacity);
+}
+
+void TfEditor::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.fillRect(rect(), QColor(30, 30, 34));
+  const QRectF r = plotRect();
+  // Histogram, log counts so that small tissue peaks beside the air peak stay visible.
+  if (!histogram_.counts.empty()) {
+    double maxLog = 0;
+    for (double c : histogram_.counts) maxLog = std::max(maxLog, std::log1p(c));
+    const double bw = r.width() / static_cast<double>(histogram_.counts.size());
+    for (size_t i = 0; i < histogram_.counts.size(); ++i) {
+      const double h = maxLog > 0 ? std::log1p(histogram_.counts[i]) / maxLog * r.height() : 0;
+      painter.fillRect(QRectF(r.left() + i * bw, r.bottom() - h, bw + 0.5, h), QColor(80, 80, 90));
+    }
+  }
+  // Colour strip.
+  const auto& colour = tf_.color;
+  if (!colour.empty()) {
+    QLinearGradient g(r.left(), 0, r.right(), 0);
+    for (const auto& c : colour) {
+      const double t = std::clamp((c[0] - minValue_) / (maxValue_ - minValue_), 0.0, 1.0);
+      g.setColorAt(t, QColor::fromRgbF(std::clamp(c[1], 0.0, 1.0), std::clamp(c[2], 0.0, 1.0),
+                                       std::clamp(c[3], 0.0, 1.0)));
+    }
+    painter.fillRect(QRectF(r.left(), r.bottom() + 4, r.width(), 10), g);
+  }
+  // Opacity polyline, extended flat to both ends (clamped like vtkPiecewiseFunction).
+  const auto& pts = tf_.scalarOpacity.points;
+  if (!pts.empty()) {
+    QPainterPath path;
+    path.moveTo(r.left(), pointPx(pts.front()).y());
+    for (const auto& p : pts) path.lineTo(pointPx(p));
+    path.lineTo(r.right(), pointPx(pts.back()).y());
+    painter.setPen(QPen(QColor(255, 255, 255), 1.5));
+    painter.drawPath(path);
+    painter.setBrush(QColor(255, 200, 60));
+    for (const auto& p : pts) painter.drawEllipse(pointPx(p), 4, 4);
+  }
+  painter.setPen(QColor(180, 180, 180));
+  painter.drawText(QPointF(r.left(), height() - 2), QString::number(minValue_, 'f', 0));
+  const QString hi = QString::number(maxValue_, 'f', 0);
+  painter.drawText(QPointF(r.right() - painter.fontMetrics().horizontalAdvance(hi), height() - 2), hi);
+}
+
+void TfEditor::mousePressEvent(QMouseEvent* e) {
+  const int i = pointNear(e->localPos());
+  if (e->button() == Qt::RightButton) {
+    if (i >= 0 && tf_.scalarOpacity.points.size() > 2) {
+      tf_.scalarOpacity.points.erase(tf_.scalarOpacity.points.begin() + i);
+      sortAndEmit();
+    }
+    return;
+  }
+  dragged_ = e->button() == Qt::LeftButton ? i : -1;
+}
+
+void TfEditor::mouseMoveEvent(QMouseEvent* e) {
+  if (dragged_ < 0) return;
+  const QRectF r = plotRect();
+  auto& p = tf_.scalarOpacity.points[static_cast<size_t>(dragged_)];
+  p[0] = valueAt(std::clamp(e->localPos().x(), r.left(), r.right()));
+  p[1] = std::clamp((r.bottom() - e->localPos().y()) / r.height(), 0.0, 1.0);
+  const double value = p[0];
+  sortAndEmit();
+  // Sorting may have reordered the dragged point; keep following it.
+  const auto& pts = tf_.scalarOpacity.points;
+  for (size_t k = 0; k < pts.size(); ++k)
+    if (pts[k][0] == value) dragged_ = static_cast<int>(k);
+}
+
+void TfEditor::mouseReleaseEvent(QMouseEvent*) { dragged_ = -1; }
+
+void TfEditor::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (e->button() != Qt::LeftButton || pointNear(e->localPos()) >= 0) return;
+  const QRectF r = plotRect();
+  const double y = std::clamp((r.bottom() - e->localPos().y()) / r.height(), 0.0, 1.0);
+  tf_.scalarOpacity.points.push_back({valueAt(e->localPos().x()), y});
+  sortAndEmit();
+}
+
+}  // namespace ui
