@@ -7,6 +7,9 @@ find_package(VTK REQUIRED COMPONENTS
 set(CMAKE_AUTOMOC ON)
 add_library(sightline_ui STATIC
   main_window.cpp
+  vtk_volume.cpp
+  dvr_config.cpp
+  pick_camera.cpp
   markups_export.cpp
   profile_plot.cpp
   tf_editor.cpp

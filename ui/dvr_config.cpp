@@ -1,0 +1,99 @@
+#include "ui/dvr_config.h"
+
+#include <vtkColorTransferFunction.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
+
+namespace ui {
+namespace {
+
+vtkSmartPointer<vtkPiecewiseFunction> toVtk(const picking::PiecewiseLinear& f) {
+  auto out = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  for (const auto& p : f.points) out->AddPoint(p[0], p[1]);
+  return out;
+}
+
+vtkSmartPointer<vtkColorTransferFunction> colorToVtk(const picking::TransferFunction& tf) {
+  auto out = vtkSmartPointer<vtkColorTransferFunction>::New();
+  for (const auto& c : tf.color) out->AddRGBPoint(c[0], c[1], c[2], c[3]);
+  if (tf.color.empty()) out->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  return out;
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene) {
+  const picking::TransferFunction& tf = scene.tf;
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetIndependentComponents(true);
+  property->SetScalarOpacity(toVtk(tf.scalarOpacity));
+  property->SetColor(colorToVtk(tf));
+  property->SetScalarOpacityUnitDistance(tf.opacityUnitDistanceMm);
+  const bool useGradientOpacity = scene.gradientOpacity && !tf.gradientOpacity.points.empty();
+  if (useGradientOpacity) property->SetGradientOpacity(toVtk(tf.gradientOpacity));
+  property->SetDisableGradientOpacity(!useGradientOpacity);
+  property->SetInterpolationType(scene.interpolation == picking::Interpolation::Linear
+                                     ? VTK_LINEAR_INTERPOLATION
+                                     : VTK_NEAREST_INTERPOLATION);
+  // Shading changes colour only, never opacity: on only when the TF asks for it.
+  property->SetShade(tf.shade && scene.blend == picking::BlendMode::Composite);
+  return property;
+}
+
+void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene& scene) {
+  vtkGPUVolumeRayCastMapper& mapper = *dvr.mapper;
+  mapper.SetInputData(data.image);
+  mapper.SetBlendMode(scene.blend == picking::BlendMode::MaximumIntensity
+                          ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+                          : vtkVolumeMapper::COMPOSITE_BLEND);
+  // Sample distance is measured along the ray in model coordinates (before M); with an
+  // orthonormal direction matrix that is LPS mm.
+  mapper.SetAutoAdjustSampleDistances(false);
+  mapper.SetLockSampleDistanceToInputSpacing(false);
+  mapper.SetSampleDistance(static_cast<float>(scene.sampleDistanceMm));
+  mapper.SetImageSampleDistance(1.0f);
+  mapper.SetUseJittering(false);
+
+  if (scene.croppingIndex) {
+    // Cropping planes are in model coordinates: spacing .* continuous voxel index.
+    const auto& c = *scene.croppingIndex;
+    const auto& sp = data.volume->geometry.spacing;
+    mapper.SetCroppingRegionPlanes(c[0] * sp[0], c[1] * sp[0], c[2] * sp[1], c[3] * sp[1],
+                                   c[4] * sp[2], c[5] * sp[2]);
+    mapper.SetCroppingRegionFlagsToSubVolume();
+    mapper.CroppingOn();
+  } else {
+    mapper.CroppingOff();
+  }
+
+  // Clip planes are in world (LPS) coordinates; VTK keeps dot(p - origin, normal) >= 0,
+  // the same half-space as picking::ClipPlane.
+  if (scene.clipPlanes.empty()) {
+    mapper.RemoveAllClippingPlanes();
+  } else {
+    auto planes = vtkSmartPointer<vtkPlaneCollection>::New();
+    for (const auto& cp : scene.clipPlanes) {
+      auto plane = vtkSmartPointer<vtkPlane>::New();
+      plane->SetOrigin(cp.pointLps.x, cp.pointLps.y, cp.pointLps.z);
+      plane->SetNormal(cp.normal.x, cp.normal.y, cp.normal.z);
+      planes->AddItem(plane);
+    }
+    mapper.SetClippingPlanes(planes);
+  }
+
+  dvr.property = volumePropertyFor(scene);
+  dvr.volume->SetMapper(dvr.mapper);
+  dvr.volume->SetProperty(dvr.property);
+  dvr.volume->SetUserMatrix(data.modelToLps);
+}
+
+DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene) {
+  DvrPipeline dvr;
+  dvr.mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+  dvr.volume = vtkSmartPointer<vtkVolume>::New();
+  configureDvr(dvr, data, scene);
+  return dvr;
+}
+
+}  // namespace ui

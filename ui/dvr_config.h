@@ -1,0 +1,34 @@
+// The DVR pipeline configured from the one scene description (picking/scene.h).
+//
+// The renderer enables only what the scene asks for, and everything that changes what is
+// visible comes from the Scene, so the picker (which reads the same Scene) composites what
+// is drawn. Fixed choices that the picker relies on: no jittering, no automatic sample
+// distance changes, image sample distance 1 (one ray per pixel). See
+// docs/wysiwyp-consistency.md for the VTK conventions this matches.
+#pragma once
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include "picking/scene.h"
+#include "ui/vtk_volume.h"
+
+namespace ui {
+
+struct DvrPipeline {
+  vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper;
+  vtkSmartPointer<vtkVolumeProperty> property;
+  vtkSmartPointer<vtkVolume> volume;  // UserMatrix = M (model -> LPS)
+};
+
+// Builds mapper + property + prop for `data` and applies `scene` (see configureDvr).
+DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene);
+
+// Re-applies a changed scene to an existing pipeline (TF edits, cropping, clip planes...).
+void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene& scene);
+
+// The TF pieces as VTK functions (colour white where the TF has none).
+vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene);
+
+}  // namespace ui

@@ -1,0 +1,87 @@
+#include "ui/vtk_volume.h"
+
+#include <stdexcept>
+
+#include <vtkCallbackCommand.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+#include <vtkShortArray.h>
+
+namespace ui {
+namespace {
+
+using VolumePtr = std::shared_ptr<const io::Volume>;
+
+void deleteVolumeRef(void* clientData) { delete static_cast<VolumePtr*>(clientData); }
+
+// Ties the volume's lifetime to the array: the observer (and with it the reference it
+// holds) is destroyed together with the array, whoever owns the array last.
+void keepAliveWith(vtkDataArray* array, const VolumePtr& volume) {
+  auto holder = vtkSmartPointer<vtkCallbackCommand>::New();
+  holder->SetClientData(new VolumePtr(volume));
+  holder->SetClientDataDeleteCallback(deleteVolumeRef);
+  array->AddObserver(vtkCommand::DeleteEvent, holder);
+}
+
+template <class ArrayT, class T>
+vtkSmartPointer<vtkDataArray> shareVoxels(const T* voxels, vtkIdType count) {
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetNumberOfComponents(1);
+  // save = 1: VTK never frees this memory; it belongs to the io::Volume.
+  array->SetVoidArray(const_cast<T*>(voxels), count, 1);
+  array->SetName("voxels");
+  return array;
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkMatrix4x4> modelToLpsMatrix(const io::Geometry& g) {
+  auto m = vtkSmartPointer<vtkMatrix4x4>::New();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m->SetElement(r, c, g.direction[3 * r + c]);
+    m->SetElement(r, 3, g.origin[r]);
+  }
+  return m;
+}
+
+VtkVolume wrapVolume(VolumePtr volume) {
+  if (!volume || volume->voxelCount() <= 0 || volume->data() == nullptr) {
+    throw std::invalid_argument("cannot display an empty volume");
+  }
+  const io::Geometry& g = volume->geometry;
+  const vtkIdType count = volume->voxelCount();
+  vtkSmartPointer<vtkDataArray> scalars =
+      volume->type == io::VoxelType::Int16
+          ? shareVoxels<vtkShortArray>(volume->int16Voxels.data(), count)
+          : shareVoxels<vtkFloatArray>(volume->floatVoxels.data(), count);
+  keepAliveWith(scalars, volume);
+
+  VtkVolume v;
+  v.image = vtkSmartPointer<vtkImageData>::New();
+  v.image->SetDimensions(static_cast<int>(g.dims[0]), static_cast<int>(g.dims[1]),
+                         static_cast<int>(g.dims[2]));
+  v.image->SetSpacing(g.spacing[0], g.spacing[1], g.spacing[2]);
+  v.image->SetOrigin(0, 0, 0);
+  v.image->GetPointData()->SetScalars(scalars);
+  v.modelToLps = modelToLpsMatrix(g);
+  v.lpsToModel = vtkSmartPointer<vtkMatrix4x4>::New();
+  vtkMatrix4x4::Invert(v.modelToLps, v.lpsToModel);
+  v.volume = std::move(volume);
+  return v;
+}
+
+vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, picking::Vec3 originLps,
+                                                 picking::Vec3 xAxisLps, picking::Vec3 yAxisLps,
+                                                 picking::Vec3 normalLps) {
+  auto lpsAxes = vtkSmartPointer<vtkMatrix4x4>::New();
+  const picking::Vec3 cols[4] = {xAxisLps, yAxisLps, normalLps, originLps};
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 3; ++r) lpsAxes->SetElement(r, c, cols[c][r]);
+    lpsAxes->SetElement(3, c, c == 3 ? 1.0 : 0.0);
+  }
+  auto axes = vtkSmartPointer<vtkMatrix4x4>::New();
+  vtkMatrix4x4::Multiply4x4(v.lpsToModel, lpsAxes, axes);
+  return axes;
+}
+
+}  // namespace ui
