@@ -1,5 +1,6 @@
 // The picking service: one entry point for WYSIWYP and every baseline.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,8 +23,17 @@ struct PickOptions {
   Position position = Position::Centre;
   double thresholdOpacity = 0.5;   // accumulated-opacity threshold
   double isovalueOpacity = 0.05;   // per-sample opacity (vtkVolumePicker's default)
-  double nothingVisibleFloor = 0.02;
+  double nothingVisibleFloor = 0.02;  // final A or best jump below this: nothing visible
   bool wantProfile = false;
+  // WYSIWYP's derivative scale: A' and A'' by central differences over +-N samples, i.e.
+  // at N * sampleDistanceMm. 1 = plain differences; raise for noisy data (docs/picking.md).
+  int derivativeScaleSteps = 1;
+  // |A''| up to this fraction of the ray's largest |A''| counts as zero (plateaus, noise).
+  double zeroBandRelative = 1e-3;
+  // Neighbourhood rays (pickAtPixel only): size x size rays spacingPx apart around the
+  // pixel, outliers rejected; 1 = the pixel's ray alone.
+  int neighbourhoodSize = 1;
+  double neighbourhoodSpacingPx = 1.0;
 };
 
 struct Interval {
@@ -49,9 +59,36 @@ struct PickResult {
   double confidence = 0;  // 1 - runnerUp/jump: 1 = clear-cut, 0 = a tie
   double finalOpacity = 0;  // accumulated opacity where the ray leaves the volume
   double sEnter = 0, sExit = 0;  // clipped ray segment
+  double maxValue = 0;           // largest finite data value sampled (NaN if none)
+  double sMaxValue = 0;          // where it was sampled (front-most of equals)
+  int samples = 0;               // samples taken along the segment
+  int neighbourhoodRays = 0, neighbourhoodInliers = 0;  // pickAtPixel with a neighbourhood
   std::optional<Profile> profile;
 };
 
+// Prepares a scene once (geometry, opacity table) for many picks; the voxels are not
+// copied and must outlive the Picker. Throws std::invalid_argument for a scene that cannot
+// be sampled (no voxels, non-positive sample distance or spacing, singular direction).
+class Picker {
+ public:
+  explicit Picker(const Scene& scene);
+  PickResult pick(const Ray& ray, const PickOptions& options = {}) const;
+  const Scene& scene() const { return scene_; }
+
+ private:
+  Scene scene_;
+  struct Prepared;
+  std::shared_ptr<const Prepared> prepared_;
+};
+
+// One-off pick (prepares the scene each call; use Picker for many rays).
 PickResult pick(const Scene& scene, const Ray& ray, const PickOptions& options = {});
+
+// The GUI's pick: the ray through pixel (xPx, yPx) (see rayThroughPixel), or with
+// options.neighbourhoodSize > 1 a k x k bundle around it whose hits are filtered for
+// outliers; returns the centre ray's result if it is an inlier, else the inlier nearest
+// the bundle's median position.
+PickResult pickAtPixel(const Picker& picker, const Camera& camera, int widthPx, int heightPx, double xPx,
+                       double yPx, const PickOptions& options = {});
 
 }  // namespace picking

@@ -1,11 +1,21 @@
 #include "picking/transfer_function.h"
 
-#include <stdexcept>
+#include <algorithm>
 
 namespace picking {
-double PiecewiseLinear::operator()(double) const { return 0.0; }
-std::vector<std::string> presetNames() { return {}; }
-TransferFunction preset(const std::string& name) {
-  throw std::invalid_argument("unknown preset '" + name + "'");
+
+double PiecewiseLinear::operator()(double x) const {
+  if (points.empty()) return 0.0;
+  if (!(x > points.front()[0])) return points.front()[1];  // also maps NaN to the first value
+  if (x >= points.back()[0]) return points.back()[1];
+  // First point strictly to the right of x; x lies in [it-1, it).
+  const auto it = std::upper_bound(points.begin(), points.end(), x,
+                                   [](double v, const std::array<double, 2>& p) { return v < p[0]; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  const double width = b[0] - a[0];
+  if (!(width > 0)) return b[1];
+  return a[1] + (x - a[0]) / width * (b[1] - a[1]);
 }
+
 }  // namespace picking

@@ -30,4 +30,18 @@ inline Vec3 mul(const Mat3& m, Vec3 v) {
           m[6] * v.x + m[7] * v.y + m[8] * v.z};
 }
 
+// Inverse of a 3x3 matrix; returns false (and leaves out untouched) when it is singular.
+inline bool inverse(const Mat3& m, Mat3& out) {
+  const double c0 = m[4] * m[8] - m[5] * m[7];
+  const double c1 = m[5] * m[6] - m[3] * m[8];
+  const double c2 = m[3] * m[7] - m[4] * m[6];
+  const double det = m[0] * c0 + m[1] * c1 + m[2] * c2;
+  if (!(std::abs(det) > 0) || !std::isfinite(det)) return false;
+  const double r = 1.0 / det;
+  out = {c0 * r, (m[2] * m[7] - m[1] * m[8]) * r, (m[1] * m[5] - m[2] * m[4]) * r,
+         c1 * r, (m[0] * m[8] - m[2] * m[6]) * r, (m[2] * m[3] - m[0] * m[5]) * r,
+         c2 * r, (m[1] * m[6] - m[0] * m[7]) * r, (m[0] * m[4] - m[1] * m[3]) * r};
+  return true;
+}
+
 }  // namespace picking

@@ -1,0 +1,182 @@
+// Picker: clip, sample, composite once per ray, then apply the requested method.
+#include <cmath>
+#include <stdexcept>
+
+#include "picking/baselines.h"
+#include "picking/compositing.h"
+#include "picking/pick.h"
+#include "picking/ray_clip.h"
+#include "picking/sampling.h"
+#include "picking/wysiwyp_intervals.h"
+
+namespace picking {
+
+struct Picker::Prepared {
+  IndexFrame frame;
+  SampleClassifier classifier;
+};
+
+namespace {
+
+// More samples than this on one ray means a sample distance far below anything rendered.
+constexpr int kMaxSamplesPerRay = 1 << 22;
+
+// Per-thread scratch so that a pick allocates nothing once warmed up.
+struct Scratch {
+  RaySamples samples;
+  std::vector<double> accumulated, contribution;
+  OpacityCurve curve;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+void place(PickResult& r, const RaySegment& seg, double s) {
+  r.hit = true;
+  r.s = std::min(std::max(s, seg.sEnter), seg.sExit);
+  r.positionLps = seg.at(r.s);
+}
+
+void miss(PickResult& r, MissReason why) {
+  r.hit = false;
+  r.reason = why;
+}
+
+void pickWysiwyp(PickResult& r, const RaySegment& seg, const PickOptions& o, double stepMm, Scratch& w) {
+  buildCurve(w.accumulated, sampleS(seg, stepMm, 0), stepMm, o.derivativeScaleSteps, w.curve);
+  const IntervalSearch search = findIntervals(w.curve, o.zeroBandRelative);
+  if (o.wantProfile) {
+    Profile p;
+    for (int j = 0; j < static_cast<int>(w.curve.A.size()); ++j) p.s.push_back(w.curve.sOf(j));
+    p.A = w.curve.A;
+    p.dA = w.curve.dA;
+    p.ddA = w.curve.ddA;
+    p.intervals = search.intervals;
+    p.chosen = search.best;
+    r.profile = std::move(p);
+  }
+  if (search.best < 0 || r.finalOpacity < o.nothingVisibleFloor ||
+      search.intervals[search.best].jump < o.nothingVisibleFloor)
+    return miss(r, MissReason::NothingVisible);
+  const Interval& best = search.intervals[search.best];
+  auto clampS = [&](double s) { return std::min(std::max(s, seg.sEnter), seg.sExit); };
+  r.sFront = clampS(best.s0);
+  r.sBack = clampS(best.s1);
+  r.sCentre = 0.5 * (r.sFront + r.sBack);
+  r.frontLps = seg.at(r.sFront);
+  r.centreLps = seg.at(r.sCentre);
+  r.backLps = seg.at(r.sBack);
+  r.jump = best.jump;
+  r.runnerUpJump = search.runnerUp >= 0 ? search.intervals[search.runnerUp].jump : 0.0;
+  r.confidence = 1.0 - r.runnerUpJump / r.jump;
+  place(r, seg, o.position == Position::Front ? r.sFront : r.sCentre);
+}
+
+// Maximum-intensity blend: the pixel shows the maximum-value sample alone, with the TF's
+// (uncorrected, as VTK) opacity of that value. Every method applies its rule to that one
+// sample; WYSIWYP's interval collapses onto it.
+void pickMaximumIntensity(PickResult& r, const Scene& scene, const RaySegment& seg, const PickOptions& o) {
+  const int k = maxValueSample(scratch().samples.value);
+  if (k < 0) return miss(r, MissReason::NothingVisible);
+  const double alpha = scene.tf.scalarOpacity(r.maxValue);
+  r.finalOpacity = alpha;
+  bool fires = alpha >= o.nothingVisibleFloor;
+  MissReason why = MissReason::NothingVisible;
+  switch (o.method) {
+    case Method::MaxValue: fires = true; break;
+    case Method::FirstHit: fires = alpha > 0; break;
+    case Method::Threshold: fires = alpha > o.thresholdOpacity; why = MissReason::ThresholdNotReached; break;
+    case Method::Isovalue: fires = alpha > o.isovalueOpacity; why = MissReason::ThresholdNotReached; break;
+    case Method::Wysiwyp:
+    case Method::MaxContribution: break;
+  }
+  if (!fires) return miss(r, why);
+  place(r, seg, r.sMaxValue);
+  if (o.method == Method::Wysiwyp) {
+    r.sFront = r.sCentre = r.sBack = r.s;
+    r.frontLps = r.centreLps = r.backLps = r.positionLps;
+    r.jump = alpha;
+    r.confidence = 1.0;
+  }
+}
+
+}  // namespace
+
+Picker::Picker(const Scene& scene) : scene_(scene) {
+  const VolumeView& v = scene.volume;
+  if (v.voxels == nullptr || v.dims[0] < 1 || v.dims[1] < 1 || v.dims[2] < 1)
+    throw std::invalid_argument("the scene has no voxels");
+  if (!(scene.sampleDistanceMm > 0) || !std::isfinite(scene.sampleDistanceMm))
+    throw std::invalid_argument("the sample distance must be a positive number of mm");
+  for (int a = 0; a < 3; ++a)
+    if (!(v.spacingMm[a] > 0) || !std::isfinite(v.spacingMm[a]))
+      throw std::invalid_argument("the voxel spacing must be positive");
+  auto prepared = std::make_shared<Prepared>();
+  prepared->frame = indexFrame(v);
+  if (!prepared->frame.valid) throw std::invalid_argument("the volume's direction matrix is singular");
+  prepared->classifier = SampleClassifier(scene);
+  prepared_ = std::move(prepared);
+}
+
+PickResult Picker::pick(const Ray& ray, const PickOptions& options) const {
+  PickResult r;
+  r.maxValue = NAN;
+  const std::optional<RaySegment> seg = clipRay(scene_, prepared_->frame, ray);
+  if (!seg) {
+    miss(r, MissReason::MissesVolume);
+    return r;
+  }
+  r.sEnter = seg->sEnter;
+  r.sExit = seg->sExit;
+  const SampleClassifier& classifier = prepared_->classifier;
+  const int n = sampleCount(*seg, classifier.stepMm);
+  if (n > kMaxSamplesPerRay) throw std::invalid_argument("the sample distance is too small for this volume");
+  r.samples = n;
+  if (n == 0) {  // the segment is shorter than the first sample's offset
+    miss(r, MissReason::NothingVisible);
+    return r;
+  }
+  Scratch& w = scratch();
+  sampleRay(scene_, prepared_->frame, classifier, *seg, w.samples);
+  const int kMax = maxValueSample(w.samples.value);
+  if (kMax >= 0) {
+    r.maxValue = w.samples.value[kMax];
+    r.sMaxValue = sampleS(*seg, classifier.stepMm, kMax);
+  }
+  if (classifier.maximumIntensity) {
+    pickMaximumIntensity(r, scene_, *seg, options);
+    return r;
+  }
+  const bool wantContribution = options.method == Method::MaxContribution;
+  r.finalOpacity = composite(w.samples.opacity, w.accumulated, wantContribution ? &w.contribution : nullptr);
+  auto placeSample = [&](int k, MissReason why) {
+    if (k < 0) return miss(r, why);
+    place(r, *seg, sampleS(*seg, classifier.stepMm, k));
+  };
+  switch (options.method) {
+    case Method::Wysiwyp:
+      pickWysiwyp(r, *seg, options, classifier.stepMm, w);
+      break;
+    case Method::FirstHit:
+      placeSample(firstHitSample(w.samples.opacity), MissReason::NothingVisible);
+      break;
+    case Method::Threshold:
+      placeSample(firstSampleAbove(w.accumulated, options.thresholdOpacity), MissReason::ThresholdNotReached);
+      break;
+    case Method::Isovalue:
+      // Corrected opacities keep the order of uncorrected ones: compare with the corrected limit.
+      placeSample(firstSampleAbove(w.samples.opacity, correctOpacity(options.isovalueOpacity, classifier.stepOverUnit)),
+                  MissReason::ThresholdNotReached);
+      break;
+    case Method::MaxValue:
+      placeSample(kMax, MissReason::NothingVisible);
+      break;
+    case Method::MaxContribution:
+      placeSample(maxContributionSample(w.contribution), MissReason::NothingVisible);
+      break;
+  }
+  return r;
+}
+
+}  // namespace picking

@@ -1,0 +1,32 @@
+// Clipping a world ray to what the renderer shows: the volume's oriented box (voxel
+// centres 0..dims-1, as VTK's point data), the cropping box and the clipping planes.
+#pragma once
+#include <optional>
+
+#include "picking/ray.h"
+#include "picking/scene.h"
+
+namespace picking {
+
+// The volume's world <-> continuous voxel index affine map.
+struct IndexFrame {
+  Mat3 worldToIndex = kIdentity3;  // index = worldToIndex * (p - originLps)
+  Vec3 originLps;
+  bool valid = false;              // false: zero/NaN spacing or a singular direction
+};
+IndexFrame indexFrame(const VolumeView& volume);
+inline Vec3 worldToIndex(const IndexFrame& f, Vec3 pLps) { return mul(f.worldToIndex, pLps - f.originLps); }
+
+// A ray clipped to the visible segment: unit direction, s in mm from the ray origin,
+// sEnter <= sExit, sEnter >= 0 (a camera inside the volume starts at its own position).
+struct RaySegment {
+  Vec3 originLps;
+  Vec3 unitDirection;
+  double sEnter = 0, sExit = 0;
+  Vec3 at(double s) const { return originLps + s * unitDirection; }
+};
+
+// nullopt when the ray misses (or has no direction, or the geometry is degenerate).
+std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, const Ray& ray);
+
+}  // namespace picking

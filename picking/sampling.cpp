@@ -1,0 +1,128 @@
+#include "picking/sampling.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "picking/voxel_grid.h"
+
+namespace picking {
+
+int sampleCount(const RaySegment& segment, double stepMm) {
+  if (!(stepMm > 0)) return 0;
+  const double steps = (segment.sExit - segment.sEnter) / stepMm - kFirstSampleOffsetSteps;
+  if (!(steps > -1e-9)) return 0;
+  // The tolerance keeps a sample that lands on the exit point despite rounding.
+  return static_cast<int>(std::floor(steps + 1e-9)) + 1;
+}
+
+SampleClassifier::SampleClassifier(const Scene& scene) {
+  stepMm = scene.sampleDistanceMm;
+  const double unit = scene.tf.opacityUnitDistanceMm > 0 ? scene.tf.opacityUnitDistanceMm : 1.0;
+  stepOverUnit = stepMm / unit;
+  maximumIntensity = scene.blend == BlendMode::MaximumIntensity;
+  correctedOpacity = OpacityTable(scene.tf.scalarOpacity, stepOverUnit, scene.volume.type);
+  useGradientOpacity = scene.gradientOpacity && !scene.tf.gradientOpacity.points.empty();
+}
+
+namespace {
+
+// Positions in continuous voxel indices: p_k = base + k * step (no accumulated drift).
+struct IndexLine {
+  Vec3 base, step;
+};
+
+IndexLine indexLine(const IndexFrame& frame, const RaySegment& seg, double stepMm) {
+  return {worldToIndex(frame, seg.at(sampleS(seg, stepMm, 0))), mul(frame.worldToIndex, stepMm * seg.unitDirection)};
+}
+
+template <class T>
+double fetch(const VoxelGrid<T>& grid, bool linear, double x, double y, double z) {
+  return linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
+}
+
+// |grad f| in value per mm by central differences one voxel either side, as VTK's shader.
+template <class T>
+double gradientMagnitude(const VoxelGrid<T>& grid, const Vec3& spacingMm, bool linear, Vec3 p) {
+  double sum = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (grid.dims[a] < 2) continue;
+    Vec3 lo = p, hi = p;
+    lo[a] -= 1;
+    hi[a] += 1;
+    const double d = (fetch(grid, linear, hi.x, hi.y, hi.z) - fetch(grid, linear, lo.x, lo.y, lo.z)) /
+                     (2 * spacingMm[a]);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+template <class T>
+void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine& line, int n, RaySamples& out) {
+  const VoxelGrid<T> grid(scene.volume);
+  const bool linear = scene.interpolation == Interpolation::Linear;
+  out.value.resize(n);
+  double* value = out.value.data();
+  for (int k = 0; k < n; ++k) {
+    const double x = line.base.x + k * line.step.x;
+    const double y = line.base.y + k * line.step.y;
+    const double z = line.base.z + k * line.step.z;
+    const double v = linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
+    value[k] = std::isfinite(v) ? v : NAN;  // non-finite data is transparent (docs/picking.md)
+  }
+  if (c.maximumIntensity) {
+    out.opacity.clear();
+    return;
+  }
+  out.opacity.resize(n);
+  double* opacity = out.opacity.data();
+  if (!c.useGradientOpacity) {
+    for (int k = 0; k < n; ++k) opacity[k] = std::isnan(value[k]) ? 0.0 : c.correctedOpacity(value[k]);
+    return;
+  }
+  const TransferFunction& tf = scene.tf;
+  for (int k = 0; k < n; ++k) {
+    if (std::isnan(value[k])) {
+      opacity[k] = 0;
+      continue;
+    }
+    const Vec3 p = line.base + double(k) * line.step;
+    const double g = gradientMagnitude(grid, scene.volume.spacingMm, linear, p);
+    const double alpha = tf.scalarOpacity(value[k]) * (std::isfinite(g) ? tf.gradientOpacity(g) : 0.0);
+    opacity[k] = correctOpacity(alpha, c.stepOverUnit);
+  }
+}
+
+template <class T>
+double touchTyped(const Scene& scene, const IndexLine& line, int n) {
+  const VoxelGrid<T> grid(scene.volume);
+  const bool linear = scene.interpolation == Interpolation::Linear;
+  double sum = 0;
+  for (int k = 0; k < n; ++k) {
+    const double x = line.base.x + k * line.step.x;
+    const double y = line.base.y + k * line.step.y;
+    const double z = line.base.z + k * line.step.z;
+    sum += linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
+  }
+  return sum;
+}
+
+}  // namespace
+
+void sampleRay(const Scene& scene, const IndexFrame& frame, const SampleClassifier& classifier,
+               const RaySegment& segment, RaySamples& out) {
+  const int n = sampleCount(segment, classifier.stepMm);
+  const IndexLine line = indexLine(frame, segment, classifier.stepMm);
+  if (scene.volume.type == VoxelType::Int16)
+    sampleTyped<int16_t>(scene, classifier, line, n, out);
+  else
+    sampleTyped<float>(scene, classifier, line, n, out);
+}
+
+double touchRay(const Scene& scene, const IndexFrame& frame, const RaySegment& segment) {
+  const int n = sampleCount(segment, scene.sampleDistanceMm);
+  const IndexLine line = indexLine(frame, segment, scene.sampleDistanceMm);
+  return scene.volume.type == VoxelType::Int16 ? touchTyped<int16_t>(scene, line, n)
+                                               : touchTyped<float>(scene, line, n);
+}
+
+}  // namespace picking

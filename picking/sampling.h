@@ -1,0 +1,47 @@
+// Sampling a clipped ray the way the renderer does: fixed sample distance from the entry
+// point, nearest or trilinear interpolation, opacity per sample.
+#pragma once
+#include <vector>
+
+#include "picking/opacity_table.h"
+#include "picking/ray_clip.h"
+#include "picking/scene.h"
+
+namespace picking {
+
+// THE sample placement, in one place (the consistency tests against VTK's GPU ray caster
+// depend on it): sample k sits at s_k = sEnter + (kFirstSampleOffsetSteps + k) * h for
+// every k with s_k <= sExit (plus a rounding tolerance), like VTK, which starts at the
+// box's entry point and steps by the sample distance. The last, partial step is not
+// shortened: every sample composites one full step's corrected opacity.
+constexpr double kFirstSampleOffsetSteps = 0.0;
+int sampleCount(const RaySegment& segment, double stepMm);
+inline double sampleS(const RaySegment& segment, double stepMm, int k) {
+  return segment.sEnter + (kFirstSampleOffsetSteps + k) * stepMm;
+}
+
+// What the picker needs to classify samples, prepared once per scene.
+struct SampleClassifier {
+  SampleClassifier() = default;
+  explicit SampleClassifier(const Scene& scene);
+  double stepMm = 0.5;
+  double stepOverUnit = 0.5;
+  OpacityTable correctedOpacity;  // scalar opacity, corrected for the step
+  bool useGradientOpacity = false;
+  bool maximumIntensity = false;
+};
+
+struct RaySamples {
+  std::vector<double> value;    // interpolated data value; NaN where it is not finite
+  std::vector<double> opacity;  // corrected per-sample opacity (empty for maximum intensity)
+};
+
+// Fills out (resized, not reallocated when capacity suffices) for n = sampleCount() samples.
+void sampleRay(const Scene& scene, const IndexFrame& frame, const SampleClassifier& classifier,
+               const RaySegment& segment, RaySamples& out);
+
+// Reads the same voxels as sampleRay with the same interpolation but classifies and
+// composites nothing: the memory-bound floor the benchmarks compare against.
+double touchRay(const Scene& scene, const IndexFrame& frame, const RaySegment& segment);
+
+}  // namespace picking
