@@ -1,0 +1,5 @@
+# Tests of the phantom generator (added from tests/CMakeLists.txt, where ctest is enabled;
+# the libraries themselves are in the parent folder, added before testing is enabled).
+sightline_add_test(NAME phantom_model_test LABELS unit
+  SOURCES shapes_test.cpp model_test.cpp
+  LIBS sightline_phantom_model)
