@@ -1,0 +1,357 @@
+#include "ui/mpr_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkCornerAnnotation.h>
+#include <vtkImageActor.h>
+#include <vtkImageData.h>
+#include <vtkImageProperty.h>
+#include <vtkImageReslice.h>
+#include <vtkImageSliceMapper.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace ui {
+namespace {
+
+using picking::Vec3;
+
+// Slicer's colour convention: each plane has a colour; a crosshair line takes the colour of
+// the plane it is the intersection with.
+std::array<unsigned char, 3> planeColour(PatientPlane plane) {
+  switch (plane) {
+    case PatientPlane::Axial:
+      return {241, 90, 90};
+    case PatientPlane::Coronal:
+      return {110, 200, 110};
+    case PatientPlane::Sagittal:
+      return {237, 213, 90};
+  }
+  return {255, 255, 255};
+}
+
+// The patient plane (other than the pane's) whose normal is along the given in-plane axis.
+PatientPlane planeNormalTo(const Vec3& axisLps) {
+  for (PatientPlane p : {PatientPlane::Axial, PatientPlane::Coronal, PatientPlane::Sagittal})
+    if (std::abs(dot(planeAxes(p).towardsViewerLps, axisLps)) > 0.5) return p;
+  return PatientPlane::Axial;
+}
+
+// 1, 2 or 5 times a power of ten, not above value.
+double niceLengthBelow(double value) {
+  const double decade = std::pow(10.0, std::floor(std::log10(value)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= value) return m * decade;
+  return decade;
+}
+
+vtkSmartPointer<vtkMatrix4x4> matrixFromAxes(const PlaneAxes& axes, double depthMm) {
+  auto m = vtkSmartPointer<vtkMatrix4x4>::New();
+  const Vec3 columns[3] = {axes.rightLps, axes.upLps, axes.towardsViewerLps};
+  const Vec3 origin = depthMm * axes.towardsViewerLps;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m->SetElement(r, c, columns[c][r]);
+    m->SetElement(r, 3, origin[r]);
+  }
+  return m;
+}
+
+}  // namespace
+
+MprScene::MprScene(PatientPlane plane)
+    : plane_(plane),
+      axes_(planeAxes(plane)),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()),
+      overlay_(vtkSmartPointer<vtkRenderer>::New()),
+      reslice_(vtkSmartPointer<vtkImageReslice>::New()),
+      lpsToImage_(vtkSmartPointer<vtkMatrix4x4>::New()),
+      sliceToLps_(matrixFromAxes(axes_, 0)),
+      resliceAxes_(vtkSmartPointer<vtkMatrix4x4>::New()),
+      imageActor_(vtkSmartPointer<vtkImageActor>::New()) {
+  renderer_->SetBackground(0, 0, 0);
+  overlay_->SetLayer(1);
+  overlay_->InteractiveOff();
+  overlay_->SetActiveCamera(renderer_->GetActiveCamera());
+  renderer_->GetActiveCamera()->ParallelProjectionOn();
+
+  reslice_->SetInterpolationModeToLinear();
+  reslice_->SetOutputDimensionality(2);
+  reslice_->SetResliceAxes(resliceAxes_);
+  imageActor_->GetMapper()->SetInputConnection(reslice_->GetOutputPort());
+  imageActor_->GetProperty()->SetInterpolationTypeToLinear();
+  imageActor_->SetUserMatrix(sliceToLps_);
+  imageActor_->VisibilityOff();
+  renderer_->AddViewProp(imageActor_);
+  renderer_->AddObserver(vtkCommand::StartEvent, this, &MprScene::updateForViewport);
+  buildOverlays();
+}
+
+MprScene::~MprScene() = default;
+
+void MprScene::buildOverlays() {
+  // Crosshair: two lines through the crosshair, in the world (LPS) so they follow zoom/pan.
+  crossPoints_ = vtkSmartPointer<vtkPoints>::New();
+  crossPoints_->SetNumberOfPoints(4);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType horizontal[2] = {0, 1}, vertical[2] = {2, 3};
+  lines->InsertNextCell(2, horizontal);
+  lines->InsertNextCell(2, vertical);
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetNumberOfComponents(3);
+  const auto horizontalColour = planeColour(planeNormalTo(axes_.upLps));
+  const auto verticalColour = planeColour(planeNormalTo(axes_.rightLps));
+  colours->InsertNextTypedTuple(horizontalColour.data());
+  colours->InsertNextTypedTuple(verticalColour.data());
+  crossLines_ = vtkSmartPointer<vtkPolyData>::New();
+  crossLines_->SetPoints(crossPoints_);
+  crossLines_->SetLines(lines);
+  crossLines_->GetCellData()->SetScalars(colours);
+  auto crossMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  crossMapper->SetInputData(crossLines_);
+  crossMapper->SetScalarModeToUseCellData();
+  crossActor_ = vtkSmartPointer<vtkActor>::New();
+  crossActor_->SetMapper(crossMapper);
+  crossActor_->GetProperty()->SetLineWidth(1.5f);
+  crossActor_->GetProperty()->LightingOff();
+  crossActor_->VisibilityOff();
+  overlay_->AddViewProp(crossActor_);
+
+  // Orientation letters at the middle of the left, right, top and bottom edges.
+  const double positions[4][2] = {{0.01, 0.5}, {0.99, 0.5}, {0.5, 0.99}, {0.5, 0.01}};
+  for (size_t e = 0; e < 4; ++e) {
+    auto text = vtkSmartPointer<vtkTextActor>::New();
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    text->SetPosition(positions[e][0], positions[e][1]);
+    vtkTextProperty* p = text->GetTextProperty();
+    p->SetJustification(e == 0 ? VTK_TEXT_LEFT : (e == 1 ? VTK_TEXT_RIGHT : VTK_TEXT_CENTERED));
+    p->SetVerticalJustification(e == 2 ? VTK_TEXT_TOP : (e == 3 ? VTK_TEXT_BOTTOM : VTK_TEXT_CENTERED));
+    p->SetColor(1.0, 0.85, 0.55);
+    p->BoldOn();
+    p->ShadowOn();
+    text->VisibilityOff();
+    overlay_->AddViewProp(text);
+    letters_[e] = text;
+  }
+  const Vec3 edges[4] = {-1.0 * axes_.rightLps, axes_.rightLps, axes_.upLps, -1.0 * axes_.upLps};
+  for (size_t e = 0; e < 4; ++e) letters_[e]->SetInput(orientationLetters(edges[e]).c_str());
+
+  corners_ = vtkSmartPointer<vtkCornerAnnotation>::New();
+  corners_->SetText(vtkCornerAnnotation::UpperLeft, planeName(plane_));
+  const auto colour = planeColour(plane_);
+  corners_->GetTextProperty()->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
+  corners_->GetTextProperty()->ShadowOn();
+  corners_->SetLinearFontScaleFactor(2);
+  corners_->SetNonlinearFontScaleFactor(1);
+  corners_->SetMaximumFontSize(18);
+  overlay_->AddViewProp(corners_);
+
+  // Scale bar: a horizontal bar with end ticks at the bottom right, in viewport pixels.
+  scalePoints_ = vtkSmartPointer<vtkPoints>::New();
+  scalePoints_->SetNumberOfPoints(6);
+  auto scaleCells = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType bar[2] = {0, 1}, leftTick[2] = {2, 3}, rightTick[2] = {4, 5};
+  scaleCells->InsertNextCell(2, bar);
+  scaleCells->InsertNextCell(2, leftTick);
+  scaleCells->InsertNextCell(2, rightTick);
+  scaleLines_ = vtkSmartPointer<vtkPolyData>::New();
+  scaleLines_->SetPoints(scalePoints_);
+  scaleLines_->SetLines(scaleCells);
+  auto scaleMapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+  scaleMapper->SetInputData(scaleLines_);
+  scaleActor_ = vtkSmartPointer<vtkActor2D>::New();
+  scaleActor_->SetMapper(scaleMapper);
+  scaleActor_->GetProperty()->SetColor(0.9, 0.9, 0.9);
+  scaleActor_->GetProperty()->SetLineWidth(2);
+  scaleActor_->VisibilityOff();
+  overlay_->AddViewProp(scaleActor_);
+  scaleLabel_ = vtkSmartPointer<vtkTextActor>::New();
+  scaleLabel_->GetTextProperty()->SetJustification(VTK_TEXT_CENTERED);
+  scaleLabel_->GetTextProperty()->SetVerticalJustification(VTK_TEXT_BOTTOM);
+  scaleLabel_->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
+  scaleLabel_->GetTextProperty()->ShadowOn();
+  scaleLabel_->VisibilityOff();
+  overlay_->AddViewProp(scaleLabel_);
+}
+
+void MprScene::attach(vtkRenderWindow* window) {
+  window->SetNumberOfLayers(2);
+  window->AddRenderer(renderer_);
+  window->AddRenderer(overlay_);
+}
+
+void MprScene::setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps, const VoxelGrid& grid,
+                         double backgroundValue) {
+  vtkMatrix4x4::Invert(imageToLps, lpsToImage_);
+  reslice_->SetInputData(image);
+  reslice_->SetBackgroundLevel(backgroundValue);
+
+  // The output covers the volume's projection on the plane, so scrolling keeps the extent.
+  const auto corners = cornersLps(grid);
+  extentMm_ = {1e300, -1e300, 1e300, -1e300};
+  for (const Vec3& c : corners) {
+    const double u = dot(c, axes_.rightLps), v = dot(c, axes_.upLps);
+    extentMm_[0] = std::min(extentMm_[0], u);
+    extentMm_[1] = std::max(extentMm_[1], u);
+    extentMm_[2] = std::min(extentMm_[2], v);
+    extentMm_[3] = std::max(extentMm_[3], v);
+  }
+  diagonalMm_ = std::max(1.0, norm(corners[7] - corners[0]) + norm(corners[6] - corners[1]));
+  const double widthMm = extentMm_[1] - extentMm_[0], heightMm = extentMm_[3] - extentMm_[2];
+  // Pixels as fine as the finest voxel spacing, at most 1024 a side (keeps 512^3 scrolling light).
+  const double finest = std::min({grid.spacingMm.x, grid.spacingMm.y, grid.spacingMm.z});
+  const double pixelMm = std::max(finest, std::max(widthMm, heightMm) / 1023.0);
+  const int nx = static_cast<int>(std::floor(widthMm / pixelMm)) + 1;
+  const int ny = static_cast<int>(std::floor(heightMm / pixelMm)) + 1;
+  reslice_->SetOutputSpacing(pixelMm, pixelMm, 1);
+  reslice_->SetOutputOrigin(extentMm_[0], extentMm_[2], 0);
+  reslice_->SetOutputExtent(0, nx - 1, 0, ny - 1, 0, 0);
+  hasVolume_ = true;
+  imageActor_->VisibilityOn();
+  crossActor_->VisibilityOn();
+  for (auto& letter : letters_) letter->VisibilityOn();
+  scaleActor_->VisibilityOn();
+  scaleLabel_->VisibilityOn();
+  resetView();
+}
+
+void MprScene::clearVolume() {
+  hasVolume_ = false;
+  reslice_->SetInputData(nullptr);
+  imageActor_->VisibilityOff();
+  crossActor_->VisibilityOff();
+  for (auto& letter : letters_) letter->VisibilityOff();
+  scaleActor_->VisibilityOff();
+  scaleLabel_->VisibilityOff();
+  setTexts("", "");
+}
+
+void MprScene::setCrosshair(const Vec3& crosshairLps) {
+  crosshairLps_ = crosshairLps;
+  depthMm_ = dot(crosshairLps, axes_.towardsViewerLps);
+  sliceToLps_->DeepCopy(matrixFromAxes(axes_, depthMm_));
+  // Output (plane) coordinates -> LPS -> image coordinates; the image's own matrix may be sheared.
+  vtkMatrix4x4::Multiply4x4(lpsToImage_, sliceToLps_, resliceAxes_);
+  resliceAxes_->Modified();
+  imageActor_->SetUserMatrix(sliceToLps_);
+
+  const double u = dot(crosshairLps, axes_.rightLps), v = dot(crosshairLps, axes_.upLps);
+  const double reach = 10 * diagonalMm_;  // lines span any zoom and pan
+  const Vec3 onPlane = depthMm_ * axes_.towardsViewerLps;
+  const Vec3 ends[4] = {onPlane + (u - reach) * axes_.rightLps + v * axes_.upLps,
+                        onPlane + (u + reach) * axes_.rightLps + v * axes_.upLps,
+                        onPlane + u * axes_.rightLps + (v - reach) * axes_.upLps,
+                        onPlane + u * axes_.rightLps + (v + reach) * axes_.upLps};
+  for (int i = 0; i < 4; ++i) crossPoints_->SetPoint(i, ends[i].x, ends[i].y, ends[i].z);
+  crossPoints_->Modified();
+}
+
+void MprScene::setWindowLevel(const WindowLevel& windowLevel) {
+  imageActor_->GetProperty()->SetColorWindow(windowLevel.window);
+  imageActor_->GetProperty()->SetColorLevel(windowLevel.level);
+}
+
+void MprScene::setTexts(const std::string& sliceText, const std::string& windowLevelText) {
+  corners_->SetText(vtkCornerAnnotation::LowerLeft, sliceText.c_str());
+  corners_->SetText(vtkCornerAnnotation::UpperRight, windowLevelText.c_str());
+}
+
+void MprScene::resetView() {
+  zoom_ = 1;
+  panRightMm_ = panUpMm_ = 0;
+}
+
+void MprScene::zoomBy(double factor) { zoom_ = std::clamp(zoom_ * factor, 0.05, 100.0); }
+
+void MprScene::panByPixels(double dxDevicePx, double dyDevicePxDown) {
+  const int* size = renderer_->GetSize();
+  if (size[1] <= 0) return;
+  const double mmPerPx = 2 * renderer_->GetActiveCamera()->GetParallelScale() / size[1];
+  // The image follows the mouse: the camera moves the other way.
+  panRightMm_ -= dxDevicePx * mmPerPx;
+  panUpMm_ += dyDevicePxDown * mmPerPx;
+}
+
+void MprScene::updateForViewport() {
+  const double devicePixelRatio = devicePixelRatio_;
+  const int* size = renderer_->GetSize();
+  const int width = size[0], height = size[1];
+  if (!hasVolume_ || width <= 0 || height <= 0) return;
+  const double widthMm = extentMm_[1] - extentMm_[0], heightMm = extentMm_[3] - extentMm_[2];
+  const double fitScale = 0.5 * std::max(heightMm, widthMm * height / width) * 1.05 + 1e-6;
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  const Vec3 focal = depthMm_ * axes_.towardsViewerLps +
+                     (0.5 * (extentMm_[0] + extentMm_[1]) + panRightMm_) * axes_.rightLps +
+                     (0.5 * (extentMm_[2] + extentMm_[3]) + panUpMm_) * axes_.upLps;
+  const double distance = 2 * diagonalMm_;
+  const Vec3 position = focal + distance * axes_.towardsViewerLps;
+  camera->SetFocalPoint(focal.x, focal.y, focal.z);
+  camera->SetPosition(position.x, position.y, position.z);
+  camera->SetViewUp(axes_.upLps.x, axes_.upLps.y, axes_.upLps.z);
+  camera->SetParallelScale(fitScale / zoom_);
+  camera->SetClippingRange(0.5 * distance, 1.5 * distance);
+
+  const int fontPx = static_cast<int>(std::lround(16 * devicePixelRatio));
+  for (auto& letter : letters_) letter->GetTextProperty()->SetFontSize(fontPx);
+  scaleLabel_->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(13 * devicePixelRatio)));
+  corners_->SetMaximumFontSize(static_cast<int>(std::lround(16 * devicePixelRatio)));
+  updateScaleBar(width, height, devicePixelRatio);
+}
+
+void MprScene::updateScaleBar(int widthPx, int heightPx, double devicePixelRatio) {
+  const double mmPerPx = 2 * renderer_->GetActiveCamera()->GetParallelScale() / heightPx;
+  const double lengthMm = niceLengthBelow(0.2 * widthPx * mmPerPx);
+  const double lengthPx = lengthMm / mmPerPx;
+  const double right = widthPx - 12 * devicePixelRatio, bottom = 40 * devicePixelRatio;
+  const double tick = 5 * devicePixelRatio;
+  const double points[6][2] = {{right - lengthPx, bottom}, {right, bottom},
+                               {right - lengthPx, bottom}, {right - lengthPx, bottom + tick},
+                               {right, bottom},            {right, bottom + tick}};
+  for (int i = 0; i < 6; ++i) scalePoints_->SetPoint(i, points[i][0], points[i][1], 0);
+  scalePoints_->Modified();
+  char label[32];
+  std::snprintf(label, sizeof label, lengthMm >= 10 ? "%.0f mm" : "%g mm", lengthMm);
+  scaleLabel_->SetInput(label);
+  scaleLabel_->SetPosition(right - 0.5 * lengthPx, bottom + tick + 2 * devicePixelRatio);
+}
+
+Vec3 MprScene::displayToLps(double xDevicePx, double yDevicePxUp) const {
+  renderer_->SetDisplayPoint(xDevicePx, yDevicePxUp, 0);
+  renderer_->DisplayToWorld();
+  const double* world = renderer_->GetWorldPoint();
+  const double w = world[3] != 0 ? world[3] : 1;
+  const Vec3 p{world[0] / w, world[1] / w, world[2] / w};
+  // Parallel projection: slide along the view direction onto the slice plane.
+  return p + (depthMm_ - dot(p, axes_.towardsViewerLps)) * axes_.towardsViewerLps;
+}
+
+vtkImageData* MprScene::sliceImage() const {
+  if (!hasVolume_) return nullptr;
+  reslice_->Update();
+  return reslice_->GetOutput();
+}
+
+std::array<std::string, 4> MprScene::orientationLabels() const {
+  std::array<std::string, 4> labels;
+  for (size_t e = 0; e < 4; ++e) labels[e] = letters_[e]->GetInput() ? letters_[e]->GetInput() : "";
+  return labels;
+}
+
+}  // namespace ui

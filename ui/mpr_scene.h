@@ -1,0 +1,91 @@
+// The VTK side of one MPR pane: reslice pipeline, camera, crosshair and overlays.
+// Everything here is in LPS mm (VTK world) or device pixels; no Qt.
+#pragma once
+#include <array>
+#include <string>
+
+#include <vtkSmartPointer.h>
+
+#include "picking/vec3.h"
+#include "ui/mpr_geometry.h"
+#include "ui/window_level.h"
+
+class vtkActor;
+class vtkActor2D;
+class vtkCornerAnnotation;
+class vtkImageActor;
+class vtkImageData;
+class vtkImageReslice;
+class vtkMatrix4x4;
+class vtkPoints;
+class vtkPolyData;
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkTextActor;
+
+namespace ui {
+
+class MprScene {
+ public:
+  explicit MprScene(PatientPlane plane);
+  ~MprScene();
+  MprScene(const MprScene&) = delete;
+  MprScene& operator=(const MprScene&) = delete;
+
+  void attach(vtkRenderWindow* window);  // adds the image and overlay layers
+
+  // image coordinates (mm, origin 0) -> LPS is imageToLps; grid is the same geometry in index form.
+  void setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps, const VoxelGrid& grid, double backgroundValue);
+  void clearVolume();
+  bool hasVolume() const { return hasVolume_; }
+
+  void setCrosshair(const picking::Vec3& crosshairLps);  // reslices the plane through it
+  void setWindowLevel(const WindowLevel& windowLevel);
+  void setTexts(const std::string& sliceText, const std::string& windowLevelText);
+
+  void resetView();
+  void zoomBy(double factor);
+  void panByPixels(double dxDevicePx, double dyDevicePxDown);
+  void setDevicePixelRatio(double ratio) { devicePixelRatio_ = ratio; }
+  // Display point (device px, origin bottom-left, continuous) -> LPS on the slice plane.
+  picking::Vec3 displayToLps(double xDevicePx, double yDevicePxUp) const;
+
+  vtkRenderer* renderer() const { return renderer_; }
+  vtkImageData* sliceImage() const;
+  vtkMatrix4x4* sliceToLps() const { return sliceToLps_; }
+  std::array<std::string, 4> orientationLabels() const;  // left, right, top, bottom
+
+ private:
+  void buildOverlays();
+  // Camera, scale bar and font sizes for the current viewport: runs at the start of every
+  // render, so a resize or a repaint by Qt refits too.
+  void updateForViewport();
+  void updateScaleBar(int widthPx, int heightPx, double devicePixelRatio);
+
+  PatientPlane plane_;
+  PlaneAxes axes_;
+  bool hasVolume_ = false;
+  double depthMm_ = 0;  // dot(crosshair, towardsViewer): the plane's offset
+  picking::Vec3 crosshairLps_;
+  std::array<double, 4> extentMm_{0, 0, 0, 0};  // in-plane bounds of the volume: uMin, uMax, vMin, vMax
+  double diagonalMm_ = 1;
+  double devicePixelRatio_ = 1;
+  double zoom_ = 1;
+  double panRightMm_ = 0, panUpMm_ = 0;
+
+  vtkSmartPointer<vtkRenderer> renderer_, overlay_;
+  vtkSmartPointer<vtkImageReslice> reslice_;
+  vtkSmartPointer<vtkMatrix4x4> lpsToImage_, sliceToLps_, resliceAxes_;
+  vtkSmartPointer<vtkImageActor> imageActor_;
+  vtkSmartPointer<vtkPoints> crossPoints_;
+  vtkSmartPointer<vtkPolyData> crossLines_;
+  vtkSmartPointer<vtkActor> crossActor_;
+  std::array<vtkSmartPointer<vtkTextActor>, 4> letters_;
+  vtkSmartPointer<vtkCornerAnnotation> corners_;
+  vtkSmartPointer<vtkPoints> scalePoints_;
+  vtkSmartPointer<vtkPolyData> scaleLines_;
+  vtkSmartPointer<vtkActor2D> scaleActor_;
+  vtkSmartPointer<vtkTextActor> scaleLabel_;
+};
+
+}  // namespace ui

@@ -1,0 +1,344 @@
+#include "ui/mpr_view.h"
+
+#include <QEvent>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+#include <QVTKOpenGLNativeWidget.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include "ui/mpr_scene.h"
+
+namespace ui {
+namespace {
+
+using picking::Vec3;
+
+constexpr int kClickSlopPx = 3;  // a press and release closer than this is a click, not a drag
+
+VoxelGrid gridOf(const io::Volume& volume) {
+  VoxelGrid grid;
+  for (int a = 0; a < 3; ++a) {
+    grid.dims[static_cast<size_t>(a)] = static_cast<int>(volume.geometry.dims[static_cast<size_t>(a)]);
+    grid.spacingMm[a] = volume.geometry.spacing[static_cast<size_t>(a)];
+    grid.originLps[a] = volume.geometry.origin[static_cast<size_t>(a)];
+  }
+  grid.direction = volume.geometry.direction;
+  return grid;
+}
+
+double voxelValue(const io::Volume& volume, const std::array<int, 3>& ijk) {
+  const auto& d = volume.geometry.dims;
+  const size_t index = static_cast<size_t>(ijk[0] + d[0] * (ijk[1] + d[1] * static_cast<int64_t>(ijk[2])));
+  return volume.type == io::VoxelType::Int16 ? volume.int16Voxels[index] : volume.floatVoxels[index];
+}
+
+}  // namespace
+
+MprView::MprView(PatientPlane plane, QWidget* parent)
+    : QWidget(parent), plane_(plane), scene_(std::make_unique<MprScene>(plane)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  vtkWidget_ = new QVTKOpenGLNativeWidget(this);
+  auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  vtkWidget_->setRenderWindow(window);
+  scene_->attach(window);
+  // No interactor style: its key bindings (wireframe, stereo, ...) must not fire in a pane.
+  if (vtkRenderWindowInteractor* interactor = window->GetInteractor()) interactor->SetInteractorStyle(nullptr);
+  // All interaction is handled here (eventFilter); VTK's interactor style never sees events.
+  vtkWidget_->installEventFilter(this);
+  vtkWidget_->setMouseTracking(true);
+  vtkWidget_->setFocusPolicy(Qt::StrongFocus);
+  setFocusProxy(vtkWidget_);
+  layout->addWidget(vtkWidget_);
+  setMinimumSize(120, 120);
+}
+
+MprView::~MprView() = default;
+
+void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps,
+                        std::shared_ptr<const io::Volume> volume) {
+  if (!image || !imageToLps || !volume || volume->voxelCount() <= 0) {
+    clearVolume();
+    return;
+  }
+  volume_ = std::move(volume);
+  image_ = image;
+  imageToLps_ = imageToLps;
+  grid_ = gridOf(*volume_);
+  double range[2];
+  image->GetScalarRange(range);
+  scalarSpan_ = std::max(1.0, range[1] - range[0]);
+  scene_->setVolume(image, imageToLps, grid_, range[0]);
+  defaultWindowLevel_ = defaultWindowLevel(*volume_);
+  windowLevel_ = defaultWindowLevel_;
+  scene_->setWindowLevel(windowLevel_);
+  // The centre of the volume, from the same matrix VTK uses.
+  const auto corners = cornersLps(grid_);
+  crosshairLps_ = 0.5 * (corners[0] + corners[7]);
+  scene_->setCrosshair(crosshairLps_);
+  updateTexts();
+  render();
+}
+
+void MprView::clearVolume() {
+  scene_->clearVolume();
+  volume_.reset();
+  image_ = nullptr;
+  imageToLps_ = nullptr;
+  render();
+}
+
+bool MprView::hasVolume() const { return volume_ != nullptr; }
+
+void MprView::setCrosshair(const Vec3& lps) {
+  crosshairLps_ = lps;
+  if (!hasVolume()) return;
+  scene_->setCrosshair(lps);
+  updateTexts();
+  render();
+}
+
+Vec3 MprView::crosshair() const { return crosshairLps_; }
+
+void MprView::setWindowLevel(double window, double level) {
+  windowLevel_ = {std::max(1.0, window), level};
+  scene_->setWindowLevel(windowLevel_);
+  updateTexts();
+  render();
+}
+
+WindowLevel MprView::windowLevel() const { return windowLevel_; }
+
+void MprView::resetView() {
+  scene_->resetView();
+  render();
+}
+
+PatientPlane MprView::plane() const { return plane_; }
+QVTKOpenGLNativeWidget* MprView::vtkWidget() const { return vtkWidget_; }
+
+double MprView::sliceStepMm() const {
+  return hasVolume() ? ui::sliceStepMm(grid_, sliceScrollDirection(plane_)) : 1.0;
+}
+
+vtkImageData* MprView::sliceImage() const { return scene_->sliceImage(); }
+vtkMatrix4x4* MprView::sliceToLps() const { return scene_->sliceToLps(); }
+vtkRenderer* MprView::renderer() const { return scene_->renderer(); }
+std::array<std::string, 4> MprView::orientationLabels() const { return scene_->orientationLabels(); }
+
+std::string MprView::sliceText() const {
+  if (!hasVolume()) return "";
+  const Vec3 normal = sliceScrollDirection(plane_);
+  const int axis = sliceAxis(grid_, normal);
+  const double index = lpsToIndex(grid_, crosshairLps_)[axis];
+  const int count = grid_.dims[static_cast<size_t>(axis)];
+  const int slice = static_cast<int>(std::lround(index)) + 1;  // 1-based, as scanners number images
+  const char* letter = plane_ == PatientPlane::Axial ? "S" : (plane_ == PatientPlane::Coronal ? "A" : "L");
+  char text[96];
+  if (slice >= 1 && slice <= count)
+    std::snprintf(text, sizeof text, "Slice %d/%d  %s %.1f mm", slice, count, letter, dot(crosshairLps_, normal));
+  else
+    std::snprintf(text, sizeof text, "Outside (%d slices)  %s %.1f mm", count, letter, dot(crosshairLps_, normal));
+  return text;
+}
+
+Vec3 MprView::widgetToLps(const QPoint& widgetPos) const {
+  const double ratio = vtkWidget_->devicePixelRatioF();
+  // Pixel centres: Qt counts rows from the top, VTK's display from the bottom.
+  const double x = (widgetPos.x() + 0.5) * ratio;
+  const double y = (vtkWidget_->height() - (widgetPos.y() + 0.5)) * ratio;
+  return scene_->displayToLps(x, y);
+}
+
+void MprView::updateTexts() {
+  char wl[64];
+  std::snprintf(wl, sizeof wl, "W %.0f  L %.0f", windowLevel_.window, windowLevel_.level);
+  scene_->setTexts(sliceText(), wl);
+}
+
+void MprView::render() {
+  scene_->setDevicePixelRatio(vtkWidget_->devicePixelRatioF());
+  vtkWidget_->renderWindow()->Render();
+}
+
+void MprView::stepSlices(int slices) {
+  if (!hasVolume() || slices == 0) return;
+  const Vec3 normal = sliceScrollDirection(plane_);
+  // Keep the slice within the volume's extent along the normal.
+  double lowMm = 1e300, highMm = -1e300;
+  for (const Vec3& c : cornersLps(grid_)) {
+    lowMm = std::min(lowMm, dot(c, normal));
+    highMm = std::max(highMm, dot(c, normal));
+  }
+  const double step = sliceStepMm();
+  const double current = dot(crosshairLps_, normal);
+  double target = current + slices * step;
+  if (target > highMm + 1e-6 * step) target = current + std::floor((highMm - current) / step + 1e-6) * step;
+  if (target < lowMm - 1e-6 * step) target = current - std::floor((current - lowMm) / step + 1e-6) * step;
+  if (target == current) return;
+  setCrosshair(crosshairLps_ + (target - current) * normal);
+  emit sliceChanged(crosshairLps_);
+}
+
+bool MprView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != vtkWidget_) return QWidget::eventFilter(watched, event);
+  switch (event->type()) {
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseButtonRelease:
+    case QEvent::MouseButtonDblClick:
+    case QEvent::MouseMove:
+    case QEvent::Wheel:
+    case QEvent::Leave:
+      return handleMouse(event);
+    case QEvent::KeyPress:
+      return handleKey(event);
+    default:
+      return QWidget::eventFilter(watched, event);
+  }
+}
+
+bool MprView::handleMouse(QEvent* event) {
+  if (event->type() == QEvent::Leave) {
+    emit cursorMoved(crosshairLps_, false, {-1, -1, -1}, 0.0);
+    return true;
+  }
+  if (event->type() == QEvent::Wheel) {
+    auto* wheel = static_cast<QWheelEvent*>(event);
+    wheelAccumulator_ += wheel->angleDelta().y();
+    const int steps = wheelAccumulator_ / 120;  // one notch = 120; touchpads send fractions
+    wheelAccumulator_ -= steps * 120;
+    stepSlices(steps);
+    return true;
+  }
+  auto* mouse = static_cast<QMouseEvent*>(event);
+  const QPoint pos = mouse->pos();
+  switch (event->type()) {
+    case QEvent::MouseButtonDblClick:
+      emit maximiseToggled();
+      return true;
+    case QEvent::MouseButtonPress:
+      vtkWidget_->setFocus(Qt::MouseFocusReason);
+      if (dragButton_ == Qt::NoButton) {
+        dragButton_ = mouse->button();
+        pressPos_ = lastPos_ = pos;
+        dragged_ = false;
+        pressWindowLevel_ = windowLevel_;
+      }
+      return true;
+    case QEvent::MouseButtonRelease:
+      if (mouse->button() == dragButton_) {
+        if (dragButton_ == Qt::LeftButton && (!dragged_ || (mouse->modifiers() & Qt::ShiftModifier)))
+          moveCrosshairTo(pos);
+        dragButton_ = Qt::NoButton;
+      }
+      return true;
+    case QEvent::MouseMove:
+      reportCursor(pos);
+      if (dragButton_ == Qt::NoButton) {
+        if (mouse->modifiers() & Qt::ShiftModifier) moveCrosshairTo(pos);
+        return true;
+      }
+      if ((pos - pressPos_).manhattanLength() > kClickSlopPx) dragged_ = true;
+      if (dragged_) drag(pos, mouse->modifiers());
+      lastPos_ = pos;
+      return true;
+    default:
+      return false;
+  }
+}
+
+void MprView::drag(const QPoint& pos, Qt::KeyboardModifiers modifiers) {
+  if (!hasVolume()) return;
+  const QPoint delta = pos - lastPos_;
+  const double ratio = vtkWidget_->devicePixelRatioF();
+  switch (dragButton_) {
+    case Qt::LeftButton:
+      if (modifiers & Qt::ShiftModifier) {
+        moveCrosshairTo(pos);
+      } else {
+        // The whole data range per pane width/height; measured from the press, so it is reversible.
+        const QPoint total = pos - pressPos_;
+        const double window = pressWindowLevel_.window + scalarSpan_ * total.x() / std::max(1, vtkWidget_->width());
+        const double level = pressWindowLevel_.level - scalarSpan_ * total.y() / std::max(1, vtkWidget_->height());
+        setWindowLevel(window, level);
+        emit windowLevelChanged(windowLevel_.window, windowLevel_.level);
+      }
+      break;
+    case Qt::RightButton:
+      scene_->zoomBy(std::exp(-0.01 * delta.y()));  // drag up zooms in
+      render();
+      break;
+    case Qt::MiddleButton:
+      scene_->panByPixels(delta.x() * ratio, delta.y() * ratio);
+      render();
+      break;
+    default:
+      break;
+  }
+}
+
+void MprView::moveCrosshairTo(const QPoint& pos) {
+  if (!hasVolume()) return;
+  setCrosshair(widgetToLps(pos));
+  emit crosshairMoved(crosshairLps_);
+}
+
+void MprView::reportCursor(const QPoint& pos) {
+  if (!hasVolume()) return;
+  const Vec3 lps = widgetToLps(pos);
+  const Vec3 index = lpsToIndex(grid_, lps);
+  std::array<int, 3> ijk{};
+  bool inside = true;
+  for (int a = 0; a < 3; ++a) {
+    ijk[static_cast<size_t>(a)] = static_cast<int>(std::lround(index[a]));
+    inside = inside && ijk[static_cast<size_t>(a)] >= 0 && ijk[static_cast<size_t>(a)] < grid_.dims[static_cast<size_t>(a)];
+  }
+  emit cursorMoved(lps, inside, ijk, inside ? voxelValue(*volume_, ijk) : 0.0);
+}
+
+bool MprView::handleKey(QEvent* event) {
+  auto* key = static_cast<QKeyEvent*>(event);
+  const auto& presets = ctWindowLevelPresets();
+  switch (key->key()) {
+    case Qt::Key_PageUp:
+    case Qt::Key_Up:
+      stepSlices(1);
+      return true;
+    case Qt::Key_PageDown:
+    case Qt::Key_Down:
+      stepSlices(-1);
+      return true;
+    case Qt::Key_1:
+    case Qt::Key_2:
+    case Qt::Key_3:
+    case Qt::Key_4: {
+      if (!hasVolume()) return true;
+      const WindowLevel wl = presets[static_cast<size_t>(key->key() - Qt::Key_1)].windowLevel;
+      setWindowLevel(wl.window, wl.level);
+      emit windowLevelChanged(windowLevel_.window, windowLevel_.level);
+      return true;
+    }
+    case Qt::Key_0:
+      if (!hasVolume()) return true;
+      setWindowLevel(defaultWindowLevel_.window, defaultWindowLevel_.level);
+      emit windowLevelChanged(windowLevel_.window, windowLevel_.level);
+      return true;
+    case Qt::Key_R:
+      resetView();
+      return true;
+    default:
+      return false;  // e.g. shortcuts of the main window
+  }
+}
+
+}  // namespace ui

@@ -1,0 +1,103 @@
+// One MPR pane: a patient plane (axial, coronal or sagittal) through the crosshair, resliced
+// from the volume with linear interpolation and shown in radiological convention, with
+// orientation letters, a scale bar, slice number/position, W/L text and the linked crosshair.
+// VTK world coordinates are LPS millimetres. Interaction (see docs/mpr.md): wheel, PageUp/
+// PageDown and Up/Down step one slice; left-drag window/level; left click or Shift+move set
+// the crosshair; right-drag zoom; middle-drag pan; double-click maximises; keys 1..4 pick the
+// CT presets brain, bone, lung, abdomen, 0 the data's default; R resets the view.
+#pragma once
+#include <QPoint>
+#include <QWidget>
+#include <array>
+#include <memory>
+#include <string>
+
+#include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkSmartPointer.h>
+
+#include "io/volume.h"
+#include "picking/vec3.h"
+#include "ui/mpr_geometry.h"
+#include "ui/window_level.h"
+
+class QVTKOpenGLNativeWidget;
+class vtkRenderer;
+
+namespace ui {
+
+class MprScene;  // the VTK pipeline and overlays of one pane (ui/mpr_scene.h)
+
+class MprView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit MprView(PatientPlane plane, QWidget* parent = nullptr);
+  ~MprView() override;
+
+  // image: the volume's voxels wrapped without copy (spacing set, origin 0); imageToLps maps
+  // image coordinates (mm) to LPS: [direction | origin]. The pane keeps all three alive.
+  // Centres the crosshair, fits the view and applies the data's default window/level.
+  void setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps, std::shared_ptr<const io::Volume> volume);
+  void clearVolume();
+  bool hasVolume() const;
+
+  // Moves this pane's slice to contain the point and draws the cross there. Emits nothing.
+  void setCrosshair(const picking::Vec3& lps);
+  picking::Vec3 crosshair() const;
+
+  void setWindowLevel(double window, double level);
+  WindowLevel windowLevel() const;
+
+  void resetView();  // fit the whole volume, zoom 1, no pan
+  PatientPlane plane() const;
+  QVTKOpenGLNativeWidget* vtkWidget() const;
+
+  // Inspection, for the status bar, the main window and tests.
+  double sliceStepMm() const;                   // one slice along sliceScrollDirection(plane())
+  vtkImageData* sliceImage() const;             // the resliced 2D image, in plane coordinates
+  vtkMatrix4x4* sliceToLps() const;             // plane coordinates (mm) -> LPS
+  vtkRenderer* renderer() const;                // its camera maps pixels to LPS
+  std::array<std::string, 4> orientationLabels() const;  // left, right, top, bottom edge
+  std::string sliceText() const;                // e.g. "Slice 12/40  S 5.0 mm"
+  picking::Vec3 widgetToLps(const QPoint& widgetPos) const;  // on the slice plane
+
+ signals:
+  void crosshairMoved(const picking::Vec3& lps);  // the user moved the crosshair (others follow)
+  void sliceChanged(const picking::Vec3& lps);    // the user scrolled: crosshair moved along the normal
+  void cursorMoved(const picking::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
+  void windowLevelChanged(double window, double level);
+  void maximiseToggled();  // double-click
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void stepSlices(int slices);
+  void render();
+  void updateTexts();
+  bool handleMouse(QEvent* event);
+  bool handleKey(QEvent* event);
+  void drag(const QPoint& pos, Qt::KeyboardModifiers modifiers);
+  void moveCrosshairTo(const QPoint& widgetPos);
+  void reportCursor(const QPoint& widgetPos);
+
+  PatientPlane plane_;
+  QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
+  std::unique_ptr<MprScene> scene_;
+  std::shared_ptr<const io::Volume> volume_;
+  vtkSmartPointer<vtkImageData> image_;  // keeps the wrapped voxels' VTK side alive
+  vtkSmartPointer<vtkMatrix4x4> imageToLps_;
+  VoxelGrid grid_;
+  double scalarSpan_ = 1;  // data range, the W/L drag sensitivity
+  picking::Vec3 crosshairLps_;
+  WindowLevel windowLevel_;
+  WindowLevel defaultWindowLevel_;
+  // Mouse gesture state.
+  Qt::MouseButton dragButton_ = Qt::NoButton;
+  QPoint pressPos_, lastPos_;
+  bool dragged_ = false;
+  WindowLevel pressWindowLevel_;
+  int wheelAccumulator_ = 0;
+};
+
+}  // namespace ui
