@@ -7,6 +7,10 @@ find_package(VTK REQUIRED COMPONENTS
 set(CMAKE_AUTOMOC ON)
 add_library(sightline_ui STATIC
   main_window.cpp
+  mpr_geometry.cpp
+  mpr_scene.cpp
+  mpr_view.cpp
+  window_level.cpp
   vtk_volume.cpp
   dvr_config.cpp
   pick_camera.cpp
