@@ -70,10 +70,13 @@ IntervalSearch findIntervals(const OpacityCurve& curve, double zeroBandRelative)
       // negative one; across a strict sign change, at the interpolated zero crossing.
       close(sign > 0 ? zeroCrossing(curve, j) : curve.sOf(j - 1));
     }
-    if (prev <= 0 && sign > 0 && !open) {
-      // A lower bound while one is open pairs with the same upper bound and nests inside
-      // the open interval with a smaller jump: the open (front) one stands for both.
-      s0 = (prev < 0 && j > 0) ? zeroCrossing(curve, j) : curve.sOf(j);
+    if (prev <= 0 && sign > 0) {
+      const double lower = (prev < 0 && j > 0) ? zeroCrossing(curve, j) : curve.sOf(j);
+      // Still open here means A'' went from positive into the zero band without turning
+      // negative: A rose at a constant rate (fog) until this new rise. That stretch ends
+      // where the new one begins, or fog would swallow every structure behind it.
+      close(lower);
+      s0 = lower;
       open = true;
     }
     prev = sign;

@@ -31,7 +31,9 @@ struct IntervalSearch {
 // Lower bounds where A'' becomes positive after <= 0, upper bounds where it becomes >= 0
 // after < 0; |A''| <= zeroBandRelative * max|A''| counts as zero. Each lower bound pairs
 // with the first upper bound after it (by position); a straight negative -> positive
-// change ends one interval and begins the next at the same sub-sample point. best is the
+// change ends one interval and begins the next at the same sub-sample point, and so does a
+// lower bound reached while an interval is still open (A'' positive, then zero, then
+// positive again: a constant-rate rise such as fog, then a new structure). best is the
 // largest jump, the front-most among equal jumps (relative tolerance 1e-9).
 IntervalSearch findIntervals(const OpacityCurve& curve, double zeroBandRelative);
 

@@ -1,0 +1,5 @@
+# Picking service tests: numerics, geometry, the paper's cases, hard cases, properties.
+sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
+  SOURCES
+    test_paper_cases.cpp
+  LIBS sightline_picking sightline_phantom_model)
