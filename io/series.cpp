@@ -1,10 +1,209 @@
+// scanFolder and loadSeries: the public face of io/, wiring the steps in the files beside it.
 #include "io/series.h"
 
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "io/dicom_header.h"
+#include "io/file_walk.h"
+#include "io/parallel_for.h"
+#include "io/pixel_decode.h"
+#include "io/series_grouping.h"
+#include "io/series_plan.h"
+#include "io/slice_geometry.h"
+#include "io/volume_file.h"
+
 namespace io {
-std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress&) {
-  throw Error("no DICOM files in '" + path + "'");
+namespace {
+
+namespace fs = std::filesystem;
+using detail::DicomFileHeader;
+using detail::FrameRef;
+using detail::HeaderStatus;
+
+struct HeaderScan {
+  std::vector<DicomFileHeader> images;
+  std::vector<std::string> volumeFiles;
+  std::vector<std::string> warnings;
+  size_t dicomObjects = 0;
+};
+
+HeaderScan readHeaders(const std::vector<std::string>& files, const Progress& progress) {
+  struct Result {
+    HeaderStatus status = HeaderStatus::NotDicom;
+    DicomFileHeader header;
+    std::string why;
+    bool unreadable = false, volume = false;
+  };
+  std::vector<Result> results(files.size());
+  detail::parallelFor(
+      files.size(),
+      [&](size_t i) {
+        Result& r = results[i];
+        if (detail::isVolumeFile(files[i])) {
+          r.volume = true;
+        } else if (::access(files[i].c_str(), R_OK) != 0) {
+          r.unreadable = true;
+        } else {
+          r.status = detail::readDicomHeader(files[i], r.header, r.why);
+        }
+      },
+      progress);
+  HeaderScan scan;
+  for (size_t i = 0; i < files.size(); ++i) {
+    Result& r = results[i];
+    if (r.volume) {
+      scan.volumeFiles.push_back(files[i]);
+    } else if (r.unreadable) {
+      scan.warnings.push_back("skipped unreadable file '" + files[i] + "'");
+    } else if (r.status != HeaderStatus::NotDicom) {
+      ++scan.dicomObjects;
+      if (r.status == HeaderStatus::Image) scan.images.push_back(std::move(r.header));
+    }
+  }
+  return scan;
 }
-std::shared_ptr<Volume> loadSeries(const SeriesInfo& s, const Progress&) {
-  throw Error("cannot load series " + s.uid);
+
+// One SeriesInfo per group, with its own copy of the headers it uses.
+SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFileHeader>& all) {
+  auto plan = std::make_shared<detail::SeriesPlan>();
+  std::map<int, int> remap;
+  std::vector<FrameRef> frames;
+  for (const FrameRef& r : group.frames) {
+    auto [it, added] = remap.try_emplace(r.file, int(plan->files.size()));
+    if (added) plan->files.push_back(all[size_t(r.file)]);
+    frames.push_back(FrameRef{it->second, r.frame});
+  }
+  detail::StackLayout layout = detail::layoutStack(plan->files, frames);
+  plan->slices = std::move(layout.slices);
+  plan->geometry = layout.geometry;
+
+  SeriesInfo s;
+  const DicomFileHeader& first = plan->files.front();
+  s.uid = group.uid;
+  s.description = first.description;
+  s.modality = first.modality;
+  s.geometry = layout.geometry;
+  s.images = int(frames.size());
+  for (const DicomFileHeader& f : plan->files) s.files.push_back(f.path);
+  s.warnings = std::move(layout.warnings);
+  if (first.pixels.monochrome1) s.warnings.push_back("MONOCHROME1: stored values inverted so that higher is brighter");
+  if (first.pixels.samplesPerPixel != 1) s.warnings.push_back("colour images: cannot be loaded as a volume");
+  s.plan = plan;
+  return s;
 }
+
+std::vector<SeriesInfo> scanHeaders(const std::vector<std::string>& files, const std::string& where,
+                                    const std::vector<std::string>& listWarnings, const Progress& progress) {
+  HeaderScan scan = readHeaders(files, progress);
+  std::vector<SeriesInfo> series;
+  for (const detail::FrameGroup& g : detail::groupIntoSeries(scan.images)) series.push_back(describe(g, scan.images));
+  for (const std::string& v : scan.volumeFiles) {
+    try {
+      series.push_back(detail::scanVolumeFile(v));
+    } catch (const Error& e) {
+      scan.warnings.push_back(std::string("skipped volume file: ") + e.what());
+    }
+  }
+  if (series.empty()) {
+    if (scan.dicomObjects == 0) throw Error("no DICOM files in '" + where + "'");
+    throw Error("no image series in '" + where + "' (" + std::to_string(scan.dicomObjects) +
+                " DICOM object(s) without pixel data, such as structured reports)");
+  }
+  for (SeriesInfo& s : series) {
+    s.warnings.insert(s.warnings.end(), listWarnings.begin(), listWarnings.end());
+    s.warnings.insert(s.warnings.end(), scan.warnings.begin(), scan.warnings.end());
+  }
+  return series;
+}
+
+// A SeriesInfo without a plan (built by hand): re-read its files' headers.
+std::shared_ptr<const detail::SeriesPlan> planFor(const SeriesInfo& info) {
+  if (info.plan) return info.plan;
+  if (info.files.empty()) throw Error("series '" + info.uid + "' lists no files");
+  for (const SeriesInfo& s : scanHeaders(info.files, info.files.front(), {}, {}))
+    if (s.uid == info.uid || info.uid.empty()) return s.plan;
+  throw Error("series '" + info.uid + "' not found in its files");
+}
+
+void refuseAbsurdSize(const Geometry& g, VoxelType type) {
+  const double voxels = double(g.dims[0]) * double(g.dims[1]) * double(g.dims[2]);
+  const double bytes = voxels * (type == VoxelType::Int16 ? 2 : 4);
+  const double memory = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE));
+  if (g.dims[0] <= 0 || g.dims[1] <= 0 || g.dims[2] <= 0 || bytes > memory) {
+    char text[160];
+    std::snprintf(text, sizeof text, "volume of %lldx%lldx%lld voxels (%.1f GiB) does not fit in memory (%.1f GiB)",
+                  static_cast<long long>(g.dims[0]), static_cast<long long>(g.dims[1]),
+                  static_cast<long long>(g.dims[2]), bytes / 1073741824.0, memory / 1073741824.0);
+    throw Error(text);
+  }
+}
+
+}  // namespace
+
+std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress& progress) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw Error("no such file or folder: '" + path + "'");
+  if (fs::is_regular_file(st)) {
+    if (::access(path.c_str(), R_OK) != 0) throw Error("cannot read '" + path + "'");
+    if (detail::isVolumeFile(path)) return {detail::scanVolumeFile(path)};
+    return scanHeaders({path}, path, {}, progress);
+  }
+  if (!fs::is_directory(st)) throw Error("'" + path + "' is neither a file nor a folder");
+  if (::access(path.c_str(), R_OK | X_OK) != 0) throw Error("cannot read folder '" + path + "'");
+  const detail::FileList list = detail::listFiles(path);
+  if (list.files.empty()) throw Error("no files in '" + path + "'");
+  return scanHeaders(list.files, path, list.warnings, progress);
+}
+
+std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& progress) {
+  const std::shared_ptr<const detail::SeriesPlan> plan = planFor(series);
+  if (!plan->volumeFile.empty()) return detail::loadVolumeFile(series, progress);
+
+  auto volume = std::make_shared<Volume>();
+  volume->geometry = plan->geometry;
+  volume->seriesUid = series.uid;
+  volume->description = series.description;
+  volume->modality = series.modality;
+  volume->warnings = series.warnings;
+  volume->type = detail::chooseVoxelType(plan->files);
+  refuseAbsurdSize(plan->geometry, volume->type);
+
+  const int64_t sliceVoxels = plan->geometry.dims[0] * plan->geometry.dims[1];
+  for (const DicomFileHeader& f : plan->files) {
+    if (f.pixels.columns != plan->geometry.dims[0] || f.pixels.rows != plan->geometry.dims[1]) {
+      throw Error("inconsistent image size in '" + f.path + "'");
+    }
+  }
+  char* base = nullptr;
+  size_t bytesPerVoxel = 0;
+  if (volume->type == VoxelType::Int16) {
+    volume->int16Voxels.resize(size_t(volume->voxelCount()));
+    base = reinterpret_cast<char*>(volume->int16Voxels.data());
+    bytesPerVoxel = sizeof(int16_t);
+  } else {
+    volume->floatVoxels.resize(size_t(volume->voxelCount()));
+    base = reinterpret_cast<char*>(volume->floatVoxels.data());
+    bytesPerVoxel = sizeof(float);
+  }
+  // One work item per file: a compressed multi-frame file is decoded once.
+  std::vector<std::vector<detail::SliceTarget>> perFile(plan->files.size());
+  for (size_t k = 0; k < plan->slices.size(); ++k) {
+    const FrameRef& r = plan->slices[k];
+    perFile[size_t(r.file)].push_back({r.frame, base + k * size_t(sliceVoxels) * bytesPerVoxel});
+  }
+  std::vector<size_t> work;
+  for (size_t f = 0; f < perFile.size(); ++f)
+    if (!perFile[f].empty()) work.push_back(f);
+  detail::parallelFor(
+      work.size(),
+      [&](size_t i) { detail::decodeFrames(plan->files[work[i]], perFile[work[i]], volume->type); },
+      progress);
+  return volume;
+}
+
 }  // namespace io

@@ -10,6 +10,9 @@
 #include "io/volume.h"
 
 namespace io {
+namespace detail {
+struct SeriesPlan;  // headers and slice order found by scanFolder (io/series_plan.h)
+}
 
 // Every failure the user must see is an io::Error with a one-line message
 // (the CLI prints it as "error: <message>").
@@ -24,6 +27,9 @@ struct SeriesInfo {
   int images = 0;
   std::vector<std::string> files;
   std::vector<std::string> warnings;
+  // Filled by scanFolder so loadSeries need not parse headers again; when empty (a
+  // SeriesInfo built by hand) loadSeries re-reads the headers of `files`.
+  std::shared_ptr<const detail::SeriesPlan> plan;
 };
 
 // progress(fraction 0..1); return false from it to cancel (then io::Cancelled is thrown).

@@ -1,0 +1,124 @@
+#include "io/dicom_header.h"
+
+#include <gdcmFileMetaInformation.h>
+#include <gdcmReader.h>
+#include <gdcmTransferSyntax.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "io/dicom_values.h"
+#include "io/enhanced_frames.h"
+
+namespace io::detail {
+namespace {
+
+const gdcm::Tag kPixelData(0x7fe0, 0x0010);
+
+// Reads the PixelData element header at `offset` (where GDCM stopped) to find where the
+// pixel bytes start and how many there are. Returns false when it is not there or is
+// encapsulated (undefined length).
+bool locateNativePixels(const std::string& path, uint64_t offset, bool explicitVr, PixelFormat& px) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(std::streamoff(offset));
+  unsigned char h[12] = {};
+  if (!in.read(reinterpret_cast<char*>(h), explicitVr ? 12 : 8)) return false;
+  const bool isPixelData = h[0] == 0xe0 && h[1] == 0x7f && h[2] == 0x10 && h[3] == 0x00;
+  if (!isPixelData) return false;
+  const unsigned char* len = explicitVr ? h + 8 : h + 4;
+  const uint32_t n = uint32_t(len[0]) | uint32_t(len[1]) << 8 | uint32_t(len[2]) << 16 | uint32_t(len[3]) << 24;
+  if (n == 0xffffffffu) return false;
+  px.pixelDataOffset = offset + (explicitVr ? 12 : 8);
+  px.pixelDataBytes = n;
+  return true;
+}
+
+FrameHeader classicFrame(const gdcm::DataSet& ds) {
+  FrameHeader f;
+  const auto position = numbersOf(ds, gdcm::Tag(0x0020, 0x0032));
+  const auto orientation = numbersOf(ds, gdcm::Tag(0x0020, 0x0037));
+  if (position.size() == 3 && orientation.size() == 6) {
+    f.positionLps = {position[0], position[1], position[2]};
+    for (int i = 0; i < 6; ++i) f.orientation[i] = orientation[i];
+    f.hasGeometry = true;
+  }
+  auto spacing = numbersOf(ds, gdcm::Tag(0x0028, 0x0030));
+  if (spacing.size() != 2) spacing = numbersOf(ds, gdcm::Tag(0x0018, 0x1164));  // Imager Pixel Spacing
+  if (spacing.size() == 2) f.pixelSpacingMm = {spacing[0], spacing[1]};
+  const auto slope = numbersOf(ds, gdcm::Tag(0x0028, 0x1053));
+  const auto intercept = numbersOf(ds, gdcm::Tag(0x0028, 0x1052));
+  if (!slope.empty() && slope[0] != 0) f.slope = slope[0];
+  if (!intercept.empty()) f.intercept = intercept[0];
+  const auto temporal = numbersOf(ds, gdcm::Tag(0x0020, 0x0100));  // Temporal Position Identifier
+  if (!temporal.empty()) f.temporalIndex = int(temporal[0]);
+  f.kindKey = "echo=" + textOf(ds, gdcm::Tag(0x0018, 0x0086));
+  return f;
+}
+
+}  // namespace
+
+HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std::string& why) {
+  gdcm::Reader reader;
+  reader.SetFileName(path.c_str());
+  if (!reader.ReadUpToTag(kPixelData)) {
+    why = "not a DICOM file";
+    return HeaderStatus::NotDicom;
+  }
+  const gdcm::File& file = reader.GetFile();
+  const gdcm::DataSet& ds = file.GetDataSet();
+  const gdcm::TransferSyntax ts = file.GetHeader().GetDataSetTransferSyntax();
+  const bool bigEndian = ts.GetSwapCode() == gdcm::SwapCode::BigEndian;
+
+  out = DicomFileHeader{};
+  out.path = path;
+  out.sopClassUid = textOf(ds, gdcm::Tag(0x0008, 0x0016));
+  out.seriesUid = textOf(ds, gdcm::Tag(0x0020, 0x000e));
+  out.description = textOf(ds, gdcm::Tag(0x0008, 0x103e));
+  out.modality = textOf(ds, gdcm::Tag(0x0008, 0x0060));
+  out.instanceNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0013), bigEndian, 0));
+  out.acquisitionNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0012), bigEndian, 0));
+
+  PixelFormat& px = out.pixels;
+  px.rows = int(integerOf(ds, gdcm::Tag(0x0028, 0x0010), bigEndian, 0));
+  px.columns = int(integerOf(ds, gdcm::Tag(0x0028, 0x0011), bigEndian, 0));
+  if (px.rows <= 0 || px.columns <= 0 || out.seriesUid.empty()) {
+    why = "no image in DICOM file";
+    return HeaderStatus::NotImage;
+  }
+  px.samplesPerPixel = int(integerOf(ds, gdcm::Tag(0x0028, 0x0002), bigEndian, 1));
+  px.bitsAllocated = int(integerOf(ds, gdcm::Tag(0x0028, 0x0100), bigEndian, 0));
+  px.bitsStored = int(integerOf(ds, gdcm::Tag(0x0028, 0x0101), bigEndian, px.bitsAllocated));
+  px.isSigned = integerOf(ds, gdcm::Tag(0x0028, 0x0103), bigEndian, 0) == 1;
+  px.monochrome1 = textOf(ds, gdcm::Tag(0x0028, 0x0004)) == "MONOCHROME1";
+  px.numberOfFrames = std::max<int64_t>(1, integerOf(ds, gdcm::Tag(0x0028, 0x0008), bigEndian, 1));
+  px.transferSyntaxUid = textOf(file.GetHeader(), gdcm::Tag(0x0002, 0x0010));
+  if (px.transferSyntaxUid.empty()) px.transferSyntaxUid = "1.2.840.10008.1.2";  // no meta header: implicit LE
+
+  const bool native = !ts.IsEncapsulated() && !bigEndian &&
+                      ts != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
+  if (native) {
+    px.nativeLittleEndian = locateNativePixels(path, reader.GetStreamCurrentPosition(), ts.IsExplicit(), px);
+    if (!px.nativeLittleEndian && px.pixelDataOffset == 0) {
+      // Native syntax yet no PixelData where the header ends: no pixels at all.
+      std::ifstream probe(path, std::ios::binary | std::ios::ate);
+      if (uint64_t(probe.tellg()) <= reader.GetStreamCurrentPosition()) {
+        why = "no pixel data in DICOM file";
+        return HeaderStatus::NotImage;
+      }
+    }
+  }
+
+  out.enhanced = ds.FindDataElement(gdcm::Tag(0x5200, 0x9230));
+  if (out.enhanced) {
+    out.frames = enhancedFrames(ds, px.numberOfFrames);
+  } else {
+    const FrameHeader first = classicFrame(ds);
+    for (int64_t i = 0; i < px.numberOfFrames; ++i) {
+      out.frames.push_back(first);
+      out.frames.back().frameIndex = int(i);
+    }
+  }
+  return HeaderStatus::Image;
+}
+
+}  // namespace io::detail

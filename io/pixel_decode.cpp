@@ -1,0 +1,175 @@
+#include "io/pixel_decode.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <gdcmImage.h>
+#include <gdcmImageReader.h>
+#include <gdcmUIDs.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include "io/series.h"
+
+namespace io::detail {
+namespace {
+
+// Stored-value layout after decoding (GDCM may change it for compressed syntaxes).
+struct StoredLayout {
+  int bitsAllocated = 16, bitsStored = 16;
+  bool isSigned = false, monochrome1 = false;
+};
+
+bool integral(double v) { return std::abs(v - std::round(v)) < 1e-9; }
+
+std::string syntaxName(const std::string& uid) {
+  gdcm::UIDs u;
+  if (u.SetFromUID(uid.c_str()) && u.GetName()) return std::string(u.GetName()) + " (" + uid + ")";
+  return uid;
+}
+
+template <class Src, class Dst>
+void convert(const unsigned char* src, Dst* dst, int64_t count, const StoredLayout& s, double slope, double intercept) {
+  const int shift = int(sizeof(Src) * 8) - s.bitsStored;  // masks bits above BitsStored
+  const bool masked = shift > 0;
+  const int64_t invertSum = s.isSigned ? -1 : (int64_t(1) << s.bitsStored) - 1;
+  const bool identity = slope == 1 && intercept == 0 && !masked && !s.monochrome1;
+  auto one = [&](int64_t i) {
+    Src raw;
+    std::memcpy(&raw, src + i * int64_t(sizeof(Src)), sizeof raw);
+    int64_t v = raw;
+    if (masked) {
+      using U = std::make_unsigned_t<Src>;
+      const U bits = U(U(raw) << shift);
+      v = s.isSigned ? int64_t(std::make_signed_t<U>(bits) >> shift) : int64_t(U(bits >> shift));
+    }
+    if (s.monochrome1) v = invertSum - v;
+    Dst out;
+    if constexpr (std::is_same_v<Dst, int16_t>) {
+      out = identity ? Dst(v) : Dst(v * std::llround(slope) + std::llround(intercept));
+    } else {
+      out = Dst(double(v) * slope + intercept);
+    }
+    std::memcpy(dst + i, &out, sizeof out);
+  };
+  // Source and destination may share memory (the raw frame read into the slice's leading
+  // bytes): a wider destination converts backwards so no value is overwritten before it is read.
+  if (identity && sizeof(Src) == sizeof(Dst) && static_cast<const void*>(src) == static_cast<const void*>(dst)) return;
+  if (sizeof(Dst) > sizeof(Src)) {
+    for (int64_t i = count - 1; i >= 0; --i) one(i);
+  } else {
+    for (int64_t i = 0; i < count; ++i) one(i);
+  }
+}
+
+template <class Dst>
+void convertAs(const unsigned char* src, Dst* dst, int64_t count, const StoredLayout& s, double slope, double intercept) {
+  if (s.bitsAllocated == 8) {
+    s.isSigned ? convert<int8_t>(src, dst, count, s, slope, intercept) : convert<uint8_t>(src, dst, count, s, slope, intercept);
+  } else if (s.bitsAllocated == 16) {
+    s.isSigned ? convert<int16_t>(src, dst, count, s, slope, intercept) : convert<uint16_t>(src, dst, count, s, slope, intercept);
+  } else {
+    s.isSigned ? convert<int32_t>(src, dst, count, s, slope, intercept) : convert<uint32_t>(src, dst, count, s, slope, intercept);
+  }
+}
+
+// Converts `count` stored values at `src` into the slice at `dst` (src may equal dst).
+void store(const unsigned char* src, void* dst, int64_t count, const StoredLayout& s, const FrameHeader& frame, VoxelType type) {
+  if (type == VoxelType::Int16) {
+    convertAs(src, static_cast<int16_t*>(dst), count, s, frame.slope, frame.intercept);
+  } else {
+    convertAs(src, static_cast<float*>(dst), count, s, frame.slope, frame.intercept);
+  }
+}
+
+size_t voxelBytes(VoxelType type) { return type == VoxelType::Int16 ? 2 : 4; }
+
+void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+  const PixelFormat& px = file.pixels;
+  const uint64_t frameBytes = px.frameBytes();
+  if (px.pixelDataBytes < frameBytes * uint64_t(px.numberOfFrames)) {
+    throw Error("inconsistent pixel data in '" + file.path + "': " + std::to_string(px.pixelDataBytes) +
+                " bytes for " + std::to_string(px.numberOfFrames) + " frame(s) of " + std::to_string(frameBytes));
+  }
+  const int fd = ::open(file.path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error("cannot open '" + file.path + "': " + std::strerror(errno));
+  std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f); delete f; });
+  const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned, px.monochrome1};
+  const int64_t count = int64_t(px.rows) * px.columns;
+  const bool inPlace = uint64_t(px.bitsAllocated / 8) <= voxelBytes(type);
+  std::vector<unsigned char> scratch(inPlace ? 0 : frameBytes);
+  for (const SliceTarget& t : targets) {
+    auto* buffer = inPlace ? static_cast<unsigned char*>(t.slice) : scratch.data();
+    uint64_t done = 0;
+    const uint64_t offset = px.pixelDataOffset + uint64_t(t.frame) * frameBytes;
+    while (done < frameBytes) {
+      const ssize_t got = ::pread(fd, buffer + done, frameBytes - done, off_t(offset + done));
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        throw Error("truncated pixel data in '" + file.path + "': frame " + std::to_string(t.frame) + " has " +
+                    std::to_string(done) + " of " + std::to_string(frameBytes) + " bytes");
+      }
+      done += uint64_t(got);
+    }
+    store(buffer, t.slice, count, layout, file.frames[size_t(t.frame)], type);
+  }
+}
+
+void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+  gdcm::ImageReader reader;
+  reader.SetFileName(file.path.c_str());
+  const std::string syntax = syntaxName(file.pixels.transferSyntaxUid);
+  if (!reader.Read()) throw Error("cannot decode '" + file.path + "' (transfer syntax " + syntax + ")");
+  const gdcm::Image& image = reader.GetImage();
+  const gdcm::PixelFormat& pf = image.GetPixelFormat();
+  const StoredLayout layout{int(pf.GetBitsAllocated()), int(pf.GetBitsStored()),
+                            pf.GetPixelRepresentation() == 1, file.pixels.monochrome1};
+  const uint64_t frameBytes = uint64_t(file.pixels.rows) * file.pixels.columns * (layout.bitsAllocated / 8);
+  std::vector<unsigned char> buffer(image.GetBufferLength());
+  if (buffer.size() < frameBytes * uint64_t(file.pixels.numberOfFrames)) {
+    throw Error("truncated pixel data in '" + file.path + "'");
+  }
+  if (!image.GetBuffer(reinterpret_cast<char*>(buffer.data()))) {
+    throw Error("unsupported transfer syntax " + syntax + " in '" + file.path + "' (cannot decode its pixel data)");
+  }
+  const int64_t count = int64_t(file.pixels.rows) * file.pixels.columns;
+  for (const SliceTarget& t : targets)
+    store(buffer.data() + uint64_t(t.frame) * frameBytes, t.slice, count, layout, file.frames[size_t(t.frame)], type);
+}
+
+}  // namespace
+
+VoxelType chooseVoxelType(const std::vector<DicomFileHeader>& files) {
+  for (const DicomFileHeader& f : files) {
+    const int bits = f.pixels.bitsStored;
+    if (bits > 16 || bits <= 0) return VoxelType::Float32;
+    const double lo = f.pixels.isSigned ? -std::ldexp(1.0, bits - 1) : 0.0;
+    const double hi = f.pixels.isSigned ? std::ldexp(1.0, bits - 1) - 1 : std::ldexp(1.0, bits) - 1;
+    for (const FrameHeader& fr : f.frames) {
+      if (!integral(fr.slope) || !integral(fr.intercept)) return VoxelType::Float32;
+      const double a = lo * fr.slope + fr.intercept, b = hi * fr.slope + fr.intercept;
+      if (std::min(a, b) < -32768 || std::max(a, b) > 32767) return VoxelType::Float32;
+    }
+  }
+  return VoxelType::Int16;
+}
+
+void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+  if (file.pixels.samplesPerPixel != 1) {
+    throw Error("colour images are not supported ('" + file.path + "' has " +
+                std::to_string(file.pixels.samplesPerPixel) + " samples per pixel)");
+  }
+  const int ba = file.pixels.bitsAllocated;
+  if (ba != 8 && ba != 16 && ba != 32) {
+    throw Error("unsupported BitsAllocated " + std::to_string(ba) + " in '" + file.path + "'");
+  }
+  if (file.pixels.nativeLittleEndian) {
+    decodeNative(file, targets, type);
+  } else {
+    decodeWithGdcm(file, targets, type);
+  }
+}
+
+}  // namespace io::detail

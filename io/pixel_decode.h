@@ -1,0 +1,26 @@
+// Decodes stored DICOM pixels straight into the volume buffer, applying bit masking,
+// sign extension, MONOCHROME1 inversion and rescale slope/intercept in place.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "io/dicom_header.h"
+#include "io/volume.h"
+
+namespace io::detail {
+
+// Int16 when every frame's rescale is integral and maps the whole stored range into
+// int16; Float32 otherwise.
+VoxelType chooseVoxelType(const std::vector<DicomFileHeader>& files);
+
+struct SliceTarget {
+  int frame = 0;         // frame inside the file
+  void* slice = nullptr;  // first voxel of its k slice in the volume buffer
+};
+
+// Decodes the listed frames of one file. Uncompressed little-endian pixels are read with
+// pread straight into the target slice; anything else goes through gdcm::ImageReader.
+// Throws io::Error naming the file when pixels are truncated, inconsistent or undecodable.
+void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type);
+
+}  // namespace io::detail

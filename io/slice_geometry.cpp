@@ -1,0 +1,136 @@
+#include "io/slice_geometry.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <tuple>
+
+namespace io::detail {
+namespace {
+
+using Vec = std::array<double, 3>;
+
+Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec scale(const Vec& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+Vec unit(const Vec& a) { return scale(a, 1.0 / norm(a)); }
+Vec cross(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+std::string mm(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.3g", v);
+  return s;
+}
+
+constexpr double kSamePositionMm = 0.01;
+
+}  // namespace
+
+StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::vector<FrameRef>& frames) {
+  StackLayout out;
+  auto header = [&](const FrameRef& r) -> const FrameHeader& { return files[r.file].frames[r.frame]; };
+  const FrameHeader& first = header(frames.front());
+  const Vec rowDir = unit({first.orientation[0], first.orientation[1], first.orientation[2]});
+  const Vec colDir = unit({first.orientation[3], first.orientation[4], first.orientation[5]});
+  const Vec normal = cross(rowDir, colDir);
+  const bool positioned = std::all_of(frames.begin(), frames.end(), [&](const FrameRef& r) { return header(r).hasGeometry; });
+
+  // Sort along the normal; at one position, earlier time points first.
+  struct Entry {
+    FrameRef ref;
+    double distanceMm;
+  };
+  std::vector<Entry> entries;
+  for (const FrameRef& r : frames) entries.push_back({r, positioned ? dot(header(r).positionLps, normal) : 0.0});
+  auto order = [&](const Entry& e) {
+    const DicomFileHeader& f = files[e.ref.file];
+    return std::make_tuple(header(e.ref).temporalIndex, f.instanceNumber, f.acquisitionNumber, e.ref.file, e.ref.frame);
+  };
+  // Sort by distance, then order each cluster of equal positions by time.
+  std::sort(entries.begin(), entries.end(), [&](const Entry& a, const Entry& b) {
+    return positioned ? a.distanceMm < b.distanceMm : order(a) < order(b);
+  });
+  for (size_t begin = 0; begin < entries.size();) {
+    size_t end = begin + 1;
+    while (end < entries.size() && entries[end].distanceMm - entries[end - 1].distanceMm <= kSamePositionMm) ++end;
+    std::sort(entries.begin() + long(begin), entries.begin() + long(end),
+              [&](const Entry& a, const Entry& b) { return order(a) < order(b); });
+    begin = end;
+  }
+
+  std::vector<Entry> slices;
+  std::vector<int> perPosition;
+  for (const Entry& e : entries) {
+    if (positioned && !slices.empty() && std::abs(e.distanceMm - slices.back().distanceMm) <= kSamePositionMm) {
+      ++perPosition.back();
+      continue;
+    }
+    slices.push_back(e);
+    perPosition.push_back(1);
+  }
+  if (!positioned) {
+    slices = entries;
+    perPosition.assign(entries.size(), 1);
+    out.warnings.push_back("no ImagePositionPatient/ImageOrientationPatient: slices stacked in instance order, 1 mm apart");
+  }
+  const int n = int(slices.size());
+  const auto [fewest, most] = std::minmax_element(perPosition.begin(), perPosition.end());
+  if (*most > 1) {
+    if (*fewest == *most) {
+      out.warnings.push_back("series holds " + std::to_string(*most) + " volumes (4D) of " + std::to_string(n) +
+                             " slices; loaded the first");
+    } else {
+      out.warnings.push_back(std::to_string(frames.size() - size_t(n)) +
+                             " images share a slice position with another; kept the first at each position");
+    }
+  }
+
+  Geometry& g = out.geometry;
+  const DicomFileHeader& f0 = files[slices.front().ref.file];
+  g.dims = {f0.pixels.columns, f0.pixels.rows, n};
+  const FrameHeader& h0 = header(slices.front().ref);
+  g.origin = positioned ? h0.positionLps : Vec{0, 0, 0};
+  Vec stackDir = normal;
+  double stepMm = 1.0;
+  if (positioned && n > 1) {
+    std::vector<double> gaps;
+    for (int k = 1; k < n; ++k) gaps.push_back(slices[k].distanceMm - slices[k - 1].distanceMm);
+    std::vector<double> sorted = gaps;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double medianGap = sorted[sorted.size() / 2];
+    const auto [minGap, maxGap] = std::minmax_element(gaps.begin(), gaps.end());
+    if (*maxGap - *minGap > 0.01 * medianGap + 0.01) {
+      double worst = 0;
+      for (int k = 0; k < n; ++k)
+        worst = std::max(worst, std::abs(slices[k].distanceMm - slices[0].distanceMm - k * medianGap));
+      out.warnings.push_back("uneven slice spacing: gaps " + mm(*minGap) + " to " + mm(*maxGap) +
+                             " mm; spacing set to the median " + mm(medianGap) + " mm, slices misplaced by up to " +
+                             mm(worst) + " mm");
+    }
+    // The stack axis: from the first to the last slice, per mm along the normal. Its
+    // in-plane part is the shear of a gantry tilt; it is kept, not resampled.
+    const Vec span = sub(header(slices.back().ref).positionLps, h0.positionLps);
+    const Vec perMm = scale(span, 1.0 / (slices.back().distanceMm - slices.front().distanceMm));
+    stackDir = unit(perMm);
+    stepMm = medianGap * norm(perMm);
+    const double tiltDeg = std::acos(std::min(1.0, dot(stackDir, normal))) * 180.0 / M_PI;
+    if (tiltDeg > 0.01) {
+      out.warnings.push_back("gantry tilt " + mm(tiltDeg) +
+                             " degrees: kept as a sheared grid (slice axis not perpendicular to the slices)");
+    }
+  }
+  g.spacing = {h0.pixelSpacingMm[1], h0.pixelSpacingMm[0], stepMm};
+  for (int r = 0; r < 3; ++r) {
+    g.direction[r * 3 + 0] = rowDir[r];
+    g.direction[r * 3 + 1] = colDir[r];
+    g.direction[r * 3 + 2] = stackDir[r];
+  }
+  for (const Entry& e : slices) out.slices.push_back(e.ref);
+  return out;
+}
+
+}  // namespace io::detail

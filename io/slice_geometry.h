@@ -1,0 +1,22 @@
+// Turns the frames of one series into a regular (possibly sheared) voxel grid in LPS:
+// sorts along the slice normal, derives spacing from positions, detects duplicates, 4D,
+// uneven gaps and gantry tilt. See docs/io.md for the decisions.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "io/dicom_header.h"
+#include "io/series_plan.h"
+#include "io/volume.h"
+
+namespace io::detail {
+
+struct StackLayout {
+  Geometry geometry;
+  std::vector<FrameRef> slices;  // one per k, in k order
+  std::vector<std::string> warnings;
+};
+
+StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::vector<FrameRef>& frames);
+
+}  // namespace io::detail
