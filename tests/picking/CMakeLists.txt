@@ -1,5 +1,9 @@
 # Picking service tests: numerics, geometry, the paper's cases, hard cases, properties.
 sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
   SOURCES
+    test_numerics.cpp
+    test_intervals.cpp
+    test_ray_clip.cpp
+    test_camera.cpp
     test_paper_cases.cpp
   LIBS sightline_picking sightline_phantom_model)
