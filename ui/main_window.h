@@ -1,9 +1,135 @@
+// The workstation window: the 3D view and the axial, coronal and sagittal MPR panes in a
+// 2x2 grid (double-click maximises a pane and back), the rendering and ray-profile docks,
+// loading, click-to-slice, export and help. docs/ui.md is the user manual.
 #pragma once
 #include <QMainWindow>
+#include <QPointF>
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "io/series.h"
+#include "picking/ray.h"
+#include "ui/markups_export.h"
+#include "ui/mpr_geometry.h"
+#include "ui/pick_report.h"
+#include "ui/study.h"
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+
 namespace ui {
+
+class DvrView;
+class LoadWorker;
+class MprView;
+class ProfilePlot;
+class TfEditor;
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Loading. openFolder works in the background and replaces the open study only on
+  // success; openStudy and openDemo replace it at once.
+  void openFolder(const QString& path);
+  void openStudy(std::shared_ptr<const io::Volume> volume, const QString& label);
+  void openDemo();
+  bool loading() const;
+  // For scripted starts: take the series with the most images instead of asking.
+  void setChooseSeriesAutomatically(bool automatic) { chooseSeriesAutomatically_ = automatic; }
+
+  // Click-to-slice, exactly as a click at logicalPos (Qt logical pixels) in the 3D view.
+  void clickDvr(const QPointF& logicalPos);
+  void setDvrShown(bool shown);
+  const std::optional<PickReport>& lastPick() const { return lastPick_; }
+
+  void setMethod(picking::Method method);
+  void setPickFront(bool front);
+  void setPreset(const std::string& name);
+
+  bool saveScreenshot(const QString& path, QString* error);
+  bool exportPicks(const QString& path, QString* error) const;
+
+  const Study* study() const { return study_.get(); }
+  DvrView* dvrView() const { return dvr_; }
+  MprView* mprView(PatientPlane plane) const { return mpr_[static_cast<int>(plane)]; }
+  ProfilePlot* profilePlot() const { return profile_; }
+  QString pickStatusText() const;
+  QString cursorStatusText() const;
+  QWidget* maximisedPane() const { return maximised_; }
+  void toggleMaximise(QWidget* pane);
+  void renderAll();
+
+ signals:
+  void studyOpened();
+  void loadFailed(const QString& message, const QString& details);
+  void loadCancelled();
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void buildPanes();
+  void buildActions();
+  void buildMenus();
+  void buildToolBar();
+  void buildDocks();
+  void buildStatusBar();
+  void connectLoader();
+  void connectPanes();
+
+  void chooseAndLoad(const QString& path, const std::vector<io::SeriesInfo>& series);
+  void showLoadError(const QString& message, const QString& details);
+  void setLoadingUi(bool loading);
+  void addRecentFolder(const QString& path);
+  void refreshRecentMenu();
+
+  void sceneChanged();  // re-applies study_->scene to the renderer
+  void onDvrClicked(const QPointF& logicalPos);
+  void moveCrosshairs(const picking::Vec3& lps, MprView* except);
+  void onCursorMoved(const picking::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
+  void applyWindowLevel(double window, double level, MprView* except);
+  void showHelp();
+  void showAbout();
+
+  std::shared_ptr<Study> study_;
+  DvrView* dvr_ = nullptr;
+  std::array<MprView*, 3> mpr_{};
+  std::array<QWidget*, 4> panes_{};
+  QWidget* maximised_ = nullptr;
+  ProfilePlot* profile_ = nullptr;
+  TfEditor* tfEditor_ = nullptr;
+  LoadWorker* loader_ = nullptr;
+  bool chooseSeriesAutomatically_ = false;
+
+  QComboBox* presetBox_ = nullptr;
+  QComboBox* qualityBox_ = nullptr;
+  QComboBox* blendBox_ = nullptr;
+  QCheckBox* shadeBox_ = nullptr;
+  QComboBox* methodBox_ = nullptr;
+  QAction* openAction_ = nullptr;
+  QAction* frontAction_ = nullptr;
+  QAction* hideDvrAction_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QLabel* cursorLabel_ = nullptr;
+  QLabel* pickLabel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+
+  std::optional<PickReport> lastPick_;
+  QPointF lastClickPos_;
+  picking::Camera lastClickCamera_;
+  std::vector<Markup> picks_;
 };
+
 }  // namespace ui

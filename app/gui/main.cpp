@@ -1,15 +1,127 @@
 // sightline: the workstation. Without a folder it opens the built-in demo study.
+//   sightline [DIR] [--screenshot FILE.png [--pick X Y]]
+// --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
+// view's top-left, like a mouse click), writes the whole window and exits.
 #include <QApplication>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
+#include <cstdio>
+#include <optional>
+#include <string>
 
 #include "ui/main_window.h"
 
+namespace {
+
+struct Options {
+  QString folder;
+  QString screenshot;
+  std::optional<QPointF> pick;
+};
+
+const char* kUsage =
+    "usage: sightline [DIR] [--screenshot FILE.png [--pick X Y]]\n"
+    "\n"
+    "  DIR                 a DICOM folder (or one volume file) to open; without it the demo study\n"
+    "  --screenshot FILE   render, write the whole window to FILE (PNG) and exit\n"
+    "  --pick X Y          before the screenshot, click-to-slice at pixel (X, Y) of the 3D view\n"
+    "                      (logical pixels from its top-left corner, like a mouse click)\n"
+    "  --help, --version\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "error: %s\n", message.c_str());
+  return 2;
+}
+
+// Returns an exit code when the process should end right away (help, version, bad usage).
+std::optional<int> parse(int argc, char** argv, Options& options) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    if (arg == "--version") {
+      std::printf("sightline %s\n", SIGHTLINE_VERSION);
+      return 0;
+    }
+    if (arg == "--screenshot") {
+      if (i + 1 >= argc) return fail("--screenshot needs a file name");
+      options.screenshot = QString::fromLocal8Bit(argv[++i]);
+    } else if (arg == "--pick") {
+      if (i + 2 >= argc) return fail("--pick needs two numbers: X Y");
+      bool okX = false, okY = false;
+      const double x = QString(argv[i + 1]).toDouble(&okX), y = QString(argv[i + 2]).toDouble(&okY);
+      if (!okX || !okY || x < 0 || y < 0) return fail("--pick needs two non-negative numbers: X Y");
+      options.pick = QPointF(x, y);
+      i += 2;
+    } else if (!arg.empty() && arg[0] == '-') {
+      return fail("unknown option " + arg + " (see --help)");
+    } else if (options.folder.isEmpty()) {
+      options.folder = QString::fromLocal8Bit(argv[i]);
+    } else {
+      return fail("more than one folder given (see --help)");
+    }
+  }
+  if (options.pick && options.screenshot.isEmpty()) return fail("--pick only works with --screenshot");
+  return std::nullopt;
+}
+
+// The scripted start: waits for the study, picks, writes the window and quits.
+void runScripted(QApplication& app, ui::MainWindow& window, const Options& options) {
+  const auto finish = [&app, &window, options] {
+    window.renderAll();
+    if (options.pick) {
+      window.clickDvr(*options.pick);
+      QApplication::processEvents();
+      window.renderAll();
+      const auto& pick = window.lastPick();
+      std::printf("pick: %s\n", window.pickStatusText().toLocal8Bit().constData());
+      if (!pick || !pick->result.hit) std::fprintf(stderr, "warning: the pick found nothing\n");
+    }
+    QString error;
+    if (!window.saveScreenshot(options.screenshot, &error)) {
+      std::fprintf(stderr, "error: %s\n", error.toLocal8Bit().constData());
+      app.exit(1);
+      return;
+    }
+    app.exit(0);
+  };
+  // Let the window map and lay out before the first render.
+  const auto whenShown = [finish] { QTimer::singleShot(300, finish); };
+  QObject::connect(&window, &ui::MainWindow::studyOpened, &app, whenShown);
+  QObject::connect(&window, &ui::MainWindow::loadFailed, &app, [&app](const QString& message) {
+    std::fprintf(stderr, "error: %s\n", message.toLocal8Bit().constData());
+    app.exit(1);
+  });
+  QObject::connect(&window, &ui::MainWindow::loadCancelled, &app, [&app] { app.exit(1); });
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  Options options;
+  if (const auto code = parse(argc, argv, options)) return *code;
+
   // Must precede QApplication so every QVTKOpenGLNativeWidget gets a matching GL context.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
+  QApplication::setOrganizationName("Sightline");
+  QApplication::setApplicationName("Sightline");
+  QApplication::setApplicationVersion(SIGHTLINE_VERSION);
+
   ui::MainWindow window;
+  const bool scripted = !options.screenshot.isEmpty();
+  if (scripted) {
+    window.setChooseSeriesAutomatically(true);
+    runScripted(app, window, options);
+  }
   window.show();
+  // Open after the event loop starts, so a scripted run sees studyOpened/loadFailed.
+  QTimer::singleShot(0, &window, [&window, options] {
+    if (options.folder.isEmpty()) window.openDemo();
+    else window.openFolder(options.folder);
+  });
   return app.exec();
 }

@@ -1,0 +1,86 @@
+// The 3D pane: GPU ray-cast DVR of the study's scene, the view-aligned slice, and an
+// orientation cube. Mouse: left-drag rotates, right-drag zooms, middle-drag (or Shift+left)
+// pans, wheel zooms; a left click without drag emits clicked() for click-to-slice. While a
+// slice is shown, the wheel, PageUp/PageDown and Up/Down move it along its normal and
+// Shift+left-drag drags it (sliceMoved()). R resets the camera; double-click maximises.
+#pragma once
+#include <QPoint>
+#include <QPointF>
+#include <QWidget>
+#include <memory>
+#include <optional>
+
+#include <vtkSmartPointer.h>
+
+#include <vtkRenderer.h>
+
+#include "picking/ray.h"
+#include "ui/dvr_config.h"
+#include "ui/study.h"
+#include "ui/view_slice.h"
+
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+class vtkOrientationMarkerWidget;
+
+namespace ui {
+
+class DvrView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit DvrView(QWidget* parent = nullptr);
+  ~DvrView() override;
+
+  void setStudy(std::shared_ptr<const Study> study);  // frames the camera, hides the slice
+  void clearStudy();
+  void applyScene(const picking::Scene& scene);        // after any scene change
+  void resetCamera();  // patient seen from the front (anterior), superior up
+
+  void setVolumeShown(bool shown);
+  bool volumeShown() const;
+
+  void showSlice(const picking::Vec3& pointLps, const picking::Vec3& normalLps);
+  void moveSliceTo(const picking::Vec3& pointLps);  // keeps the normal
+  void hideSlice();
+  const ViewSlice& slice() const { return slice_; }
+  void setSliceWindowLevel(double window, double level);
+
+  // The viewing direction (unit, from the camera towards the focal point).
+  picking::Vec3 viewDirection() const;
+  // The ray under a point in logical widget pixels; false outside the view.
+  bool rayAt(const QPointF& logicalPos, picking::Ray& ray) const;
+
+  void render();
+  vtkRenderer* renderer() const { return renderer_; }
+  QVTKOpenGLNativeWidget* vtkWidget() const { return vtkWidget_; }
+  // Duration of the last render of this view, in seconds (for the benchmark).
+  double lastRenderSeconds() const;
+
+ signals:
+  void clicked(const QPointF& logicalPos);
+  void sliceMoved(const picking::Vec3& pointLps);
+  void maximiseToggled();
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  bool handleMouse(QEvent* event);
+  bool handleKey(QEvent* event);
+  void stepSlice(double slices);
+  double mmPerLogicalPixel() const;
+
+  QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkOrientationMarkerWidget> cube_;
+  std::shared_ptr<const Study> study_;
+  std::optional<DvrPipeline> dvr_;
+  ViewSlice slice_;
+  // Click detection: a press and release closer than kClickSlopPx is a click.
+  QPoint pressPos_;
+  bool pressed_ = false, dragged_ = false, draggingSlice_ = false, ignoreRelease_ = false;
+  QPoint lastPos_;
+};
+
+}  // namespace ui

@@ -1,0 +1,67 @@
+#include "ui/help_text.h"
+
+namespace ui {
+
+QString helpHtml() {
+  return R"(<h2>Sightline</h2>
+<p>The 3D view (top left) shows a volume rendering; the axial, coronal and sagittal panes show
+patient planes through the linked crosshair, in radiological convention (patient right on the
+screen's left). Double-click a pane to maximise it; double-click again to return to 2x2.</p>
+
+<h3>Click-to-slice (3D view)</h3>
+<ul>
+<li><b>Click</b> (without dragging) on what you see: Sightline finds the structure that dominates
+that pixel (WYSIWYP: the largest jump of accumulated opacity along the ray), moves every MPR
+crosshair there and shows a slice through it, facing you (perpendicular to the viewing direction).</li>
+<li>By default the slice goes through the <b>centre</b> of the structure; <b>Pick Front Surface</b>
+(F) places it on the front surface instead.</li>
+<li><b>Click the same spot again</b>, or press <b>H</b>, to hide the volume rendering and see the
+slice unobstructed; click again (or H) to bring it back.</li>
+<li>With a slice shown: <b>wheel</b>, <b>PageUp/PageDown</b> or <b>Up/Down</b> move it along its
+normal (one step = the smallest voxel spacing; Shift+PageUp/PageDown = 10 steps; forward/PageUp moves it away
+from you), <b>Shift+left-drag</b> drags it (up = away). The MPR panes follow.</li>
+<li>Nothing visible under the click: the status bar says so and nothing moves.</li>
+<li><b>Pick</b> menu / toolbar: choose WYSIWYP or a baseline (first hit, accumulated threshold 0.5,
+per-sample isovalue 0.05, maximum value, maximum contribution). The <b>Ray Profile</b> dock plots
+accumulated opacity A and its derivatives along the last ray, the candidate intervals (the chosen
+one highlighted) and where every method would have picked.</li>
+</ul>
+
+<h3>3D view navigation</h3>
+<ul>
+<li>Left-drag: rotate. Right-drag: zoom. Middle-drag or Shift+left-drag (no slice shown): pan.
+Wheel (no slice shown): zoom. <b>R</b>: reset the camera (patient seen from the front, head up).</li>
+<li>The cube in the corner names the patient directions (L/R, A/P, S/I).</li>
+</ul>
+
+<h3>MPR panes</h3>
+<ul>
+<li>Wheel, PageUp/PageDown, Up/Down: next/previous slice.</li>
+<li>Left-drag: window/level (horizontal = window, vertical = level). Keys 1-4: CT presets brain, bone,
+lung, abdomen; 0: the data's default. View &gt; Window/Level applies a preset to every pane.</li>
+<li>Left click or Shift+move: set the crosshair (all panes follow).</li>
+<li>Right-drag: zoom. Middle-drag: pan. R: reset the pane.</li>
+</ul>
+
+<h3>Rendering dock</h3>
+<p>Transfer-function preset; the opacity editor over the histogram (drag a point, double-click to add,
+right-click to remove); shading; quality (sample distance 2x, 1x or 0.5x the smallest voxel spacing);
+composite or maximum-intensity blending. The picker always uses exactly these settings.</p>
+
+<h3>Files</h3>
+<ul>
+<li>File &gt; Open DICOM Folder (Ctrl+O), drag a folder onto the window, or File &gt; Open Recent.
+A folder with several series asks which one. Loading runs in the background (Cancel in the status
+bar); if it fails the study already open stays open.</li>
+<li>File &gt; Save Screenshot (Ctrl+Shift+S) writes the whole window as PNG.</li>
+<li>File &gt; Export Picks (Ctrl+E) writes every pick as a 3D Slicer markups file (.mrk.json, LPS).</li>
+</ul>
+
+<h3>Conventions</h3>
+<p>All positions (status bar, exports, command line) are DICOM patient coordinates <b>LPS</b> in
+millimetres: +x towards the patient's left, +y posterior, +z superior. Voxel indices (i, j, k) count
+from 0 along the stored columns, rows and slices. Values are stored rescaled values (HU for CT).</p>
+)";
+}
+
+}  // namespace ui

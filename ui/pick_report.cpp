@@ -1,0 +1,49 @@
+#include "ui/pick_report.h"
+
+namespace ui {
+
+namespace {
+constexpr picking::Method kAllMethods[] = {
+    picking::Method::Wysiwyp,  picking::Method::FirstHit, picking::Method::Threshold,
+    picking::Method::Isovalue, picking::Method::MaxValue, picking::Method::MaxContribution};
+}  // namespace
+
+PickReport pickAllMethods(const picking::Scene& scene, const picking::Ray& ray, picking::Method method,
+                          picking::Position position) {
+  PickReport report;
+  report.ray = ray;
+  report.method = method;
+  report.position = position;
+  for (picking::Method m : kAllMethods) {
+    picking::PickOptions options;
+    options.method = m;
+    options.position = position;
+    options.wantProfile = m == picking::Method::Wysiwyp;
+    picking::PickResult r = picking::pick(scene, ray, options);
+    report.markers.push_back({methodName(m), r.hit, r.s});
+    if (m == picking::Method::Wysiwyp) report.wysiwyp = r;
+    if (m == method) report.result = r;
+  }
+  return report;
+}
+
+QString pickSummary(const PickReport& report) {
+  const picking::PickResult& r = report.result;
+  const QString method = picking::methodName(report.method);
+  if (!r.hit) return QString("%1: %2").arg(method, picking::missReasonText(r.reason));
+  const picking::Vec3& p = r.positionLps;
+  QString text = QString("%1%2 at (%3, %4, %5) mm LPS, depth %6 mm")
+                     .arg(method,
+                          report.method == picking::Method::Wysiwyp
+                              ? (report.position == picking::Position::Front ? " front" : " centre")
+                              : "")
+                     .arg(p.x, 0, 'f', 1)
+                     .arg(p.y, 0, 'f', 1)
+                     .arg(p.z, 0, 'f', 1)
+                     .arg(r.s - r.sEnter, 0, 'f', 1);
+  if (report.method == picking::Method::Wysiwyp)
+    text += QString(", jump %1, confidence %2").arg(r.jump, 0, 'f', 2).arg(r.confidence, 0, 'f', 2);
+  return text;
+}
+
+}  // namespace ui

@@ -1,0 +1,29 @@
+// One click's picking work: the selected method's answer, plus WYSIWYP's ray profile and
+// every method's pick along the same ray for the profile plot, and the status-bar text.
+#pragma once
+#include <QString>
+#include <vector>
+
+#include "picking/pick.h"
+#include "ui/profile_plot.h"
+
+namespace ui {
+
+struct PickReport {
+  picking::Ray ray;
+  picking::Method method = picking::Method::Wysiwyp;
+  picking::Position position = picking::Position::Centre;
+  picking::PickResult result;   // what the selected method places
+  picking::PickResult wysiwyp;  // with its profile, for the plot
+  std::vector<ProfileMarker> markers;
+};
+
+PickReport pickAllMethods(const picking::Scene& scene, const picking::Ray& ray, picking::Method method,
+                          picking::Position position);
+
+// E.g. "wysiwyp centre at (12.0, -3.5, 40.2) mm, depth 35.1 mm, jump 0.82, confidence 0.91"
+// or "wysiwyp: nothing visible along this ray". Depth is measured from where the ray enters
+// the volume.
+QString pickSummary(const PickReport& report);
+
+}  // namespace ui

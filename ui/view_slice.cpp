@@ -1,0 +1,50 @@
+#include "ui/view_slice.h"
+
+#include <vtkImageProperty.h>
+
+namespace ui {
+
+ViewSlice::ViewSlice()
+    : slice_(vtkSmartPointer<vtkImageSlice>::New()),
+      mapper_(vtkSmartPointer<vtkImageResliceMapper>::New()),
+      plane_(vtkSmartPointer<vtkPlane>::New()) {
+  // The slice plane is given in world (LPS) coordinates; the mapper maps it through the
+  // prop's user matrix into the image.
+  mapper_->SetSlicePlane(plane_);
+  mapper_->SliceFacesCameraOff();
+  mapper_->SliceAtFocalPointOff();
+  mapper_->AutoAdjustImageQualityOff();  // keep linear interpolation while rotating
+  slice_->SetMapper(mapper_);
+  slice_->GetProperty()->SetInterpolationTypeToLinear();
+  slice_->GetProperty()->SetColorWindow(400);
+  slice_->GetProperty()->SetColorLevel(40);
+  slice_->VisibilityOff();
+}
+
+void ViewSlice::setVolume(const VtkVolume& data) {
+  mapper_->SetInputData(data.image);
+  slice_->SetUserMatrix(data.modelToLps);
+  slice_->VisibilityOff();
+}
+
+void ViewSlice::setPlane(const picking::Vec3& pointLps, const picking::Vec3& normalLps) {
+  pointLps_ = pointLps;
+  normalLps_ = picking::normalized(normalLps);
+  plane_->SetOrigin(pointLps_.x, pointLps_.y, pointLps_.z);
+  plane_->SetNormal(normalLps_.x, normalLps_.y, normalLps_.z);
+}
+
+void ViewSlice::moveAlongNormal(double distanceMm) {
+  setPlane(pointLps_ + distanceMm * normalLps_, normalLps_);
+}
+
+void ViewSlice::setShown(bool shown) { slice_->SetVisibility(shown ? 1 : 0); }
+
+bool ViewSlice::shown() const { return slice_->GetVisibility() != 0; }
+
+void ViewSlice::setWindowLevel(double window, double level) {
+  slice_->GetProperty()->SetColorWindow(window);
+  slice_->GetProperty()->SetColorLevel(level);
+}
+
+}  // namespace ui

@@ -1,0 +1,37 @@
+// The view-aligned slice in the 3D view: an oblique reslice of the volume through a point,
+// perpendicular to a normal (the viewing direction at the time of the pick). It shares the
+// volume's model->LPS matrix, so it lies exactly where the DVR draws the anatomy.
+#pragma once
+#include <vtkImageResliceMapper.h>
+#include <vtkImageSlice.h>
+#include <vtkPlane.h>
+#include <vtkSmartPointer.h>
+
+#include "picking/vec3.h"
+#include "ui/vtk_volume.h"
+
+namespace ui {
+
+class ViewSlice {
+ public:
+  ViewSlice();
+  vtkImageSlice* prop() const { return slice_; }
+
+  void setVolume(const VtkVolume& data);  // hides the slice
+  void setPlane(const picking::Vec3& pointLps, const picking::Vec3& normalLps);
+  void moveAlongNormal(double distanceMm);
+  picking::Vec3 pointLps() const { return pointLps_; }
+  picking::Vec3 normalLps() const { return normalLps_; }  // unit length
+
+  void setShown(bool shown);
+  bool shown() const;
+  void setWindowLevel(double window, double level);
+
+ private:
+  vtkSmartPointer<vtkImageSlice> slice_;
+  vtkSmartPointer<vtkImageResliceMapper> mapper_;
+  vtkSmartPointer<vtkPlane> plane_;
+  picking::Vec3 pointLps_, normalLps_{0, 0, 1};
+};
+
+}  // namespace ui
