@@ -3,21 +3,28 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms ImagingCore InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  RenderingAnnotation RenderingFreeType GUISupportQt IOImage)
+  RenderingAnnotation RenderingFreeType GUISupportQt IOImage
+  RenderingImage InteractionWidgets)
 set(CMAKE_AUTOMOC ON)
 add_library(sightline_ui STATIC
   main_window.cpp
-  mpr_geometry.cpp
-  mpr_scene.cpp
-  mpr_view.cpp
-  window_level.cpp
   vtk_volume.cpp
   dvr_config.cpp
   pick_camera.cpp
   markups_export.cpp
   profile_plot.cpp
   tf_editor.cpp
-  load_worker.cpp)
+  load_worker.cpp
+  mpr_geometry.cpp
+  mpr_scene.cpp
+  mpr_view.cpp
+  window_level.cpp
+  study.cpp
+  view_slice.cpp
+  dvr_view.cpp
+  pick_report.cpp
+  demo_study.cpp
+  help_text.cpp)
 target_include_directories(sightline_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_ui PUBLIC sightline_io sightline_picking sightline_phantom Qt5::Widgets ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS sightline_ui MODULES ${VTK_LIBRARIES})
