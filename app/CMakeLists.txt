@@ -5,6 +5,8 @@ add_executable(sightline-cli
   cli/cmd_info.cpp
   cli/cmd_pick.cpp
   cli/cmd_bench_pick.cpp
+  cli/tf_file.cpp
+  cli/volume_loading.cpp
   cli/cmd_demo.cpp
   cli/cmd_study.cpp)
 target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@ add_library(sightline_picking STATIC
   baselines.cpp
   picker.cpp
   neighbourhood.cpp
+  benchmark_rays.cpp
   pick.cpp)
 target_include_directories(sightline_picking PUBLIC ${PROJECT_SOURCE_DIR})
 sightline_warnings(sightline_picking)

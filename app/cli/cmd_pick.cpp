@@ -1,9 +1,146 @@
-// Placeholder until the owning module lands; replaced by the real command.
+// sightline-cli pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]
+//   [--position front|centre] [--sample-distance MM] [--series UID] [--json]
+// Casts one ray (LPS mm) through the series and prints what the chosen method picks.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
 #include <cstdio>
+#include <stdexcept>
 
 #include "cli/commands.h"
+#include "cli/number_args.h"
+#include "cli/tf_file.h"
+#include "cli/volume_loading.h"
+#include "picking/pick.h"
+#include "ui/volume_scene.h"
 
-int cli::runPick(const Args&) {
-  std::fprintf(stderr, "error: 'pick' is not available yet\n");
-  return 1;
+namespace {
+
+struct PickArgs {
+  std::string dir, presetName, tfFile, seriesUid;
+  picking::Ray ray;
+  bool haveRay = false, json = false;
+  picking::PickOptions options;
+  double sampleDistanceMm = 0;  // 0: the TF file's, else the GUI's default
+};
+
+PickArgs parse(const cli::Args& args) {
+  PickArgs p;
+  auto value = [&](std::size_t& i) -> const std::string& {
+    if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
+    return args[++i];
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--ray") {
+      if (i + 6 >= args.size()) throw std::runtime_error("--ray needs six numbers: OX OY OZ DX DY DZ");
+      for (int c = 0; c < 3; ++c) p.ray.originLps[c] = cli::parseNumber("--ray", args[++i]);
+      for (int c = 0; c < 3; ++c) p.ray.direction[c] = cli::parseNumber("--ray", args[++i]);
+      if (!(picking::norm(p.ray.direction) > 0)) throw std::runtime_error("--ray direction must not be zero");
+      p.haveRay = true;
+    } else if (a == "--preset") {
+      p.presetName = value(i);
+    } else if (a == "--tf") {
+      p.tfFile = value(i);
+    } else if (a == "--method") {
+      const std::string& m = value(i);
+      const auto method = picking::methodFromName(m);
+      if (!method)
+        throw std::runtime_error("unknown method '" + m +
+                                 "' (wysiwyp, first-hit, threshold, isovalue, max-value, max-contribution)");
+      p.options.method = *method;
+    } else if (a == "--position") {
+      const std::string& v = value(i);
+      if (v == "front") p.options.position = picking::Position::Front;
+      else if (v == "centre" || v == "center") p.options.position = picking::Position::Centre;
+      else throw std::runtime_error("--position must be front or centre, got '" + v + "'");
+    } else if (a == "--sample-distance") {
+      p.sampleDistanceMm = cli::parseNumber(a, value(i));
+      if (!(p.sampleDistanceMm >= 1e-3)) throw std::runtime_error("--sample-distance must be at least 0.001 mm");
+    } else if (a == "--series") {
+      p.seriesUid = value(i);
+    } else if (a == "--json") {
+      p.json = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw std::runtime_error("unknown option '" + a + "' for pick");
+    } else if (p.dir.empty()) {
+      p.dir = a;
+    } else {
+      throw std::runtime_error("unexpected argument '" + a + "' (one DIR only)");
+    }
+  }
+  if (p.dir.empty()) throw std::runtime_error("pick needs a DIR");
+  if (!p.haveRay) throw std::runtime_error("pick needs --ray OX OY OZ DX DY DZ");
+  if (!p.presetName.empty() && !p.tfFile.empty()) throw std::runtime_error("give --preset or --tf, not both");
+  return p;
+}
+
+QJsonArray xyz(picking::Vec3 v) { return {v.x, v.y, v.z}; }
+
+QJsonObject toJson(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid) {
+  QJsonObject o;
+  o["hit"] = r.hit;
+  o["method"] = picking::methodName(a.options.method);
+  o["series_uid"] = QString::fromStdString(seriesUid);
+  if (!r.hit) o["reason"] = picking::missReasonText(r.reason);
+  if (r.hit) {
+    o["position"] = xyz(r.positionLps);
+    o["s"] = r.s;
+  }
+  if (r.reason != picking::MissReason::MissesVolume) o["segment"] = QJsonArray{r.sEnter, r.sExit};
+  o["final_opacity"] = r.finalOpacity;
+  if (a.options.method == picking::Method::Wysiwyp && r.hit) {
+    o["front"] = xyz(r.frontLps);
+    o["centre"] = xyz(r.centreLps);
+    o["back"] = xyz(r.backLps);
+    o["jump"] = r.jump;
+    o["runner_up_jump"] = r.runnerUpJump;
+    o["confidence"] = r.confidence;
+  }
+  return o;
+}
+
+void printText(const PickArgs& a, const picking::PickResult& r) {
+  const char* method = picking::methodName(a.options.method);
+  if (!r.hit) {
+    std::printf("%s: no pick: %s\n", method, picking::missReasonText(r.reason));
+    if (r.reason != picking::MissReason::MissesVolume) std::printf("final opacity: %.4f\n", r.finalOpacity);
+    return;
+  }
+  const picking::Vec3& p = r.positionLps;
+  std::printf("%s: (%.2f, %.2f, %.2f) mm LPS at %.2f mm along the ray\n", method, p.x, p.y, p.z, r.s);
+  if (a.options.method == picking::Method::Wysiwyp) {
+    for (auto [name, v] : {std::pair{"front", r.frontLps}, {"centre", r.centreLps}, {"back", r.backLps}})
+      std::printf("  %-7s (%.2f, %.2f, %.2f)\n", name, v.x, v.y, v.z);
+    std::printf("  jump %.4f, runner-up %.4f, confidence %.2f\n", r.jump, r.runnerUpJump, r.confidence);
+  }
+  std::printf("final opacity: %.4f\n", r.finalOpacity);
+}
+
+}  // namespace
+
+int cli::runPick(const Args& args) {
+  const PickArgs a = parse(args);
+  // Bad TF input fails before the (slower) load; without one, the GUI's default preset.
+  picking::TransferFunction tf;
+  if (!a.tfFile.empty()) tf = readTransferFunctionFile(a.tfFile);
+  if (!a.presetName.empty()) tf = picking::preset(a.presetName);
+  const auto volume = loadPickVolume(a.dir, a.seriesUid);
+  if (a.tfFile.empty() && a.presetName.empty())
+    tf = picking::preset(volume->modality == "MR" ? "mr-default" : "ct-soft-tissue");
+
+  picking::Scene scene;
+  scene.volume = ui::volumeView(*volume);
+  scene.sampleDistanceMm = a.sampleDistanceMm > 0 ? a.sampleDistanceMm
+                           : tf.sampleDistanceMm > 0 ? tf.sampleDistanceMm
+                                                      : defaultSampleDistanceMm(*volume);
+  scene.gradientOpacity = !tf.gradientOpacity.points.empty();
+  scene.tf = std::move(tf);
+  const picking::PickResult r = picking::Picker(scene).pick(a.ray, a.options);
+  if (a.json)
+    std::printf("%s\n", QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).constData());
+  else
+    printText(a, r);
+  return 0;
 }

@@ -1,0 +1,33 @@
+#include "cli/volume_loading.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "io/series.h"
+
+namespace cli {
+
+std::shared_ptr<io::Volume> loadPickVolume(const std::string& dir, const std::string& seriesUid) {
+  const std::vector<io::SeriesInfo> series = io::scanFolder(dir);
+  if (series.empty()) throw std::runtime_error("no image series found in " + dir);
+  const io::SeriesInfo* chosen = &series.front();
+  if (!seriesUid.empty()) {
+    const auto it = std::find_if(series.begin(), series.end(), [&](const io::SeriesInfo& s) { return s.uid == seriesUid; });
+    if (it == series.end()) throw std::runtime_error("no series with UID " + seriesUid + " in " + dir);
+    chosen = &*it;
+  } else if (series.size() > 1) {
+    std::fprintf(stderr, "warning: %zu series in %s; using %s (choose one with --series UID)\n", series.size(),
+                 dir.c_str(), chosen->uid.c_str());
+  }
+  std::shared_ptr<io::Volume> volume = io::loadSeries(*chosen);
+  if (!volume || volume->voxelCount() == 0) throw std::runtime_error("series " + chosen->uid + " holds no voxels");
+  return volume;
+}
+
+double defaultSampleDistanceMm(const io::Volume& volume) {
+  const auto& s = volume.geometry.spacing;
+  return std::max(1e-3, std::min({s[0], s[1], s[2]}));
+}
+
+}  // namespace cli
