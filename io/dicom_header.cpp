@@ -15,22 +15,25 @@ namespace {
 
 const gdcm::Tag kPixelData(0x7fe0, 0x0010);
 
-// Reads the PixelData element header at `offset` (where GDCM stopped) to find where the
-// pixel bytes start and how many there are. Returns false when it is not there or is
-// encapsulated (undefined length).
-bool locateNativePixels(const std::string& path, uint64_t offset, bool explicitVr, PixelFormat& px) {
+enum class PixelData { Absent, Native, Encapsulated };
+
+// GDCM stops right after the PixelData element header (its value skipped). Reads that header
+// back to find where the pixel bytes start and how many there are.
+PixelData locatePixels(const std::string& path, uint64_t valueOffset, bool explicitVr, PixelFormat& px) {
+  const uint64_t headerBytes = explicitVr ? 12 : 8;
+  if (valueOffset < headerBytes) return PixelData::Absent;
   std::ifstream in(path, std::ios::binary);
-  in.seekg(std::streamoff(offset));
+  in.seekg(std::streamoff(valueOffset - headerBytes));
   unsigned char h[12] = {};
-  if (!in.read(reinterpret_cast<char*>(h), explicitVr ? 12 : 8)) return false;
+  if (!in.read(reinterpret_cast<char*>(h), std::streamsize(headerBytes))) return PixelData::Absent;
   const bool isPixelData = h[0] == 0xe0 && h[1] == 0x7f && h[2] == 0x10 && h[3] == 0x00;
-  if (!isPixelData) return false;
-  const unsigned char* len = explicitVr ? h + 8 : h + 4;
+  if (!isPixelData) return PixelData::Absent;
+  const unsigned char* len = h + headerBytes - 4;
   const uint32_t n = uint32_t(len[0]) | uint32_t(len[1]) << 8 | uint32_t(len[2]) << 16 | uint32_t(len[3]) << 24;
-  if (n == 0xffffffffu) return false;
-  px.pixelDataOffset = offset + (explicitVr ? 12 : 8);
+  if (n == 0xffffffffu) return PixelData::Encapsulated;
+  px.pixelDataOffset = valueOffset;
   px.pixelDataBytes = n;
-  return true;
+  return PixelData::Native;
 }
 
 FrameHeader classicFrame(const gdcm::DataSet& ds) {
@@ -60,7 +63,7 @@ FrameHeader classicFrame(const gdcm::DataSet& ds) {
 HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std::string& why) {
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
-  if (!reader.ReadUpToTag(kPixelData)) {
+  if (!reader.ReadUpToTag(kPixelData, {kPixelData})) {
     why = "not a DICOM file";
     return HeaderStatus::NotDicom;
   }
@@ -75,37 +78,35 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   out.seriesUid = textOf(ds, gdcm::Tag(0x0020, 0x000e));
   out.description = textOf(ds, gdcm::Tag(0x0008, 0x103e));
   out.modality = textOf(ds, gdcm::Tag(0x0008, 0x0060));
-  out.instanceNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0013), bigEndian, 0));
-  out.acquisitionNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0012), bigEndian, 0));
+  out.instanceNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0013), 0));
+  out.acquisitionNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0012), 0));
 
   PixelFormat& px = out.pixels;
-  px.rows = int(integerOf(ds, gdcm::Tag(0x0028, 0x0010), bigEndian, 0));
-  px.columns = int(integerOf(ds, gdcm::Tag(0x0028, 0x0011), bigEndian, 0));
+  px.rows = int(integerOf(ds, gdcm::Tag(0x0028, 0x0010), 0));
+  px.columns = int(integerOf(ds, gdcm::Tag(0x0028, 0x0011), 0));
   if (px.rows <= 0 || px.columns <= 0 || out.seriesUid.empty()) {
     why = "no image in DICOM file";
     return HeaderStatus::NotImage;
   }
-  px.samplesPerPixel = int(integerOf(ds, gdcm::Tag(0x0028, 0x0002), bigEndian, 1));
-  px.bitsAllocated = int(integerOf(ds, gdcm::Tag(0x0028, 0x0100), bigEndian, 0));
-  px.bitsStored = int(integerOf(ds, gdcm::Tag(0x0028, 0x0101), bigEndian, px.bitsAllocated));
-  px.isSigned = integerOf(ds, gdcm::Tag(0x0028, 0x0103), bigEndian, 0) == 1;
+  px.samplesPerPixel = int(integerOf(ds, gdcm::Tag(0x0028, 0x0002), 1));
+  px.bitsAllocated = int(integerOf(ds, gdcm::Tag(0x0028, 0x0100), 0));
+  px.bitsStored = int(integerOf(ds, gdcm::Tag(0x0028, 0x0101), px.bitsAllocated));
+  px.isSigned = integerOf(ds, gdcm::Tag(0x0028, 0x0103), 0) == 1;
   px.monochrome1 = textOf(ds, gdcm::Tag(0x0028, 0x0004)) == "MONOCHROME1";
-  px.numberOfFrames = std::max<int64_t>(1, integerOf(ds, gdcm::Tag(0x0028, 0x0008), bigEndian, 1));
+  px.numberOfFrames = std::max<int64_t>(1, integerOf(ds, gdcm::Tag(0x0028, 0x0008), 1));
   px.transferSyntaxUid = textOf(file.GetHeader(), gdcm::Tag(0x0002, 0x0010));
   if (px.transferSyntaxUid.empty()) px.transferSyntaxUid = "1.2.840.10008.1.2";  // no meta header: implicit LE
 
-  const bool native = !ts.IsEncapsulated() && !bigEndian &&
-                      ts != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
-  if (native) {
-    px.nativeLittleEndian = locateNativePixels(path, reader.GetStreamCurrentPosition(), ts.IsExplicit(), px);
-    if (!px.nativeLittleEndian && px.pixelDataOffset == 0) {
-      // Native syntax yet no PixelData where the header ends: no pixels at all.
-      std::ifstream probe(path, std::ios::binary | std::ios::ate);
-      if (uint64_t(probe.tellg()) <= reader.GetStreamCurrentPosition()) {
-        why = "no pixel data in DICOM file";
-        return HeaderStatus::NotImage;
-      }
+  // Native little endian pixels are read in place later; other syntaxes go through GDCM.
+  const bool littleEndianNative = !ts.IsEncapsulated() && !bigEndian &&
+                                  ts != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
+  if (littleEndianNative || ts.IsEncapsulated()) {
+    const PixelData found = locatePixels(path, reader.GetStreamCurrentPosition(), ts.IsExplicit(), px);
+    if (found == PixelData::Absent) {
+      why = "no pixel data in DICOM file";
+      return HeaderStatus::NotImage;
     }
+    px.nativeLittleEndian = found == PixelData::Native;
   }
 
   out.enhanced = ds.FindDataElement(gdcm::Tag(0x5200, 0x9230));

@@ -36,7 +36,7 @@ std::vector<double> numbersOf(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
   return values;
 }
 
-int64_t integerOf(const gdcm::DataSet& ds, const gdcm::Tag& tag, bool bigEndian, int64_t fallback) {
+int64_t integerOf(const gdcm::DataSet& ds, const gdcm::Tag& tag, int64_t fallback) {
   if (!ds.FindDataElement(tag)) return fallback;
   const gdcm::DataElement& de = ds.GetDataElement(tag);
   const gdcm::ByteValue* bv = de.GetByteValue();
@@ -51,11 +51,8 @@ int64_t integerOf(const gdcm::DataSet& ds, const gdcm::Tag& tag, bool bigEndian,
     const auto v = numbersOf(ds, tag);
     return v.empty() ? fallback : static_cast<int64_t>(v[0]);
   }
-  if (n == 2) return bigEndian ? (p[0] << 8 | p[1]) : (p[1] << 8 | p[0]);
-  if (n == 4) {
-    return bigEndian ? (int64_t(p[0]) << 24 | p[1] << 16 | p[2] << 8 | p[3])
-                     : (int64_t(p[3]) << 24 | p[2] << 16 | p[1] << 8 | p[0]);
-  }
+  if (n == 2) return p[1] << 8 | p[0];
+  if (n == 4) return int64_t(p[3]) << 24 | p[2] << 16 | p[1] << 8 | p[0];
   return fallback;
 }
 

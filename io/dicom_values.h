@@ -14,8 +14,9 @@ namespace io::detail {
 std::string textOf(const gdcm::DataSet& ds, const gdcm::Tag& tag);
 // Backslash-separated decimal values (DS, IS); empty when absent or unparsable.
 std::vector<double> numbersOf(const gdcm::DataSet& ds, const gdcm::Tag& tag);
-// Binary unsigned value (US or UL) or an IS string; `fallback` when absent.
-int64_t integerOf(const gdcm::DataSet& ds, const gdcm::Tag& tag, bool bigEndian, int64_t fallback);
+// Binary unsigned value (US or UL; GDCM holds them little endian whatever the file's
+// byte order) or an IS string; `fallback` when absent.
+int64_t integerOf(const gdcm::DataSet& ds, const gdcm::Tag& tag, int64_t fallback);
 // Copies the first item of a sequence element into `item`; false when there is none.
 bool firstItem(const gdcm::DataSet& ds, const gdcm::Tag& tag, gdcm::DataSet& item);
 

@@ -59,7 +59,7 @@ FrameHeader frameFrom(const gdcm::DataSet* perFrame, const gdcm::DataSet* shared
     if (!intercept.empty()) f.intercept = intercept[0];
   }
   if (macroItem(perFrame, shared, gdcm::Tag(0x0020, 0x9111), item))  // Frame Content
-    f.temporalIndex = int(integerOf(item, gdcm::Tag(0x0020, 0x9128), false, 0));
+    f.temporalIndex = int(integerOf(item, gdcm::Tag(0x0020, 0x9128), 0));
   // Frames that are different images under one UID: frame type, complex part, echo time.
   for (const gdcm::Tag& typeMacro : {gdcm::Tag(0x0018, 0x9226), gdcm::Tag(0x0018, 0x9329)}) {
     if (macroItem(perFrame, shared, typeMacro, item)) {

@@ -64,6 +64,9 @@ void readItkVoxels(const std::string& path, Volume& v) {
   const itk::ImageIOBase::Pointer io = itkReaderFor(path);
   io->ReadImageInformation();
   if (io->GetNumberOfComponents() != 1) throw Error("'" + path + "' is not a scalar volume");
+  itk::ImageIORegion region(io->GetNumberOfDimensions());
+  for (unsigned i = 0; i < io->GetNumberOfDimensions(); ++i) region.SetSize(i, io->GetDimensions(i));
+  io->SetIORegion(region);  // the whole volume (NIfTI reads only the requested region)
   using C = itk::IOComponentEnum;
   const C type = io->GetComponentType();
   if (type == C::USHORT || type == C::SHORT) {
