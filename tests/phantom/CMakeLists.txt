@@ -12,7 +12,8 @@ sightline_warnings(sightline_phantom_model)
 
 find_package(GDCM REQUIRED)
 add_library(sightline_phantom STATIC
-  phantom.cpp)
+  decimal_string.cpp
+  dicom_writer.cpp)
 target_include_directories(sightline_phantom PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_phantom PUBLIC sightline_phantom_model PRIVATE gdcmMSFF)
 sightline_warnings(sightline_phantom)

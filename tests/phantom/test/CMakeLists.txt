@@ -3,3 +3,8 @@
 sightline_add_test(NAME phantom_model_test LABELS unit
   SOURCES shapes_test.cpp model_test.cpp
   LIBS sightline_phantom_model)
+
+find_package(GDCM REQUIRED)
+sightline_add_test(NAME phantom_dicom_test LABELS unit
+  SOURCES dicom_writer_test.cpp dicom_read_back.cpp
+  LIBS sightline_phantom gdcmMSFF)

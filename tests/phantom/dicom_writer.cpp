@@ -1,0 +1,343 @@
+#include "tests/phantom/dicom_writer.h"
+
+#include <gdcmAttribute.h>
+#include <gdcmDataElement.h>
+#include <gdcmDataSet.h>
+#include <gdcmFile.h>
+#include <gdcmImage.h>
+#include <gdcmImageChangeTransferSyntax.h>
+#include <gdcmTransferSyntax.h>
+#include <gdcmUIDGenerator.h>
+#include <gdcmWriter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <stdexcept>
+
+#include "tests/phantom/decimal_string.h"
+
+namespace phantom {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kCtImageStorage = "1.2.840.10008.5.1.4.1.1.2";
+constexpr const char* kMrImageStorage = "1.2.840.10008.5.1.4.1.1.4";
+
+gdcm::TransferSyntax::TSType gdcmSyntax(TransferSyntax s) {
+  switch (s) {
+    case TransferSyntax::ExplicitLittleEndian: return gdcm::TransferSyntax::ExplicitVRLittleEndian;
+    case TransferSyntax::ImplicitLittleEndian: return gdcm::TransferSyntax::ImplicitVRLittleEndian;
+    case TransferSyntax::ExplicitBigEndian: return gdcm::TransferSyntax::ExplicitVRBigEndian;
+    case TransferSyntax::RleLossless: return gdcm::TransferSyntax::RLELossless;
+    case TransferSyntax::JpegLossless: return gdcm::TransferSyntax::JPEGLosslessProcess14_1;
+    case TransferSyntax::JpegLsLossless: return gdcm::TransferSyntax::JPEGLSLossless;
+    case TransferSyntax::Jpeg2000Lossless: return gdcm::TransferSyntax::JPEG2000Lossless;
+  }
+  return gdcm::TransferSyntax::ExplicitVRLittleEndian;
+}
+
+bool encapsulated(TransferSyntax s) {
+  return s != TransferSyntax::ExplicitLittleEndian && s != TransferSyntax::ImplicitLittleEndian &&
+         s != TransferSyntax::ExplicitBigEndian;
+}
+
+// A string element, padded to even length as the standard requires.
+void putString(gdcm::DataSet& ds, uint16_t group, uint16_t element, gdcm::VR vr,
+               std::string value) {
+  if (value.size() % 2) value += (vr == gdcm::VR::UI ? '\0' : ' ');
+  gdcm::DataElement de(gdcm::Tag(group, element));
+  de.SetVR(vr);
+  de.SetByteValue(value.data(), static_cast<uint32_t>(value.size()));
+  ds.Replace(de);
+}
+
+template <uint16_t Group, uint16_t Element>
+void putUnsignedShort(gdcm::DataSet& ds, uint16_t value) {
+  gdcm::Attribute<Group, Element> a;
+  a.SetValue(value);
+  ds.Replace(a.GetAsDataElement());
+}
+
+// Deterministic Fisher-Yates shuffle of 0..n-1 (splitmix64 stream), the same on every
+// standard library.
+std::vector<int> permutation(int n, uint64_t seed) {
+  std::vector<int> p(n);
+  std::iota(p.begin(), p.end(), 0);
+  uint64_t state = seed;
+  auto next = [&state] {
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  for (int i = n - 1; i > 0; --i) std::swap(p[i], p[next() % static_cast<uint64_t>(i + 1)]);
+  return p;
+}
+
+Vec3 column(const Mat3& m, int c) { return {m[c], m[3 + c], m[6 + c]}; }
+
+Vec3 encodedVector(Vec3 v) { return {encodedDecimal(v.x), encodedDecimal(v.y), encodedDecimal(v.z)}; }
+
+std::string generateUid() {
+  gdcm::UIDGenerator generator;
+  return generator.Generate();
+}
+
+void validate(const Voxels& voxels, const SeriesOptions& o) {
+  const Grid& g = voxels.grid;
+  for (int i = 0; i < 3; ++i)
+    if (g.dims[i] < 1) throw std::runtime_error("series dimensions must be positive");
+  if (g.dims[0] > 65535 || g.dims[1] > 65535)
+    throw std::runtime_error("rows and columns must fit in 16 bits");
+  const size_t count = static_cast<size_t>(g.voxelCount());
+  if ((voxels.type == SampleType::Int16 ? voxels.int16Voxels.size() : voxels.floatVoxels.size()) !=
+      count)
+    throw std::runtime_error("voxel buffer does not match the grid");
+  if (o.bitsStored < 8 || o.bitsStored > 16) throw std::runtime_error("bitsStored must be 8..16");
+  if (!(o.rescaleSlope != 0) || !std::isfinite(o.rescaleSlope) ||
+      !std::isfinite(o.rescaleIntercept))
+    throw std::runtime_error("rescale slope must be non-zero and finite");
+  for (int k : o.missingSlices)
+    if (k < 0 || k >= g.dims[2]) throw std::runtime_error("missing slice index out of range");
+  const double spacingX = g.spacingMm.x, spacingY = g.spacingMm.y;
+  if (!(spacingX > 0) || !(spacingY > 0)) throw std::runtime_error("pixel spacing must be positive");
+}
+
+// The data set of one slice without pixel data; identity, geometry and pixel module.
+struct SliceHeader {
+  const SeriesOptions& options;
+  const SeriesTruth& truth;
+  std::string imageOrientation, pixelSpacing, sliceThickness, slope, intercept;
+  Vec3 normal;
+
+  gdcm::DataSet build(int k, int instanceNumber, const std::string& sopUid) const {
+    const bool ct = options.modality == Modality::CT;
+    gdcm::DataSet ds;
+    // SOP common, patient, study, series, frame of reference, equipment.
+    putString(ds, 0x0008, 0x0016, gdcm::VR::UI, truth.sopClassUid);
+    putString(ds, 0x0008, 0x0018, gdcm::VR::UI, sopUid);
+    putString(ds, 0x0008, 0x0008, gdcm::VR::CS,
+              ct ? "ORIGINAL\\PRIMARY\\AXIAL" : "ORIGINAL\\PRIMARY\\OTHER");
+    putString(ds, 0x0008, 0x0020, gdcm::VR::DA, "20261214");
+    putString(ds, 0x0008, 0x0030, gdcm::VR::TM, "120000");
+    putString(ds, 0x0008, 0x0023, gdcm::VR::DA, "20261214");
+    putString(ds, 0x0008, 0x0033, gdcm::VR::TM, "120000");
+    putString(ds, 0x0008, 0x0050, gdcm::VR::SH, "");
+    putString(ds, 0x0008, 0x0060, gdcm::VR::CS, ct ? "CT" : "MR");
+    putString(ds, 0x0008, 0x0070, gdcm::VR::LO, "Sightline phantom generator");
+    putString(ds, 0x0008, 0x0090, gdcm::VR::PN, "");
+    putString(ds, 0x0008, 0x1030, gdcm::VR::LO, "Sightline phantom study");
+    putString(ds, 0x0008, 0x103E, gdcm::VR::LO, options.seriesDescription);
+    putString(ds, 0x0010, 0x0010, gdcm::VR::PN, options.patientName);
+    putString(ds, 0x0010, 0x0020, gdcm::VR::LO, options.patientId);
+    putString(ds, 0x0010, 0x0030, gdcm::VR::DA, "");
+    putString(ds, 0x0010, 0x0040, gdcm::VR::CS, "O");
+    putString(ds, 0x0018, 0x0050, gdcm::VR::DS, sliceThickness);
+    putString(ds, 0x0018, 0x5100, gdcm::VR::CS, "HFS");
+    if (ct) {
+      putString(ds, 0x0018, 0x0060, gdcm::VR::DS, "120");
+      putString(ds, 0x0018, 0x1120, gdcm::VR::DS, formatDecimalString(options.gantryTiltDeg));
+    } else {
+      putString(ds, 0x0018, 0x0020, gdcm::VR::CS, "GR");
+      putString(ds, 0x0018, 0x0021, gdcm::VR::CS, "SP");
+      putString(ds, 0x0018, 0x0022, gdcm::VR::CS, "");
+      putString(ds, 0x0018, 0x0023, gdcm::VR::CS, "3D");
+      putString(ds, 0x0018, 0x0080, gdcm::VR::DS, "8.1");
+      putString(ds, 0x0018, 0x0081, gdcm::VR::DS, "3.7");
+      putString(ds, 0x0018, 0x0087, gdcm::VR::DS, "3");
+      putString(ds, 0x0018, 0x0091, gdcm::VR::IS, "1");
+    }
+    putString(ds, 0x0020, 0x000D, gdcm::VR::UI, truth.studyUid);
+    putString(ds, 0x0020, 0x000E, gdcm::VR::UI, truth.seriesUid);
+    putString(ds, 0x0020, 0x0010, gdcm::VR::SH, "1");
+    putString(ds, 0x0020, 0x0011, gdcm::VR::IS, std::to_string(options.seriesNumber));
+    putString(ds, 0x0020, 0x0012, gdcm::VR::IS, "1");
+    putString(ds, 0x0020, 0x0013, gdcm::VR::IS, std::to_string(instanceNumber));
+    const Vec3 position = truth.slicePositionsLps[k];
+    putString(ds, 0x0020, 0x0032, gdcm::VR::DS,
+              joinDecimalStrings({position.x, position.y, position.z}));
+    putString(ds, 0x0020, 0x0037, gdcm::VR::DS, imageOrientation);
+    putString(ds, 0x0020, 0x0052, gdcm::VR::UI, truth.frameOfReferenceUid);
+    putString(ds, 0x0020, 0x1040, gdcm::VR::LO, "");
+    putString(ds, 0x0020, 0x1041, gdcm::VR::DS, formatDecimalString(dot(position, normal)));
+    // Image pixel module.
+    putUnsignedShort<0x0028, 0x0002>(ds, 1);
+    putString(ds, 0x0028, 0x0004, gdcm::VR::CS, options.monochrome1 ? "MONOCHROME1" : "MONOCHROME2");
+    putUnsignedShort<0x0028, 0x0010>(ds, static_cast<uint16_t>(truth.grid.dims[1]));
+    putUnsignedShort<0x0028, 0x0011>(ds, static_cast<uint16_t>(truth.grid.dims[0]));
+    putString(ds, 0x0028, 0x0030, gdcm::VR::DS, pixelSpacing);
+    putUnsignedShort<0x0028, 0x0100>(ds, 16);
+    putUnsignedShort<0x0028, 0x0101>(ds, static_cast<uint16_t>(options.bitsStored));
+    putUnsignedShort<0x0028, 0x0102>(ds, static_cast<uint16_t>(options.bitsStored - 1));
+    putUnsignedShort<0x0028, 0x0103>(ds, options.signedPixels ? 1 : 0);
+    if (ct) {
+      putString(ds, 0x0028, 0x1050, gdcm::VR::DS, "40");
+      putString(ds, 0x0028, 0x1051, gdcm::VR::DS, "400");
+    }
+    if (ct || options.rescaleSlope != 1 || options.rescaleIntercept != 0) {
+      putString(ds, 0x0028, 0x1052, gdcm::VR::DS, intercept);
+      putString(ds, 0x0028, 0x1053, gdcm::VR::DS, slope);
+      if (ct) putString(ds, 0x0028, 0x1054, gdcm::VR::LO, "HU");
+    }
+    return ds;
+  }
+};
+
+// The pixel data element of one slice in the requested transfer syntax.
+gdcm::DataElement pixelData(const std::vector<uint16_t>& pixels, const Grid& grid,
+                            const SeriesOptions& o) {
+  gdcm::DataElement raw(gdcm::Tag(0x7FE0, 0x0010));
+  raw.SetVR(gdcm::VR::OW);
+  raw.SetByteValue(reinterpret_cast<const char*>(pixels.data()),
+                   static_cast<uint32_t>(pixels.size() * sizeof(uint16_t)));
+  if (!encapsulated(o.transferSyntax)) return raw;
+
+  // GDCM's filters keep a reference-counted pointer to their input: it must live on the heap.
+  gdcm::SmartPointer<gdcm::Image> image = new gdcm::Image;
+  image->SetNumberOfDimensions(2);
+  image->SetDimension(0, static_cast<unsigned>(grid.dims[0]));
+  image->SetDimension(1, static_cast<unsigned>(grid.dims[1]));
+  gdcm::PixelFormat format(o.signedPixels ? gdcm::PixelFormat::INT16 : gdcm::PixelFormat::UINT16);
+  format.SetBitsStored(static_cast<unsigned short>(o.bitsStored));
+  format.SetHighBit(static_cast<unsigned short>(o.bitsStored - 1));
+  image->SetPixelFormat(format);
+  image->SetPhotometricInterpretation(o.monochrome1 ? gdcm::PhotometricInterpretation::MONOCHROME1
+                                                   : gdcm::PhotometricInterpretation::MONOCHROME2);
+  image->SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  image->SetDataElement(raw);
+  gdcm::ImageChangeTransferSyntax change;
+  change.SetTransferSyntax(gdcmSyntax(o.transferSyntax));
+  change.SetInput(*image);
+  if (!change.Change())
+    throw std::runtime_error(std::string("GDCM cannot encode ") + transferSyntaxUid(o.transferSyntax));
+  return change.GetOutput().GetDataElement();
+}
+
+std::string fileName(const SeriesOptions& o, int number, const std::string& sopUid) {
+  if (o.fileNaming == FileNaming::ByUid) return sopUid + o.fileExtension;
+  char digits[16];
+  std::snprintf(digits, sizeof digits, "%04d", number);
+  return o.filePrefix + digits + o.fileExtension;
+}
+
+}  // namespace
+
+const char* transferSyntaxUid(TransferSyntax syntax) {
+  return gdcm::TransferSyntax::GetTSString(gdcmSyntax(syntax));
+}
+
+Grid withGantryTilt(const Grid& axial, double tiltDeg) {
+  const double t = tiltDeg * 3.14159265358979323846 / 180.0;
+  Grid g = axial;
+  const Vec3 column{0, std::cos(t), -std::sin(t)};
+  g.direction[1] = column.x;
+  g.direction[4] = column.y;
+  g.direction[7] = column.z;
+  return g;
+}
+
+SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std::string& outDir) {
+  validate(voxels, o);
+  const Grid& g = voxels.grid;
+  const int nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+
+  SeriesTruth truth;
+  truth.studyUid = o.studyUid.empty() ? generateUid() : o.studyUid;
+  truth.seriesUid = o.seriesUid.empty() ? generateUid() : o.seriesUid;
+  truth.frameOfReferenceUid = o.frameOfReferenceUid.empty() ? generateUid() : o.frameOfReferenceUid;
+  truth.sopClassUid = o.modality == Modality::CT ? kCtImageStorage : kMrImageStorage;
+  truth.transferSyntaxUid = transferSyntaxUid(o.transferSyntax);
+
+  // Geometry as encoded: every DS value is what a reader decodes.
+  const Vec3 row = encodedVector(column(g.direction, 0)), col = encodedVector(column(g.direction, 1));
+  for (int k = 0; k < nz; ++k) truth.slicePositionsLps.push_back(encodedVector(g.worldLps(0, 0, k)));
+  truth.grid.dims = g.dims;
+  truth.grid.originLps = truth.slicePositionsLps.front();
+  truth.grid.spacingMm = {encodedDecimal(g.spacingMm.x), encodedDecimal(g.spacingMm.y), g.spacingMm.z};
+  Vec3 kAxis = normalized(cross(row, col));
+  const Vec3 normal = kAxis;
+  if (nz > 1) {
+    const Vec3 step = (1.0 / (nz - 1)) * (truth.slicePositionsLps.back() - truth.slicePositionsLps.front());
+    truth.grid.spacingMm.z = norm(step);
+    kAxis = normalized(step);
+  }
+  truth.grid.direction = {row.x, col.x, kAxis.x, row.y, col.y, kAxis.y, row.z, col.z, kAxis.z};
+  truth.rescaleSlope = encodedDecimal(o.rescaleSlope);
+  truth.rescaleIntercept = encodedDecimal(o.rescaleIntercept);
+
+  // Stored values: quantised against the encoded rescale so stored * slope + intercept is
+  // the closest representable value.
+  const double lo = o.signedPixels ? -std::ldexp(1.0, o.bitsStored - 1) : 0.0;
+  const double hi = o.signedPixels ? std::ldexp(1.0, o.bitsStored - 1) - 1 : std::ldexp(1.0, o.bitsStored) - 1;
+  truth.storedValues.resize(static_cast<size_t>(g.voxelCount()));
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double s = std::round((voxels.at(i, j, k) - truth.rescaleIntercept) / truth.rescaleSlope);
+        truth.storedValues[i + int64_t{nx} * (j + int64_t{ny} * k)] =
+            static_cast<int32_t>(std::clamp(s, lo, hi));
+      }
+
+  SliceHeader header{o,
+                     truth,
+                     joinDecimalStrings({row.x, row.y, row.z, col.x, col.y, col.z}),
+                     joinDecimalStrings({truth.grid.spacingMm.y, truth.grid.spacingMm.x}),
+                     formatDecimalString(nz > 1 ? std::abs(dot(truth.grid.spacingMm.z * kAxis, normal))
+                                                : g.spacingMm.z),
+                     formatDecimalString(o.rescaleSlope),
+                     formatDecimalString(o.rescaleIntercept),
+                     normal};
+
+  std::vector<int> instance(nz);
+  const std::vector<int> shuffled = permutation(nz, o.seed);
+  for (int k = 0; k < nz; ++k)
+    instance[k] = o.instanceOrder == InstanceOrder::Ascending  ? k + 1
+                  : o.instanceOrder == InstanceOrder::Reversed ? nz - k
+                                                               : shuffled[k] + 1;
+  const std::vector<int> nameOrder = permutation(nz, o.seed ^ 0x5EEDF11Eull);
+
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (!fs::is_directory(outDir)) throw std::runtime_error("cannot create directory " + outDir);
+
+  // Plan every file first so that nothing is written when any name is taken.
+  for (int k = 0; k < nz; ++k) {
+    if (std::find(o.missingSlices.begin(), o.missingSlices.end(), k) != o.missingSlices.end())
+      continue;
+    const std::string sopUid = generateUid();
+    const int number = o.fileNaming == FileNaming::Shuffled ? nameOrder[k] + 1 : instance[k];
+    const std::string path = (fs::path(outDir) / fileName(o, number, sopUid)).string();
+    if (fs::exists(path)) throw std::runtime_error("refusing to overwrite " + path);
+    truth.files.push_back({path, k, instance[k], sopUid});
+  }
+  if (truth.files.empty()) throw std::runtime_error("every slice is missing; nothing written");
+
+  std::vector<uint16_t> pixels(static_cast<size_t>(nx) * ny);
+  for (const WrittenFile& f : truth.files) {
+    const int32_t* stored = truth.storedValues.data() + int64_t{nx} * ny * f.sliceIndex;
+    for (size_t n = 0; n < pixels.size(); ++n) pixels[n] = static_cast<uint16_t>(stored[n]);
+
+    gdcm::Writer writer;
+    writer.SetFileName(f.path.c_str());
+    gdcm::File& file = writer.GetFile();
+    gdcm::DataSet ds = header.build(f.sliceIndex, f.instanceNumber, f.sopInstanceUid);
+    ds.Replace(pixelData(pixels, g, o));
+    file.SetDataSet(ds);
+    file.GetHeader().SetDataSetTransferSyntax(gdcmSyntax(o.transferSyntax));
+    if (!writer.Write()) throw std::runtime_error("cannot write " + f.path);
+  }
+  return truth;
+}
+
+SeriesTruth writeSeries(const Phantom& phantom, const Grid& grid, const SeriesOptions& options,
+                        const std::string& outDir) {
+  VoxelizeOptions v = options.voxelize;
+  v.type = SampleType::Float32;
+  return writeSeries(voxelize(phantom, grid, v), options, outDir);
+}
+
+}  // namespace phantom

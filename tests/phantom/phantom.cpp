@@ -1,1 +1,0 @@
-#include "tests/phantom/phantom.h"
