@@ -1,0 +1,6 @@
+# WYSIWYP consistency: the DVR image against the picker's compositing, under Xvfb (issue 6).
+sightline_add_test(NAME consistency_test LABELS gui TIMEOUT 300
+  SOURCES consistency_test.cpp smooth_phantom.cpp vtk_ray_reference.cpp offscreen_render.cpp
+  LIBS sightline_ui)
+find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS consistency_test MODULES ${VTK_LIBRARIES})

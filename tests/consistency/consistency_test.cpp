@@ -1,0 +1,242 @@
+// What you see is what you pick: the DVR image, read back pixel by pixel, against the
+// picker's own compositing of the ray through each pixel centre (issue 6).
+//
+// Each case renders a smooth phantom with the workstation's DVR pipeline (white colour,
+// black background, shading off: a pixel's grey level is its ray's accumulated opacity)
+// and compares every pixel with
+//   - picking::pick()'s final_opacity (MIP: the TF opacity of the value at the picker's
+//     max-value position), which is the property the product relies on, and
+//   - an independent model of VTK's ray caster (vtk_ray_reference), which pins down whose
+//     convention is wrong when the two disagree.
+// Targets away from silhouettes: 99% of pixels within 2/255, none beyond 4/255.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "picking/pick.h"
+#include "tests/consistency/offscreen_render.h"
+#include "tests/consistency/smooth_phantom.h"
+#include "tests/consistency/vtk_ray_reference.h"
+#include "ui/pick_camera.h"
+#include "ui/volume_scene.h"
+
+namespace {
+
+using picking::Vec3;
+
+constexpr int kWidthPx = 144, kHeightPx = 112;  // not square: catches aspect-ratio mistakes
+constexpr int kSilhouetteLevels = 10;           // neighbour difference that marks an edge
+
+struct Case {
+  std::string name;
+  consistency::GridSpec grid;
+  bool parallel = false;
+  double sampleDistanceMm = 0.5;
+  picking::BlendMode blend = picking::BlendMode::Composite;
+  std::optional<std::array<double, 6>> croppingIndex;
+  std::vector<picking::ClipPlane> clipPlanes;
+  Vec3 viewFrom{1.0, -0.6, 0.45};  // camera direction from the focal point
+};
+
+std::array<double, 9> rotation(double zDeg, double xDeg) {
+  const double a = zDeg * M_PI / 180, b = xDeg * M_PI / 180;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
+  // Rz * Rx, row-major; columns are the voxel axes in LPS.
+  return {ca, -sa * cb, sa * sb, sa, ca * cb, -ca * sb, 0, sb, cb};
+}
+
+picking::TransferFunction whiteTf(picking::BlendMode blend) {
+  picking::TransferFunction tf;
+  tf.name = "consistency";
+  if (blend == picking::BlendMode::MaximumIntensity) {
+    tf.scalarOpacity.points = {{-1000, 0.0}, {1500, 1.0}};  // grey level ~ maximum value
+  } else {
+    tf.scalarOpacity.points = {{-1000, 0.0}, {-600, 0.0}, {0, 0.03}, {400, 0.08}, {1200, 0.3}};
+  }
+  tf.color = {{-1000, 1, 1, 1}, {3000, 1, 1, 1}};
+  tf.opacityUnitDistanceMm = 1.0;
+  tf.shade = false;
+  return tf;
+}
+
+struct Errors {
+  std::vector<double> picker, reference;  // |rendered - simulated| in 1/255 levels
+  int comparedVisible = 0;                // non-silhouette pixels with a visible grey level
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(p * v.size())) - 1)];
+}
+double fractionWithin(const std::vector<double>& v, double levels) {
+  if (v.empty()) return 0;
+  return double(std::count_if(v.begin(), v.end(), [&](double e) { return e <= levels; })) / v.size();
+}
+
+class Consistency : public ::testing::TestWithParam<Case> {
+ protected:
+  static void SetUpTestSuite() {
+    csv_.open(std::string(SIGHTLINE_BINARY_DIR) + "/consistency_pixels.csv");
+    csv_ << "case,i,j,rendered,picker,reference,silhouette\n";
+  }
+  static void TearDownTestSuite() { csv_.close(); }
+  void SetUp() override {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (scripts/test starts Xvfb)";
+  }
+  static std::ofstream csv_;
+};
+std::ofstream Consistency::csv_;
+
+TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
+  const Case& c = GetParam();
+  const std::shared_ptr<io::Volume> volume = consistency::smoothVolume(c.grid);
+  const ui::VtkVolume data = ui::wrapVolume(volume);
+
+  picking::Scene scene;
+  scene.volume = ui::volumeView(*volume);
+  scene.tf = whiteTf(c.blend);
+  scene.sampleDistanceMm = c.sampleDistanceMm;
+  scene.blend = c.blend;
+  scene.croppingIndex = c.croppingIndex;
+  scene.clipPlanes = c.clipPlanes;
+
+  picking::Camera camera;
+  camera.focalPointLps = c.grid.centreLps;
+  camera.positionLps = c.grid.centreLps + 130.0 * picking::normalized(c.viewFrom);
+  camera.viewUp = {0, 0, 1};
+  camera.viewAngleDeg = 30;
+  camera.parallel = c.parallel;
+  camera.parallelScaleMm = 30;
+
+  static consistency::OffscreenView view(kWidthPx, kHeightPx);
+  const consistency::Frame frame = view.render(data, scene, camera);
+  ASSERT_EQ(frame.widthPx, kWidthPx);
+  ASSERT_EQ(frame.heightPx, kHeightPx);
+
+  const auto [lo, hi] = std::minmax_element(volume->int16Voxels.begin(), volume->int16Voxels.end());
+  consistency::ReferenceOptions refOptions;
+  refOptions.scalarMin = *lo;
+  refOptions.scalarMax = *hi;
+  picking::PickOptions pickOptions;
+  if (c.blend == picking::BlendMode::MaximumIntensity) pickOptions.method = picking::Method::MaxValue;
+
+  Errors errors;
+  std::vector<double> silhouettePicker;
+  for (int j = 0; j < kHeightPx; ++j) {
+    for (int i = 0; i < kWidthPx; ++i) {
+      const int rendered = frame.at(i, j);
+      int edge = 0;
+      const int di[] = {1, -1, 0, 0}, dj[] = {0, 0, 1, -1};
+      for (int n = 0; n < 4; ++n) {
+        const int x = i + di[n], y = j + dj[n];
+        if (x >= 0 && y >= 0 && x < kWidthPx && y < kHeightPx)
+          edge = std::max(edge, std::abs(frame.at(x, y) - rendered));
+      }
+      const bool silhouette = edge > kSilhouetteLevels;
+
+      // The GUI's code path: renderer camera -> pixel-centre ray.
+      const picking::Ray ray = ui::rayThroughViewportPixel(view.renderer(), i, j);
+      const consistency::ReferenceRay ref = consistency::simulateVtkRay(scene, ray, refOptions);
+      const double refLevel = ref.drawn ? 255.0 * ref.opacity : 0.0;
+      const picking::PickResult p = picking::pick(scene, ray, pickOptions);
+      double pickLevel = 255.0 * p.finalOpacity;
+      if (c.blend == picking::BlendMode::MaximumIntensity) {
+        pickLevel = p.hit ? 255.0 * scene.tf.scalarOpacity(consistency::sampleVoxels(scene, p.positionLps))
+                          : 0.0;
+      }
+      const double pickErr = std::abs(rendered - pickLevel), refErr = std::abs(rendered - refLevel);
+      if (silhouette) {
+        silhouettePicker.push_back(pickErr);
+      } else {
+        errors.picker.push_back(pickErr);
+        errors.reference.push_back(refErr);
+        if (rendered >= 3) ++errors.comparedVisible;
+      }
+      csv_ << c.name << ',' << i << ',' << j << ',' << rendered << ',' << pickLevel << ','
+           << refLevel << ',' << (silhouette ? 1 : 0) << '\n';
+    }
+  }
+
+  const double pickP99 = percentile(errors.picker, 0.99), refP99 = percentile(errors.reference, 0.99);
+  const double pickMax = percentile(errors.picker, 1.0), refMax = percentile(errors.reference, 1.0);
+  std::printf("[%s] interior px %zu (visible %d): picker p99 %.2f max %.2f within2 %.4f | "
+              "VTK model p99 %.2f max %.2f | silhouette px %zu: picker p50 %.2f p90 %.2f max %.2f\n",
+              c.name.c_str(), errors.picker.size(), errors.comparedVisible, pickP99, pickMax,
+              fractionWithin(errors.picker, 2.0), refP99, refMax, silhouettePicker.size(),
+              percentile(silhouettePicker, 0.5), percentile(silhouettePicker, 0.9),
+              percentile(silhouettePicker, 1.0));
+
+  EXPECT_GE(errors.comparedVisible, 200) << "too few visible pixels to compare";
+  EXPECT_GE(fractionWithin(errors.reference, 2.0), 0.99) << "the VTK model no longer matches VTK";
+  EXPECT_GE(fractionWithin(errors.picker, 2.0), 0.99);
+  EXPECT_LE(pickMax, 4.0);
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  Case base;
+  base.name = "perspective";
+  base.grid.dims = {48, 48, 30};  // the top face cuts through a dense blob
+  out.push_back(base);
+
+  Case parallel = base;
+  parallel.name = "parallel";
+  parallel.parallel = true;
+  out.push_back(parallel);
+
+  Case oblique = base;
+  oblique.name = "oblique_anisotropic";
+  oblique.grid.dims = {56, 50, 24};
+  oblique.grid.spacingMm = {0.8, 0.9, 1.9};
+  oblique.grid.direction = rotation(30, 20);
+  out.push_back(oblique);
+
+  Case crop = base;
+  crop.name = "cropping";
+  crop.croppingIndex = std::array<double, 6>{14.5, 47, 0, 47, 0, 30.2};
+  out.push_back(crop);
+
+  Case clip = base;
+  clip.name = "clip_plane_back";
+  clip.clipPlanes = {{{2, 0, 0}, picking::normalized({0.6, -0.3, 0.74})}};
+  out.push_back(clip);
+
+  Case frontClip = base;
+  frontClip.name = "clip_plane_front";
+  frontClip.clipPlanes = {{{3, -2, 1}, picking::normalized({-0.8, 0.5, -0.2})}};
+  out.push_back(frontClip);
+
+  Case coarse = base;
+  coarse.name = "sample_distance_1mm";
+  coarse.sampleDistanceMm = 1.0;
+  out.push_back(coarse);
+
+  Case fine = base;
+  fine.name = "sample_distance_0.3mm";
+  fine.sampleDistanceMm = 0.3;
+  fine.viewFrom = {-0.4, 1.0, -0.3};
+  out.push_back(fine);
+
+  Case mip = base;
+  mip.name = "mip";
+  mip.blend = picking::BlendMode::MaximumIntensity;
+  out.push_back(mip);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Wysiwyp, Consistency, ::testing::ValuesIn(cases()),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           std::replace(n.begin(), n.end(), '.', '_');
+                           return n;
+                         });
+
+}  // namespace

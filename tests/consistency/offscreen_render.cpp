@@ -1,0 +1,50 @@
+#include "tests/consistency/offscreen_render.h"
+
+#include <vtkCamera.h>
+#include <vtkUnsignedCharArray.h>
+
+#include "ui/dvr_config.h"
+
+namespace consistency {
+
+OffscreenView::OffscreenView(int widthPx, int heightPx)
+    : window_(vtkSmartPointer<vtkRenderWindow>::New()),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()) {
+  window_->SetOffScreenRendering(1);
+  window_->SetMultiSamples(0);  // one ray per pixel centre, nothing blended across pixels
+  window_->SetSize(widthPx, heightPx);
+  window_->AddRenderer(renderer_);
+  renderer_->SetBackground(0, 0, 0);
+}
+
+Frame OffscreenView::render(const ui::VtkVolume& data, const picking::Scene& scene,
+                            const picking::Camera& camera) {
+  renderer_->RemoveAllViewProps();
+  ui::DvrPipeline dvr = ui::makeDvr(data, scene);
+  renderer_->AddVolume(dvr.volume);
+  vtkCamera* c = renderer_->GetActiveCamera();
+  c->SetPosition(camera.positionLps.x, camera.positionLps.y, camera.positionLps.z);
+  c->SetFocalPoint(camera.focalPointLps.x, camera.focalPointLps.y, camera.focalPointLps.z);
+  c->SetViewUp(camera.viewUp.x, camera.viewUp.y, camera.viewUp.z);
+  c->SetViewAngle(camera.viewAngleDeg);
+  c->SetParallelProjection(camera.parallel);
+  c->SetParallelScale(camera.parallelScaleMm);
+  renderer_->ResetCameraClippingRange();
+  window_->Render();
+
+  Frame f;
+  const int* size = window_->GetSize();
+  f.widthPx = size[0];
+  f.heightPx = size[1];
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  window_->GetPixelData(0, 0, f.widthPx - 1, f.heightPx - 1, 1, rgb);
+  f.grey.resize(static_cast<size_t>(f.widthPx) * f.heightPx);
+  for (int y = 0; y < f.heightPx; ++y)  // VTK rows run bottom-up
+    for (int x = 0; x < f.widthPx; ++x)
+      f.grey[static_cast<size_t>(f.heightPx - 1 - y) * f.widthPx + x] =
+          rgb->GetValue(3 * (static_cast<vtkIdType>(y) * f.widthPx + x));
+  renderer_->RemoveAllViewProps();
+  return f;
+}
+
+}  // namespace consistency

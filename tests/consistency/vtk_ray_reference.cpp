@@ -1,0 +1,171 @@
+#include "tests/consistency/vtk_ray_reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace consistency {
+namespace {
+
+using picking::Mat3;
+using picking::Vec3;
+
+Mat3 invert(const Mat3& m) {
+  const double c0 = m[4] * m[8] - m[5] * m[7], c1 = m[5] * m[6] - m[3] * m[8],
+               c2 = m[3] * m[7] - m[4] * m[6];
+  const double r = 1.0 / (m[0] * c0 + m[1] * c1 + m[2] * c2);
+  return {c0 * r, (m[2] * m[7] - m[1] * m[8]) * r, (m[1] * m[5] - m[2] * m[4]) * r,
+          c1 * r, (m[0] * m[8] - m[2] * m[6]) * r, (m[2] * m[3] - m[0] * m[5]) * r,
+          c2 * r, (m[1] * m[6] - m[0] * m[7]) * r, (m[0] * m[4] - m[1] * m[3]) * r};
+}
+
+double voxel(const picking::VolumeView& v, int i, int j, int k) {
+  const int64_t n = i + int64_t(v.dims[0]) * (j + int64_t(v.dims[1]) * k);
+  return v.type == picking::VoxelType::Int16 ? static_cast<const int16_t*>(v.voxels)[n]
+                                             : static_cast<const float*>(v.voxels)[n];
+}
+
+// Sample at continuous voxel index (clamp to edge).
+double sampleIndex(const picking::Scene& scene, Vec3 idx) {
+  const picking::VolumeView& v = scene.volume;
+  for (int a = 0; a < 3; ++a) idx[a] = std::clamp(idx[a], 0.0, double(v.dims[a] - 1));
+  if (scene.interpolation == picking::Interpolation::Nearest) {
+    return voxel(v, int(std::floor(idx.x + 0.5)), int(std::floor(idx.y + 0.5)),
+                 int(std::floor(idx.z + 0.5)));
+  }
+  int i0[3], i1[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    i0[a] = std::min(int(std::floor(idx[a])), v.dims[a] - 1);
+    i1[a] = std::min(i0[a] + 1, v.dims[a] - 1);
+    f[a] = idx[a] - i0[a];
+  }
+  double out = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int i = c & 1 ? i1[0] : i0[0], j = c & 2 ? i1[1] : i0[1], k = c & 4 ? i1[2] : i0[2];
+    const double w = (c & 1 ? f[0] : 1 - f[0]) * (c & 2 ? f[1] : 1 - f[1]) * (c & 4 ? f[2] : 1 - f[2]);
+    out += w * voxel(v, i, j, k);
+  }
+  return out;
+}
+
+// Opacity as the shader reads it: exact TF, or VTK's corrected 1024-texel table.
+struct OpacityLookup {
+  const picking::Scene& scene;
+  const ReferenceOptions& options;
+  double exponent;  // h/u for composite, 1 (no correction) for MIP
+  bool correct;
+  static constexpr int kWidth = 1024;
+  double texel(int t) const {
+    const double x = options.scalarMin + (options.scalarMax - options.scalarMin) * t / (kWidth - 1);
+    return corrected(scene.tf.scalarOpacity(x));
+  }
+  double corrected(double a) const {
+    return correct && a > 0.0001 ? 1.0 - std::pow(1.0 - a, exponent) : a;
+  }
+  double operator()(double value) const {
+    if (!options.lookupTable) return corrected(scene.tf.scalarOpacity(value));
+    const double range = options.scalarMax - options.scalarMin;
+    const double s = range > 0 ? (value - options.scalarMin) / range : 0.0;
+    const double u = std::clamp(s * kWidth - 0.5, 0.0, double(kWidth - 1));
+    const int t0 = std::min(int(u), kWidth - 2);
+    const double w = u - t0;
+    return (1 - w) * texel(t0) + w * texel(t0 + 1);
+  }
+};
+
+}  // namespace
+
+double sampleVoxels(const picking::Scene& scene, Vec3 pLps) {
+  const picking::VolumeView& v = scene.volume;
+  const Vec3 model = picking::mul(invert(v.direction), pLps - v.originLps);
+  return sampleIndex(scene, {model.x / v.spacingMm.x, model.y / v.spacingMm.y,
+                             model.z / v.spacingMm.z});
+}
+
+ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray,
+                            const ReferenceOptions& options) {
+  const picking::VolumeView& v = scene.volume;
+  const Mat3 toModel = invert(v.direction);
+  // VTK marches in the dataset's model space (spacing .* index, before the UserMatrix), with
+  // the ray direction normalised there; sample distance is a length in that space.
+  const Vec3 q0 = picking::mul(toModel, ray.originLps - v.originLps);
+  const Vec3 u = picking::normalized(picking::mul(toModel, ray.direction));
+  const double h = scene.sampleDistanceMm;
+  const double inf = std::numeric_limits<double>::infinity();
+
+  // Proxy box = point-data bounds [0, (n-1) * spacing].
+  double tEnter = -inf, tExit = inf;
+  for (int a = 0; a < 3; ++a) {
+    const double hi = (v.dims[a] - 1) * v.spacingMm[a];
+    if (std::abs(u[a]) < 1e-15) {
+      if (q0[a] < 0 || q0[a] > hi) return {};
+      continue;
+    }
+    double t0 = (0 - q0[a]) / u[a], t1 = (hi - q0[a]) / u[a];
+    if (t0 > t1) std::swap(t0, t1);
+    tEnter = std::max(tEnter, t0);
+    tExit = std::min(tExit, t1);
+  }
+  if (!(tExit >= tEnter) || tExit < 0) return {};
+  double tStart = std::max(tEnter, 0.0);
+  double tStop = inf;  // the depth buffer's far point: no geometry in front of the volume
+
+  // Clip planes, in world space, as AdjustSampleRangeForClipping: keep dot(p - c, n) >= 0.
+  const Vec3 uWorld = picking::mul(v.direction, u);
+  for (const picking::ClipPlane& cp : scene.clipPlanes) {
+    const Vec3 n = picking::normalized(cp.normal);
+    const Vec3 startWorld = v.originLps + picking::mul(v.direction, q0 + tStart * u);
+    const double f0 = dot(startWorld - cp.pointLps, n);  // signed distance at tStart
+    const double g = dot(uWorld, n);                     // its rate along t
+    const bool startClipped = f0 < 0;
+    const bool stopClipped = std::isinf(tStop) ? (g < 0 || (g == 0 && f0 < 0))
+                                               : f0 + (tStop - tStart) * g < 0;
+    if (startClipped && stopClipped) return {};
+    if (g > 0 && startClipped) tStart += -f0 / g;
+    if (g <= 0 && stopClipped && g != 0) tStop = tStart + -f0 / g;
+  }
+  if (tStart > tExit + 1e-9) return {};
+
+  ReferenceRay out;
+  out.drawn = true;
+  out.firstSampleMm = h;
+  const bool mip = scene.blend == picking::BlendMode::MaximumIntensity;
+  const OpacityLookup opacity{scene, options, h / scene.tf.opacityUnitDistanceMm, !mip};
+  const double tFirst = tStart + h;  // the un-jittered start: one full step inside
+  const double stepsToStop = (tStop - tFirst) / h;
+  double A = 0;
+  bool first = true;
+  for (int k = 0;; ++k) {
+    const double t = tFirst + k * h;
+    const Vec3 q = q0 + t * u;
+    bool skip = false;
+    if (scene.croppingIndex) {
+      const auto& c = *scene.croppingIndex;
+      for (int a = 0; a < 3; ++a) {
+        const double lo = c[2 * a] * v.spacingMm[a], hi = c[2 * a + 1] * v.spacingMm[a];
+        if (!(q[a] >= lo && q[a] < hi)) skip = true;
+      }
+    }
+    if (!skip) {
+      const double value =
+          sampleIndex(scene, {q.x / v.spacingMm.x, q.y / v.spacingMm.y, q.z / v.spacingMm.z});
+      ++out.samples;
+      if (mip) {
+        if (first || value > out.maxValue) out.maxValue = value;
+        first = false;
+      } else {
+        A += (1 - A) * opacity(value);
+      }
+    }
+    // Advance, then VTK's termination tests: left the box, saturated, reached the stop.
+    if (t + h > tExit + 1e-9) break;
+    if (!mip && A > 1.0 - 1.0 / 255.0) break;
+    if (k >= stepsToStop) break;
+  }
+  out.opacity = mip ? (out.samples > 0 ? opacity(out.maxValue) : opacity(options.scalarMin)) : A;
+  return out;
+}
+
+}  // namespace consistency

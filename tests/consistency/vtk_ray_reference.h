@@ -1,0 +1,34 @@
+// An independent model of VTK 9.1's GPU ray caster (vtkOpenGLGPUVolumeRayCastMapper with
+// the settings ui/dvr_config applies), in double precision, for one pixel ray. It shares no
+// code with picking/: it is the check that our reading of VTK's shader is right, so that a
+// disagreement between the picker and the image can be blamed on the right side.
+// The conventions it encodes are documented in docs/wysiwyp-consistency.md.
+#pragma once
+#include "picking/ray.h"
+#include "picking/scene.h"
+
+namespace consistency {
+
+struct ReferenceOptions {
+  // Look opacity up through VTK's 1D table (1024 texels over the data's scalar range,
+  // linearly interpolated, opacity-corrected per texel) instead of the exact TF.
+  bool lookupTable = true;
+  double scalarMin = 0, scalarMax = 1;  // the data's range (needed for the table)
+};
+
+struct ReferenceRay {
+  bool drawn = false;      // false: the fragment is discarded (background shows)
+  double opacity = 0;      // composite: accumulated alpha; MIP: TF opacity of the maximum
+  double maxValue = 0;     // MIP: largest sampled value
+  int samples = 0;
+  double firstSampleMm = 0;  // distance from the box (or clip-plane) entry to sample 0
+};
+
+ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray,
+                            const ReferenceOptions& options);
+
+// Trilinear (or nearest) sample of the scene's voxels at an LPS position, clamped to the
+// edge as a 3D texture is.
+double sampleVoxels(const picking::Scene& scene, picking::Vec3 pLps);
+
+}  // namespace consistency
