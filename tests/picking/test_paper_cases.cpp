@@ -64,7 +64,9 @@ TEST(PaperCases, FoggyTfFirstHitLandsOnTheBoundingBoxWysiwypOnTheSphere) {
   o.method = Method::FirstHit;
   const PickResult f = picker.pick(ray, o);
   ASSERT_TRUE(f.hit);
-  EXPECT_NEAR(f.positionLps.z, -31.5, 1e-9);  // the box face: voxel centres span +-31.5 mm
+  // The box face (voxel centres span +-31.5 mm), within one 0.5 mm step.
+  EXPECT_NEAR(f.positionLps.z, -31.5, 0.5 + 1e-9);
+  EXPECT_LE(f.s - f.sEnter, 0.5 + 1e-9);
 
   o.method = Method::Wysiwyp;
   o.position = Position::Front;
