@@ -11,10 +11,12 @@ namespace picking {
 
 // THE sample placement, in one place (the consistency tests against VTK's GPU ray caster
 // depend on it): sample k sits at s_k = sEnter + (kFirstSampleOffsetSteps + k) * h for
-// every k with s_k <= sExit (plus a rounding tolerance), like VTK, which starts at the
-// box's entry point and steps by the sample distance. The last, partial step is not
-// shortened: every sample composites one full step's corrected opacity.
-constexpr double kFirstSampleOffsetSteps = 0.0;
+// every k with s_k <= sExit (plus a rounding tolerance). The offset is one full step:
+// VTK 9.1 without jittering adds one step to the box (or clip-plane) entry before its
+// first sample (g_rayOrigin += g_dirStep), measured in tests/consistency (offset 0 makes
+// the picker ~1-4/255 too bright everywhere; docs/wysiwyp-consistency.md). The last,
+// partial step is not shortened: every sample composites one full step's corrected opacity.
+constexpr double kFirstSampleOffsetSteps = 1.0;
 int sampleCount(const RaySegment& segment, double stepMm);
 inline double sampleS(const RaySegment& segment, double stepMm, int k) {
   return segment.sEnter + (kFirstSampleOffsetSteps + k) * stepMm;
