@@ -43,17 +43,15 @@ PickResult pickAtPixel(const Picker& picker, const Camera& camera, int widthPx, 
     return none;
   }
 
-  // Robust centre: component-wise median. Inliers lie within 3 scaled median absolute
-  // deviations of it, but never closer than two sample distances (one surface seen by
-  // neighbouring rays legitimately spreads by about that much).
-  Vec3 mid;
-  for (int a = 0; a < 3; ++a) {
-    std::vector<double> c;
-    for (const auto& h : hits) c.push_back(h.positionLps[a]);
-    mid[a] = median(c);
-  }
+  // Neighbouring rays are nearly parallel, so hits are compared by depth along their ray:
+  // inliers lie within 3 scaled median absolute deviations of the median depth, but never
+  // closer than two sample distances (one surface seen by neighbouring rays legitimately
+  // spreads by about that much; a slanted one by more, which the deviation absorbs).
+  std::vector<double> depth;
+  for (const auto& h : hits) depth.push_back(h.s);
+  const double mid = median(depth);
   std::vector<double> distance;
-  for (const auto& h : hits) distance.push_back(norm(h.positionLps - mid));
+  for (double s : depth) distance.push_back(std::abs(s - mid));
   const double tolerance = std::max(2.0 * picker.scene().sampleDistanceMm, 3.0 * 1.4826 * median(distance));
 
   int inliers = 0, nearest = 0;

@@ -86,8 +86,8 @@ PickResult pick(const Scene& scene, const Ray& ray, const PickOptions& options =
 
 // The GUI's pick: the ray through pixel (xPx, yPx) (see rayThroughPixel), or with
 // options.neighbourhoodSize > 1 a k x k bundle around it whose hits are filtered for
-// outliers; returns the centre ray's result if it is an inlier, else the inlier nearest
-// the bundle's median position.
+// outliers by depth; returns the centre ray's result if it is an inlier, else the inlier
+// nearest the bundle's median depth (docs/picking.md, "Neighbourhood rays").
 PickResult pickAtPixel(const Picker& picker, const Camera& camera, int widthPx, int heightPx, double xPx,
                        double yPx, const PickOptions& options = {});
 

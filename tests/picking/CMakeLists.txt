@@ -7,4 +7,5 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     test_camera.cpp
     test_paper_cases.cpp
     test_hard_cases.cpp
+    test_scene_effects.cpp
   LIBS sightline_picking sightline_phantom_model)
