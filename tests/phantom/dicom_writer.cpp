@@ -128,7 +128,8 @@ struct SliceHeader {
     putString(ds, 0x0008, 0x0033, gdcm::VR::TM, "120000");
     putString(ds, 0x0008, 0x0050, gdcm::VR::SH, "");
     putString(ds, 0x0008, 0x0060, gdcm::VR::CS, ct ? "CT" : "MR");
-    putString(ds, 0x0008, 0x0070, gdcm::VR::LO, "Sightline phantom generator");
+    // Not starting with a vendor prefix ("SI", "GE", "PH"...), which converters use to pick quirks.
+    putString(ds, 0x0008, 0x0070, gdcm::VR::LO, "Virtual scanner (Sightline phantom)");
     putString(ds, 0x0008, 0x0090, gdcm::VR::PN, "");
     putString(ds, 0x0008, 0x1030, gdcm::VR::LO, "Sightline phantom study");
     putString(ds, 0x0008, 0x103E, gdcm::VR::LO, options.seriesDescription);
