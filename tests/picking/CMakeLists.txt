@@ -8,4 +8,5 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     test_paper_cases.cpp
     test_hard_cases.cpp
     test_scene_effects.cpp
+    test_properties.cpp
   LIBS sightline_picking sightline_phantom_model)
