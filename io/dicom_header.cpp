@@ -2,6 +2,7 @@
 
 #include <gdcmFileMetaInformation.h>
 #include <gdcmReader.h>
+#include <gdcmTrace.h>
 #include <gdcmTransferSyntax.h>
 
 #include <cstdio>
@@ -61,6 +62,10 @@ FrameHeader classicFrame(const gdcm::DataSet& ds) {
 }  // namespace
 
 HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std::string& why) {
+  // GDCM prints vendor quirks (inconsistent private VRs) to stderr; the loader reports what
+  // matters itself.
+  static const bool quiet = (gdcm::Trace::WarningOff(), gdcm::Trace::DebugOff(), true);
+  (void)quiet;
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
   if (!reader.ReadUpToTag(kPixelData, {kPixelData})) {

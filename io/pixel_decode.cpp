@@ -19,7 +19,7 @@ namespace {
 // Stored-value layout after decoding (GDCM may change it for compressed syntaxes).
 struct StoredLayout {
   int bitsAllocated = 16, bitsStored = 16;
-  bool isSigned = false, monochrome1 = false;
+  bool isSigned = false;
 };
 
 bool integral(double v) { return std::abs(v - std::round(v)) < 1e-9; }
@@ -34,8 +34,7 @@ template <class Src, class Dst>
 void convert(const unsigned char* src, Dst* dst, int64_t count, const StoredLayout& s, double slope, double intercept) {
   const int shift = int(sizeof(Src) * 8) - s.bitsStored;  // masks bits above BitsStored
   const bool masked = shift > 0;
-  const int64_t invertSum = s.isSigned ? -1 : (int64_t(1) << s.bitsStored) - 1;
-  const bool identity = slope == 1 && intercept == 0 && !masked && !s.monochrome1;
+  const bool identity = slope == 1 && intercept == 0 && !masked;
   auto one = [&](int64_t i) {
     Src raw;
     std::memcpy(&raw, src + i * int64_t(sizeof(Src)), sizeof raw);
@@ -45,7 +44,6 @@ void convert(const unsigned char* src, Dst* dst, int64_t count, const StoredLayo
       const U bits = U(U(raw) << shift);
       v = s.isSigned ? int64_t(std::make_signed_t<U>(bits) >> shift) : int64_t(U(bits >> shift));
     }
-    if (s.monochrome1) v = invertSum - v;
     Dst out;
     if constexpr (std::is_same_v<Dst, int16_t>) {
       out = identity ? Dst(v) : Dst(v * std::llround(slope) + std::llround(intercept));
@@ -96,7 +94,7 @@ void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& t
   const int fd = ::open(file.path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw Error("cannot open '" + file.path + "': " + std::strerror(errno));
   std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f); delete f; });
-  const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned, px.monochrome1};
+  const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   const int64_t count = int64_t(px.rows) * px.columns;
   const bool inPlace = uint64_t(px.bitsAllocated / 8) <= voxelBytes(type);
   std::vector<unsigned char> scratch(inPlace ? 0 : frameBytes);
@@ -124,8 +122,7 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
   if (!reader.Read()) throw Error("cannot decode '" + file.path + "' (transfer syntax " + syntax + ")");
   const gdcm::Image& image = reader.GetImage();
   const gdcm::PixelFormat& pf = image.GetPixelFormat();
-  const StoredLayout layout{int(pf.GetBitsAllocated()), int(pf.GetBitsStored()),
-                            pf.GetPixelRepresentation() == 1, file.pixels.monochrome1};
+  const StoredLayout layout{int(pf.GetBitsAllocated()), int(pf.GetBitsStored()), pf.GetPixelRepresentation() == 1};
   const uint64_t frameBytes = uint64_t(file.pixels.rows) * file.pixels.columns * (layout.bitsAllocated / 8);
   std::vector<unsigned char> buffer(image.GetBufferLength());
   if (buffer.size() < frameBytes * uint64_t(file.pixels.numberOfFrames)) {

@@ -1,5 +1,6 @@
-// Decodes stored DICOM pixels straight into the volume buffer, applying bit masking,
-// sign extension, MONOCHROME1 inversion and rescale slope/intercept in place.
+// Decodes stored DICOM pixels straight into the volume buffer, applying bit masking, sign
+// extension and rescale slope/intercept in place. MONOCHROME1 values are not inverted: the
+// rescaled value is the physical quantity; only its display is inverted (see docs/io.md).
 #pragma once
 #include <cstdint>
 #include <vector>

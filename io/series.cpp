@@ -79,6 +79,7 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   }
   detail::StackLayout layout = detail::layoutStack(plan->files, frames);
   plan->slices = std::move(layout.slices);
+  plan->resample = std::move(layout.resample);
   plan->geometry = layout.geometry;
 
   SeriesInfo s;
@@ -88,9 +89,16 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   s.modality = first.modality;
   s.geometry = layout.geometry;
   s.images = int(frames.size());
-  for (const DicomFileHeader& f : plan->files) s.files.push_back(f.path);
+  // Files in slice order (the order of k), then any that only hold skipped frames.
+  std::vector<bool> listed(plan->files.size(), false);
+  for (const FrameRef& r : plan->slices) {
+    if (!listed[size_t(r.file)]) s.files.push_back(plan->files[size_t(r.file)].path);
+    listed[size_t(r.file)] = true;
+  }
+  for (size_t f = 0; f < plan->files.size(); ++f)
+    if (!listed[f]) s.files.push_back(plan->files[f].path);
   s.warnings = std::move(layout.warnings);
-  if (first.pixels.monochrome1) s.warnings.push_back("MONOCHROME1: stored values inverted so that higher is brighter");
+  if (first.pixels.monochrome1) s.warnings.push_back("MONOCHROME1: values kept as rescaled (low values display bright on the scanner)");
   if (first.pixels.samplesPerPixel != 1) s.warnings.push_back("colour images: cannot be loaded as a volume");
   s.plan = plan;
   return s;
@@ -142,6 +150,39 @@ void refuseAbsurdSize(const Geometry& g, VoxelType type) {
   }
 }
 
+// Decodes the plan's slices, in order, into consecutive slices from `base`; one work item
+// per file so a compressed multi-frame file is decoded once.
+void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, const Progress& progress) {
+  const size_t sliceBytes = size_t(plan.geometry.dims[0] * plan.geometry.dims[1]) * (type == VoxelType::Int16 ? 2 : 4);
+  std::vector<std::vector<detail::SliceTarget>> perFile(plan.files.size());
+  for (size_t k = 0; k < plan.slices.size(); ++k) {
+    const FrameRef& r = plan.slices[k];
+    perFile[size_t(r.file)].push_back({r.frame, static_cast<char*>(base) + k * sliceBytes});
+  }
+  std::vector<size_t> work;
+  for (size_t f = 0; f < perFile.size(); ++f)
+    if (!perFile[f].empty()) work.push_back(f);
+  detail::parallelFor(
+      work.size(), [&](size_t i) { detail::decodeFrames(plan.files[work[i]], perFile[work[i]], type); }, progress);
+}
+
+// Linear interpolation between neighbouring source slices (int16 rounds to nearest).
+template <class T>
+std::vector<T> blendSlices(const std::vector<T>& source, const std::vector<detail::SliceBlend>& blends, size_t sliceVoxels) {
+  std::vector<T> out(blends.size() * sliceVoxels);
+  for (size_t k = 0; k < blends.size(); ++k) {
+    const T* a = source.data() + size_t(blends[k].below) * sliceVoxels;
+    const T* b = a + sliceVoxels;
+    const double w = blends[k].weight;
+    T* o = out.data() + k * sliceVoxels;
+    for (size_t i = 0; i < sliceVoxels; ++i) {
+      const double v = (1 - w) * double(a[i]) + w * double(b[i]);
+      o[i] = std::is_same_v<T, int16_t> ? T(std::lround(v)) : T(v);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress& progress) {
@@ -179,30 +220,24 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
       throw Error("inconsistent image size in '" + f.path + "'");
     }
   }
-  char* base = nullptr;
-  size_t bytesPerVoxel = 0;
-  if (volume->type == VoxelType::Int16) {
-    volume->int16Voxels.resize(size_t(volume->voxelCount()));
-    base = reinterpret_cast<char*>(volume->int16Voxels.data());
-    bytesPerVoxel = sizeof(int16_t);
+  const VoxelType type = volume->type;
+  if (plan->resample.empty()) {
+    if (type == VoxelType::Int16) {
+      volume->int16Voxels.resize(size_t(volume->voxelCount()));
+      decodeSlices(*plan, type, volume->int16Voxels.data(), progress);
+    } else {
+      volume->floatVoxels.resize(size_t(volume->voxelCount()));
+      decodeSlices(*plan, type, volume->floatVoxels.data(), progress);
+    }
+  } else if (type == VoxelType::Int16) {
+    std::vector<int16_t> source(plan->slices.size() * size_t(sliceVoxels));
+    decodeSlices(*plan, type, source.data(), progress);
+    volume->int16Voxels = blendSlices(source, plan->resample, size_t(sliceVoxels));
   } else {
-    volume->floatVoxels.resize(size_t(volume->voxelCount()));
-    base = reinterpret_cast<char*>(volume->floatVoxels.data());
-    bytesPerVoxel = sizeof(float);
+    std::vector<float> source(plan->slices.size() * size_t(sliceVoxels));
+    decodeSlices(*plan, type, source.data(), progress);
+    volume->floatVoxels = blendSlices(source, plan->resample, size_t(sliceVoxels));
   }
-  // One work item per file: a compressed multi-frame file is decoded once.
-  std::vector<std::vector<detail::SliceTarget>> perFile(plan->files.size());
-  for (size_t k = 0; k < plan->slices.size(); ++k) {
-    const FrameRef& r = plan->slices[k];
-    perFile[size_t(r.file)].push_back({r.frame, base + k * size_t(sliceVoxels) * bytesPerVoxel});
-  }
-  std::vector<size_t> work;
-  for (size_t f = 0; f < perFile.size(); ++f)
-    if (!perFile[f].empty()) work.push_back(f);
-  detail::parallelFor(
-      work.size(),
-      [&](size_t i) { detail::decodeFrames(plan->files[work[i]], perFile[work[i]], volume->type); },
-      progress);
   return volume;
 }
 

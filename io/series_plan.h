@@ -13,9 +13,16 @@ struct FrameRef {
   int frame = 0;  // frame inside that file
 };
 
+// Output slice k of a resampled stack: (1 - weight) * source[below] + weight * source[below + 1].
+struct SliceBlend {
+  int below = 0;
+  double weight = 0;
+};
+
 struct SeriesPlan {
   std::vector<DicomFileHeader> files;
-  std::vector<FrameRef> slices;  // one per k, in k order
+  std::vector<FrameRef> slices;     // the decoded slices, sorted along the stack
+  std::vector<SliceBlend> resample;  // empty: slices are the volume's k slices as they are
   Geometry geometry;
   VoxelType type = VoxelType::Int16;
   std::string volumeFile;  // set instead of the above for NRRD/MetaImage/NIfTI/raw volumes

@@ -103,20 +103,32 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double medianGap = sorted[sorted.size() / 2];
     const auto [minGap, maxGap] = std::minmax_element(gaps.begin(), gaps.end());
+    double stepAlongNormal = medianGap;
     if (*maxGap - *minGap > 0.01 * medianGap + 0.01) {
-      double worst = 0;
-      for (int k = 0; k < n; ++k)
-        worst = std::max(worst, std::abs(slices[k].distanceMm - slices[0].distanceMm - k * medianGap));
-      out.warnings.push_back("uneven slice spacing: gaps " + mm(*minGap) + " to " + mm(*maxGap) +
-                             " mm; spacing set to the median " + mm(medianGap) + " mm, slices misplaced by up to " +
-                             mm(worst) + " mm");
+      // Uneven gaps (a missing slice, variable table feed): resample onto a regular grid
+      // from the first to the last slice, about the median gap apart, by linear
+      // interpolation along the stack, so every position stays true.
+      const double range = slices.back().distanceMm - slices.front().distanceMm;
+      const int outSlices = int(std::ceil(range / medianGap - 1e-6)) + 1;
+      stepAlongNormal = range / (outSlices - 1);
+      int below = 0;
+      for (int k = 0; k < outSlices; ++k) {
+        const double d = slices.front().distanceMm + k * stepAlongNormal;
+        while (below + 2 < n && slices[size_t(below) + 1].distanceMm <= d) ++below;
+        const double a = slices[size_t(below)].distanceMm, b = slices[size_t(below) + 1].distanceMm;
+        out.resample.push_back({below, std::clamp((d - a) / (b - a), 0.0, 1.0)});
+      }
+      g.dims[2] = outSlices;
+      out.warnings.push_back("uneven slice spacing: gaps " + mm(*minGap) + " to " + mm(*maxGap) + " mm; resampled " +
+                             std::to_string(n) + " slices to " + std::to_string(outSlices) + " at " +
+                             mm(stepAlongNormal) + " mm by linear interpolation along the stack");
     }
     // The stack axis: from the first to the last slice, per mm along the normal. Its
     // in-plane part is the shear of a gantry tilt; it is kept, not resampled.
     const Vec span = sub(header(slices.back().ref).positionLps, h0.positionLps);
     const Vec perMm = scale(span, 1.0 / (slices.back().distanceMm - slices.front().distanceMm));
     stackDir = unit(perMm);
-    stepMm = medianGap * norm(perMm);
+    stepMm = stepAlongNormal * norm(perMm);
     const double tiltDeg = std::acos(std::min(1.0, dot(stackDir, normal))) * 180.0 / M_PI;
     if (tiltDeg > 0.01) {
       out.warnings.push_back("gantry tilt " + mm(tiltDeg) +

@@ -13,7 +13,8 @@ namespace io::detail {
 
 struct StackLayout {
   Geometry geometry;
-  std::vector<FrameRef> slices;  // one per k, in k order
+  std::vector<FrameRef> slices;      // sorted along the stack, one per position
+  std::vector<SliceBlend> resample;  // set when gaps are uneven (see SeriesPlan)
   std::vector<std::string> warnings;
 };
 

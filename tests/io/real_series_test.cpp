@@ -1,0 +1,270 @@
+// Every real series in ../shared/data against dcm2niix's output for the same files:
+// geometry as the set of eight corner voxel centres in LPS (dcm2niix may flip an axis;
+// its sform is RAS), pixel statistics of the rescaled values.
+#include <gtest/gtest.h>
+
+#include <itkGDCMImageIO.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "io/series.h"
+#include "tests/io/data_paths.h"
+#include "tests/io/nifti_reference.h"
+
+namespace {
+
+using iotest::cornerSetDistance;
+using iotest::cornersLps;
+using iotest::sharedData;
+
+constexpr double kCornerToleranceMm = 0.01;  // NIfTI stores the sform as float
+
+bool hasWarning(const io::SeriesInfo& s, const std::string& part) {
+  for (const auto& w : s.warnings)
+    if (w.find(part) != std::string::npos) return true;
+  return false;
+}
+
+void expectStatsNear(const iotest::Stats& ours, const iotest::Stats& ref, double tolerance) {
+  EXPECT_NEAR(ours.min, ref.min, tolerance);
+  EXPECT_NEAR(ours.max, ref.max, tolerance);
+  EXPECT_NEAR(ours.mean, ref.mean, tolerance);
+}
+
+// Runs the installed dcm2niix on `folder` into a scratch folder; returns its NIfTI files.
+std::vector<std::string> runDcm2niix(const std::string& folder, const std::string& name) {
+  const std::string out = iotest::scratchFolder("dcm2niix-" + name);
+  const std::string cmd = "dcm2niix -z n -o '" + out + "' -f '%s_%j' '" + folder + "' > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return {};
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(out))
+    if (e.path().extension() == ".nii") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool haveDcm2niix() { return std::system("dcm2niix -h > /dev/null 2>&1") == 0 || std::system("command -v dcm2niix > /dev/null 2>&1") == 0; }
+
+// Corners of one slice file as ITK's GDCMImageIO reads its header: an independent reading
+// of ImagePositionPatient, ImageOrientationPatient and PixelSpacing.
+std::array<iotest::Point, 4> sliceCornersByItk(const std::string& file) {
+  auto gdcmIo = itk::GDCMImageIO::New();
+  gdcmIo->SetFileName(file);
+  gdcmIo->ReadImageInformation();
+  std::array<iotest::Point, 4> c{};
+  for (int n = 0; n < 4; ++n) {
+    const double i = (n & 1) ? gdcmIo->GetDimensions(0) - 1.0 : 0.0, j = (n & 2) ? gdcmIo->GetDimensions(1) - 1.0 : 0.0;
+    for (int r = 0; r < 3; ++r) {
+      c[size_t(n)][size_t(r)] = gdcmIo->GetOrigin(0 + unsigned(r)) +
+                                gdcmIo->GetDirection(0)[unsigned(r)] * gdcmIo->GetSpacing(0) * i +
+                                gdcmIo->GetDirection(1)[unsigned(r)] * gdcmIo->GetSpacing(1) * j;
+    }
+  }
+  return c;
+}
+
+TEST(RealSeries, PcaslClassicMatchesDcm2niix) {
+  IOTEST_REQUIRE_DATA("dicom/mr-philips-pcasl-classic");
+  const auto series = io::scanFolder(sharedData("dicom/mr-philips-pcasl-classic"));
+  ASSERT_EQ(series.size(), 1u);
+  const auto ref = iotest::readNifti(sharedData("dicom/mr-philips-reference/1901_WIP_3DpCASL_cl.nii.gz"));
+  const io::SeriesInfo& s = series[0];
+  EXPECT_EQ(s.images, 40);
+  EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{96, 96, 40}));
+  EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(ref)), kCornerToleranceMm);
+  const auto v = io::loadSeries(s);
+  EXPECT_EQ(v->type, io::VoxelType::Float32);  // slope 0.1
+  expectStatsNear(iotest::statsOf(*v), iotest::statsOf(ref.values), 1e-4);
+}
+
+TEST(RealSeries, PcaslEnhancedEqualsClassic) {
+  IOTEST_REQUIRE_DATA("dicom/mr-philips-pcasl-enhanced");
+  const auto classic = io::scanFolder(sharedData("dicom/mr-philips-pcasl-classic"));
+  const auto enhanced = io::scanFolder(sharedData("dicom/mr-philips-pcasl-enhanced"));
+  ASSERT_EQ(classic.size(), 1u);
+  ASSERT_EQ(enhanced.size(), 1u);
+  EXPECT_EQ(enhanced[0].images, 40);
+  EXPECT_EQ(enhanced[0].files.size(), 1u);
+  EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].geometry), cornersLps(classic[0].geometry)), 1e-6);
+  const auto ref = iotest::readNifti(sharedData("dicom/mr-philips-reference/1901_WIP_3DpCASL_enh_real.nii.gz"));
+  EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].geometry), cornersLps(ref)), kCornerToleranceMm);
+  const auto a = io::loadSeries(classic[0]);
+  const auto b = io::loadSeries(enhanced[0]);
+  ASSERT_EQ(a->type, b->type);
+  EXPECT_EQ(a->floatVoxels, b->floatVoxels);
+}
+
+TEST(RealSeries, NineTransferSyntaxesDecodeToIdenticalPixels) {
+  IOTEST_REQUIRE_DATA("dicom/transfer-syntaxes");
+  std::shared_ptr<io::Volume> first;
+  for (int n = 1; n <= 9; ++n) {
+    SCOPED_TRACE("file " + std::to_string(n) + ".dcm");
+    const auto series = io::scanFolder(sharedData("dicom/transfer-syntaxes/In/" + std::to_string(n) + ".dcm"));
+    ASSERT_EQ(series.size(), 1u);
+    const auto v = io::loadSeries(series[0]);
+    ASSERT_EQ(v->voxelCount(), 384 * 384);
+    if (!first) {
+      first = v;
+    } else {
+      EXPECT_EQ(v->type, first->type);
+      EXPECT_TRUE(v->int16Voxels == first->int16Voxels) << "pixels differ from 1.dcm";
+    }
+    // dcm2niix cuts the 384x384 Siemens mosaic into 64x64x35 tiles (we keep the mosaic, one
+    // tile of which is blank): the same values, so min, max and sum agree.
+    const auto ours = iotest::statsOf(*v);
+    const auto ref = iotest::statsOf(iotest::readNifti(sharedData("dicom/transfer-syntaxes/Ref/" + std::to_string(n) + ".nii")).values);
+    EXPECT_EQ(ours.min, ref.min);
+    EXPECT_EQ(ours.max, ref.max);
+    EXPECT_EQ(ours.sum, ref.sum);
+  }
+}
+
+TEST(RealSeries, PhilipsEnhancedFieldMapSplitsIntoMagnitudeAndFieldMap) {
+  IOTEST_REQUIRE_DATA("dicom/mr-enhanced-multiframe/In/Philips");
+  const auto series = io::scanFolder(sharedData("dicom/mr-enhanced-multiframe/In/Philips"));
+  ASSERT_EQ(series.size(), 2u);  // 64 frames: 32 magnitude + 32 field map under one UID
+  const auto magnitudeRef = iotest::readNifti(sharedData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e1.nii"));
+  const auto fieldRef = iotest::readNifti(sharedData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e2_fieldmaphz.nii"));
+  for (const auto& s : series) {
+    EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 32}));
+    EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(magnitudeRef)), kCornerToleranceMm);
+  }
+  const auto magnitude = iotest::statsOf(*io::loadSeries(series[0]));
+  const auto field = iotest::statsOf(*io::loadSeries(series[1]));
+  // The field map in Hz: DICOM rescale and dcm2niix agree to float precision.
+  expectStatsNear(field, iotest::statsOf(fieldRef.values), 0.01);
+  // dcm2niix scales the magnitude with Philips' private floating-point slope, we with the
+  // standard RescaleSlope: the two differ by one constant factor.
+  const auto magRef = iotest::statsOf(magnitudeRef.values);
+  EXPECT_EQ(magnitude.min, 0);
+  EXPECT_NEAR(magRef.mean / magnitude.mean, magRef.max / magnitude.max, 1e-4 * magRef.max / magnitude.max);
+}
+
+TEST(RealSeries, SiemensEnhanced4DLoadsTheFirstVolume) {
+  IOTEST_REQUIRE_DATA("dicom/mr-enhanced-multiframe/In/Siemens");
+  const auto series = io::scanFolder(sharedData("dicom/mr-enhanced-multiframe/In/Siemens"));
+  ASSERT_EQ(series.size(), 1u);
+  const auto& s = series[0];
+  EXPECT_EQ(s.images, 24);
+  EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 6}));
+  EXPECT_TRUE(hasWarning(s, "4 volumes (4D)"));
+  const auto ref = iotest::readNifti(sharedData("dicom/mr-enhanced-multiframe/Ref/Siemens_REST1_w_SMS_PF7-8_6.nii"));
+  EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(ref)), kCornerToleranceMm);
+  expectStatsNear(iotest::statsOf(*io::loadSeries(s)), iotest::statsOf(ref.values), 1e-6);
+}
+
+TEST(RealSeries, SagittalT1MatchesDcm2niix) {
+  IOTEST_REQUIRE_DATA("dicom/mr-philips-t1-3d");
+  if (!haveDcm2niix()) GTEST_SKIP() << "dcm2niix not installed";
+  const auto series = io::scanFolder(sharedData("dicom/mr-philips-t1-3d"));
+  ASSERT_EQ(series.size(), 1u);
+  const auto refs = runDcm2niix(sharedData("dicom/mr-philips-t1-3d"), "t1");
+  ASSERT_EQ(refs.size(), 1u);
+  const auto ref = iotest::readNifti(refs[0]);
+  EXPECT_EQ(series[0].geometry.dims, (std::array<int64_t, 3>{256, 256, 170}));
+  EXPECT_LT(cornerSetDistance(cornersLps(series[0].geometry), cornersLps(ref)), kCornerToleranceMm);
+  // dcm2niix applies Philips' private floating-point scale, we the standard RescaleSlope:
+  // the two differ by one constant factor.
+  const auto ours = iotest::statsOf(*io::loadSeries(series[0]));
+  const auto theirs = iotest::statsOf(ref.values);
+  EXPECT_EQ(ours.min, theirs.min);
+  EXPECT_NEAR(theirs.mean / ours.mean, theirs.max / ours.max, 1e-4 * theirs.max / ours.max);
+}
+
+// Gantry tilt is carried as shear in Geometry::direction (k column = the stack's step
+// direction), not resampled. dcm2niix's NIfTI cannot stand as the geometric truth here: its
+// uncorrected output keeps the voxels but writes an affine without the shear, and its
+// "_Tilt_" output is resampled onto another grid. So the corners are checked against the
+// first and last slices' own headers as ITK reads them, and the voxels against dcm2niix's
+// uncorrected output (same voxels, untouched).
+void checkTiltedSeries(const io::SeriesInfo& s, const std::string& dcm2niixName, const std::string& folder) {
+  ASSERT_TRUE(hasWarning(s, "gantry tilt 18.5 degrees"));
+  const auto first = sliceCornersByItk(s.files.front());
+  const auto last = sliceCornersByItk(s.files.back());
+  std::array<iotest::Point, 8> truth{};
+  for (size_t n = 0; n < 4; ++n) {
+    truth[n] = first[n];
+    truth[n + 4] = last[n];
+  }
+  const auto ours = cornersLps(s.geometry);
+  EXPECT_LT(cornerSetDistance(ours, truth), kCornerToleranceMm);
+  EXPECT_LT(cornerSetDistance(truth, ours), kCornerToleranceMm);
+  if (!haveDcm2niix()) return;
+  for (const std::string& nii : runDcm2niix(folder, dcm2niixName)) {
+    if (nii.find("Tilt") != std::string::npos) continue;
+    const auto ref = iotest::readNifti(nii);
+    if (ref.dims[2] != int(s.images)) continue;
+    const auto ourStats = iotest::statsOf(*io::loadSeries(s));
+    if (s.geometry.dims[2] == ref.dims[2]) {
+      expectStatsNear(ourStats, iotest::statsOf(ref.values), 1e-6);
+    } else {  // resampled for uneven gaps: interpolated values stay within the originals
+      const auto refStats = iotest::statsOf(ref.values);
+      EXPECT_GE(ourStats.min, refStats.min);
+      EXPECT_LE(ourStats.max, refStats.max);
+    }
+    return;
+  }
+  ADD_FAILURE() << "dcm2niix wrote no untilted NIfTI with " << s.images << " slices";
+}
+
+TEST(RealSeries, PhilipsTiltedCtCornersMatchItsSlices) {
+  IOTEST_REQUIRE_DATA("dicom/ct-philips-phantom");
+  const auto series = io::scanFolder(sharedData("dicom/ct-philips-phantom"));
+  ASSERT_EQ(series.size(), 2u);  // DICOMDIR and DIRFILE objects are not images
+  const io::SeriesInfo* tilted = nullptr;
+  for (const auto& s : series) {
+    if (s.images == 54) tilted = &s;
+  }
+  ASSERT_NE(tilted, nullptr);
+  EXPECT_EQ(tilted->geometry.dims, (std::array<int64_t, 3>{512, 512, 54}));
+  EXPECT_FALSE(hasWarning(*tilted, "uneven"));
+  checkTiltedSeries(*tilted, "philips", sharedData("dicom/ct-philips-phantom/S21610"));
+}
+
+TEST(RealSeries, PhilipsPlainCtMatchesDcm2niix) {
+  IOTEST_REQUIRE_DATA("dicom/ct-philips-phantom/S21570");
+  if (!haveDcm2niix()) GTEST_SKIP() << "dcm2niix not installed";
+  const auto series = io::scanFolder(sharedData("dicom/ct-philips-phantom/S21570"));
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_TRUE(series[0].warnings.empty());
+  const auto refs = runDcm2niix(sharedData("dicom/ct-philips-phantom/S21570"), "philips-plain");
+  ASSERT_EQ(refs.size(), 1u);
+  const auto ref = iotest::readNifti(refs[0]);
+  EXPECT_LT(cornerSetDistance(cornersLps(series[0].geometry), cornersLps(ref)), kCornerToleranceMm);
+  const auto v = io::loadSeries(series[0]);
+  EXPECT_EQ(v->type, io::VoxelType::Int16);  // 12-bit unsigned, intercept -1024
+  expectStatsNear(iotest::statsOf(*v), iotest::statsOf(ref.values), 1e-6);
+}
+
+TEST(RealSeries, GeTiltedCtWithUnevenGapsIsResampledOntoItsSlices) {
+  IOTEST_REQUIRE_DATA("dicom/ct-ge-head-tilt");
+  const auto series = io::scanFolder(sharedData("dicom/ct-ge-head-tilt"));
+  ASSERT_EQ(series.size(), 1u);
+  const auto& s = series[0];
+  EXPECT_EQ(s.images, 28);
+  EXPECT_TRUE(hasWarning(s, "uneven slice spacing"));
+  checkTiltedSeries(s, "ge", sharedData("dicom/ct-ge-head-tilt"));
+}
+
+TEST(RealSeries, ClassicVolumesLoadThroughTheirHeaders) {
+  IOTEST_REQUIRE_DATA("volumes/voreen/nucleon.nrrd");
+  const auto nrrd = io::loadSeries(io::scanFolder(sharedData("volumes/voreen/nucleon.nrrd")).at(0));
+  const auto vvd = io::loadSeries(io::scanFolder(sharedData("volumes/voreen/nucleon.vvd")).at(0));
+  EXPECT_EQ(nrrd->geometry.dims, (std::array<int64_t, 3>{41, 41, 41}));
+  EXPECT_EQ(nrrd->type, io::VoxelType::Int16);
+  EXPECT_EQ(nrrd->int16Voxels, vvd->int16Voxels);  // same raw file, two headers
+  EXPECT_NEAR(vvd->geometry.spacing[0], 0.04878049, 1e-8);
+  const auto walnut = io::loadSeries(io::scanFolder(sharedData("volumes/voreen/walnut.vvd")).at(0));
+  EXPECT_EQ(walnut->geometry.dims, (std::array<int64_t, 3>{128, 96, 114}));
+  EXPECT_EQ(walnut->type, io::VoxelType::Int16);  // uint16 whose values fit
+  const auto hydrogen = io::loadSeries(io::scanFolder(sharedData("volumes/inviwo/hydrogenatom.dat")).at(0));
+  EXPECT_EQ(hydrogen->geometry.dims, (std::array<int64_t, 3>{128, 128, 128}));
+  // The raw bytes are the truth: uint8 widened without change.
+  std::ifstream raw(sharedData("volumes/inviwo/hydrogenatom.raw"), std::ios::binary);
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(raw)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), hydrogen->int16Voxels.size());
+  EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), hydrogen->int16Voxels.begin()));
+}
+
+}  // namespace
