@@ -158,9 +158,6 @@ void MprScene::buildOverlays() {
   const auto colour = planeColour(plane_);
   corners_->GetTextProperty()->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
   corners_->GetTextProperty()->ShadowOn();
-  corners_->SetLinearFontScaleFactor(2);
-  corners_->SetNonlinearFontScaleFactor(1);
-  corners_->SetMaximumFontSize(18);
   overlay_->AddViewProp(corners_);
 
   // Scale bar: a horizontal bar with end ticks at the bottom right, in viewport pixels.
@@ -311,7 +308,10 @@ void MprScene::updateForViewport() {
   const int fontPx = static_cast<int>(std::lround(16 * devicePixelRatio));
   for (auto& letter : letters_) letter->GetTextProperty()->SetFontSize(fontPx);
   scaleLabel_->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(13 * devicePixelRatio)));
-  corners_->SetMaximumFontSize(static_cast<int>(std::lround(16 * devicePixelRatio)));
+  // A fixed size: the corner texts must not grow into the orientation letters.
+  const int cornerPx = static_cast<int>(std::lround(13 * devicePixelRatio));
+  corners_->SetMinimumFontSize(cornerPx);
+  corners_->SetMaximumFontSize(cornerPx);
   updateScaleBar(width, height, devicePixelRatio);
 }
 

@@ -143,12 +143,14 @@ std::string MprView::sliceText() const {
   const double index = lpsToIndex(grid_, crosshairLps_)[axis];
   const int count = grid_.dims[static_cast<size_t>(axis)];
   const int slice = static_cast<int>(std::lround(index)) + 1;  // 1-based, as scanners number images
-  const char* letter = plane_ == PatientPlane::Axial ? "S" : (plane_ == PatientPlane::Coronal ? "A" : "L");
+  // The position along the scroll axis, named by the side it lies on: "S 45.0 mm", "I 12.5 mm".
+  const double positionMm = dot(crosshairLps_, normal);
+  const std::string side = orientationLetters(positionMm >= 0 ? normal : -1.0 * normal);
   char text[96];
   if (slice >= 1 && slice <= count)
-    std::snprintf(text, sizeof text, "Slice %d/%d  %s %.1f mm", slice, count, letter, dot(crosshairLps_, normal));
+    std::snprintf(text, sizeof text, "Slice %d/%d\n%s %.1f mm", slice, count, side.c_str(), std::abs(positionMm));
   else
-    std::snprintf(text, sizeof text, "Outside (%d slices)  %s %.1f mm", count, letter, dot(crosshairLps_, normal));
+    std::snprintf(text, sizeof text, "Outside (%d slices)\n%s %.1f mm", count, side.c_str(), std::abs(positionMm));
   return text;
 }
 

@@ -58,7 +58,7 @@ class MprView : public QWidget {
   vtkMatrix4x4* sliceToLps() const;             // plane coordinates (mm) -> LPS
   vtkRenderer* renderer() const;                // its camera maps pixels to LPS
   std::array<std::string, 4> orientationLabels() const;  // left, right, top, bottom edge
-  std::string sliceText() const;                // e.g. "Slice 12/40  S 5.0 mm"
+  std::string sliceText() const;                // e.g. "Slice 12/40\nS 5.0 mm"
   picking::Vec3 widgetToLps(const QPoint& widgetPos) const;  // on the slice plane
 
  signals:

@@ -1,0 +1,21 @@
+# GUI tests under Xvfb (label gui).
+find_package(Qt5 REQUIRED COMPONENTS Test)
+find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType InteractionStyle GUISupportQt)
+
+# MPR panes (issue 5): geometry and presets, then the real widget driven by synthetic events.
+sightline_add_test(NAME mpr_geometry_test LABELS gui TIMEOUT 60
+  SOURCES mpr_geometry_test.cpp
+  LIBS sightline_ui)
+sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
+  SOURCES mpr_view_test.cpp mpr_orientation_test.cpp mpr_test_support.cpp
+  LIBS sightline_ui sightline_phantom_model Qt5::Test)
+vtk_module_autoinit(TARGETS mpr_view_test MODULES ${VTK_LIBRARIES})
+
+# The workstation (issue 5): click-to-slice and the window's wiring on a generated DICOM
+# series; the same tests again at device pixel ratio 2 (HiDPI).
+sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
+  SOURCES workstation_pick_test.cpp workstation_fixture.cpp
+  LIBS sightline_ui sightline_phantom Qt5::Test)
+vtk_module_autoinit(TARGETS workstation_pick_test MODULES ${VTK_LIBRARIES})
+add_test(NAME workstation_hidpi_test COMMAND workstation_pick_test)
+set_tests_properties(workstation_hidpi_test PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT QT_SCALE_FACTOR=2)

@@ -1,0 +1,71 @@
+// Shared helpers for the MPR pane tests: a QApplication under Xvfb, volumes whose values
+// encode their LPS position, and the pixel -> LPS mapping computed from the camera alone.
+#pragma once
+#include <QEvent>
+#include <QImage>
+#include <QPoint>
+#include <QPointF>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/volume.h"
+#include "picking/vec3.h"
+#include "ui/vtk_volume.h"
+
+class vtkCamera;
+
+namespace ui {
+class MprView;
+}
+
+namespace mprtest {
+
+// Skips the test when no QApplication could be made (no X display).
+bool haveDisplay();
+
+// value(lps) = offset + dot(gradient, lps): trilinear reslicing reproduces it exactly, so
+// any displayed value can be compared with the analytic truth.
+struct LinearField {
+  double offset = 1000;
+  picking::Vec3 gradient{10, 20, 40};
+  double at(const picking::Vec3& lps) const { return offset + dot(gradient, lps); }
+};
+
+// A float32 volume sampling field on the grid (io::Volume conventions, x fastest).
+std::shared_ptr<const io::Volume> fieldVolume(const io::Geometry& geometry, const LinearField& field,
+                                               const std::string& modality = "MR");
+
+io::Geometry geometry(std::array<int64_t, 3> dims, std::array<double, 3> spacingMm,
+                      const picking::Mat3& direction, const picking::Vec3& centreLps);
+
+picking::Mat3 rotation(const picking::Vec3& axis, double degrees);
+picking::Mat3 multiply(const picking::Mat3& a, const picking::Mat3& b);
+
+// Gives the pane a volume through the workstation's own zero-copy wrapper.
+ui::VtkVolume showVolume(ui::MprView& view, std::shared_ptr<const io::Volume> volume);
+
+// The LPS point on the plane through pointOnPlaneLps (perpendicular to the view direction)
+// seen at widget pixel p's centre, from the camera's parameters only (parallel projection).
+picking::Vec3 pixelToLps(vtkCamera* camera, int widthPx, int heightPx, const QPoint& p,
+                         const picking::Vec3& pointOnPlaneLps);
+
+// The widget pixel whose centre shows lpsPoint (inverse of pixelToLps), as doubles.
+QPointF lpsToPixel(vtkCamera* camera, int widthPx, int heightPx, const picking::Vec3& lps);
+
+// Grey (0..255) the W/L mapping gives a value: black at level - window/2, white at level + window/2.
+double expectedGrey(double value, double window, double level);
+
+// A rendered frame of the pane (forces a render), at device pixels.
+QImage grabPane(ui::MprView& view);
+// Writes the frame as PNG under the build folder's tests/gui/ and returns the path.
+std::string saveScreenshot(const QImage& image, const std::string& name);
+
+// Synthetic input events delivered like the window system's.
+void sendMouse(ui::MprView& view, QEvent::Type type, const QPoint& p, Qt::MouseButton button,
+               Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
+void sendWheel(ui::MprView& view, const QPoint& p, int angleDeltaY);
+void sendKey(ui::MprView& view, int key);
+
+}  // namespace mprtest
