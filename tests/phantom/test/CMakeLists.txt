@@ -9,9 +9,24 @@ sightline_add_test(NAME phantom_dicom_test LABELS unit
   SOURCES dicom_writer_test.cpp dicom_read_back.cpp
   LIBS sightline_phantom gdcmMSFF)
 
+# dcm2niix as an independent reader of the written series (skips when not installed).
+sightline_add_test(NAME phantom_dcm2niix_test LABELS unit
+  SOURCES dcm2niix_test.cpp
+  LIBS sightline_phantom)
+
 # Drives the real executable.
 sightline_add_test(NAME phantom_cli_demo_test LABELS unit
   SOURCES cli_demo_test.cpp dicom_read_back.cpp
   LIBS sightline_phantom gdcmMSFF)
 target_compile_definitions(phantom_cli_demo_test PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
 add_dependencies(phantom_cli_demo_test sightline-cli)
+
+# Speed of voxelizing and writing (figures in docs/performance.md); the smoke test only
+# checks that it runs.
+find_package(benchmark REQUIRED)
+add_executable(phantom_bench phantom_bench.cpp)
+target_link_libraries(phantom_bench PRIVATE sightline_phantom benchmark::benchmark)
+sightline_warnings(phantom_bench)
+add_test(NAME phantom_bench_smoke COMMAND phantom_bench
+  --benchmark_filter=BM_Voxelize/64/1/1|BM_WriteSeries/0 --benchmark_min_time=0.01)
+set_tests_properties(phantom_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
