@@ -10,3 +10,7 @@ sightline_warnings(sightline_io_testing)
 sightline_add_test(NAME io_real_series LABELS data TIMEOUT 300
   SOURCES real_series_test.cpp
   LIBS sightline_io_testing ${ITK_LIBRARIES})
+
+sightline_add_test(NAME io_synthetic_series LABELS unit TIMEOUT 300
+  SOURCES synthetic_series_test.cpp
+  LIBS sightline_io_testing sightline_phantom)

@@ -1,0 +1,242 @@
+// Synthetic series from the phantom DICOM writer, whose SeriesTruth is exact: the geometry
+// as encoded and the stored values. Each geometry and encoding option must load to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/series.h"
+#include "tests/io/data_paths.h"
+#include "tests/io/nifti_reference.h"
+#include "tests/phantom/dicom_writer.h"
+
+namespace {
+
+using phantom::SeriesOptions;
+using phantom::SeriesTruth;
+
+// A volume whose value is linear in i, j and k, so linear interpolation along k is exact.
+phantom::Voxels rampVolume(const phantom::Grid& grid) {
+  phantom::Voxels v;
+  v.grid = grid;
+  v.type = phantom::SampleType::Int16;
+  for (int k = 0; k < grid.dims[2]; ++k)
+    for (int j = 0; j < grid.dims[1]; ++j)
+      for (int i = 0; i < grid.dims[0]; ++i) v.int16Voxels.push_back(int16_t(-1000 + 3 * i + 40 * j + 100 * k));
+  return v;
+}
+
+phantom::Grid axialGrid() {
+  phantom::Grid g;
+  g.dims = {24, 20, 12};
+  g.spacingMm = {0.75, 0.8, 2.5};
+  g.originLps = {-9.5, 12.25, -40};
+  return g;
+}
+
+// A rotation about an oblique axis: no axis is aligned with a patient axis.
+phantom::Grid obliqueGrid() {
+  phantom::Grid g = axialGrid();
+  const double a = 0.4, b = 0.3;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
+  g.direction = {ca, -sa * cb, sa * sb, sa, ca * cb, -ca * sb, 0, sb, cb};
+  return g;
+}
+
+std::array<iotest::Point, 8> truthCorners(const phantom::Grid& g) {
+  std::array<iotest::Point, 8> c{};
+  for (int n = 0; n < 8; ++n) {
+    const auto p = g.worldLps((n & 1) ? g.dims[0] - 1 : 0, (n & 2) ? g.dims[1] - 1 : 0, (n & 4) ? g.dims[2] - 1 : 0);
+    c[size_t(n)] = {p.x, p.y, p.z};
+  }
+  return c;
+}
+
+struct Loaded {
+  SeriesTruth truth;
+  io::SeriesInfo info;
+  std::shared_ptr<io::Volume> volume;
+};
+
+Loaded writeAndLoad(const std::string& name, const phantom::Voxels& voxels, const SeriesOptions& options) {
+  const std::string dir = iotest::scratchFolder("synthetic-" + name);
+  Loaded l;
+  l.truth = phantom::writeSeries(voxels, options, dir);
+  const auto series = io::scanFolder(dir);
+  EXPECT_EQ(series.size(), 1u);
+  l.info = series.at(0);
+  l.volume = io::loadSeries(l.info);
+  return l;
+}
+
+double valueAt(const io::Volume& v, size_t index) {
+  return v.type == io::VoxelType::Int16 ? double(v.int16Voxels[index]) : double(v.floatVoxels[index]);
+}
+
+void expectExact(const Loaded& l, double valueTolerance = 0) {
+  const phantom::Grid& g = l.truth.grid;
+  EXPECT_EQ(l.info.geometry.dims, (std::array<int64_t, 3>{g.dims[0], g.dims[1], g.dims[2]}));
+  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(l.info.geometry), truthCorners(g)), 1e-6);
+  // Not only the corner set: origin and axes in the same order as the writer's grid.
+  EXPECT_NEAR(l.info.geometry.origin[0], g.originLps.x, 1e-9);
+  EXPECT_NEAR(l.info.geometry.origin[2], g.originLps.z, 1e-9);
+  for (int n = 0; n < 9; ++n) EXPECT_NEAR(l.info.geometry.direction[size_t(n)], g.direction[size_t(n)], 1e-6) << n;
+  ASSERT_EQ(l.volume->voxelCount(), g.voxelCount());
+  int64_t wrong = 0;
+  for (int64_t n = 0; n < g.voxelCount(); ++n)
+    if (std::abs(valueAt(*l.volume, size_t(n)) - l.truth.rescaledValue(n)) > valueTolerance) ++wrong;
+  EXPECT_EQ(wrong, 0) << "voxels differ from the written truth";
+}
+
+TEST(SyntheticSeries, AxialAscending) {
+  const Loaded l = writeAndLoad("axial", rampVolume(axialGrid()), {});
+  expectExact(l);
+  EXPECT_EQ(l.volume->type, io::VoxelType::Int16);
+  EXPECT_TRUE(l.info.warnings.empty());
+}
+
+TEST(SyntheticSeries, ObliqueReversedShuffledNamesNoExtension) {
+  SeriesOptions o;
+  o.instanceOrder = phantom::InstanceOrder::Reversed;
+  o.fileNaming = phantom::FileNaming::Shuffled;
+  o.fileExtension = "";
+  expectExact(writeAndLoad("oblique", rampVolume(obliqueGrid()), o));
+}
+
+TEST(SyntheticSeries, ShuffledInstanceNumbersSortByPosition) {
+  SeriesOptions o;
+  o.instanceOrder = phantom::InstanceOrder::Shuffled;
+  o.fileNaming = phantom::FileNaming::ByUid;
+  expectExact(writeAndLoad("shuffled", rampVolume(axialGrid()), o));
+}
+
+TEST(SyntheticSeries, GantryTiltIsCarriedAsShear) {
+  SeriesOptions o;
+  o.gantryTiltDeg = 20;
+  const Loaded l = writeAndLoad("tilt", rampVolume(phantom::withGantryTilt(axialGrid(), 20)), o);
+  expectExact(l);
+  bool warned = false;
+  for (const auto& w : l.info.warnings) warned |= w.find("gantry tilt 20 degrees") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+TEST(SyntheticSeries, MissingSliceIsResampledOntoTheFullGrid) {
+  SeriesOptions o;
+  o.missingSlices = {5};
+  const Loaded l = writeAndLoad("missing", rampVolume(axialGrid()), o);
+  EXPECT_EQ(l.info.images, 11);
+  // The ramp is linear in k, so the interpolated slice 5 equals what was not written.
+  expectExact(l);
+  ASSERT_FALSE(l.info.warnings.empty());
+  EXPECT_NE(l.info.warnings[0].find("uneven slice spacing"), std::string::npos);
+}
+
+TEST(SyntheticSeries, IntegralRescaleStaysInt16) {
+  SeriesOptions o;
+  o.signedPixels = false;
+  o.bitsStored = 12;
+  o.rescaleIntercept = -1024;
+  o.rescaleSlope = 1;
+  const Loaded l = writeAndLoad("rescale-int", rampVolume(axialGrid()), o);
+  EXPECT_EQ(l.volume->type, io::VoxelType::Int16);
+  expectExact(l);
+}
+
+TEST(SyntheticSeries, FractionalRescaleBecomesFloat) {
+  SeriesOptions o;
+  o.rescaleSlope = 0.25;
+  o.rescaleIntercept = -3.5;
+  const Loaded l = writeAndLoad("rescale-float", rampVolume(axialGrid()), o);
+  EXPECT_EQ(l.volume->type, io::VoxelType::Float32);
+  expectExact(l, 1e-3);
+}
+
+TEST(SyntheticSeries, Monochrome1KeepsValuesAndWarns) {
+  SeriesOptions o;
+  o.monochrome1 = true;
+  const Loaded l = writeAndLoad("mono1", rampVolume(axialGrid()), o);
+  expectExact(l);
+  ASSERT_FALSE(l.info.warnings.empty());
+  EXPECT_NE(l.info.warnings[0].find("MONOCHROME1"), std::string::npos);
+}
+
+class SyntheticSyntax : public testing::TestWithParam<phantom::TransferSyntax> {};
+
+TEST_P(SyntheticSyntax, DecodesToTheStoredValues) {
+  SeriesOptions o;
+  o.transferSyntax = GetParam();
+  expectExact(writeAndLoad(std::string("syntax-") + phantom::transferSyntaxUid(GetParam()), rampVolume(axialGrid()), o));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSyntaxes, SyntheticSyntax,
+                         testing::Values(phantom::TransferSyntax::ExplicitLittleEndian,
+                                         phantom::TransferSyntax::ImplicitLittleEndian,
+                                         phantom::TransferSyntax::ExplicitBigEndian,
+                                         phantom::TransferSyntax::RleLossless,
+                                         phantom::TransferSyntax::JpegLossless,
+                                         phantom::TransferSyntax::JpegLsLossless,
+                                         phantom::TransferSyntax::Jpeg2000Lossless));
+
+TEST(SyntheticSeries, TwoSeriesInOneFolderAreListedApart) {
+  const std::string dir = iotest::scratchFolder("two-series");
+  SeriesOptions a, b;
+  a.filePrefix = "A";
+  b.filePrefix = "B";
+  b.seriesDescription = "second";
+  const auto ta = phantom::writeSeries(rampVolume(axialGrid()), a, dir);
+  const auto tb = phantom::writeSeries(rampVolume(obliqueGrid()), b, dir);
+  const auto series = io::scanFolder(dir);
+  ASSERT_EQ(series.size(), 2u);
+  for (const auto& s : series) {
+    const bool isA = s.uid == ta.seriesUid;
+    EXPECT_TRUE(isA || s.uid == tb.seriesUid);
+    EXPECT_EQ(s.images, 12);
+    EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(s.geometry), truthCorners(isA ? ta.grid : tb.grid)), 1e-6);
+  }
+}
+
+TEST(SyntheticSeries, RepeatedPositionsLoadTheFirstVolume) {
+  const std::string dir = iotest::scratchFolder("4d");
+  SeriesOptions first, second;
+  first.seriesUid = second.seriesUid = "1.2.826.0.1.3680043.2.1125.99.4";
+  first.filePrefix = "T1-";
+  second.filePrefix = "T2-";
+  const phantom::Voxels v = rampVolume(axialGrid());
+  phantom::Voxels later = v;
+  for (auto& x : later.int16Voxels) x = int16_t(x + 7);
+  const auto truth = phantom::writeSeries(v, first, dir);
+  phantom::writeSeries(later, second, dir);
+  const auto series = io::scanFolder(dir);
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series[0].images, 24);
+  EXPECT_EQ(series[0].geometry.dims[2], 12);
+  bool warned = false;
+  for (const auto& w : series[0].warnings) warned |= w.find("2 volumes (4D)") != std::string::npos;
+  EXPECT_TRUE(warned);
+  const auto vol = io::loadSeries(series[0]);
+  for (int64_t n = 0; n < vol->voxelCount(); n += 97) EXPECT_EQ(vol->int16Voxels[size_t(n)], truth.rescaledValue(n));
+}
+
+TEST(SyntheticSeries, ProgressRisesToOneAndCancelStops) {
+  const std::string dir = iotest::scratchFolder("progress");
+  phantom::writeSeries(rampVolume(axialGrid()), {}, dir);
+  std::vector<double> seen;
+  const auto series = io::scanFolder(dir, [&](double f) { seen.push_back(f); return true; });
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  EXPECT_THROW(io::loadSeries(series.at(0), [](double) { return false; }), io::Cancelled);
+  EXPECT_THROW(io::scanFolder(dir, [](double) { return false; }), io::Cancelled);
+}
+
+TEST(SyntheticSeries, HandBuiltSeriesInfoReReadsHeaders) {
+  const std::string dir = iotest::scratchFolder("hand-built");
+  const auto truth = phantom::writeSeries(rampVolume(obliqueGrid()), {}, dir);
+  io::SeriesInfo info;
+  info.uid = truth.seriesUid;
+  for (const auto& f : truth.files) info.files.push_back(f.path);
+  const auto v = io::loadSeries(info);
+  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(v->geometry), truthCorners(truth.grid)), 1e-6);
+  EXPECT_EQ(v->int16Voxels[5], truth.rescaledValue(5));
+}
+
+}  // namespace
