@@ -64,7 +64,7 @@ FrameHeader classicFrame(const gdcm::DataSet& ds) {
 HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std::string& why) {
   // GDCM prints vendor quirks (inconsistent private VRs) to stderr; the loader reports what
   // matters itself.
-  static const bool quiet = (gdcm::Trace::WarningOff(), gdcm::Trace::DebugOff(), true);
+  static const bool quiet = (gdcm::Trace::WarningOff(), gdcm::Trace::ErrorOff(), gdcm::Trace::DebugOff(), true);
   (void)quiet;
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());

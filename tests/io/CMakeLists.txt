@@ -14,3 +14,7 @@ sightline_add_test(NAME io_real_series LABELS data TIMEOUT 300
 sightline_add_test(NAME io_synthetic_series LABELS unit TIMEOUT 300
   SOURCES synthetic_series_test.cpp
   LIBS sightline_io_testing sightline_phantom)
+
+sightline_add_test(NAME io_broken_input LABELS unit TIMEOUT 120
+  SOURCES broken_input_test.cpp
+  LIBS sightline_io_testing sightline_phantom gdcmMSFF)
