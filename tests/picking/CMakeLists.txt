@@ -10,3 +10,9 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     test_scene_effects.cpp
     test_properties.cpp
   LIBS sightline_picking sightline_phantom_model)
+
+# The real executable, end to end on a generated volume (needs sightline-cli built).
+sightline_add_test(NAME picking_cli_tests LABELS unit TIMEOUT 120
+  SOURCES test_cli_pick.cpp
+  LIBS sightline_phantom_model)
+add_dependencies(picking_cli_tests sightline-cli)

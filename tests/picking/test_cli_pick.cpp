@@ -1,0 +1,149 @@
+// sightline-cli pick end to end: a voxelized phantom written as an NRRD volume (oblique,
+// anisotropic), loaded by io, picked by the real executable; and its error paths.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "tests/picking/picking_fixture.h"
+
+namespace fs = std::filesystem;
+using namespace picking;
+
+namespace {
+
+const std::string kCli = std::string(SIGHTLINE_BINARY_DIR) + "/app/sightline-cli";
+
+struct CliRun {
+  int code = 0;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class CliPick : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(SIGHTLINE_BINARY_DIR) / "tests" / ("picking_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_ / "series");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun run(const std::string& args) {
+    const fs::path out = dir_ / "out.txt", err = dir_ / "err.txt";
+    const std::string cmd = "'" + kCli + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  // The phantom on the grid as a little-endian int16 NRRD in LPS.
+  void writeNrrd(const phantom::Voxels& v) {
+    const phantom::Grid& g = v.grid;
+    std::ofstream f(dir_ / "series" / "volume.nrrd", std::ios::binary);
+    f << "NRRD0004\ntype: short\ndimension: 3\nspace: left-posterior-superior\n";
+    f << "sizes: " << g.dims[0] << " " << g.dims[1] << " " << g.dims[2] << "\nspace directions:";
+    f.precision(17);
+    for (int a = 0; a < 3; ++a)
+      f << " (" << g.direction[a] * g.spacingMm[a] << "," << g.direction[3 + a] * g.spacingMm[a] << ","
+        << g.direction[6 + a] * g.spacingMm[a] << ")";
+    f << "\nspace origin: (" << g.originLps.x << "," << g.originLps.y << "," << g.originLps.z << ")\n";
+    f << "endian: little\nencoding: raw\n\n";
+    f.write(reinterpret_cast<const char*>(v.int16Voxels.data()), std::streamsize(v.int16Voxels.size() * 2));
+  }
+
+  fs::path dir_;
+};
+
+// The numbers of a JSON array value, e.g. "front":[1,2,3].
+Vec3 jsonVec(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":\\[([-0-9.eE+]+),([-0-9.eE+]+),([-0-9.eE+]+)\\]");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) {
+    ADD_FAILURE() << "no " << key << " in " << json;
+    return {};
+  }
+  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
+}
+
+}  // namespace
+
+TEST_F(CliPick, PicksThePhantomSphereOnAnObliqueAnisotropicVolume) {
+  phantom::Grid g;
+  g.dims = {40, 40, 24};
+  g.spacingMm = {0.8, 0.8, 1.5};
+  g.direction = picking_test::rotation({1, 1, 0}, 25);
+  g.originLps = Vec3{10, -5, 30} - mul(g.direction, {0.8 * 19.5, 0.8 * 19.5, 1.5 * 11.5});
+  phantom::Phantom p;
+  p.backgroundValue = -1000;
+  const Vec3 centre{10, -5, 30};
+  p.add(phantom::Sphere{centre, 8}, 1000, "sphere");
+  writeNrrd(picking_test::voxelize(p, g));
+
+  const Vec3 dir = normalized({0.2, 1, -0.1});
+  const Vec3 origin = centre - 60.0 * dir;
+  char ray[256];
+  std::snprintf(ray, sizeof ray, "--ray %.17g %.17g %.17g %.17g %.17g %.17g", origin.x, origin.y, origin.z, dir.x,
+                dir.y, dir.z);
+  const CliRun r = run("pick '" + (dir_ / "series").string() + "' " + ray + " --preset ct-bone --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"hit\":true"), std::string::npos) << r.out;
+  for (const char* key : {"\"jump\":", "\"runner_up_jump\":", "\"final_opacity\":"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  // The sphere's entry is 52 mm along the ray; its front pick within a voxel diagonal.
+  EXPECT_LT(norm(jsonVec(r.out, "front") - (origin + 52.0 * dir)), 1.5) << r.out;
+  EXPECT_LT(norm(jsonVec(r.out, "position") - jsonVec(r.out, "centre")), 1e-9);
+
+  const CliRun first = run("pick '" + (dir_ / "series").string() + "' " + ray + " --method first-hit --position front");
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_NE(first.out.find("first-hit: ("), std::string::npos) << first.out;
+
+  const CliRun miss = run("pick '" + (dir_ / "series").string() + "' --ray 500 500 500 1 0 0 --json");
+  ASSERT_EQ(miss.code, 0) << miss.err;
+  EXPECT_NE(miss.out.find("\"reason\":\"ray misses the volume\""), std::string::npos) << miss.out;
+
+  std::ofstream(dir_ / "tf.json") << R"({"name": "t", "scalar_opacity": [[0, 0], [500, 0], [600, 0.9]]})";
+  const CliRun tf = run("pick '" + (dir_ / "series").string() + "' " + ray + " --tf '" + (dir_ / "tf.json").string() + "' --json");
+  ASSERT_EQ(tf.code, 0) << tf.err;
+  EXPECT_LT(norm(jsonVec(tf.out, "front") - (origin + 52.0 * dir)), 1.5) << tf.out;
+}
+
+TEST_F(CliPick, BadInputGivesOneErrorLineAndANonZeroExit) {
+  const std::string d = "'" + (dir_ / "series").string() + "'";
+  std::ofstream(dir_ / "bad.json") << R"({"scalar_opacity": [[0, 0], [10, 2]]})";
+  std::ofstream(dir_ / "broken.json") << "{not json";
+  const std::string cases[] = {
+      "pick " + d,                                                  // no --ray
+      "pick " + d + " --ray 0 0 0 1 0",                             // five numbers
+      "pick " + d + " --ray 0 0 x 1 0 0",                           // not a number
+      "pick " + d + " --ray 0 0 0 0 0 0",                           // zero direction
+      "pick " + d + " --ray 0 0 0 1 0 0 --method best",             // unknown method
+      "pick " + d + " --ray 0 0 0 1 0 0 --preset ct-nope",          // unknown preset
+      "pick " + d + " --ray 0 0 0 1 0 0 --position middle",         // bad position
+      "pick " + d + " --ray 0 0 0 1 0 0 --sample-distance 0",       // bad step
+      "pick " + d + " --ray 0 0 0 1 0 0 --tf '" + (dir_ / "bad.json").string() + "'",
+      "pick " + d + " --ray 0 0 0 1 0 0 --tf '" + (dir_ / "broken.json").string() + "'",
+      "pick " + d + " --ray 0 0 0 1 0 0 --tf '" + (dir_ / "none.json").string() + "'",
+      "pick '" + (dir_ / "nowhere").string() + "' --ray 0 0 0 1 0 0",  // no such folder
+      "pick " + d + " --ray 0 0 0 1 0 0 --frobnicate",
+      "bench-pick " + d + " --rays 0",
+  };
+  for (const std::string& args : cases) {
+    const CliRun r = run(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << args << " -> " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << args << " -> " << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir_ / "series"));  // nothing written into the input folder
+}
