@@ -44,6 +44,8 @@ namespace ui {
 
 namespace {
 constexpr int kMaxRecentFolders = 8;
+// Contrast vessels, kidneys and bone over a faint body: the demo's anatomy at a glance.
+const char* kDemoPreset = "ct-angio";
 const char* kRecentKey = "recentFolders";
 // A second click within this many logical pixels of the last one, with the camera unchanged,
 // is "the same spot": it hides (or shows) the DVR instead of picking again.
@@ -419,7 +421,10 @@ void MainWindow::refreshRecentMenu() {
   recentMenu_->setEnabled(!recent.isEmpty());
 }
 
-void MainWindow::openDemo() { openStudy(demoVolume(), "Demo study"); }
+void MainWindow::openDemo() {
+  openStudy(demoVolume(), "Demo study");
+  setPreset(kDemoPreset);
+}
 
 void MainWindow::openStudy(std::shared_ptr<const io::Volume> volume, const QString& label) {
   std::shared_ptr<Study> study = makeStudy(volume, label);  // throws before anything changes
@@ -466,12 +471,12 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 // ---- scene and picking ----------------------------------------------------------------
 
-void MainWindow::setPreset(const std::string& name) {
+void MainWindow::setPreset(const std::string& name) { setTransferFunction(picking::preset(name)); }
+
+void MainWindow::setTransferFunction(const picking::TransferFunction& tf) {
   if (!study_) return;
-  const double sampleDistance = study_->scene.sampleDistanceMm;
-  applyPreset(study_->scene, name);
-  study_->scene.sampleDistanceMm = sampleDistance;
-  presetBox_->setCurrentText(QString::fromStdString(name));
+  study_->scene.tf = tf;
+  presetBox_->setCurrentText(QString::fromStdString(tf.name));
   tfEditor_->setTransferFunction(study_->scene.tf);
   const QSignalBlocker b(shadeBox_);
   shadeBox_->setChecked(study_->scene.tf.shade);

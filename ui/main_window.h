@@ -55,6 +55,8 @@ class MainWindow : public QMainWindow {
   void setMethod(picking::Method method);
   void setPickFront(bool front);
   void setPreset(const std::string& name);
+  // Any transfer function (keeps the scene's sample distance): what the DVR shows and picks.
+  void setTransferFunction(const picking::TransferFunction& tf);
 
   bool saveScreenshot(const QString& path, QString* error);
   bool exportPicks(const QString& path, QString* error) const;

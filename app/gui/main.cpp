@@ -1,5 +1,5 @@
 // sightline: the workstation. Without a folder it opens the built-in demo study.
-//   sightline [DIR] [--screenshot FILE.png [--pick X Y]]
+//   sightline [DIR] [--preset NAME] [--screenshot FILE.png [--pick X Y]]
 // --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
 // view's top-left, like a mouse click), writes the whole window and exits.
 #include <QApplication>
@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "picking/transfer_function.h"
 #include "ui/main_window.h"
 
 namespace {
@@ -18,12 +19,15 @@ struct Options {
   QString folder;
   QString screenshot;
   std::optional<QPointF> pick;
+  std::string preset;
 };
 
 const char* kUsage =
-    "usage: sightline [DIR] [--screenshot FILE.png [--pick X Y]]\n"
+    "usage: sightline [DIR] [--preset NAME] [--screenshot FILE.png [--pick X Y]]\n"
     "\n"
     "  DIR                 a DICOM folder (or one volume file) to open; without it the demo study\n"
+    "  --preset NAME       the 3D view's transfer function (ct-bone, ct-soft-tissue, ct-angio,\n"
+    "                      ct-foggy, mr-default, ...)\n"
     "  --screenshot FILE   render, write the whole window to FILE (PNG) and exit\n"
     "  --pick X Y          before the screenshot, click-to-slice at pixel (X, Y) of the 3D view\n"
     "                      (logical pixels from its top-left corner, like a mouse click)\n"
@@ -49,6 +53,14 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
     if (arg == "--screenshot") {
       if (i + 1 >= argc) return fail("--screenshot needs a file name");
       options.screenshot = QString::fromLocal8Bit(argv[++i]);
+    } else if (arg == "--preset") {
+      if (i + 1 >= argc) return fail("--preset needs a name");
+      options.preset = argv[++i];
+      try {
+        picking::preset(options.preset);
+      } catch (const std::exception& e) {
+        return fail(e.what());
+      }
     } else if (arg == "--pick") {
       if (i + 2 >= argc) return fail("--pick needs two numbers: X Y");
       bool okX = false, okY = false;
@@ -116,6 +128,10 @@ int main(int argc, char** argv) {
   if (scripted) {
     window.setChooseSeriesAutomatically(true);
     runScripted(app, window, options);
+  }
+  if (!options.preset.empty()) {
+    QObject::connect(&window, &ui::MainWindow::studyOpened, &window,
+                     [&window, options] { window.setPreset(options.preset); });
   }
   window.show();
   // Open after the event loop starts, so a scripted run sees studyOpened/loadFailed.

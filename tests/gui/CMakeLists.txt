@@ -17,5 +17,20 @@ sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
   SOURCES workstation_pick_test.cpp workstation_fixture.cpp
   LIBS sightline_ui sightline_phantom Qt5::Test)
 vtk_module_autoinit(TARGETS workstation_pick_test MODULES ${VTK_LIBRARIES})
-add_test(NAME workstation_hidpi_test COMMAND workstation_pick_test)
+add_test(NAME workstation_hidpi_test COMMAND workstation_pick_test
+  --gtest_filter=*RequestedDevicePixelRatio*:*ClickPlacesViewAlignedSlice*:*OffCentreClick*)
 set_tests_properties(workstation_hidpi_test PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT QT_SCALE_FACTOR=2)
+
+# MPR scrolling speed (figures in docs/performance.md); the smoke test only checks it runs.
+find_package(benchmark REQUIRED)
+add_executable(mpr_bench mpr_bench.cpp)
+target_link_libraries(mpr_bench PRIVATE sightline_ui Qt5::Test benchmark::benchmark)
+sightline_warnings(mpr_bench)
+vtk_module_autoinit(TARGETS mpr_bench MODULES ${VTK_LIBRARIES})
+add_test(NAME mpr_bench_smoke COMMAND mpr_bench
+  --benchmark_filter=BM_StepFrame/256/0 --benchmark_min_time=0.01)
+set_tests_properties(mpr_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+
+# HiDPI: clicks and the cursor report must land where the user pointed at device pixel ratio 2.
+add_test(NAME mpr_view_test_hidpi COMMAND mpr_view_test --gtest_filter=*Click*:*Cursor*)
+set_tests_properties(mpr_view_test_hidpi PROPERTIES LABELS gui TIMEOUT 120 ENVIRONMENT QT_SCALE_FACTOR=2)

@@ -1,0 +1,62 @@
+// The workstation GUI tests' common ground: a QApplication under Xvfb, an analytic phantom
+// (a uniform sphere in air, written as a real DICOM series and loaded through the GUI), and
+// the click ray computed from the camera's parameters alone, independent of ui/pick_camera.
+#pragma once
+#include <QPoint>
+#include <QPointF>
+#include <QString>
+#include <functional>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "picking/ray.h"
+#include "picking/transfer_function.h"
+#include "tests/phantom/voxelize.h"
+#include "ui/dvr_view.h"
+#include "ui/main_window.h"
+
+namespace wstest {
+
+// The sphere the tests click: 500 HU in -1000 HU air.
+struct SphereTruth {
+  picking::Vec3 centreLps{12, -20, 35};
+  double radiusMm = 30;
+};
+const SphereTruth kSphere{};
+
+// 64 x 56 x 48 voxels of 1.5 x 1.5 x 2 mm, centred on the sphere.
+phantom::Grid sphereGrid();
+phantom::Voxels sphereVoxels();
+// The series written once per test binary; "" when it could not be written.
+QString sphereSeriesFolder();
+
+// Faint uniform opacity (0.01 per mm at 500 HU): the ray crosses the whole sphere, so the
+// WYSIWYP centre is the middle of the chord and the front is the sphere's surface.
+picking::TransferFunction faintTf();
+
+// The ray through the centre of the device pixel under logical widget point p, built from
+// vtkCamera's position, focal point, view up and vertical view angle.
+picking::Ray cameraRay(ui::DvrView& view, const QPointF& logical);
+// Where a ray first enters the sphere and the point of the ray nearest its centre.
+picking::Vec3 sphereEntry(const picking::Ray& ray);
+picking::Vec3 nearestToCentre(const picking::Ray& ray);
+// Millimetres one device pixel spans at the focal plane.
+double mmPerDevicePixel(ui::DvrView& view);
+
+class WorkstationTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  // Opens the generated series through File > Open's code path and waits for it.
+  void openSphereSeries();
+  QPoint dvrCentre() const;
+  void click(const QPoint& logical);
+  void saveArtifact(const QString& name);
+
+  std::unique_ptr<ui::MainWindow> window;
+};
+
+bool waitFor(const std::function<bool()>& condition, int timeoutMs);
+
+}  // namespace wstest
