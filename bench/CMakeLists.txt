@@ -7,3 +7,12 @@ target_link_libraries(bench_pick PRIVATE sightline_picking benchmark::benchmark)
 sightline_warnings(bench_pick)
 add_test(NAME bench_pick_smoke COMMAND bench_pick --smoke)
 set_tests_properties(bench_pick_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Loading: Sightline's loader beside cat, dcm2niix and ITK's series reader (docs/performance.md, "Loading").
+find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOGDCM)
+include(${ITK_USE_FILE})
+add_executable(bench_load bench_load.cpp)
+target_link_libraries(bench_load PRIVATE sightline_io sightline_phantom ${ITK_LIBRARIES})
+sightline_warnings(bench_load)
+add_test(NAME bench_load_smoke COMMAND bench_load --smoke --dir ${CMAKE_BINARY_DIR}/bench-load-smoke)
+set_tests_properties(bench_load_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)

@@ -1,0 +1,186 @@
+// Loading benchmark: a generated 512x512x300 int16 CT series, warm cache, read by
+// Sightline's loader, `cat`, dcm2niix and a plain ITK ImageSeriesReader + GDCMImageIO.
+// Each reader runs in its own process so its peak RSS is its own (wait4); the median wall
+// time of several runs is reported, and for the in-process readers also the time spent in
+// the load call itself. Figures go to docs/performance.md ("Loading").
+//
+//   bench_load [--size N] [--slices N] [--runs N] [--dir DIR]     (defaults 512 300 5)
+//   bench_load --smoke                                            (ctest: 64x64x20, 1 run)
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <itkGDCMImageIO.h>
+#include <itkGDCMSeriesFileNames.h>
+#include <itkImage.h>
+#include <itkImageSeriesReader.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/series.h"
+#include "tests/phantom/dicom_writer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Child modes: load the series and print the in-process seconds on stdout.
+int loadWithSightline(const std::string& dir) {
+  const auto t0 = Clock::now();
+  const auto series = io::scanFolder(dir);
+  const auto volume = io::loadSeries(series.at(0));
+  const double s = secondsSince(t0);
+  std::printf("%.6f %lld\n", s, static_cast<long long>(volume->voxelCount()));
+  return 0;
+}
+
+int loadWithItk(const std::string& dir) {
+  const auto t0 = Clock::now();
+  using Image = itk::Image<int16_t, 3>;
+  auto names = itk::GDCMSeriesFileNames::New();
+  names->SetDirectory(dir);
+  auto reader = itk::ImageSeriesReader<Image>::New();
+  reader->SetImageIO(itk::GDCMImageIO::New());
+  reader->SetFileNames(names->GetInputFileNames());
+  reader->Update();
+  const double s = secondsSince(t0);
+  std::printf("%.6f %lld\n", s, static_cast<long long>(reader->GetOutput()->GetLargestPossibleRegion().GetNumberOfPixels()));
+  return 0;
+}
+
+struct Run {
+  double wallSeconds = 0, innerSeconds = -1;
+  double peakMiB = 0;
+  bool ok = false;
+};
+
+// Runs argv in a child; stdout (for inner timing) captured through a pipe.
+Run runChild(const std::vector<std::string>& argv) {
+  int pipeFds[2];
+  if (::pipe(pipeFds) != 0) return {};
+  const auto t0 = Clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(pipeFds[1], STDOUT_FILENO);
+    ::close(pipeFds[0]);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    ::execvp(args[0], args.data());
+    std::_Exit(127);
+  }
+  ::close(pipeFds[1]);
+  std::string out;
+  char buf[256];
+  for (ssize_t n; (n = ::read(pipeFds[0], buf, sizeof buf)) > 0;) out.append(buf, size_t(n));
+  ::close(pipeFds[0]);
+  int status = 0;
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  Run r;
+  r.wallSeconds = secondsSince(t0);
+  r.peakMiB = double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  r.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  double inner = 0;
+  if (std::sscanf(out.c_str(), "%lf", &inner) == 1) r.innerSeconds = inner;
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+void writeSeriesIfMissing(const std::string& dir, int size, int slices) {
+  if (fs::exists(dir) && size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())) == size_t(slices)) return;
+  fs::remove_all(dir);
+  phantom::Voxels v;
+  v.grid.dims = {size, size, slices};
+  v.grid.spacingMm = {0.7, 0.7, 1.0};
+  v.int16Voxels.resize(size_t(v.grid.voxelCount()));
+  for (size_t n = 0; n < v.int16Voxels.size(); ++n) v.int16Voxels[n] = int16_t(int(n % 4001) - 1000);
+  phantom::SeriesOptions o;
+  o.rescaleIntercept = -1024;
+  o.signedPixels = false;
+  o.bitsStored = 12;
+  phantom::writeSeries(v, o, dir);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() == 2 && args[0] == "--child-sightline") return loadWithSightline(args[1]);
+  if (args.size() == 2 && args[0] == "--child-itk") return loadWithItk(args[1]);
+  int size = 512, slices = 300, runs = 5;
+  std::string dir;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const bool hasValue = i + 1 < args.size();
+    if (args[i] == "--smoke") {
+      size = 64, slices = 20, runs = 1;
+    } else if (args[i] == "--size" && hasValue) {
+      size = std::atoi(args[++i].c_str());
+    } else if (args[i] == "--slices" && hasValue) {
+      slices = std::atoi(args[++i].c_str());
+    } else if (args[i] == "--runs" && hasValue) {
+      runs = std::atoi(args[++i].c_str());
+    } else if (args[i] == "--dir" && hasValue) {
+      dir = args[++i];
+    } else {
+      std::fprintf(stderr, "error: unknown argument '%s'\n", args[i].c_str());
+      return 2;
+    }
+  }
+  if (dir.empty()) dir = (fs::temp_directory_path() / ("sightline-bench-load-" + std::to_string(size) + "x" + std::to_string(slices))).string();
+  writeSeriesIfMissing(dir, size, slices);
+  const std::string self = fs::canonical("/proc/self/exe").string();
+  const std::string niftiOut = dir + "-dcm2niix";
+  fs::create_directories(niftiOut);
+
+  struct Reader {
+    const char* name;
+    std::vector<std::string> argv;
+  };
+  std::vector<Reader> readers = {
+      {"cat", {"sh", "-c", "cat '" + dir + "'/* > /dev/null"}},
+      {"sightline", {self, "--child-sightline", dir}},
+      {"itk-series-reader", {self, "--child-itk", dir}},
+  };
+  const bool haveDcm2niix = std::system("command -v dcm2niix > /dev/null 2>&1") == 0;
+  if (haveDcm2niix) readers.push_back({"dcm2niix", {"dcm2niix", "-o", niftiOut, "-f", "bench", "-w", "1", dir}});
+
+  const double voxelMiB = double(size) * size * slices * 2 / (1024.0 * 1024.0);
+  std::printf("series %dx%dx%d int16 (%.1f MiB of voxels) in %s, median of %d warm run(s)\n", size, size, slices,
+              voxelMiB, dir.c_str(), runs);
+  std::printf("%-18s %10s %12s %10s\n", "reader", "wall s", "in-call s", "peak MiB");
+  runChild({"sh", "-c", "cat '" + dir + "'/* > /dev/null"});  // warm the page cache
+  bool allOk = true;
+  for (const Reader& r : readers) {
+    std::vector<double> wall, inner, peak;
+    for (int i = 0; i < runs; ++i) {
+      const Run run = runChild(r.argv);
+      allOk &= run.ok;
+      wall.push_back(run.wallSeconds);
+      if (run.innerSeconds >= 0) inner.push_back(run.innerSeconds);
+      peak.push_back(run.peakMiB);
+    }
+    if (inner.empty()) {
+      std::printf("%-18s %10.3f %12s %10.1f\n", r.name, median(wall), "-", median(peak));
+    } else {
+      std::printf("%-18s %10.3f %12.3f %10.1f\n", r.name, median(wall), median(inner), median(peak));
+    }
+  }
+  std::printf("memory target: %.1f MiB (1.2 x voxels + 40 MiB)\n", 1.2 * voxelMiB + 40);
+  fs::remove_all(niftiOut);
+  if (!allOk) std::fprintf(stderr, "error: a reader failed\n");
+  return allOk ? 0 : 1;
+}
