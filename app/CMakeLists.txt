@@ -8,10 +8,13 @@ add_executable(sightline-cli
   cli/tf_file.cpp
   cli/volume_loading.cpp
   cli/cmd_demo.cpp
-  cli/cmd_study.cpp)
+  cli/cmd_study.cpp
+  cli/study_output.cpp)
 target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sightline-cli PRIVATE sightline_io sightline_picking sightline_phantom Qt5::Core)
+target_link_libraries(sightline-cli PRIVATE sightline_io sightline_picking sightline_phantom sightline_study Qt5::Core)
+# Where `study` looks for the real volumes by default (--data overrides).
+target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_SHARED_DATA="${SIGHTLINE_SHARED_DATA}")
 sightline_warnings(sightline-cli)
 
 if(SIGHTLINE_GUI)
