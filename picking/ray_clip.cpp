@@ -50,6 +50,7 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
     }
     if (!(lo <= hi) || !clipSlab(o[a], d[a], lo, hi, t0, t1)) return std::nullopt;
   }
+  const double tBoxExit = t1;
   for (const ClipPlane& plane : scene.clipPlanes) {
     // Keep dot(p - point, n) >= 0 along p = origin + t * dir: c0 + t * c1 >= 0.
     const double c0 = dot(seg.originLps - plane.pointLps, plane.normal);
@@ -65,6 +66,8 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   }
   seg.sEnter = t0;
   seg.sExit = t1;
+  seg.sBoxExit = tBoxExit;
+  seg.exitOnClipPlane = t1 < tBoxExit;
   return seg;
 }
 

@@ -23,6 +23,11 @@ struct RaySegment {
   Vec3 originLps;
   Vec3 unitDirection;
   double sEnter = 0, sExit = 0;
+  // Set when a clip plane, not the box or the cropping, ends the segment: VTK's stop test
+  // runs after each sample, so it still composites the first sample at or past that plane
+  // when it lies inside the box and cropping, i.e. before sBoxExit (tests/consistency).
+  bool exitOnClipPlane = false;
+  double sBoxExit = 0;
   Vec3 at(double s) const { return originLps + s * unitDirection; }
 };
 

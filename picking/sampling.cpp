@@ -9,7 +9,12 @@ namespace picking {
 
 int sampleCount(const RaySegment& segment, double stepMm) {
   if (!(stepMm > 0)) return 0;
-  const double steps = (segment.sExit - segment.sEnter) / stepMm - kFirstSampleOffsetSteps;
+  double sLast = segment.sExit;
+  if (segment.exitOnClipPlane) {  // one sample at or past the plane, inside the box
+    const double k = std::ceil((segment.sExit - segment.sEnter) / stepMm - kFirstSampleOffsetSteps - 1e-9);
+    sLast = std::min(segment.sBoxExit, segment.sEnter + (kFirstSampleOffsetSteps + std::max(k, 0.0)) * stepMm);
+  }
+  const double steps = (sLast - segment.sEnter) / stepMm - kFirstSampleOffsetSteps;
   if (!(steps > -1e-9)) return 0;
   // The tolerance keeps a sample that lands on the exit point despite rounding.
   return static_cast<int>(std::floor(steps + 1e-9)) + 1;
@@ -56,19 +61,28 @@ double gradientMagnitude(const VoxelGrid<T>& grid, const Vec3& spacingMm, bool l
   return std::sqrt(sum);
 }
 
+// The one voxel-reading loop, shared by the picker and the touch-only floor.
+template <class T>
+void readValues(const VoxelGrid<T>& grid, bool linear, const IndexLine& line, int n, double* value) {
+  constexpr int kAhead = 8;  // samples between a prefetch and its use
+  for (int k = 0; k < n; ++k) {
+    const double x = line.base.x + k * line.step.x;
+    const double y = line.base.y + k * line.step.y;
+    const double z = line.base.z + k * line.step.z;
+    if (linear && k + kAhead < n)
+      grid.prefetch(x + kAhead * line.step.x, y + kAhead * line.step.y, z + kAhead * line.step.z);
+    const double v = linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
+    value[k] = std::isfinite(v) ? v : NAN;  // non-finite data is transparent (docs/picking.md)
+  }
+}
+
 template <class T>
 void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine& line, int n, RaySamples& out) {
   const VoxelGrid<T> grid(scene.volume);
   const bool linear = scene.interpolation == Interpolation::Linear;
   out.value.resize(n);
   double* value = out.value.data();
-  for (int k = 0; k < n; ++k) {
-    const double x = line.base.x + k * line.step.x;
-    const double y = line.base.y + k * line.step.y;
-    const double z = line.base.z + k * line.step.z;
-    const double v = linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
-    value[k] = std::isfinite(v) ? v : NAN;  // non-finite data is transparent (docs/picking.md)
-  }
+  readValues(grid, linear, line, n, value);
   if (c.maximumIntensity) {
     out.opacity.clear();
     return;
@@ -94,15 +108,11 @@ void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine&
 
 template <class T>
 double touchTyped(const Scene& scene, const IndexLine& line, int n) {
-  const VoxelGrid<T> grid(scene.volume);
-  const bool linear = scene.interpolation == Interpolation::Linear;
+  thread_local std::vector<double> value;
+  value.resize(n);
+  readValues(VoxelGrid<T>(scene.volume), scene.interpolation == Interpolation::Linear, line, n, value.data());
   double sum = 0;
-  for (int k = 0; k < n; ++k) {
-    const double x = line.base.x + k * line.step.x;
-    const double y = line.base.y + k * line.step.y;
-    const double z = line.base.z + k * line.step.z;
-    sum += linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
-  }
+  for (double v : value) sum += v;
   return sum;
 }
 

@@ -52,6 +52,25 @@ struct VoxelGrid {
     return c0 + fz * (c1 - c0);
   }
 
+  // Asks for the cache lines a trilinear read at (x, y, z) will touch: rays cross a large
+  // volume obliquely, and without it every sample waits for memory.
+  void prefetch(double x, double y, double z) const {
+#if defined(__GNUC__)
+    std::ptrdiff_t ox, oy, oz;
+    double f;
+    cell(0, x, ox, f);
+    cell(1, y, oy, f);
+    cell(2, z, oz, f);
+    const T* p = voxels + ox + oy + oz;
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + stride[1]);
+    __builtin_prefetch(p + stride[2]);
+    __builtin_prefetch(p + stride[1] + stride[2]);
+#else
+    (void)x, (void)y, (void)z;
+#endif
+  }
+
   double nearest(double x, double y, double z) const {
     std::ptrdiff_t offset = 0;
     const double pos[3] = {x, y, z};
