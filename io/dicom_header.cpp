@@ -5,7 +5,12 @@
 #include <gdcmTrace.h>
 #include <gdcmTransferSyntax.h>
 
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "io/dicom_values.h"
@@ -53,10 +58,66 @@ FrameHeader classicFrame(const gdcm::DataSet& ds) {
   const auto intercept = numbersOf(ds, gdcm::Tag(0x0028, 0x1052));
   if (!slope.empty() && slope[0] != 0) f.slope = slope[0];
   if (!intercept.empty()) f.intercept = intercept[0];
-  const auto temporal = numbersOf(ds, gdcm::Tag(0x0020, 0x0100));  // Temporal Position Identifier
-  if (!temporal.empty()) f.temporalIndex = int(temporal[0]);
+  f.temporalIndex = int(integerOf(ds, gdcm::Tag(0x0020, 0x0100), 0));  // Temporal Position Identifier
   f.kindKey = "echo=" + textOf(ds, gdcm::Tag(0x0018, 0x0086));
   return f;
+}
+
+// Geometry that would poison every later computation (NaN, absurd or degenerate values,
+// as damaged or hostile files carry) is dropped, so the stack falls back to its documented
+// defaults with a warning instead.
+void dropUnusableGeometry(FrameHeader& f) {
+  const auto& o = f.orientation;
+  const double rowNorm = std::hypot(o[0], o[1], o[2]), colNorm = std::hypot(o[3], o[4], o[5]);
+  const double cosine = (o[0] * o[3] + o[1] * o[4] + o[2] * o[5]) / (rowNorm * colNorm);
+  const bool positionOk = std::all_of(f.positionLps.begin(), f.positionLps.end(),
+                                      [](double v) { return std::abs(v) < 1e7; });  // within 10 km, not NaN
+  const bool orientationOk = rowNorm > 1e-3 && rowNorm < 1e3 && colNorm > 1e-3 && colNorm < 1e3 &&
+                             std::abs(cosine) < 0.5;  // two distinct axes, not parallel
+  if (!positionOk || !orientationOk) {
+    f.hasGeometry = false;
+    f.positionLps = {0, 0, 0};
+    f.orientation = {1, 0, 0, 0, 1, 0};
+  }
+  for (double& s : f.pixelSpacingMm) {
+    if (!(s > 1e-6 && s < 1e6)) {
+      f.pixelSpacingInvalid = true;
+      f.pixelSpacingMm = {1, 1};
+    }
+  }
+}
+
+uint64_t fileSize(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? uint64_t(st.st_size) : 0;
+}
+
+// GDCM asserts (aborts the process) on a file meta group that ends inside an element, as a
+// file cut short by a failed copy does. Walks that group (always explicit VR little endian)
+// and says whether every element fits in the file. Files without "DICM" are left to GDCM.
+bool fileMetaFits(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char preamble[132];
+  if (!in.read(reinterpret_cast<char*>(preamble), sizeof preamble)) return true;
+  if (std::memcmp(preamble + 128, "DICM", 4) != 0) return true;
+  const uint64_t size = fileSize(path);
+  uint64_t at = sizeof preamble;
+  for (;;) {
+    unsigned char h[12];
+    if (!in.read(reinterpret_cast<char*>(h), 8)) return in.gcount() == 0;  // the file is only its meta group
+    if ((h[0] | h[1] << 8) != 0x0002) return true;                        // the data set starts
+    const std::string vr(reinterpret_cast<char*>(h + 4), 2);
+    uint64_t length = uint64_t(h[6]) | uint64_t(h[7]) << 8, headerBytes = 8;
+    if (vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" || vr == "OD" ||
+        vr == "OL" || vr == "UC" || vr == "UR" || vr == "OV" || vr == "SV" || vr == "UV") {
+      if (!in.read(reinterpret_cast<char*>(h + 8), 4)) return false;
+      length = uint64_t(h[8]) | uint64_t(h[9]) << 8 | uint64_t(h[10]) << 16 | uint64_t(h[11]) << 24;
+      headerBytes = 12;
+    }
+    at += headerBytes + length;
+    if (length == 0xffffffffu || at > size) return false;
+    in.seekg(std::streamoff(at));
+  }
 }
 
 }  // namespace
@@ -66,6 +127,10 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   // matters itself.
   static const bool quiet = (gdcm::Trace::WarningOff(), gdcm::Trace::ErrorOff(), gdcm::Trace::DebugOff(), true);
   (void)quiet;
+  if (!fileMetaFits(path)) {
+    why = "truncated file meta information";
+    return HeaderStatus::NotDicom;
+  }
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
   if (!reader.ReadUpToTag(kPixelData, {kPixelData})) {
@@ -114,6 +179,15 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
     px.nativeLittleEndian = found == PixelData::Native;
   }
 
+  // Frames are listed one by one below: an absurd NumberOfFrames must not turn into billions
+  // of entries. Each frame takes at least one byte of the file (a native frame its full size).
+  const uint64_t maxFrames = px.nativeLittleEndian ? px.pixelDataBytes / std::max<uint64_t>(1, px.frameBytes())
+                                                   : fileSize(path);
+  if (uint64_t(px.numberOfFrames) > std::max<uint64_t>(1, maxFrames)) {
+    why = "NumberOfFrames " + std::to_string(px.numberOfFrames) + " is more than the file holds";
+    return HeaderStatus::NotImage;
+  }
+
   out.enhanced = ds.FindDataElement(gdcm::Tag(0x5200, 0x9230));
   if (out.enhanced) {
     out.frames = enhancedFrames(ds, px.numberOfFrames);
@@ -124,6 +198,7 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
       out.frames.back().frameIndex = int(i);
     }
   }
+  for (FrameHeader& f : out.frames) dropUnusableGeometry(f);
   return HeaderStatus::Image;
 }
 

@@ -14,6 +14,7 @@ struct FrameHeader {
   std::array<double, 6> orientation{1, 0, 0, 0, 1, 0};  // row and column direction cosines
   bool hasGeometry = false;
   std::array<double, 2> pixelSpacingMm{1, 1};  // between rows (y), between columns (x)
+  bool pixelSpacingInvalid = false;  // present but not positive and finite: 1 mm assumed
   double slope = 1, intercept = 0;
   int temporalIndex = 0;  // orders several volumes at the same position (4D)
   std::string kindKey;    // what makes frames of one UID different images (echo, frame type)

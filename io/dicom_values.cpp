@@ -3,6 +3,7 @@
 #include <gdcmByteValue.h>
 #include <gdcmDataElement.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -49,7 +50,8 @@ int64_t integerOf(const gdcm::DataSet& ds, const gdcm::Tag& tag, int64_t fallbac
                     (vr == gdcm::VR::INVALID && tag == gdcm::Tag(0x0028, 0x0008));
   if (text) {
     const auto v = numbersOf(ds, tag);
-    return v.empty() ? fallback : static_cast<int64_t>(v[0]);
+    // Casting a NaN or out-of-range double is undefined: such text is no number.
+    return v.empty() || !(std::abs(v[0]) < 9e18) ? fallback : static_cast<int64_t>(v[0]);
   }
   if (n == 2) return p[1] << 8 | p[0];
   if (n == 4) return int64_t(p[3]) << 24 | p[2] << 16 | p[1] << 8 | p[0];

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -183,6 +184,24 @@ std::vector<T> blendSlices(const std::vector<T>& source, const std::vector<detai
   return out;
 }
 
+// Pixel data shorter than Rows x Columns x frames (a cut file, or absurd Rows/Columns) is
+// refused before the volume is allocated, not found out after.
+void refuseShortPixelData(const DicomFileHeader& f) {
+  if (!f.pixels.nativeLittleEndian) return;  // compressed sizes are known only once decoded
+  const uint64_t needed = f.pixels.frameBytes() * uint64_t(f.pixels.numberOfFrames);
+  if (f.pixels.pixelDataBytes < needed) {
+    throw Error("inconsistent pixel data in '" + f.path + "': " + std::to_string(f.pixels.pixelDataBytes) +
+                " bytes for " + std::to_string(f.pixels.numberOfFrames) + " frame(s) of " +
+                std::to_string(f.pixels.frameBytes()));
+  }
+  std::error_code ec;
+  const uint64_t size = fs::file_size(f.path, ec);
+  if (!ec && size < f.pixels.pixelDataOffset + needed) {
+    throw Error("truncated pixel data in '" + f.path + "': " + std::to_string(size - std::min(size, f.pixels.pixelDataOffset)) +
+                " of " + std::to_string(needed) + " bytes");
+  }
+}
+
 }  // namespace
 
 std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress& progress) {
@@ -219,6 +238,7 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
     if (f.pixels.columns != plan->geometry.dims[0] || f.pixels.rows != plan->geometry.dims[1]) {
       throw Error("inconsistent image size in '" + f.path + "'");
     }
+    refuseShortPixelData(f);
   }
   const VoxelType type = volume->type;
   if (plan->resample.empty()) {

@@ -104,11 +104,17 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
     const double medianGap = sorted[sorted.size() / 2];
     const auto [minGap, maxGap] = std::minmax_element(gaps.begin(), gaps.end());
     double stepAlongNormal = medianGap;
-    if (*maxGap - *minGap > 0.01 * medianGap + 0.01) {
+    const double range = slices.back().distanceMm - slices.front().distanceMm;
+    // A hostile or corrupt position (one slice a kilometre away) would ask for millions of
+    // resampled slices: beyond a few times the real count the stack is kept as it is.
+    const bool resampleable = range / medianGap < 4.0 * n + 16;
+    if (*maxGap - *minGap > 0.01 * medianGap + 0.01 && !resampleable) {
+      out.warnings.push_back("uneven slice spacing: gaps " + mm(*minGap) + " to " + mm(*maxGap) +
+                             " mm, too uneven to resample; slices placed " + mm(medianGap) + " mm apart");
+    } else if (*maxGap - *minGap > 0.01 * medianGap + 0.01) {
       // Uneven gaps (a missing slice, variable table feed): resample onto a regular grid
       // from the first to the last slice, about the median gap apart, by linear
       // interpolation along the stack, so every position stays true.
-      const double range = slices.back().distanceMm - slices.front().distanceMm;
       const int outSlices = int(std::ceil(range / medianGap - 1e-6)) + 1;
       stepAlongNormal = range / (outSlices - 1);
       int below = 0;
@@ -136,6 +142,7 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
     }
   }
   g.spacing = {h0.pixelSpacingMm[1], h0.pixelSpacingMm[0], stepMm};
+  if (h0.pixelSpacingInvalid) out.warnings.push_back("PixelSpacing not a positive number: 1 mm assumed");
   for (int r = 0; r < 3; ++r) {
     g.direction[r * 3 + 0] = rowDir[r];
     g.direction[r * 3 + 1] = colDir[r];
