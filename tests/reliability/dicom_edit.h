@@ -1,0 +1,28 @@
+// Rewrites DICOM files the way broken scanners and archives do: wrong VRs, missing or
+// absurd tags. Each call reads the file with GDCM, edits its data set and writes it back.
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace reliability {
+
+struct DicomTag {
+  uint16_t group, element;
+};
+
+// Sets `tag` to `value` with the given two-letter VR (string VRs are padded to even length;
+// "US" and "FD" values are parsed as numbers, backslash-separated, and stored binary).
+void setElement(const std::string& path, DicomTag tag, const std::string& vr, const std::string& value);
+void removeElement(const std::string& path, DicomTag tag);
+
+// Byte offset of the PixelData value in a native (uncompressed) file; throws if absent.
+uint64_t pixelDataOffset(const std::string& path);
+
+namespace tags {
+constexpr DicomTag kRows{0x0028, 0x0010}, kColumns{0x0028, 0x0011}, kNumberOfFrames{0x0028, 0x0008},
+    kImagePosition{0x0020, 0x0032}, kImageOrientation{0x0020, 0x0037}, kPixelSpacing{0x0028, 0x0030},
+    kPixelData{0x7fe0, 0x0010}, kSeriesUid{0x0020, 0x000e}, kBitsAllocated{0x0028, 0x0100},
+    kSopClassUid{0x0008, 0x0016};
+}
+
+}  // namespace reliability
