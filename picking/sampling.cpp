@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "picking/voxel_grid.h"
 
@@ -16,6 +17,7 @@ int sampleCount(const RaySegment& segment, double stepMm) {
   }
   const double steps = (sLast - segment.sEnter) / stepMm - kFirstSampleOffsetSteps;
   if (!(steps > -1e-9)) return 0;
+  if (steps >= std::numeric_limits<int>::max() - 1.0) return std::numeric_limits<int>::max();  // caller refuses
   // The tolerance keeps a sample that lands on the exit point despite rounding.
   return static_cast<int>(std::floor(steps + 1e-9)) + 1;
 }
