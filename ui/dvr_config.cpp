@@ -21,7 +21,48 @@ vtkSmartPointer<vtkColorTransferFunction> colorToVtk(const picking::TransferFunc
   return out;
 }
 
+// Per axis, VTK evaluates a plane at scale * model + shift instead of at model
+// (model = spacing .* index); a single-voxel axis has no extent to scale.
+void textureMismatch(const io::Geometry& g, int a, double& scale, double& shift) {
+  const double n = static_cast<double>(g.dims[a]);
+  scale = n > 1 ? (n - 1) / n : 1.0;
+  shift = n > 1 ? 0.5 * g.spacing[a] * scale : 0.0;
+}
+
 }  // namespace
+
+std::array<double, 6> vtkCroppingPlanesFor(const std::array<double, 6>& croppingIndex,
+                                           const io::Geometry& g) {
+  std::array<double, 6> out{};
+  for (int a = 0; a < 3; ++a) {
+    double scale = 1, shift = 0;
+    textureMismatch(g, a, scale, shift);
+    for (int e = 0; e < 2; ++e) out[2 * a + e] = croppingIndex[2 * a + e] * g.spacing[a] * scale + shift;
+  }
+  return out;
+}
+
+picking::ClipPlane vtkClipPlaneFor(const picking::ClipPlane& plane, const io::Geometry& g) {
+  // VTK keeps w when W(w) is on the kept side of its plane, W(w) = o + M (S M^-1 (w - o) + b).
+  // Handing it W(plane) (point W(c), normal L^-T n with L = M S M^-1) keeps exactly the
+  // scene's half-space.
+  using picking::Mat3;
+  using picking::Vec3;
+  const Mat3& m = g.direction;
+  Mat3 mInv;
+  if (!picking::inverse(m, mInv)) return plane;
+  Vec3 scale, shift;
+  for (int a = 0; a < 3; ++a) textureMismatch(g, a, scale[a], shift[a]);
+  const Vec3 origin{g.origin[0], g.origin[1], g.origin[2]};
+  Vec3 model = picking::mul(mInv, plane.pointLps - origin);
+  for (int a = 0; a < 3; ++a) model[a] = scale[a] * model[a] + shift[a];
+  // L^-T n = M^-T S^-1 M^T n.
+  const Mat3 mT{m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]};
+  const Mat3 mInvT{mInv[0], mInv[3], mInv[6], mInv[1], mInv[4], mInv[7], mInv[2], mInv[5], mInv[8]};
+  Vec3 n = picking::mul(mT, plane.normal);
+  for (int a = 0; a < 3; ++a) n[a] /= scale[a];
+  return {origin + picking::mul(m, model), picking::normalized(picking::mul(mInvT, n))};
+}
 
 vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene) {
   const picking::TransferFunction& tf = scene.tf;
@@ -56,11 +97,9 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
   mapper.SetUseJittering(false);
 
   if (scene.croppingIndex) {
-    // Cropping planes are in model coordinates: spacing .* continuous voxel index.
-    const auto& c = *scene.croppingIndex;
-    const auto& sp = data.volume->geometry.spacing;
-    mapper.SetCroppingRegionPlanes(c[0] * sp[0], c[1] * sp[0], c[2] * sp[1], c[3] * sp[1],
-                                   c[4] * sp[2], c[5] * sp[2]);
+    // Cropping planes are in model coordinates (spacing .* continuous voxel index).
+    std::array<double, 6> planes = vtkCroppingPlanesFor(*scene.croppingIndex, data.volume->geometry);
+    mapper.SetCroppingRegionPlanes(planes.data());
     mapper.SetCroppingRegionFlagsToSubVolume();
     mapper.CroppingOn();
   } else {
@@ -73,7 +112,8 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
     mapper.RemoveAllClippingPlanes();
   } else {
     auto planes = vtkSmartPointer<vtkPlaneCollection>::New();
-    for (const auto& cp : scene.clipPlanes) {
+    for (const auto& scenePlane : scene.clipPlanes) {
+      const picking::ClipPlane cp = vtkClipPlaneFor(scenePlane, data.volume->geometry);
       auto plane = vtkSmartPointer<vtkPlane>::New();
       plane->SetOrigin(cp.pointLps.x, cp.pointLps.y, cp.pointLps.z);
       plane->SetNormal(cp.normal.x, cp.normal.y, cp.normal.z);

@@ -125,6 +125,10 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   consistency::ReferenceOptions refOptions;
   refOptions.scalarMin = *lo;
   refOptions.scalarMax = *hi;
+  refOptions.farPlanePointLps = frame.farPlanePointLps;
+  refOptions.viewDirection = frame.viewDirection;
+  refOptions.croppingPlanesModel = frame.croppingPlanesModel;
+  refOptions.clipPlanesLps = frame.clipPlanesLps;
   picking::PickOptions pickOptions;
   if (c.blend == picking::BlendMode::MaximumIntensity) pickOptions.method = picking::Method::MaxValue;
 

@@ -1,6 +1,8 @@
 #include "tests/consistency/offscreen_render.h"
 
 #include <vtkCamera.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "ui/dvr_config.h"
@@ -43,6 +45,21 @@ Frame OffscreenView::render(const ui::VtkVolume& data, const picking::Scene& sce
     for (int x = 0; x < f.widthPx; ++x)
       f.grey[static_cast<size_t>(f.heightPx - 1 - y) * f.widthPx + x] =
           rgb->GetValue(3 * (static_cast<vtkIdType>(y) * f.widthPx + x));
+  const double* dop = c->GetDirectionOfProjection();
+  f.viewDirection = {dop[0], dop[1], dop[2]};
+  f.farPlanePointLps = camera.positionLps + c->GetClippingRange()[1] * f.viewDirection;
+  if (dvr.mapper->GetCropping()) {
+    std::array<double, 6> planes{};
+    dvr.mapper->GetCroppingRegionPlanes(planes.data());
+    f.croppingPlanesModel = planes;
+  }
+  if (vtkPlaneCollection* planes = dvr.mapper->GetClippingPlanes()) {
+    for (int n = 0; n < planes->GetNumberOfItems(); ++n) {
+      vtkPlane* p = planes->GetItem(n);
+      f.clipPlanesLps.push_back({{p->GetOrigin()[0], p->GetOrigin()[1], p->GetOrigin()[2]},
+                                 {p->GetNormal()[0], p->GetNormal()[1], p->GetNormal()[2]}});
+    }
+  }
   renderer_->RemoveAllViewProps();
   return f;
 }

@@ -1,6 +1,8 @@
 // Renders one DVR frame offscreen with the workstation's own pipeline (ui::makeDvr) and
 // reads the pixels back, so the test sees exactly what the GUI would draw.
 #pragma once
+#include <array>
+#include <optional>
 #include <vector>
 
 #include <vtkRenderWindow.h>
@@ -16,6 +18,10 @@ namespace consistency {
 struct Frame {
   int widthPx = 0, heightPx = 0;
   std::vector<unsigned char> grey;  // red channel, row 0 = top (Qt convention)
+  picking::Vec3 farPlanePointLps, viewDirection;  // the camera's far clipping plane
+  // What the mapper was given (model-space cropping planes, LPS clip planes).
+  std::optional<std::array<double, 6>> croppingPlanesModel;
+  std::vector<picking::ClipPlane> clipPlanesLps;
   int at(int i, int j) const { return grey[static_cast<size_t>(j) * widthPx + i]; }
 };
 

@@ -109,48 +109,92 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
     tExit = std::min(tExit, t1);
   }
   if (!(tExit >= tEnter) || tExit < 0) return {};
-  double tStart = std::max(tEnter, 0.0);
-  double tStop = inf;  // the depth buffer's far point: no geometry in front of the volume
+  tEnter = std::max(tEnter, 0.0);
 
-  // Clip planes, in world space, as AdjustSampleRangeForClipping: keep dot(p - c, n) >= 0.
-  const Vec3 uWorld = picking::mul(v.direction, u);
-  for (const picking::ClipPlane& cp : scene.clipPlanes) {
-    const Vec3 n = picking::normalized(cp.normal);
-    const Vec3 startWorld = v.originLps + picking::mul(v.direction, q0 + tStart * u);
-    const double f0 = dot(startWorld - cp.pointLps, n);  // signed distance at tStart
-    const double g = dot(uWorld, n);                     // its rate along t
-    const bool startClipped = f0 < 0;
-    const bool stopClipped = std::isinf(tStop) ? (g < 0 || (g == 0 && f0 < 0))
-                                               : f0 + (tStop - tStart) * g < 0;
-    if (startClipped && stopClipped) return {};
-    if (g > 0 && startClipped) tStart += -f0 / g;
-    if (g <= 0 && stopClipped && g != 0) tStop = tStart + -f0 / g;
+  // The shader works in texture coordinates: voxel centres at (i + 0.5) / n ("adjusted").
+  const auto texOf = [&](Vec3 q) {
+    Vec3 t;
+    for (int a = 0; a < 3; ++a) t[a] = (q[a] / v.spacingMm[a] + 0.5) / v.dims[a];
+    return t;
+  };
+  // Cropping and clipping convert between texture and dataset space with the matrix that
+  // spans the point bounds with [0, 1], without the half-voxel adjustment.
+  const bool unadjusted = options.unadjustedClipCropMatrices;
+  const auto datasetOfTexForClip = [&](Vec3 t) {
+    Vec3 q;
+    for (int a = 0; a < 3; ++a)
+      q[a] = unadjusted ? t[a] * (v.dims[a] - 1) * v.spacingMm[a]
+                        : (t[a] * v.dims[a] - 0.5) * v.spacingMm[a];
+    return q;
+  };
+  const auto texOfDatasetForClip = [&](Vec3 q) {
+    Vec3 t;
+    for (int a = 0; a < 3; ++a)
+      t[a] = unadjusted ? q[a] / ((v.dims[a] - 1) * v.spacingMm[a]) : (q[a] / v.spacingMm[a] + 0.5) / v.dims[a];
+    return t;
+  };
+  Vec3 texMin, texMax;
+  for (int a = 0; a < 3; ++a) {
+    texMin[a] = 0.5 / v.dims[a];
+    texMax[a] = (v.dims[a] - 0.5) / v.dims[a];
   }
-  if (tStart > tExit + 1e-9) return {};
+  const Vec3 stepTex = texOf(h * u) - texOf({0, 0, 0});
+  const Vec3 rayOrigin = texOf(q0 + tEnter * u) + stepTex;  // un-jittered: one full step in
+  Vec3 dataPos = rayOrigin;
+  // Termination point: where the ray meets the far clipping plane (depth buffer = 1).
+  const Vec3 dirWorld = picking::mul(v.direction, u);
+  const double tFar = dot(options.farPlanePointLps - (v.originLps + picking::mul(v.direction, q0)),
+                          options.viewDirection) / dot(dirWorld, options.viewDirection);
+  Vec3 stopTex = texOf(q0 + tFar * u);
+
+  // Clip planes (world), as AdjustSampleRangeForClipping: keep dot(p - c, n) >= 0.
+  if (!options.clipPlanesLps.empty()) {
+    const auto objOf = [&](Vec3 t) { return v.originLps + picking::mul(v.direction, datasetOfTexForClip(t)); };
+    const auto texOfObj = [&](Vec3 w) { return texOfDatasetForClip(picking::mul(toModel, w - v.originLps)); };
+    const Vec3 rayDirObj = picking::normalized(picking::mul(v.direction, u));
+    Vec3 startObj = objOf(rayOrigin - stepTex), stopObj = objOf(stopTex);
+    for (const picking::ClipPlane& cp : options.clipPlanesLps) {
+      const Vec3 n = picking::normalized(cp.normal);
+      const double startDistance = dot(n, cp.pointLps - startObj);
+      const double stopDistance = dot(n, cp.pointLps - stopObj);
+      if (startDistance > 0 && stopDistance > 0) return {};
+      const double rayDotNormal = dot(rayDirObj, n);
+      if (rayDotNormal > 0 && startDistance > 0) {
+        startObj = startObj + (startDistance / rayDotNormal) * rayDirObj;
+        dataPos = texOfObj(startObj) + stepTex;
+      }
+      if (!(rayDotNormal > 0) && stopDistance > 0) {
+        stopObj = stopObj + (stopDistance / rayDotNormal) * rayDirObj;
+        stopTex = texOfObj(stopObj);
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+      if (dataPos[a] > texMax[a] || dataPos[a] < texMin[a]) return {};
+  }
+  const double stepsToStop = norm(stopTex - dataPos) / norm(stepTex);
+
+  Vec3 cropMin, cropMax;
+  if (options.croppingPlanesModel) {
+    const auto& c = *options.croppingPlanesModel;
+    cropMin = texOfDatasetForClip({c[0], c[2], c[4]});
+    cropMax = texOfDatasetForClip({c[1], c[3], c[5]});
+  }
 
   ReferenceRay out;
   out.drawn = true;
-  out.firstSampleMm = h;
   const bool mip = scene.blend == picking::BlendMode::MaximumIntensity;
   const OpacityLookup opacity{scene, options, h / scene.tf.opacityUnitDistanceMm, !mip};
-  const double tFirst = tStart + h;  // the un-jittered start: one full step inside
-  const double stepsToStop = (tStop - tFirst) / h;
   double A = 0;
   bool first = true;
   for (int k = 0;; ++k) {
-    const double t = tFirst + k * h;
-    const Vec3 q = q0 + t * u;
+    const Vec3 pos = dataPos + double(k) * stepTex;
     bool skip = false;
-    if (scene.croppingIndex) {
-      const auto& c = *scene.croppingIndex;
-      for (int a = 0; a < 3; ++a) {
-        const double lo = c[2 * a] * v.spacingMm[a], hi = c[2 * a + 1] * v.spacingMm[a];
-        if (!(q[a] >= lo && q[a] < hi)) skip = true;
-      }
-    }
+    if (options.croppingPlanesModel)
+      for (int a = 0; a < 3; ++a)
+        if (!(pos[a] >= cropMin[a] && pos[a] < cropMax[a])) skip = true;
     if (!skip) {
-      const double value =
-          sampleIndex(scene, {q.x / v.spacingMm.x, q.y / v.spacingMm.y, q.z / v.spacingMm.z});
+      const double value = sampleIndex(scene, {pos.x * v.dims[0] - 0.5, pos.y * v.dims[1] - 0.5,
+                                               pos.z * v.dims[2] - 0.5});
       ++out.samples;
       if (mip) {
         if (first || value > out.maxValue) out.maxValue = value;
@@ -160,7 +204,11 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
       }
     }
     // Advance, then VTK's termination tests: left the box, saturated, reached the stop.
-    if (t + h > tExit + 1e-9) break;
+    const Vec3 next = pos + stepTex;
+    bool outside = false;
+    for (int a = 0; a < 3; ++a)
+      if ((stepTex[a] > 0 && next[a] > texMax[a]) || (stepTex[a] < 0 && next[a] < texMin[a])) outside = true;
+    if (outside) break;
     if (!mip && A > 1.0 - 1.0 / 255.0) break;
     if (k >= stepsToStop) break;
   }

@@ -4,6 +4,10 @@
 // disagreement between the picker and the image can be blamed on the right side.
 // The conventions it encodes are documented in docs/wysiwyp-consistency.md.
 #pragma once
+#include <array>
+#include <optional>
+#include <vector>
+
 #include "picking/ray.h"
 #include "picking/scene.h"
 
@@ -14,6 +18,16 @@ struct ReferenceOptions {
   // linearly interpolated, opacity-corrected per texel) instead of the exact TF.
   bool lookupTable = true;
   double scalarMin = 0, scalarMax = 1;  // the data's range (needed for the table)
+  // Cropping and clip planes go through VTK's texture<->dataset matrix that lacks the
+  // half-voxel (cell-to-point) adjustment the sample positions have.
+  bool unadjustedClipCropMatrices = true;
+  // The far clipping plane: an empty depth buffer puts the ray's termination point there,
+  // and clip planes move that point (it then decides where a clipped ray stops).
+  picking::Vec3 farPlanePointLps, viewDirection{0, 0, 1};
+  // Cropping and clip planes exactly as handed to the mapper (not the scene's: ui/dvr_config
+  // compensates VTK's plane mismatch, and this models VTK given its inputs).
+  std::optional<std::array<double, 6>> croppingPlanesModel;
+  std::vector<picking::ClipPlane> clipPlanesLps;
 };
 
 struct ReferenceRay {
@@ -21,7 +35,6 @@ struct ReferenceRay {
   double opacity = 0;      // composite: accumulated alpha; MIP: TF opacity of the maximum
   double maxValue = 0;     // MIP: largest sampled value
   int samples = 0;
-  double firstSampleMm = 0;  // distance from the box (or clip-plane) entry to sample 0
 };
 
 ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray,
