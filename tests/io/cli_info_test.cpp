@@ -1,0 +1,91 @@
+// `sightline-cli info` end to end: JSON keys and values for a phantom series with known
+// geometry, and one `error:` line with a non-zero exit for bad input.
+#include <gtest/gtest.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "tests/io/data_paths.h"
+#include "tests/phantom/dicom_writer.h"
+
+namespace {
+
+std::string cliPath;
+
+struct Result {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+Result runInfo(const std::string& args) {
+  const std::string errFile = iotest::scratchFolder("cli-stderr") + "/stderr.txt";
+  const std::string cmd = "'" + cliPath + "' info " + args + " 2> '" + errFile + "'";
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(errFile);
+  r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
+  return r;
+}
+
+TEST(CliInfo, JsonDescribesTheSeries) {
+  const std::string dir = iotest::scratchFolder("cli-info");
+  phantom::Voxels v;
+  v.grid.dims = {10, 8, 5};
+  v.grid.spacingMm = {0.5, 0.625, 2};
+  v.grid.originLps = {-10, 20, 30};
+  for (int n = 0; n < 400; ++n) v.int16Voxels.push_back(int16_t(n - 100));
+  phantom::SeriesOptions o;
+  o.seriesDescription = "cli check";
+  const auto truth = phantom::writeSeries(v, o, dir);
+  const Result r = runInfo("'" + dir + "' --json --stats");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const QJsonObject root = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+  const QJsonArray series = root["series"].toArray();
+  ASSERT_EQ(series.size(), 1);
+  const QJsonObject s = series[0].toObject();
+  EXPECT_EQ(s["uid"].toString().toStdString(), truth.seriesUid);
+  EXPECT_EQ(s["description"].toString(), "cli check");
+  EXPECT_EQ(s["modality"].toString(), "CT");
+  EXPECT_EQ(s["images"].toInt(), 5);
+  EXPECT_EQ(s["dimensions"].toArray(), (QJsonArray{10, 8, 5}));
+  EXPECT_EQ(s["spacing"].toArray(), (QJsonArray{0.5, 0.625, 2}));
+  EXPECT_EQ(s["origin"].toArray(), (QJsonArray{-10, 20, 30}));
+  EXPECT_EQ(s["direction"].toArray(), (QJsonArray{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  EXPECT_TRUE(s["warnings"].isArray());
+  const QJsonObject stats = s["stats"].toObject();
+  EXPECT_EQ(stats["min"].toDouble(), -100);
+  EXPECT_EQ(stats["max"].toDouble(), 299);
+  EXPECT_DOUBLE_EQ(stats["mean"].toDouble(), 99.5);
+}
+
+TEST(CliInfo, BadInputIsOneErrorLine) {
+  const Result missing = runInfo("/nonexistent/folder");
+  EXPECT_NE(missing.exitCode, 0);
+  EXPECT_EQ(missing.err, "error: no such file or folder: '/nonexistent/folder'\n");
+  const std::string dir = iotest::scratchFolder("cli-info-text");
+  std::ofstream(dir + "/readme.txt") << "hello";
+  const Result notDicom = runInfo("'" + dir + "'");
+  EXPECT_NE(notDicom.exitCode, 0);
+  EXPECT_EQ(notDicom.err, "error: no DICOM files in '" + dir + "'\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: io_cli_info PATH_TO_SIGHTLINE_CLI\n");
+    return 2;
+  }
+  cliPath = argv[1];
+  return RUN_ALL_TESTS();
+}
