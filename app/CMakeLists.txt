@@ -9,7 +9,8 @@ add_executable(sightline-cli
   cli/volume_loading.cpp
   cli/cmd_demo.cpp
   cli/cmd_study.cpp
-  cli/study_output.cpp)
+  cli/study_output.cpp
+  cli/bench_sweep.cpp)
 target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sightline-cli PRIVATE sightline_io sightline_picking sightline_phantom sightline_study Qt5::Core)

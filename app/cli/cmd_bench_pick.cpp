@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/bench_sweep.h"
 #include "cli/commands.h"
 #include "cli/number_args.h"
 #include "cli/volume_loading.h"
@@ -76,6 +77,7 @@ int cli::runBenchPick(const Args& args) {
   long rays = 2000;
   double sampleDistanceMm = 0;
   bool json = false;
+  PickSweep sweep;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -87,6 +89,8 @@ int cli::runBenchPick(const Args& args) {
     else if (a == "--preset") presetName = value();
     else if (a == "--series") seriesUid = value();
     else if (a == "--json") json = true;
+    else if (a == "--sample-distances") sweep.sampleDistancesVoxels = parseDistanceList(a, value());  // bench_sweep.h
+    else if (a == "--neighbourhood-sizes") sweep.neighbourhoodSizes = parseNeighbourhoodList(a, value());
     else if (!a.empty() && a[0] == '-') throw std::runtime_error("unknown option '" + a + "' for bench-pick");
     else if (dir.empty()) dir = a;
     else throw std::runtime_error("unexpected argument '" + a + "' (one DIR only)");
@@ -101,6 +105,12 @@ int cli::runBenchPick(const Args& args) {
   const auto volume = loadPickVolume(dir, seriesUid);
   scene.volume = ui::volumeView(*volume);
   scene.sampleDistanceMm = sampleDistanceMm > 0 ? sampleDistanceMm : defaultSampleDistanceMm(*volume);
+  if (sweep.requested()) {
+    const QJsonObject s = runPickSweep(scene, sweep, static_cast<int>(std::min(rays, 200L)));
+    if (json) std::printf("%s\n", QJsonDocument(s).toJson(QJsonDocument::Indented).constData());
+    else printPickSweep(s);
+    return 0;
+  }
   const picking::Picker picker(scene);
 
   const int n = static_cast<int>(rays);
