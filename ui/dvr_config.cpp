@@ -4,6 +4,7 @@
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
+#include <vtkShaderProperty.h>
 
 namespace ui {
 namespace {
@@ -21,47 +22,43 @@ vtkSmartPointer<vtkColorTransferFunction> colorToVtk(const picking::TransferFunc
   return out;
 }
 
-// Per axis, VTK evaluates a plane at scale * model + shift instead of at model
-// (model = spacing .* index); a single-voxel axis has no extent to scale.
-void textureMismatch(const io::Geometry& g, int a, double& scale, double& shift) {
-  const double n = static_cast<double>(g.dims[a]);
-  scale = n > 1 ? (n - 1) / n : 1.0;
-  shift = n > 1 ? 0.5 * g.spacing[a] * scale : 0.0;
-}
+// Replacements for VTK 9.1's //VTK::Cropping::Init and //VTK::Clipping::Init: the same code
+// with ip_inverseTextureDataAdjusted (dataset -> voxel-centred texture), the matrix the ray
+// origin and step are built with, instead of in_inverseTextureDatasetMatrix.
+constexpr const char* kCroppingInit = R"glsl(
+  for (int i = 0; i < 3; ++i) {
+    vec4 lo = vec4(0.0, 0.0, 0.0, 1.0);
+    vec4 hi = vec4(0.0, 0.0, 0.0, 1.0);
+    lo[i] = in_croppingPlanes[2 * i];
+    hi[i] = in_croppingPlanes[2 * i + 1];
+    lo = ip_inverseTextureDataAdjusted * lo;
+    hi = ip_inverseTextureDataAdjusted * hi;
+    croppingPlanesTexture[2 * i] = lo[i] / lo.w;
+    croppingPlanesTexture[2 * i + 1] = hi[i] / hi.w;
+  }
+)glsl";
+
+constexpr const char* kClippingInit = R"glsl(
+  clip_rayDirObj = normalize((in_volumeMatrix[0] * vec4(rayDir, 0.0)).xyz);
+  clip_numPlanes = int(in_clippingPlanes[0]);
+  clip_objToTexMat = ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0];
+  clip_texToObjMat = inverse(clip_objToTexMat);
+  if (!AdjustSampleRangeForClipping(g_rayOrigin, g_rayTermination)) {
+    discard;
+  }
+  g_dataPos = g_rayOrigin;
+  g_terminatePos = g_rayTermination;
+  g_terminatePointMax = length(g_terminatePos.xyz - g_dataPos.xyz) / length(g_dirStep);
+)glsl";
 
 }  // namespace
 
-std::array<double, 6> vtkCroppingPlanesFor(const std::array<double, 6>& croppingIndex,
-                                           const io::Geometry& g) {
-  std::array<double, 6> out{};
-  for (int a = 0; a < 3; ++a) {
-    double scale = 1, shift = 0;
-    textureMismatch(g, a, scale, shift);
-    for (int e = 0; e < 2; ++e) out[2 * a + e] = croppingIndex[2 * a + e] * g.spacing[a] * scale + shift;
-  }
-  return out;
-}
-
-picking::ClipPlane vtkClipPlaneFor(const picking::ClipPlane& plane, const io::Geometry& g) {
-  // VTK keeps w when W(w) is on the kept side of its plane, W(w) = o + M (S M^-1 (w - o) + b).
-  // Handing it W(plane) (point W(c), normal L^-T n with L = M S M^-1) keeps exactly the
-  // scene's half-space.
-  using picking::Mat3;
-  using picking::Vec3;
-  const Mat3& m = g.direction;
-  Mat3 mInv;
-  if (!picking::inverse(m, mInv)) return plane;
-  Vec3 scale, shift;
-  for (int a = 0; a < 3; ++a) textureMismatch(g, a, scale[a], shift[a]);
-  const Vec3 origin{g.origin[0], g.origin[1], g.origin[2]};
-  Vec3 model = picking::mul(mInv, plane.pointLps - origin);
-  for (int a = 0; a < 3; ++a) model[a] = scale[a] * model[a] + shift[a];
-  // L^-T n = M^-T S^-1 M^T n.
-  const Mat3 mT{m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]};
-  const Mat3 mInvT{mInv[0], mInv[3], mInv[6], mInv[1], mInv[4], mInv[7], mInv[2], mInv[5], mInv[8]};
-  Vec3 n = picking::mul(mT, plane.normal);
-  for (int a = 0; a < 3; ++a) n[a] /= scale[a];
-  return {origin + picking::mul(m, model), picking::normalized(picking::mul(mInvT, n))};
+void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping) {
+  vtkShaderProperty* shaders = volume->GetShaderProperty();
+  shaders->ClearAllFragmentShaderReplacements();
+  // Only while the feature is on: the replaced code uses its declarations.
+  if (cropping) shaders->AddFragmentShaderReplacement("//VTK::Cropping::Init", true, kCroppingInit, false);
+  if (clipping) shaders->AddFragmentShaderReplacement("//VTK::Clipping::Init", true, kClippingInit, false);
 }
 
 vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene) {
@@ -97,9 +94,11 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
   mapper.SetUseJittering(false);
 
   if (scene.croppingIndex) {
-    // Cropping planes are in model coordinates (spacing .* continuous voxel index).
-    std::array<double, 6> planes = vtkCroppingPlanesFor(*scene.croppingIndex, data.volume->geometry);
-    mapper.SetCroppingRegionPlanes(planes.data());
+    // Cropping planes are in model coordinates: spacing .* continuous voxel index.
+    const auto& c = *scene.croppingIndex;
+    const auto& sp = data.volume->geometry.spacing;
+    mapper.SetCroppingRegionPlanes(c[0] * sp[0], c[1] * sp[0], c[2] * sp[1], c[3] * sp[1],
+                                   c[4] * sp[2], c[5] * sp[2]);
     mapper.SetCroppingRegionFlagsToSubVolume();
     mapper.CroppingOn();
   } else {
@@ -112,8 +111,7 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
     mapper.RemoveAllClippingPlanes();
   } else {
     auto planes = vtkSmartPointer<vtkPlaneCollection>::New();
-    for (const auto& scenePlane : scene.clipPlanes) {
-      const picking::ClipPlane cp = vtkClipPlaneFor(scenePlane, data.volume->geometry);
+    for (const auto& cp : scene.clipPlanes) {
       auto plane = vtkSmartPointer<vtkPlane>::New();
       plane->SetOrigin(cp.pointLps.x, cp.pointLps.y, cp.pointLps.z);
       plane->SetNormal(cp.normal.x, cp.normal.y, cp.normal.z);
@@ -126,6 +124,7 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
   dvr.volume->SetMapper(dvr.mapper);
   dvr.volume->SetProperty(dvr.property);
   dvr.volume->SetUserMatrix(data.modelToLps);
+  fixVtkPlaneConversion(dvr.volume, scene.croppingIndex.has_value(), !scene.clipPlanes.empty());
 }
 
 DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene) {

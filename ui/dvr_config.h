@@ -6,8 +6,6 @@
 // distance changes, image sample distance 1 (one ray per pixel). See
 // docs/wysiwyp-consistency.md for the VTK conventions this matches.
 #pragma once
-#include <array>
-
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
@@ -33,14 +31,11 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
 // The TF pieces as VTK functions (colour white where the TF has none).
 vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene);
 
-// VTK 9.1's shader tests cropping and clip planes after mapping each sample through the
-// texture->dataset matrix that spans the point bounds, while the samples themselves use
-// voxel-centred texture coordinates: its planes act ~(n-1)/n scaled about the volume's
-// centre (up to half a voxel off near the faces). These return the planes to hand VTK so
-// that the planes it effectively applies are the scene's (docs/wysiwyp-consistency.md).
-// Cropping: {xmin, xmax, ymin, ymax, zmin, zmax} in model coordinates (mm).
-std::array<double, 6> vtkCroppingPlanesFor(const std::array<double, 6>& croppingIndex,
-                                           const io::Geometry& geometry);
-picking::ClipPlane vtkClipPlaneFor(const picking::ClipPlane& plane, const io::Geometry& geometry);
+// VTK 9.1's shader converts cropping and clip planes with the texture<->dataset matrix that
+// spans the point bounds, while its samples use voxel-centred texture coordinates, so its
+// planes act ~(n-1)/n scaled about the volume's centre (up to half a voxel off near the
+// faces) and a clip plane moves the ray start slightly off the ray. This replaces the two
+// init blocks with ones that use the voxel-centred matrix (docs/wysiwyp-consistency.md).
+void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping);
 
 }  // namespace ui

@@ -117,21 +117,12 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
     for (int a = 0; a < 3; ++a) t[a] = (q[a] / v.spacingMm[a] + 0.5) / v.dims[a];
     return t;
   };
-  // Cropping and clipping convert between texture and dataset space with the matrix that
-  // spans the point bounds with [0, 1], without the half-voxel adjustment.
-  const bool unadjusted = options.unadjustedClipCropMatrices;
-  const auto datasetOfTexForClip = [&](Vec3 t) {
+  // Cropping and clip planes go through the same voxel-centred mapping (the shader fix in
+  // ui/dvr_config; stock VTK 9.1 uses the point-bounds matrix there).
+  const auto datasetOfTex = [&](Vec3 t) {
     Vec3 q;
-    for (int a = 0; a < 3; ++a)
-      q[a] = unadjusted ? t[a] * (v.dims[a] - 1) * v.spacingMm[a]
-                        : (t[a] * v.dims[a] - 0.5) * v.spacingMm[a];
+    for (int a = 0; a < 3; ++a) q[a] = (t[a] * v.dims[a] - 0.5) * v.spacingMm[a];
     return q;
-  };
-  const auto texOfDatasetForClip = [&](Vec3 q) {
-    Vec3 t;
-    for (int a = 0; a < 3; ++a)
-      t[a] = unadjusted ? q[a] / ((v.dims[a] - 1) * v.spacingMm[a]) : (q[a] / v.spacingMm[a] + 0.5) / v.dims[a];
-    return t;
   };
   Vec3 texMin, texMax;
   for (int a = 0; a < 3; ++a) {
@@ -149,8 +140,8 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
 
   // Clip planes (world), as AdjustSampleRangeForClipping: keep dot(p - c, n) >= 0.
   if (!options.clipPlanesLps.empty()) {
-    const auto objOf = [&](Vec3 t) { return v.originLps + picking::mul(v.direction, datasetOfTexForClip(t)); };
-    const auto texOfObj = [&](Vec3 w) { return texOfDatasetForClip(picking::mul(toModel, w - v.originLps)); };
+    const auto objOf = [&](Vec3 t) { return v.originLps + picking::mul(v.direction, datasetOfTex(t)); };
+    const auto texOfObj = [&](Vec3 w) { return texOf(picking::mul(toModel, w - v.originLps)); };
     const Vec3 rayDirObj = picking::normalized(picking::mul(v.direction, u));
     Vec3 startObj = objOf(rayOrigin - stepTex), stopObj = objOf(stopTex);
     for (const picking::ClipPlane& cp : options.clipPlanesLps) {
@@ -176,8 +167,8 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
   Vec3 cropMin, cropMax;
   if (options.croppingPlanesModel) {
     const auto& c = *options.croppingPlanesModel;
-    cropMin = texOfDatasetForClip({c[0], c[2], c[4]});
-    cropMax = texOfDatasetForClip({c[1], c[3], c[5]});
+    cropMin = texOf({c[0], c[2], c[4]});
+    cropMax = texOf({c[1], c[3], c[5]});
   }
 
   ReferenceRay out;

@@ -18,14 +18,11 @@ struct ReferenceOptions {
   // linearly interpolated, opacity-corrected per texel) instead of the exact TF.
   bool lookupTable = true;
   double scalarMin = 0, scalarMax = 1;  // the data's range (needed for the table)
-  // Cropping and clip planes go through VTK's texture<->dataset matrix that lacks the
-  // half-voxel (cell-to-point) adjustment the sample positions have.
-  bool unadjustedClipCropMatrices = true;
   // The far clipping plane: an empty depth buffer puts the ray's termination point there,
   // and clip planes move that point (it then decides where a clipped ray stops).
   picking::Vec3 farPlanePointLps, viewDirection{0, 0, 1};
-  // Cropping and clip planes exactly as handed to the mapper (not the scene's: ui/dvr_config
-  // compensates VTK's plane mismatch, and this models VTK given its inputs).
+  // Cropping and clip planes exactly as the mapper holds them (this models VTK given its
+  // inputs; ui/dvr_config's shader fix makes it apply them in voxel-centred texture space).
   std::optional<std::array<double, 6>> croppingPlanesModel;
   std::vector<picking::ClipPlane> clipPlanesLps;
 };
