@@ -62,12 +62,41 @@ void convert(const unsigned char* src, Dst* dst, int64_t count, const StoredLayo
   }
 }
 
+// 16-bit stored values, the common case, in loops the compiler vectorises: masking and sign
+// extension as one shift pair, the signedness hoisted out of the loop.
+template <bool Signed, class Dst>
+void convert16(const unsigned char* src, Dst* dst, int64_t count, int bitsStored, double slope, double intercept) {
+  const unsigned shift = 32u - unsigned(bitsStored);
+  auto stored = [shift](const unsigned char* at) {
+    uint16_t raw;
+    std::memcpy(&raw, at, sizeof raw);
+    const uint32_t high = uint32_t(raw) << shift;
+    return Signed ? int32_t(high) >> shift : int32_t(high >> shift);
+  };
+  if constexpr (std::is_same_v<Dst, int16_t>) {
+    const int32_t m = int32_t(std::llround(slope)), b = int32_t(std::llround(intercept));
+    for (int64_t i = 0; i < count; ++i) {
+      const int16_t out = int16_t(stored(src + 2 * i) * m + b);
+      std::memcpy(dst + i, &out, sizeof out);
+    }
+  } else {
+    // Wider destination, possibly over its own source: last voxel first.
+    for (int64_t i = count - 1; i >= 0; --i) {
+      const float out = float(stored(src + 2 * i) * slope + intercept);
+      std::memcpy(dst + i, &out, sizeof out);
+    }
+  }
+}
+
 template <class Dst>
 void convertAs(const unsigned char* src, Dst* dst, int64_t count, const StoredLayout& s, double slope, double intercept) {
   if (s.bitsAllocated == 8) {
     s.isSigned ? convert<int8_t>(src, dst, count, s, slope, intercept) : convert<uint8_t>(src, dst, count, s, slope, intercept);
   } else if (s.bitsAllocated == 16) {
-    s.isSigned ? convert<int16_t>(src, dst, count, s, slope, intercept) : convert<uint16_t>(src, dst, count, s, slope, intercept);
+    const bool identity = slope == 1 && intercept == 0 && s.bitsStored == 16 && s.isSigned;
+    if (identity && std::is_same_v<Dst, int16_t> && static_cast<const void*>(src) == static_cast<const void*>(dst)) return;
+    s.isSigned ? convert16<true>(src, dst, count, s.bitsStored, slope, intercept)
+               : convert16<false>(src, dst, count, s.bitsStored, slope, intercept);
   } else {
     s.isSigned ? convert<int32_t>(src, dst, count, s, slope, intercept) : convert<uint32_t>(src, dst, count, s, slope, intercept);
   }
