@@ -6,6 +6,7 @@
 #include <gdcmFile.h>
 #include <gdcmImage.h>
 #include <gdcmImageChangeTransferSyntax.h>
+#include <gdcmSequenceOfItems.h>
 #include <gdcmTransferSyntax.h>
 #include <gdcmUIDGenerator.h>
 #include <gdcmWriter.h>
@@ -26,6 +27,8 @@ namespace fs = std::filesystem;
 
 constexpr const char* kCtImageStorage = "1.2.840.10008.5.1.4.1.1.2";
 constexpr const char* kMrImageStorage = "1.2.840.10008.5.1.4.1.1.4";
+constexpr const char* kEnhancedCtImageStorage = "1.2.840.10008.5.1.4.1.1.2.1";
+constexpr const char* kEnhancedMrImageStorage = "1.2.840.10008.5.1.4.1.1.4.1";
 
 gdcm::TransferSyntax::TSType gdcmSyntax(TransferSyntax s) {
   switch (s) {
@@ -60,6 +63,35 @@ void putUnsignedShort(gdcm::DataSet& ds, uint16_t value) {
   gdcm::Attribute<Group, Element> a;
   a.SetValue(value);
   ds.Replace(a.GetAsDataElement());
+}
+
+// Built by hand: gdcm::Attribute of a multi-valued tag (DimensionIndexValues is UL 1-n)
+// has no storage until sized. Bytes are little endian; GDCM swaps them for big endian.
+void putUnsignedLong(gdcm::DataSet& ds, uint16_t group, uint16_t element, uint32_t value) {
+  const char bytes[4] = {static_cast<char>(value & 0xFF), static_cast<char>((value >> 8) & 0xFF),
+                         static_cast<char>((value >> 16) & 0xFF), static_cast<char>(value >> 24)};
+  gdcm::DataElement de(gdcm::Tag(group, element));
+  de.SetVR(gdcm::VR::UL);
+  de.SetByteValue(bytes, 4);
+  ds.Replace(de);
+}
+
+// A sequence of the given items (undefined lengths, as most writers produce).
+void putSequence(gdcm::DataSet& ds, uint16_t group, uint16_t element,
+                 const std::vector<gdcm::DataSet>& items) {
+  gdcm::SmartPointer<gdcm::SequenceOfItems> sequence = new gdcm::SequenceOfItems;
+  sequence->SetLengthToUndefined();
+  for (const gdcm::DataSet& nested : items) {
+    gdcm::Item item;
+    item.SetVLToUndefined();
+    item.SetNestedDataSet(nested);
+    sequence->AddItem(item);
+  }
+  gdcm::DataElement de(gdcm::Tag(group, element));
+  de.SetVR(gdcm::VR::SQ);
+  de.SetValue(*sequence);
+  de.SetVLToUndefined();
+  ds.Replace(de);
 }
 
 // Deterministic Fisher-Yates shuffle of 0..n-1 (splitmix64 stream), the same on every
@@ -189,7 +221,7 @@ struct SliceHeader {
 };
 
 // The pixel data element of one slice in the requested transfer syntax.
-gdcm::DataElement pixelData(const std::vector<uint16_t>& pixels, const Grid& grid,
+gdcm::DataElement pixelData(const std::vector<uint16_t>& pixels, const Grid& grid, int frames,
                             const SeriesOptions& o) {
   gdcm::DataElement raw(gdcm::Tag(0x7FE0, 0x0010));
   raw.SetVR(gdcm::VR::OW);
@@ -199,9 +231,10 @@ gdcm::DataElement pixelData(const std::vector<uint16_t>& pixels, const Grid& gri
 
   // GDCM's filters keep a reference-counted pointer to their input: it must live on the heap.
   gdcm::SmartPointer<gdcm::Image> image = new gdcm::Image;
-  image->SetNumberOfDimensions(2);
+  image->SetNumberOfDimensions(frames > 1 ? 3 : 2);
   image->SetDimension(0, static_cast<unsigned>(grid.dims[0]));
   image->SetDimension(1, static_cast<unsigned>(grid.dims[1]));
+  if (frames > 1) image->SetDimension(2, static_cast<unsigned>(frames));
   gdcm::PixelFormat format(o.signedPixels ? gdcm::PixelFormat::INT16 : gdcm::PixelFormat::UINT16);
   format.SetBitsStored(static_cast<unsigned short>(o.bitsStored));
   format.SetHighBit(static_cast<unsigned short>(o.bitsStored - 1));
@@ -223,6 +256,81 @@ std::string fileName(const SeriesOptions& o, int number, const std::string& sopU
   char digits[16];
   std::snprintf(digits, sizeof digits, "%04d", number);
   return o.filePrefix + digits + o.fileExtension;
+}
+
+
+void writeFile(const std::string& path, gdcm::DataSet ds, const SeriesOptions& o) {
+  gdcm::Writer writer;
+  writer.SetFileName(path.c_str());
+  writer.GetFile().SetDataSet(ds);
+  writer.GetFile().GetHeader().SetDataSetTransferSyntax(gdcmSyntax(o.transferSyntax));
+  if (!writer.Write()) throw std::runtime_error("cannot write " + path);
+}
+
+// One enhanced multi-frame file: slice geometry moves from the top level into the shared
+// (orientation, spacing, rescale) and per-frame (position, stack position) functional groups.
+void writeEnhanced(const SliceHeader& header, const SeriesTruth& truth, const WrittenFile& file,
+                   const SeriesOptions& o) {
+  const Grid& g = truth.grid;
+  const int frames = static_cast<int>(truth.frameSliceIndices.size());
+  gdcm::DataSet ds = header.build(truth.frameSliceIndices.front(), 1, file.sopInstanceUid);
+  for (auto [group, element] : {std::pair<uint16_t, uint16_t>{0x0020, 0x0032}, {0x0020, 0x0037},
+                                {0x0028, 0x0030}, {0x0018, 0x0050}, {0x0020, 0x1041},
+                                {0x0028, 0x1052}, {0x0028, 0x1053}, {0x0028, 0x1054}})
+    ds.Remove(gdcm::Tag(group, element));
+  const bool ct = o.modality == Modality::CT;
+  putString(ds, 0x0008, 0x0016, gdcm::VR::UI, truth.sopClassUid);
+  putString(ds, 0x0008, 0x0008, gdcm::VR::CS,
+            ct ? "ORIGINAL\\PRIMARY\\AXIAL\\NONE" : "ORIGINAL\\PRIMARY\\M\\NONE");
+  putString(ds, 0x0028, 0x0008, gdcm::VR::IS, std::to_string(frames));
+
+  const std::string dimensionUid = generateUid();
+  gdcm::DataSet organization;
+  putString(organization, 0x0020, 0x9164, gdcm::VR::UI, dimensionUid);
+  putSequence(ds, 0x0020, 0x9221, {organization});
+  gdcm::DataSet index = organization;
+  gdcm::Attribute<0x0020, 0x9165> pointer;  // the dimension is InStackPositionNumber ...
+  pointer.SetValue(gdcm::Tag(0x0020, 0x9057));
+  index.Replace(pointer.GetAsDataElement());
+  gdcm::Attribute<0x0020, 0x9167> group;    // ... found in the Frame Content Sequence
+  group.SetValue(gdcm::Tag(0x0020, 0x9111));
+  index.Replace(group.GetAsDataElement());
+  putSequence(ds, 0x0020, 0x9222, {index});
+
+  gdcm::DataSet measures, orientation, transformation, shared;
+  putString(measures, 0x0028, 0x0030, gdcm::VR::DS, header.pixelSpacing);
+  putString(measures, 0x0018, 0x0050, gdcm::VR::DS, header.sliceThickness);
+  putString(orientation, 0x0020, 0x0037, gdcm::VR::DS, header.imageOrientation);
+  putString(transformation, 0x0028, 0x1052, gdcm::VR::DS, header.intercept);
+  putString(transformation, 0x0028, 0x1053, gdcm::VR::DS, header.slope);
+  putString(transformation, 0x0028, 0x1054, gdcm::VR::LO, ct ? "HU" : "US");
+  putSequence(shared, 0x0028, 0x9110, {measures});
+  putSequence(shared, 0x0020, 0x9116, {orientation});
+  putSequence(shared, 0x0028, 0x9145, {transformation});
+  putSequence(ds, 0x5200, 0x9229, {shared});
+
+  std::vector<gdcm::DataSet> perFrame;
+  for (int k : truth.frameSliceIndices) {
+    const Vec3 p = truth.slicePositionsLps[k];
+    gdcm::DataSet position, content, item;
+    putString(position, 0x0020, 0x0032, gdcm::VR::DS, joinDecimalStrings({p.x, p.y, p.z}));
+    putString(content, 0x0020, 0x9056, gdcm::VR::SH, "1");
+    putUnsignedLong(content, 0x0020, 0x9057, static_cast<uint32_t>(k + 1));
+    putUnsignedLong(content, 0x0020, 0x9157, static_cast<uint32_t>(k + 1));
+    putSequence(item, 0x0020, 0x9113, {position});
+    putSequence(item, 0x0020, 0x9111, {content});
+    perFrame.push_back(item);
+  }
+  putSequence(ds, 0x5200, 0x9230, perFrame);
+
+  const size_t sliceSize = static_cast<size_t>(g.dims[0]) * g.dims[1];
+  std::vector<uint16_t> pixels(sliceSize * frames);
+  for (int f = 0; f < frames; ++f) {
+    const int32_t* stored = truth.storedValues.data() + sliceSize * truth.frameSliceIndices[f];
+    for (size_t n = 0; n < sliceSize; ++n) pixels[sliceSize * f + n] = static_cast<uint16_t>(stored[n]);
+  }
+  ds.Replace(pixelData(pixels, g, frames, o));
+  writeFile(file.path, ds, o);
 }
 
 }  // namespace
@@ -250,7 +358,10 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
   truth.studyUid = o.studyUid.empty() ? generateUid() : o.studyUid;
   truth.seriesUid = o.seriesUid.empty() ? generateUid() : o.seriesUid;
   truth.frameOfReferenceUid = o.frameOfReferenceUid.empty() ? generateUid() : o.frameOfReferenceUid;
-  truth.sopClassUid = o.modality == Modality::CT ? kCtImageStorage : kMrImageStorage;
+  if (o.enhancedMultiFrame)
+    truth.sopClassUid = o.modality == Modality::CT ? kEnhancedCtImageStorage : kEnhancedMrImageStorage;
+  else
+    truth.sopClassUid = o.modality == Modality::CT ? kCtImageStorage : kMrImageStorage;
   truth.transferSyntaxUid = transferSyntaxUid(o.transferSyntax);
 
   // Geometry as encoded: every DS value is what a reader decodes.
@@ -305,10 +416,26 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
   fs::create_directories(outDir, ec);
   if (!fs::is_directory(outDir)) throw std::runtime_error("cannot create directory " + outDir);
 
+  auto missing = [&o](int k) {
+    return std::find(o.missingSlices.begin(), o.missingSlices.end(), k) != o.missingSlices.end();
+  };
+  if (o.enhancedMultiFrame) {
+    std::vector<int> byInstance(nz);
+    for (int k = 0; k < nz; ++k) byInstance[instance[k] - 1] = k;
+    for (int k : byInstance)
+      if (!missing(k)) truth.frameSliceIndices.push_back(k);
+    if (truth.frameSliceIndices.empty()) throw std::runtime_error("every slice is missing; nothing written");
+    const std::string sopUid = generateUid();
+    const std::string path = (fs::path(outDir) / fileName(o, 1, sopUid)).string();
+    if (fs::exists(path)) throw std::runtime_error("refusing to overwrite " + path);
+    truth.files.push_back({path, -1, 1, sopUid});
+    writeEnhanced(header, truth, truth.files.front(), o);
+    return truth;
+  }
+
   // Plan every file first so that nothing is written when any name is taken.
   for (int k = 0; k < nz; ++k) {
-    if (std::find(o.missingSlices.begin(), o.missingSlices.end(), k) != o.missingSlices.end())
-      continue;
+    if (missing(k)) continue;
     const std::string sopUid = generateUid();
     const int number = o.fileNaming == FileNaming::Shuffled ? nameOrder[k] + 1 : instance[k];
     const std::string path = (fs::path(outDir) / fileName(o, number, sopUid)).string();
@@ -321,15 +448,9 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
   for (const WrittenFile& f : truth.files) {
     const int32_t* stored = truth.storedValues.data() + int64_t{nx} * ny * f.sliceIndex;
     for (size_t n = 0; n < pixels.size(); ++n) pixels[n] = static_cast<uint16_t>(stored[n]);
-
-    gdcm::Writer writer;
-    writer.SetFileName(f.path.c_str());
-    gdcm::File& file = writer.GetFile();
     gdcm::DataSet ds = header.build(f.sliceIndex, f.instanceNumber, f.sopInstanceUid);
-    ds.Replace(pixelData(pixels, g, o));
-    file.SetDataSet(ds);
-    file.GetHeader().SetDataSetTransferSyntax(gdcmSyntax(o.transferSyntax));
-    if (!writer.Write()) throw std::runtime_error("cannot write " + f.path);
+    ds.Replace(pixelData(pixels, g, 1, o));
+    writeFile(f.path, ds, o);
   }
   return truth;
 }

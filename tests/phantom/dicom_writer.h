@@ -51,6 +51,9 @@ struct SeriesOptions {
   InstanceOrder instanceOrder = InstanceOrder::Ascending;
   FileNaming fileNaming = FileNaming::ByInstance;
   std::vector<int> missingSlices;  // k indices not written (a gap in the series)
+  // One Enhanced CT/MR Image Storage file holding every slice as a frame, in instanceOrder
+  // (geometry in the shared and per-frame functional groups) instead of one file per slice.
+  bool enhancedMultiFrame = false;
   uint64_t seed = 1;               // for shuffled orders
   // Identity; empty UIDs are generated. Several series may share a folder and a study.
   std::string studyUid, seriesUid, frameOfReferenceUid;
@@ -66,7 +69,7 @@ struct SeriesOptions {
 
 struct WrittenFile {
   std::string path;
-  int sliceIndex = 0;  // k of the grid
+  int sliceIndex = 0;  // k of the grid; -1 for an enhanced multi-frame file
   int instanceNumber = 0;
   std::string sopInstanceUid;
 };
@@ -75,6 +78,7 @@ struct WrittenFile {
 struct SeriesTruth {
   std::string studyUid, seriesUid, frameOfReferenceUid, sopClassUid, transferSyntaxUid;
   std::vector<WrittenFile> files;  // sorted by sliceIndex
+  std::vector<int> frameSliceIndices;  // enhanced multi-frame: k of each frame, in file order
   // The geometry as the files encode it (decoded DS values): origin = position of slice 0,
   // i/j directions = ImageOrientationPatient as written (not renormalised), spacing x/y =
   // PixelSpacing columns/rows, k = (position[last] - position[0]) / (slices - 1).

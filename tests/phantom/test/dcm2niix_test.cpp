@@ -146,5 +146,14 @@ TEST_F(Dcm2niixTest, JpegLosslessWithSlope) {
   expectAgreement(smallGrid(), o);
 }
 
+TEST_F(Dcm2niixTest, EnhancedMultiFrameWithShuffledFrames) {
+  Grid g = smallGrid();
+  g.direction = {0.6, 0, 0.8, 0.8, 0, -0.6, 0, 1, 0};
+  SeriesOptions o;
+  o.enhancedMultiFrame = true;
+  o.instanceOrder = InstanceOrder::Shuffled;
+  expectAgreement(g, o);
+}
+
 }  // namespace
 }  // namespace phantom

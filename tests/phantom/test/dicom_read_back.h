@@ -1,20 +1,33 @@
-// Reads a written slice back with GDCM directly (not through io/), for the round-trip tests.
+// Reads a written file back with GDCM directly (not through io/), for the round-trip tests.
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phantom::test {
 
+// Attributes by tag (group << 16 | element) as trimmed strings; binary values are raw bytes.
+using Attributes = std::vector<std::pair<uint32_t, std::string>>;
+
+std::string text(const Attributes& a, uint16_t group, uint16_t element);  // "" when absent
+std::vector<double> decimals(const Attributes& a, uint16_t group, uint16_t element);
+
 struct ReadSlice {
   std::string transferSyntaxUid;
-  int columns = 0, rows = 0, bitsAllocated = 0, bitsStored = 0, highBit = 0, pixelRepresentation = 0;
-  std::string photometric;
-  std::vector<int32_t> storedValues;  // low BitsStored bits, sign-extended when signed
-  // Header attributes by tag, as trimmed strings ("" when absent).
-  std::string text(uint16_t group, uint16_t element) const;
-  std::vector<double> decimals(uint16_t group, uint16_t element) const;
-  std::vector<std::pair<uint32_t, std::string>> attributes;
+  int columns = 0, rows = 0, frames = 1;
+  int bitsAllocated = 0, bitsStored = 0, highBit = 0, pixelRepresentation = 0;
+  std::vector<int32_t> storedValues;  // every frame; low BitsStored bits, sign-extended if signed
+  Attributes attributes;              // top level, outside sequences
+  Attributes shared;                  // enhanced: everything inside the shared functional groups
+  std::vector<Attributes> perFrame;   // enhanced: everything inside each frame's groups
+
+  std::string text(uint16_t group, uint16_t element) const {
+    return test::text(attributes, group, element);
+  }
+  std::vector<double> decimals(uint16_t group, uint16_t element) const {
+    return test::decimals(attributes, group, element);
+  }
 };
 
 // Throws std::runtime_error when GDCM cannot read or decode the file.

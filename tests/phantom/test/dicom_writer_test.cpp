@@ -324,6 +324,62 @@ TEST_F(DicomWriterTest, InstanceOrdersAndFileNames) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir()), fs::directory_iterator()), 21);
 }
 
+class EnhancedTest : public DicomWriterTest, public ::testing::WithParamInterface<TransferSyntax> {};
+
+TEST_P(EnhancedTest, OneMultiFrameFileWithFunctionalGroups) {
+  const Grid g = withGantryTilt(smallGrid(), 12);
+  SeriesOptions o;
+  o.enhancedMultiFrame = true;
+  o.gantryTiltDeg = 12;
+  o.instanceOrder = InstanceOrder::Shuffled;
+  o.missingSlices = {2};
+  o.transferSyntax = GetParam();
+  o.signedPixels = false;
+  o.rescaleIntercept = -1024;
+  const Voxels v = smallVolume(g);
+  const SeriesTruth truth = writeSeries(v, o, dir());
+  expectTruthMatchesVoxels(truth, v);
+  ASSERT_EQ(truth.files.size(), 1u);
+  EXPECT_EQ(truth.files[0].sliceIndex, -1);
+  EXPECT_EQ(truth.sopClassUid, "1.2.840.10008.5.1.4.1.1.2.1");
+  ASSERT_EQ(truth.frameSliceIndices.size(), 6u);
+  EXPECT_FALSE(std::is_sorted(truth.frameSliceIndices.begin(), truth.frameSliceIndices.end()));
+  EXPECT_EQ(std::count(truth.frameSliceIndices.begin(), truth.frameSliceIndices.end(), 2), 0);
+
+  const ReadSlice s = readSlice(truth.files[0].path);
+  EXPECT_EQ(s.transferSyntaxUid, transferSyntaxUid(GetParam()));
+  EXPECT_EQ(s.text(0x0008, 0x0016), truth.sopClassUid);
+  EXPECT_EQ(s.text(0x0028, 0x0008), "6");
+  EXPECT_EQ(s.frames, 6);
+  EXPECT_EQ(s.text(0x0020, 0x0032), "");  // geometry lives in the functional groups
+  const Grid& t = truth.grid;
+  EXPECT_EQ(test::decimals(s.shared, 0x0028, 0x0030), (std::vector<double>{t.spacingMm.y, t.spacingMm.x}));
+  EXPECT_EQ(test::decimals(s.shared, 0x0020, 0x0037),
+            (std::vector<double>{t.direction[0], t.direction[3], t.direction[6], t.direction[1],
+                                 t.direction[4], t.direction[7]}));
+  EXPECT_EQ(test::decimals(s.shared, 0x0028, 0x1052), std::vector<double>{-1024});
+  EXPECT_EQ(test::decimals(s.shared, 0x0028, 0x1053), std::vector<double>{1});
+  ASSERT_EQ(s.perFrame.size(), 6u);
+  const int64_t sliceSize = int64_t{t.dims[0]} * t.dims[1];
+  ASSERT_EQ(static_cast<int64_t>(s.storedValues.size()), 6 * sliceSize);
+  for (int f = 0; f < 6; ++f) {
+    const int k = truth.frameSliceIndices[f];
+    const Vec3 p = truth.slicePositionsLps[k];
+    EXPECT_EQ(test::decimals(s.perFrame[f], 0x0020, 0x0032), (std::vector<double>{p.x, p.y, p.z}));
+    const std::string stackPosition = test::text(s.perFrame[f], 0x0020, 0x9057);
+    ASSERT_EQ(stackPosition.size(), 4u);  // UL, little endian
+    uint32_t position = 0;
+    for (int b = 3; b >= 0; --b) position = position << 8 | static_cast<uint8_t>(stackPosition[b]);
+    EXPECT_EQ(position, static_cast<uint32_t>(k + 1));
+    for (int64_t n = 0; n < sliceSize; ++n)
+      ASSERT_EQ(s.storedValues[f * sliceSize + n], truth.storedValues[k * sliceSize + n]) << f << " " << n;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Syntaxes, EnhancedTest,
+                         ::testing::Values(TransferSyntax::ExplicitLittleEndian,
+                                           TransferSyntax::JpegLsLossless, TransferSyntax::RleLossless));
+
 TEST_F(DicomWriterTest, MissingSliceLeavesAGap) {
   SeriesOptions o;
   o.missingSlices = {3};
