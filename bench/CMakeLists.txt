@@ -16,3 +16,14 @@ target_link_libraries(bench_load PRIVATE sightline_io sightline_phantom ${ITK_LI
 sightline_warnings(bench_load)
 add_test(NAME bench_load_smoke COMMAND bench_load --smoke --dir ${CMAKE_BINARY_DIR}/bench-load-smoke)
 set_tests_properties(bench_load_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# DVR frame time at the cost-of-accuracy sample distances (docs/accuracy.md), offscreen.
+if(SIGHTLINE_GUI)
+  find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingVolumeOpenGL2)
+  add_executable(bench_dvr dvr_frame_time.cpp)
+  target_link_libraries(bench_dvr PRIVATE sightline_ui)
+  vtk_module_autoinit(TARGETS bench_dvr MODULES ${VTK_LIBRARIES})
+  sightline_warnings(bench_dvr)
+  add_test(NAME bench_dvr_smoke COMMAND bench_dvr --smoke)
+  set_tests_properties(bench_dvr_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+endif()

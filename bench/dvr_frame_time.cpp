@@ -1,0 +1,149 @@
+// DVR frame time at the sample distances of the cost-of-accuracy sweep (docs/accuracy.md):
+// the workstation's own renderer configuration (ui::makeDvr) rendering the demo study
+// offscreen (Xvfb on the CI VM: Mesa's software OpenGL, no GPU).
+//   bench_dvr [--factors 2,1,0.5,0.25,0.125] [--frames N] [--size PX] [--json] [--smoke]
+// Factors are sample distances in voxels (multiples of the smallest voxel spacing).
+#include <vtkCamera.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "picking/transfer_function.h"
+#include "tests/phantom/voxelize.h"
+#include "ui/demo_study.h"
+#include "ui/dvr_config.h"
+#include "ui/volume_scene.h"
+#include "ui/vtk_volume.h"
+
+namespace {
+
+struct Options {
+  std::vector<double> factors{2, 1, 0.5, 0.25, 0.125};
+  int frames = 9;
+  int sizePx = 512;
+  bool json = false;
+  bool smoke = false;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--factors") {
+      o.factors.clear();
+      std::stringstream in(value());
+      for (std::string p; std::getline(in, p, ',');) o.factors.push_back(std::stod(p));
+    } else if (a == "--frames") o.frames = std::stoi(value());
+    else if (a == "--size") o.sizePx = std::stoi(value());
+    else if (a == "--json") o.json = true;
+    else if (a == "--smoke") o.smoke = true;
+    else throw std::runtime_error("unknown argument '" + a + "'");
+  }
+  if (o.factors.empty() || o.frames < 1 || o.sizePx < 16) throw std::runtime_error("bad --factors/--frames/--size");
+  return o;
+}
+
+// A 48^3 sphere phantom: enough for the smoke test to exercise the whole path quickly.
+std::shared_ptr<const io::Volume> smokeVolume() {
+  phantom::Phantom p;
+  p.backgroundValue = -1000;
+  p.add(phantom::Sphere{{0, 0, 0}, 20}, 700, "sphere");
+  phantom::Grid g;
+  g.dims = {48, 48, 48};
+  g.originLps = {-23.5, -23.5, -23.5};
+  return ui::volumeFromVoxels(phantom::voxelize(p, g), "CT", "smoke sphere");
+}
+
+double medianOf(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    Options o = parse(argc, argv);
+    if (o.smoke) {
+      o.frames = 2;
+      o.sizePx = 64;
+      o.factors = {1};
+    }
+    const auto volume = o.smoke ? smokeVolume() : ui::demoVolume();
+    const ui::VtkVolume data = ui::wrapVolume(volume);
+    const auto& g = volume->geometry;
+    const double voxelMm = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+    double centre[3], radiusMm = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = g.spacing[a] * (g.dims[a] - 1);
+      centre[a] = g.origin[a] + 0.5 * extent;  // identity direction for both volumes
+      radiusMm += 0.25 * extent * extent;
+    }
+    radiusMm = std::sqrt(radiusMm);
+
+    auto window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(o.sizePx, o.sizePx);
+    auto renderer = vtkSmartPointer<vtkRenderer>::New();
+    window->AddRenderer(renderer);
+
+    QJsonArray results;
+    for (double f : o.factors) {
+      picking::Scene scene;
+      scene.tf = picking::preset("ct-bone");
+      scene.volume = ui::volumeView(*volume);
+      scene.sampleDistanceMm = f * voxelMm;
+      renderer->RemoveAllViewProps();
+      ui::DvrPipeline dvr = ui::makeDvr(data, scene);
+      renderer->AddVolume(dvr.volume);
+      std::vector<double> ms;
+      for (int frame = 0; frame <= o.frames; ++frame) {  // frame 0 uploads the texture: not timed
+        const double az = 2 * 3.14159265358979 * frame / (o.frames + 1);
+        vtkCamera* c = renderer->GetActiveCamera();
+        c->SetFocalPoint(centre);
+        c->SetPosition(centre[0] + 3 * radiusMm * std::sin(az), centre[1] - 3 * radiusMm * std::cos(az), centre[2]);
+        c->SetViewUp(0, 0, 1);
+        c->SetViewAngle(30);
+        renderer->ResetCameraClippingRange();
+        const auto t0 = std::chrono::steady_clock::now();
+        window->Render();
+        window->WaitForCompletion();
+        const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (frame > 0) ms.push_back(t);
+      }
+      results.append(QJsonObject{{"sample_distance_voxels", f},
+                                 {"sample_distance_mm", scene.sampleDistanceMm},
+                                 {"median_frame_ms", medianOf(ms)}});
+      if (!o.json) std::printf("sample distance %.3f voxel (%.3f mm): median frame %.1f ms over %d frames\n", f,
+                               scene.sampleDistanceMm, medianOf(ms), o.frames);
+    }
+    const QJsonObject out{{"volume", QString::fromStdString(volume->description)},
+                          {"dimensions", QJsonArray{int(g.dims[0]), int(g.dims[1]), int(g.dims[2])}},
+                          {"viewport_px", o.sizePx},
+                          {"preset", "ct-bone"},
+                          {"renderer", QString::fromStdString(window->ReportCapabilities()).split('\n').value(1)},
+                          {"results", results}};
+    if (o.json) std::printf("%s", QJsonDocument(out).toJson(QJsonDocument::Indented).constData());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
