@@ -136,13 +136,17 @@ Phantom demoAnatomy() {
   return p;
 }
 
-Grid demoGrid() {
+Grid demoFieldOfView(std::array<int, 3> dims) {
+  constexpr double kWidthMm = 384, kLengthMm = 320;
   Grid g;
-  g.dims = {256, 256, 160};
-  g.spacingMm = {1.5, 1.5, 2.0};
-  g.originLps = {-191.25, -191.25, -159};
+  g.dims = dims;
+  g.spacingMm = {kWidthMm / dims[0], kWidthMm / dims[1], kLengthMm / dims[2]};
+  g.originLps = {-0.5 * kWidthMm + 0.5 * g.spacingMm.x, -0.5 * kWidthMm + 0.5 * g.spacingMm.y,
+                 -0.5 * kLengthMm + 0.5 * g.spacingMm.z};
   return g;
 }
+
+Grid demoGrid() { return demoFieldOfView({256, 256, 160}); }
 
 Voxels demoStudy() {
   VoxelizeOptions options;
