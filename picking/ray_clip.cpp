@@ -42,8 +42,10 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   const Vec3 o = worldToIndex(frame, seg.originLps);
   const Vec3 d = mul(frame.worldToIndex, seg.unitDirection);  // index units per mm
   double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  double gridStart = 0.0, gridEnd = t1;  // the same without cropping
   for (int a = 0; a < 3; ++a) {
     double lo = 0.0, hi = vol.dims[a] - 1.0;
+    if (!clipSlab(o[a], d[a], lo, hi, gridStart, gridEnd)) return std::nullopt;
     if (scene.croppingIndex) {
       lo = std::max(lo, (*scene.croppingIndex)[2 * a]);
       hi = std::min(hi, (*scene.croppingIndex)[2 * a + 1]);
@@ -59,6 +61,7 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
       if (!(c0 >= 0)) return std::nullopt;
     } else if (c1 > 0) {
       t0 = std::max(t0, -c0 / c1);
+      gridStart = std::max(gridStart, -c0 / c1);
     } else {
       t1 = std::min(t1, -c0 / c1);
     }
@@ -68,6 +71,7 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   seg.sExit = t1;
   seg.sBoxExit = tBoxExit;
   seg.exitOnClipPlane = t1 < tBoxExit;
+  seg.sGridStart = gridStart;
   return seg;
 }
 

@@ -28,6 +28,9 @@ struct RaySegment {
   // when it lies inside the box and cropping, i.e. before sBoxExit (tests/consistency).
   bool exitOnClipPlane = false;
   double sBoxExit = 0;
+  // Where the renderer's sample grid starts: the box or front clip-plane entry. Cropping
+  // does not restart it; VTK only skips the samples outside the cropping box.
+  double sGridStart = 0;
   Vec3 at(double s) const { return originLps + s * unitDirection; }
 };
 

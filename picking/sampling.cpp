@@ -10,12 +10,13 @@ namespace picking {
 
 int sampleCount(const RaySegment& segment, double stepMm) {
   if (!(stepMm > 0)) return 0;
+  const double s0 = firstSampleS(segment, stepMm);
   double sLast = segment.sExit;
   if (segment.exitOnClipPlane) {  // one sample at or past the plane, inside the box
-    const double k = std::ceil((segment.sExit - segment.sEnter) / stepMm - kFirstSampleOffsetSteps - 1e-9);
-    sLast = std::min(segment.sBoxExit, segment.sEnter + (kFirstSampleOffsetSteps + std::max(k, 0.0)) * stepMm);
+    const double k = std::ceil((segment.sExit - s0) / stepMm - 1e-9);
+    sLast = std::min(segment.sBoxExit, s0 + std::max(k, 0.0) * stepMm);
   }
-  const double steps = (sLast - segment.sEnter) / stepMm - kFirstSampleOffsetSteps;
+  const double steps = (sLast - s0) / stepMm;
   if (!(steps > -1e-9)) return 0;
   if (steps >= std::numeric_limits<int>::max() - 1.0) return std::numeric_limits<int>::max();  // caller refuses
   // The tolerance keeps a sample that lands on the exit point despite rounding.

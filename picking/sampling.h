@@ -1,6 +1,8 @@
 // Sampling a clipped ray the way the renderer does: fixed sample distance from the entry
 // point, nearest or trilinear interpolation, opacity per sample.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "picking/opacity_table.h"
@@ -10,16 +12,21 @@
 namespace picking {
 
 // THE sample placement, in one place (the consistency tests against VTK's GPU ray caster
-// depend on it): sample k sits at s_k = sEnter + (kFirstSampleOffsetSteps + k) * h for
-// every k with s_k <= sExit (plus a rounding tolerance). The offset is one full step:
+// depend on it): samples sit on the grid sGridStart + (kFirstSampleOffsetSteps + k) * h,
+// from the first grid point at or after sEnter (a cropping entry) to sExit (plus a
+// rounding tolerance; see RaySegment::exitOnClipPlane). The offset is one full step:
 // VTK 9.1 without jittering adds one step to the box (or clip-plane) entry before its
 // first sample (g_rayOrigin += g_dirStep), measured in tests/consistency (offset 0 makes
 // the picker ~1-4/255 too bright everywhere; docs/wysiwyp-consistency.md). The last,
 // partial step is not shortened: every sample composites one full step's corrected opacity.
 constexpr double kFirstSampleOffsetSteps = 1.0;
 int sampleCount(const RaySegment& segment, double stepMm);
+inline double firstSampleS(const RaySegment& segment, double stepMm) {
+  const double k0 = std::ceil((segment.sEnter - segment.sGridStart) / stepMm - kFirstSampleOffsetSteps - 1e-9);
+  return segment.sGridStart + (kFirstSampleOffsetSteps + std::max(k0, 0.0)) * stepMm;
+}
 inline double sampleS(const RaySegment& segment, double stepMm, int k) {
-  return segment.sEnter + (kFirstSampleOffsetSteps + k) * stepMm;
+  return firstSampleS(segment, stepMm) + k * stepMm;
 }
 
 // What the picker needs to classify samples, prepared once per scene.
