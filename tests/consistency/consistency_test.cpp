@@ -205,7 +205,7 @@ std::vector<Case> cases() {
 
   Case crop = base;
   crop.name = "cropping";
-  crop.croppingIndex = std::array<double, 6>{14.5, 47, 0, 47, 0, 30.2};
+  crop.croppingIndex = std::array<double, 6>{0, 33.5, 12.5, 47, 0, 29};  // faces the camera
   out.push_back(crop);
 
   Case clip = base;
