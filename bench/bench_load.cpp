@@ -1,8 +1,9 @@
 // Loading benchmark: a generated 512x512x300 int16 CT series, warm cache, read by
 // Sightline's loader, `cat`, dcm2niix and a plain ITK ImageSeriesReader + GDCMImageIO.
 // Each reader runs in its own process so its peak RSS is its own (wait4); the median wall
-// time of several runs is reported, and for the in-process readers also the time spent in
-// the load call itself. Figures go to docs/performance.md ("Loading").
+// time of several runs is reported, with the CPU time (user + system, all threads) that
+// stays meaningful on a busy machine, and for the in-process readers the time spent in the
+// load call itself. Figures go to docs/performance.md ("Loading").
 //
 //   bench_load [--size N] [--slices N] [--runs N] [--dir DIR]     (defaults 512 300 5)
 //   bench_load --smoke                                            (ctest: 64x64x20, 1 run)
@@ -58,7 +59,7 @@ int loadWithItk(const std::string& dir) {
 }
 
 struct Run {
-  double wallSeconds = 0, innerSeconds = -1;
+  double wallSeconds = 0, innerSeconds = -1, cpuSeconds = 0;
   double peakMiB = 0;
   bool ok = false;
 };
@@ -89,6 +90,8 @@ Run runChild(const std::vector<std::string>& argv) {
   Run r;
   r.wallSeconds = secondsSince(t0);
   r.peakMiB = double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  r.cpuSeconds = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                 double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
   r.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   double inner = 0;
   if (std::sscanf(out.c_str(), "%lf", &inner) == 1) r.innerSeconds = inner;
@@ -161,23 +164,22 @@ int main(int argc, char** argv) {
   const double voxelMiB = double(size) * size * slices * 2 / (1024.0 * 1024.0);
   std::printf("series %dx%dx%d int16 (%.1f MiB of voxels) in %s, median of %d warm run(s)\n", size, size, slices,
               voxelMiB, dir.c_str(), runs);
-  std::printf("%-18s %10s %12s %10s\n", "reader", "wall s", "in-call s", "peak MiB");
+  std::printf("%-18s %10s %12s %10s %10s\n", "reader", "wall s", "in-call s", "cpu s", "peak MiB");
   runChild({"sh", "-c", "cat '" + dir + "'/* > /dev/null"});  // warm the page cache
   bool allOk = true;
   for (const Reader& r : readers) {
-    std::vector<double> wall, inner, peak;
+    std::vector<double> wall, inner, cpu, peak;
     for (int i = 0; i < runs; ++i) {
       const Run run = runChild(r.argv);
       allOk &= run.ok;
       wall.push_back(run.wallSeconds);
       if (run.innerSeconds >= 0) inner.push_back(run.innerSeconds);
       peak.push_back(run.peakMiB);
+      cpu.push_back(run.cpuSeconds);
     }
-    if (inner.empty()) {
-      std::printf("%-18s %10.3f %12s %10.1f\n", r.name, median(wall), "-", median(peak));
-    } else {
-      std::printf("%-18s %10.3f %12.3f %10.1f\n", r.name, median(wall), median(inner), median(peak));
-    }
+    char innerText[32] = "-";
+    if (!inner.empty()) std::snprintf(innerText, sizeof innerText, "%.3f", median(inner));
+    std::printf("%-18s %10.3f %12s %10.3f %10.1f\n", r.name, median(wall), innerText, median(cpu), median(peak));
   }
   std::printf("memory target: %.1f MiB (1.2 x voxels + 40 MiB)\n", 1.2 * voxelMiB + 40);
   fs::remove_all(niftiOut);
