@@ -34,3 +34,16 @@ set_tests_properties(mpr_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
 # HiDPI: clicks and the cursor report must land where the user pointed at device pixel ratio 2.
 add_test(NAME mpr_view_test_hidpi COMMAND mpr_view_test --gtest_filter=*Click*:*Cursor*)
 set_tests_properties(mpr_view_test_hidpi PROPERTIES LABELS gui TIMEOUT 120 ENVIRONMENT QT_SCALE_FACTOR=2)
+sightline_add_test(NAME workstation_load_test LABELS gui TIMEOUT 300
+  SOURCES workstation_load_test.cpp workstation_fixture.cpp
+  LIBS sightline_ui sightline_phantom Qt5::Test)
+vtk_module_autoinit(TARGETS workstation_load_test MODULES ${VTK_LIBRARIES})
+# The executable itself: --screenshot/--pick smoke test and error exits.
+sightline_add_test(NAME workstation_cli_test LABELS gui TIMEOUT 600
+  SOURCES workstation_cli_test.cpp
+  LIBS Qt5::Core Qt5::Gui)
+add_dependencies(workstation_cli_test sightline)
+add_test(NAME sightline_help COMMAND sightline --help)
+add_test(NAME sightline_version COMMAND sightline --version)
+set_tests_properties(sightline_help PROPERTIES LABELS gui PASS_REGULAR_EXPRESSION "--screenshot FILE")
+set_tests_properties(sightline_version PROPERTIES LABELS gui PASS_REGULAR_EXPRESSION "^sightline ${PROJECT_VERSION}")

@@ -162,8 +162,9 @@ void WorkstationTest::openSphereSeries() {
   ASSERT_FALSE(sphereSeriesFolder().isEmpty());
   bool opened = false;
   QString failure;
-  QObject::connect(window.get(), &ui::MainWindow::studyOpened, [&opened] { opened = true; });
-  QObject::connect(window.get(), &ui::MainWindow::loadFailed,
+  QObject scope;  // disconnects the lambdas (which capture locals) when this returns
+  QObject::connect(window.get(), &ui::MainWindow::studyOpened, &scope, [&opened] { opened = true; });
+  QObject::connect(window.get(), &ui::MainWindow::loadFailed, &scope,
                    [&failure](const QString& message) { failure = message.isEmpty() ? "?" : message; });
   window->openFolder(sphereSeriesFolder());
   ASSERT_TRUE(waitFor([&] { return opened || !failure.isEmpty(); }, 60000)) << "loading timed out";

@@ -1,0 +1,147 @@
+// Loading, failure handling and export on the real window: a generated DICOM series opens
+// through the background loader and becomes a recent folder; a broken folder shows the
+// error dialog and leaves the open study alone; Cancel keeps it too; picks export as
+// Slicer markups in LPS; the screenshot is the whole window.
+#include <QApplication>
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include "tests/gui/workstation_fixture.h"
+
+namespace wstest {
+namespace {
+
+using LoadTest = WorkstationTest;
+
+QMessageBox* errorDialog(ui::MainWindow& window) {
+  for (QMessageBox* box : window.findChildren<QMessageBox*>())
+    if (box->objectName() == "loadErrorDialog" && box->isVisible()) return box;
+  return nullptr;
+}
+
+TEST_F(LoadTest, GeneratedSeriesOpensWithItsGeometryAndBecomesRecent) {
+  openSphereSeries();
+  ASSERT_NE(window->study(), nullptr);
+  const io::Geometry& g = window->study()->data.volume->geometry;
+  const phantom::Grid truth = sphereGrid();
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(g.dims[a], truth.dims[a]);
+    EXPECT_NEAR(g.spacing[a], truth.spacingMm[a], 1e-6);
+    EXPECT_NEAR(g.origin[a], truth.originLps[a], 1e-3);
+  }
+  EXPECT_EQ(window->study()->label, sphereSeriesFolder());
+  EXPECT_TRUE(QSettings().value("recentFolders").toStringList().contains(sphereSeriesFolder()));
+  EXPECT_TRUE(window->windowTitle().contains(sphereSeriesFolder()));
+}
+
+TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
+  openSphereSeries();
+  const ui::Study* before = window->study();
+  const QString title = window->windowTitle();
+  QTemporaryDir broken;
+  QFile junk(broken.path() + "/IM0001.dcm");
+  ASSERT_TRUE(junk.open(QIODevice::WriteOnly));
+  junk.write(QByteArray(128, '\0') + "DICM" + QByteArray("this is not a data set", 22));
+  junk.close();
+
+  bool failed = false;
+  QObject::connect(window.get(), &ui::MainWindow::loadFailed, [&failed] { failed = true; });
+  window->openFolder(broken.path());
+  ASSERT_TRUE(waitFor([&] { return failed; }, 30000)) << "no failure reported";
+  QMessageBox* box = errorDialog(*window);
+  ASSERT_NE(box, nullptr) << "no error dialog";
+  EXPECT_FALSE(box->text().isEmpty());
+  EXPECT_TRUE(box->detailedText().contains(broken.path())) << box->detailedText().toStdString();
+  window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/gui/artifacts/load_error.png", nullptr);
+  EXPECT_EQ(window->study(), before) << "the open study was replaced";
+  EXPECT_EQ(window->windowTitle(), title);
+  box->accept();
+
+  // A folder that does not exist fails the same way, at once.
+  failed = false;
+  window->openFolder(broken.path() + "/missing");
+  EXPECT_TRUE(failed);
+  EXPECT_EQ(window->study(), before);
+}
+
+TEST_F(LoadTest, CancelKeepsTheOpenStudy) {
+  openSphereSeries();
+  const ui::Study* before = window->study();
+  bool cancelled = false, opened = false;
+  QObject::connect(window.get(), &ui::MainWindow::loadCancelled, [&cancelled] { cancelled = true; });
+  QObject::connect(window.get(), &ui::MainWindow::studyOpened, [&opened] { opened = true; });
+  window->openFolder(sphereSeriesFolder());
+  QPushButton* cancel = nullptr;
+  for (QPushButton* b : window->findChildren<QPushButton*>())
+    if (b->text() == "Cancel") cancel = b;
+  ASSERT_NE(cancel, nullptr);
+  EXPECT_TRUE(cancel->isVisible()) << "no Cancel while loading";
+  cancel->click();
+  ASSERT_TRUE(waitFor([&] { return cancelled || opened; }, 30000));
+  EXPECT_TRUE(cancelled) << "the load finished before Cancel took effect";
+  EXPECT_EQ(window->study(), before);
+  EXPECT_FALSE(window->loading());
+}
+
+TEST_F(LoadTest, PicksExportAsSlicerMarkupsInLps) {
+  openSphereSeries();
+  click(dvrCentre());
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
+  const picking::Vec3 first = window->lastPick()->result.positionLps;
+  click(dvrCentre() + QPoint(25, 0));
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
+  const picking::Vec3 second = window->lastPick()->result.positionLps;
+
+  QTemporaryDir dir;
+  const QString path = dir.path() + "/picks.mrk.json";
+  QString error;
+  ASSERT_TRUE(window->exportPicks(path, &error)) << error.toStdString();
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+  EXPECT_TRUE(root["@schema"].toString().contains("markups-schema"));
+  const QJsonObject node = root["markups"].toArray().at(0).toObject();
+  EXPECT_EQ(node["type"].toString(), "Fiducial");
+  EXPECT_EQ(node["coordinateSystem"].toString(), "LPS");
+  const QJsonArray points = node["controlPoints"].toArray();
+  ASSERT_EQ(points.size(), 2);
+  const picking::Vec3 expected[2] = {first, second};
+  for (int i = 0; i < 2; ++i) {
+    const QJsonArray p = points.at(i).toObject()["position"].toArray();
+    ASSERT_EQ(p.size(), 3);
+    for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(p.at(a).toDouble(), expected[i][a]);
+  }
+  EXPECT_FALSE(window->exportPicks(dir.path() + "/no/such/folder/p.mrk.json", &error));
+  EXPECT_FALSE(error.isEmpty());
+}
+
+TEST_F(LoadTest, ScreenshotIsTheWholeWindow) {
+  openSphereSeries();
+  QTemporaryDir dir;
+  const QString path = dir.path() + "/window.png";
+  QString error;
+  ASSERT_TRUE(window->saveScreenshot(path, &error)) << error.toStdString();
+  const QImage image(path);
+  ASSERT_FALSE(image.isNull());
+  const double dpr = window->devicePixelRatioF();
+  EXPECT_EQ(image.width(), qRound(window->width() * dpr));
+  EXPECT_EQ(image.height(), qRound(window->height() * dpr));
+  // The 3D pane rendered something: its centre (the sphere, white TF) is brighter than its corner.
+  const QPoint origin = window->dvrView()->vtkWidget()->mapTo(window.get(), QPoint(0, 0));
+  const QPoint centre = origin + dvrCentre();
+  const int centreGrey = qGray(image.pixel(qRound(centre.x() * dpr), qRound(centre.y() * dpr)));
+  const int cornerGrey = qGray(image.pixel(qRound((origin.x() + 3) * dpr), qRound((origin.y() + 3) * dpr)));
+  EXPECT_GT(centreGrey, cornerGrey + 20);
+}
+
+}  // namespace
+}  // namespace wstest
