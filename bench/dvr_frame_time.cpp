@@ -70,6 +70,13 @@ std::shared_ptr<const io::Volume> smokeVolume() {
   return ui::volumeFromVoxels(phantom::voxelize(p, g), "CT", "smoke sphere");
 }
 
+// The "OpenGL renderer string" line of VTK's capability report (llvmpipe on the CI VM).
+QString openGlRenderer(vtkRenderWindow& window) {
+  for (const QString& line : QString::fromStdString(window.ReportCapabilities()).split('\n'))
+    if (line.contains("renderer string")) return line.section(':', 1).trimmed();
+  return "unknown";
+}
+
 double medianOf(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
@@ -138,7 +145,7 @@ int main(int argc, char** argv) {
                           {"dimensions", QJsonArray{int(g.dims[0]), int(g.dims[1]), int(g.dims[2])}},
                           {"viewport_px", o.sizePx},
                           {"preset", "ct-bone"},
-                          {"renderer", QString::fromStdString(window->ReportCapabilities()).split('\n').value(1)},
+                          {"renderer", openGlRenderer(*window)},
                           {"results", results}};
     if (o.json) std::printf("%s", QJsonDocument(out).toJson(QJsonDocument::Indented).constData());
     return 0;

@@ -57,13 +57,15 @@ def main():
     plt.close(fig)
 
     frame = {r["sample_distance_voxels"]: r["median_frame_ms"] for r in dvr["results"]}
-    print("| sample distance (voxels) | rays | median pick (us) | median dev (mm) | p90 dev (mm) | DVR frame (ms) |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("| sample distance (voxels) | rays | median pick (us) | median dev (mm) | p90 dev (mm) | hit agreement "
+          "| DVR frame (ms) |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for s in sorted(sweep["settings"], key=lambda s: (-s["sample_distance_voxels"], s["neighbourhood_size"])):
         f = frame.get(s["sample_distance_voxels"])
-        print("| %g | %dx%d | %.1f | %.3f | %.3f | %s |" % (
+        print("| %g | %dx%d | %.1f | %.3f | %.3f | %.3f | %s |" % (
             s["sample_distance_voxels"], s["neighbourhood_size"], s["neighbourhood_size"], s["median_seconds"] * 1e6,
-            s["median_deviation_mm"], s["p90_deviation_mm"], "%.0f" % f if f is not None else "-"))
+            s["median_deviation_mm"], s["p90_deviation_mm"], s["hit_agreement"],
+            "%.0f" % f if f is not None else "-"))
 
 
 if __name__ == "__main__":
