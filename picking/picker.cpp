@@ -44,7 +44,7 @@ void miss(PickResult& r, MissReason why) {
 }
 
 void pickWysiwyp(PickResult& r, const RaySegment& seg, const PickOptions& o, double stepMm, Scratch& w) {
-  buildCurve(w.accumulated, sampleS(seg, stepMm, 0), stepMm, o.derivativeScaleSteps, w.curve);
+  buildCurve(w.accumulated, sampleS(seg, stepMm, 0), stepMm * seg.stepScale, o.derivativeScaleSteps, w.curve);
   const IntervalSearch search = findIntervals(w.curve, o.zeroBandRelative);
   if (o.wantProfile) {
     Profile p;

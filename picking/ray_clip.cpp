@@ -72,6 +72,8 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   seg.sBoxExit = tBoxExit;
   seg.exitOnClipPlane = t1 < tBoxExit;
   seg.sGridStart = gridStart;
+  const Vec3 model{d.x * vol.spacingMm.x, d.y * vol.spacingMm.y, d.z * vol.spacingMm.z};
+  seg.stepScale = 1.0 / norm(model);
   return seg;
 }
 

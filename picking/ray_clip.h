@@ -31,6 +31,10 @@ struct RaySegment {
   // Where the renderer's sample grid starts: the box or front clip-plane entry. Cropping
   // does not restart it; VTK only skips the samples outside the cropping box.
   double sGridStart = 0;
+  // LPS mm per mm of VTK's model space (spacing .* index) along this ray: VTK measures its
+  // sample distance there, so with a non-orthogonal direction matrix (gantry tilt as shear)
+  // the samples lie sampleDistance * stepScale apart in LPS. 1 for orthonormal directions.
+  double stepScale = 1;
   Vec3 at(double s) const { return originLps + s * unitDirection; }
 };
 

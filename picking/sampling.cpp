@@ -8,9 +8,10 @@
 
 namespace picking {
 
-int sampleCount(const RaySegment& segment, double stepMm) {
+int sampleCount(const RaySegment& segment, double sampleDistanceMm) {
+  const double stepMm = sampleDistanceMm * segment.stepScale;
   if (!(stepMm > 0)) return 0;
-  const double s0 = firstSampleS(segment, stepMm);
+  const double s0 = firstSampleS(segment, sampleDistanceMm);
   double sLast = segment.sExit;
   if (segment.exitOnClipPlane) {  // one sample at or past the plane, inside the box
     const double k = std::ceil((segment.sExit - s0) / stepMm - 1e-9);
@@ -40,7 +41,8 @@ struct IndexLine {
 };
 
 IndexLine indexLine(const IndexFrame& frame, const RaySegment& seg, double stepMm) {
-  return {worldToIndex(frame, seg.at(sampleS(seg, stepMm, 0))), mul(frame.worldToIndex, stepMm * seg.unitDirection)};
+  return {worldToIndex(frame, seg.at(sampleS(seg, stepMm, 0))),
+          mul(frame.worldToIndex, (stepMm * seg.stepScale) * seg.unitDirection)};
 }
 
 template <class T>

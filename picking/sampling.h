@@ -21,12 +21,14 @@ namespace picking {
 // partial step is not shortened: every sample composites one full step's corrected opacity.
 constexpr double kFirstSampleOffsetSteps = 1.0;
 int sampleCount(const RaySegment& segment, double stepMm);
-inline double firstSampleS(const RaySegment& segment, double stepMm) {
+// stepMm is the scene's sample distance; along the ray the grid is stepMm * stepScale apart.
+inline double firstSampleS(const RaySegment& segment, double sampleDistanceMm) {
+  const double stepMm = sampleDistanceMm * segment.stepScale;
   const double k0 = std::ceil((segment.sEnter - segment.sGridStart) / stepMm - kFirstSampleOffsetSteps - 1e-9);
   return segment.sGridStart + (kFirstSampleOffsetSteps + std::max(k0, 0.0)) * stepMm;
 }
-inline double sampleS(const RaySegment& segment, double stepMm, int k) {
-  return firstSampleS(segment, stepMm) + k * stepMm;
+inline double sampleS(const RaySegment& segment, double sampleDistanceMm, int k) {
+  return firstSampleS(segment, sampleDistanceMm) + k * sampleDistanceMm * segment.stepScale;
 }
 
 // What the picker needs to classify samples, prepared once per scene.

@@ -25,6 +25,7 @@ void buildCurve(const std::vector<double>& accumulated, double firstSampleS, dou
   curve.A[n + 1] = n > 0 ? accumulated[n - 1] : 0.0;
   const int m = n + 2;
   const int k = std::max(1, scaleSteps);
+  curve.scaleSteps = k;
   // Outside the curve A is 0 before the entry and constant after the exit.
   auto value = [&](int j) { return j < 0 ? 0.0 : curve.A[std::min(j, m - 1)]; };
   const double width = k * stepMm;
@@ -59,19 +60,24 @@ IntervalSearch findIntervals(const OpacityCurve& curve, double zeroBandRelative)
   bool open = false;
   double s0 = 0;
   auto close = [&](double s1) {
-    if (open) out.intervals.push_back({s0, s1, curve.at(s1) - curve.at(s0)});
+    if (!open) return;
+    if (s1 < s0) s0 = s1 = 0.5 * (s0 + s1);  // a rise narrower than the stencil
+    out.intervals.push_back({s0, s1, curve.at(s1) - curve.at(s0)});
     open = false;
   };
+  // A stencil of +-k points sees a bend k-1 points early (onset) or late (end); bounds
+  // taken at the zero band are moved back by that much, exact for a sharp bend.
+  const double bandShift = (curve.scaleSteps - 1) * curve.stepMm;
   int prev = 0;  // A'' is 0 before the curve (A == 0 there)
   for (int j = 0; j < m; ++j) {
     const int sign = signOf(curve.ddA[j], band);
     if (prev < 0 && sign >= 0) {
       // From a zero band (a plateau) the bound sits on the last bending point, the
       // negative one; across a strict sign change, at the interpolated zero crossing.
-      close(sign > 0 ? zeroCrossing(curve, j) : curve.sOf(j - 1));
+      close(sign > 0 ? zeroCrossing(curve, j) : curve.sOf(j - 1) - bandShift);
     }
     if (prev <= 0 && sign > 0) {
-      const double lower = (prev < 0 && j > 0) ? zeroCrossing(curve, j) : curve.sOf(j);
+      const double lower = (prev < 0 && j > 0) ? zeroCrossing(curve, j) : curve.sOf(j) + bandShift;
       // Still open here means A'' went from positive into the zero band without turning
       // negative: A rose at a constant rate (fog) until this new rise. That stretch ends
       // where the new one begins, or fog would swallow every structure behind it.

@@ -13,6 +13,7 @@ namespace picking {
 // exit still ends. Points are uniformly spaced by stepMm from firstS.
 struct OpacityCurve {
   double firstS = 0, stepMm = 1;
+  int scaleSteps = 1;  // the derivative stencil's half width in points
   std::vector<double> A, dA, ddA;
   double at(double s) const;  // linear interpolation, clamped to the curve's ends
   double sOf(int j) const { return firstS + j * stepMm; }

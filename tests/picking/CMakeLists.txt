@@ -9,6 +9,7 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     test_hard_cases.cpp
     test_scene_effects.cpp
     test_properties.cpp
+    test_noise.cpp
   LIBS sightline_picking sightline_phantom_model)
 
 # The real executable, end to end on a generated volume (needs sightline-cli built).

@@ -208,3 +208,21 @@ TEST(HardCases, StronglyAnisotropicObliqueVolume) {
     EXPECT_NEAR(r.s, spans.front().entryMm, 0.6) << angle;
   }
 }
+
+// Scenes that cannot be sampled are refused with an exception, never a hang or a crash.
+TEST(HardCases, UnsampleableScenesAreRefused) {
+  const auto v = sphereVolume();
+  Scene s = sceneOf(v, stepTf(500, 0.9), 0.0);
+  EXPECT_THROW(Picker{s}, std::invalid_argument);
+  s.sampleDistanceMm = NAN;
+  EXPECT_THROW(Picker{s}, std::invalid_argument);
+  s.sampleDistanceMm = 1e-300;  // 1e302 samples per ray
+  const Picker tiny(s);
+  EXPECT_THROW(tiny.pick({{0, 0, -60}, {0, 0, 1}}), std::invalid_argument);
+  s.sampleDistanceMm = 0.5;
+  s.volume.direction = {1, 0, 0, 0, 1, 0, 0, 0, 0};
+  EXPECT_THROW(Picker{s}, std::invalid_argument);
+  s.volume.direction = kIdentity3;
+  s.volume.voxels = nullptr;
+  EXPECT_THROW(Picker{s}, std::invalid_argument);
+}
