@@ -203,6 +203,12 @@ std::vector<Case> cases() {
   oblique.grid.direction = rotation(30, 20);
   out.push_back(oblique);
 
+  Case tilt = base;  // gantry tilt kept as a shear: a non-orthogonal direction matrix
+  tilt.name = "gantry_tilt_shear";
+  const double tiltRad = 20 * M_PI / 180;
+  tilt.grid.direction = {1, 0, 0, 0, 1, std::sin(tiltRad), 0, 0, std::cos(tiltRad)};
+  out.push_back(tilt);
+
   Case crop = base;
   crop.name = "cropping";
   crop.croppingIndex = std::array<double, 6>{0, 33.5, 12.5, 47, 0, 29};  // faces the camera
