@@ -135,8 +135,14 @@ void validate(const Voxels& voxels, const SeriesOptions& o) {
     throw std::runtime_error("rescale slope must be non-zero and finite");
   for (int k : o.missingSlices)
     if (k < 0 || k >= g.dims[2]) throw std::runtime_error("missing slice index out of range");
-  const double spacingX = g.spacingMm.x, spacingY = g.spacingMm.y;
-  if (!(spacingX > 0) || !(spacingY > 0)) throw std::runtime_error("pixel spacing must be positive");
+  if (!(g.spacingMm.x > 0) || !(g.spacingMm.y > 0) || !(g.spacingMm.z > 0))
+    throw std::runtime_error("spacing must be positive");
+  // ImageOrientationPatient must hold two orthogonal unit vectors; k must leave the plane.
+  const Vec3 i = column(g.direction, 0), j = column(g.direction, 1), k = column(g.direction, 2);
+  if (std::abs(norm(i) - 1) > 1e-6 || std::abs(norm(j) - 1) > 1e-6 || std::abs(dot(i, j)) > 1e-6)
+    throw std::runtime_error("grid i and j directions must be orthonormal");
+  if (std::abs(dot(normalized(k), normalized(cross(i, j)))) < 1e-3)
+    throw std::runtime_error("grid k direction lies in the slice plane");
 }
 
 // The data set of one slice without pixel data; identity, geometry and pixel module.
@@ -349,11 +355,10 @@ Grid withGantryTilt(const Grid& axial, double tiltDeg) {
   return g;
 }
 
-SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std::string& outDir) {
-  validate(voxels, o);
-  const Grid& g = voxels.grid;
-  const int nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+namespace {
 
+// Identity and geometry as encoded: every DS value is what a reader decodes.
+SeriesTruth encodedTruth(const Grid& g, const SeriesOptions& o) {
   SeriesTruth truth;
   truth.studyUid = o.studyUid.empty() ? generateUid() : o.studyUid;
   truth.seriesUid = o.seriesUid.empty() ? generateUid() : o.seriesUid;
@@ -364,14 +369,13 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
     truth.sopClassUid = o.modality == Modality::CT ? kCtImageStorage : kMrImageStorage;
   truth.transferSyntaxUid = transferSyntaxUid(o.transferSyntax);
 
-  // Geometry as encoded: every DS value is what a reader decodes.
+  const int nz = g.dims[2];
   const Vec3 row = encodedVector(column(g.direction, 0)), col = encodedVector(column(g.direction, 1));
   for (int k = 0; k < nz; ++k) truth.slicePositionsLps.push_back(encodedVector(g.worldLps(0, 0, k)));
   truth.grid.dims = g.dims;
   truth.grid.originLps = truth.slicePositionsLps.front();
   truth.grid.spacingMm = {encodedDecimal(g.spacingMm.x), encodedDecimal(g.spacingMm.y), g.spacingMm.z};
   Vec3 kAxis = normalized(cross(row, col));
-  const Vec3 normal = kAxis;
   if (nz > 1) {
     const Vec3 step = (1.0 / (nz - 1)) * (truth.slicePositionsLps.back() - truth.slicePositionsLps.front());
     truth.grid.spacingMm.z = norm(step);
@@ -380,36 +384,58 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
   truth.grid.direction = {row.x, col.x, kAxis.x, row.y, col.y, kAxis.y, row.z, col.z, kAxis.z};
   truth.rescaleSlope = encodedDecimal(o.rescaleSlope);
   truth.rescaleIntercept = encodedDecimal(o.rescaleIntercept);
+  return truth;
+}
 
-  // Stored values: quantised against the encoded rescale so stored * slope + intercept is
-  // the closest representable value.
+// Stored values, quantised against the encoded rescale so that stored * slope + intercept
+// is the closest representable value, clamped to what the pixel format holds.
+std::vector<int32_t> storedValues(const Voxels& voxels, const SeriesTruth& truth, const SeriesOptions& o) {
   const double lo = o.signedPixels ? -std::ldexp(1.0, o.bitsStored - 1) : 0.0;
   const double hi = o.signedPixels ? std::ldexp(1.0, o.bitsStored - 1) - 1 : std::ldexp(1.0, o.bitsStored) - 1;
-  truth.storedValues.resize(static_cast<size_t>(g.voxelCount()));
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
+  const std::array<int, 3>& d = voxels.grid.dims;
+  std::vector<int32_t> out(static_cast<size_t>(voxels.grid.voxelCount()));
+  size_t n = 0;
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) {
         const double s = std::round((voxels.at(i, j, k) - truth.rescaleIntercept) / truth.rescaleSlope);
-        truth.storedValues[i + int64_t{nx} * (j + int64_t{ny} * k)] =
-            static_cast<int32_t>(std::clamp(s, lo, hi));
+        out[n++] = static_cast<int32_t>(std::clamp(s, lo, hi));
       }
+  return out;
+}
 
-  SliceHeader header{o,
-                     truth,
-                     joinDecimalStrings({row.x, row.y, row.z, col.x, col.y, col.z}),
-                     joinDecimalStrings({truth.grid.spacingMm.y, truth.grid.spacingMm.x}),
-                     formatDecimalString(nz > 1 ? std::abs(dot(truth.grid.spacingMm.z * kAxis, normal))
-                                                : g.spacingMm.z),
-                     formatDecimalString(o.rescaleSlope),
-                     formatDecimalString(o.rescaleIntercept),
-                     normal};
-
+std::vector<int> instanceNumbers(int nz, const SeriesOptions& o) {
   std::vector<int> instance(nz);
   const std::vector<int> shuffled = permutation(nz, o.seed);
   for (int k = 0; k < nz; ++k)
     instance[k] = o.instanceOrder == InstanceOrder::Ascending  ? k + 1
                   : o.instanceOrder == InstanceOrder::Reversed ? nz - k
                                                                : shuffled[k] + 1;
+  return instance;
+}
+
+}  // namespace
+
+SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std::string& outDir) {
+  validate(voxels, o);
+  const Grid& g = voxels.grid;
+  const int nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+  SeriesTruth truth = encodedTruth(g, o);
+  truth.storedValues = storedValues(voxels, truth, o);
+
+  const Grid& t = truth.grid;
+  const Vec3 row = column(t.direction, 0), col = column(t.direction, 1);
+  const Vec3 normal = normalized(cross(row, col));
+  SliceHeader header{o,
+                     truth,
+                     joinDecimalStrings({row.x, row.y, row.z, col.x, col.y, col.z}),
+                     joinDecimalStrings({truth.grid.spacingMm.y, truth.grid.spacingMm.x}),
+                     formatDecimalString(std::abs(dot(t.spacingMm.z * column(t.direction, 2), normal))),
+                     formatDecimalString(o.rescaleSlope),
+                     formatDecimalString(o.rescaleIntercept),
+                     normal};
+
+  const std::vector<int> instance = instanceNumbers(nz, o);
   const std::vector<int> nameOrder = permutation(nz, o.seed ^ 0x5EEDF11Eull);
 
   std::error_code ec;

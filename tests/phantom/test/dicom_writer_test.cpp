@@ -458,6 +458,21 @@ TEST_F(DicomWriterTest, RefusesToOverwriteAndRejectsBadOptions) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir()), fs::directory_iterator()), 7);
 }
 
+TEST_F(DicomWriterTest, RejectsGridsNoScannerWrites) {
+  Voxels v = smallVolume();
+  v.grid.direction = {1, 0.1, 0, 0, 1, 0, 0, 0, 1};  // i and j not orthogonal
+  EXPECT_THROW(writeSeries(v, SeriesOptions{}, dir()), std::runtime_error);
+  v.grid.direction = {1, 0, 0, 0, 1, 1, 0, 0, 0};  // k in the slice plane
+  EXPECT_THROW(writeSeries(v, SeriesOptions{}, dir()), std::runtime_error);
+  v.grid.direction = picking::kIdentity3;
+  v.grid.spacingMm.z = 0;
+  EXPECT_THROW(writeSeries(v, SeriesOptions{}, dir()), std::runtime_error);
+  v.grid.spacingMm.z = 12;
+  v.floatVoxels.pop_back();
+  EXPECT_THROW(writeSeries(v, SeriesOptions{}, dir()), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir()));
+}
+
 TEST_F(DicomWriterTest, PhantomOverloadAddsSeededNoise) {
   SeriesOptions o;
   o.voxelize.noiseSigma = 10;
