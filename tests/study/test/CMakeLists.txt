@@ -2,3 +2,11 @@
 sightline_add_test(NAME study_tests LABELS unit TIMEOUT 300
   SOURCES truth_test.cpp study_test.cpp
   LIBS sightline_study)
+
+# sightline-cli study end to end (JSON, --out files, refusing unrelated folders).
+find_package(Qt5 REQUIRED COMPONENTS Core)
+sightline_add_test(NAME study_cli_tests LABELS unit TIMEOUT 300
+  SOURCES study_cli_test.cpp
+  LIBS Qt5::Core)
+add_dependencies(study_cli_tests sightline-cli)
+target_compile_definitions(study_cli_tests PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
