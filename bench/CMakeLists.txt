@@ -27,3 +27,15 @@ if(SIGHTLINE_GUI)
   add_test(NAME bench_dvr_smoke COMMAND bench_dvr --smoke)
   set_tests_properties(bench_dvr_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 endif()
+
+# Workstation: click-to-slice-shown latency and 3D frame time in the real window
+# (docs/performance.md, "Workstation"); needs an X display.
+if(SIGHTLINE_GUI)
+  find_package(Qt5 REQUIRED COMPONENTS Test)
+  add_executable(bench_workstation workstation_latency.cpp)
+  target_link_libraries(bench_workstation PRIVATE sightline_ui Qt5::Test)
+  vtk_module_autoinit(TARGETS bench_workstation MODULES ${VTK_LIBRARIES})
+  sightline_warnings(bench_workstation)
+  add_test(NAME bench_workstation_smoke COMMAND bench_workstation --smoke)
+  set_tests_properties(bench_workstation_smoke PROPERTIES LABELS bench-smoke TIMEOUT 180)
+endif()

@@ -284,6 +284,8 @@ void MainWindow::buildDocks() {
   profileDock->setObjectName("profileDock");
   profileDock->setWidget(profile_);
   addDockWidget(Qt::RightDockWidgetArea, profileDock);
+  resizeDocks({renderingDock, profileDock}, {320, 520}, Qt::Vertical);
+  resizeDocks({renderingDock}, {400}, Qt::Horizontal);
 
   QMenu* view = menuBar()->actions().size() > 1 ? menuBar()->actions()[1]->menu() : nullptr;
   if (view) {

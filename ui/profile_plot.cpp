@@ -29,6 +29,39 @@ ProfilePlot::ProfilePlot(QWidget* parent) : QWidget(parent) {
 void ProfilePlot::setProfile(const picking::Profile& profile, const std::vector<ProfileMarker>& markers) {
   profile_ = profile;
   markers_ = markers;
+  // Most of a ray is empty air; show where A rises (1e-3 to 99.9 % of its final value),
+  // the intervals and every method's pick, with a margin.
+  const std::vector<double>& s = profile_.s;
+  const std::vector<double>& a = profile_.A;
+  if (s.size() < 2 || a.size() != s.size()) {
+    update();
+    return;
+  }
+  const double finalA = a.back();
+  double lo = s.back(), hi = s.front();
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (a[i] > 1e-3 * finalA && a[i] < 0.999 * finalA) {
+      lo = std::min(lo, s[i]);
+      hi = std::max(hi, s[i]);
+    }
+  }
+  for (const picking::Interval& in : profile_.intervals) {
+    lo = std::min(lo, in.s0);
+    hi = std::max(hi, in.s1);
+  }
+  for (const ProfileMarker& m : markers_) {
+    if (!m.hit) continue;
+    lo = std::min(lo, m.sMm);
+    hi = std::max(hi, m.sMm);
+  }
+  if (hi <= lo) {
+    lo = s.front();
+    hi = s.back();
+  }
+  const double margin = 0.08 * (hi - lo) + 1e-6;
+  viewS0_ = std::max(s.front(), lo - margin);
+  viewS1_ = std::min(s.back(), hi + margin);
+  if (viewS1_ <= viewS0_) viewS1_ = viewS0_ + 1;
   update();
 }
 
@@ -49,7 +82,7 @@ void ProfilePlot::paintEvent(QPaintEvent*) {
     return;
   }
   const std::vector<double>& s = profile_.s;
-  const double s0 = s.front(), s1 = s.back();
+  const double s0 = viewS0_, s1 = viewS1_;
   const auto xOf = [&](double sv) { return plot.left() + (sv - s0) / (s1 - s0) * plot.width(); };
   // A in [0,1] uses the full height; the derivatives are centred on the mid line.
   const auto yOfA = [&](double a) { return plot.bottom() - a * plot.height(); };
@@ -62,6 +95,7 @@ void ProfilePlot::paintEvent(QPaintEvent*) {
     painter.fillRect(band, chosen ? QColor(255, 200, 60, 90) : QColor(120, 120, 160, 60));
   }
 
+  painter.setClipRect(plot.adjusted(-1, -1, 1, 1));
   painter.setPen(QColor(90, 90, 90));
   painter.drawRect(plot);
   painter.drawLine(QPointF(plot.left(), plot.center().y()), QPointF(plot.right(), plot.center().y()));
@@ -91,11 +125,14 @@ void ProfilePlot::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(m.method == "wysiwyp" ? QColor(255, 220, 80) : QColor(230, 230, 230), 1, Qt::DashLine));
     painter.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
     painter.setPen(QColor(230, 230, 230));
-    painter.drawText(QPointF(x + 3, plot.top() + fm.ascent() + (row % 6) * fm.height()), m.method);
+    const double textWidth = fm.horizontalAdvance(m.method);
+    const double textX = x + 3 + textWidth > plot.right() ? x - 3 - textWidth : x + 3;
+    painter.drawText(QPointF(textX, plot.top() + fm.ascent() + (row % 6) * fm.height()), m.method);
     ++row;
   }
 
   // Legend and axis labels.
+  painter.setClipping(false);
   int x = static_cast<int>(plot.left());
   const auto legend = [&](const QString& text, const QColor& colour) {
     painter.setPen(colour);

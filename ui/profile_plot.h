@@ -31,6 +31,7 @@ class ProfilePlot : public QWidget {
  private:
   picking::Profile profile_;
   std::vector<ProfileMarker> markers_;
+  double viewS0_ = 0, viewS1_ = 1;  // the depth range shown: where A rises, and every marker
 };
 
 }  // namespace ui

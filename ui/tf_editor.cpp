@@ -64,7 +64,10 @@ void TfEditor::setTransferFunction(const picking::TransferFunction& tf) {
   update();
 }
 
-QRectF TfEditor::plotRect() const { return QRectF(rect()).adjusted(6, 6, -6, -20); }
+QRectF TfEditor::plotRect() const {
+  // Below the plot: the colour strip (10 px) and the value labels (one text line).
+  return QRectF(rect()).adjusted(6, 6, -6, -(16 + fontMetrics().height()));
+}
 
 double TfEditor::xAt(double value) const {
   const QRectF r = plotRect();
@@ -139,9 +142,9 @@ void TfEditor::paintEvent(QPaintEvent*) {
     for (const auto& p : pts) painter.drawEllipse(pointPx(p), 4, 4);
   }
   painter.setPen(QColor(180, 180, 180));
-  painter.drawText(QPointF(r.left(), height() - 2), QString::number(minValue_, 'f', 0));
-  const QString hi = QString::number(maxValue_, 'f', 0);
-  painter.drawText(QPointF(r.right() - painter.fontMetrics().horizontalAdvance(hi), height() - 2), hi);
+  const QRectF labels(r.left(), r.bottom() + 14, r.width(), height() - r.bottom() - 14);
+  painter.drawText(labels, Qt::AlignLeft | Qt::AlignVCenter, QString::number(minValue_, 'f', 0));
+  painter.drawText(labels, Qt::AlignRight | Qt::AlignVCenter, QString::number(maxValue_, 'f', 0));
 }
 
 void TfEditor::mousePressEvent(QMouseEvent* e) {
