@@ -10,7 +10,6 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
-#include <vtkCornerAnnotation.h>
 #include <vtkImageActor.h>
 #include <vtkImageData.h>
 #include <vtkImageProperty.h>
@@ -153,12 +152,24 @@ void MprScene::buildOverlays() {
   const Vec3 edges[4] = {-1.0 * axes_.rightLps, axes_.rightLps, axes_.upLps, -1.0 * axes_.upLps};
   for (size_t e = 0; e < 4; ++e) letters_[e]->SetInput(orientationLetters(edges[e]).c_str());
 
-  corners_ = vtkSmartPointer<vtkCornerAnnotation>::New();
-  corners_->SetText(vtkCornerAnnotation::UpperLeft, planeName(plane_));
+  // Corner texts: plane name (top left), W/L (top right), slice (bottom left). Plain text
+  // actors: vtkCornerAnnotation refits its font on every text change, which costs more
+  // than the whole slice frame.
   const auto colour = planeColour(plane_);
-  corners_->GetTextProperty()->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
-  corners_->GetTextProperty()->ShadowOn();
-  overlay_->AddViewProp(corners_);
+  const double corners[3][2] = {{0.01, 0.99}, {0.99, 0.99}, {0.01, 0.01}};
+  for (size_t c = 0; c < 3; ++c) {
+    auto text = vtkSmartPointer<vtkTextActor>::New();
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    text->SetPosition(corners[c][0], corners[c][1]);
+    vtkTextProperty* p = text->GetTextProperty();
+    p->SetJustification(c == 1 ? VTK_TEXT_RIGHT : VTK_TEXT_LEFT);
+    p->SetVerticalJustification(c == 2 ? VTK_TEXT_BOTTOM : VTK_TEXT_TOP);
+    p->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
+    p->ShadowOn();
+    overlay_->AddViewProp(text);
+    cornerTexts_[c] = text;
+  }
+  cornerTexts_[0]->SetInput(planeName(plane_));
 
   // Scale bar: a horizontal bar with end ticks at the bottom right, in viewport pixels.
   scalePoints_ = vtkSmartPointer<vtkPoints>::New();
@@ -266,8 +277,8 @@ void MprScene::setWindowLevel(const WindowLevel& windowLevel) {
 }
 
 void MprScene::setTexts(const std::string& sliceText, const std::string& windowLevelText) {
-  corners_->SetText(vtkCornerAnnotation::LowerLeft, sliceText.c_str());
-  corners_->SetText(vtkCornerAnnotation::UpperRight, windowLevelText.c_str());
+  cornerTexts_[1]->SetInput(windowLevelText.c_str());
+  cornerTexts_[2]->SetInput(sliceText.c_str());
 }
 
 void MprScene::resetView() {
@@ -309,9 +320,7 @@ void MprScene::updateForViewport() {
   for (auto& letter : letters_) letter->GetTextProperty()->SetFontSize(fontPx);
   scaleLabel_->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(13 * devicePixelRatio)));
   // A fixed size: the corner texts must not grow into the orientation letters.
-  const int cornerPx = static_cast<int>(std::lround(13 * devicePixelRatio));
-  corners_->SetMinimumFontSize(cornerPx);
-  corners_->SetMaximumFontSize(cornerPx);
+  for (auto& text : cornerTexts_) text->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(13 * devicePixelRatio)));
   updateScaleBar(width, height, devicePixelRatio);
 }
 

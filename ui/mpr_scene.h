@@ -12,7 +12,6 @@
 
 class vtkActor;
 class vtkActor2D;
-class vtkCornerAnnotation;
 class vtkImageActor;
 class vtkImageData;
 class vtkImageReslice;
@@ -47,6 +46,9 @@ class MprScene {
   void zoomBy(double factor);
   void panByPixels(double dxDevicePx, double dyDevicePxDown);
   void setDevicePixelRatio(double ratio) { devicePixelRatio_ = ratio; }
+  // Camera, scale bar and font sizes for the current viewport. Runs at the start of every
+  // render too, so a resize or a repaint by Qt refits.
+  void updateForViewport();
   // Display point (device px, origin bottom-left, continuous) -> LPS on the slice plane.
   picking::Vec3 displayToLps(double xDevicePx, double yDevicePxUp) const;
 
@@ -57,9 +59,6 @@ class MprScene {
 
  private:
   void buildOverlays();
-  // Camera, scale bar and font sizes for the current viewport: runs at the start of every
-  // render, so a resize or a repaint by Qt refits too.
-  void updateForViewport();
   void updateScaleBar(int widthPx, int heightPx, double devicePixelRatio);
 
   PatientPlane plane_;
@@ -81,7 +80,7 @@ class MprScene {
   vtkSmartPointer<vtkPolyData> crossLines_;
   vtkSmartPointer<vtkActor> crossActor_;
   std::array<vtkSmartPointer<vtkTextActor>, 4> letters_;
-  vtkSmartPointer<vtkCornerAnnotation> corners_;
+  std::array<vtkSmartPointer<vtkTextActor>, 3> cornerTexts_;  // name, W/L, slice
   vtkSmartPointer<vtkPoints> scalePoints_;
   vtkSmartPointer<vtkPolyData> scaleLines_;
   vtkSmartPointer<vtkActor2D> scaleActor_;

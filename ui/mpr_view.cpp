@@ -3,6 +3,7 @@
 #include <QEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <QVTKOpenGLNativeWidget.h>
@@ -50,6 +51,7 @@ MprView::MprView(PatientPlane plane, QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
   auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  window->SetMultiSamples(0);  // 2D images and lines: multisampling only costs (a lot under llvmpipe)
   vtkWidget_->setRenderWindow(window);
   scene_->attach(window);
   // No interactor style: its key bindings (wireframe, stereo, ...) must not fire in a pane.
@@ -169,8 +171,17 @@ void MprView::updateTexts() {
 }
 
 void MprView::render() {
+  // One VTK render per event-loop turn however many changes arrive (wheel bursts, the three
+  // linked panes following a drag); QVTKOpenGLNativeWidget then shows it on its next paint.
+  // The camera follows at once, so a click before that render maps through the new view.
   scene_->setDevicePixelRatio(vtkWidget_->devicePixelRatioF());
-  vtkWidget_->renderWindow()->Render();
+  scene_->updateForViewport();
+  if (renderPending_) return;
+  renderPending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    renderPending_ = false;
+    vtkWidget_->renderWindow()->Render();
+  });
 }
 
 void MprView::stepSlices(int slices) {

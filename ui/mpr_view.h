@@ -98,6 +98,7 @@ class MprView : public QWidget {
   bool dragged_ = false;
   WindowLevel pressWindowLevel_;
   int wheelAccumulator_ = 0;
+  bool renderPending_ = false;
 };
 
 }  // namespace ui

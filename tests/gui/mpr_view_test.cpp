@@ -217,6 +217,10 @@ TEST_F(MprViewTest, ClickAndShiftMoveSetTheCrosshairToThePointUnderTheMouse) {
     // A plain move does not.
     mprtest::sendMouse(*view, QEvent::MouseMove, {100, 100}, Qt::NoButton, Qt::NoButton);
     EXPECT_EQ(moved.size(), 2u);
+    // R resets zoom and pan: the camera is the one of the first frame again.
+    mprtest::sendKey(*view, Qt::Key_R);
+    mprtest::grabPane(*view);
+    EXPECT_NEAR(view->renderer()->GetActiveCamera()->GetParallelScale(), scaleBefore, 1e-9);
   }
 }
 

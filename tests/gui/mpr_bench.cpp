@@ -1,0 +1,117 @@
+// MPR scrolling speed under Xvfb (llvmpipe on the CI VM): one slice step on a 256^3 and a
+// 512^3 int16 volume, per plane, as reslice alone and as a whole frame, against a frame
+// that repaints without changing the slice (the baseline). Figures: docs/performance.md.
+#include <QApplication>
+#include <QKeyEvent>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <benchmark/benchmark.h>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include "ui/mpr_view.h"
+#include "ui/vtk_volume.h"
+
+namespace {
+
+using ui::MprView;
+using ui::PatientPlane;
+
+// A CT-like int16 cube (spherical shells, -1000..1000), 0.7 mm voxels; built once per size.
+const ui::VtkVolume& cube(int n) {
+  static std::map<int, ui::VtkVolume> cache;
+  auto found = cache.find(n);
+  if (found != cache.end()) return found->second;
+  auto volume = std::make_shared<io::Volume>();
+  volume->modality = "CT";
+  volume->geometry.dims = {n, n, n};
+  volume->geometry.spacing = {0.7, 0.7, 0.7};
+  volume->int16Voxels.resize(static_cast<size_t>(n) * n * n);
+  size_t index = 0;
+  const int c = n / 2;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int r2 = (i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c);
+        volume->int16Voxels[index++] = static_cast<int16_t>(r2 % 2001 - 1000);
+      }
+  return cache.emplace(n, ui::wrapVolume(volume)).first->second;
+}
+
+struct Pane {
+  explicit Pane(int n, PatientPlane plane) : view(plane) {
+    const ui::VtkVolume& v = cube(n);
+    view.resize(512, 512);
+    view.show();
+    (void)QTest::qWaitForWindowExposed(&view);
+    view.setVolume(v.image, v.modelToLps, v.volume);
+    frame();
+  }
+  // Runs the pending render, then reads the frame back (synchronous, so it can be timed).
+  void frame() {
+    QApplication::processEvents();
+    benchmark::DoNotOptimize(view.vtkWidget()->grabFramebuffer().constBits());
+  }
+  void step(bool up) {
+    QKeyEvent press(QEvent::KeyPress, up ? Qt::Key_PageUp : Qt::Key_PageDown, Qt::NoModifier);
+    QApplication::sendEvent(view.vtkWidget(), &press);
+  }
+  MprView view;
+};
+
+PatientPlane planeArg(const benchmark::State& state) { return static_cast<PatientPlane>(state.range(1)); }
+
+// Baseline: a whole frame (VTK render + read back) with nothing changed.
+void BM_FrameUnchanged(benchmark::State& state) {
+  Pane pane(static_cast<int>(state.range(0)), planeArg(state));
+  for (auto _ : state) {
+    pane.view.vtkWidget()->renderWindow()->Render();
+    pane.frame();
+  }
+}
+
+// One slice step (PageUp/PageDown alternately) and the resliced image, without rendering.
+void BM_StepReslice(benchmark::State& state) {
+  Pane pane(static_cast<int>(state.range(0)), planeArg(state));
+  bool up = true;
+  for (auto _ : state) {
+    pane.step(up = !up);
+    benchmark::DoNotOptimize(pane.view.sliceImage()->GetScalarPointer());
+  }
+}
+
+// One slice step and the whole frame it shows: what the user waits for per wheel notch.
+void BM_StepFrame(benchmark::State& state) {
+  Pane pane(static_cast<int>(state.range(0)), planeArg(state));
+  bool up = true;
+  for (auto _ : state) {
+    pane.step(up = !up);
+    pane.frame();
+  }
+}
+
+// args: volume size, plane (0 axial, 1 coronal, 2 sagittal)
+#define MPR_BENCH_ARGS \
+  ArgsProduct({{256, 512}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_FrameUnchanged)->MPR_BENCH_ARGS;
+BENCHMARK(BM_StepReslice)->MPR_BENCH_ARGS;
+BENCHMARK(BM_StepFrame)->MPR_BENCH_ARGS;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    std::fprintf(stderr, "mpr_bench: skipped, needs an X display (run under Xvfb)\n");
+    return 0;
+  }
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
