@@ -60,13 +60,14 @@ def histogram(cases, path):
         e_in.append(err[~sil])
         e_sil.append(err[sil])
     e_in, e_sil = np.concatenate(e_in), np.concatenate(e_sil)
-    bins = np.concatenate([np.arange(0, 4.01, 0.25), [6, 8, 12, 16, 32, 64, 256]])
+    bins = np.arange(0, 8.01, 0.25)  # the last bin collects everything from 7.75 up
     fig, ax = plt.subplots(figsize=(7, 3.6))
-    ax.hist([np.clip(e_in, 0, 255), np.clip(e_sil, 0, 255)], bins=bins, log=True,
+    ax.hist([np.clip(e_in, 0, 7.99), np.clip(e_sil, 0, 7.99)], bins=bins, log=True,
             label=[f"away from silhouettes ({e_in.size} px)", f"at silhouettes ({e_sil.size} px)"])
-    ax.axvline(2, color="k", ls="--", lw=0.8)
-    ax.axvline(4, color="k", ls=":", lw=0.8)
-    ax.set_xscale("symlog", linthresh=4)
+    ax.axvline(2, color="k", ls="--", lw=0.8, label="target: 99% within 2")
+    ax.axvline(4, color="k", ls=":", lw=0.8, label="target: none beyond 4")
+    ax.set_xticks([0, 1, 2, 3, 4, 5, 6, 7, 8])
+    ax.set_xticklabels(["0", "1", "2", "3", "4", "5", "6", "7", ">=8"])
     ax.set_xlabel("|rendered - picker final_opacity| (1/255 levels)")
     ax.set_ylabel("pixels (all cases)")
     ax.legend(fontsize=8)
