@@ -1,4 +1,5 @@
 // sightline-cli bench-pick DIR [--rays N] [--sample-distance MM] [--preset NAME] [--series UID] [--json]
+//                            [--sample-distances VOXELS,... [--neighbourhood-sizes K,...]] (bench_sweep.h)
 // Times one pick per method over reproducible random rays through the series, beside a
 // touch-only loop that reads the same voxels without classifying or compositing.
 #include <QJsonArray>

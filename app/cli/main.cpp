@@ -18,9 +18,11 @@ const Command kCommands[] = {
     {"pick", cli::runPick,
      "pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]\n"
      "       [--position front|centre] [--sample-distance MM] [--series UID] [--json]"},
-    {"bench-pick", cli::runBenchPick, "bench-pick DIR [--rays N] [--sample-distance MM] [--json]"},
+    {"bench-pick", cli::runBenchPick,
+     "bench-pick DIR [--rays N] [--sample-distance MM] [--preset NAME] [--series UID] [--json]\n"
+     "       [--sample-distances VOXELS,... [--neighbourhood-sizes K,...]]"},
     {"demo", cli::runDemo, "demo OUTDIR"},
-    {"study", cli::runStudy, "study [--out DIR] [--json]"},
+    {"study", cli::runStudy, "study [--out DIR] [--json] [--data DIR]"},
 };
 
 void printHelp() {
