@@ -113,6 +113,12 @@ TEST_F(CliPick, PicksThePhantomSphereOnAnObliqueAnisotropicVolume) {
   ASSERT_EQ(miss.code, 0) << miss.err;
   EXPECT_NE(miss.out.find("\"reason\":\"ray misses the volume\""), std::string::npos) << miss.out;
 
+  const CliRun bench = run("bench-pick '" + (dir_ / "series").string() + "' --rays 20 --json");
+  ASSERT_EQ(bench.code, 0) << bench.err;
+  for (const char* key : {"\"methods\"", "\"wysiwyp\"", "\"max-contribution\"", "\"touch_only\"",
+                          "\"median_seconds\"", "\"axis_aligned\""})
+    EXPECT_NE(bench.out.find(key), std::string::npos) << key << " in " << bench.out;
+
   std::ofstream(dir_ / "tf.json") << R"({"name": "t", "scalar_opacity": [[0, 0], [500, 0], [600, 0.9]]})";
   const CliRun tf = run("pick '" + (dir_ / "series").string() + "' " + ray + " --tf '" + (dir_ / "tf.json").string() + "' --json");
   ASSERT_EQ(tf.code, 0) << tf.err;
