@@ -5,6 +5,7 @@ find_package(GDCM REQUIRED)
 find_package(Threads REQUIRED)
 add_library(sightline_io STATIC
   dicom_header.cpp          # one file's header, up to PixelData
+  dicom_preflight.cpp       # structural checks before GDCM (whose asserts abort) parses a file
   dicom_values.cpp          # typed accessors for GDCM data sets
   enhanced_frames.cpp       # per-frame functional groups of enhanced multi-frame images
   file_walk.cpp             # recursive listing, symlink-loop safe

@@ -10,9 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 
+#include "io/dicom_preflight.h"
 #include "io/dicom_values.h"
 #include "io/enhanced_frames.h"
 
@@ -92,34 +92,6 @@ uint64_t fileSize(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 ? uint64_t(st.st_size) : 0;
 }
 
-// GDCM asserts (aborts the process) on a file meta group that ends inside an element, as a
-// file cut short by a failed copy does. Walks that group (always explicit VR little endian)
-// and says whether every element fits in the file. Files without "DICM" are left to GDCM.
-bool fileMetaFits(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char preamble[132];
-  if (!in.read(reinterpret_cast<char*>(preamble), sizeof preamble)) return true;
-  if (std::memcmp(preamble + 128, "DICM", 4) != 0) return true;
-  const uint64_t size = fileSize(path);
-  uint64_t at = sizeof preamble;
-  for (;;) {
-    unsigned char h[12];
-    if (!in.read(reinterpret_cast<char*>(h), 8)) return in.gcount() == 0;  // the file is only its meta group
-    if ((h[0] | h[1] << 8) != 0x0002) return true;                        // the data set starts
-    const std::string vr(reinterpret_cast<char*>(h + 4), 2);
-    uint64_t length = uint64_t(h[6]) | uint64_t(h[7]) << 8, headerBytes = 8;
-    if (vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" || vr == "OD" ||
-        vr == "OL" || vr == "UC" || vr == "UR" || vr == "OV" || vr == "SV" || vr == "UV") {
-      if (!in.read(reinterpret_cast<char*>(h + 8), 4)) return false;
-      length = uint64_t(h[8]) | uint64_t(h[9]) << 8 | uint64_t(h[10]) << 16 | uint64_t(h[11]) << 24;
-      headerBytes = 12;
-    }
-    at += headerBytes + length;
-    if (length == 0xffffffffu || at > size) return false;
-    in.seekg(std::streamoff(at));
-  }
-}
-
 }  // namespace
 
 HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std::string& why) {
@@ -127,10 +99,7 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   // matters itself.
   static const bool quiet = (gdcm::Trace::WarningOff(), gdcm::Trace::ErrorOff(), gdcm::Trace::DebugOff(), true);
   (void)quiet;
-  if (!fileMetaFits(path)) {
-    why = "truncated file meta information";
-    return HeaderStatus::NotDicom;
-  }
+  if (!passesPreflight(path, why)) return HeaderStatus::NotDicom;
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
   if (!reader.ReadUpToTag(kPixelData, {kPixelData})) {

@@ -60,6 +60,8 @@ HeaderScan readHeaders(const std::vector<std::string>& files, const Progress& pr
       scan.volumeFiles.push_back(files[i]);
     } else if (r.unreadable) {
       scan.warnings.push_back("skipped unreadable file '" + files[i] + "'");
+    } else if (r.status == HeaderStatus::NotDicom && (r.why.rfind("damaged", 0) == 0 || r.why.rfind("truncated", 0) == 0)) {
+      scan.warnings.push_back("skipped damaged DICOM file '" + files[i] + "': " + r.why);
     } else if (r.status != HeaderStatus::NotDicom) {
       ++scan.dicomObjects;
       if (r.status == HeaderStatus::Image) scan.images.push_back(std::move(r.header));

@@ -1,0 +1,14 @@
+// Structural checks on a file before GDCM parses it. The system GDCM is built with
+// assertions on, and several of them (file meta group cut short, damaged "DICM" prefix,
+// bogus meta elements) abort the whole process instead of failing the read.
+#pragma once
+#include <string>
+
+namespace io::detail {
+
+// True when GDCM may safely parse `path`: either a Part 10 file whose file meta group
+// (explicit VR little endian, group 0002) is well formed and fits in the file, or a bare
+// data set starting with a group 0008 element. Otherwise false, with the reason in `why`.
+bool passesPreflight(const std::string& path, std::string& why);
+
+}  // namespace io::detail
