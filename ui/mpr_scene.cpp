@@ -99,11 +99,12 @@ MprScene::MprScene(PatientPlane plane)
   imageActor_->SetUserMatrix(sliceToLps_);
   imageActor_->VisibilityOff();
   renderer_->AddViewProp(imageActor_);
-  renderer_->AddObserver(vtkCommand::StartEvent, this, &MprScene::updateForViewport);
+  startObserver_ = renderer_->AddObserver(vtkCommand::StartEvent, this, &MprScene::updateForViewport);
   buildOverlays();
 }
 
-MprScene::~MprScene() = default;
+// The render window may outlive the scene by a moment (Qt deletes the widget after us).
+MprScene::~MprScene() { renderer_->RemoveObserver(startObserver_); }
 
 void MprScene::buildOverlays() {
   // Crosshair: two lines through the crosshair, in the world (LPS) so they follow zoom/pan.

@@ -69,6 +69,7 @@ class MprScene {
   std::array<double, 4> extentMm_{0, 0, 0, 0};  // in-plane bounds of the volume: uMin, uMax, vMin, vMax
   double diagonalMm_ = 1;
   double devicePixelRatio_ = 1;
+  unsigned long startObserver_ = 0;
   double zoom_ = 1;
   double panRightMm_ = 0, panUpMm_ = 0;
 
