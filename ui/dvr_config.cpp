@@ -1,5 +1,7 @@
 #include "ui/dvr_config.h"
 
+#include <string>
+
 #include <vtkColorTransferFunction.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
@@ -55,6 +57,16 @@ constexpr const char* kClippingInit = R"glsl(
 
 void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping) {
   vtkShaderProperty* shaders = volume->GetShaderProperty();
+  // Unchanged replacements keep the compiled shader (a TF edit must not recompile it).
+  bool hasCropping = false, hasClipping = false;
+  for (int i = 0; i < shaders->GetNumberOfShaderReplacements(); ++i) {
+    std::string name, value;
+    bool first = false, all = false;
+    shaders->GetNthShaderReplacement(i, name, first, value, all);
+    hasCropping |= name == "//VTK::Cropping::Init";
+    hasClipping |= name == "//VTK::Clipping::Init";
+  }
+  if (hasCropping == cropping && hasClipping == clipping) return;
   shaders->ClearAllFragmentShaderReplacements();
   // Only while the feature is on: the replaced code uses its declarations.
   if (cropping) shaders->AddFragmentShaderReplacement("//VTK::Cropping::Init", true, kCroppingInit, false);
@@ -108,7 +120,7 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
   // Clip planes are in world (LPS) coordinates; VTK keeps dot(p - origin, normal) >= 0,
   // the same half-space as picking::ClipPlane.
   if (scene.clipPlanes.empty()) {
-    mapper.RemoveAllClippingPlanes();
+    mapper.SetClippingPlanes(static_cast<vtkPlaneCollection*>(nullptr));  // no clipping code at all
   } else {
     auto planes = vtkSmartPointer<vtkPlaneCollection>::New();
     for (const auto& cp : scene.clipPlanes) {

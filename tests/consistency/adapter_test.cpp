@@ -13,6 +13,7 @@
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkShaderProperty.h>
 
 #include "picking/ray.h"
 #include "ui/dvr_config.h"
@@ -125,6 +126,18 @@ TEST(DvrConfig, EnablesOnlyWhatTheSceneAsksFor) {
   ASSERT_NE(dvr.mapper->GetClippingPlanes(), nullptr);
   EXPECT_EQ(dvr.mapper->GetClippingPlanes()->GetNumberOfItems(), 1);
   EXPECT_FALSE(dvr.property->GetShade());
+  // The shader fix for VTK 9.1's plane conversion: one replacement per enabled feature, kept
+  // (not rebuilt) while the features stay the same.
+  vtkShaderProperty* shaders = dvr.volume->GetShaderProperty();
+  EXPECT_EQ(shaders->GetNumberOfShaderReplacements(), 2);
+  const vtkMTimeType before = shaders->GetMTime();
+  scene.tf.opacityUnitDistanceMm = 3.0;
+  ui::configureDvr(dvr, wrapped, scene);
+  EXPECT_EQ(shaders->GetMTime(), before);
+  scene.clipPlanes.clear();
+  ui::configureDvr(dvr, wrapped, scene);
+  EXPECT_EQ(shaders->GetNumberOfShaderReplacements(), 1);
+  EXPECT_EQ(dvr.mapper->GetClippingPlanes(), nullptr);
 }
 
 class PickCamera : public ::testing::Test {

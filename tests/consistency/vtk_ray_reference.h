@@ -1,7 +1,7 @@
 // An independent model of VTK 9.1's GPU ray caster (vtkOpenGLGPUVolumeRayCastMapper with
 // the settings ui/dvr_config applies), in double precision, for one pixel ray. It shares no
-// code with picking/: it is the check that our reading of VTK's shader is right, so that a
-// disagreement between the picker and the image can be blamed on the right side.
+// sampling or compositing code with picking/: it checks that our reading of VTK's shader is
+// right, so that a disagreement between the picker and the image is blamed on the right side.
 // The conventions it encodes are documented in docs/wysiwyp-consistency.md.
 #pragma once
 #include <array>
