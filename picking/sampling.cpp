@@ -50,17 +50,20 @@ double fetch(const VoxelGrid<T>& grid, bool linear, double x, double y, double z
   return linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
 }
 
-// |grad f| in value per mm by central differences one voxel either side, as VTK's shader.
+// |grad f| as VTK 9.1's shader hands it to the gradient-opacity function: central differences
+// one voxel either side, scaled per axis by avgSpacing / spacing, i.e. value per average
+// spacing (= value per mm for 1 mm voxels); measured in tests/consistency.
 template <class T>
 double gradientMagnitude(const VoxelGrid<T>& grid, const Vec3& spacingMm, bool linear, Vec3 p) {
+  const double avgSpacingMm = (spacingMm.x + spacingMm.y + spacingMm.z) / 3.0;
   double sum = 0;
   for (int a = 0; a < 3; ++a) {
     if (grid.dims[a] < 2) continue;
     Vec3 lo = p, hi = p;
     lo[a] -= 1;
     hi[a] += 1;
-    const double d = (fetch(grid, linear, hi.x, hi.y, hi.z) - fetch(grid, linear, lo.x, lo.y, lo.z)) /
-                     (2 * spacingMm[a]);
+    const double d = (fetch(grid, linear, hi.x, hi.y, hi.z) - fetch(grid, linear, lo.x, lo.y, lo.z)) *
+                     avgSpacingMm / (2 * spacingMm[a]);
     sum += d * d;
   }
   return std::sqrt(sum);
@@ -106,8 +109,8 @@ void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine&
     }
     const Vec3 p = line.base + double(k) * line.step;
     const double g = gradientMagnitude(grid, scene.volume.spacingMm, linear, p);
-    const double alpha = tf.scalarOpacity(value[k]) * (std::isfinite(g) ? tf.gradientOpacity(g) : 0.0);
-    opacity[k] = correctOpacity(alpha, c.stepOverUnit);
+    // VTK multiplies its corrected scalar opacity by the (uncorrected) gradient opacity.
+    opacity[k] = c.correctedOpacity(value[k]) * (std::isfinite(g) ? tf.gradientOpacity(g) : 0.0);
   }
 }
 
