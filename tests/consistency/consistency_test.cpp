@@ -42,6 +42,7 @@ struct Case {
   picking::BlendMode blend = picking::BlendMode::Composite;
   std::optional<std::array<double, 6>> croppingIndex;
   std::vector<picking::ClipPlane> clipPlanes;
+  bool gradientOpacity = false;
   Vec3 viewFrom{1.0, -0.6, 0.45};  // camera direction from the focal point
 };
 
@@ -107,6 +108,8 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   scene.blend = c.blend;
   scene.croppingIndex = c.croppingIndex;
   scene.clipPlanes = c.clipPlanes;
+  scene.gradientOpacity = c.gradientOpacity;
+  if (c.gradientOpacity) scene.tf.gradientOpacity.points = {{0, 0.2}, {60, 1.0}};  // HU per mm
 
   picking::Camera camera;
   camera.focalPointLps = c.grid.centreLps;
@@ -234,6 +237,16 @@ std::vector<Case> cases() {
   fine.sampleDistanceMm = 0.3;
   fine.viewFrom = {-0.4, 1.0, -0.3};
   out.push_back(fine);
+
+  Case gradient = base;
+  gradient.name = "gradient_opacity";
+  gradient.gradientOpacity = true;
+  out.push_back(gradient);
+
+  Case gradientAniso = oblique;
+  gradientAniso.name = "gradient_opacity_anisotropic";
+  gradientAniso.gradientOpacity = true;
+  out.push_back(gradientAniso);
 
   Case mip = base;
   mip.name = "mip";

@@ -175,6 +175,25 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
   out.drawn = true;
   const bool mip = scene.blend == picking::BlendMode::MaximumIntensity;
   const OpacityLookup opacity{scene, options, h / scene.tf.opacityUnitDistanceMm, !mip};
+  // Gradient opacity as computeGradient + computeLighting: central differences one voxel
+  // either side, each axis scaled by avgSpacing / spacing, clamped to a quarter of the scalar
+  // range, multiplied onto the corrected scalar opacity.
+  const bool useGradient = scene.gradientOpacity && !scene.tf.gradientOpacity.points.empty();
+  const double avgSpacing = (v.spacingMm.x + v.spacingMm.y + v.spacingMm.z) / 3.0;
+  const auto gradientOpacity = [&](Vec3 pos) {
+    if (!useGradient) return 1.0;
+    const Vec3 idx{pos.x * v.dims[0] - 0.5, pos.y * v.dims[1] - 0.5, pos.z * v.dims[2] - 0.5};
+    double sum = 0;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 lo = idx, hi = idx;
+      lo[a] -= 1;
+      hi[a] += 1;
+      const double g = (sampleIndex(scene, hi) - sampleIndex(scene, lo)) * avgSpacing / (2 * v.spacingMm[a]);
+      sum += g * g;
+    }
+    const double magnitude = std::min(std::sqrt(sum), 0.25 * (options.scalarMax - options.scalarMin));
+    return scene.tf.gradientOpacity(magnitude);
+  };
   double A = 0;
   bool first = true;
   for (int k = 0;; ++k) {
@@ -191,7 +210,7 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
         if (first || value > out.maxValue) out.maxValue = value;
         first = false;
       } else {
-        A += (1 - A) * opacity(value);
+        A += (1 - A) * opacity(value) * gradientOpacity(pos);
       }
     }
     // Advance, then VTK's termination tests: left the box, saturated, reached the stop.
