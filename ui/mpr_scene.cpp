@@ -145,7 +145,9 @@ void MprScene::buildOverlays() {
     p->SetVerticalJustification(e == 2 ? VTK_TEXT_TOP : (e == 3 ? VTK_TEXT_BOTTOM : VTK_TEXT_CENTERED));
     p->SetColor(1.0, 0.85, 0.55);
     p->BoldOn();
-    p->ShadowOn();
+    // A dark box keeps a letter readable where a crosshair line runs through it.
+    p->SetBackgroundColor(0, 0, 0);
+    p->SetBackgroundOpacity(0.6);
     text->VisibilityOff();
     overlay_->AddViewProp(text);
     letters_[e] = text;

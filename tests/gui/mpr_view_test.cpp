@@ -353,6 +353,22 @@ TEST_F(MprViewTest, NoVolumeIsBlankAndAVolumeCanBeSwappedWhileShowing) {
   const QImage swapped = mprtest::grabPane(*view);
   mprtest::saveScreenshot(swapped, "mpr_swapped_volume");
 
+  // A single image (one slice): shown, and there is nowhere to scroll.
+  const LinearField flatField{200, {1, 2, 0}};
+  const ui::VtkVolume single =
+      mprtest::showVolume(*view, mprtest::fieldVolume(mprtest::geometry({30, 20, 1}, {1, 1, 5}, picking::kIdentity3, {0, 0, 7}), flatField));
+  const Vec3 only = view->crosshair();
+  EXPECT_NEAR(only.z, 7, 1e-9);
+  emittedCount = 0;
+  mprtest::sendKey(*view, Qt::Key_PageUp);
+  mprtest::sendWheel(*view, {100, 100}, -120);
+  EXPECT_EQ(emittedCount, 0);
+  EXPECT_NEAR(norm(view->crosshair() - only), 0, 1e-12);
+  const SlicePixel flat = slicePixelAt(*view, only + Vec3{3, 2, 0});
+  ASSERT_TRUE(flat.valid);
+  EXPECT_NEAR(flat.value, flatField.at(flat.lps), 0.05);
+  mprtest::grabPane(*view);
+
   view->clearVolume();
   EXPECT_EQ(view->sliceImage(), nullptr);
   emittedCount = 0;
