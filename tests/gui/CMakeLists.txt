@@ -47,3 +47,9 @@ add_test(NAME sightline_help COMMAND sightline --help)
 add_test(NAME sightline_version COMMAND sightline --version)
 set_tests_properties(sightline_help PROPERTIES LABELS gui PASS_REGULAR_EXPRESSION "--screenshot FILE")
 set_tests_properties(sightline_version PROPERTIES LABELS gui PASS_REGULAR_EXPRESSION "^sightline ${PROJECT_VERSION}")
+
+# MPR panes on real scanner data (the tilted GE head CT); skips without ../shared/data.
+sightline_add_test(NAME mpr_data_test LABELS gui data TIMEOUT 120
+  SOURCES mpr_data_test.cpp mpr_test_support.cpp
+  LIBS sightline_ui Qt5::Test)
+vtk_module_autoinit(TARGETS mpr_data_test MODULES ${VTK_LIBRARIES})
