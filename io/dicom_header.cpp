@@ -92,6 +92,29 @@ uint64_t fileSize(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 ? uint64_t(st.st_size) : 0;
 }
 
+std::array<double, 3> sliceNormal(const std::array<double, 6>& o) {
+  return {o[1] * o[5] - o[2] * o[4], o[2] * o[3] - o[0] * o[5], o[0] * o[4] - o[1] * o[3]};
+}
+
+// Where the frames of a classic (non-enhanced) multi-frame image lie along the slice normal,
+// in mm from ImagePositionPatient: GridFrameOffsetVector (RT dose), else frames
+// SpacingBetweenSlices apart. Empty when neither is given (cine: all frames at one place).
+std::vector<double> classicFrameOffsetsMm(const gdcm::DataSet& ds, int64_t frames) {
+  if (frames < 2) return {};
+  std::vector<double> offsets = numbersOf(ds, gdcm::Tag(0x3004, 0x000c));
+  if (offsets.size() == size_t(frames)) {
+    // Relative (first value 0) or absolute z positions: both measured from frame 0.
+    const double first = offsets[0];
+    for (double& o : offsets) o -= first;
+    return offsets;
+  }
+  const std::vector<double> spacing = numbersOf(ds, gdcm::Tag(0x0018, 0x0088));
+  if (spacing.empty() || !(spacing[0] > 0) || !(spacing[0] < 1e6)) return {};
+  offsets.clear();
+  for (int64_t i = 0; i < frames; ++i) offsets.push_back(double(i) * spacing[0]);
+  return offsets;
+}
+
 }  // namespace
 
 HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std::string& why) {
@@ -162,9 +185,15 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
     out.frames = enhancedFrames(ds, px.numberOfFrames);
   } else {
     const FrameHeader first = classicFrame(ds);
+    const std::vector<double> offsets = classicFrameOffsetsMm(ds, px.numberOfFrames);
+    const std::array<double, 3> normal = sliceNormal(first.orientation);
     for (int64_t i = 0; i < px.numberOfFrames; ++i) {
       out.frames.push_back(first);
-      out.frames.back().frameIndex = int(i);
+      FrameHeader& f = out.frames.back();
+      f.frameIndex = int(i);
+      if (!offsets.empty()) {
+        for (int a = 0; a < 3; ++a) f.positionLps[size_t(a)] += offsets[size_t(i)] * normal[size_t(a)];
+      }
     }
   }
   for (FrameHeader& f : out.frames) dropUnusableGeometry(f);

@@ -28,3 +28,7 @@ target_compile_definitions(io_cli_info PRIVATE SIGHTLINE_SHARED_DATA="${SIGHTLIN
 sightline_warnings(io_cli_info)
 add_test(NAME io_cli_info COMMAND io_cli_info $<TARGET_FILE:sightline-cli>)
 set_tests_properties(io_cli_info PROPERTIES LABELS unit TIMEOUT 120)
+
+sightline_add_test(NAME io_classic_multiframe LABELS unit TIMEOUT 60
+  SOURCES classic_multiframe_test.cpp
+  LIBS sightline_io_testing gdcmMSFF)
