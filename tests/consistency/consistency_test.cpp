@@ -43,6 +43,7 @@ struct Case {
   std::optional<std::array<double, 6>> croppingIndex;
   std::vector<picking::ClipPlane> clipPlanes;
   bool gradientOpacity = false;
+  picking::Interpolation interpolation = picking::Interpolation::Linear;
   Vec3 viewFrom{1.0, -0.6, 0.45};  // camera direction from the focal point
 };
 
@@ -109,6 +110,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   scene.croppingIndex = c.croppingIndex;
   scene.clipPlanes = c.clipPlanes;
   scene.gradientOpacity = c.gradientOpacity;
+  scene.interpolation = c.interpolation;
   if (c.gradientOpacity) scene.tf.gradientOpacity.points = {{0, 0.2}, {60, 1.0}};  // HU per mm
 
   picking::Camera camera;
@@ -247,6 +249,11 @@ std::vector<Case> cases() {
   gradientAniso.name = "gradient_opacity_anisotropic";
   gradientAniso.gradientOpacity = true;
   out.push_back(gradientAniso);
+
+  Case nearest = base;
+  nearest.name = "nearest_interpolation";
+  nearest.interpolation = picking::Interpolation::Nearest;
+  out.push_back(nearest);
 
   Case mip = base;
   mip.name = "mip";
