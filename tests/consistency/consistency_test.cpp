@@ -5,7 +5,7 @@
 // black background, shading off: a pixel's grey level is its ray's accumulated opacity)
 // and compares every pixel with
 //   - picking::pick()'s final_opacity (MIP: the TF opacity of the value at the picker's
-//     max-value position), which is the property the product relies on, and
+//     max-value), which is the property the product relies on, and
 //   - an independent model of VTK's ray caster (vtk_ray_reference), which pins down whose
 //     convention is wrong when the two disagree.
 // Targets away from silhouettes: 99% of pixels within 2/255, none beyond 4/255.
@@ -138,6 +138,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   if (c.blend == picking::BlendMode::MaximumIntensity) pickOptions.method = picking::Method::MaxValue;
 
   Errors errors;
+  int maxValueMisplaced = 0;
   std::vector<double> silhouettePicker;
   for (int j = 0; j < kHeightPx; ++j) {
     for (int i = 0; i < kWidthPx; ++i) {
@@ -158,8 +159,10 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
       const picking::PickResult p = picking::pick(scene, ray, pickOptions);
       double pickLevel = 255.0 * p.finalOpacity;
       if (c.blend == picking::BlendMode::MaximumIntensity) {
-        pickLevel = p.hit ? 255.0 * scene.tf.scalarOpacity(consistency::sampleVoxels(scene, p.positionLps))
-                          : 0.0;
+        // The picker's max-value against the displayed maximum; its position must hold it.
+        pickLevel = p.hit ? 255.0 * scene.tf.scalarOpacity(p.maxValue) : 0.0;
+        if (p.hit && std::abs(consistency::sampleVoxels(scene, p.positionLps) - p.maxValue) > 0.5)
+          ++maxValueMisplaced;
       }
       const double pickErr = std::abs(rendered - pickLevel), refErr = std::abs(rendered - refLevel);
       if (silhouette) {
@@ -187,6 +190,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   EXPECT_GE(fractionWithin(errors.reference, 2.0), 0.99) << "the VTK model no longer matches VTK";
   EXPECT_GE(fractionWithin(errors.picker, 2.0), 0.99);
   EXPECT_LE(pickMax, 4.0);
+  EXPECT_EQ(maxValueMisplaced, 0) << "max-value picks placed away from the maximum they report";
 }
 
 std::vector<Case> cases() {
