@@ -4,8 +4,8 @@
 // Each case renders a smooth phantom with the workstation's DVR pipeline (white colour,
 // black background, shading off: a pixel's grey level is its ray's accumulated opacity)
 // and compares every pixel with
-//   - picking::pick()'s final_opacity (MIP: the TF opacity of the value at the picker's
-//     max-value), which is the property the product relies on, and
+//   - picking::pick()'s final_opacity (MIP: the TF opacity of the max-value pick's
+//     max_value), which is the property the product relies on, and
 //   - an independent model of VTK's ray caster (vtk_ray_reference), which pins down whose
 //     convention is wrong when the two disagree.
 // Targets away from silhouettes: 99% of pixels within 2/255, none beyond 4/255.
