@@ -230,7 +230,13 @@ bool MprView::handleMouse(QEvent* event) {
     wheelAccumulator_ += wheel->angleDelta().y();
     const int steps = wheelAccumulator_ / 120;  // one notch = 120; touchpads send fractions
     wheelAccumulator_ -= steps * 120;
-    stepSlices(steps);
+    if (wheel->modifiers() & Qt::ControlModifier) {  // Ctrl+wheel zooms, as in Slicer
+      if (!hasVolume() || steps == 0) return true;
+      scene_->zoomBy(std::pow(1.1, steps));
+      render();
+    } else {
+      stepSlices(steps);
+    }
     return true;
   }
   auto* mouse = static_cast<QMouseEvent*>(event);

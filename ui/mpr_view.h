@@ -3,7 +3,7 @@
 // orientation letters, a scale bar, slice number/position, W/L text and the linked crosshair.
 // VTK world coordinates are LPS millimetres. Interaction (see docs/mpr.md): wheel, PageUp/
 // PageDown and Up/Down step one slice; left-drag window/level; left click or Shift+move set
-// the crosshair; right-drag zoom; middle-drag pan; double-click maximises; keys 1..4 pick the
+// the crosshair; right-drag or Ctrl+wheel zoom; middle-drag pan; double-click maximises; keys 1..4 pick the
 // CT presets brain, bone, lung, abdomen, 0 the data's default; R resets the view.
 #pragma once
 #include <QPoint>

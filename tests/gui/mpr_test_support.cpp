@@ -146,10 +146,10 @@ void sendMouse(ui::MprView& view, QEvent::Type type, const QPoint& p, Qt::MouseB
   QApplication::sendEvent(target, &event);
 }
 
-void sendWheel(ui::MprView& view, const QPoint& p, int angleDeltaY) {
+void sendWheel(ui::MprView& view, const QPoint& p, int angleDeltaY, Qt::KeyboardModifiers modifiers) {
   QWidget* target = view.vtkWidget();
   QWheelEvent event(QPointF(p), QPointF(target->mapToGlobal(p)), QPoint(), QPoint(0, angleDeltaY),
-                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+                    Qt::NoButton, modifiers, Qt::NoScrollPhase, false);
   QApplication::sendEvent(target, &event);
 }
 

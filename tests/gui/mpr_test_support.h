@@ -65,7 +65,7 @@ std::string saveScreenshot(const QImage& image, const std::string& name);
 // Synthetic input events delivered like the window system's.
 void sendMouse(ui::MprView& view, QEvent::Type type, const QPoint& p, Qt::MouseButton button,
                Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
-void sendWheel(ui::MprView& view, const QPoint& p, int angleDeltaY);
+void sendWheel(ui::MprView& view, const QPoint& p, int angleDeltaY, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
 void sendKey(ui::MprView& view, int key);
 
 }  // namespace mprtest

@@ -217,6 +217,12 @@ TEST_F(MprViewTest, ClickAndShiftMoveSetTheCrosshairToThePointUnderTheMouse) {
     // A plain move does not.
     mprtest::sendMouse(*view, QEvent::MouseMove, {100, 100}, Qt::NoButton, Qt::NoButton);
     EXPECT_EQ(moved.size(), 2u);
+    // Ctrl+wheel zooms (forward = in) and leaves the slice where it is.
+    const double scaleZoomed = camera->GetParallelScale();
+    mprtest::sendWheel(*view, {100, 100}, 120, Qt::ControlModifier);
+    mprtest::grabPane(*view);
+    EXPECT_NEAR(camera->GetParallelScale(), scaleZoomed / 1.1, 1e-9);
+    EXPECT_EQ(moved.size(), 2u);
     // R resets zoom and pan: the camera is the one of the first frame again.
     mprtest::sendKey(*view, Qt::Key_R);
     mprtest::grabPane(*view);
