@@ -135,6 +135,8 @@ void validate(const Voxels& voxels, const SeriesOptions& o) {
     throw std::runtime_error("rescale slope must be non-zero and finite");
   for (int k : o.missingSlices)
     if (k < 0 || k >= g.dims[2]) throw std::runtime_error("missing slice index out of range");
+  if (o.setBitsAboveHighBit && encapsulated(o.transferSyntax))
+    throw std::runtime_error("bits above HighBit can only be set in uncompressed transfer syntaxes");
   if (!(g.spacingMm.x > 0) || !(g.spacingMm.y > 0) || !(g.spacingMm.z > 0))
     throw std::runtime_error("spacing must be positive");
   // ImageOrientationPatient must hold two orthogonal unit vectors; k must leave the plane.
@@ -225,6 +227,14 @@ struct SliceHeader {
     return ds;
   }
 };
+
+// The 16-bit word of a stored value: two's complement, high bits as the options ask.
+uint16_t pixelWord(int32_t stored, const SeriesOptions& o) {
+  const uint16_t word = static_cast<uint16_t>(stored);
+  if (!o.setBitsAboveHighBit || o.bitsStored == 16) return word;
+  const uint16_t valueBits = static_cast<uint16_t>((1u << o.bitsStored) - 1);
+  return static_cast<uint16_t>((word & valueBits) | ~valueBits);
+}
 
 // The pixel data element of one slice in the requested transfer syntax.
 gdcm::DataElement pixelData(const std::vector<uint16_t>& pixels, const Grid& grid, int frames,
@@ -333,7 +343,7 @@ void writeEnhanced(const SliceHeader& header, const SeriesTruth& truth, const Wr
   std::vector<uint16_t> pixels(sliceSize * frames);
   for (int f = 0; f < frames; ++f) {
     const int32_t* stored = truth.storedValues.data() + sliceSize * truth.frameSliceIndices[f];
-    for (size_t n = 0; n < sliceSize; ++n) pixels[sliceSize * f + n] = static_cast<uint16_t>(stored[n]);
+    for (size_t n = 0; n < sliceSize; ++n) pixels[sliceSize * f + n] = pixelWord(stored[n], o);
   }
   ds.Replace(pixelData(pixels, g, frames, o));
   writeFile(file.path, ds, o);
@@ -473,7 +483,7 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
   std::vector<uint16_t> pixels(static_cast<size_t>(nx) * ny);
   for (const WrittenFile& f : truth.files) {
     const int32_t* stored = truth.storedValues.data() + int64_t{nx} * ny * f.sliceIndex;
-    for (size_t n = 0; n < pixels.size(); ++n) pixels[n] = static_cast<uint16_t>(stored[n]);
+    for (size_t n = 0; n < pixels.size(); ++n) pixels[n] = pixelWord(stored[n], o);
     gdcm::DataSet ds = header.build(f.sliceIndex, f.instanceNumber, f.sopInstanceUid);
     ds.Replace(pixelData(pixels, g, 1, o));
     writeFile(f.path, ds, o);

@@ -47,6 +47,9 @@ struct SeriesOptions {
   bool signedPixels = true;  // PixelRepresentation 1 (else 0, unsigned)
   int bitsStored = 16;       // 8..16; BitsAllocated is always 16, HighBit = bitsStored - 1
   bool monochrome1 = false;  // PhotometricInterpretation MONOCHROME1 (values unchanged)
+  // Sets every bit above HighBit (when bitsStored < 16), as old scanners left overlay bits
+  // there; a loader must mask them off. Uncompressed transfer syntaxes only.
+  bool setBitsAboveHighBit = false;
   double gantryTiltDeg = 0;  // written to GantryDetectorTilt; geometry comes from the grid
   InstanceOrder instanceOrder = InstanceOrder::Ascending;
   FileNaming fileNaming = FileNaming::ByInstance;

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <cstring>
 #include <set>
+
+#include <gdcmReader.h>
 
 #include "tests/phantom/anatomy.h"
 #include "tests/phantom/decimal_string.h"
@@ -456,6 +459,34 @@ TEST_F(DicomWriterTest, RefusesToOverwriteAndRejectsBadOptions) {
   o.missingSlices = {7};
   EXPECT_THROW(writeSeries(v, o, dir()), std::runtime_error);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir()), fs::directory_iterator()), 7);
+}
+
+TEST_F(DicomWriterTest, BitsAboveHighBitAreSetButValuesSurviveMasking) {
+  SeriesOptions o;
+  o.bitsStored = 12;
+  o.signedPixels = true;
+  o.setBitsAboveHighBit = true;
+  const Voxels v = smallVolume();
+  const SeriesTruth truth = writeSeries(v, o, dir());
+  expectFilesMatchTruth(truth, o);  // the reader keeps the low 12 bits, sign-extended
+  expectTruthMatchesVoxels(truth, v);
+  // The raw words really carry the extra bits: every word has its top 4 bits set.
+  gdcm::Reader reader;
+  reader.SetFileName(truth.files[3].path.c_str());
+  ASSERT_TRUE(reader.Read());
+  const gdcm::ByteValue* raw = reader.GetFile().GetDataSet().GetDataElement(gdcm::Tag(0x7FE0, 0x0010)).GetByteValue();
+  ASSERT_NE(raw, nullptr);
+  std::vector<uint16_t> words(raw->GetLength() / 2);
+  std::memcpy(words.data(), raw->GetPointer(), words.size() * 2);
+  int positive = 0;
+  for (size_t n = 0; n < words.size(); ++n) {
+    ASSERT_EQ(words[n] & 0xF000, 0xF000);
+    positive += truth.storedValues[3 * words.size() + n] >= 0;
+  }
+  EXPECT_GT(positive, 100);  // so the set bits differ from plain sign extension
+  o.transferSyntax = TransferSyntax::RleLossless;
+  o.filePrefix = "RLE";
+  EXPECT_THROW(writeSeries(v, o, dir()), std::runtime_error);
 }
 
 TEST_F(DicomWriterTest, RejectsGridsNoScannerWrites) {
