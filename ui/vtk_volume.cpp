@@ -1,8 +1,9 @@
 #include "ui/vtk_volume.h"
 
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
-#include <vtkCallbackCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkPointData.h>
 #include <vtkShortArray.h>
@@ -12,23 +13,41 @@ namespace {
 
 using VolumePtr = std::shared_ptr<const io::Volume>;
 
-void deleteVolumeRef(void* clientData) { delete static_cast<VolumePtr*>(clientData); }
+// Volumes whose voxels VTK buffers currently point into, by voxel address. VTK calls the
+// array's free function when the last buffer sharing the memory (shallow copies included)
+// lets go; that drops the reference instead of freeing anything.
+struct Lease {
+  VolumePtr volume;
+  int buffers = 0;
+};
+std::mutex& leaseMutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<const void*, Lease>& leases() {
+  static std::map<const void*, Lease> m;
+  return m;
+}
 
-// Ties the volume's lifetime to the array: the observer (and with it the reference it
-// holds) is destroyed together with the array, whoever owns the array last.
-void keepAliveWith(vtkDataArray* array, const VolumePtr& volume) {
-  auto holder = vtkSmartPointer<vtkCallbackCommand>::New();
-  holder->SetClientData(new VolumePtr(volume));
-  holder->SetClientDataDeleteCallback(deleteVolumeRef);
-  array->AddObserver(vtkCommand::DeleteEvent, holder);
+void releaseVoxels(void* voxels) {
+  const std::lock_guard<std::mutex> lock(leaseMutex());
+  auto it = leases().find(voxels);
+  if (it != leases().end() && --it->second.buffers == 0) leases().erase(it);
 }
 
 template <class ArrayT, class T>
-vtkSmartPointer<vtkDataArray> shareVoxels(const T* voxels, vtkIdType count) {
+vtkSmartPointer<vtkDataArray> shareVoxels(const VolumePtr& volume, const T* voxels, vtkIdType count) {
+  {
+    const std::lock_guard<std::mutex> lock(leaseMutex());
+    Lease& lease = leases()[voxels];
+    lease.volume = volume;
+    ++lease.buffers;
+  }
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetNumberOfComponents(1);
-  // save = 1: VTK never frees this memory; it belongs to the io::Volume.
-  array->SetVoidArray(const_cast<T*>(voxels), count, 1);
+  // VTK must only read these voxels; it never frees them (the free function only ends the lease).
+  array->SetVoidArray(const_cast<T*>(voxels), count, 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
+  array->SetArrayFreeFunction(releaseVoxels);
   array->SetName("voxels");
   return array;
 }
@@ -52,9 +71,8 @@ VtkVolume wrapVolume(VolumePtr volume) {
   const vtkIdType count = volume->voxelCount();
   vtkSmartPointer<vtkDataArray> scalars =
       volume->type == io::VoxelType::Int16
-          ? shareVoxels<vtkShortArray>(volume->int16Voxels.data(), count)
-          : shareVoxels<vtkFloatArray>(volume->floatVoxels.data(), count);
-  keepAliveWith(scalars, volume);
+          ? shareVoxels<vtkShortArray>(volume, volume->int16Voxels.data(), count)
+          : shareVoxels<vtkFloatArray>(volume, volume->floatVoxels.data(), count);
 
   VtkVolume v;
   v.image = vtkSmartPointer<vtkImageData>::New();

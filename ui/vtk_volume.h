@@ -25,7 +25,8 @@ struct VtkVolume {
 };
 
 // Wraps the voxels as the image's point scalars (vtkShortArray / vtkFloatArray over the same
-// memory). The array holds a reference to the volume, so the image stays valid on its own.
+// memory). VTK's buffer holds a reference to the volume until the last array sharing it
+// (shallow copies included) is gone, so the image stays valid on its own.
 // VTK must only read these voxels. Throws std::invalid_argument for an empty volume.
 VtkVolume wrapVolume(std::shared_ptr<const io::Volume> volume);
 

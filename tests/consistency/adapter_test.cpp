@@ -63,8 +63,15 @@ TEST(VtkVolume, SharesTheVoxelsAndKeepsTheVolumeAliveThroughTheImage) {
   }
   volume.reset();
   EXPECT_FALSE(watch.expired()) << "the image's array must hold the volume";
+  // A shallow copy (as pipeline outputs make) shares the memory and so the lease.
+  vtkSmartPointer<vtkDataArray> copy;
+  copy.TakeReference(image->GetPointData()->GetScalars()->NewInstance());
+  copy->ShallowCopy(image->GetPointData()->GetScalars());
   image = nullptr;
-  EXPECT_TRUE(watch.expired()) << "releasing the image must release the volume";
+  EXPECT_FALSE(watch.expired()) << "a shallow copy still points into the voxels";
+  EXPECT_EQ(copy->GetTuple1(5), 50.0);
+  copy = nullptr;
+  EXPECT_TRUE(watch.expired()) << "releasing the last array must release the volume";
 }
 
 TEST(VtkVolume, ModelToLpsMatchesTheDicomGeometryEvenWhenSheared) {
