@@ -29,6 +29,13 @@ if(SIGHTLINE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Fuzzing build (clang): every target gets libFuzzer coverage and ASan + UBSan; the
+# harnesses in fuzz/ link libFuzzer's main.
+if(SIGHTLINE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the real scanner data lives (see ../shared/data/README.md); tests skip when absent.
 set(SIGHTLINE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real test data folder")
 
@@ -39,6 +46,9 @@ if(SIGHTLINE_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+if(SIGHTLINE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

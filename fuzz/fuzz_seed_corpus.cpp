@@ -1,0 +1,82 @@
+// fuzz_seed_corpus OUTDIR: seed inputs for the fuzz harnesses, written by the phantom
+// generator: OUTDIR/file/ (one slice per transfer syntax and variant) and OUTDIR/series/
+// (three slices joined in the fuzz::splitFiles format).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fuzz/fuzz_input.h"
+#include "tests/phantom/dicom_writer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+phantom::Voxels smallVolume() {
+  phantom::Voxels v;
+  v.grid.dims = {8, 8, 3};
+  v.grid.spacingMm = {0.75, 0.75, 2.5};
+  v.grid.originLps = {-3, -3, 10};
+  v.type = phantom::SampleType::Int16;
+  for (int i = 0; i < 8 * 8 * 3; ++i) v.int16Voxels.push_back(int16_t((i * 37) % 1400 - 1000));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: fuzz_seed_corpus OUTDIR\n");
+    return 2;
+  }
+  const fs::path out = argv[1];
+  try {
+    fs::create_directories(out / "file");
+    fs::create_directories(out / "series");
+    const fs::path work = out / "phantom-series";
+    fs::remove_all(work);
+    using TS = phantom::TransferSyntax;
+    int n = 0;
+    for (TS ts : {TS::ExplicitLittleEndian, TS::ImplicitLittleEndian, TS::ExplicitBigEndian, TS::RleLossless,
+                  TS::JpegLossless, TS::JpegLsLossless, TS::Jpeg2000Lossless}) {
+      for (int variant = 0; variant < 2; ++variant) {
+        phantom::SeriesOptions o;
+        o.transferSyntax = ts;
+        if (variant == 1) {  // MR, unsigned 12-bit, rescaled, MONOCHROME1, tilted
+          o.modality = phantom::Modality::MR;
+          o.signedPixels = false;
+          o.bitsStored = 12;
+          o.rescaleSlope = 0.5;
+          o.monochrome1 = true;
+          o.gantryTiltDeg = 12;
+        }
+        phantom::Voxels v = smallVolume();
+        if (variant == 1) {
+          for (auto& x : v.int16Voxels) x = int16_t(x + 1000);
+          v.grid = phantom::withGantryTilt(v.grid, 12);
+        }
+        const fs::path dir = work / std::to_string(n);
+        const phantom::SeriesTruth t = phantom::writeSeries(v, o, dir.string());
+        std::vector<std::string> files;
+        for (const phantom::WrittenFile& f : t.files) files.push_back(readAll(f.path));
+        std::ofstream(out / "file" / ("seed-" + std::to_string(n)), std::ios::binary) << files.front();
+        std::ofstream(out / "series" / ("seed-" + std::to_string(n)), std::ios::binary) << fuzz::joinFiles(files);
+        ++n;
+      }
+    }
+    fs::remove_all(work);
+    std::printf("fuzz_seed_corpus: %d file seeds and %d series seeds in %s\n", n, n, out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
