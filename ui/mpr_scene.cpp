@@ -109,17 +109,19 @@ MprScene::~MprScene() { renderer_->RemoveObserver(startObserver_); }
 void MprScene::buildOverlays() {
   // Crosshair: two lines through the crosshair, in the world (LPS) so they follow zoom/pan.
   crossPoints_ = vtkSmartPointer<vtkPoints>::New();
-  crossPoints_->SetNumberOfPoints(4);
+  // Four segments (left, right, below, above) leave a gap at the centre, as in Slicer, so
+  // the voxel under the crosshair stays visible.
+  crossPoints_->SetNumberOfPoints(8);
   auto lines = vtkSmartPointer<vtkCellArray>::New();
-  const vtkIdType horizontal[2] = {0, 1}, vertical[2] = {2, 3};
-  lines->InsertNextCell(2, horizontal);
-  lines->InsertNextCell(2, vertical);
   auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colours->SetNumberOfComponents(3);
   const auto horizontalColour = planeColour(planeNormalTo(axes_.upLps));
   const auto verticalColour = planeColour(planeNormalTo(axes_.rightLps));
-  colours->InsertNextTypedTuple(horizontalColour.data());
-  colours->InsertNextTypedTuple(verticalColour.data());
+  for (vtkIdType segment = 0; segment < 4; ++segment) {
+    const vtkIdType ends[2] = {2 * segment, 2 * segment + 1};
+    lines->InsertNextCell(2, ends);
+    colours->InsertNextTypedTuple(segment < 2 ? horizontalColour.data() : verticalColour.data());
+  }
   crossLines_ = vtkSmartPointer<vtkPolyData>::New();
   crossLines_->SetPoints(crossPoints_);
   crossLines_->SetLines(lines);
@@ -262,15 +264,16 @@ void MprScene::setCrosshair(const Vec3& crosshairLps) {
   vtkMatrix4x4::Multiply4x4(lpsToImage_, sliceToLps_, resliceAxes_);
   resliceAxes_->Modified();
   imageActor_->SetUserMatrix(sliceToLps_);
+}
 
-  const double u = dot(crosshairLps, axes_.rightLps), v = dot(crosshairLps, axes_.upLps);
+void MprScene::updateCrossLines(double gapMm) {
+  const double u = dot(crosshairLps_, axes_.rightLps), v = dot(crosshairLps_, axes_.upLps);
   const double reach = 10 * diagonalMm_;  // lines span any zoom and pan
   const Vec3 onPlane = depthMm_ * axes_.towardsViewerLps;
-  const Vec3 ends[4] = {onPlane + (u - reach) * axes_.rightLps + v * axes_.upLps,
-                        onPlane + (u + reach) * axes_.rightLps + v * axes_.upLps,
-                        onPlane + u * axes_.rightLps + (v - reach) * axes_.upLps,
-                        onPlane + u * axes_.rightLps + (v + reach) * axes_.upLps};
-  for (int i = 0; i < 4; ++i) crossPoints_->SetPoint(i, ends[i].x, ends[i].y, ends[i].z);
+  auto at = [&](double du, double dv) { return onPlane + (u + du) * axes_.rightLps + (v + dv) * axes_.upLps; };
+  const Vec3 ends[8] = {at(-reach, 0), at(-gapMm, 0), at(gapMm, 0), at(reach, 0),
+                        at(0, -reach), at(0, -gapMm), at(0, gapMm), at(0, reach)};
+  for (int i = 0; i < 8; ++i) crossPoints_->SetPoint(i, ends[i].x, ends[i].y, ends[i].z);
   crossPoints_->Modified();
 }
 
@@ -318,6 +321,7 @@ void MprScene::updateForViewport() {
   camera->SetViewUp(axes_.upLps.x, axes_.upLps.y, axes_.upLps.z);
   camera->SetParallelScale(fitScale / zoom_);
   camera->SetClippingRange(0.5 * distance, 1.5 * distance);
+  updateCrossLines(8 * devicePixelRatio * 2 * camera->GetParallelScale() / height);
 
   const int fontPx = static_cast<int>(std::lround(16 * devicePixelRatio));
   for (auto& letter : letters_) letter->GetTextProperty()->SetFontSize(fontPx);

@@ -60,6 +60,7 @@ class MprScene {
  private:
   void buildOverlays();
   void updateScaleBar(int widthPx, int heightPx, double devicePixelRatio);
+  void updateCrossLines(double gapMm);  // half the central gap, in mm
 
   PatientPlane plane_;
   PlaneAxes axes_;
