@@ -2,6 +2,7 @@
 // volume, and the demo anatomy in radiological convention. Saves a screenshot of every pane
 // under build/tests/gui/ (look at them).
 #include <QApplication>
+#include <QColor>
 #include <QTest>
 #include <array>
 #include <cmath>
@@ -90,6 +91,32 @@ TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolu
           << ui::planeName(kPlanes[p]) << " pixel " << q.x() << "," << q.y();
     }
     EXPECT_EQ(checked, 4) << "the test's sample pixels should lie inside the volume";
+
+    // The crosshair: each line in the colour of the plane it cuts (axial red, coronal green,
+    // sagittal yellow), and a gap at the centre that shows the image.
+    const std::array<QColor, 3> lineColours[3] = {
+        {QColor(110, 200, 110), QColor(237, 213, 90)},  // axial: horizontal coronal, vertical sagittal
+        {QColor(241, 90, 90), QColor(237, 213, 90)},    // coronal: axial, sagittal
+        {QColor(241, 90, 90), QColor(110, 200, 110)},   // sagittal: axial, coronal
+    };
+    const QPointF cross = mprtest::lpsToPixel(camera, kWidth, kHeight, crosshair);
+    const int cx = static_cast<int>(std::lround(cross.x())), cy = static_cast<int>(std::lround(cross.y()));
+    auto near = [&](int x, int y, const QColor& colour) {
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const QColor c = frame.pixelColor(x + dx, y + dy);
+          if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) + std::abs(c.blue() - colour.blue()) < 30)
+            return true;
+        }
+      return false;
+    };
+    EXPECT_TRUE(near(cx + 40, cy, lineColours[p][0])) << ui::planeName(kPlanes[p]) << " horizontal line";
+    EXPECT_TRUE(near(cx - 40, cy, lineColours[p][0])) << ui::planeName(kPlanes[p]) << " horizontal line";
+    EXPECT_TRUE(near(cx, cy + 40, lineColours[p][1])) << ui::planeName(kPlanes[p]) << " vertical line";
+    EXPECT_TRUE(near(cx, cy - 40, lineColours[p][1])) << ui::planeName(kPlanes[p]) << " vertical line";
+    const QColor centrePixel = frame.pixelColor(cx, cy);
+    EXPECT_EQ(centrePixel.red(), centrePixel.green()) << "the centre of the cross shows the grey image";
+    EXPECT_EQ(centrePixel.green(), centrePixel.blue());
   }
 }
 
