@@ -3,6 +3,10 @@
 // error dialog and leaves the open study alone; Cancel keeps it too; picks export as
 // Slicer markups in LPS; the screenshot is the whole window.
 #include <QApplication>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QMouseEvent>
+#include <QUrl>
 #include <QFile>
 #include <QImage>
 #include <QJsonArray>
@@ -16,6 +20,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include "tests/gui/workstation_fixture.h"
+#include "ui/mpr_view.h"
 
 namespace wstest {
 namespace {
@@ -41,6 +46,37 @@ TEST_F(LoadTest, GeneratedSeriesOpensWithItsGeometryAndBecomesRecent) {
   EXPECT_EQ(window->study()->label, sphereSeriesFolder());
   EXPECT_TRUE(QSettings().value("recentFolders").toStringList().contains(sphereSeriesFolder()));
   EXPECT_TRUE(window->windowTitle().contains(sphereSeriesFolder()));
+}
+
+TEST_F(LoadTest, DroppingAFolderOpensIt) {
+  bool opened = false;
+  QObject::connect(window.get(), &ui::MainWindow::studyOpened, [&opened] { opened = true; });
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(sphereSeriesFolder())});
+  const QPoint at(window->width() / 2, window->height() / 2);
+  QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &drop);
+  ASSERT_TRUE(waitFor([&] { return opened; }, 60000)) << "the dropped folder did not open";
+  EXPECT_EQ(window->study()->label, sphereSeriesFolder());
+}
+
+TEST_F(LoadTest, StatusBarShowsPositionIndexAndValueUnderTheCursor) {
+  openSphereSeries();
+  // The panes start with the crosshair at the volume centre, which is the sphere's centre.
+  ui::MprView* axial = window->mprView(ui::PatientPlane::Axial);
+  QWidget* w = axial->vtkWidget();
+  const QPoint centre(w->width() / 2, w->height() / 2);
+  const picking::Vec3 lps = axial->widgetToLps(centre);
+  ASSERT_LT(picking::norm(lps - kSphere.centreLps), 0.5 * kSphere.radiusMm);
+  QMouseEvent move(QEvent::MouseMove, QPointF(centre), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(w, &move);
+  const QString text = window->cursorStatusText();
+  EXPECT_TRUE(text.contains("LPS")) << text.toStdString();
+  EXPECT_TRUE(text.contains("ijk")) << text.toStdString();
+  EXPECT_TRUE(text.contains("500 HU")) << text.toStdString();  // inside the 500 HU sphere
 }
 
 TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
