@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -66,15 +65,27 @@ class CliPick : public ::testing::Test {
   fs::path dir_;
 };
 
-// The numbers of a JSON array value, e.g. "front":[1,2,3].
+// The numbers of a JSON array value, e.g. "front":[1,2,3] (no std::regex: GCC 12 warns
+// inside it under the sanitizer build).
 Vec3 jsonVec(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":\\[([-0-9.eE+]+),([-0-9.eE+]+),([-0-9.eE+]+)\\]");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) {
+  const std::string tag = "\"" + key + "\":[";
+  const std::size_t at = json.find(tag);
+  if (at == std::string::npos) {
     ADD_FAILURE() << "no " << key << " in " << json;
     return {};
   }
-  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
+  const char* p = json.c_str() + at + tag.size();
+  Vec3 v;
+  for (int c = 0; c < 3; ++c) {
+    char* end = nullptr;
+    v[c] = std::strtod(p, &end);
+    if (end == p || *end != (c < 2 ? ',' : ']')) {
+      ADD_FAILURE() << "bad " << key << " in " << json;
+      return {};
+    }
+    p = end + 1;
+  }
+  return v;
 }
 
 }  // namespace
