@@ -41,8 +41,11 @@ struct Interval {
   double jump = 0;
 };
 
+// WYSIWYP's accumulated-opacity curve (wysiwyp_intervals.h): point 0 is A = 0 half a step
+// before the first sample, point j is A after sample j-1 half a step past it, and a last
+// point repeats the final A one step later. s is the ray parameter (mm) of each point.
 struct Profile {
-  std::vector<double> s, A, dA, ddA;  // per sample
+  std::vector<double> s, A, dA, ddA;  // per curve point
   std::vector<Interval> intervals;
   int chosen = -1;
 };
