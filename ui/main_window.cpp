@@ -180,7 +180,7 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
-  QMenu* view = menuBar()->addMenu("&View");
+  QMenu* view = viewMenu_ = menuBar()->addMenu("&View");
   view->addAction(hideDvrAction_);
   view->addAction("&Reset Views", this, [this] {
     dvr_->resetCamera();
@@ -197,7 +197,7 @@ void MainWindow::buildMenus() {
   }
 
   QMenu* pickMenu = menuBar()->addMenu("&Pick");
-  auto* group = new QActionGroup(this);
+  auto* group = methodActions_ = new QActionGroup(this);
   for (picking::Method m : kMethods) {
     QAction* a = pickMenu->addAction(methodLabel(m), this, [this, m] { setMethod(m); });
     a->setCheckable(true);
@@ -287,12 +287,9 @@ void MainWindow::buildDocks() {
   resizeDocks({renderingDock, profileDock}, {320, 520}, Qt::Vertical);
   resizeDocks({renderingDock}, {400}, Qt::Horizontal);
 
-  QMenu* view = menuBar()->actions().size() > 1 ? menuBar()->actions()[1]->menu() : nullptr;
-  if (view) {
-    view->addSeparator();
-    view->addAction(renderingDock->toggleViewAction());
-    view->addAction(profileDock->toggleViewAction());
-  }
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(renderingDock->toggleViewAction());
+  viewMenu_->addAction(profileDock->toggleViewAction());
 }
 
 void MainWindow::buildStatusBar() {
@@ -494,8 +491,8 @@ void MainWindow::sceneChanged() {
 void MainWindow::setMethod(picking::Method method) {
   const int index = static_cast<int>(std::find(std::begin(kMethods), std::end(kMethods), method) - std::begin(kMethods));
   if (methodBox_->currentIndex() != index) methodBox_->setCurrentIndex(index);
-  for (QAction* a : menuBar()->actions()[2]->menu()->actions())
-    if (a->isCheckable() && a->data().isValid() && a->data().toInt() == static_cast<int>(method)) a->setChecked(true);
+  for (QAction* a : methodActions_->actions())
+    if (a->data().toInt() == static_cast<int>(method)) a->setChecked(true);
   lastPick_.reset();
 }
 

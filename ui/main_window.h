@@ -17,6 +17,7 @@
 #include "ui/study.h"
 
 class QAction;
+class QActionGroup;
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -123,6 +124,8 @@ class MainWindow : public QMainWindow {
   QAction* frontAction_ = nullptr;
   QAction* hideDvrAction_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* pickLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
