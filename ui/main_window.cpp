@@ -475,7 +475,7 @@ void MainWindow::setPreset(const std::string& name) { setTransferFunction(pickin
 void MainWindow::setTransferFunction(const picking::TransferFunction& tf) {
   if (!study_) return;
   study_->scene.tf = tf;
-  presetBox_->setCurrentText(QString::fromStdString(tf.name));
+  presetBox_->setCurrentIndex(presetBox_->findText(QString::fromStdString(tf.name)));  // -1: not a preset
   tfEditor_->setTransferFunction(study_->scene.tf);
   const QSignalBlocker b(shadeBox_);
   shadeBox_->setChecked(study_->scene.tf.shade);
