@@ -20,9 +20,12 @@ namespace {
 using ui::MprView;
 using ui::PatientPlane;
 
+// Volumes built so far, owned by main() so that they die before Qt and VTK shut down.
+std::map<int, ui::VtkVolume>* volumeCache = nullptr;
+
 // A CT-like int16 cube (spherical shells, -1000..1000), 0.7 mm voxels; built once per size.
 const ui::VtkVolume& cube(int n) {
-  static std::map<int, ui::VtkVolume> cache;
+  std::map<int, ui::VtkVolume>& cache = *volumeCache;
   auto found = cache.find(n);
   if (found != cache.end()) return found->second;
   auto volume = std::make_shared<io::Volume>();
@@ -110,6 +113,8 @@ int main(int argc, char** argv) {
   }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
+  std::map<int, ui::VtkVolume> volumes;
+  volumeCache = &volumes;
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
