@@ -2,6 +2,7 @@
 // volume carries the tilt as a sheared direction). Needs ../shared/data; skips without it.
 #include <QApplication>
 #include <QTest>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -32,7 +33,9 @@ Vec3 indexOf(const io::Geometry& g, const Vec3& lps) {
 double trilinear(const io::Volume& v, const Vec3& lps) {
   const Vec3 f = indexOf(v.geometry, lps);
   const auto& n = v.geometry.dims;
-  const int i = static_cast<int>(std::floor(f.x)), j = static_cast<int>(std::floor(f.y)), k = static_cast<int>(std::floor(f.z));
+  // The cell's lower corner; a point on the last voxel plane uses the cell below it.
+  auto lower = [](double x, int64_t n) { return static_cast<int>(std::min<double>(std::floor(x), static_cast<double>(n - 2))); };
+  const int i = lower(f.x, n[0]), j = lower(f.y, n[1]), k = lower(f.z, n[2]);
   const double fx = f.x - i, fy = f.y - j, fz = f.z - k;
   double sum = 0;
   for (int c = 0; c < 8; ++c) {
