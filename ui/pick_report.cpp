@@ -14,12 +14,13 @@ PickReport pickAllMethods(const picking::Scene& scene, const picking::Ray& ray, 
   report.ray = ray;
   report.method = method;
   report.position = position;
+  const picking::Picker picker(scene);  // prepares the opacity table once for all six methods
   for (picking::Method m : kAllMethods) {
     picking::PickOptions options;
     options.method = m;
     options.position = position;
     options.wantProfile = m == picking::Method::Wysiwyp;
-    picking::PickResult r = picking::pick(scene, ray, options);
+    picking::PickResult r = picker.pick(ray, options);
     report.markers.push_back({methodName(m), r.hit, r.s});
     if (m == picking::Method::Wysiwyp) report.wysiwyp = r;
     if (m == method) report.result = r;
