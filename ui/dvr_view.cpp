@@ -9,6 +9,7 @@
 
 #include <vtkAnnotatedCubeActor.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOrientationMarkerWidget.h>
@@ -24,6 +25,10 @@ namespace {
 // Mouse travel (logical pixels) below which a press and release count as a click, not a
 // rotation: about what a steady hand moves during a click.
 constexpr int kClickSlopPx = 4;
+// While the camera is being dragged the DVR casts one ray per 2x2 pixels (a quarter of the
+// work; llvmpipe needs it). A pick only follows a click without drag, after the full-quality
+// still render, so what is picked is always what the still image shows.
+constexpr float kInteractiveImageSampleDistance = 2.0f;
 
 vtkSmartPointer<vtkOrientationMarkerWidget> makeOrientationCube(vtkRenderWindowInteractor* interactor) {
   // Faces named by the patient direction they face (LPS: +x left, +y posterior, +z superior).
@@ -60,6 +65,8 @@ DvrView::DvrView(QWidget* parent) : QWidget(parent) {
   vtkWidget_->installEventFilter(this);
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   window_->GetInteractor()->SetInteractorStyle(style);
+  style->AddObserver(vtkCommand::StartInteractionEvent, this, &DvrView::onInteraction);
+  style->AddObserver(vtkCommand::EndInteractionEvent, this, &DvrView::onInteraction);
   cube_ = makeOrientationCube(window_->GetInteractor());
   renderer_->AddViewProp(slice_.prop());
   auto* layout = new QVBoxLayout(this);
@@ -150,6 +157,13 @@ void DvrView::render() {
     renderer_->ResetCameraClippingRange(b.data());
   }
   window_->Render();
+}
+
+void DvrView::onInteraction(vtkObject*, unsigned long event, void*) {
+  if (!dvr_) return;
+  const bool interacting = event == vtkCommand::StartInteractionEvent;
+  dvr_->mapper->SetImageSampleDistance(interacting ? kInteractiveImageSampleDistance : 1.0f);
+  if (!interacting) render();
 }
 
 double DvrView::lastRenderSeconds() const { return renderer_->GetLastRenderTimeInSeconds(); }

@@ -68,6 +68,7 @@ class DvrView : public QWidget {
   bool handleMouse(QEvent* event);
   bool handleKey(QEvent* event);
   void stepSlice(double slices);
+  void onInteraction(vtkObject* caller, unsigned long event, void* data);  // drag LOD on/off
   double mmPerLogicalPixel() const;
 
   QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
