@@ -34,7 +34,8 @@ bool is(const unsigned char* v, const char* vr) { return v[0] == vr[0] && v[1] =
 // enclosing item or the file, undefined lengths only where DICOM allows them.
 class Walker {
  public:
-  Walker(std::ifstream& in, uint64_t size) : in_(in), size_(size) {}
+  Walker(std::ifstream& in, uint64_t size, bool stopAtPixelData)
+      : in_(in), size_(size), stopAtPixelData_(stopAtPixelData) {}
 
   void setEncoding(bool explicitVr, bool bigEndian) {
     explicit_ = explicitVr;
@@ -95,7 +96,7 @@ class Walker {
         sequence = mayBeUndefined = length == kUndefined;  // implicit VR: sequences and pixel data
       }
       at += header;
-      if (depth == 0 && group == 0x7fe0 && element == 0x0010) {
+      if (stopAtPixelData_ && depth == 0 && group == 0x7fe0 && element == 0x0010) {
         *stop = at;  // the header ends here; the loader checks the pixel data and names the file
         return true;
       }
@@ -160,13 +161,14 @@ class Walker {
 
   std::ifstream& in_;
   uint64_t size_;
+  bool stopAtPixelData_;
   bool explicit_ = true, big_ = false;
   const char* why_ = "";
 };
 
 }  // namespace
 
-bool passesPreflight(const std::string& path, std::string& why) {
+bool passesPreflight(const std::string& path, std::string& why, bool wholeFile) {
   struct stat st {};
   std::ifstream in(path, std::ios::binary);
   if (::stat(path.c_str(), &st) != 0 || !in) {
@@ -180,7 +182,7 @@ bool passesPreflight(const std::string& path, std::string& why) {
     why = "too short for DICOM";
     return false;
   }
-  Walker walker(in, size);
+  Walker walker(in, size, !wholeFile);
   uint64_t dataSetStart = 0;
   std::string syntax;
   if (size >= 132 && std::memcmp(head + 128, "DICM", 4) == 0) {

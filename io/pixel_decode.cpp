@@ -11,6 +11,7 @@
 #include <cstring>
 #include <memory>
 
+#include "io/dicom_preflight.h"
 #include "io/series.h"
 
 namespace io::detail {
@@ -145,6 +146,10 @@ void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& t
 }
 
 void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+  // GDCM allocates (and zeroes) whatever length an element declares before reading it: a
+  // 1 kB file declaring 4 GB of pixel data would cost 4 GB and seconds. Walk it first.
+  std::string damage;
+  if (!passesPreflight(file.path, damage, true)) throw Error("damaged pixel data in '" + file.path + "': " + damage);
   gdcm::ImageReader reader;
   reader.SetFileName(file.path.c_str());
   const std::string syntax = syntaxName(file.pixels.transferSyntaxUid);
