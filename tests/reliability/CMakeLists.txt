@@ -14,3 +14,13 @@ sightline_add_test(NAME reliability_cli_test LABELS unit TIMEOUT 600
   LIBS sightline_phantom gdcmMSFF)
 target_compile_definitions(reliability_cli_test PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
 add_dependencies(reliability_cli_test sightline-cli)
+
+# The workstation's open dialog on a few broken folders (under Xvfb).
+if(SIGHTLINE_GUI)
+  find_package(Qt5 REQUIRED COMPONENTS Test)
+  find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType InteractionStyle GUISupportQt)
+  sightline_add_test(NAME reliability_gui_open_test LABELS gui TIMEOUT 300
+    SOURCES gui_open_broken_test.cpp broken_corpus.cpp dicom_edit.cpp folder_hash.cpp
+    LIBS sightline_ui sightline_phantom gdcmMSFF Qt5::Test)
+  vtk_module_autoinit(TARGETS reliability_gui_open_test MODULES ${VTK_LIBRARIES})
+endif()

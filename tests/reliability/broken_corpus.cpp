@@ -72,6 +72,16 @@ std::vector<BrokenCase> makeCases() {
                  return editedSeries(d, [](const std::string& f) { truncateTo(f, pixelDataOffset(f) + 10); });
                },
                Expect::Error, "truncated pixel data|inconsistent pixel data"});
+  // Found by fuzz_dicom_file: GDCM allocates and zeroes a declared length before reading it,
+  // so each such file cost seconds and gigabytes when decoded.
+  c.push_back({"big_endian_pixel_length_4gb",
+               [](const std::string& d) {
+                 phantom::SeriesOptions o;
+                 o.transferSyntax = phantom::TransferSyntax::ExplicitBigEndian;
+                 for (const std::string& f : filesOf(writeSmallSeries(d, o))) setPixelDataLength(f, 0xfffffff0u);
+                 return d;
+               },
+               Expect::Error, "damaged pixel data"});
   c.push_back({"wrong_vr_rows_as_text",
                [](const std::string& d) {
                  return editedSeries(d, [](const std::string& f) { setElement(f, kRows, "DS", "16"); });

@@ -79,4 +79,23 @@ uint64_t pixelDataOffset(const std::string& path) {
   throw std::runtime_error("no native PixelData in " + path);
 }
 
+void setPixelDataLength(const std::string& path, uint32_t length) {
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  for (const bool big : {false, true}) {
+    const std::string tag = big ? std::string("\x7f\xe0\x00\x10", 4) : std::string("\xe0\x7f\x10\x00", 4);
+    for (const char* vr : {"OW", "OB"}) {
+      const size_t at = bytes.rfind(tag + vr);
+      if (at == std::string::npos) continue;
+      char value[4];
+      for (int b = 0; b < 4; ++b) value[big ? 3 - b : b] = char((length >> (8 * b)) & 0xff);
+      file.clear();
+      file.seekp(std::streamoff(at + 8));
+      file.write(value, 4);
+      return;
+    }
+  }
+  throw std::runtime_error("no PixelData element in " + path);
+}
+
 }  // namespace reliability

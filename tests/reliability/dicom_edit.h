@@ -18,6 +18,10 @@ void removeElement(const std::string& path, DicomTag tag);
 // Byte offset of the PixelData value in a native (uncompressed) file; throws if absent.
 uint64_t pixelDataOffset(const std::string& path);
 
+// Overwrites the declared length of the PixelData element (explicit VR, either byte order)
+// without changing the bytes that follow: a file that claims far more than it holds.
+void setPixelDataLength(const std::string& path, uint32_t length);
+
 namespace tags {
 constexpr DicomTag kRows{0x0028, 0x0010}, kColumns{0x0028, 0x0011}, kNumberOfFrames{0x0028, 0x0008},
     kImagePosition{0x0020, 0x0032}, kImageOrientation{0x0020, 0x0037}, kPixelSpacing{0x0028, 0x0030},
