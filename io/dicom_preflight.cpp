@@ -45,6 +45,11 @@ class Walker {
   // The file meta group from `at`: where it ends, and its transfer syntax UID.
   bool metaGroup(uint64_t at, uint64_t* end, std::string* syntax) {
     unsigned char h[12];
+    // GDCM reads the group by its group length (0002,0000) and asserts on what it then
+    // finds, so that length must end exactly where the group 0002 elements end.
+    uint64_t declaredEnd = 0;
+    if (fetch(at, 12, h) && le16(h) == 0x0002 && le16(h + 2) == 0x0000 && is(h + 4, "UL") && le16(h + 6) == 4)
+      declaredEnd = at + 12 + le32(h + 8);
     while (fetch(at, 8, h) && le16(h) == 0x0002) {
       if (!isVr(h + 4) || is(h + 4, "SQ")) return fail("damaged file meta information (bad VR)");
       const bool isLong = hasLongLength(h + 4);
@@ -60,6 +65,7 @@ class Walker {
       }
       at += header + length;
     }
+    if (declaredEnd != 0 && declaredEnd != at) return fail("damaged file meta information (group length)");
     *end = at;
     return true;
   }

@@ -4,7 +4,7 @@
 #include <unistd.h>
 
 #include <gdcmImage.h>
-#include <gdcmImageReader.h>
+#include <gdcmReader.h>
 #include <gdcmUIDs.h>
 
 #include <cmath>
@@ -150,13 +150,30 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
   // 1 kB file declaring 4 GB of pixel data would cost 4 GB and seconds. Walk it first.
   std::string damage;
   if (!passesPreflight(file.path, damage, true)) throw Error("damaged pixel data in '" + file.path + "': " + damage);
-  gdcm::ImageReader reader;
+  // Only the pixel codecs of GDCM are used: gdcm::ImageReader would re-derive spacing,
+  // rescale and orientation through ImageHelper, whose assertions (Debian builds GDCM with
+  // them on) abort the process on values our own header parse already handled (e.g. a
+  // RescaleSlope of 0, found by the fuzzer). The pixel format comes from that parse.
+  gdcm::Reader reader;
   reader.SetFileName(file.path.c_str());
   const std::string syntax = syntaxName(file.pixels.transferSyntaxUid);
   if (!reader.Read()) throw Error("cannot decode '" + file.path + "' (transfer syntax " + syntax + ")");
-  const gdcm::Image& image = reader.GetImage();
-  const gdcm::PixelFormat& pf = image.GetPixelFormat();
-  const StoredLayout layout{int(pf.GetBitsAllocated()), int(pf.GetBitsStored()), pf.GetPixelRepresentation() == 1};
+  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  const gdcm::Tag pixelData(0x7fe0, 0x0010);
+  if (!ds.FindDataElement(pixelData)) throw Error("no pixel data in '" + file.path + "'");
+  const PixelFormat& px = file.pixels;
+  const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
+  gdcm::Image image;
+  image.SetNumberOfDimensions(px.numberOfFrames > 1 ? 3 : 2);
+  image.SetDimension(0, unsigned(px.columns));
+  image.SetDimension(1, unsigned(px.rows));
+  if (px.numberOfFrames > 1) image.SetDimension(2, unsigned(px.numberOfFrames));
+  image.SetPixelFormat(gdcm::PixelFormat(1, (unsigned short)px.bitsAllocated, (unsigned short)px.bitsStored,
+                                         (unsigned short)(px.bitsStored - 1), px.isSigned ? 1 : 0));
+  image.SetPhotometricInterpretation(px.monochrome1 ? gdcm::PhotometricInterpretation::MONOCHROME1
+                                                    : gdcm::PhotometricInterpretation::MONOCHROME2);
+  image.SetTransferSyntax(reader.GetFile().GetHeader().GetDataSetTransferSyntax());
+  image.SetDataElement(ds.GetDataElement(pixelData));
   const uint64_t frameBytes = uint64_t(file.pixels.rows) * file.pixels.columns * (layout.bitsAllocated / 8);
   std::vector<unsigned char> buffer(image.GetBufferLength());
   if (buffer.size() < frameBytes * uint64_t(file.pixels.numberOfFrames)) {
