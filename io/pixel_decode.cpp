@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <string>
 
 #include "io/dicom_preflight.h"
 #include "io/series.h"
@@ -162,6 +163,11 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
   const gdcm::Tag pixelData(0x7fe0, 0x0010);
   if (!ds.FindDataElement(pixelData)) throw Error("no pixel data in '" + file.path + "'");
   const PixelFormat& px = file.pixels;
+  // gdcm::PixelFormat asserts on layouts it has no scalar type for; refuse them first.
+  if ((px.bitsAllocated != 8 && px.bitsAllocated != 16 && px.bitsAllocated != 32) || px.bitsStored < 1 ||
+      px.bitsStored > px.bitsAllocated || px.samplesPerPixel != 1)
+    throw Error("unsupported pixel format in '" + file.path + "' (BitsAllocated " +
+                std::to_string(px.bitsAllocated) + ", BitsStored " + std::to_string(px.bitsStored) + ")");
   const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   gdcm::Image image;
   image.SetNumberOfDimensions(px.numberOfFrames > 1 ? 3 : 2);
