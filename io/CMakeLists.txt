@@ -15,7 +15,8 @@ add_library(sightline_io STATIC
   series.cpp                # scanFolder, loadSeries
   series_grouping.cpp       # SeriesInstanceUID grouping and splitting
   slice_geometry.cpp        # sorting, spacing, tilt, 4D, uneven gaps
-  volume_file.cpp)          # NRRD / MetaImage / NIfTI via ITK, raw volumes
+  volume_file.cpp           # NRRD / MetaImage / NIfTI via ITK, raw volumes
+  voxel_allocator.cpp)      # huge-page-backed voxel buffers
 target_include_directories(sightline_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_io PRIVATE ${ITK_LIBRARIES} gdcmMSFF Threads::Threads)
 sightline_warnings(sightline_io)

@@ -171,8 +171,8 @@ void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, co
 
 // Linear interpolation between neighbouring source slices (int16 rounds to nearest).
 template <class T>
-std::vector<T> blendSlices(const std::vector<T>& source, const std::vector<detail::SliceBlend>& blends, size_t sliceVoxels) {
-  std::vector<T> out(blends.size() * sliceVoxels);
+VoxelVector<T> blendSlices(const VoxelVector<T>& source, const std::vector<detail::SliceBlend>& blends, size_t sliceVoxels) {
+  VoxelVector<T> out(blends.size() * sliceVoxels);
   for (size_t k = 0; k < blends.size(); ++k) {
     const T* a = source.data() + size_t(blends[k].below) * sliceVoxels;
     const T* b = a + sliceVoxels;
@@ -252,11 +252,11 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
       decodeSlices(*plan, type, volume->floatVoxels.data(), progress);
     }
   } else if (type == VoxelType::Int16) {
-    std::vector<int16_t> source(plan->slices.size() * size_t(sliceVoxels));
+    VoxelVector<int16_t> source(plan->slices.size() * size_t(sliceVoxels));
     decodeSlices(*plan, type, source.data(), progress);
     volume->int16Voxels = blendSlices(source, plan->resample, size_t(sliceVoxels));
   } else {
-    std::vector<float> source(plan->slices.size() * size_t(sliceVoxels));
+    VoxelVector<float> source(plan->slices.size() * size_t(sliceVoxels));
     decodeSlices(*plan, type, source.data(), progress);
     volume->floatVoxels = blendSlices(source, plan->resample, size_t(sliceVoxels));
   }

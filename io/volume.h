@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "io/voxel_allocator.h"
+
 namespace io {
 
 enum class VoxelType { Int16, Float32 };
@@ -24,8 +26,8 @@ struct Geometry {
 struct Volume {
   Geometry geometry;
   VoxelType type = VoxelType::Int16;
-  std::vector<int16_t> int16Voxels;  // used when type == Int16
-  std::vector<float> floatVoxels;    // used when type == Float32
+  VoxelVector<int16_t> int16Voxels;  // used when type == Int16
+  VoxelVector<float> floatVoxels;    // used when type == Float32
   std::string seriesUid, description, modality;
   std::vector<std::string> warnings;
 

@@ -45,7 +45,7 @@ void settleUnsigned16(Volume& v) {
   if (fits) return;
   v.floatVoxels.assign(u, u + v.int16Voxels.size());
   v.type = VoxelType::Float32;
-  std::vector<int16_t>().swap(v.int16Voxels);
+  VoxelVector<int16_t>().swap(v.int16Voxels);
 }
 
 template <class T>

@@ -16,10 +16,10 @@ std::shared_ptr<const io::Volume> volumeFromVoxels(phantom::Voxels voxels, const
   g.direction = voxels.grid.direction;
   if (voxels.type == phantom::SampleType::Int16) {
     volume->type = io::VoxelType::Int16;
-    volume->int16Voxels = std::move(voxels.int16Voxels);
+    volume->int16Voxels.assign(voxels.int16Voxels.begin(), voxels.int16Voxels.end());
   } else {
     volume->type = io::VoxelType::Float32;
-    volume->floatVoxels = std::move(voxels.floatVoxels);
+    volume->floatVoxels.assign(voxels.floatVoxels.begin(), voxels.floatVoxels.end());
   }
   volume->modality = modality;
   volume->description = description;

@@ -14,7 +14,7 @@ namespace {
 constexpr double kGrabRadiusPx = 7;
 
 template <typename T>
-Histogram histogramOf(const std::vector<T>& voxels, int bins) {
+Histogram histogramOf(const io::VoxelVector<T>& voxels, int bins) {
   Histogram h;
   h.counts.assign(static_cast<size_t>(bins), 0.0);
   bool any = false;

@@ -17,7 +17,7 @@ struct Stats {
 };
 
 template <class T>
-Stats statsOf(const std::vector<T>& v) {
+Stats statsOf(const io::VoxelVector<T>& v) {
   Stats s;
   if (v.empty()) return s;
   double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest(), sum = 0;

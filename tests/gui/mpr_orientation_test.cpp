@@ -135,7 +135,7 @@ TEST_F(MprOrientationTest, DemoAnatomyShowsPatientRightOnScreenLeft) {
   auto volume = std::make_shared<io::Volume>();
   volume->modality = "CT";
   volume->type = io::VoxelType::Int16;
-  volume->int16Voxels = voxels.int16Voxels;
+  volume->int16Voxels.assign(voxels.int16Voxels.begin(), voxels.int16Voxels.end());
   for (size_t a = 0; a < 3; ++a) {
     volume->geometry.dims[a] = grid.dims[a];
     volume->geometry.spacing[a] = grid.spacingMm[static_cast<int>(a)];

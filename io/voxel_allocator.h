@@ -1,0 +1,38 @@
+// The allocator behind Volume's voxel vectors. A 150 MiB series in 4 KiB pages costs ~38,000
+// page faults when the buffer is first written; on the VMs we measured each costs ~15 us, so
+// faulting the buffer in took longer (0.6 s) than reading every file. Large buffers are
+// therefore mapped 2 MiB-aligned and marked for transparent huge pages (MADV_HUGEPAGE), which
+// cuts the faults 512-fold (docs/performance.md, "Loading"). Small buffers use operator new.
+#pragma once
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace io {
+
+namespace detail {
+void* allocateVoxelBytes(std::size_t bytes);
+void freeVoxelBytes(void* p, std::size_t bytes) noexcept;
+}  // namespace detail
+
+template <class T>
+struct VoxelAllocator {
+  using value_type = T;
+  VoxelAllocator() noexcept = default;
+  template <class U>
+  VoxelAllocator(const VoxelAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(detail::allocateVoxelBytes(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { detail::freeVoxelBytes(p, n * sizeof(T)); }
+  template <class U>
+  bool operator==(const VoxelAllocator<U>&) const noexcept { return true; }
+  template <class U>
+  bool operator!=(const VoxelAllocator<U>&) const noexcept { return false; }
+};
+
+template <class T>
+using VoxelVector = std::vector<T, VoxelAllocator<T>>;
+
+}  // namespace io
