@@ -1,4 +1,6 @@
 # Test groups (ctest -L LABEL): unit, data (needs ../shared/data), gui (Xvfb), bench-smoke.
+# Helpers the test folders below link (child processes, sightline-cli runs).
+add_subdirectory(support)
 add_subdirectory(cli)
 add_subdirectory(phantom/test)
 if(SIGHTLINE_GUI)

@@ -7,13 +7,10 @@ sightline_add_test(NAME reliability_cli_test LABELS unit TIMEOUT 600
     cli_expectations.cpp
     dicom_edit.cpp
     folder_hash.cpp
-    process_runner.cpp
     cli_broken_input_test.cpp
     address_space_test.cpp
     header_corruption_test.cpp
-  LIBS sightline_phantom gdcmMSFF)
-target_compile_definitions(reliability_cli_test PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
-add_dependencies(reliability_cli_test sightline-cli)
+  LIBS sightline_test_support sightline_phantom gdcmMSFF)
 
 # The workstation's open dialog on a few broken folders (under Xvfb).
 if(SIGHTLINE_GUI)

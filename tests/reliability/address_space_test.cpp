@@ -21,7 +21,12 @@
 namespace reliability {
 namespace {
 
-constexpr uint64_t kAddressSpace = uint64_t(1) << 30;
+// The default time limit under a 1 GiB RLIMIT_AS.
+ProcessLimits restricted() {
+  ProcessLimits limits;
+  limits.addressSpaceBytes = uint64_t(1) << 30;
+  return limits;
+}
 
 class RestrictedAddressSpace : public ::testing::Test {
  protected:
@@ -35,7 +40,7 @@ class RestrictedAddressSpace : public ::testing::Test {
 TEST_F(RestrictedAddressSpace, UndamagedSeriesLoadsWithinTheLimit) {
   const std::string dir = scratchFolder("as-control");
   writeSmallSeries(dir);
-  const ProcessResult r = runCli({"info", dir, "--stats"}, kAddressSpace);
+  const ProcessResult r = runCli({"info", dir, "--stats"}, restricted());
   ASSERT_TRUE(endedCleanly(r));
   EXPECT_EQ(r.exitCode, 0) << r.summary();
 }
@@ -47,7 +52,7 @@ TEST_F(RestrictedAddressSpace, AbsurdRowsAndColumnsAreRefusedBeforeAllocating) {
     setElement(f.path, tags::kRows, "US", "40000");
     setElement(f.path, tags::kColumns, "US", "40000");
   }
-  const ProcessResult r = runCli({"info", dir, "--stats"}, kAddressSpace);
+  const ProcessResult r = runCli({"info", dir, "--stats"}, restricted());
   EXPECT_TRUE(failedWith(r, "inconsistent pixel data|does not fit"));
   EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
 }
@@ -58,7 +63,7 @@ TEST_F(RestrictedAddressSpace, AbsurdNumberOfFramesIsRefusedBeforeAllocating) {
   const auto files = writeSmallSeries(dir).files;
   for (size_t i = 1; i < files.size(); ++i) std::filesystem::remove(files[i].path);
   setElement(files[0].path, tags::kNumberOfFrames, "IS", "2147483647");
-  const ProcessResult r = runCli({"info", dir, "--stats"}, kAddressSpace);
+  const ProcessResult r = runCli({"info", dir, "--stats"}, restricted());
   EXPECT_TRUE(failedWith(r, "no image series"));
   EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
 }
@@ -70,7 +75,7 @@ TEST_F(RestrictedAddressSpace, OneHugeFrameIsRefusedBeforeAllocating) {
   for (size_t i = 1; i < files.size(); ++i) std::filesystem::remove(files[i].path);
   setElement(files[0].path, tags::kRows, "US", "30000");
   setElement(files[0].path, tags::kColumns, "US", "30000");
-  const ProcessResult r = runCli({"info", dir, "--stats"}, kAddressSpace);
+  const ProcessResult r = runCli({"info", dir, "--stats"}, restricted());
   EXPECT_TRUE(failedWith(r, "inconsistent pixel data|does not fit"));
   EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
 }

@@ -12,8 +12,6 @@ bool matches(const std::string& line, const std::string& pattern) {
 
 }  // namespace
 
-std::string cliPath() { return SIGHTLINE_CLI; }
-
 std::string scratchFolder(const std::string& name) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(SIGHTLINE_BINARY_DIR) / "reliability-scratch" / name;
@@ -22,17 +20,9 @@ std::string scratchFolder(const std::string& name) {
   return dir.string();
 }
 
-ProcessResult runCli(const std::vector<std::string>& args, uint64_t addressSpaceBytes) {
-  std::vector<std::string> argv{cliPath()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  ProcessLimits limits;
-  limits.timeoutS = 60;  // tiny inputs: seconds at most, even under ASan on a loaded machine
-  limits.addressSpaceBytes = addressSpaceBytes;
-  return runProcess(argv, limits);
-}
-
 ::testing::AssertionResult endedCleanly(const ProcessResult& r) {
-  if (r.timedOut || !r.exited) return ::testing::AssertionFailure() << r.summary();
+  const auto exited = testsupport::exitedInTime(r);
+  if (!exited) return exited;
   for (const char* report : {"Sanitizer", "runtime error:", "terminate called"})
     if (r.err.find(report) != std::string::npos)
       return ::testing::AssertionFailure() << "stderr holds '" << report << "': " << r.err;

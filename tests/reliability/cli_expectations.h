@@ -7,16 +7,18 @@
 #include <vector>
 
 #include "tests/reliability/broken_corpus.h"
-#include "tests/reliability/process_runner.h"
+#include "tests/support/cli_run.h"
 
 namespace reliability {
 
-// The executable under test and a per-test scratch folder (emptied first).
-std::string cliPath();
-std::string scratchFolder(const std::string& name);
+// sightline-cli runs come from the shared test support.
+using testsupport::linesStartingWith;
+using testsupport::ProcessLimits;
+using testsupport::ProcessResult;
+using testsupport::runCli;
 
-// Runs sightline-cli with args under the standard time limit (generous for ASan builds).
-ProcessResult runCli(const std::vector<std::string>& args, uint64_t addressSpaceBytes = 0);
+// A per-test scratch folder (emptied first).
+std::string scratchFolder(const std::string& name);
 
 // The process ended by itself within the limit, without a crash or a sanitizer report.
 ::testing::AssertionResult endedCleanly(const ProcessResult& r);

@@ -1,4 +1,4 @@
-#include "tests/reliability/process_runner.h"
+#include "tests/support/process_runner.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace reliability {
+namespace testsupport {
 namespace {
 
 std::string readAll(const std::string& path) {
@@ -118,4 +118,4 @@ std::vector<std::string> linesStartingWith(const std::string& text, const std::s
   return found;
 }
 
-}  // namespace reliability
+}  // namespace testsupport

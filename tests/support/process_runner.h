@@ -1,11 +1,11 @@
-// Runs a program as a real child process with a wall-clock limit and, optionally, a
-// restricted address space, capturing what it prints. Used to drive sightline-cli.
+// Runs a program as a real child process (argv, no shell) with a wall-clock limit and,
+// optionally, a restricted address space, capturing what it prints. Used to drive sightline-cli.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace reliability {
+namespace testsupport {
 
 struct ProcessLimits {
   double timeoutS = 60;
@@ -30,4 +30,4 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessLimi
 // The lines of `text` that start with `prefix` ("error: ", "warning: ").
 std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix);
 
-}  // namespace reliability
+}  // namespace testsupport
