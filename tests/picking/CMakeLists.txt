@@ -15,5 +15,4 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
 # The real executable, end to end on a generated volume (needs sightline-cli built).
 sightline_add_test(NAME picking_cli_tests LABELS unit TIMEOUT 120
   SOURCES test_cli_pick.cpp
-  LIBS sightline_phantom_model)
-add_dependencies(picking_cli_tests sightline-cli)
+  LIBS sightline_phantom_model sightline_test_support)

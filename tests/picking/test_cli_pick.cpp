@@ -8,29 +8,19 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/picking/picking_fixture.h"
+#include "tests/support/cli_run.h"
 
 namespace fs = std::filesystem;
 using namespace picking;
+using testsupport::exitedInTime;
+using testsupport::ProcessResult;
+using testsupport::runCli;
 
 namespace {
-
-const std::string kCli = std::string(SIGHTLINE_BINARY_DIR) + "/app/sightline-cli";
-
-struct CliRun {
-  int code = 0;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class CliPick : public ::testing::Test {
  protected:
@@ -39,13 +29,6 @@ class CliPick : public ::testing::Test {
     fs::create_directories(dir_ / "series");
   }
   void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun run(const std::string& args) {
-    const fs::path out = dir_ / "out.txt", err = dir_ / "err.txt";
-    const std::string cmd = "'" + kCli + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
 
   // The phantom on the grid as a little-endian int16 NRRD in LPS.
   void writeNrrd(const phantom::Voxels& v) {
@@ -104,11 +87,21 @@ TEST_F(CliPick, PicksThePhantomSphereOnAnObliqueAnisotropicVolume) {
 
   const Vec3 dir = normalized({0.2, 1, -0.1});
   const Vec3 origin = centre - 60.0 * dir;
-  char ray[256];
-  std::snprintf(ray, sizeof ray, "--ray %.17g %.17g %.17g %.17g %.17g %.17g", origin.x, origin.y, origin.z, dir.x,
-                dir.y, dir.z);
-  const CliRun r = run("pick '" + (dir_ / "series").string() + "' " + ray + " --preset ct-bone --json");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string series = (dir_ / "series").string();
+  std::vector<std::string> pickRay{"pick", series, "--ray"};
+  for (const double c : {origin.x, origin.y, origin.z, dir.x, dir.y, dir.z}) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%.17g", c);
+    pickRay.push_back(number);
+  }
+  // The pick command on the ray, followed by `options`.
+  const auto pick = [&](std::vector<std::string> options) {
+    options.insert(options.begin(), pickRay.begin(), pickRay.end());
+    return runCli(options);
+  };
+  const ProcessResult r = pick({"--preset", "ct-bone", "--json"});
+  ASSERT_TRUE(exitedInTime(r));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"hit\":true"), std::string::npos) << r.out;
   for (const char* key : {"\"jump\":", "\"runner_up_jump\":", "\"final_opacity\":"})
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
@@ -116,51 +109,57 @@ TEST_F(CliPick, PicksThePhantomSphereOnAnObliqueAnisotropicVolume) {
   EXPECT_LT(norm(jsonVec(r.out, "front") - (origin + 52.0 * dir)), 1.5) << r.out;
   EXPECT_LT(norm(jsonVec(r.out, "position") - jsonVec(r.out, "centre")), 1e-9);
 
-  const CliRun first = run("pick '" + (dir_ / "series").string() + "' " + ray + " --method first-hit --position front");
-  ASSERT_EQ(first.code, 0) << first.err;
+  const ProcessResult first = pick({"--method", "first-hit", "--position", "front"});
+  ASSERT_TRUE(exitedInTime(first));
+  ASSERT_EQ(first.exitCode, 0) << first.err;
   EXPECT_NE(first.out.find("first-hit: ("), std::string::npos) << first.out;
 
-  const CliRun miss = run("pick '" + (dir_ / "series").string() + "' --ray 500 500 500 1 0 0 --json");
-  ASSERT_EQ(miss.code, 0) << miss.err;
+  const ProcessResult miss = runCli({"pick", series, "--ray", "500", "500", "500", "1", "0", "0", "--json"});
+  ASSERT_TRUE(exitedInTime(miss));
+  ASSERT_EQ(miss.exitCode, 0) << miss.err;
   EXPECT_NE(miss.out.find("\"reason\":\"ray misses the volume\""), std::string::npos) << miss.out;
 
-  const CliRun bench = run("bench-pick '" + (dir_ / "series").string() + "' --rays 20 --json");
-  ASSERT_EQ(bench.code, 0) << bench.err;
+  const ProcessResult bench = runCli({"bench-pick", series, "--rays", "20", "--json"});
+  ASSERT_TRUE(exitedInTime(bench));
+  ASSERT_EQ(bench.exitCode, 0) << bench.err;
   for (const char* key : {"\"methods\"", "\"wysiwyp\"", "\"max-contribution\"", "\"touch_only\"",
                           "\"median_seconds\"", "\"axis_aligned\""})
     EXPECT_NE(bench.out.find(key), std::string::npos) << key << " in " << bench.out;
 
   std::ofstream(dir_ / "tf.json") << R"({"name": "t", "scalar_opacity": [[0, 0], [500, 0], [600, 0.9]]})";
-  const CliRun tf = run("pick '" + (dir_ / "series").string() + "' " + ray + " --tf '" + (dir_ / "tf.json").string() + "' --json");
-  ASSERT_EQ(tf.code, 0) << tf.err;
+  const ProcessResult tf = pick({"--tf", (dir_ / "tf.json").string(), "--json"});
+  ASSERT_TRUE(exitedInTime(tf));
+  ASSERT_EQ(tf.exitCode, 0) << tf.err;
   EXPECT_LT(norm(jsonVec(tf.out, "front") - (origin + 52.0 * dir)), 1.5) << tf.out;
 }
 
 TEST_F(CliPick, BadInputGivesOneErrorLineAndANonZeroExit) {
-  const std::string d = "'" + (dir_ / "series").string() + "'";
+  const std::string d = (dir_ / "series").string();
   std::ofstream(dir_ / "bad.json") << R"({"scalar_opacity": [[0, 0], [10, 2]]})";
   std::ofstream(dir_ / "broken.json") << "{not json";
-  const std::string cases[] = {
-      "pick " + d,                                                  // no --ray
-      "pick " + d + " --ray 0 0 0 1 0",                             // five numbers
-      "pick " + d + " --ray 0 0 x 1 0 0",                           // not a number
-      "pick " + d + " --ray 0 0 0 0 0 0",                           // zero direction
-      "pick " + d + " --ray 0 0 0 1 0 0 --method best",             // unknown method
-      "pick " + d + " --ray 0 0 0 1 0 0 --preset ct-nope",          // unknown preset
-      "pick " + d + " --ray 0 0 0 1 0 0 --position middle",         // bad position
-      "pick " + d + " --ray 0 0 0 1 0 0 --sample-distance 0",       // bad step
-      "pick " + d + " --ray 0 0 0 1 0 0 --tf '" + (dir_ / "bad.json").string() + "'",
-      "pick " + d + " --ray 0 0 0 1 0 0 --tf '" + (dir_ / "broken.json").string() + "'",
-      "pick " + d + " --ray 0 0 0 1 0 0 --tf '" + (dir_ / "none.json").string() + "'",
-      "pick '" + (dir_ / "nowhere").string() + "' --ray 0 0 0 1 0 0",  // no such folder
-      "pick " + d + " --ray 0 0 0 1 0 0 --frobnicate",
-      "bench-pick " + d + " --rays 0",
+  const std::vector<std::string> cases[] = {
+      {"pick", d},                                                                   // no --ray
+      {"pick", d, "--ray", "0", "0", "0", "1", "0"},                                 // five numbers
+      {"pick", d, "--ray", "0", "0", "x", "1", "0", "0"},                            // not a number
+      {"pick", d, "--ray", "0", "0", "0", "0", "0", "0"},                            // zero direction
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--method", "best"},        // unknown method
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--preset", "ct-nope"},     // unknown preset
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--position", "middle"},    // bad position
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--sample-distance", "0"},  // bad step
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--tf", (dir_ / "bad.json").string()},
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--tf", (dir_ / "broken.json").string()},
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--tf", (dir_ / "none.json").string()},
+      {"pick", (dir_ / "nowhere").string(), "--ray", "0", "0", "0", "1", "0", "0"},  // no such folder
+      {"pick", d, "--ray", "0", "0", "0", "1", "0", "0", "--frobnicate"},
+      {"bench-pick", d, "--rays", "0"},
   };
-  for (const std::string& args : cases) {
-    const CliRun r = run(args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << args << " -> " << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << args << " -> " << r.err;
+  for (const std::vector<std::string>& args : cases) {
+    const std::string shown = ::testing::PrintToString(args);
+    const ProcessResult r = runCli(args);
+    EXPECT_TRUE(exitedInTime(r)) << shown;
+    EXPECT_NE(r.exitCode, 0) << shown;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << shown << " -> " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << shown << " -> " << r.err;
   }
   EXPECT_TRUE(fs::is_empty(dir_ / "series"));  // nothing written into the input folder
 }
