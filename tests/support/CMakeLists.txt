@@ -1,6 +1,7 @@
-# Shared test helpers: child processes without a shell (process_runner) and sightline-cli
-# runs on top of it (cli_run). Linking this builds sightline-cli first.
-add_library(sightline_test_support STATIC process_runner.cpp cli_run.cpp)
+# Shared test helpers: child processes without a shell (process_runner), sightline-cli runs
+# on top of it (cli_run), whole files as strings (file_text). Linking this builds
+# sightline-cli first.
+add_library(sightline_test_support STATIC file_text.cpp process_runner.cpp cli_run.cpp)
 target_include_directories(sightline_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_test_support PUBLIC GTest::gtest)
 target_compile_definitions(sightline_test_support PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")

@@ -8,20 +8,14 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "tests/support/file_text.h"
+
 namespace testsupport {
 namespace {
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A temporary file for one output stream; removed with this object.
 struct CaptureFile {
@@ -102,8 +96,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessLimi
   } else if (WIFSIGNALED(status)) {
     r.signal = WTERMSIG(status);
   }
-  r.out = readAll(out.path);
-  r.err = readAll(err.path);
+  r.out = fileText(out.path);
+  r.err = fileText(err.path);
   return r;
 }
 
