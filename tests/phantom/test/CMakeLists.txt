@@ -17,9 +17,7 @@ sightline_add_test(NAME phantom_dcm2niix_test LABELS unit
 # Drives the real executable.
 sightline_add_test(NAME phantom_cli_demo_test LABELS unit
   SOURCES cli_demo_test.cpp dicom_read_back.cpp
-  LIBS sightline_phantom gdcmMSFF)
-target_compile_definitions(phantom_cli_demo_test PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
-add_dependencies(phantom_cli_demo_test sightline-cli)
+  LIBS sightline_phantom sightline_test_support gdcmMSFF)
 
 # Speed of voxelizing and writing (figures in docs/performance.md); the smoke test only
 # checks that it runs.

@@ -2,32 +2,26 @@
 // files read back (GDCM) as demoStudy()'s voxels on demoGrid(), and it never writes into a
 // non-empty folder.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/phantom/anatomy.h"
 #include "tests/phantom/test/dicom_read_back.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/file_text.h"
 
 namespace phantom {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testsupport::exitedInTime;
+using testsupport::fileText;
+using testsupport::ProcessResult;
+using testsupport::runCli;
 
 class CliDemoTest : public ::testing::Test {
  protected:
@@ -38,18 +32,6 @@ class CliDemoTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
-  CliRun demo(const std::string& args) const {
-    const fs::path out = root_ / "stdout.txt", err = root_ / "stderr.txt";
-    const std::string cmd = std::string("'") + SIGHTLINE_CLI + "' demo " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-
   fs::path root_;
 };
 
@@ -59,7 +41,8 @@ size_t countFiles(const fs::path& dir) {
 
 TEST_F(CliDemoTest, WritesTheDemoStudyAsOneCtSeries) {
   const fs::path out = root_ / "new" / "demo";
-  const CliRun r = demo("'" + out.string() + "'");
+  const ProcessResult r = runCli({"demo", out.string()});
+  ASSERT_TRUE(exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("wrote 160 files"), std::string::npos) << r.out;
   const Grid g = demoGrid();
@@ -90,18 +73,21 @@ TEST_F(CliDemoTest, RefusesNonEmptyFoldersAndBadArguments) {
   const fs::path full = root_ / "full";
   fs::create_directories(full);
   std::ofstream(full / "mine.txt") << "user data";
-  CliRun r = demo("'" + full.string() + "'");
+  ProcessResult r = runCli({"demo", full.string()});
+  EXPECT_TRUE(exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1);  // one line
   EXPECT_EQ(countFiles(full), 1u);
-  EXPECT_EQ(slurp(full / "mine.txt"), "user data");
+  EXPECT_EQ(fileText((full / "mine.txt").string()), "user data");
 
-  r = demo("'" + (full / "mine.txt").string() + "'");
+  r = runCli({"demo", (full / "mine.txt").string()});
+  EXPECT_TRUE(exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
 
-  r = demo("");
+  r = runCli({"demo"});
+  EXPECT_TRUE(exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
 }

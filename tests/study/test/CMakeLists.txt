@@ -7,6 +7,4 @@ sightline_add_test(NAME study_tests LABELS unit TIMEOUT 300
 find_package(Qt5 REQUIRED COMPONENTS Core)
 sightline_add_test(NAME study_cli_tests LABELS unit TIMEOUT 300
   SOURCES study_cli_test.cpp
-  LIBS Qt5::Core)
-add_dependencies(study_cli_tests sightline-cli)
-target_compile_definitions(study_cli_tests PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
+  LIBS Qt5::Core sightline_test_support)

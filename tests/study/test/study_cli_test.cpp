@@ -6,42 +6,30 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <vector>
+
+#include "tests/support/cli_run.h"
+#include "tests/support/file_text.h"
 
 namespace fs = std::filesystem;
+using testsupport::exitedInTime;
+using testsupport::fileText;
+using testsupport::ProcessLimits;
+using testsupport::ProcessResult;
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-CliRun runCli(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string cmd = std::string("'") + SIGHTLINE_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "'";
-  CliRun r;
-  const int status = std::system(cmd.c_str());
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+// The whole study runs in the child: seconds in Release, longer under ASan on a busy machine.
+ProcessResult runStudy(const std::vector<std::string>& args) {
+  ProcessLimits limits;
+  limits.timeoutS = 240;
+  return testsupport::runCli(args, limits);
 }
 
 class StudyCli : public ::testing::Test {
@@ -59,7 +47,8 @@ class StudyCli : public ::testing::Test {
 
 TEST_F(StudyCli, JsonSummaryHasEveryMethodWithSharesInRangeAndOutWritesEveryCase) {
   const fs::path dir = scratch_ / "study";
-  const CliRun r = runCli("study --json --out '" + dir.string() + "'", scratch_);
+  const ProcessResult r = runStudy({"study", "--json", "--out", dir.string()});
+  ASSERT_TRUE(exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
   const int cases = o["cases"].toInt();
@@ -72,30 +61,34 @@ TEST_F(StudyCli, JsonSummaryHasEveryMethodWithSharesInRangeAndOutWritesEveryCase
     EXPECT_LE(share, 1.0) << m;
     EXPECT_NEAR(share * cases, methods[m].toObject()["within"].toInt(), 1e-9) << m;
   }
-  const QJsonObject full = QJsonDocument::fromJson(QByteArray::fromStdString(slurp(dir / "study.json"))).object();
+  const QJsonObject full = QJsonDocument::fromJson(QByteArray::fromStdString(fileText((dir / "study.json").string()))).object();
   EXPECT_EQ(full["per_case"].toArray().size(), cases);
   // cases.csv: a header and one row per case and method.
-  const std::string csv = slurp(dir / "cases.csv");
+  const std::string csv = fileText((dir / "cases.csv").string());
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + cases * static_cast<long>(methods.size()));
   EXPECT_TRUE(fs::exists(dir / "errors.csv"));
 
   // Writing again into its own earlier output is allowed.
-  EXPECT_EQ(runCli("study --out '" + dir.string() + "'", scratch_).exitCode, 0);
+  const ProcessResult again = runStudy({"study", "--out", dir.string()});
+  EXPECT_TRUE(exitedInTime(again));
+  EXPECT_EQ(again.exitCode, 0) << again.err;
 }
 
 TEST_F(StudyCli, RefusesANonEmptyUnrelatedFolderAndLeavesItAlone) {
   const fs::path dir = scratch_ / "precious";
   fs::create_directories(dir);
   std::ofstream(dir / "notes.txt") << "keep me\n";
-  const CliRun r = runCli("study --out '" + dir.string() + "'", scratch_);
+  const ProcessResult r = runStudy({"study", "--out", dir.string()});
+  EXPECT_TRUE(exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  EXPECT_EQ(slurp(dir / "notes.txt"), "keep me\n");
+  EXPECT_EQ(fileText((dir / "notes.txt").string()), "keep me\n");
 }
 
 TEST_F(StudyCli, RejectsUnknownArgumentsWithOneErrorLine) {
-  const CliRun r = runCli("study --bogus", scratch_);
+  const ProcessResult r = runStudy({"study", "--bogus"});
+  EXPECT_TRUE(exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
