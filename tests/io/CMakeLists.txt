@@ -15,19 +15,19 @@ sightline_add_test(NAME io_synthetic_series LABELS unit TIMEOUT 300
   SOURCES synthetic_series_test.cpp
   LIBS sightline_io_testing sightline_phantom)
 
+sightline_add_test(NAME io_mosaic LABELS unit TIMEOUT 120
+  SOURCES mosaic_test.cpp
+  LIBS sightline_io_testing sightline_phantom)
+
 sightline_add_test(NAME io_broken_input LABELS unit TIMEOUT 120
   SOURCES broken_input_test.cpp
   LIBS sightline_io_testing sightline_phantom gdcmMSFF)
 
-# Drives the real executable (its own main: the CLI path is its argument).
+# Drives the real executable.
 find_package(Qt5 REQUIRED COMPONENTS Core)
-add_executable(io_cli_info cli_info_test.cpp)
-target_link_libraries(io_cli_info PRIVATE sightline_phantom Qt5::Core GTest::gtest)
-target_compile_definitions(io_cli_info PRIVATE SIGHTLINE_SHARED_DATA="${SIGHTLINE_SHARED_DATA}"
-  SIGHTLINE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-sightline_warnings(io_cli_info)
-add_test(NAME io_cli_info COMMAND io_cli_info $<TARGET_FILE:sightline-cli>)
-set_tests_properties(io_cli_info PROPERTIES LABELS unit TIMEOUT 120)
+sightline_add_test(NAME io_cli_info LABELS unit TIMEOUT 120
+  SOURCES cli_info_test.cpp
+  LIBS sightline_phantom sightline_test_support Qt5::Core)
 
 sightline_add_test(NAME io_classic_multiframe LABELS unit TIMEOUT 60
   SOURCES classic_multiframe_test.cpp

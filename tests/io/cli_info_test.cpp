@@ -6,34 +6,23 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
+#include <string>
+#include <vector>
 
 #include "tests/io/data_paths.h"
 #include "tests/phantom/dicom_writer.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-std::string cliPath;
+using testsupport::exitedInTime;
+using testsupport::ProcessResult;
 
-struct Result {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-Result runInfo(const std::string& args) {
-  const std::string errFile = iotest::scratchFolder("cli-stderr") + "/stderr.txt";
-  const std::string cmd = "'" + cliPath + "' info " + args + " 2> '" + errFile + "'";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(errFile);
-  r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-  return r;
+// `sightline-cli info` followed by `args`.
+ProcessResult runInfo(std::vector<std::string> args) {
+  args.insert(args.begin(), "info");
+  return testsupport::runCli(args);
 }
 
 TEST(CliInfo, JsonDescribesTheSeries) {
@@ -46,7 +35,8 @@ TEST(CliInfo, JsonDescribesTheSeries) {
   phantom::SeriesOptions o;
   o.seriesDescription = "cli check";
   const auto truth = phantom::writeSeries(v, o, dir);
-  const Result r = runInfo("'" + dir + "' --json --stats");
+  const ProcessResult r = runInfo({dir, "--json", "--stats"});
+  ASSERT_TRUE(exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const QJsonObject root = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
   const QJsonArray series = root["series"].toArray();
@@ -68,24 +58,16 @@ TEST(CliInfo, JsonDescribesTheSeries) {
 }
 
 TEST(CliInfo, BadInputIsOneErrorLine) {
-  const Result missing = runInfo("/nonexistent/folder");
+  const ProcessResult missing = runInfo({"/nonexistent/folder"});
+  EXPECT_TRUE(exitedInTime(missing));
   EXPECT_NE(missing.exitCode, 0);
   EXPECT_EQ(missing.err, "error: no such file or folder: '/nonexistent/folder'\n");
   const std::string dir = iotest::scratchFolder("cli-info-text");
   std::ofstream(dir + "/readme.txt") << "hello";
-  const Result notDicom = runInfo("'" + dir + "'");
+  const ProcessResult notDicom = runInfo({dir});
+  EXPECT_TRUE(exitedInTime(notDicom));
   EXPECT_NE(notDicom.exitCode, 0);
   EXPECT_EQ(notDicom.err, "error: no DICOM files in '" + dir + "'\n");
 }
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: io_cli_info PATH_TO_SIGHTLINE_CLI\n");
-    return 2;
-  }
-  cliPath = argv[1];
-  return RUN_ALL_TESTS();
-}
