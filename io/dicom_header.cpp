@@ -15,6 +15,7 @@
 #include "io/dicom_preflight.h"
 #include "io/dicom_values.h"
 #include "io/enhanced_frames.h"
+#include "io/mosaic.h"
 
 namespace io::detail {
 namespace {
@@ -184,15 +185,23 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   if (out.enhanced) {
     out.frames = enhancedFrames(ds, px.numberOfFrames);
   } else {
-    const FrameHeader first = classicFrame(ds);
-    const std::vector<double> offsets = classicFrameOffsetsMm(ds, px.numberOfFrames);
-    const std::array<double, 3> normal = sliceNormal(first.orientation);
-    for (int64_t i = 0; i < px.numberOfFrames; ++i) {
-      out.frames.push_back(first);
-      FrameHeader& f = out.frames.back();
-      f.frameIndex = int(i);
-      if (!offsets.empty()) {
-        for (int a = 0; a < 3; ++a) f.positionLps[size_t(a)] += offsets[size_t(i)] * normal[size_t(a)];
+    FrameHeader first = classicFrame(ds);
+    dropUnusableGeometry(first);  // before tiles are placed from it
+    const MosaicHeader mosaic = readMosaicHeader(ds, px, first);
+    out.mosaic = mosaic.layout;
+    out.mosaicWarning = mosaic.warning;
+    if (out.mosaic.tiles > 0) {
+      out.frames = mosaicTileFrames(first, mosaic);
+    } else {
+      const std::vector<double> offsets = classicFrameOffsetsMm(ds, px.numberOfFrames);
+      const std::array<double, 3> normal = sliceNormal(first.orientation);
+      for (int64_t i = 0; i < px.numberOfFrames; ++i) {
+        out.frames.push_back(first);
+        FrameHeader& f = out.frames.back();
+        f.frameIndex = int(i);
+        if (!offsets.empty()) {
+          for (int a = 0; a < 3; ++a) f.positionLps[size_t(a)] += offsets[size_t(i)] * normal[size_t(a)];
+        }
       }
     }
   }

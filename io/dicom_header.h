@@ -35,13 +35,24 @@ struct PixelFormat {
   }
 };
 
+// A Siemens mosaic (io/mosaic.h): `tiles` slices of tileColumns x tileRows voxels, stored
+// tilesPerRow to a row of the image, row after row. tiles == 0: not a mosaic.
+struct MosaicLayout {
+  int tiles = 0, tilesPerRow = 0, tileColumns = 0, tileRows = 0;
+};
+
 struct DicomFileHeader {
   std::string path;
   std::string seriesUid, description, modality, sopClassUid;
   int instanceNumber = 0, acquisitionNumber = 0;
   bool enhanced = false;
   PixelFormat pixels;
-  std::vector<FrameHeader> frames;
+  std::vector<FrameHeader> frames;  // of a mosaic: one per tile (frameIndex = tile number)
+  MosaicLayout mosaic;
+  std::string mosaicWarning;  // a mosaic that cannot be split, or lacks its slice spacing
+  // Size of one slice of the volume: a tile of a mosaic, else the stored image.
+  int sliceColumns() const { return mosaic.tiles > 0 ? mosaic.tileColumns : pixels.columns; }
+  int sliceRows() const { return mosaic.tiles > 0 ? mosaic.tileRows : pixels.rows; }
 };
 
 enum class HeaderStatus { Image, NotImage, NotDicom };

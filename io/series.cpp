@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "io/dicom_header.h"
 #include "io/file_walk.h"
+#include "io/mosaic.h"
 #include "io/parallel_for.h"
 #include "io/pixel_decode.h"
 #include "io/series_grouping.h"
@@ -91,7 +93,13 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   s.description = first.description;
   s.modality = first.modality;
   s.geometry = layout.geometry;
-  s.images = int(frames.size());
+  // Stored images: a mosaic file is one, however many slices it holds.
+  std::set<int> mosaicFiles;
+  for (const FrameRef& r : frames) {
+    if (plan->files[size_t(r.file)].mosaic.tiles > 0) mosaicFiles.insert(r.file);
+    else ++s.images;
+  }
+  s.images += int(mosaicFiles.size());
   // Files in slice order (the order of k), then any that only hold skipped frames.
   std::vector<bool> listed(plan->files.size(), false);
   for (const FrameRef& r : plan->slices) {
@@ -101,6 +109,7 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   for (size_t f = 0; f < plan->files.size(); ++f)
     if (!listed[f]) s.files.push_back(plan->files[f].path);
   s.warnings = std::move(layout.warnings);
+  if (!first.mosaicWarning.empty()) s.warnings.push_back(first.mosaicWarning);
   if (first.pixels.monochrome1) s.warnings.push_back("MONOCHROME1: values kept as rescaled (low values display bright on the scanner)");
   if (first.pixels.samplesPerPixel != 1) s.warnings.push_back("colour images: cannot be loaded as a volume");
   s.plan = plan;
@@ -153,10 +162,19 @@ void refuseAbsurdSize(const Geometry& g, VoxelType type) {
   }
 }
 
+// A mosaic is decoded whole into a scratch image, then its tiles are copied into their slices.
+void decodeMosaic(const DicomFileHeader& file, const std::vector<detail::SliceTarget>& tiles, VoxelType type,
+                  size_t voxelBytes) {
+  std::vector<char> mosaic(size_t(file.pixels.rows) * size_t(file.pixels.columns) * voxelBytes);
+  detail::decodeFrames(file, {detail::SliceTarget{0, mosaic.data()}}, type);
+  detail::scatterTiles(mosaic.data(), file.pixels.columns, file.mosaic, voxelBytes, tiles);
+}
+
 // Decodes the plan's slices, in order, into consecutive slices from `base`; one work item
-// per file so a compressed multi-frame file is decoded once.
+// per file so a compressed multi-frame file (or a mosaic) is decoded once.
 void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, const Progress& progress) {
-  const size_t sliceBytes = size_t(plan.geometry.dims[0] * plan.geometry.dims[1]) * (type == VoxelType::Int16 ? 2 : 4);
+  const size_t voxelBytes = type == VoxelType::Int16 ? 2 : 4;
+  const size_t sliceBytes = size_t(plan.geometry.dims[0] * plan.geometry.dims[1]) * voxelBytes;
   std::vector<std::vector<detail::SliceTarget>> perFile(plan.files.size());
   for (size_t k = 0; k < plan.slices.size(); ++k) {
     const FrameRef& r = plan.slices[k];
@@ -166,7 +184,16 @@ void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, co
   for (size_t f = 0; f < perFile.size(); ++f)
     if (!perFile[f].empty()) work.push_back(f);
   detail::parallelFor(
-      work.size(), [&](size_t i) { detail::decodeFrames(plan.files[work[i]], perFile[work[i]], type); }, progress);
+      work.size(),
+      [&](size_t i) {
+        const DicomFileHeader& file = plan.files[work[i]];
+        if (file.mosaic.tiles > 0) {
+          decodeMosaic(file, perFile[work[i]], type, voxelBytes);
+        } else {
+          detail::decodeFrames(file, perFile[work[i]], type);
+        }
+      },
+      progress);
 }
 
 // Linear interpolation between neighbouring source slices (int16 rounds to nearest).
@@ -237,7 +264,7 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
 
   const int64_t sliceVoxels = plan->geometry.dims[0] * plan->geometry.dims[1];
   for (const DicomFileHeader& f : plan->files) {
-    if (f.pixels.columns != plan->geometry.dims[0] || f.pixels.rows != plan->geometry.dims[1]) {
+    if (f.sliceColumns() != plan->geometry.dims[0] || f.sliceRows() != plan->geometry.dims[1]) {
       throw Error("inconsistent image size in '" + f.path + "'");
     }
     refuseShortPixelData(f);

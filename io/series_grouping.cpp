@@ -7,11 +7,12 @@
 namespace io::detail {
 namespace {
 
-// Orientation cosines equal to 1e-3 count as one orientation (scanner rounding).
+// Orientation cosines equal to 1e-3 count as one orientation (scanner rounding). Mosaics
+// split by their tile count (one slice count per volume).
 std::string splitKey(const DicomFileHeader& f, const FrameHeader& frame) {
   std::ostringstream key;
   key << f.pixels.rows << 'x' << f.pixels.columns << '|' << f.pixels.bitsAllocated << '/'
-      << f.pixels.samplesPerPixel << '|' << (f.enhanced ? 'E' : 'C') << '|';
+      << f.pixels.samplesPerPixel << '|' << (f.enhanced ? 'E' : 'C') << f.mosaic.tiles << '|';
   for (double c : frame.orientation) key << std::lround(c * 1000) << ',';
   key << '|' << frame.kindKey;
   return key.str();

@@ -91,7 +91,7 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
 
   Geometry& g = out.geometry;
   const DicomFileHeader& f0 = files[slices.front().ref.file];
-  g.dims = {f0.pixels.columns, f0.pixels.rows, n};
+  g.dims = {f0.sliceColumns(), f0.sliceRows(), n};
   const FrameHeader& h0 = header(slices.front().ref);
   g.origin = positioned ? h0.positionLps : Vec{0, 0, 0};
   Vec stackDir = normal;

@@ -95,6 +95,40 @@ TEST(RealSeries, PcaslEnhancedEqualsClassic) {
   EXPECT_EQ(a->floatVoxels, b->floatVoxels);
 }
 
+// Voxels whose value differs from the reference voxel at the same place in LPS (each
+// reference voxel centre mapped into our grid; an axis may be flipped). For grids without
+// shear (orthonormal direction).
+int64_t voxelsDifferingFromReference(const io::Volume& v, const iotest::NiftiReference& ref) {
+  const io::Geometry& g = v.geometry;
+  int64_t differing = 0;
+  size_t n = 0;
+  for (int k = 0; k < ref.dims[2]; ++k)
+    for (int j = 0; j < ref.dims[1]; ++j)
+      for (int i = 0; i < ref.dims[0]; ++i, ++n) {
+        std::array<double, 3> lps{};
+        for (size_t r = 0; r < 3; ++r) {
+          const double* row = &ref.sformRas[r * 4];
+          const double ras = row[0] * i + row[1] * j + row[2] * k + row[3];
+          lps[r] = r < 2 ? -ras : ras;
+        }
+        std::array<int64_t, 3> ours{};
+        bool inside = true;
+        for (size_t a = 0; a < 3; ++a) {
+          double along = 0;
+          for (size_t r = 0; r < 3; ++r) along += g.direction[r * 3 + a] * (lps[r] - g.origin[r]);
+          const double index = along / g.spacing[a];
+          ours[a] = std::llround(index);
+          inside = inside && std::abs(index - double(ours[a])) < 0.01 && ours[a] >= 0 && ours[a] < g.dims[a];
+        }
+        const size_t at = size_t((ours[2] * g.dims[1] + ours[1]) * g.dims[0] + ours[0]);
+        if (!inside || v.int16Voxels[at] != ref.values[n]) ++differing;
+      }
+  return differing;
+}
+
+// One Siemens 384x384 mosaic (ImageType ...\MOSAIC) of 35 EPI slices of 64x64, in nine
+// transfer syntaxes: each is cut into the 64x64x35 volume dcm2niix writes (its blank 36th
+// tile dropped), placed where dcm2niix places it, with identical pixels in all nine.
 TEST(RealSeries, NineTransferSyntaxesDecodeToIdenticalPixels) {
   IOTEST_REQUIRE_DATA("dicom/transfer-syntaxes");
   std::shared_ptr<io::Volume> first;
@@ -102,21 +136,28 @@ TEST(RealSeries, NineTransferSyntaxesDecodeToIdenticalPixels) {
     SCOPED_TRACE("file " + std::to_string(n) + ".dcm");
     const auto series = io::scanFolder(sharedData("dicom/transfer-syntaxes/In/" + std::to_string(n) + ".dcm"));
     ASSERT_EQ(series.size(), 1u);
-    const auto v = io::loadSeries(series[0]);
-    ASSERT_EQ(v->voxelCount(), 384 * 384);
+    const io::SeriesInfo& s = series[0];
+    EXPECT_EQ(s.images, 1);
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    const auto ref = iotest::readNifti(sharedData("dicom/transfer-syntaxes/Ref/" + std::to_string(n) + ".nii"));
+    ASSERT_EQ(ref.dims, (std::array<int, 4>{64, 64, 35, 1}));
+    EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 35}));
+    EXPECT_NEAR(s.geometry.spacing[2], 3.6, 1e-6);  // SpacingBetweenSlices
+    EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(ref)), kCornerToleranceMm);
+    const auto v = io::loadSeries(s);
+    ASSERT_EQ(v->voxelCount(), 64 * 64 * 35);
     if (!first) {
       first = v;
+      EXPECT_EQ(voxelsDifferingFromReference(*v, ref), 0);
     } else {
       EXPECT_EQ(v->type, first->type);
       EXPECT_TRUE(v->int16Voxels == first->int16Voxels) << "pixels differ from 1.dcm";
     }
-    // dcm2niix cuts the 384x384 Siemens mosaic into 64x64x35 tiles (we keep the mosaic, one
-    // tile of which is blank): the same values, so min, max and sum agree.
     const auto ours = iotest::statsOf(*v);
-    const auto ref = iotest::statsOf(iotest::readNifti(sharedData("dicom/transfer-syntaxes/Ref/" + std::to_string(n) + ".nii")).values);
-    EXPECT_EQ(ours.min, ref.min);
-    EXPECT_EQ(ours.max, ref.max);
-    EXPECT_EQ(ours.sum, ref.sum);
+    const auto theirs = iotest::statsOf(ref.values);
+    EXPECT_EQ(ours.min, theirs.min);
+    EXPECT_EQ(ours.max, theirs.max);
+    EXPECT_EQ(ours.sum, theirs.sum);
   }
 }
 

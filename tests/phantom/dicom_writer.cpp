@@ -145,6 +145,16 @@ void validate(const Voxels& voxels, const SeriesOptions& o) {
     throw std::runtime_error("grid i and j directions must be orthonormal");
   if (std::abs(dot(normalized(k), normalized(cross(i, j)))) < 1e-3)
     throw std::runtime_error("grid k direction lies in the slice plane");
+  if (o.siemensMosaic != SiemensMosaic::None) {
+    if (o.modality != Modality::MR || o.enhancedMultiFrame || !o.missingSlices.empty())
+      throw std::runtime_error("a Siemens mosaic is one MR file holding every slice");
+    if (std::abs(std::abs(dot(normalized(k), normalized(cross(i, j)))) - 1) > 1e-9)
+      throw std::runtime_error("a Siemens mosaic's slices step along their normal");
+    int perRow = 1;
+    while (perRow * perRow < g.dims[2]) ++perRow;
+    if (int64_t{perRow} * g.dims[0] > 65535 || int64_t{perRow} * g.dims[1] > 65535)
+      throw std::runtime_error("mosaic rows and columns must fit in 16 bits");
+  }
 }
 
 // The data set of one slice without pixel data; identity, geometry and pixel module.
@@ -349,6 +359,109 @@ void writeEnhanced(const SliceHeader& header, const SeriesTruth& truth, const Wr
   writeFile(file.path, ds, o);
 }
 
+void appendInt32(std::string& out, int32_t value) {
+  const uint32_t v = static_cast<uint32_t>(value);
+  for (int b = 0; b < 4; ++b) out += static_cast<char>((v >> (8 * b)) & 0xFF);
+}
+
+struct CsaElement {
+  std::string name, vr;
+  std::vector<std::string> values;
+};
+
+// A CSA header in Siemens' SV10 layout: "SV10", bytes 4 3 2 1, element count, 77; per element a
+// 64-byte name, VM, 4-byte VR, SyngoDT, item count, 77; per item four int32 (length,
+// length, 77, length), then the NUL-terminated text padded to 4 bytes.
+std::string csaHeader(const std::vector<CsaElement>& elements) {
+  std::string out("SV10\4\3\2\1", 8);
+  appendInt32(out, static_cast<int32_t>(elements.size()));
+  appendInt32(out, 77);
+  for (const CsaElement& e : elements) {
+    std::string name = e.name, vr = e.vr;
+    name.resize(64, '\0');
+    vr.resize(4, '\0');
+    out += name;
+    appendInt32(out, static_cast<int32_t>(e.values.size()));
+    out += vr;
+    appendInt32(out, 0);
+    appendInt32(out, static_cast<int32_t>(e.values.size()));
+    appendInt32(out, 77);
+    for (const std::string& v : e.values) {
+      const int32_t length = static_cast<int32_t>(v.size() + 1);
+      for (int32_t x : {length, length, 77, length}) appendInt32(out, x);
+      out += v;
+      out.append(static_cast<size_t>(4 - v.size() % 4), '\0');  // the NUL, then padding to 4
+    }
+  }
+  return out;
+}
+
+void putBytes(gdcm::DataSet& ds, uint16_t group, uint16_t element, gdcm::VR vr, std::string bytes) {
+  if (bytes.size() % 2) bytes += '\0';
+  gdcm::DataElement de(gdcm::Tag(group, element));
+  de.SetVR(vr);
+  de.SetByteValue(bytes.data(), static_cast<uint32_t>(bytes.size()));
+  ds.Replace(de);
+}
+
+// One Siemens mosaic file of every slice. Updates the truth's geometry to what the encoded
+// mosaic header says (see SeriesTruth::grid).
+void writeMosaic(const SliceHeader& header, SeriesTruth& truth, const WrittenFile& file, double sliceSpacingMm,
+                 const SeriesOptions& o) {
+  Grid& g = truth.grid;
+  const int nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+  int perRow = 1;
+  while (perRow * perRow < nz) ++perRow;
+  const Vec3 row = column(g.direction, 0), col = column(g.direction, 1);
+  const Vec3 normal = normalized(cross(row, col));
+  const Vec3 k = dot(column(g.direction, 2), normal) > 0 ? normal : -1.0 * normal;
+  // Siemens' position: the mosaic as one image whose centre is the first tile's centre.
+  const Vec3 toFirstTile = ((perRow - 1) * nx / 2.0 * g.spacingMm.x) * row + ((perRow - 1) * ny / 2.0 * g.spacingMm.y) * col;
+  const Vec3 corner = encodedVector(truth.slicePositionsLps.front() - toFirstTile);
+  g.originLps = corner + toFirstTile;
+  g.spacingMm.z = encodedDecimal(sliceSpacingMm);
+  g.direction[2] = k.x;
+  g.direction[5] = k.y;
+  g.direction[8] = k.z;
+  for (int s = 0; s < nz; ++s) truth.slicePositionsLps[s] = g.originLps + (s * g.spacingMm.z) * k;
+
+  gdcm::DataSet ds = header.build(0, 1, file.sopInstanceUid);
+  putString(ds, 0x0008, 0x0008, gdcm::VR::CS, "ORIGINAL\\PRIMARY\\M\\ND\\MOSAIC");
+  putString(ds, 0x0008, 0x0070, gdcm::VR::LO, "SIEMENS");
+  putString(ds, 0x0018, 0x0088, gdcm::VR::DS, formatDecimalString(sliceSpacingMm));
+  putString(ds, 0x0020, 0x0032, gdcm::VR::DS, joinDecimalStrings({corner.x, corner.y, corner.z}));
+  putString(ds, 0x0020, 0x1041, gdcm::VR::DS, formatDecimalString(dot(corner, normal)));
+  putUnsignedShort<0x0028, 0x0010>(ds, static_cast<uint16_t>(perRow * ny));
+  putUnsignedShort<0x0028, 0x0011>(ds, static_cast<uint16_t>(perRow * nx));
+  if (o.siemensMosaic != SiemensMosaic::CsaHeader) {
+    putString(ds, 0x0019, 0x0010, gdcm::VR::LO, "SIEMENS MR HEADER");
+    const char count[2] = {static_cast<char>(nz & 0xFF), static_cast<char>(nz >> 8)};
+    putBytes(ds, 0x0019, 0x100A, gdcm::VR::US, std::string(count, 2));
+  }
+  if (o.siemensMosaic != SiemensMosaic::PrivateTag) {
+    putString(ds, 0x0029, 0x0010, gdcm::VR::LO, "SIEMENS CSA HEADER");
+    putBytes(ds, 0x0029, 0x1010, gdcm::VR::OB,
+             csaHeader({{"EchoLinePosition", "IS", {"32"}},
+                        {"NumberOfImagesInMosaic", "US", {std::to_string(nz)}},
+                        {"SliceNormalVector", "FD", {formatDecimalString(k.x), formatDecimalString(k.y),
+                                                     formatDecimalString(k.z)}}}));
+  }
+
+  const size_t mosaicColumns = static_cast<size_t>(perRow) * nx;
+  std::vector<uint16_t> pixels(mosaicColumns * perRow * ny, 0);  // blank tiles stay 0
+  for (int s = 0; s < nz; ++s) {
+    const int32_t* stored = truth.storedValues.data() + int64_t{nx} * ny * s;
+    const size_t tileRow = static_cast<size_t>(s / perRow), tileColumn = static_cast<size_t>(s % perRow);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        pixels[(tileRow * ny + j) * mosaicColumns + tileColumn * nx + i] = pixelWord(stored[j * nx + i], o);
+  }
+  Grid image = g;
+  image.dims = {perRow * nx, perRow * ny, 1};
+  ds.Replace(pixelData(pixels, image, 1, o));
+  writeFile(file.path, ds, o);
+}
+
 }  // namespace
 
 const char* transferSyntaxUid(TransferSyntax syntax) {
@@ -455,6 +568,14 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
   auto missing = [&o](int k) {
     return std::find(o.missingSlices.begin(), o.missingSlices.end(), k) != o.missingSlices.end();
   };
+  if (o.siemensMosaic != SiemensMosaic::None) {
+    const std::string sopUid = generateUid();
+    const std::string path = (fs::path(outDir) / fileName(o, 1, sopUid)).string();
+    if (fs::exists(path)) throw std::runtime_error("refusing to overwrite " + path);
+    truth.files.push_back({path, -1, 1, sopUid});
+    writeMosaic(header, truth, truth.files.front(), g.spacingMm.z, o);
+    return truth;
+  }
   if (o.enhancedMultiFrame) {
     std::vector<int> byInstance(nz);
     for (int k = 0; k < nz; ++k) byInstance[instance[k] - 1] = k;

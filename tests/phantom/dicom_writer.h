@@ -30,6 +30,14 @@ enum class TransferSyntax {
   Jpeg2000Lossless,      // 1.2.840.10008.1.2.4.90
 };
 
+// How a Siemens mosaic says how many slices it holds (SeriesOptions::siemensMosaic).
+enum class SiemensMosaic {
+  None,        // one file per slice (or enhanced multi-frame), no mosaic
+  PrivateTag,  // NumberOfImagesInMosaic in (0019,100A) of the "SIEMENS MR HEADER" block only
+  CsaHeader,   // NumberOfImagesInMosaic and SliceNormalVector in the CSA Image Header Info only
+  Both,        // both, as Siemens scanners write them
+};
+
 // How InstanceNumber runs relative to the slices' order along the grid's k axis.
 enum class InstanceOrder { Ascending, Reversed, Shuffled };
 
@@ -57,6 +65,13 @@ struct SeriesOptions {
   // One Enhanced CT/MR Image Storage file holding every slice as a frame, in instanceOrder
   // (geometry in the shared and per-frame functional groups) instead of one file per slice.
   bool enhancedMultiFrame = false;
+  // One Siemens MR mosaic file holding every slice, as fMRI and DTI EPI series are stored:
+  // slice k is tile k of a ceil(sqrt(nz)) x ceil(sqrt(nz)) grid of tiles, row by row, blank
+  // tiles after the last; ImageType ends in MOSAIC; SpacingBetweenSlices is the k spacing;
+  // the CSA SliceNormalVector (0029,1010) is the k direction, which must be the slice normal
+  // or its opposite; ImagePositionPatient is what Siemens writes: the corner of the whole
+  // mosaic as if it were one image centred on slice 0. MR only, no missing slices.
+  SiemensMosaic siemensMosaic = SiemensMosaic::None;
   uint64_t seed = 1;               // for shuffled orders
   // Identity; empty UIDs are generated. Several series may share a folder and a study.
   std::string studyUid, seriesUid, frameOfReferenceUid;
@@ -72,7 +87,7 @@ struct SeriesOptions {
 
 struct WrittenFile {
   std::string path;
-  int sliceIndex = 0;  // k of the grid; -1 for an enhanced multi-frame file
+  int sliceIndex = 0;  // k of the grid; -1 for an enhanced multi-frame or mosaic file
   int instanceNumber = 0;
   std::string sopInstanceUid;
 };
@@ -84,7 +99,9 @@ struct SeriesTruth {
   std::vector<int> frameSliceIndices;  // enhanced multi-frame: k of each frame, in file order
   // The geometry as the files encode it (decoded DS values): origin = position of slice 0,
   // i/j directions = ImageOrientationPatient as written (not renormalised), spacing x/y =
-  // PixelSpacing columns/rows, k = (position[last] - position[0]) / (slices - 1).
+  // PixelSpacing columns/rows, k = (position[last] - position[0]) / (slices - 1). For a
+  // mosaic: origin = ImagePositionPatient moved to the first tile, k = SpacingBetweenSlices
+  // along the unit row x column normal (or its opposite, as SliceNormalVector says).
   Grid grid;
   std::vector<Vec3> slicePositionsLps;  // decoded ImagePositionPatient of every k
   double rescaleSlope = 1, rescaleIntercept = 0;  // decoded
