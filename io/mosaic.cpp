@@ -4,6 +4,7 @@
 #include <gdcmDataElement.h>
 #include <gdcmDataSet.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -135,7 +136,7 @@ MosaicHeader readMosaicHeader(const gdcm::DataSet& ds, const PixelFormat& px, co
     return m;
   }
   int64_t perRow = 1;
-  while (perRow * perRow < tiles) ++perRow;
+  while (perRow * perRow < std::min(tiles, kMostTiles)) ++perRow;
   if (tiles > kMostTiles || px.numberOfFrames != 1 || px.samplesPerPixel != 1 || px.rows % perRow != 0 ||
       px.columns % perRow != 0 || px.rows < perRow || px.columns < perRow) {
     m.warning = "Siemens mosaic of " + std::to_string(tiles) + " images does not tile its " + std::to_string(px.columns) +

@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "io/mosaic.h"
 #include "io/series.h"
@@ -161,6 +165,65 @@ TEST(Mosaic, TimeSeriesOfMosaicsIs4D) {
   ASSERT_EQ(series[0].warnings.size(), 1u);
   EXPECT_EQ(series[0].warnings[0], "series holds 2 volumes (4D) of 7 slices; loaded the first");
   EXPECT_EQ(io::loadSeries(series[0])->int16Voxels.size(), size_t(12 * 10 * 7));
+}
+
+// A mosaic whose (0019,100A) count is patched in the file's bytes (explicit VR little
+// endian: tag, "US", length 2, value).
+io::SeriesInfo scanWithTileCount(const std::string& name, uint16_t count) {
+  phantom::Grid g = obliqueGrid();
+  SeriesOptions o;
+  o.modality = phantom::Modality::MR;
+  o.siemensMosaic = SiemensMosaic::PrivateTag;
+  const std::string dir = iotest::scratchFolder("mosaic-" + name);
+  const std::string path = phantom::writeSeries(uniqueVoxels(g), o, dir).files.front().path;
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const size_t at = bytes.find(std::string("\x19\x00\x0a\x10US\x02\x00", 8));
+  EXPECT_NE(at, std::string::npos);
+  file.seekp(std::streamoff(at + 8));
+  const char value[2] = {char(count & 0xff), char(count >> 8)};
+  file.write(value, 2);
+  file.close();
+  const auto series = io::scanFolder(dir);
+  EXPECT_EQ(series.size(), 1u);
+  return series.at(0);
+}
+
+TEST(Mosaic, UnusableTileCountKeepsTheImageWhole) {
+  // 7 slices of 12x10: a 36x30 mosaic. 17 tiles would be 5 to a row, which 36 columns cannot hold.
+  const io::SeriesInfo none = scanWithTileCount("count-0", 0);
+  EXPECT_EQ(none.geometry.dims, (std::array<int64_t, 3>{36, 30, 1}));
+  ASSERT_EQ(none.warnings.size(), 1u);
+  EXPECT_EQ(none.warnings[0], "Siemens mosaic without NumberOfImagesInMosaic: loaded as the 2D mosaic image");
+  const io::SeriesInfo odd = scanWithTileCount("count-17", 17);
+  EXPECT_EQ(odd.geometry.dims, (std::array<int64_t, 3>{36, 30, 1}));
+  ASSERT_EQ(odd.warnings.size(), 1u);
+  EXPECT_EQ(odd.warnings[0], "Siemens mosaic of 17 images does not tile its 36x30 image: loaded as the 2D mosaic image");
+  EXPECT_EQ(io::loadSeries(odd)->voxelCount(), 36 * 30);
+  // 9 tiles (the 3x3 grid, blank ones included) split fine: two slices of zeros more.
+  EXPECT_EQ(scanWithTileCount("count-9", 9).geometry.dims, (std::array<int64_t, 3>{12, 10, 9}));
+}
+
+// The writer's mosaic convention is not only ours: dcm2niix cuts the same file into the
+// same volume at the same place.
+TEST(Mosaic, Dcm2niixAgreesOnTheSyntheticMosaic) {
+  if (std::system("command -v dcm2niix > /dev/null 2>&1") != 0) GTEST_SKIP() << "dcm2niix not installed";
+  const phantom::Voxels v = uniqueVoxels(descendingGrid());
+  SeriesOptions o;
+  o.siemensMosaic = SiemensMosaic::Both;
+  const Loaded mosaic = writeAndLoad("dcm2niix-in", v, o);
+  const std::string out = iotest::scratchFolder("mosaic-dcm2niix-out");
+  const std::string in = std::filesystem::path(mosaic.truth.files.front().path).parent_path().string();
+  const std::string cmd = "dcm2niix -z n -o '" + out + "' -f mosaic '" + in + "' > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto ref = iotest::readNifti(out + "/mosaic.nii");
+  EXPECT_EQ(ref.dims, (std::array<int, 4>{12, 10, 7, 1}));
+  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(mosaic.info.geometry), iotest::cornersLps(ref)), 1e-3);
+  const auto ours = iotest::statsOf(*mosaic.volume);
+  const auto theirs = iotest::statsOf(ref.values);
+  EXPECT_EQ(ours.min, theirs.min);
+  EXPECT_EQ(ours.max, theirs.max);
+  EXPECT_EQ(ours.sum, theirs.sum);
 }
 
 // A CSA header with one element "N" of VR "US" holding `value` (SV10 layout).
