@@ -9,6 +9,7 @@ add_library(sightline_io STATIC
   dicom_values.cpp          # typed accessors for GDCM data sets
   enhanced_frames.cpp       # per-frame functional groups of enhanced multi-frame images
   file_walk.cpp             # recursive listing, symlink-loop safe
+  isolated_decode.cpp       # codecs in a child process, so their aborts cannot kill ours
   mosaic.cpp                # Siemens mosaics: tile count, tile positions, tile copy
   parallel_for.cpp          # all-core work with progress and cancellation
   pixel_decode.cpp          # stored pixels -> rescaled int16/float, in place

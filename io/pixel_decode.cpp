@@ -10,9 +10,11 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "io/dicom_preflight.h"
+#include "io/isolated_decode.h"
 #include "io/series.h"
 
 namespace io::detail {
@@ -146,29 +148,20 @@ void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& t
   }
 }
 
-void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
-  // GDCM allocates (and zeroes) whatever length an element declares before reading it: a
-  // 1 kB file declaring 4 GB of pixel data would cost 4 GB and seconds. Walk it first.
-  std::string damage;
-  if (!passesPreflight(file.path, damage, true)) throw Error("damaged pixel data in '" + file.path + "': " + damage);
+// The GDCM part of decoding, run in the decoder child: reads the file and writes the
+// decoded stored values of all its frames to `out` (`bytes` long).
+void gdcmDecodeInto(const DicomFileHeader& file, const std::string& syntax, unsigned char* out, uint64_t bytes) {
   // Only the pixel codecs of GDCM are used: gdcm::ImageReader would re-derive spacing,
   // rescale and orientation through ImageHelper, whose assertions (Debian builds GDCM with
-  // them on) abort the process on values our own header parse already handled (e.g. a
-  // RescaleSlope of 0, found by the fuzzer). The pixel format comes from that parse.
+  // them on) abort on values our own header parse already handled (e.g. a RescaleSlope of 0,
+  // found by the fuzzer). The pixel format comes from that parse.
   gdcm::Reader reader;
   reader.SetFileName(file.path.c_str());
-  const std::string syntax = syntaxName(file.pixels.transferSyntaxUid);
   if (!reader.Read()) throw Error("cannot decode '" + file.path + "' (transfer syntax " + syntax + ")");
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
   const gdcm::Tag pixelData(0x7fe0, 0x0010);
   if (!ds.FindDataElement(pixelData)) throw Error("no pixel data in '" + file.path + "'");
   const PixelFormat& px = file.pixels;
-  // gdcm::PixelFormat asserts on layouts it has no scalar type for; refuse them first.
-  if ((px.bitsAllocated != 8 && px.bitsAllocated != 16 && px.bitsAllocated != 32) || px.bitsStored < 1 ||
-      px.bitsStored > px.bitsAllocated || px.samplesPerPixel != 1)
-    throw Error("unsupported pixel format in '" + file.path + "' (BitsAllocated " +
-                std::to_string(px.bitsAllocated) + ", BitsStored " + std::to_string(px.bitsStored) + ")");
-  const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   gdcm::Image image;
   image.SetNumberOfDimensions(px.numberOfFrames > 1 ? 3 : 2);
   image.SetDimension(0, unsigned(px.columns));
@@ -180,17 +173,67 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
                                                     : gdcm::PhotometricInterpretation::MONOCHROME2);
   image.SetTransferSyntax(reader.GetFile().GetHeader().GetDataSetTransferSyntax());
   image.SetDataElement(ds.GetDataElement(pixelData));
-  const uint64_t frameBytes = uint64_t(file.pixels.rows) * file.pixels.columns * (layout.bitsAllocated / 8);
-  std::vector<unsigned char> buffer(image.GetBufferLength());
-  if (buffer.size() < frameBytes * uint64_t(file.pixels.numberOfFrames)) {
-    throw Error("truncated pixel data in '" + file.path + "'");
-  }
-  if (!image.GetBuffer(reinterpret_cast<char*>(buffer.data()))) {
+  const uint64_t length = image.GetBufferLength();
+  if (length < bytes) throw Error("truncated pixel data in '" + file.path + "'");
+  std::vector<char> wider(length > bytes ? length : 0);  // GDCM writes its whole buffer length
+  if (!image.GetBuffer(wider.empty() ? reinterpret_cast<char*>(out) : wider.data())) {
     throw Error("unsupported transfer syntax " + syntax + " in '" + file.path + "' (cannot decode its pixel data)");
   }
-  const int64_t count = int64_t(file.pixels.rows) * file.pixels.columns;
+  if (!wider.empty()) std::memcpy(out, wider.data(), bytes);
+}
+
+// What the decoder child needs of a file: its path and the pixel format our header parse found
+// (the child cannot see the parent's memory as it is now, only as it was when it was forked).
+std::string requestFor(const DicomFileHeader& f) {
+  const PixelFormat& p = f.pixels;
+  return std::to_string(p.rows) + ' ' + std::to_string(p.columns) + ' ' + std::to_string(p.numberOfFrames) + ' ' +
+         std::to_string(p.bitsAllocated) + ' ' + std::to_string(p.bitsStored) + ' ' + std::to_string(int(p.isSigned)) +
+         ' ' + std::to_string(int(p.monochrome1)) + ' ' + p.transferSyntaxUid + '\n' + f.path;
+}
+
+DicomFileHeader fromRequest(const std::string& request) {
+  DicomFileHeader f;
+  PixelFormat& p = f.pixels;
+  const size_t newline = request.find('\n');
+  std::istringstream fields(request.substr(0, newline));
+  int isSigned = 0, monochrome1 = 0;
+  fields >> p.rows >> p.columns >> p.numberOfFrames >> p.bitsAllocated >> p.bitsStored >> isSigned >> monochrome1 >>
+      p.transferSyntaxUid;
+  p.isSigned = isSigned != 0;
+  p.monochrome1 = monochrome1 != 0;
+  f.path = request.substr(newline + 1);
+  return f;
+}
+
+// One decoder child per loading thread, started on its first compressed file.
+IsolatedDecoder& threadDecoder() {
+  thread_local IsolatedDecoder decoder([](const std::string& request, unsigned char* out, size_t bytes) {
+    const DicomFileHeader file = fromRequest(request);
+    gdcmDecodeInto(file, syntaxName(file.pixels.transferSyntaxUid), out, bytes);
+  });
+  return decoder;
+}
+
+void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+  // GDCM allocates (and zeroes) whatever length an element declares before reading it: a
+  // 1 kB file declaring 4 GB of pixel data would cost 4 GB and seconds. Walk it first.
+  std::string damage;
+  if (!passesPreflight(file.path, damage, true)) throw Error("damaged pixel data in '" + file.path + "': " + damage);
+  const PixelFormat& px = file.pixels;
+  // gdcm::PixelFormat asserts on layouts it has no scalar type for; refuse them first.
+  if ((px.bitsAllocated != 8 && px.bitsAllocated != 16 && px.bitsAllocated != 32) || px.bitsStored < 1 ||
+      px.bitsStored > px.bitsAllocated || px.samplesPerPixel != 1)
+    throw Error("unsupported pixel format in '" + file.path + "' (BitsAllocated " +
+                std::to_string(px.bitsAllocated) + ", BitsStored " + std::to_string(px.bitsStored) + ")");
+  const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
+  const uint64_t frameBytes = uint64_t(px.rows) * px.columns * uint64_t(layout.bitsAllocated / 8);
+  const uint64_t bytes = frameBytes * uint64_t(px.numberOfFrames);
+  // The codecs assert (abort) on some corrupt streams: they run in a child process.
+  const unsigned char* decoded = threadDecoder().decode(requestFor(file), bytes, file.path,
+                                                        syntaxName(px.transferSyntaxUid), isolatedDecodeTimeoutS(bytes));
+  const int64_t count = int64_t(px.rows) * px.columns;
   for (const SliceTarget& t : targets)
-    store(buffer.data() + uint64_t(t.frame) * frameBytes, t.slice, count, layout, file.frames[size_t(t.frame)], type);
+    store(decoded + uint64_t(t.frame) * frameBytes, t.slice, count, layout, file.frames[size_t(t.frame)], type);
 }
 
 }  // namespace

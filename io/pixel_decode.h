@@ -20,7 +20,8 @@ struct SliceTarget {
 };
 
 // Decodes the listed frames of one file. Uncompressed little-endian pixels are read with
-// pread straight into the target slice; anything else goes through gdcm::ImageReader.
+// pread straight into the target slice; anything else goes through GDCM's codecs, run in a
+// child process (io/isolated_decode.h).
 // Throws io::Error naming the file when pixels are truncated, inconsistent or undecodable.
 void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type);
 

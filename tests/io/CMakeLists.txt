@@ -32,3 +32,7 @@ sightline_add_test(NAME io_cli_info LABELS unit TIMEOUT 120
 sightline_add_test(NAME io_classic_multiframe LABELS unit TIMEOUT 60
   SOURCES classic_multiframe_test.cpp
   LIBS sightline_io_testing gdcmMSFF)
+
+sightline_add_test(NAME io_codec_isolation LABELS unit TIMEOUT 120
+  SOURCES codec_isolation_test.cpp
+  LIBS sightline_io sightline_phantom)

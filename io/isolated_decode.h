@@ -1,0 +1,49 @@
+// Runs a pixel codec where its failure cannot take the process down. Debian builds GDCM with
+// assertions on, and its codecs assert (abort) on some corrupt compressed streams; a codec
+// may also crash or hang on hostile input. The codec therefore runs in a forked child that
+// writes the decoded bytes into memory shared with the parent; a child that aborts, crashes,
+// fails or runs past its time limit becomes an io::Error, and the open study survives.
+//
+// A fork costs ~5-10 ms on the VMs we measured, as much as decoding a slice, so a child is
+// forked once and then decodes one request after another; a new one replaces it after a crash.
+#pragma once
+#include <sys/types.h>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace io::detail {
+
+// The time a child may take for `bytes` of decoded pixels before it is killed.
+double isolatedDecodeTimeoutS(std::size_t bytes);
+
+class IsolatedDecoder {
+ public:
+  // work(request, out, bytes) runs in the child: it decodes what `request` names into `out`.
+  using Work = std::function<void(const std::string& request, unsigned char* out, std::size_t bytes)>;
+  explicit IsolatedDecoder(Work work);
+  ~IsolatedDecoder();  // kills the child
+  IsolatedDecoder(const IsolatedDecoder&) = delete;
+  IsolatedDecoder& operator=(const IsolatedDecoder&) = delete;
+
+  // Has the child run work(request, out, bytes) and returns `out`, valid until the next call.
+  // An exception thrown by work is rethrown as io::Error with the same message; a crash, an
+  // exit or running past timeoutS as io::Error("cannot decode '<file>' (<codec>): <what
+  // happened>[: the child's last line on stderr]").
+  const unsigned char* decode(const std::string& request, std::size_t bytes, const std::string& file,
+                              const std::string& codec, double timeoutS);
+
+ private:
+  void start(const std::string& failed);
+  void stop();
+  void reserve(std::size_t bytes, const std::string& failed);
+
+  Work work_;
+  pid_t pid_ = -1;
+  int pidFd_ = -1, requestFd_ = -1, replyFd_ = -1, stderrFd_ = -1, sharedFd_ = -1;
+  unsigned char* shared_ = nullptr;
+  std::size_t sharedBytes_ = 0;
+};
+
+}  // namespace io::detail
