@@ -13,7 +13,8 @@ namespace testsupport {
 // The sightline-cli built alongside the tests.
 std::string cliPath();
 
-// Runs sightline-cli with `args` (everything after the program name).
+// Runs sightline-cli with `args` (everything after the program name). The default 60 s
+// limit is ample for the small inputs tests give it, even under ASan on a loaded machine.
 ProcessResult runCli(const std::vector<std::string>& args, const ProcessLimits& limits = {});
 
 // It called exit() within the time limit (any exit code); otherwise fails with summary().

@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <vector>
 
 #include "tests/support/cli_run.h"
 #include "tests/support/file_text.h"
@@ -20,17 +19,10 @@
 namespace fs = std::filesystem;
 using testsupport::exitedInTime;
 using testsupport::fileText;
-using testsupport::ProcessLimits;
 using testsupport::ProcessResult;
+using testsupport::runCli;
 
 namespace {
-
-// The whole study runs in the child: seconds in Release, longer under ASan on a busy machine.
-ProcessResult runStudy(const std::vector<std::string>& args) {
-  ProcessLimits limits;
-  limits.timeoutS = 240;
-  return testsupport::runCli(args, limits);
-}
 
 class StudyCli : public ::testing::Test {
  protected:
@@ -47,7 +39,7 @@ class StudyCli : public ::testing::Test {
 
 TEST_F(StudyCli, JsonSummaryHasEveryMethodWithSharesInRangeAndOutWritesEveryCase) {
   const fs::path dir = scratch_ / "study";
-  const ProcessResult r = runStudy({"study", "--json", "--out", dir.string()});
+  const ProcessResult r = runCli({"study", "--json", "--out", dir.string()});
   ASSERT_TRUE(exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
@@ -69,7 +61,7 @@ TEST_F(StudyCli, JsonSummaryHasEveryMethodWithSharesInRangeAndOutWritesEveryCase
   EXPECT_TRUE(fs::exists(dir / "errors.csv"));
 
   // Writing again into its own earlier output is allowed.
-  const ProcessResult again = runStudy({"study", "--out", dir.string()});
+  const ProcessResult again = runCli({"study", "--out", dir.string()});
   EXPECT_TRUE(exitedInTime(again));
   EXPECT_EQ(again.exitCode, 0) << again.err;
 }
@@ -78,7 +70,7 @@ TEST_F(StudyCli, RefusesANonEmptyUnrelatedFolderAndLeavesItAlone) {
   const fs::path dir = scratch_ / "precious";
   fs::create_directories(dir);
   std::ofstream(dir / "notes.txt") << "keep me\n";
-  const ProcessResult r = runStudy({"study", "--out", dir.string()});
+  const ProcessResult r = runCli({"study", "--out", dir.string()});
   EXPECT_TRUE(exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
@@ -87,7 +79,7 @@ TEST_F(StudyCli, RefusesANonEmptyUnrelatedFolderAndLeavesItAlone) {
 }
 
 TEST_F(StudyCli, RejectsUnknownArgumentsWithOneErrorLine) {
-  const ProcessResult r = runStudy({"study", "--bogus"});
+  const ProcessResult r = runCli({"study", "--bogus"});
   EXPECT_TRUE(exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
