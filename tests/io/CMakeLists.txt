@@ -34,5 +34,5 @@ sightline_add_test(NAME io_classic_multiframe LABELS unit TIMEOUT 60
   LIBS sightline_io_testing gdcmMSFF)
 
 sightline_add_test(NAME io_codec_isolation LABELS unit TIMEOUT 120
-  SOURCES codec_isolation_test.cpp
-  LIBS sightline_io sightline_phantom)
+  SOURCES codec_isolation_test.cpp ${PROJECT_SOURCE_DIR}/tests/reliability/dicom_edit.cpp
+  LIBS sightline_io sightline_phantom gdcmMSFF)

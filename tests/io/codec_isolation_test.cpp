@@ -8,16 +8,14 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <thread>
 
 #include "io/isolated_decode.h"
 #include "io/series.h"
 #include "tests/io/data_paths.h"
 #include "tests/phantom/dicom_writer.h"
+#include "tests/reliability/dicom_edit.h"
 
 namespace {
 
@@ -114,26 +112,6 @@ TEST(CodecIsolation, TheTimeLimitGrowsWithTheDecodedSize) {
   EXPECT_GT(io::detail::isolatedDecodeTimeoutS(size_t(1) << 30), io::detail::isolatedDecodeTimeoutS(size_t(1) << 20));
 }
 
-// A JPEG-lossless slice whose stream has 12 stray bytes before its start-of-scan marker: GDCM's
-// JPEG16 codec reaches assert(0) on it (first found by the fuzzer, fuzz/regressions/).
-std::string strayBytesBeforeStartOfScan(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const size_t soi = bytes.find("\xff\xd8\xff", 0, 3);
-  const size_t sos = bytes.find("\xff\xda", soi, 2);
-  if (soi == std::string::npos || sos == std::string::npos || soi < 8) return "no JPEG stream found";
-  // The fragment's item header (FFFE,E000 + 32-bit length) sits right before the stream.
-  const size_t item = soi - 8;
-  if (std::memcmp(bytes.data() + item, "\xfe\xff\x00\xe0", 4) != 0) return "no fragment item before the stream";
-  uint32_t length;
-  std::memcpy(&length, bytes.data() + item + 4, 4);
-  length += 12;
-  std::memcpy(bytes.data() + item + 4, &length, 4);
-  bytes.insert(sos, std::string(10, '\0') + "\x07\x0a");
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-  return "";
-}
-
 TEST(CodecIsolation, GdcmJpegCodecAbortIsAnErrorAndTheNextLoadWorks) {
   const std::string dir = iotest::scratchFolder("codec-isolation");
   phantom::Grid g;
@@ -148,7 +126,7 @@ TEST(CodecIsolation, GdcmJpegCodecAbortIsAnErrorAndTheNextLoadWorks) {
   std::vector<std::string> bad;
   for (const auto& e : fs::directory_iterator(dir + "/bad")) bad.push_back(e.path().string());
   std::sort(bad.begin(), bad.end());
-  ASSERT_EQ(strayBytesBeforeStartOfScan(bad[1]), "");
+  reliability::insertStrayBytesBeforeJpegScan(bad[1]);  // GDCM's JPEG16 codec asserts on it
 
   const std::string e = errorOf([&] { io::loadSeries(io::scanFolder(dir + "/bad").at(0)); });
   EXPECT_NE(e.find("cannot decode '" + bad[1] + "'"), std::string::npos) << e;

@@ -82,6 +82,17 @@ std::vector<BrokenCase> makeCases() {
                  return d;
                },
                Expect::Error, "damaged pixel data"});
+  // Found by fuzz_dicom_series: GDCM's JPEG16 codec asserts on this stream. The codec runs in
+  // a decoder child (io/isolated_decode.h), so its abort becomes an error naming the file.
+  c.push_back({"corrupt_jpeg_stream_codec_abort",
+               [](const std::string& d) {
+                 phantom::SeriesOptions o;
+                 o.transferSyntax = phantom::TransferSyntax::JpegLossless;
+                 const auto files = filesOf(writeSmallSeries(d, o));
+                 insertStrayBytesBeforeJpegScan(files[2]);
+                 return d;
+               },
+               Expect::Error, "cannot decode .*SIGABRT"});
   c.push_back({"wrong_vr_rows_as_text",
                [](const std::string& d) {
                  return editedSeries(d, [](const std::string& f) { setElement(f, kRows, "DS", "16"); });

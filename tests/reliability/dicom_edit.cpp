@@ -98,4 +98,24 @@ void setPixelDataLength(const std::string& path, uint32_t length) {
   throw std::runtime_error("no PixelData element in " + path);
 }
 
+void insertStrayBytesBeforeJpegScan(const std::string& path) {
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const size_t soi = bytes.find("\xff\xd8\xff", 0, 3);
+  const size_t sos = soi == std::string::npos ? soi : bytes.find("\xff\xda", soi, 2);
+  // The fragment's item header (FFFE,E000 and a 32-bit length) sits right before the stream.
+  if (sos == std::string::npos || soi < 8 || std::memcmp(bytes.data() + soi - 8, "\xfe\xff\x00\xe0", 4) != 0) {
+    throw std::runtime_error("no JPEG fragment in " + path);
+  }
+  uint32_t length;
+  std::memcpy(&length, bytes.data() + soi - 4, 4);
+  length += 12;
+  std::memcpy(bytes.data() + soi - 4, &length, 4);
+  bytes.insert(sos, std::string(10, '\0') + "\x07\x0a");
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
 }  // namespace reliability

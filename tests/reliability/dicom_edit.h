@@ -22,6 +22,11 @@ uint64_t pixelDataOffset(const std::string& path);
 // without changing the bytes that follow: a file that claims far more than it holds.
 void setPixelDataLength(const std::string& path, uint32_t length);
 
+// Inserts 12 stray bytes before the start-of-scan marker of the JPEG stream in an
+// encapsulated file's first fragment (fixing the fragment's length): GDCM's JPEG16 codec
+// reaches assert(0) on such a stream, which first aborted the loader (found by the fuzzer).
+void insertStrayBytesBeforeJpegScan(const std::string& path);
+
 namespace tags {
 constexpr DicomTag kRows{0x0028, 0x0010}, kColumns{0x0028, 0x0011}, kNumberOfFrames{0x0028, 0x0008},
     kImagePosition{0x0020, 0x0032}, kImageOrientation{0x0020, 0x0037}, kPixelSpacing{0x0028, 0x0030},
