@@ -220,11 +220,6 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
   std::string damage;
   if (!passesPreflight(file.path, damage, true)) throw Error("damaged pixel data in '" + file.path + "': " + damage);
   const PixelFormat& px = file.pixels;
-  // gdcm::PixelFormat asserts on layouts it has no scalar type for; refuse them first.
-  if ((px.bitsAllocated != 8 && px.bitsAllocated != 16 && px.bitsAllocated != 32) || px.bitsStored < 1 ||
-      px.bitsStored > px.bitsAllocated || px.samplesPerPixel != 1)
-    throw Error("unsupported pixel format in '" + file.path + "' (BitsAllocated " +
-                std::to_string(px.bitsAllocated) + ", BitsStored " + std::to_string(px.bitsStored) + ")");
   const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   const uint64_t frameBytes = uint64_t(px.rows) * px.columns * uint64_t(layout.bitsAllocated / 8);
   const uint64_t bytes = frameBytes * uint64_t(px.numberOfFrames);
@@ -258,9 +253,13 @@ void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& t
     throw Error("colour images are not supported ('" + file.path + "' has " +
                 std::to_string(file.pixels.samplesPerPixel) + " samples per pixel)");
   }
-  const int ba = file.pixels.bitsAllocated;
-  if (ba != 8 && ba != 16 && ba != 32) {
-    throw Error("unsupported BitsAllocated " + std::to_string(ba) + " in '" + file.path + "'");
+  // Layouts the conversion has no rule for (its masking shifts by BitsAllocated - BitsStored),
+  // and that gdcm::PixelFormat would assert on, are refused first.
+  const PixelFormat& px = file.pixels;
+  if ((px.bitsAllocated != 8 && px.bitsAllocated != 16 && px.bitsAllocated != 32) || px.bitsStored < 1 ||
+      px.bitsStored > px.bitsAllocated) {
+    throw Error("unsupported pixel format in '" + file.path + "' (BitsAllocated " +
+                std::to_string(px.bitsAllocated) + ", BitsStored " + std::to_string(px.bitsStored) + ")");
   }
   if (file.pixels.nativeLittleEndian) {
     decodeNative(file, targets, type);

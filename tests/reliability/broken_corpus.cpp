@@ -93,6 +93,14 @@ std::vector<BrokenCase> makeCases() {
                  return d;
                },
                Expect::Error, "cannot decode .*SIGABRT"});
+  // Found by fuzz_dicom_file: masking by BitsAllocated - BitsStored shifted by 32 or more.
+  for (const char* bits : {"0", "40"}) {
+    c.push_back({std::string("bits_stored_") + bits,
+                 [bits](const std::string& d) {
+                   return editedSeries(d, [bits](const std::string& f) { setElement(f, kBitsStored, "US", bits); });
+                 },
+                 Expect::Error, "unsupported pixel format .*BitsStored"});
+  }
   c.push_back({"wrong_vr_rows_as_text",
                [](const std::string& d) {
                  return editedSeries(d, [](const std::string& f) { setElement(f, kRows, "DS", "16"); });
