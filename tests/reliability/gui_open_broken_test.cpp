@@ -95,7 +95,7 @@ TEST_P(GuiOpenBroken, ShowsTheErrorDialogAndKeepsTheOpenStudy) {
 INSTANTIATE_TEST_SUITE_P(Corpus, GuiOpenBroken,
                          ::testing::Values("missing_path", "empty_folder", "text_files_only",
                                            "truncated_pixels_all_slices", "no_pixel_data", "absurd_rows_columns",
-                                           "symlink_loop_only"),
+                                           "symlink_loop_only", "corrupt_jpeg_stream_codec_abort"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace
