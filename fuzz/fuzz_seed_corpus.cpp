@@ -1,6 +1,7 @@
 // fuzz_seed_corpus OUTDIR: seed inputs for the fuzz harnesses, written by the phantom
 // generator: OUTDIR/file/ (one slice per transfer syntax and variant) and OUTDIR/series/
-// (three slices joined in the fuzz::splitFiles format).
+// (three slices joined in the fuzz::splitFiles format), plus Siemens mosaics (three slices
+// tiled in one file, with both the private tile count and a CSA header).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -71,6 +72,18 @@ int main(int argc, char** argv) {
         std::ofstream(out / "series" / ("seed-" + std::to_string(n)), std::ios::binary) << fuzz::joinFiles(files);
         ++n;
       }
+    }
+    for (TS ts : {TS::ExplicitLittleEndian, TS::JpegLossless}) {
+      phantom::SeriesOptions o;
+      o.transferSyntax = ts;
+      o.modality = phantom::Modality::MR;
+      o.siemensMosaic = phantom::SiemensMosaic::Both;
+      const fs::path dir = work / std::to_string(n);
+      const phantom::SeriesTruth t = phantom::writeSeries(smallVolume(), o, dir.string());
+      const std::string mosaic = readAll(t.files.front().path);
+      std::ofstream(out / "file" / ("seed-" + std::to_string(n)), std::ios::binary) << mosaic;
+      std::ofstream(out / "series" / ("seed-" + std::to_string(n)), std::ios::binary) << fuzz::joinFiles({mosaic});
+      ++n;
     }
     fs::remove_all(work);
     std::printf("fuzz_seed_corpus: %d file seeds and %d series seeds in %s\n", n, n, out.c_str());
