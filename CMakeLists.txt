@@ -42,9 +42,8 @@ set(SIGHTLINE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real 
 add_subdirectory(picking)
 add_subdirectory(io)
 add_subdirectory(tests/phantom)
-if(SIGHTLINE_GUI)
-  add_subdirectory(ui)
-endif()
+# Always: ui/ holds the transfer-function file library the CLI links; the rest needs SIGHTLINE_GUI.
+add_subdirectory(ui)
 add_subdirectory(app)
 if(SIGHTLINE_FUZZ)
   add_subdirectory(fuzz)

@@ -10,9 +10,9 @@
 
 #include "cli/commands.h"
 #include "cli/number_args.h"
-#include "cli/tf_file.h"
 #include "cli/volume_loading.h"
 #include "picking/pick.h"
+#include "ui/tf_file.h"
 #include "ui/volume_scene.h"
 
 namespace {
@@ -124,7 +124,7 @@ int cli::runPick(const Args& args) {
   const PickArgs a = parse(args);
   // Bad TF input fails before the (slower) load; without one, the GUI's default preset.
   picking::TransferFunction tf;
-  if (!a.tfFile.empty()) tf = readTransferFunctionFile(a.tfFile);
+  if (!a.tfFile.empty()) tf = ui::readTransferFunctionFile(a.tfFile);
   if (!a.presetName.empty()) tf = picking::preset(a.presetName);
   const auto volume = loadPickVolume(a.dir, a.seriesUid);
   if (a.tfFile.empty() && a.presetName.empty())
