@@ -13,6 +13,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
@@ -20,10 +21,12 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextBrowser>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QVBoxLayout>
 #include <vtkRenderWindow.h>
@@ -38,6 +41,7 @@
 #include "ui/pick_camera.h"
 #include "ui/profile_plot.h"
 #include "ui/tf_editor.h"
+#include "ui/tf_file.h"
 #include "ui/window_level.h"
 
 namespace ui {
@@ -50,6 +54,9 @@ const char* kRecentKey = "recentFolders";
 // A second click within this many logical pixels of the last one, with the camera unchanged,
 // is "the same spot": it hides (or shows) the DVR instead of picking again.
 constexpr double kSameSpotPx = 3.0;
+// Fast, Normal, High in the quality box; a TF's own sample distance is an extra entry after them.
+constexpr int kQualityCount = 3;
+const char* kTfFilter = "Transfer functions (*.json)";
 
 constexpr picking::Method kMethods[] = {
     picking::Method::Wysiwyp,  picking::Method::FirstHit, picking::Method::Threshold,
@@ -154,6 +161,27 @@ void MainWindow::buildActions() {
   hideDvrAction_->setShortcut(Qt::Key_H);
   hideDvrAction_->setToolTip("Hide the volume rendering to see the slice unobstructed (H)");
   connect(hideDvrAction_, &QAction::toggled, this, [this](bool hidden) { setDvrShown(!hidden); });
+
+  openTfAction_ = new QAction("Open &Transfer Function...", this);
+  openTfAction_->setIconText("Open...");  // the Rendering dock's button
+  openTfAction_->setToolTip("Load a transfer function file (JSON): the 3D view, the picker and the editor use it");
+  connect(openTfAction_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open Transfer Function", QString(), kTfFilter);
+    if (!path.isEmpty()) openTransferFunction(path);
+  });
+  saveTfAction_ = new QAction("Save Transfer F&unction...", this);
+  saveTfAction_->setIconText("Save...");
+  saveTfAction_->setToolTip("Save the transfer function in use, with your edits, as a file sightline-cli pick --tf reads");
+  connect(saveTfAction_, &QAction::triggered, this, [this] {
+    const QString name = QString::fromStdString(transferFunctionInUse().name);
+    const QString suggested = QString(name).replace(QRegularExpression("[^A-Za-z0-9._-]"), "_") + ".json";
+    QString path = QFileDialog::getSaveFileName(this, "Save Transfer Function", suggested, kTfFilter);
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+    QString error;
+    if (!saveTransferFunction(path, &error)) QMessageBox::warning(this, "Save Transfer Function", error);
+  });
+  for (QAction* a : {openTfAction_, saveTfAction_}) a->setEnabled(false);  // until a study is open
 }
 
 void MainWindow::buildMenus() {
@@ -162,6 +190,9 @@ void MainWindow::buildMenus() {
   recentMenu_ = file->addMenu("Open &Recent");
   refreshRecentMenu();
   file->addAction("Open &Demo Study", this, &MainWindow::openDemo);
+  file->addSeparator();
+  file->addAction(openTfAction_);
+  file->addAction(saveTfAction_);
   file->addSeparator();
   file->addAction("Save &Screenshot...", this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Save Screenshot", "sightline.png", "PNG images (*.png)");
@@ -238,14 +269,26 @@ void MainWindow::buildDocks() {
   auto* rendering = new QWidget;
   auto* form = new QFormLayout(rendering);
   presetBox_ = new QComboBox;
-  for (const std::string& name : picking::presetNames()) presetBox_->addItem(QString::fromStdString(name));
-  connect(presetBox_, qOverload<int>(&QComboBox::activated), this,
-          [this](int) { setPreset(presetBox_->currentText().toStdString()); });
+  presetBox_->setObjectName("presetBox");
+  const std::vector<std::string> presets = picking::presetNames();
+  for (const std::string& name : presets) presetBox_->addItem(QString::fromStdString(name));
+  connect(presetBox_, qOverload<int>(&QComboBox::activated), this, [this, presets](int i) {
+    if (i >= 0 && i < static_cast<int>(presets.size())) setPreset(presets[static_cast<size_t>(i)]);
+  });
   form->addRow("Preset", presetBox_);
+  auto* tfFileRow = new QHBoxLayout;
+  for (QAction* a : {openTfAction_, saveTfAction_}) {
+    auto* button = new QToolButton;
+    button->setDefaultAction(a);
+    tfFileRow->addWidget(button);
+  }
+  tfFileRow->addStretch();
+  form->addRow("File", tfFileRow);
   tfEditor_ = new TfEditor;
   connect(tfEditor_, &TfEditor::opacityEdited, this, [this](const picking::PiecewiseLinear& opacity) {
     if (!study_) return;
     study_->scene.tf.scalarOpacity = opacity;
+    showTransferFunctionName();
     sceneChanged();
   });
   form->addRow(tfEditor_);
@@ -261,8 +304,9 @@ void MainWindow::buildDocks() {
   qualityBox_->setCurrentIndex(1);
   qualityBox_->setToolTip("Sample distance along each ray, relative to the smallest voxel spacing");
   connect(qualityBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
-    if (!study_) return;
+    if (!study_ || i < 0 || i >= kQualityCount) return;
     study_->scene.sampleDistanceMm = study_->minSpacingMm * sampleDistanceFactor(static_cast<Quality>(i));
+    showQuality();  // drops the TF's own entry
     sceneChanged();
   });
   form->addRow("Quality", qualityBox_);
@@ -396,6 +440,15 @@ void MainWindow::showLoadError(const QString& message, const QString& details) {
   emit loadFailed(message, details);
 }
 
+void MainWindow::showTransferFunctionError(const QString& message) {
+  statusBar()->showMessage("Could not open: " + message, 10000);
+  auto* box = new QMessageBox(QMessageBox::Critical, "Could Not Open Transfer Function", message, QMessageBox::Ok, this);
+  box->setObjectName("tfErrorDialog");
+  box->setInformativeText("The transfer function in use is unchanged.");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
 void MainWindow::setLoadingUi(bool loading) {
   progress_->setVisible(loading);
   cancelButton_->setVisible(loading);
@@ -420,23 +473,24 @@ void MainWindow::refreshRecentMenu() {
   recentMenu_->setEnabled(!recent.isEmpty());
 }
 
-void MainWindow::openDemo() {
-  openStudy(demoVolume(), "Demo study");
-  setPreset(kDemoPreset);
-}
+// The preset is part of opening, so whoever reacts to studyOpened sees it (and may replace it).
+void MainWindow::openDemo() { openStudy(demoVolume(), "Demo study", kDemoPreset); }
 
-void MainWindow::openStudy(std::shared_ptr<const io::Volume> volume, const QString& label) {
+void MainWindow::openStudy(std::shared_ptr<const io::Volume> volume, const QString& label,
+                           const std::string& presetName) {
   std::shared_ptr<Study> study = makeStudy(volume, label);  // throws before anything changes
+  if (!presetName.empty()) applyPreset(study->scene, presetName);
   study_ = std::move(study);
   lastPick_.reset();
   profile_->clear();
-  presetBox_->setCurrentText(QString::fromStdString(study_->scene.tf.name));
+  showTransferFunctionName();
+  showQuality();
+  for (QAction* a : {openTfAction_, saveTfAction_}) a->setEnabled(true);
   tfEditor_->setHistogram(study_->histogram);
   tfEditor_->setTransferFunction(study_->scene.tf);
   {
-    const QSignalBlocker b1(shadeBox_), b2(qualityBox_), b3(blendBox_);
+    const QSignalBlocker b1(shadeBox_), b3(blendBox_);
     shadeBox_->setChecked(study_->scene.tf.shade);
-    qualityBox_->setCurrentIndex(static_cast<int>(Quality::Normal));
     blendBox_->setCurrentIndex(0);
   }
   {
@@ -475,11 +529,81 @@ void MainWindow::setPreset(const std::string& name) { setTransferFunction(pickin
 void MainWindow::setTransferFunction(const picking::TransferFunction& tf) {
   if (!study_) return;
   study_->scene.tf = tf;
-  presetBox_->setCurrentIndex(presetBox_->findText(QString::fromStdString(tf.name)));  // -1: not a preset
+  study_->scene.gradientOpacity = !tf.gradientOpacity.points.empty();
+  if (tf.sampleDistanceMm > 0) study_->scene.sampleDistanceMm = tf.sampleDistanceMm;
+  showTransferFunctionName();
+  showQuality();
   tfEditor_->setTransferFunction(study_->scene.tf);
   const QSignalBlocker b(shadeBox_);
   shadeBox_->setChecked(study_->scene.tf.shade);
   sceneChanged();
+}
+
+picking::TransferFunction MainWindow::transferFunctionInUse() const {
+  if (!study_) return {};
+  picking::TransferFunction tf = study_->scene.tf;
+  const double normalMm = study_->minSpacingMm * sampleDistanceFactor(Quality::Normal);
+  tf.sampleDistanceMm = study_->scene.sampleDistanceMm == normalMm ? 0.0 : study_->scene.sampleDistanceMm;
+  if (!study_->scene.gradientOpacity) tf.gradientOpacity.points.clear();
+  return tf;
+}
+
+bool MainWindow::openTransferFunction(const QString& path) {
+  if (!study_) {
+    statusBar()->showMessage("Open a study first, then its transfer function", 5000);
+    return false;
+  }
+  picking::TransferFunction tf;
+  try {
+    tf = readTransferFunctionFile(path.toStdString());
+  } catch (const std::exception& e) {
+    showTransferFunctionError(QString::fromStdString(e.what()));
+    return false;
+  }
+  setTransferFunction(tf);
+  statusBar()->showMessage(QString("Transfer function %1 from %2").arg(QString::fromStdString(tf.name), path), 5000);
+  return true;
+}
+
+bool MainWindow::saveTransferFunction(const QString& path, QString* error) {
+  if (!study_) {
+    if (error) *error = "no study is open: there is no transfer function to save";
+    return false;
+  }
+  try {
+    writeTransferFunctionFile(path.toStdString(), transferFunctionInUse());
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+  statusBar()->showMessage(QString("Transfer function saved to %1").arg(path), 5000);
+  return true;
+}
+
+void MainWindow::showTransferFunctionName() {
+  const int presets = static_cast<int>(picking::presetNames().size());
+  const picking::TransferFunction& tf = study_->scene.tf;
+  int index = presetBox_->findText(QString::fromStdString(tf.name));
+  if (index >= presets || (index >= 0 && !sameTransferFunction(tf, picking::preset(tf.name)))) index = -1;
+  const QSignalBlocker b(presetBox_);
+  while (presetBox_->count() > presets) presetBox_->removeItem(presets);
+  if (index < 0) {
+    presetBox_->addItem(QString("Custom: %1").arg(QString::fromStdString(tf.name)));
+    index = presets;
+  }
+  presetBox_->setCurrentIndex(index);
+}
+
+void MainWindow::showQuality() {
+  const QSignalBlocker b(qualityBox_);
+  while (qualityBox_->count() > kQualityCount) qualityBox_->removeItem(kQualityCount);
+  for (int i = 0; i < kQualityCount; ++i)
+    if (study_->scene.sampleDistanceMm == study_->minSpacingMm * sampleDistanceFactor(static_cast<Quality>(i))) {
+      qualityBox_->setCurrentIndex(i);
+      return;
+    }
+  qualityBox_->addItem(QString("Transfer function's (%1 mm)").arg(study_->scene.sampleDistanceMm, 0, 'g', 4));
+  qualityBox_->setCurrentIndex(kQualityCount);
 }
 
 void MainWindow::sceneChanged() {

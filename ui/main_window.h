@@ -1,6 +1,6 @@
 // The workstation window: the 3D view and the axial, coronal and sagittal MPR panes in a
 // 2x2 grid (double-click maximises a pane and back), the rendering and ray-profile docks,
-// loading, click-to-slice, export and help. docs/ui.md is the user manual.
+// loading, click-to-slice, transfer-function files, export and help. docs/ui.md is the user manual.
 #pragma once
 #include <QMainWindow>
 #include <QPointF>
@@ -42,7 +42,8 @@ class MainWindow : public QMainWindow {
   // Loading. openFolder works in the background and replaces the open study only on
   // success; openStudy and openDemo replace it at once.
   void openFolder(const QString& path);
-  void openStudy(std::shared_ptr<const io::Volume> volume, const QString& label);
+  // presetName: the transfer function to open with instead of the modality's default.
+  void openStudy(std::shared_ptr<const io::Volume> volume, const QString& label, const std::string& presetName = {});
   void openDemo();
   bool loading() const;
   // For scripted starts: take the series with the most images instead of asking.
@@ -56,8 +57,19 @@ class MainWindow : public QMainWindow {
   void setMethod(picking::Method method);
   void setPickFront(bool front);
   void setPreset(const std::string& name);
-  // Any transfer function (keeps the scene's sample distance): what the DVR shows and picks.
+  // Any transfer function: what the DVR shows and picks. As in sightline-cli, its own
+  // sample distance (if any) replaces the scene's, and its gradient opacity (if any) is on.
   void setTransferFunction(const picking::TransferFunction& tf);
+  // The transfer function in use as a file holds it: the scene's TF with the editor's and
+  // the shading box's changes, the scene's sample distance unless it is the study's normal
+  // quality (which sightline-cli uses by default), gradient opacity only when on.
+  picking::TransferFunction transferFunctionInUse() const;
+
+  // Transfer-function files (ui/tf_file.h). Opening applies the file like a preset; a bad
+  // file opens the error dialog (objectName tfErrorDialog), keeps the TF in use and returns
+  // false. Both need an open study.
+  bool openTransferFunction(const QString& path);
+  bool saveTransferFunction(const QString& path, QString* error);
 
   bool saveScreenshot(const QString& path, QString* error);
   bool exportPicks(const QString& path, QString* error) const;
@@ -93,6 +105,9 @@ class MainWindow : public QMainWindow {
 
   void chooseAndLoad(const QString& path, const std::vector<io::SeriesInfo>& series);
   void showLoadError(const QString& message, const QString& details);
+  void showTransferFunctionError(const QString& message);
+  void showTransferFunctionName();  // the preset, or "Custom: NAME" once it differs from every preset
+  void showQuality();               // the quality matching the scene's sample distance, or the TF's own
   void setLoadingUi(bool loading);
   void addRecentFolder(const QString& path);
   void refreshRecentMenu();
@@ -121,6 +136,8 @@ class MainWindow : public QMainWindow {
   QCheckBox* shadeBox_ = nullptr;
   QComboBox* methodBox_ = nullptr;
   QAction* openAction_ = nullptr;
+  QAction* openTfAction_ = nullptr;
+  QAction* saveTfAction_ = nullptr;
   QAction* frontAction_ = nullptr;
   QAction* hideDvrAction_ = nullptr;
   QMenu* recentMenu_ = nullptr;

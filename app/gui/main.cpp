@@ -1,5 +1,5 @@
 // sightline: the workstation. Without a folder it opens the built-in demo study.
-//   sightline [DIR] [--preset NAME] [--screenshot FILE.png [--pick X Y]]
+//   sightline [DIR] [--preset NAME | --tf FILE.json] [--screenshot FILE.png [--pick X Y]]
 // --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
 // view's top-left, like a mouse click), writes the whole window and exits.
 #include <QApplication>
@@ -12,6 +12,7 @@
 
 #include "picking/transfer_function.h"
 #include "ui/main_window.h"
+#include "ui/tf_file.h"
 
 namespace {
 
@@ -20,22 +21,25 @@ struct Options {
   QString screenshot;
   std::optional<QPointF> pick;
   std::string preset;
+  std::optional<picking::TransferFunction> tf;  // --tf, read before any window opens
 };
 
 const char* kUsage =
-    "usage: sightline [DIR] [--preset NAME] [--screenshot FILE.png [--pick X Y]]\n"
+    "usage: sightline [DIR] [--preset NAME | --tf FILE.json] [--screenshot FILE.png [--pick X Y]]\n"
     "\n"
     "  DIR                 a DICOM folder (or one volume file) to open; without it the demo study\n"
     "  --preset NAME       the 3D view's transfer function (ct-bone, ct-soft-tissue, ct-angio,\n"
     "                      ct-foggy, mr-default, ...)\n"
+    "  --tf FILE.json      the 3D view's transfer function from a file (as File > Save Transfer\n"
+    "                      Function writes it and sightline-cli pick --tf reads it)\n"
     "  --screenshot FILE   render, write the whole window to FILE (PNG) and exit\n"
     "  --pick X Y          before the screenshot, click-to-slice at pixel (X, Y) of the 3D view\n"
     "                      (logical pixels from its top-left corner, like a mouse click)\n"
     "  --help, --version\n";
 
-int fail(const std::string& message) {
+int fail(const std::string& message, int code = 2) {
   std::fprintf(stderr, "error: %s\n", message.c_str());
-  return 2;
+  return code;
 }
 
 // Returns an exit code when the process should end right away (help, version, bad usage).
@@ -61,6 +65,13 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
       } catch (const std::exception& e) {
         return fail(e.what());
       }
+    } else if (arg == "--tf") {
+      if (i + 1 >= argc) return fail("--tf needs a file name");
+      try {
+        options.tf = ui::readTransferFunctionFile(argv[++i]);
+      } catch (const std::exception& e) {
+        return fail(e.what(), 1);  // like a failed load
+      }
     } else if (arg == "--pick") {
       if (i + 2 >= argc) return fail("--pick needs two numbers: X Y");
       bool okX = false, okY = false;
@@ -77,6 +88,7 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
     }
   }
   if (options.pick && options.screenshot.isEmpty()) return fail("--pick only works with --screenshot");
+  if (options.tf && !options.preset.empty()) return fail("give --preset or --tf, not both");
   return std::nullopt;
 }
 
@@ -132,6 +144,10 @@ int main(int argc, char** argv) {
   if (!options.preset.empty()) {
     QObject::connect(&window, &ui::MainWindow::studyOpened, &window,
                      [&window, options] { window.setPreset(options.preset); });
+  }
+  if (options.tf) {
+    QObject::connect(&window, &ui::MainWindow::studyOpened, &window,
+                     [&window, options] { window.setTransferFunction(*options.tf); });
   }
   window.show();
   // Open after the event loop starts, so a scripted run sees studyOpened/loadFailed.
