@@ -300,6 +300,7 @@ void MainWindow::buildDocks() {
   });
   form->addRow(shadeBox_);
   qualityBox_ = new QComboBox;
+  qualityBox_->setObjectName("qualityBox");
   qualityBox_->addItems({"Fast (2 x voxel)", "Normal (1 x voxel)", "High (0.5 x voxel)"});
   qualityBox_->setCurrentIndex(1);
   qualityBox_->setToolTip("Sample distance along each ray, relative to the smallest voxel spacing");

@@ -43,6 +43,13 @@ sightline_add_test(NAME workstation_load_test LABELS gui TIMEOUT 300
   SOURCES workstation_load_test.cpp workstation_fixture.cpp
   LIBS sightline_ui sightline_phantom Qt5::Test)
 vtk_module_autoinit(TARGETS workstation_load_test MODULES ${VTK_LIBRARIES})
+# Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
+# picks with picking::pick and sightline-cli pick --tf.
+sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600
+  SOURCES workstation_tf_file_test.cpp workstation_fixture.cpp
+  LIBS sightline_ui sightline_phantom sightline_test_support Qt5::Test)
+vtk_module_autoinit(TARGETS workstation_tf_file_test MODULES ${VTK_LIBRARIES})
+add_dependencies(workstation_tf_file_test sightline)
 # The executable itself: --screenshot/--pick smoke test and error exits.
 sightline_add_test(NAME workstation_cli_test LABELS gui TIMEOUT 600
   SOURCES workstation_cli_test.cpp
