@@ -14,6 +14,7 @@
 #include "io/series.h"
 #include "tests/io/data_paths.h"
 #include "tests/io/nifti_reference.h"
+#include "tests/io/phantom_series.h"
 #include "tests/phantom/anatomy.h"
 #include "tests/phantom/dicom_writer.h"
 
@@ -60,31 +61,12 @@ phantom::Voxels anatomyVoxels(const phantom::Grid& grid) {
   return phantom::voxelize(phantom::demoAnatomy(), grid, o);
 }
 
-struct Loaded {
-  phantom::SeriesTruth truth;
-  io::SeriesInfo info;
-  std::shared_ptr<io::Volume> volume;
-};
+using iotest::Loaded;
+using iotest::truthCorners;
 
 Loaded writeAndLoad(const std::string& name, const phantom::Voxels& voxels, SeriesOptions options) {
   options.modality = phantom::Modality::MR;
-  const std::string dir = iotest::scratchFolder("mosaic-" + name);
-  Loaded l;
-  l.truth = phantom::writeSeries(voxels, options, dir);
-  const auto series = io::scanFolder(dir);
-  EXPECT_EQ(series.size(), 1u);
-  l.info = series.at(0);
-  l.volume = io::loadSeries(l.info);
-  return l;
-}
-
-std::array<iotest::Point, 8> truthCorners(const phantom::Grid& g) {
-  std::array<iotest::Point, 8> c{};
-  for (int n = 0; n < 8; ++n) {
-    const auto p = g.worldLps((n & 1) ? g.dims[0] - 1 : 0, (n & 2) ? g.dims[1] - 1 : 0, (n & 4) ? g.dims[2] - 1 : 0);
-    c[size_t(n)] = {p.x, p.y, p.z};
-  }
-  return c;
+  return iotest::writeAndLoad("mosaic-" + name, voxels, options);
 }
 
 // The mosaic against the same voxels written one file per slice (the loader's plain path)

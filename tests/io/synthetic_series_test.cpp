@@ -7,12 +7,12 @@
 #include "io/series.h"
 #include "tests/io/data_paths.h"
 #include "tests/io/nifti_reference.h"
+#include "tests/io/phantom_series.h"
 #include "tests/phantom/dicom_writer.h"
 
 namespace {
 
 using phantom::SeriesOptions;
-using phantom::SeriesTruth;
 
 // A volume whose value is linear in i, j and k, so linear interpolation along k is exact.
 phantom::Voxels rampVolume(const phantom::Grid& grid) {
@@ -42,30 +42,11 @@ phantom::Grid obliqueGrid() {
   return g;
 }
 
-std::array<iotest::Point, 8> truthCorners(const phantom::Grid& g) {
-  std::array<iotest::Point, 8> c{};
-  for (int n = 0; n < 8; ++n) {
-    const auto p = g.worldLps((n & 1) ? g.dims[0] - 1 : 0, (n & 2) ? g.dims[1] - 1 : 0, (n & 4) ? g.dims[2] - 1 : 0);
-    c[size_t(n)] = {p.x, p.y, p.z};
-  }
-  return c;
-}
-
-struct Loaded {
-  SeriesTruth truth;
-  io::SeriesInfo info;
-  std::shared_ptr<io::Volume> volume;
-};
+using iotest::Loaded;
+using iotest::truthCorners;
 
 Loaded writeAndLoad(const std::string& name, const phantom::Voxels& voxels, const SeriesOptions& options) {
-  const std::string dir = iotest::scratchFolder("synthetic-" + name);
-  Loaded l;
-  l.truth = phantom::writeSeries(voxels, options, dir);
-  const auto series = io::scanFolder(dir);
-  EXPECT_EQ(series.size(), 1u);
-  l.info = series.at(0);
-  l.volume = io::loadSeries(l.info);
-  return l;
+  return iotest::writeAndLoad("synthetic-" + name, voxels, options);
 }
 
 double valueAt(const io::Volume& v, size_t index) {
