@@ -173,8 +173,10 @@ void MainWindow::buildActions() {
   saveTfAction_->setIconText("Save...");
   saveTfAction_->setToolTip("Save the transfer function in use, with your edits, as a file sightline-cli pick --tf reads");
   connect(saveTfAction_, &QAction::triggered, this, [this] {
-    const QString name = QString::fromStdString(transferFunctionInUse().name);
-    const QString suggested = QString(name).replace(QRegularExpression("[^A-Za-z0-9._-]"), "_") + ".json";
+    // The TF's name as a file name (a file without "name" is named by its path).
+    QString base = QFileInfo(QString::fromStdString(transferFunctionInUse().name)).fileName();
+    if (base.endsWith(".json")) base.chop(5);
+    const QString suggested = base.replace(QRegularExpression("[^A-Za-z0-9._-]"), "_") + ".json";
     QString path = QFileDialog::getSaveFileName(this, "Save Transfer Function", suggested, kTfFilter);
     if (path.isEmpty()) return;
     if (QFileInfo(path).suffix().isEmpty()) path += ".json";

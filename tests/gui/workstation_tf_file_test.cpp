@@ -2,6 +2,7 @@
 // exactly as picking::pick and sightline-cli pick --tf compute it with that TF; a TF saved
 // after an editor change reloads equal; a bad file shows the error dialog and keeps the TF
 // in use; the executable's --tf option.
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
@@ -13,6 +14,7 @@
 #include <QImage>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <cstdio>
 #include <cstdlib>
 
@@ -77,6 +79,28 @@ QMessageBox* visibleTfErrorDialog(QWidget& window) {
 }
 
 using TfFileTest = WorkstationTest;
+
+QAction* actionNamed(QWidget& window, const QString& text) {
+  for (QAction* a : window.findChildren<QAction*>())
+    if (a->text() == text) return a;
+  return nullptr;
+}
+
+TEST_F(TfFileTest, FileMenuAndRenderingDockOfferOpenAndSaveOnceAStudyIsOpen) {
+  QAction* open = actionNamed(*window, "Open &Transfer Function...");
+  QAction* save = actionNamed(*window, "Save Transfer F&unction...");
+  ASSERT_NE(open, nullptr);
+  ASSERT_NE(save, nullptr);
+  EXPECT_FALSE(open->isEnabled()) << "nothing to apply a TF to yet";
+  EXPECT_FALSE(save->isEnabled());
+  int dockButtons = 0;
+  for (QToolButton* b : window->findChildren<QToolButton*>())
+    if (b->defaultAction() == open || b->defaultAction() == save) ++dockButtons;
+  EXPECT_EQ(dockButtons, 2);
+  openSphereSeries();
+  EXPECT_TRUE(open->isEnabled());
+  EXPECT_TRUE(save->isEnabled());
+}
 
 TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
   openSphereSeries();
