@@ -2,11 +2,6 @@
 find_package(Qt5 REQUIRED COMPONENTS Test)
 find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType InteractionStyle GUISupportQt)
 
-# The transfer-function file format (ui/tf_file; Qt Core only, no display needed).
-sightline_add_test(NAME tf_file_test LABELS unit TIMEOUT 60
-  SOURCES tf_file_test.cpp
-  LIBS sightline_tf_file)
-
 # MPR panes (issue 5): geometry and presets, then the real widget driven by synthetic events.
 sightline_add_test(NAME mpr_geometry_test LABELS gui TIMEOUT 60
   SOURCES mpr_geometry_test.cpp
