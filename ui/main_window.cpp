@@ -650,7 +650,7 @@ void MainWindow::onDvrClicked(const QPointF& logicalPos) {
   PickReport report = pickAllMethods(study_->scene, ray, method, position);
   lastClickPos_ = logicalPos;
   lastClickCamera_ = camera;
-  if (report.wysiwyp.profile) profile_->setProfile(*report.wysiwyp.profile, report.markers);
+  if (report.wysiwyp.profile) profile_->setProfile(*report.wysiwyp.profile, report.markers, report.wysiwyp.sEnter);
   else profile_->clear();
   const QString summary = pickSummary(report);
   pickLabel_->setText("Last pick: " + summary);

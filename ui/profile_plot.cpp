@@ -26,9 +26,11 @@ ProfilePlot::ProfilePlot(QWidget* parent) : QWidget(parent) {
   setPalette(p);
 }
 
-void ProfilePlot::setProfile(const picking::Profile& profile, const std::vector<ProfileMarker>& markers) {
+void ProfilePlot::setProfile(const picking::Profile& profile, const std::vector<ProfileMarker>& markers,
+                             double entryMm) {
   profile_ = profile;
   markers_ = markers;
+  entryMm_ = entryMm;
   // Most of a ray is empty air; show where A rises (1e-3 to 99.9 % of its final value),
   // the intervals and every method's pick, with a margin.
   const std::vector<double>& s = profile_.s;
@@ -147,7 +149,9 @@ void ProfilePlot::paintEvent(QPaintEvent*) {
   painter.setPen(QColor(200, 200, 200));
   painter.drawText(QPointF(4, plot.top() + fm.ascent()), "1");
   painter.drawText(QPointF(4, plot.bottom()), "0");
-  const QString range = QString("depth along the ray: %1 mm to %2 mm").arg(s0, 0, 'f', 1).arg(s1, 0, 'f', 1);
+  const QString range = QString("depth into the volume: %1 mm to %2 mm")
+                            .arg(s0 - entryMm_, 0, 'f', 1)
+                            .arg(s1 - entryMm_, 0, 'f', 1);
   painter.drawText(QPointF(plot.left(), height() - 4), range);
 }
 

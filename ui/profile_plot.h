@@ -20,7 +20,9 @@ class ProfilePlot : public QWidget {
   Q_OBJECT
  public:
   explicit ProfilePlot(QWidget* parent = nullptr);
-  void setProfile(const picking::Profile& profile, const std::vector<ProfileMarker>& markers);
+  // entryMm: the ray parameter where the ray enters the volume; depths are shown from there,
+  // as the status bar's pick summary gives them.
+  void setProfile(const picking::Profile& profile, const std::vector<ProfileMarker>& markers, double entryMm);
   void clear();
   bool hasProfile() const { return !profile_.s.empty(); }
   QSize sizeHint() const override { return {420, 220}; }
@@ -32,6 +34,7 @@ class ProfilePlot : public QWidget {
   picking::Profile profile_;
   std::vector<ProfileMarker> markers_;
   double viewS0_ = 0, viewS1_ = 1;  // the depth range shown: where A rises, and every marker
+  double entryMm_ = 0;
 };
 
 }  // namespace ui
