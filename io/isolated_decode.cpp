@@ -185,6 +185,16 @@ void IsolatedDecoder::start(const std::string& failed) {
   pidFd_ = int(::syscall(SYS_pidfd_open, pid_, 0));  // -1 before Linux 5.3: then we poll
 }
 
+void IsolatedDecoder::ensureStarted() {
+  if (pid_ > 0) {
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) != pid_) return;  // still running
+    pid_ = -1;  // it died between requests (e.g. with the thread that forked it)
+    stop();
+  }
+  start("");
+}
+
 void IsolatedDecoder::stop() {
   if (pid_ > 0) {
     ::kill(pid_, SIGKILL);
@@ -213,7 +223,7 @@ void IsolatedDecoder::reserve(std::size_t bytes, const std::string& failed) {
 const unsigned char* IsolatedDecoder::decode(const std::string& request, std::size_t bytes, const std::string& file,
                                              const std::string& codec, double timeoutS) {
   const std::string failed = "cannot decode '" + file + "' (" + codec + "): ";
-  if (pid_ < 0) start(failed);
+  if (pid_ < 0) start(failed);  // after a crash: normally prepare() has started it already
   reserve(bytes, failed);
   auto* report = reinterpret_cast<Report*>(shared_);
   *report = Report{};
@@ -265,6 +275,43 @@ const unsigned char* IsolatedDecoder::decode(const std::string& request, std::si
   if (WIFSIGNALED(status)) throw Error(failed + "the decoder " + signalName(WTERMSIG(status)) + saying);
   throw Error(failed + "the decoder ended without a result (exit status " +
               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" + saying);
+}
+
+DecoderPool::DecoderPool(IsolatedDecoder::Work work) : work_(std::move(work)) {}
+
+void DecoderPool::prepare(std::size_t count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  while (decoders_.size() < count) {
+    decoders_.push_back(std::make_unique<IsolatedDecoder>(work_));
+    busy_.push_back(false);
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    if (!busy_[i]) decoders_[i]->ensureStarted();
+}
+
+DecoderPool::Lease DecoderPool::acquire() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (decoders_.empty()) {
+    decoders_.push_back(std::make_unique<IsolatedDecoder>(work_));
+    busy_.push_back(false);
+  }
+  for (;;) {
+    for (std::size_t i = 0; i < busy_.size(); ++i) {
+      if (!busy_[i]) {
+        busy_[i] = true;
+        return Lease(*this, i);
+      }
+    }
+    freed_.wait(lock);
+  }
+}
+
+DecoderPool::Lease::~Lease() {
+  {
+    std::lock_guard<std::mutex> lock(pool_.mutex_);
+    pool_.busy_[index_] = false;
+  }
+  pool_.freed_.notify_one();
 }
 
 }  // namespace io::detail

@@ -9,9 +9,13 @@
 #pragma once
 #include <sys/types.h>
 
+#include <condition_variable>
 #include <cstddef>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 namespace io::detail {
 
@@ -34,6 +38,9 @@ class IsolatedDecoder {
   const unsigned char* decode(const std::string& request, std::size_t bytes, const std::string& file,
                               const std::string& codec, double timeoutS);
 
+  // Forks the child now unless one is running (a child that has died is replaced).
+  void ensureStarted();
+
  private:
   void start(const std::string& failed);
   void stop();
@@ -44,6 +51,43 @@ class IsolatedDecoder {
   int pidFd_ = -1, requestFd_ = -1, replyFd_ = -1, stderrFd_ = -1, sharedFd_ = -1;
   unsigned char* shared_ = nullptr;
   std::size_t sharedBytes_ = 0;
+};
+
+// Decoder children shared by the loading threads. Fork copies only the calling thread: a lock
+// another thread holds at that moment (an allocator's, say) stays locked in the child for
+// good, and the child hangs on it (seen under ASan: a decoder stuck until its time limit).
+// So the loader calls prepare() before it starts its threads, and the children it forks then
+// serve every load after, from whichever thread asks.
+class DecoderPool {
+ public:
+  explicit DecoderPool(IsolatedDecoder::Work work);
+
+  // Starts children until `count` are running (replacing any that died). Call it while no
+  // other loading thread runs.
+  void prepare(std::size_t count);
+
+  // A decoder to oneself until the lease ends; waits while all are busy. With none prepared,
+  // one is started on first use.
+  class Lease {
+   public:
+    Lease(DecoderPool& pool, std::size_t index) : pool_(pool), index_(index) {}
+    ~Lease();
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    IsolatedDecoder& decoder() const { return *pool_.decoders_[index_]; }
+
+   private:
+    DecoderPool& pool_;
+    std::size_t index_;
+  };
+  Lease acquire();
+
+ private:
+  IsolatedDecoder::Work work_;
+  std::mutex mutex_;
+  std::condition_variable freed_;
+  std::vector<std::unique_ptr<IsolatedDecoder>> decoders_;
+  std::vector<bool> busy_;
 };
 
 }  // namespace io::detail

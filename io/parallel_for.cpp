@@ -9,6 +9,8 @@
 
 namespace io::detail {
 
+size_t threadsFor(size_t count) { return std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), count); }
+
 void parallelFor(size_t count, const std::function<void(size_t)>& task, const Progress& progress, double from,
                  double to) {
   std::atomic<size_t> next{0}, done{0};
@@ -28,7 +30,7 @@ void parallelFor(size_t count, const std::function<void(size_t)>& task, const Pr
       if (reports && progress && !stop && !progress(from + (to - from) * double(finished) / double(count))) stop = true;
     }
   };
-  const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), count);
+  const size_t threads = threadsFor(count);
   std::vector<std::thread> helpers;
   for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work, false);
   work(true);

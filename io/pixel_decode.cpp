@@ -7,6 +7,7 @@
 #include <gdcmReader.h>
 #include <gdcmUIDs.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -205,13 +206,13 @@ DicomFileHeader fromRequest(const std::string& request) {
   return f;
 }
 
-// One decoder child per loading thread, started on its first compressed file.
-IsolatedDecoder& threadDecoder() {
-  thread_local IsolatedDecoder decoder([](const std::string& request, unsigned char* out, size_t bytes) {
+// The decoder children, shared by every load of the process.
+DecoderPool& decoders() {
+  static DecoderPool pool([](const std::string& request, unsigned char* out, size_t bytes) {
     const DicomFileHeader file = fromRequest(request);
     gdcmDecodeInto(file, syntaxName(file.pixels.transferSyntaxUid), out, bytes);
   });
-  return decoder;
+  return pool;
 }
 
 void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
@@ -224,7 +225,8 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
   const uint64_t frameBytes = uint64_t(px.rows) * px.columns * uint64_t(layout.bitsAllocated / 8);
   const uint64_t bytes = frameBytes * uint64_t(px.numberOfFrames);
   // The codecs assert (abort) on some corrupt streams: they run in a child process.
-  const unsigned char* decoded = threadDecoder().decode(requestFor(file), bytes, file.path,
+  const DecoderPool::Lease lease = decoders().acquire();
+  const unsigned char* decoded = lease.decoder().decode(requestFor(file), bytes, file.path,
                                                         syntaxName(px.transferSyntaxUid), isolatedDecodeTimeoutS(bytes));
   const int64_t count = int64_t(px.rows) * px.columns;
   for (const SliceTarget& t : targets)
@@ -232,6 +234,13 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
 }
 
 }  // namespace
+
+void prepareDecoding(const std::vector<const DicomFileHeader*>& files, size_t threads) {
+  const bool compressed = std::any_of(files.begin(), files.end(), [](const DicomFileHeader* f) {
+    return !f->pixels.nativeLittleEndian && f->pixels.samplesPerPixel == 1;
+  });
+  if (compressed) decoders().prepare(threads);
+}
 
 VoxelType chooseVoxelType(const std::vector<DicomFileHeader>& files) {
   for (const DicomFileHeader& f : files) {

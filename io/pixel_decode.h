@@ -19,6 +19,10 @@ struct SliceTarget {
   void* slice = nullptr;  // first voxel of its k slice in the volume buffer
 };
 
+// Starts what decoding `files` on `threads` threads needs before those threads start: the
+// decoder child processes for compressed files (io/isolated_decode.h says why then).
+void prepareDecoding(const std::vector<const DicomFileHeader*>& files, size_t threads);
+
 // Decodes the listed frames of one file. Uncompressed little-endian pixels are read with
 // pread straight into the target slice; anything else goes through GDCM's codecs, run in a
 // child process (io/isolated_decode.h).
