@@ -22,6 +22,9 @@ std::shared_ptr<io::Volume> loadPickVolume(const std::string& dir, const std::st
   }
   std::shared_ptr<io::Volume> volume = io::loadSeries(*chosen);
   if (!volume || volume->voxelCount() == 0) throw std::runtime_error("series " + chosen->uid + " holds no voxels");
+  // What the loader had to assume (tilt, gaps, 4D, ...) bears on the pick: say it, on stderr
+  // so that --json output stays one JSON document.
+  for (const std::string& w : volume->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return volume;
 }
 

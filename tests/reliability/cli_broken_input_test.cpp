@@ -11,15 +11,13 @@ namespace {
 
 class BrokenInput : public ::testing::TestWithParam<BrokenCase> {};
 
-void expectOutcome(const BrokenCase& c, const ProcessResult& r, bool isPick) {
+void expectOutcome(const BrokenCase& c, const ProcessResult& r) {
   switch (c.expect) {
     case Expect::Error:
       EXPECT_TRUE(failedWith(r, c.message));
       break;
     case Expect::Warning:
-      // pick prints only its result; the warning is checked on info.
-      if (isPick) EXPECT_TRUE(endedCleanly(r) && r.exitCode == 0) << r.summary();
-      else EXPECT_TRUE(warnedWith(r, c.message));
+      EXPECT_TRUE(warnedWith(r, c.message));
       break;
     case Expect::Loads:
       EXPECT_TRUE(endedCleanly(r) && r.exitCode == 0) << r.summary();
@@ -35,13 +33,13 @@ TEST_P(BrokenInput, InfoAndPickGiveAClearMessageAndLeaveTheInputUntouched) {
 
   const ProcessResult info = runCli({"info", path, "--stats"});
   SCOPED_TRACE("info stdout: " + info.out + "\ninfo stderr: " + info.err);
-  expectOutcome(c, info, false);
+  expectOutcome(c, info);
 
   std::vector<std::string> pickArgs{"pick", path};
   for (const std::string& a : rayThroughSmallSeries()) pickArgs.push_back(a);
   const ProcessResult pick = runCli(pickArgs);
   SCOPED_TRACE("pick stdout: " + pick.out + "\npick stderr: " + pick.err);
-  expectOutcome(c, pick, true);
+  expectOutcome(c, pick);
 
   EXPECT_EQ(differences(before, fingerprint(dir)), "");
 }
