@@ -350,6 +350,13 @@ void MainWindow::buildStatusBar() {
   connect(cancelButton_, &QPushButton::clicked, loader_, &LoadWorker::cancel);
   statusBar()->addWidget(cursorLabel_);
   statusBar()->addWidget(pickLabel_, 1);
+  // What the loader had to assume (tilt, gaps, 4D...) stays in view while the study is open;
+  // a status message alone would be gone after a few seconds.
+  warningsLabel_ = new QLabel(this);
+  warningsLabel_->setObjectName("loadWarnings");
+  warningsLabel_->setStyleSheet("color: #e0a030;");
+  warningsLabel_->hide();
+  statusBar()->addPermanentWidget(warningsLabel_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancelButton_);
   setLoadingUi(false);
@@ -510,7 +517,12 @@ void MainWindow::openStudy(std::shared_ptr<const io::Volume> volume, const QStri
                           .arg(QString::fromStdString(volume->description.empty() ? volume->modality : volume->description))
                           .arg(g.dims[0]).arg(g.dims[1]).arg(g.dims[2])
                           .arg(g.spacing[0], 0, 'g', 3).arg(g.spacing[1], 0, 'g', 3).arg(g.spacing[2], 0, 'g', 3));
-  for (const std::string& w : volume->warnings) statusBar()->showMessage(QString::fromStdString("warning: " + w), 10000);
+  QStringList warnings;
+  for (const std::string& w : volume->warnings) warnings << QString::fromStdString(w);
+  warningsLabel_->setText(warnings.size() == 1 ? "1 load warning" : QString("%1 load warnings").arg(warnings.size()));
+  warningsLabel_->setToolTip("The loader warned:\n" + warnings.join("\n"));
+  warningsLabel_->setVisible(!warnings.isEmpty());
+  if (!warnings.isEmpty()) statusBar()->showMessage("warning: " + warnings.front(), 10000);
   renderAll();
   emit studyOpened();
 }

@@ -145,6 +145,7 @@ class MainWindow : public QMainWindow {
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* pickLabel_ = nullptr;
+  QLabel* warningsLabel_ = nullptr;  // "N load warnings", all of them in its tooltip
   QProgressBar* progress_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
 

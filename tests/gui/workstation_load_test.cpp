@@ -19,7 +19,13 @@
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <QLabel>
+#include <QStatusBar>
+#include <filesystem>
+
+#include "io/series.h"
 #include "tests/gui/workstation_fixture.h"
+#include "tests/phantom/dicom_writer.h"
 #include "ui/mpr_view.h"
 
 namespace wstest {
@@ -107,6 +113,34 @@ TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
   window->openFolder(broken.path() + "/missing");
   EXPECT_TRUE(failed);
   EXPECT_EQ(window->study(), before);
+}
+
+// What the loader had to assume stays visible while the study is open: a status-bar label
+// counts the warnings and its tooltip lists each one as io/ reports it.
+TEST_F(LoadTest, LoadWarningsStayInTheStatusBarUntilACleanStudyOpens) {
+  QTemporaryDir scratch;
+  const std::string dir = (scratch.path() + "/gap").toStdString();
+  const phantom::SeriesTruth truth = phantom::writeSeries(sphereVoxels(), {}, dir);
+  std::filesystem::remove(truth.files.at(truth.files.size() / 2).path);  // a missing slice
+  const std::vector<std::string> expected = io::scanFolder(dir).at(0).warnings;
+  ASSERT_FALSE(expected.empty()) << "the gap should have been warned about";
+
+  bool opened = false;
+  QObject scope;
+  QObject::connect(window.get(), &ui::MainWindow::studyOpened, &scope, [&opened] { opened = true; });
+  window->openFolder(QString::fromStdString(dir));
+  ASSERT_TRUE(waitFor([&] { return opened; }, 60000)) << "the series with a gap did not open";
+  QLabel* label = window->statusBar()->findChild<QLabel*>("loadWarnings");
+  ASSERT_NE(label, nullptr);
+  EXPECT_TRUE(label->isVisible());
+  EXPECT_TRUE(label->text().startsWith(QString::number(expected.size()) + " load warning")) << label->text().toStdString();
+  for (const std::string& w : expected)
+    EXPECT_TRUE(label->toolTip().contains(QString::fromStdString(w))) << w << " not in " << label->toolTip().toStdString();
+  window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/gui/artifacts/load_warnings.png", nullptr);
+
+  ASSERT_TRUE(io::scanFolder(sphereSeriesFolder().toStdString()).at(0).warnings.empty());
+  openSphereSeries();
+  EXPECT_FALSE(label->isVisible()) << "a clean study still shows " << label->text().toStdString();
 }
 
 TEST_F(LoadTest, CancelKeepsTheOpenStudy) {
