@@ -181,7 +181,7 @@ void IsolatedDecoder::start(const std::string& failed) {
     serve(pair[1], sharedFd_, stderrFd_, parent, work_);
   }
   ::close(pair[1]);
-  requestFd_ = replyFd_ = pair[0];
+  socketFd_ = pair[0];
   pidFd_ = int(::syscall(SYS_pidfd_open, pid_, 0));  // -1 before Linux 5.3: then we poll
 }
 
@@ -189,22 +189,22 @@ void IsolatedDecoder::ensureStarted() {
   if (pid_ > 0) {
     int status = 0;
     if (::waitpid(pid_, &status, WNOHANG) != pid_) return;  // still running
-    pid_ = -1;  // it died between requests (e.g. with the thread that forked it)
+    pid_ = -1;  // it died between requests (e.g. with the thread that forked it): reaped
     stop();
   }
   start("");
 }
 
-void IsolatedDecoder::stop() {
+void IsolatedDecoder::stop(int* status) {
+  // Killing an exited (zombie) child changes nothing: waitpid still reports how it ended.
   if (pid_ > 0) {
     ::kill(pid_, SIGKILL);
-    while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+    while (::waitpid(pid_, status, 0) < 0 && errno == EINTR) {
     }
   }
   pid_ = -1;
   closeFd(pidFd_);
-  closeFd(requestFd_);
-  replyFd_ = -1;  // the same socket
+  closeFd(socketFd_);
   closeFd(stderrFd_);
 }
 
@@ -230,7 +230,7 @@ const unsigned char* IsolatedDecoder::decode(const std::string& request, std::si
   if (stderrFd_ >= 0 && ::ftruncate(stderrFd_, 0) != 0) closeFd(stderrFd_);
 
   const RequestHeader header{sharedBytes_, bytes, request.size()};
-  bool replied = writeAll(requestFd_, &header, sizeof header) && writeAll(requestFd_, request.data(), request.size());
+  bool replied = writeAll(socketFd_, &header, sizeof header) && writeAll(socketFd_, request.data(), request.size());
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeoutS));
   bool timedOut = false, reaped = false;
   int status = 0;
@@ -241,32 +241,29 @@ const unsigned char* IsolatedDecoder::decode(const std::string& request, std::si
       replied = false;
       break;
     }
-    pollfd fds[2] = {{replyFd_, POLLIN, 0}, {pidFd_, POLLIN, 0}};
+    pollfd fds[2] = {{socketFd_, POLLIN, 0}, {pidFd_, POLLIN, 0}};
     const int ready = ::poll(fds, pidFd_ >= 0 ? 2 : 1, int(std::min<long long>(left, pidFd_ >= 0 ? 1000 : 10)));
     if (ready < 0 && errno != EINTR) replied = false;
     if (ready > 0 && (fds[0].revents & POLLIN)) {
       char done = 0;
-      replied = readAll(replyFd_, &done, 1);  // false: the child died mid-request
+      replied = readAll(socketFd_, &done, 1);  // false: the child died mid-request
       break;
     }
-    const bool childEnded = (ready > 0 && ((fds[0].revents & (POLLHUP | POLLERR)) || (pidFd_ >= 0 && fds[1].revents))) ||
-                            (pidFd_ < 0 && (reaped = ::waitpid(pid_, &status, WNOHANG) == pid_));  // no pidfd: ask
-    if (childEnded) replied = false;
+    if (ready > 0 && ((fds[0].revents & (POLLHUP | POLLERR)) || (pidFd_ >= 0 && fds[1].revents))) {
+      replied = false;  // the child has ended
+    } else if (pidFd_ < 0 && ::waitpid(pid_, &status, WNOHANG) == pid_) {
+      reaped = true;  // no pidfd: ask
+      replied = false;
+    }
   }
   if (replied && report->state == Report::Done) return shared_ + kReportBytes;
   if (replied && report->state == Report::Threw) throw Error(report->message);
 
-  // The child is gone or must go: say why, and start a fresh one on the next request. Killing
-  // an exited (zombie) child changes nothing, so its own exit status is what waitpid reports.
-  if (!reaped) {
-    ::kill(pid_, SIGKILL);
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-  }
-  pid_ = -1;
-  const std::string said = lastLine(stderrFd_);
+  // The child is gone or must go: say why, and start a fresh one on the next request.
+  const std::string said = lastLine(stderrFd_);  // a child that ended has written all it will
   const std::string saying = said.empty() ? "" : ": " + said;
-  stop();
+  if (reaped) pid_ = -1;
+  stop(&status);
   if (timedOut) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", timeoutS);
@@ -279,22 +276,23 @@ const unsigned char* IsolatedDecoder::decode(const std::string& request, std::si
 
 DecoderPool::DecoderPool(IsolatedDecoder::Work work) : work_(std::move(work)) {}
 
-void DecoderPool::prepare(std::size_t count) {
-  std::lock_guard<std::mutex> lock(mutex_);
+void DecoderPool::growTo(std::size_t count) {
   while (decoders_.size() < count) {
     decoders_.push_back(std::make_unique<IsolatedDecoder>(work_));
     busy_.push_back(false);
   }
+}
+
+void DecoderPool::prepare(std::size_t count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  growTo(count);
   for (std::size_t i = 0; i < count; ++i)
     if (!busy_[i]) decoders_[i]->ensureStarted();
 }
 
 DecoderPool::Lease DecoderPool::acquire() {
   std::unique_lock<std::mutex> lock(mutex_);
-  if (decoders_.empty()) {
-    decoders_.push_back(std::make_unique<IsolatedDecoder>(work_));
-    busy_.push_back(false);
-  }
+  growTo(1);
   for (;;) {
     for (std::size_t i = 0; i < busy_.size(); ++i) {
       if (!busy_[i]) {

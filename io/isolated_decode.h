@@ -43,12 +43,12 @@ class IsolatedDecoder {
 
  private:
   void start(const std::string& failed);
-  void stop();
+  void stop(int* status = nullptr);  // kills and reaps the child (its wait status to *status)
   void reserve(std::size_t bytes, const std::string& failed);
 
   Work work_;
   pid_t pid_ = -1;
-  int pidFd_ = -1, requestFd_ = -1, replyFd_ = -1, stderrFd_ = -1, sharedFd_ = -1;
+  int pidFd_ = -1, socketFd_ = -1, stderrFd_ = -1, sharedFd_ = -1;  // socketFd_: requests and replies
   unsigned char* shared_ = nullptr;
   std::size_t sharedBytes_ = 0;
 };
@@ -83,6 +83,8 @@ class DecoderPool {
   Lease acquire();
 
  private:
+  void growTo(std::size_t count);  // with mutex_ held
+
   IsolatedDecoder::Work work_;
   std::mutex mutex_;
   std::condition_variable freed_;

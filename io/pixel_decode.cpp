@@ -235,9 +235,9 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
 
 }  // namespace
 
-void prepareDecoding(const std::vector<const DicomFileHeader*>& files, size_t threads) {
-  const bool compressed = std::any_of(files.begin(), files.end(), [](const DicomFileHeader* f) {
-    return !f->pixels.nativeLittleEndian && f->pixels.samplesPerPixel == 1;
+void prepareDecoding(const std::vector<DicomFileHeader>& files, size_t threads) {
+  const bool compressed = std::any_of(files.begin(), files.end(), [](const DicomFileHeader& f) {
+    return !f.pixels.nativeLittleEndian && f.pixels.samplesPerPixel == 1;
   });
   if (compressed) decoders().prepare(threads);
 }

@@ -21,7 +21,7 @@ struct SliceTarget {
 
 // Starts what decoding `files` on `threads` threads needs before those threads start: the
 // decoder child processes for compressed files (io/isolated_decode.h says why then).
-void prepareDecoding(const std::vector<const DicomFileHeader*>& files, size_t threads);
+void prepareDecoding(const std::vector<DicomFileHeader>& files, size_t threads);
 
 // Decodes the listed frames of one file. Uncompressed little-endian pixels are read with
 // pread straight into the target slice; anything else goes through GDCM's codecs, run in a

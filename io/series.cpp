@@ -181,13 +181,9 @@ void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, co
     perFile[size_t(r.file)].push_back({r.frame, static_cast<char*>(base) + k * sliceBytes});
   }
   std::vector<size_t> work;
-  std::vector<const DicomFileHeader*> files;
-  for (size_t f = 0; f < perFile.size(); ++f) {
-    if (perFile[f].empty()) continue;
-    work.push_back(f);
-    files.push_back(&plan.files[f]);
-  }
-  detail::prepareDecoding(files, detail::threadsFor(work.size()));
+  for (size_t f = 0; f < perFile.size(); ++f)
+    if (!perFile[f].empty()) work.push_back(f);
+  detail::prepareDecoding(plan.files, detail::threadsFor(work.size()));
   detail::parallelFor(
       work.size(),
       [&](size_t i) {
