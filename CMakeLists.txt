@@ -1,7 +1,9 @@
-# Sightline: one project, one target per folder. Dependencies flow app -> ui -> (io, picking).
+# Sightline: one project, one target per folder (docs/architecture.md has the module map).
+# Dependencies flow app -> ui -> render -> (io, picking) -> core.
 cmake_minimum_required(VERSION 3.18)
 # C is needed because ITK's CMake config probes HDF5 with a C compiler.
-project(Sightline VERSION 0.1.0 LANGUAGES C CXX)
+project(Sightline VERSION 0.1.0 LANGUAGES C CXX
+  DESCRIPTION "MPR workstation with visibility-based picking (WYSIWYP)")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,18 +19,32 @@ if(SIGHTLINE_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${SIGHTLINE_CCACHE})
 endif()
 
+option(BUILD_TESTING "Build the tests and benchmarks" ON)
+option(SIGHTLINE_WERROR "Treat warnings in the project's own code as errors (on in scripts/test)" OFF)
+option(SIGHTLINE_RENDER "Build the VTK rendering layer (render/), without Qt widgets" ON)
+option(SIGHTLINE_GUI "Build the Qt workstation (ui/, sightline, GUI tests); needs SIGHTLINE_RENDER" ON)
 option(SIGHTLINE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(SIGHTLINE_GUI "Build the Qt/VTK workstation (ui/, sightline, GUI tests)" ON)
-option(SIGHTLINE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(SIGHTLINE_FUZZ "Build libFuzzer targets (needs clang; leaves out ITK, render and GUI)" OFF)
+# Where ctest points the tests at the real scanner data (../shared/data/README.md). Only
+# the tests get it, through the SIGHTLINE_DATA environment variable; no program holds it.
+set(SIGHTLINE_TEST_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Real scanner data for the tests")
 
+if(SIGHTLINE_FUZZ)
+  # Debian's ITK headers reject clang ("Unsupported compiler"); the fuzz harnesses need io only.
+  set(SIGHTLINE_RENDER OFF)
+  set(SIGHTLINE_GUI OFF)
+endif()
+if(SIGHTLINE_GUI AND NOT SIGHTLINE_RENDER)
+  message(FATAL_ERROR "SIGHTLINE_GUI needs SIGHTLINE_RENDER")
+endif()
+
+include(GNUInstallDirs)
 include(cmake/SightlineWarnings.cmake)
-include(cmake/SightlineTesting.cmake)
 
 if(SIGHTLINE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-
 # Fuzzing build (clang): every target gets libFuzzer coverage and ASan + UBSan; the
 # harnesses in fuzz/ link libFuzzer's main.
 if(SIGHTLINE_FUZZ)
@@ -36,19 +52,62 @@ if(SIGHTLINE_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Where the real scanner data lives (see ../shared/data/README.md); tests skip when absent.
-set(SIGHTLINE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real test data folder")
+# ---- Dependencies: each found once, here -------------------------------------------------
+find_package(Threads REQUIRED)
+find_package(GDCM REQUIRED)
+find_package(Qt5 REQUIRED COMPONENTS Core)  # JSON for transfer-function files and sightline-cli
+if(NOT SIGHTLINE_FUZZ)
+  find_package(ITK REQUIRED COMPONENTS
+    ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI)
+  # Include folders and the IO factory registration for the targets that use ITK_LIBRARIES.
+  include(${ITK_USE_FILE})
+endif()
+if(SIGHTLINE_RENDER)
+  set(SIGHTLINE_VTK_COMPONENTS
+    CommonCore CommonDataModel CommonTransforms ImagingCore InteractionStyle InteractionWidgets
+    RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 RenderingAnnotation
+    RenderingFreeType RenderingImage IOImage)
+  if(SIGHTLINE_GUI)
+    list(APPEND SIGHTLINE_VTK_COMPONENTS GUISupportQt)
+  endif()
+  find_package(VTK REQUIRED COMPONENTS ${SIGHTLINE_VTK_COMPONENTS})
+endif()
+if(SIGHTLINE_GUI)
+  find_package(Qt5 REQUIRED COMPONENTS Widgets)
+endif()
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  find_package(ZLIB REQUIRED)
+  if(SIGHTLINE_GUI)
+    find_package(Qt5 REQUIRED COMPONENTS Test)
+  endif()
+endif()
 
+# A VTK object factory (OpenGL renderer, volume mapper) is registered in each target that
+# creates VTK objects, not inherited through a static library: call this on such targets.
+function(sightline_vtk_autoinit target)
+  vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
+endfunction()
+
+# ---- Product modules ---------------------------------------------------------------------
 add_subdirectory(picking)
 add_subdirectory(io)
-add_subdirectory(tests/phantom)
-# Always: ui/ holds the transfer-function file library the CLI links; the rest needs SIGHTLINE_GUI.
-add_subdirectory(ui)
-add_subdirectory(app)
+add_subdirectory(phantom)
+if(NOT SIGHTLINE_FUZZ)
+  add_subdirectory(accuracy)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+  include(cmake/SightlineInstall.cmake)
+endif()
 if(SIGHTLINE_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+# ---- Tests and benchmarks ----------------------------------------------------------------
+if(BUILD_TESTING AND NOT SIGHTLINE_FUZZ)
+  include(cmake/SightlineTesting.cmake)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

@@ -1,5 +1,4 @@
-find_package(Qt5 REQUIRED COMPONENTS Core)
-
+# The two programs: thin layers of options over the modules.
 add_executable(sightline-cli
   cli/main.cpp
   cli/cmd_info.cpp
@@ -12,14 +11,13 @@ add_executable(sightline-cli
   cli/bench_sweep.cpp)
 target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sightline-cli PRIVATE sightline_io sightline_picking sightline_phantom sightline_study sightline_tf_file Qt5::Core)
-# Where `study` looks for the real volumes by default (--data overrides).
-target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_SHARED_DATA="${SIGHTLINE_SHARED_DATA}")
+target_link_libraries(sightline-cli PRIVATE Sightline::io Sightline::picking Sightline::phantom
+  Sightline::accuracy Sightline::tf_file Qt5::Core)
 sightline_warnings(sightline-cli)
 
 if(SIGHTLINE_GUI)
   add_executable(sightline gui/main.cpp)
   target_compile_definitions(sightline PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(sightline PRIVATE sightline_ui)
+  target_link_libraries(sightline PRIVATE Sightline::ui)
   sightline_warnings(sightline)
 endif()

@@ -29,7 +29,7 @@
 
 #include "io/isolated_decode.h"
 #include "io/series.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 
 namespace {
 

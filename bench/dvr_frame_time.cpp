@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "picking/transfer_function.h"
-#include "tests/phantom/voxelize.h"
+#include "phantom/voxelize.h"
 #include "ui/demo_study.h"
 #include "ui/dvr_config.h"
 #include "ui/volume_scene.h"

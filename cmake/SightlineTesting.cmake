@@ -1,18 +1,48 @@
-# sightline_add_test(NAME name LABELS unit|data|gui|bench-smoke SOURCES ... LIBS ... [TIMEOUT s])
-# One GoogleTest executable per call, registered with ctest under the given labels.
-# Tests find real scanner data through SIGHTLINE_SHARED_DATA and skip when it is absent.
-find_package(GTest REQUIRED)
-function(sightline_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "LABELS;SOURCES;LIBS;ARGS" ${ARGN})
-  add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${T_NAME} PRIVATE
-    SIGHTLINE_SHARED_DATA="${SIGHTLINE_SHARED_DATA}"
-    SIGHTLINE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  sightline_warnings(${T_NAME})
-  add_test(NAME ${T_NAME} COMMAND ${T_NAME} ${T_ARGS})
+# sightline_add_test(NAME name LABELS unit|data|gui|bench-smoke SOURCES ... LIBS ...
+#                    [TIMEOUT s] [ARGS ...] [ENVIRONMENT VAR=value] [SUFFIX s FILTER f])
+# One GoogleTest executable per call; each of its tests becomes a ctest test of its own
+# (discovered when ctest runs), so a GTEST_SKIP is reported as skipped, not passed.
+# Tests of one executable never run at the same time (they may share scratch folders);
+# different executables do. ctest gives every test the real scanner data folder as the
+# SIGHTLINE_DATA environment variable (tests/support/test_data.h), as a user gives it to
+# sightline-cli study; no test or program has the path compiled in.
+include(GoogleTest)
+
+function(sightline_discover_tests target)
+  cmake_parse_arguments(T "" "TIMEOUT;SUFFIX;FILTER" "LABELS;ARGS;ENVIRONMENT" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  set(extra)
+  if(T_SUFFIX)
+    list(APPEND extra TEST_SUFFIX ${T_SUFFIX})
+  endif()
+  if(T_FILTER)
+    list(APPEND extra TEST_FILTER ${T_FILTER})
+  endif()
+  if(T_ARGS)
+    list(APPEND extra EXTRA_ARGS ${T_ARGS})
+  endif()
+  gtest_discover_tests(${target} ${extra}
+    DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT 60
+    TEST_LIST ${target}${T_SUFFIX}_TESTS
+    PROPERTIES TIMEOUT ${T_TIMEOUT} RESOURCE_LOCK ${target})
+  # gtest_discover_tests splits list-valued properties (two labels, two variables), so
+  # those are set by a script ctest runs after it has listed the tests.
+  set(props "${CMAKE_CURRENT_BINARY_DIR}/${target}${T_SUFFIX}_properties.cmake")
+  file(WRITE "${props}" "if(${target}${T_SUFFIX}_TESTS)\n  set_tests_properties(\${${target}${T_SUFFIX}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n")
+  file(APPEND "${props}" "  set_tests_properties(\${${target}${T_SUFFIX}_TESTS} PROPERTIES ENVIRONMENT \"SIGHTLINE_DATA=${SIGHTLINE_TEST_DATA};${T_ENVIRONMENT}\")\n")
+  file(APPEND "${props}" "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${props}")
+endfunction()
+
+function(sightline_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "LABELS;SOURCES;LIBS;ARGS;ENVIRONMENT" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${T_NAME} PRIVATE SIGHTLINE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  sightline_warnings(${T_NAME})
+  sightline_discover_tests(${T_NAME} LABELS ${T_LABELS} TIMEOUT ${T_TIMEOUT} ARGS ${T_ARGS}
+    ENVIRONMENT ${T_ENVIRONMENT})
 endfunction()

@@ -5,25 +5,14 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SIGHTLINE_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-# io/ without its ITK part (see volume_files_absent.cpp), compiled from the same sources.
-get_target_property(io_sources sightline_io SOURCES)
-list(REMOVE_ITEM io_sources volume_file.cpp)
-list(TRANSFORM io_sources PREPEND ${PROJECT_SOURCE_DIR}/io/)
-find_package(GDCM REQUIRED)
-find_package(Threads REQUIRED)
-add_library(sightline_io_fuzz STATIC ${io_sources} volume_files_absent.cpp)
-target_include_directories(sightline_io_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sightline_io_fuzz PRIVATE gdcmMSFF Threads::Threads)
-sightline_warnings(sightline_io_fuzz)
-
 foreach(harness fuzz_dicom_file fuzz_dicom_series)
   add_executable(${harness} ${harness}.cpp fuzz_input.cpp fuzz_scan_and_load.cpp)
-  target_link_libraries(${harness} PRIVATE sightline_io_fuzz)
+  target_link_libraries(${harness} PRIVATE Sightline::io_dicom)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
   sightline_warnings(${harness})
 endforeach()
 
 # Seeds come from the phantom generator at run time: fuzz_seed_corpus OUTDIR.
 add_executable(fuzz_seed_corpus fuzz_seed_corpus.cpp fuzz_input.cpp)
-target_link_libraries(fuzz_seed_corpus PRIVATE sightline_phantom)
+target_link_libraries(fuzz_seed_corpus PRIVATE Sightline::phantom)
 sightline_warnings(fuzz_seed_corpus)

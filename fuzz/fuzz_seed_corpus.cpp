@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "fuzz/fuzz_input.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 
 namespace {
 

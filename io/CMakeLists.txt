@@ -1,9 +1,7 @@
-# DICOM folder scanning, series assembly, pixel decoding: ITK + GDCM, never Qt or VTK.
-find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI)
-include(${ITK_USE_FILE})
-find_package(GDCM REQUIRED)
-find_package(Threads REQUIRED)
-add_library(sightline_io STATIC
+# DICOM folder scanning, series assembly, pixel decoding: GDCM (and ITK for single-file
+# volumes), never Qt or VTK. The DICOM part is compiled once; sightline_io adds the ITK
+# volume files, sightline_io_dicom (the fuzz build, where ITK cannot compile) a stand-in.
+add_library(sightline_io_objects OBJECT
   dicom_header.cpp          # one file's header, up to PixelData
   dicom_preflight.cpp       # structural checks before GDCM (whose asserts abort) parses a file
   dicom_values.cpp          # typed accessors for GDCM data sets
@@ -17,8 +15,16 @@ add_library(sightline_io STATIC
   series.cpp                # scanFolder, loadSeries
   series_grouping.cpp       # SeriesInstanceUID grouping and splitting
   slice_geometry.cpp        # sorting, spacing, tilt, 4D, uneven gaps
-  volume_file.cpp           # NRRD / MetaImage / NIfTI via ITK, raw volumes
   voxel_allocator.cpp)      # huge-page-backed voxel buffers
-target_include_directories(sightline_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sightline_io PRIVATE ${ITK_LIBRARIES} gdcmMSFF Threads::Threads)
-sightline_warnings(sightline_io)
+target_include_directories(sightline_io_objects PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sightline_io_objects PUBLIC gdcmMSFF Threads::Threads)
+sightline_warnings(sightline_io_objects)
+
+if(SIGHTLINE_FUZZ)
+  sightline_library(NAME io_dicom SOURCES $<TARGET_OBJECTS:sightline_io_objects> volume_files_absent.cpp)
+  target_link_libraries(sightline_io_dicom PRIVATE gdcmMSFF Threads::Threads)
+else()
+  sightline_library(NAME io SOURCES $<TARGET_OBJECTS:sightline_io_objects>
+    volume_file.cpp)        # NRRD / MetaImage / NIfTI via ITK, raw volumes
+  target_link_libraries(sightline_io PRIVATE ${ITK_LIBRARIES} gdcmMSFF Threads::Threads)
+endif()

@@ -1,5 +1,5 @@
 # The picking service: C++ standard library only (no Qt, VTK or ITK).
-add_library(sightline_picking STATIC
+sightline_library(NAME picking SOURCES
   transfer_function.cpp
   presets.cpp
   ray.cpp
@@ -13,5 +13,3 @@ add_library(sightline_picking STATIC
   neighbourhood.cpp
   benchmark_rays.cpp
   pick.cpp)
-target_include_directories(sightline_picking PUBLIC ${PROJECT_SOURCE_DIR})
-sightline_warnings(sightline_picking)

@@ -1,6 +1,6 @@
 #include "ui/demo_study.h"
 
-#include "tests/phantom/anatomy.h"
+#include "phantom/anatomy.h"
 
 namespace ui {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/volume.h"
-#include "tests/phantom/voxelize.h"
+#include "phantom/voxelize.h"
 
 namespace ui {
 

@@ -5,8 +5,8 @@
 #include <system_error>
 
 #include "cli/commands.h"
-#include "tests/phantom/anatomy.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/anatomy.h"
+#include "phantom/dicom_writer.h"
 
 namespace fs = std::filesystem;
 

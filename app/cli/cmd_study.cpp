@@ -1,35 +1,36 @@
 // sightline-cli study [--out DIR] [--json] [--data DIR]
-// Runs the pick study (tests/study/): every method on every case against the analytic
+// Runs the pick study (accuracy/): every method on every case against the analytic
 // truth; prints the per-case table and the share within tolerance (or the JSON summary).
 #include <QJsonDocument>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
 #include "cli/commands.h"
 #include "cli/study_output.h"
-#include "tests/study/cases.h"
-#include "tests/study/evaluation.h"
+#include "accuracy/cases.h"
+#include "accuracy/evaluation.h"
 
 namespace {
 
-void printTable(const std::vector<study::StudyCase>& cases, const study::StudyResult& r) {
+void printTable(const std::vector<accuracy::StudyCase>& cases, const accuracy::StudyResult& r) {
   std::printf("%-34s %-18s %7s %7s %6s", "case", "truth", "front", "centre", "tol");
   for (const auto& m : r.methods) std::printf(" %9.9s", m.key.c_str());
   std::printf("\n%61s(mm along the ray; per method: error in mm, * = outside tolerance, miss = no hit)\n", "");
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const study::StudyCase& c = cases[i];
+    const accuracy::StudyCase& c = cases[i];
     std::printf("%-34s %-18.18s %7.1f %7.1f %6.2f", c.name.c_str(), c.truth.structure.c_str(), c.truth.sFrontMm,
                 c.truth.sCentreMm(), c.toleranceMm);
-    for (const study::Outcome& o : r.cases[i].outcomes) {
+    for (const accuracy::Outcome& o : r.cases[i].outcomes) {
       if (o.hit) std::printf(" %8.2f%c", o.errorMm, o.within ? ' ' : '*');
       else std::printf(" %9s", "miss");
     }
     std::printf("\n");
   }
   std::printf("\n%-17s %8s %6s %10s %10s %10s\n", "method", "within", "share", "misses", "median mm", "p90 mm");
-  for (const study::MethodSummary& s : r.summaries)
+  for (const accuracy::MethodSummary& s : r.summaries)
     std::printf("%-17s %4d/%-3d %6.2f %10d %10.2f %10.2f\n", s.key.c_str(), s.within, s.cases, s.withinShare,
                 s.misses, s.medianErrorMm, s.p90ErrorMm);
 }
@@ -37,7 +38,9 @@ void printTable(const std::vector<study::StudyCase>& cases, const study::StudyRe
 }  // namespace
 
 int cli::runStudy(const Args& args) {
-  std::string outDir, dataDir = SIGHTLINE_SHARED_DATA;
+  // The real volumes: --data, else $SIGHTLINE_DATA; without either the study runs without them.
+  const char* dataEnv = std::getenv("SIGHTLINE_DATA");
+  std::string outDir, dataDir = dataEnv ? dataEnv : "";
   bool json = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -51,11 +54,13 @@ int cli::runStudy(const Args& args) {
     else throw std::runtime_error("unknown argument '" + a + "' for study");
   }
   if (!outDir.empty()) prepareStudyFolder(outDir);
-  if (!std::filesystem::is_directory(std::filesystem::path(dataDir) / "volumes"))
+  if (dataDir.empty())
+    std::fprintf(stderr, "note: no --data DIR nor SIGHTLINE_DATA; the real-volume cases are left out\n");
+  else if (!std::filesystem::is_directory(std::filesystem::path(dataDir) / "volumes"))
     std::fprintf(stderr, "note: no %s/volumes; the real-volume cases are left out\n", dataDir.c_str());
 
-  const std::vector<study::StudyCase> cases = study::buildCases(dataDir);
-  const study::StudyResult result = study::evaluate(cases);
+  const std::vector<accuracy::StudyCase> cases = accuracy::buildCases(dataDir);
+  const accuracy::StudyResult result = accuracy::evaluate(cases);
   if (!outDir.empty()) writeStudyFolder(outDir, cases, result);
   if (json) std::printf("%s", QJsonDocument(studySummaryJson(cases, result)).toJson(QJsonDocument::Indented).constData());
   else printTable(cases, result);

@@ -14,18 +14,18 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kMarker = ".sightline-study";
 
-QJsonObject summaryJson(const study::MethodSummary& s) {
+QJsonObject summaryJson(const accuracy::MethodSummary& s) {
   return QJsonObject{{"within_tolerance", s.withinShare},     {"within", s.within},
                      {"misses", s.misses},                    {"median_error_mm", s.medianErrorMm},
                      {"p90_error_mm", s.p90ErrorMm},          {"max_error_mm", s.maxErrorMm},
                      {"median_error_tolerances", s.medianErrorTolerances}};
 }
 
-QJsonObject caseJson(const study::StudyCase& c, const study::CaseResult& r,
-                     const std::vector<study::StudyMethod>& methods) {
+QJsonObject caseJson(const accuracy::StudyCase& c, const accuracy::CaseResult& r,
+                     const std::vector<accuracy::StudyMethod>& methods) {
   QJsonObject picks;
   for (std::size_t m = 0; m < methods.size(); ++m) {
-    const study::Outcome& o = r.outcomes[m];
+    const accuracy::Outcome& o = r.outcomes[m];
     QJsonObject p{{"hit", o.hit}, {"within", o.within}};
     if (o.hit) {
       p["s_mm"] = o.sMm;
@@ -59,15 +59,15 @@ void writeText(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-QJsonObject studySummaryJson(const std::vector<study::StudyCase>& cases, const study::StudyResult& result) {
+QJsonObject studySummaryJson(const std::vector<accuracy::StudyCase>& cases, const accuracy::StudyResult& result) {
   QJsonObject methods;
-  for (const study::MethodSummary& s : result.summaries) methods[QString::fromStdString(s.key)] = summaryJson(s);
+  for (const accuracy::MethodSummary& s : result.summaries) methods[QString::fromStdString(s.key)] = summaryJson(s);
   std::map<std::string, std::vector<int>> byCategory;
   for (std::size_t i = 0; i < cases.size(); ++i) byCategory[cases[i].category].push_back(static_cast<int>(i));
   QJsonObject categories;
   for (const auto& [name, subset] : byCategory) {
     QJsonObject shares;
-    for (const study::MethodSummary& s : study::summarize(result, cases, subset))
+    for (const accuracy::MethodSummary& s : accuracy::summarize(result, cases, subset))
       shares[QString::fromStdString(s.key)] = s.withinShare;
     categories[QString::fromStdString(name)] =
         QJsonObject{{"cases", static_cast<int>(subset.size())}, {"within_tolerance", shares}};
@@ -93,8 +93,8 @@ void prepareStudyFolder(const std::string& dir) {
   writeText(p / kMarker, "written by sightline-cli study; the folder may be overwritten by it\n");
 }
 
-void writeStudyFolder(const std::string& dir, const std::vector<study::StudyCase>& cases,
-                      const study::StudyResult& result) {
+void writeStudyFolder(const std::string& dir, const std::vector<accuracy::StudyCase>& cases,
+                      const accuracy::StudyResult& result) {
   const fs::path p(dir);
   QJsonObject all = studySummaryJson(cases, result);
   QJsonArray perCase;
@@ -105,9 +105,9 @@ void writeStudyFolder(const std::string& dir, const std::vector<study::StudyCase
   std::string table = "case,category,structure,front_mm,centre_mm,back_mm,tolerance_mm,method,hit,s_mm,error_mm,within\n";
   std::string errors = "method,case,category,hit,error_mm,tolerance_mm,error_tolerances\n";
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const study::StudyCase& c = cases[i];
+    const accuracy::StudyCase& c = cases[i];
     for (std::size_t m = 0; m < result.methods.size(); ++m) {
-      const study::Outcome& o = result.cases[i].outcomes[m];
+      const accuracy::Outcome& o = result.cases[i].outcomes[m];
       const std::string& key = result.methods[m].key;
       const std::string err = o.hit ? std::to_string(o.errorMm) : "";
       table += c.name + "," + c.category + ",\"" + c.truth.structure + "\"," + std::to_string(c.truth.sFrontMm) + "," +

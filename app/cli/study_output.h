@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "tests/study/evaluation.h"
+#include "accuracy/evaluation.h"
 
 namespace cli {
 
 // The summary printed by --json: {"cases": N, "methods": {...}, "categories": {...}}.
-QJsonObject studySummaryJson(const std::vector<study::StudyCase>& cases, const study::StudyResult& result);
+QJsonObject studySummaryJson(const std::vector<accuracy::StudyCase>& cases, const accuracy::StudyResult& result);
 
 // Creates DIR or reuses it when it is empty or holds an earlier study's output (marked by
 // a .sightline-study file); throws std::runtime_error for any other non-empty folder.
@@ -19,7 +19,7 @@ void prepareStudyFolder(const std::string& dir);
 
 // study.json (summary + every case), cases.csv (one row per case and method),
 // errors.csv (method, case, error/tolerance: the plots' data).
-void writeStudyFolder(const std::string& dir, const std::vector<study::StudyCase>& cases,
-                      const study::StudyResult& result);
+void writeStudyFolder(const std::string& dir, const std::vector<accuracy::StudyCase>& cases,
+                      const accuracy::StudyResult& result);
 
 }  // namespace cli

@@ -9,4 +9,4 @@ set_tests_properties(cli_help cli_version PROPERTIES LABELS unit)
 # only, built with or without the GUI, so it also runs under the sanitizers).
 sightline_add_test(NAME tf_file_test LABELS unit TIMEOUT 60
   SOURCES tf_file_test.cpp
-  LIBS sightline_tf_file)
+  LIBS Sightline::tf_file)

@@ -1,49 +1,46 @@
 # GUI tests under Xvfb (label gui).
-find_package(Qt5 REQUIRED COMPONENTS Test)
-find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType InteractionStyle GUISupportQt)
 
 # MPR panes (issue 5): geometry and presets, then the real widget driven by synthetic events.
 sightline_add_test(NAME mpr_geometry_test LABELS gui TIMEOUT 60
   SOURCES mpr_geometry_test.cpp
-  LIBS sightline_ui)
+  LIBS Sightline::ui)
 sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
   SOURCES mpr_view_test.cpp mpr_orientation_test.cpp mpr_test_support.cpp
-  LIBS sightline_ui sightline_phantom_model Qt5::Test)
-vtk_module_autoinit(TARGETS mpr_view_test MODULES ${VTK_LIBRARIES})
+  LIBS Sightline::ui Sightline::phantom_model Qt5::Test)
+sightline_vtk_autoinit(mpr_view_test)
 
 # The workstation (issue 5): click-to-slice and the window's wiring on a generated DICOM
 # series; the same tests again at device pixel ratio 2 (HiDPI).
 sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
   SOURCES workstation_pick_test.cpp workstation_fixture.cpp
-  LIBS sightline_ui sightline_phantom Qt5::Test)
-vtk_module_autoinit(TARGETS workstation_pick_test MODULES ${VTK_LIBRARIES})
-add_test(NAME workstation_hidpi_test COMMAND workstation_pick_test
-  --gtest_filter=*RequestedDevicePixelRatio*:*ClickPlacesViewAlignedSlice*:*OffCentreClick*)
-set_tests_properties(workstation_hidpi_test PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT QT_SCALE_FACTOR=2)
+  LIBS Sightline::ui Sightline::phantom Qt5::Test)
+sightline_vtk_autoinit(workstation_pick_test)
+sightline_discover_tests(workstation_pick_test LABELS gui TIMEOUT 300 SUFFIX .hidpi
+  FILTER *RequestedDevicePixelRatio*:*ClickPlacesViewAlignedSlice*:*OffCentreClick*
+  ENVIRONMENT QT_SCALE_FACTOR=2)
 
 # MPR scrolling speed (figures in docs/performance.md); the smoke test only checks it runs.
-find_package(benchmark REQUIRED)
 add_executable(mpr_bench mpr_bench.cpp)
-target_link_libraries(mpr_bench PRIVATE sightline_ui Qt5::Test benchmark::benchmark)
+target_link_libraries(mpr_bench PRIVATE Sightline::ui Qt5::Test benchmark::benchmark)
 sightline_warnings(mpr_bench)
-vtk_module_autoinit(TARGETS mpr_bench MODULES ${VTK_LIBRARIES})
+sightline_vtk_autoinit(mpr_bench)
 add_test(NAME mpr_bench_smoke COMMAND mpr_bench
   --benchmark_filter=BM_StepFrame/256/0 --benchmark_min_time=0.01)
 set_tests_properties(mpr_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
 
 # HiDPI: clicks and the cursor report must land where the user pointed at device pixel ratio 2.
-add_test(NAME mpr_view_test_hidpi COMMAND mpr_view_test --gtest_filter=*Click*:*Cursor*)
-set_tests_properties(mpr_view_test_hidpi PROPERTIES LABELS gui TIMEOUT 120 ENVIRONMENT QT_SCALE_FACTOR=2)
+sightline_discover_tests(mpr_view_test LABELS gui TIMEOUT 120 SUFFIX .hidpi FILTER *Click*:*Cursor*
+  ENVIRONMENT QT_SCALE_FACTOR=2)
 sightline_add_test(NAME workstation_load_test LABELS gui TIMEOUT 300
   SOURCES workstation_load_test.cpp workstation_fixture.cpp
-  LIBS sightline_ui sightline_phantom Qt5::Test)
-vtk_module_autoinit(TARGETS workstation_load_test MODULES ${VTK_LIBRARIES})
+  LIBS Sightline::ui Sightline::phantom Qt5::Test)
+sightline_vtk_autoinit(workstation_load_test)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600
   SOURCES workstation_tf_file_test.cpp workstation_fixture.cpp
-  LIBS sightline_ui sightline_phantom sightline_test_support Qt5::Test)
-vtk_module_autoinit(TARGETS workstation_tf_file_test MODULES ${VTK_LIBRARIES})
+  LIBS Sightline::ui Sightline::phantom sightline_test_support Qt5::Test)
+sightline_vtk_autoinit(workstation_tf_file_test)
 add_dependencies(workstation_tf_file_test sightline)
 # The executable itself: --screenshot/--pick smoke test and error exits.
 sightline_add_test(NAME workstation_cli_test LABELS gui TIMEOUT 600
@@ -58,5 +55,5 @@ set_tests_properties(sightline_version PROPERTIES LABELS gui PASS_REGULAR_EXPRES
 # MPR panes on real scanner data (the tilted GE head CT); skips without ../shared/data.
 sightline_add_test(NAME mpr_data_test LABELS gui data TIMEOUT 120
   SOURCES mpr_data_test.cpp mpr_test_support.cpp
-  LIBS sightline_ui Qt5::Test)
-vtk_module_autoinit(TARGETS mpr_data_test MODULES ${VTK_LIBRARIES})
+  LIBS Sightline::ui Qt5::Test)
+sightline_vtk_autoinit(mpr_data_test)

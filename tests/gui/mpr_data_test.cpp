@@ -1,6 +1,8 @@
 // The panes on real scanner data: the GE head CT with 18.5 degrees of gantry tilt (the
 // volume carries the tilt as a sheared direction). Needs ../shared/data; skips without it.
 #include <QApplication>
+
+#include "tests/support/test_data.h"
 #include <QTest>
 #include <algorithm>
 #include <array>
@@ -49,8 +51,8 @@ double trilinear(const io::Volume& v, const Vec3& lps) {
 
 TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
   if (!mprtest::haveDisplay()) GTEST_SKIP() << "needs an X display: run under Xvfb (scripts/test does)";
-  const std::string folder = std::string(SIGHTLINE_SHARED_DATA) + "/dicom/ct-ge-head-tilt";
-  if (!std::filesystem::exists(folder)) GTEST_SKIP() << "real data not found at " << folder << " (see ../shared/data/README.md)";
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/ct-ge-head-tilt");
+  const std::string folder = testsupport::testData("dicom/ct-ge-head-tilt");
   const std::vector<io::SeriesInfo> series = io::scanFolder(folder);
   ASSERT_FALSE(series.empty());
   const std::shared_ptr<const io::Volume> volume = io::loadSeries(series.front());

@@ -11,7 +11,7 @@
 #include <vtkRenderer.h>
 
 #include "tests/gui/mpr_test_support.h"
-#include "tests/phantom/anatomy.h"
+#include "phantom/anatomy.h"
 #include "ui/mpr_view.h"
 
 namespace {

@@ -17,8 +17,8 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "tests/phantom/dicom_writer.h"
-#include "tests/phantom/model.h"
+#include "phantom/dicom_writer.h"
+#include "phantom/model.h"
 
 namespace wstest {
 

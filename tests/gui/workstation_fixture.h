@@ -12,7 +12,7 @@
 
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
-#include "tests/phantom/voxelize.h"
+#include "phantom/voxelize.h"
 #include "ui/dvr_view.h"
 #include "ui/main_window.h"
 

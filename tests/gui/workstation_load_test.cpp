@@ -25,7 +25,7 @@
 
 #include "io/series.h"
 #include "tests/gui/workstation_fixture.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 #include "ui/mpr_view.h"
 
 namespace wstest {

@@ -15,7 +15,7 @@
 
 #include "io/series.h"
 #include "tests/io/data_paths.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 
 namespace {
 

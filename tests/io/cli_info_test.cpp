@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "tests/io/data_paths.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 #include "tests/support/cli_run.h"
 
 namespace {

@@ -14,7 +14,7 @@
 #include "io/isolated_decode.h"
 #include "io/series.h"
 #include "tests/io/data_paths.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 #include "tests/reliability/dicom_edit.h"
 
 namespace {

@@ -1,15 +1,13 @@
-// Where the real data and scratch folders for io tests live.
+// Scratch folders for io tests; the real data comes from tests/support/test_data.h.
 #pragma once
 #include <gtest/gtest.h>
+
+#include "tests/support/test_data.h"
 
 #include <filesystem>
 #include <string>
 
 namespace iotest {
-
-inline std::string sharedData(const std::string& relative) {
-  return (std::filesystem::path(SIGHTLINE_SHARED_DATA) / relative).string();
-}
 
 // A fresh, empty folder under the build tree for files a test writes.
 inline std::string scratchFolder(const std::string& name) {
@@ -20,11 +18,3 @@ inline std::string scratchFolder(const std::string& name) {
 }
 
 }  // namespace iotest
-
-// Skips the test when the real data folder (../shared/data) is not there.
-#define IOTEST_REQUIRE_DATA(relative)                                                        \
-  do {                                                                                       \
-    if (!std::filesystem::exists(iotest::sharedData(relative)))                              \
-      GTEST_SKIP() << "real data not found: " << iotest::sharedData(relative)                \
-                   << " (see ../shared/data/README.md)";                                     \
-  } while (0)

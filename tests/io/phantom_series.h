@@ -10,7 +10,7 @@
 #include "io/series.h"
 #include "tests/io/data_paths.h"
 #include "tests/io/nifti_reference.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 
 namespace iotest {
 

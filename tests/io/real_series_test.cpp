@@ -16,7 +16,6 @@ namespace {
 
 using iotest::cornerSetDistance;
 using iotest::cornersLps;
-using iotest::sharedData;
 
 constexpr double kCornerToleranceMm = 0.01;  // NIfTI stores the sform as float
 
@@ -65,10 +64,10 @@ std::array<iotest::Point, 4> sliceCornersByItk(const std::string& file) {
 }
 
 TEST(RealSeries, PcaslClassicMatchesDcm2niix) {
-  IOTEST_REQUIRE_DATA("dicom/mr-philips-pcasl-classic");
-  const auto series = io::scanFolder(sharedData("dicom/mr-philips-pcasl-classic"));
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/mr-philips-pcasl-classic");
+  const auto series = io::scanFolder(testsupport::testData("dicom/mr-philips-pcasl-classic"));
   ASSERT_EQ(series.size(), 1u);
-  const auto ref = iotest::readNifti(sharedData("dicom/mr-philips-reference/1901_WIP_3DpCASL_cl.nii.gz"));
+  const auto ref = iotest::readNifti(testsupport::testData("dicom/mr-philips-reference/1901_WIP_3DpCASL_cl.nii.gz"));
   const io::SeriesInfo& s = series[0];
   EXPECT_EQ(s.images, 40);
   EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{96, 96, 40}));
@@ -79,15 +78,15 @@ TEST(RealSeries, PcaslClassicMatchesDcm2niix) {
 }
 
 TEST(RealSeries, PcaslEnhancedEqualsClassic) {
-  IOTEST_REQUIRE_DATA("dicom/mr-philips-pcasl-enhanced");
-  const auto classic = io::scanFolder(sharedData("dicom/mr-philips-pcasl-classic"));
-  const auto enhanced = io::scanFolder(sharedData("dicom/mr-philips-pcasl-enhanced"));
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/mr-philips-pcasl-enhanced");
+  const auto classic = io::scanFolder(testsupport::testData("dicom/mr-philips-pcasl-classic"));
+  const auto enhanced = io::scanFolder(testsupport::testData("dicom/mr-philips-pcasl-enhanced"));
   ASSERT_EQ(classic.size(), 1u);
   ASSERT_EQ(enhanced.size(), 1u);
   EXPECT_EQ(enhanced[0].images, 40);
   EXPECT_EQ(enhanced[0].files.size(), 1u);
   EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].geometry), cornersLps(classic[0].geometry)), 1e-6);
-  const auto ref = iotest::readNifti(sharedData("dicom/mr-philips-reference/1901_WIP_3DpCASL_enh_real.nii.gz"));
+  const auto ref = iotest::readNifti(testsupport::testData("dicom/mr-philips-reference/1901_WIP_3DpCASL_enh_real.nii.gz"));
   EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].geometry), cornersLps(ref)), kCornerToleranceMm);
   const auto a = io::loadSeries(classic[0]);
   const auto b = io::loadSeries(enhanced[0]);
@@ -130,16 +129,16 @@ int64_t voxelsDifferingFromReference(const io::Volume& v, const iotest::NiftiRef
 // transfer syntaxes: each is cut into the 64x64x35 volume dcm2niix writes (its blank 36th
 // tile dropped), placed where dcm2niix places it, with identical pixels in all nine.
 TEST(RealSeries, NineTransferSyntaxesDecodeToIdenticalPixels) {
-  IOTEST_REQUIRE_DATA("dicom/transfer-syntaxes");
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/transfer-syntaxes");
   std::shared_ptr<io::Volume> first;
   for (int n = 1; n <= 9; ++n) {
     SCOPED_TRACE("file " + std::to_string(n) + ".dcm");
-    const auto series = io::scanFolder(sharedData("dicom/transfer-syntaxes/In/" + std::to_string(n) + ".dcm"));
+    const auto series = io::scanFolder(testsupport::testData("dicom/transfer-syntaxes/In/" + std::to_string(n) + ".dcm"));
     ASSERT_EQ(series.size(), 1u);
     const io::SeriesInfo& s = series[0];
     EXPECT_EQ(s.images, 1);
     EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
-    const auto ref = iotest::readNifti(sharedData("dicom/transfer-syntaxes/Ref/" + std::to_string(n) + ".nii"));
+    const auto ref = iotest::readNifti(testsupport::testData("dicom/transfer-syntaxes/Ref/" + std::to_string(n) + ".nii"));
     ASSERT_EQ(ref.dims, (std::array<int, 4>{64, 64, 35, 1}));
     EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 35}));
     EXPECT_NEAR(s.geometry.spacing[2], 3.6, 1e-6);  // SpacingBetweenSlices
@@ -162,11 +161,11 @@ TEST(RealSeries, NineTransferSyntaxesDecodeToIdenticalPixels) {
 }
 
 TEST(RealSeries, PhilipsEnhancedFieldMapSplitsIntoMagnitudeAndFieldMap) {
-  IOTEST_REQUIRE_DATA("dicom/mr-enhanced-multiframe/In/Philips");
-  const auto series = io::scanFolder(sharedData("dicom/mr-enhanced-multiframe/In/Philips"));
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/mr-enhanced-multiframe/In/Philips");
+  const auto series = io::scanFolder(testsupport::testData("dicom/mr-enhanced-multiframe/In/Philips"));
   ASSERT_EQ(series.size(), 2u);  // 64 frames: 32 magnitude + 32 field map under one UID
-  const auto magnitudeRef = iotest::readNifti(sharedData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e1.nii"));
-  const auto fieldRef = iotest::readNifti(sharedData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e2_fieldmaphz.nii"));
+  const auto magnitudeRef = iotest::readNifti(testsupport::testData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e1.nii"));
+  const auto fieldRef = iotest::readNifti(testsupport::testData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e2_fieldmaphz.nii"));
   for (const auto& s : series) {
     EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 32}));
     EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(magnitudeRef)), kCornerToleranceMm);
@@ -183,24 +182,24 @@ TEST(RealSeries, PhilipsEnhancedFieldMapSplitsIntoMagnitudeAndFieldMap) {
 }
 
 TEST(RealSeries, SiemensEnhanced4DLoadsTheFirstVolume) {
-  IOTEST_REQUIRE_DATA("dicom/mr-enhanced-multiframe/In/Siemens");
-  const auto series = io::scanFolder(sharedData("dicom/mr-enhanced-multiframe/In/Siemens"));
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/mr-enhanced-multiframe/In/Siemens");
+  const auto series = io::scanFolder(testsupport::testData("dicom/mr-enhanced-multiframe/In/Siemens"));
   ASSERT_EQ(series.size(), 1u);
   const auto& s = series[0];
   EXPECT_EQ(s.images, 24);
   EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 6}));
   EXPECT_TRUE(hasWarning(s, "4 volumes (4D)"));
-  const auto ref = iotest::readNifti(sharedData("dicom/mr-enhanced-multiframe/Ref/Siemens_REST1_w_SMS_PF7-8_6.nii"));
+  const auto ref = iotest::readNifti(testsupport::testData("dicom/mr-enhanced-multiframe/Ref/Siemens_REST1_w_SMS_PF7-8_6.nii"));
   EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(ref)), kCornerToleranceMm);
   expectStatsNear(iotest::statsOf(*io::loadSeries(s)), iotest::statsOf(ref.values), 1e-6);
 }
 
 TEST(RealSeries, SagittalT1MatchesDcm2niix) {
-  IOTEST_REQUIRE_DATA("dicom/mr-philips-t1-3d");
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/mr-philips-t1-3d");
   if (!haveDcm2niix()) GTEST_SKIP() << "dcm2niix not installed";
-  const auto series = io::scanFolder(sharedData("dicom/mr-philips-t1-3d"));
+  const auto series = io::scanFolder(testsupport::testData("dicom/mr-philips-t1-3d"));
   ASSERT_EQ(series.size(), 1u);
-  const auto refs = runDcm2niix(sharedData("dicom/mr-philips-t1-3d"), "t1");
+  const auto refs = runDcm2niix(testsupport::testData("dicom/mr-philips-t1-3d"), "t1");
   ASSERT_EQ(refs.size(), 1u);
   const auto ref = iotest::readNifti(refs[0]);
   EXPECT_EQ(series[0].geometry.dims, (std::array<int64_t, 3>{256, 256, 170}));
@@ -250,8 +249,8 @@ void checkTiltedSeries(const io::SeriesInfo& s, const std::string& dcm2niixName,
 }
 
 TEST(RealSeries, PhilipsTiltedCtCornersMatchItsSlices) {
-  IOTEST_REQUIRE_DATA("dicom/ct-philips-phantom");
-  const auto series = io::scanFolder(sharedData("dicom/ct-philips-phantom"));
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/ct-philips-phantom");
+  const auto series = io::scanFolder(testsupport::testData("dicom/ct-philips-phantom"));
   ASSERT_EQ(series.size(), 2u);  // DICOMDIR and DIRFILE objects are not images
   const io::SeriesInfo* tilted = nullptr;
   for (const auto& s : series) {
@@ -260,16 +259,16 @@ TEST(RealSeries, PhilipsTiltedCtCornersMatchItsSlices) {
   ASSERT_NE(tilted, nullptr);
   EXPECT_EQ(tilted->geometry.dims, (std::array<int64_t, 3>{512, 512, 54}));
   EXPECT_FALSE(hasWarning(*tilted, "uneven"));
-  checkTiltedSeries(*tilted, "philips", sharedData("dicom/ct-philips-phantom/S21610"));
+  checkTiltedSeries(*tilted, "philips", testsupport::testData("dicom/ct-philips-phantom/S21610"));
 }
 
 TEST(RealSeries, PhilipsPlainCtMatchesDcm2niix) {
-  IOTEST_REQUIRE_DATA("dicom/ct-philips-phantom/S21570");
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/ct-philips-phantom/S21570");
   if (!haveDcm2niix()) GTEST_SKIP() << "dcm2niix not installed";
-  const auto series = io::scanFolder(sharedData("dicom/ct-philips-phantom/S21570"));
+  const auto series = io::scanFolder(testsupport::testData("dicom/ct-philips-phantom/S21570"));
   ASSERT_EQ(series.size(), 1u);
   EXPECT_TRUE(series[0].warnings.empty());
-  const auto refs = runDcm2niix(sharedData("dicom/ct-philips-phantom/S21570"), "philips-plain");
+  const auto refs = runDcm2niix(testsupport::testData("dicom/ct-philips-phantom/S21570"), "philips-plain");
   ASSERT_EQ(refs.size(), 1u);
   const auto ref = iotest::readNifti(refs[0]);
   EXPECT_LT(cornerSetDistance(cornersLps(series[0].geometry), cornersLps(ref)), kCornerToleranceMm);
@@ -279,30 +278,30 @@ TEST(RealSeries, PhilipsPlainCtMatchesDcm2niix) {
 }
 
 TEST(RealSeries, GeTiltedCtWithUnevenGapsIsResampledOntoItsSlices) {
-  IOTEST_REQUIRE_DATA("dicom/ct-ge-head-tilt");
-  const auto series = io::scanFolder(sharedData("dicom/ct-ge-head-tilt"));
+  SIGHTLINE_REQUIRE_TEST_DATA("dicom/ct-ge-head-tilt");
+  const auto series = io::scanFolder(testsupport::testData("dicom/ct-ge-head-tilt"));
   ASSERT_EQ(series.size(), 1u);
   const auto& s = series[0];
   EXPECT_EQ(s.images, 28);
   EXPECT_TRUE(hasWarning(s, "uneven slice spacing"));
-  checkTiltedSeries(s, "ge", sharedData("dicom/ct-ge-head-tilt"));
+  checkTiltedSeries(s, "ge", testsupport::testData("dicom/ct-ge-head-tilt"));
 }
 
 TEST(RealSeries, ClassicVolumesLoadThroughTheirHeaders) {
-  IOTEST_REQUIRE_DATA("volumes/voreen/nucleon.nrrd");
-  const auto nrrd = io::loadSeries(io::scanFolder(sharedData("volumes/voreen/nucleon.nrrd")).at(0));
-  const auto vvd = io::loadSeries(io::scanFolder(sharedData("volumes/voreen/nucleon.vvd")).at(0));
+  SIGHTLINE_REQUIRE_TEST_DATA("volumes/voreen/nucleon.nrrd");
+  const auto nrrd = io::loadSeries(io::scanFolder(testsupport::testData("volumes/voreen/nucleon.nrrd")).at(0));
+  const auto vvd = io::loadSeries(io::scanFolder(testsupport::testData("volumes/voreen/nucleon.vvd")).at(0));
   EXPECT_EQ(nrrd->geometry.dims, (std::array<int64_t, 3>{41, 41, 41}));
   EXPECT_EQ(nrrd->type, io::VoxelType::Int16);
   EXPECT_EQ(nrrd->int16Voxels, vvd->int16Voxels);  // same raw file, two headers
   EXPECT_NEAR(vvd->geometry.spacing[0], 0.04878049, 1e-8);
-  const auto walnut = io::loadSeries(io::scanFolder(sharedData("volumes/voreen/walnut.vvd")).at(0));
+  const auto walnut = io::loadSeries(io::scanFolder(testsupport::testData("volumes/voreen/walnut.vvd")).at(0));
   EXPECT_EQ(walnut->geometry.dims, (std::array<int64_t, 3>{128, 96, 114}));
   EXPECT_EQ(walnut->type, io::VoxelType::Int16);  // uint16 whose values fit
-  const auto hydrogen = io::loadSeries(io::scanFolder(sharedData("volumes/inviwo/hydrogenatom.dat")).at(0));
+  const auto hydrogen = io::loadSeries(io::scanFolder(testsupport::testData("volumes/inviwo/hydrogenatom.dat")).at(0));
   EXPECT_EQ(hydrogen->geometry.dims, (std::array<int64_t, 3>{128, 128, 128}));
   // The raw bytes are the truth: uint8 widened without change.
-  std::ifstream raw(sharedData("volumes/inviwo/hydrogenatom.raw"), std::ios::binary);
+  std::ifstream raw(testsupport::testData("volumes/inviwo/hydrogenatom.raw"), std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(raw)), std::istreambuf_iterator<char>());
   ASSERT_EQ(bytes.size(), hydrogen->int16Voxels.size());
   EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), hydrogen->int16Voxels.begin()));

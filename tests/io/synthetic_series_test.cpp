@@ -8,7 +8,7 @@
 #include "tests/io/data_paths.h"
 #include "tests/io/nifti_reference.h"
 #include "tests/io/phantom_series.h"
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 
 namespace {
 

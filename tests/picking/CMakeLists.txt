@@ -10,9 +10,9 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     test_scene_effects.cpp
     test_properties.cpp
     test_noise.cpp
-  LIBS sightline_picking sightline_phantom_model)
+  LIBS Sightline::picking Sightline::phantom_model)
 
 # The real executable, end to end on a generated volume (needs sightline-cli built).
 sightline_add_test(NAME picking_cli_tests LABELS unit TIMEOUT 120
   SOURCES test_cli_pick.cpp
-  LIBS sightline_phantom_model sightline_test_support)
+  LIBS Sightline::phantom_model sightline_test_support)

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "picking/pick.h"
-#include "tests/phantom/voxelize.h"
+#include "phantom/voxelize.h"
 
 namespace picking_test {
 

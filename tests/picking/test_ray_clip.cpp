@@ -5,7 +5,7 @@
 #include <random>
 
 #include "picking/ray_clip.h"
-#include "tests/phantom/shapes.h"
+#include "phantom/shapes.h"
 #include "tests/picking/picking_fixture.h"
 
 using namespace picking;

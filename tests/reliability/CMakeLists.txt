@@ -1,6 +1,5 @@
 # Broken and hostile input (issue 8): the real sightline-cli, as a child process, on a
 # corpus the tests generate from phantom series.
-find_package(GDCM REQUIRED)
 sightline_add_test(NAME reliability_cli_test LABELS unit TIMEOUT 600
   SOURCES
     broken_corpus.cpp
@@ -10,14 +9,12 @@ sightline_add_test(NAME reliability_cli_test LABELS unit TIMEOUT 600
     cli_broken_input_test.cpp
     address_space_test.cpp
     header_corruption_test.cpp
-  LIBS sightline_test_support sightline_phantom gdcmMSFF)
+  LIBS sightline_test_support Sightline::phantom gdcmMSFF)
 
 # The workstation's open dialog on a few broken folders (under Xvfb).
 if(SIGHTLINE_GUI)
-  find_package(Qt5 REQUIRED COMPONENTS Test)
-  find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType InteractionStyle GUISupportQt)
   sightline_add_test(NAME reliability_gui_open_test LABELS gui TIMEOUT 300
     SOURCES gui_open_broken_test.cpp broken_corpus.cpp dicom_edit.cpp folder_hash.cpp
-    LIBS sightline_ui sightline_phantom gdcmMSFF Qt5::Test)
-  vtk_module_autoinit(TARGETS reliability_gui_open_test MODULES ${VTK_LIBRARIES})
+    LIBS Sightline::ui Sightline::phantom gdcmMSFF Qt5::Test)
+  sightline_vtk_autoinit(reliability_gui_open_test)
 endif()

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/phantom/dicom_writer.h"
+#include "phantom/dicom_writer.h"
 
 namespace reliability {
 
