@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "phantom/anatomy.h"
-#include "phantom/dicom_read_back.h"
+#include "tests/phantom/dicom_read_back.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/file_text.h"
 

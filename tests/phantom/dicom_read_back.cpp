@@ -1,4 +1,4 @@
-#include "phantom/dicom_read_back.h"
+#include "tests/phantom/dicom_read_back.h"
 
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>

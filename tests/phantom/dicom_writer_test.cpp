@@ -15,7 +15,7 @@
 #include "phantom/anatomy.h"
 #include "phantom/decimal_string.h"
 #include "phantom/dicom_writer.h"
-#include "phantom/dicom_read_back.h"
+#include "tests/phantom/dicom_read_back.h"
 
 namespace phantom {
 namespace {
