@@ -1,4 +1,4 @@
-# Test groups (ctest -L LABEL): unit, data (needs ../shared/data), gui (Xvfb), bench-smoke.
+# Test groups (ctest -L LABEL): unit, data (needs ../shared/data), gui (Xvfb), bench-smoke, package.
 # Helpers the test folders below link (child processes, sightline-cli runs).
 add_subdirectory(support)
 add_subdirectory(cli)
@@ -13,4 +13,11 @@ add_subdirectory(io)
 add_subdirectory(reliability)
 if(SIGHTLINE_GUI)
   add_subdirectory(gui_stress)
+endif()
+
+# Installing: the installed programs run outside the source tree; the .deb (label package).
+if(SIGHTLINE_GUI)
+  add_test(NAME install_and_deb
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} --deb)
+  set_tests_properties(install_and_deb PROPERTIES LABELS package TIMEOUT 300)
 endif()

@@ -46,6 +46,8 @@ struct Case {
   picking::Interpolation interpolation = picking::Interpolation::Linear;
   Vec3 viewFrom{1.0, -0.6, 0.45};  // camera direction from the focal point
 };
+// gtest prints a parameter into the test's name as ctest lists it: the name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::array<double, 9> rotation(double zDeg, double xDeg) {
   const double a = zDeg * M_PI / 180, b = xDeg * M_PI / 180;

@@ -2,6 +2,7 @@
 // Sightline at, generated on the fly from small phantom series (nothing binary is committed).
 #pragma once
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct BrokenCase {
   Expect expect;
   std::string message;  // ECMAScript regex, case-insensitive
 };
+// gtest prints a parameter into the test's name as ctest lists it: the name, not its bytes.
+inline void PrintTo(const BrokenCase& c, std::ostream* os) { *os << c.name; }
 
 const std::vector<BrokenCase>& brokenCases();
 
