@@ -1,18 +1,18 @@
 # Picking service tests: numerics, geometry, the paper's cases, hard cases, properties.
 sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
   SOURCES
-    test_numerics.cpp
-    test_intervals.cpp
-    test_ray_clip.cpp
-    test_camera.cpp
-    test_paper_cases.cpp
-    test_hard_cases.cpp
-    test_scene_effects.cpp
-    test_properties.cpp
-    test_noise.cpp
+    numerics_test.cpp
+    intervals_test.cpp
+    ray_clip_test.cpp
+    camera_test.cpp
+    paper_cases_test.cpp
+    hard_cases_test.cpp
+    scene_effects_test.cpp
+    properties_test.cpp
+    noise_test.cpp
   LIBS Sightline::picking Sightline::phantom_model)
 
 # The real executable, end to end on a generated volume (needs sightline-cli built).
 sightline_add_test(NAME picking_cli_tests LABELS unit TIMEOUT 120
-  SOURCES test_cli_pick.cpp
+  SOURCES cli_pick_test.cpp
   LIBS Sightline::phantom_model sightline_test_support)
