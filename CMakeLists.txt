@@ -91,6 +91,7 @@ function(sightline_vtk_autoinit target)
 endfunction()
 
 # ---- Product modules ---------------------------------------------------------------------
+add_subdirectory(core)
 add_subdirectory(picking)
 add_subdirectory(io)
 add_subdirectory(phantom)

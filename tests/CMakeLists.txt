@@ -1,6 +1,7 @@
 # Test groups (ctest -L LABEL): unit, data (needs ../shared/data), gui (Xvfb), bench-smoke, package.
 # Helpers the test folders below link (child processes, sightline-cli runs).
 add_subdirectory(support)
+add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(phantom)
 if(SIGHTLINE_GUI)

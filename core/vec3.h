@@ -1,9 +1,10 @@
-// Small value types for patient-space geometry (DICOM LPS, millimetres).
+// Small value types for patient-space geometry (DICOM LPS, millimetres): the one
+// definition of Vec3 and Mat3 that io, picking, phantom and ui share.
 #pragma once
 #include <array>
 #include <cmath>
 
-namespace picking {
+namespace core {
 
 struct Vec3 {
   double x = 0, y = 0, z = 0;
@@ -29,6 +30,8 @@ inline Vec3 mul(const Mat3& m, Vec3 v) {
   return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
           m[6] * v.x + m[7] * v.y + m[8] * v.z};
 }
+// Column c of m (for a direction matrix: the LPS direction of voxel axis c).
+inline Vec3 column(const Mat3& m, int c) { return {m[c], m[3 + c], m[6 + c]}; }
 
 // Inverse of a 3x3 matrix; returns false (and leaves out untouched) when it is singular.
 inline bool inverse(const Mat3& m, Mat3& out) {
@@ -44,4 +47,4 @@ inline bool inverse(const Mat3& m, Mat3& out) {
   return true;
 }
 
-}  // namespace picking
+}  // namespace core

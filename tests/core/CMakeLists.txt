@@ -1,0 +1,7 @@
+# core: grid geometry against hand-computed values, voxel type helpers, and the DICOM tag
+# table against GDCM's data dictionary (GDCM only in the test: core itself is std only).
+sightline_add_test(NAME core_tests LABELS unit TIMEOUT 60
+  SOURCES
+    grid_test.cpp
+    dicom_tags_test.cpp
+  LIBS Sightline::core gdcmDICT gdcmCommon)
