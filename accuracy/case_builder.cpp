@@ -8,8 +8,8 @@
 
 namespace accuracy {
 
-PhantomVolume voxelizePhantom(phantom::Phantom model, const phantom::Grid& grid, double noiseSigma,
-                              phantom::SampleType type) {
+PhantomVolume voxelizePhantom(phantom::Phantom model, const core::Grid& grid, double noiseSigma,
+                              core::VoxelType type) {
   phantom::VoxelizeOptions options;
   options.type = type;
   options.supersample = 2;
@@ -20,19 +20,19 @@ PhantomVolume voxelizePhantom(phantom::Phantom model, const phantom::Grid& grid,
   return {std::move(model), std::move(voxels)};
 }
 
-phantom::Grid centredGrid(std::array<int, 3> dims, picking::Vec3 spacingMm, picking::Mat3 direction) {
-  phantom::Grid g;
-  g.dims = dims;
+core::Grid centredGrid(std::array<int, 3> dims, core::Vec3 spacingMm, core::Mat3 direction) {
+  core::Grid g;
+  g.dims = {dims[0], dims[1], dims[2]};
   g.spacingMm = spacingMm;
   g.direction = direction;
-  const picking::Vec3 half{spacingMm.x * 0.5 * (dims[0] - 1), spacingMm.y * 0.5 * (dims[1] - 1),
+  const core::Vec3 half{spacingMm.x * 0.5 * (dims[0] - 1), spacingMm.y * 0.5 * (dims[1] - 1),
                            spacingMm.z * 0.5 * (dims[2] - 1)};
-  g.originLps = picking::Vec3{} - picking::mul(direction, half);
+  g.originLps = core::Vec3{} - core::mul(direction, half);
   return g;
 }
 
-picking::Mat3 rotation(picking::Vec3 axis, double angleDeg) {
-  const picking::Vec3 u = picking::normalized(axis);
+core::Mat3 rotation(core::Vec3 axis, double angleDeg) {
+  const core::Vec3 u = core::normalized(axis);
   const double a = angleDeg * std::acos(-1.0) / 180.0, c = std::cos(a), s = std::sin(a), t = 1 - c;
   return {t * u.x * u.x + c,       t * u.x * u.y - s * u.z, t * u.x * u.z + s * u.y,
           t * u.x * u.y + s * u.z, t * u.y * u.y + c,       t * u.y * u.z - s * u.x,
@@ -49,14 +49,11 @@ picking::TransferFunction opacityTf(std::string name, std::vector<std::array<dou
 
 picking::VolumeView viewOf(const phantom::Voxels& voxels) {
   picking::VolumeView v;
-  const bool int16 = voxels.type == phantom::SampleType::Int16;
+  const bool int16 = voxels.type == core::VoxelType::Int16;
   v.voxels = int16 ? static_cast<const void*>(voxels.int16Voxels.data())
                    : static_cast<const void*>(voxels.floatVoxels.data());
-  v.type = int16 ? picking::VoxelType::Int16 : picking::VoxelType::Float32;
-  v.dims = voxels.grid.dims;
-  v.spacingMm = voxels.grid.spacingMm;
-  v.originLps = voxels.grid.originLps;
-  v.direction = voxels.grid.direction;
+  v.type = voxels.type;
+  v.grid = voxels.grid;
   return v;
 }
 
@@ -64,7 +61,7 @@ picking::Scene defaultScene(const picking::VolumeView& volume, picking::Transfer
   picking::Scene scene;
   scene.volume = volume;
   scene.tf = std::move(tf);
-  scene.sampleDistanceMm = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
+  scene.sampleDistanceMm = std::min({volume.grid.spacingMm.x, volume.grid.spacingMm.y, volume.grid.spacingMm.z});
   return scene;
 }
 
@@ -76,7 +73,7 @@ StudyCase phantomCase(std::string name, std::string category, std::string descri
   c.description = std::move(description);
   c.voxelOwner = volume.voxels;
   c.scene = defaultScene(viewOf(*volume.voxels), std::move(tf));
-  c.ray = {ray.originLps, picking::normalized(ray.direction)};
+  c.ray = {ray.originLps, core::normalized(ray.direction)};
   c.designedStructure = std::move(designedStructure);
   const auto span = volumeSpan(c.scene.volume, c.ray);
   const auto truth = span ? dominantStructure(phantomSegments(volume.model, c.ray, *span), c.scene.tf) : std::nullopt;

@@ -18,14 +18,14 @@ struct PhantomVolume {
 
 // Voxelizes on one thread (the study runs inside tests, also under ASan) with 2x2x2
 // supersampled edges (partial volume) and optional Gaussian noise (sigma in value units).
-PhantomVolume voxelizePhantom(phantom::Phantom model, const phantom::Grid& grid, double noiseSigma = 0,
-                              phantom::SampleType type = phantom::SampleType::Int16);
+PhantomVolume voxelizePhantom(phantom::Phantom model, const core::Grid& grid, double noiseSigma = 0,
+                              core::VoxelType type = core::VoxelType::Int16);
 
 // A grid of dims voxels of spacingMm centred on the LPS origin, with an optional rotation.
-phantom::Grid centredGrid(std::array<int, 3> dims, picking::Vec3 spacingMm,
-                          picking::Mat3 direction = picking::kIdentity3);
+core::Grid centredGrid(std::array<int, 3> dims, core::Vec3 spacingMm,
+                          core::Mat3 direction = core::kIdentity3);
 // Rotation by angleDeg about an axis (Rodrigues), for oblique volumes.
-picking::Mat3 rotation(picking::Vec3 axis, double angleDeg);
+core::Mat3 rotation(core::Vec3 axis, double angleDeg);
 
 // Opacity points (value, opacity) with a 1 mm unit distance.
 picking::TransferFunction opacityTf(std::string name, std::vector<std::array<double, 2>> points);

@@ -10,7 +10,7 @@ namespace {
 
 StudyCase columnCase(const phantom::Phantom& anatomy, std::string name, const std::string& presetName, double xMm,
                      double zMm, std::string designed) {
-  phantom::Grid g;
+  core::Grid g;
   g.dims = {27, 268, 21};
   g.spacingMm = {1.5, 1.5, 2};
   g.originLps = {xMm - 19.5, -200.25, zMm - 20};

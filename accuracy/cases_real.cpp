@@ -23,7 +23,7 @@ std::shared_ptr<const io::Volume> loadByName(const std::string& folder, const st
 
 // A ray through the continuous voxel index `throughIndex` along the index-space direction.
 StudyCase fieldCase(std::string name, std::string description, const std::shared_ptr<const io::Volume>& volume,
-                    picking::TransferFunction tf, picking::Vec3 throughIndex, picking::Vec3 indexDirection,
+                    picking::TransferFunction tf, core::Vec3 throughIndex, core::Vec3 indexDirection,
                     std::string designed) {
   StudyCase c;
   c.name = std::move(name);
@@ -32,15 +32,13 @@ StudyCase fieldCase(std::string name, std::string description, const std::shared
   c.voxelOwner = volume;
   c.scene = defaultScene(ui::volumeView(*volume), std::move(tf));
   const picking::VolumeView& v = c.scene.volume;
-  auto world = [&](picking::Vec3 idx) {
-    return v.originLps + picking::mul(v.direction, {v.spacingMm.x * idx.x, v.spacingMm.y * idx.y, v.spacingMm.z * idx.z});
-  };
-  const picking::Vec3 through = world(throughIndex);
-  const picking::Vec3 dir = picking::normalized(world(indexDirection) - world({0, 0, 0}));
-  const double extentMm = picking::norm(world({double(v.dims[0]), double(v.dims[1]), double(v.dims[2])}) - world({0, 0, 0}));
+  auto world = [&](core::Vec3 idx) { return v.grid.indexToLps(idx); };
+  const core::Vec3 through = world(throughIndex);
+  const core::Vec3 dir = core::normalized(world(indexDirection) - world({0, 0, 0}));
+  const double extentMm = core::norm(world({double(v.grid.dims[0]), double(v.grid.dims[1]), double(v.grid.dims[2])}) - world({0, 0, 0}));
   c.ray = {through - extentMm * dir, dir};
   c.designedStructure = std::move(designed);
-  const double minSpacing = std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z});
+  const double minSpacing = std::min({v.grid.spacingMm.x, v.grid.spacingMm.y, v.grid.spacingMm.z});
   const auto span = volumeSpan(v, c.ray);
   const auto truth =
       span ? dominantStructure(sampledFieldSegments(v, c.ray, *span, minSpacing / 50, c.scene.tf), c.scene.tf)

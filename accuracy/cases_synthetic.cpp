@@ -14,16 +14,16 @@ using phantom::Ellipsoid;
 using phantom::Sphere;
 using phantom::SphericalShell;
 using picking::Ray;
-using picking::Vec3;
+using core::Vec3;
 
 // A ray through pointLps along direction, starting 80 mm before it (outside every volume).
 Ray rayThrough(Vec3 pointLps, Vec3 direction) {
-  const Vec3 d = picking::normalized(direction);
+  const Vec3 d = core::normalized(direction);
   return {pointLps - 80.0 * d, d};
 }
 Ray alongZ(double x, double y) { return rayThrough({x, y, 0}, {0, 0, 1}); }
 
-const phantom::Grid kCube1mm = centredGrid({64, 64, 64}, {1, 1, 1});
+const core::Grid kCube1mm = centredGrid({64, 64, 64}, {1, 1, 1});
 
 // Two shells on the ray: the front one faint, the back one opaque (the paper's Fig. 1).
 phantom::Phantom twoShells(double frontZ, double backZ, double innerMm) {
@@ -133,7 +133,7 @@ void addFaintVessels(std::vector<StudyCase>& out) {
 void addCapillaries(std::vector<StudyCase>& out) {
   phantom::Phantom p;
   p.backgroundValue = 40;
-  p.add(Ellipsoid{{{0, 0, 8}, picking::kIdentity3}, {14, 14, 4}}, 150, "blob");
+  p.add(Ellipsoid{{{0, 0, 8}, core::kIdentity3}, {14, 14, 4}}, 150, "blob");
   p.add(Cylinder{{-20, -8, -2}, {20, -8, -2}, 0.5}, 400, "capillary r0.5");
   p.add(Cylinder{{-20, 0, -2}, {20, 0, -2}, 0.75}, 400, "capillary r0.75");
   p.add(Cylinder{{-20, 8, -2}, {20, 8, -2}, 1.0}, 400, "capillary r1.0");
@@ -174,10 +174,10 @@ void addVortexTubes(std::vector<StudyCase>& out) {
 void addNoisyMr(std::vector<StudyCase>& out) {
   phantom::Phantom p;
   p.backgroundValue = 50;
-  p.add(Ellipsoid{{{0, 0, 0}, picking::kIdentity3}, {22, 26, 24}}, 450, "brain");
-  p.add(Ellipsoid{{{0, 0, 0}, picking::kIdentity3}, {4, 8, 6}}, 150, "ventricle");
+  p.add(Ellipsoid{{{0, 0, 0}, core::kIdentity3}, {22, 26, 24}}, 450, "brain");
+  p.add(Ellipsoid{{{0, 0, 0}, core::kIdentity3}, {4, 8, 6}}, 150, "ventricle");
   p.add(Sphere{{6, -4, -14}, 4}, 900, "lesion");
-  const PhantomVolume v = voxelizePhantom(p, kCube1mm, 30, phantom::SampleType::Float32);
+  const PhantomVolume v = voxelizePhantom(p, kCube1mm, 30, core::VoxelType::Float32);
   const char* what = "an MR-like head (float, Gaussian noise sigma 30) under the mr-default preset";
   out.push_back(phantomCase("noisy-mr-surface", "noisy-mr", what, v, picking::preset("mr-default"), alongZ(0, 10),
                             "brain"));
@@ -209,7 +209,7 @@ void addOblique(std::vector<StudyCase>& out) {
 }
 
 void addAnisotropic(std::vector<StudyCase>& out) {
-  const phantom::Grid thickSlices = centredGrid({100, 100, 20}, {0.6, 0.6, 3});
+  const core::Grid thickSlices = centredGrid({100, 100, 20}, {0.6, 0.6, 3});
   const char* what = "thick-slice CT geometry: 0.6 x 0.6 x 3 mm voxels";
   const PhantomVolume shells = voxelizePhantom(twoShells(-14, 14, 8), thickSlices);
   out.push_back(phantomCase("anisotropic-shells-across-slices", "anisotropic", what, shells, faintShellTf(0.1),

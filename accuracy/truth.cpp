@@ -8,29 +8,17 @@
 namespace accuracy {
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
-// Continuous voxel index of a world point (x fastest), or nullopt for a singular geometry.
-struct IndexMap {
-  picking::Mat3 inverseDirection;
-  Vec3 originLps, spacingMm;
-  Vec3 index(Vec3 pLps) const {
-    const Vec3 q = picking::mul(inverseDirection, pLps - originLps);
-    return {q.x / spacingMm.x, q.y / spacingMm.y, q.z / spacingMm.z};
-  }
-};
-
-std::optional<IndexMap> indexMap(const picking::VolumeView& v) {
-  IndexMap m;
-  if (!picking::inverse(v.direction, m.inverseDirection)) return std::nullopt;
-  m.originLps = v.originLps;
-  m.spacingMm = v.spacingMm;
-  return m;
+// A grid whose index of a world point exists (a non-singular direction).
+bool invertible(const core::Grid& g) {
+  core::Mat3 unused;
+  return core::inverse(g.direction, unused);
 }
 
 double voxel(const picking::VolumeView& v, int i, int j, int k) {
-  const int64_t n = i + int64_t{v.dims[0]} * (j + int64_t{v.dims[1]} * k);
-  return v.type == picking::VoxelType::Int16 ? static_cast<const int16_t*>(v.voxels)[n]
+  const int64_t n = i + v.grid.dims[0] * (j + v.grid.dims[1] * k);
+  return v.type == core::VoxelType::Int16 ? static_cast<const int16_t*>(v.voxels)[n]
                                              : static_cast<const float*>(v.voxels)[n];
 }
 
@@ -39,9 +27,10 @@ double trilinear(const picking::VolumeView& v, Vec3 idx) {
   int base[3];
   double frac[3];
   for (int a = 0; a < 3; ++a) {
-    const double c = std::clamp(idx[a], 0.0, double(v.dims[a] - 1));
-    base[a] = std::min(static_cast<int>(std::floor(c)), std::max(0, v.dims[a] - 2));
-    frac[a] = v.dims[a] > 1 ? c - base[a] : 0.0;
+    const int n = static_cast<int>(v.grid.dims[a]);
+    const double c = std::clamp(idx[a], 0.0, double(n - 1));
+    base[a] = std::min(static_cast<int>(std::floor(c)), std::max(0, n - 2));
+    frac[a] = n > 1 ? c - base[a] : 0.0;
   }
   double sum = 0;
   for (int corner = 0; corner < 8; ++corner) {
@@ -50,7 +39,7 @@ double trilinear(const picking::VolumeView& v, Vec3 idx) {
     for (int a = 0; a < 3; ++a) {
       const int up = (corner >> a) & 1;
       w *= up ? frac[a] : 1 - frac[a];
-      at[a] = std::min(base[a] + up, v.dims[a] - 1);
+      at[a] = std::min(base[a] + up, static_cast<int>(v.grid.dims[a]) - 1);
     }
     if (w > 0) sum += w * voxel(v, at[0], at[1], at[2]);
   }
@@ -64,13 +53,13 @@ double clampedOpacity(const picking::TransferFunction& tf, double value) {
 }  // namespace
 
 std::optional<SpanMm> volumeSpan(const picking::VolumeView& volume, const picking::Ray& ray) {
-  const auto map = indexMap(volume);
-  if (!map) return std::nullopt;
-  const Vec3 o = map->index(ray.originLps);
-  const Vec3 d = map->index(ray.originLps + ray.direction) - o;  // index units per mm
+  const core::Grid& g = volume.grid;
+  if (!invertible(g)) return std::nullopt;
+  const Vec3 o = g.lpsToIndex(ray.originLps);
+  const Vec3 d = g.lpsToIndex(ray.originLps + ray.direction) - o;  // index units per mm
   double enter = 0, exit = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
-    const double hi = volume.dims[a] - 1;
+    const double hi = volume.grid.dims[a] - 1.0;
     if (std::abs(d[a]) < 1e-15) {
       if (o[a] < 0 || o[a] > hi) return std::nullopt;
       continue;
@@ -112,14 +101,13 @@ std::vector<LabelledSegment> sampledFieldSegments(const picking::VolumeView& vol
                                                   SpanMm span, double stepMm,
                                                   const picking::TransferFunction& tf) {
   std::vector<LabelledSegment> out;
-  const auto map = indexMap(volume);
-  if (!map || !(stepMm > 0)) return out;
+  if (!invertible(volume.grid) || !(stepMm > 0)) return out;
   const int n = static_cast<int>(std::ceil((span.exitMm - span.enterMm) / stepMm));
   int runs = 0;
   bool inRun = false;
   for (int i = 0; i < n; ++i) {
     const double s0 = span.enterMm + i * stepMm, s1 = std::min(span.exitMm, s0 + stepMm);
-    const double value = trilinear(volume, map->index(ray.originLps + (0.5 * (s0 + s1)) * ray.direction));
+    const double value = trilinear(volume, volume.grid.lpsToIndex(ray.originLps + (0.5 * (s0 + s1)) * ray.direction));
     const bool visible = clampedOpacity(tf, value) > 0;
     if (visible && !inRun) ++runs;
     inRun = visible;
@@ -160,7 +148,7 @@ std::optional<Truth> dominantStructure(const std::vector<LabelledSegment>& segme
 }
 
 double toleranceMm(const Truth& truth, const picking::VolumeView& volume) {
-  const double voxelMm = std::max({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
+  const double voxelMm = std::max({volume.grid.spacingMm.x, volume.grid.spacingMm.y, volume.grid.spacingMm.z});
   return std::max(voxelMm, 0.25 * truth.thicknessMm());
 }
 

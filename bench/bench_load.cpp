@@ -60,7 +60,7 @@ int loadWithSightline(const std::string& dir) {
 int isolationOverhead(const std::string& dir) {
   const auto series = io::scanFolder(dir);
   const auto volume = io::loadSeries(series.at(0));
-  const size_t sliceBytes = size_t(volume->geometry.dims[0] * volume->geometry.dims[1]) * 2;
+  const size_t sliceBytes = size_t(volume->grid.dims[0] * volume->grid.dims[1]) * 2;
   const io::detail::IsolatedDecoder::Work fill = [](const std::string& request, unsigned char* out, size_t bytes) {
     std::fill(out, out + bytes, static_cast<unsigned char>(request.size()));
   };

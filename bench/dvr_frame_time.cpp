@@ -64,7 +64,7 @@ std::shared_ptr<const io::Volume> smokeVolume() {
   phantom::Phantom p;
   p.backgroundValue = -1000;
   p.add(phantom::Sphere{{0, 0, 0}, 20}, 700, "sphere");
-  phantom::Grid g;
+  core::Grid g;
   g.dims = {48, 48, 48};
   g.originLps = {-23.5, -23.5, -23.5};
   return ui::volumeFromVoxels(phantom::voxelize(p, g), "CT", "smoke sphere");
@@ -94,12 +94,12 @@ int main(int argc, char** argv) {
     }
     const auto volume = o.smoke ? smokeVolume() : ui::demoVolume();
     const ui::VtkVolume data = ui::wrapVolume(volume);
-    const auto& g = volume->geometry;
-    const double voxelMm = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+    const auto& g = volume->grid;
+    const double voxelMm = std::min({g.spacingMm[0], g.spacingMm[1], g.spacingMm[2]});
     double centre[3], radiusMm = 0;
     for (int a = 0; a < 3; ++a) {
-      const double extent = g.spacing[a] * (g.dims[a] - 1);
-      centre[a] = g.origin[a] + 0.5 * extent;  // identity direction for both volumes
+      const double extent = g.spacingMm[a] * (g.dims[a] - 1);
+      centre[a] = g.originLps[a] + 0.5 * extent;  // identity direction for both volumes
       radiusMm += 0.25 * extent * extent;
     }
     radiusMm = std::sqrt(radiusMm);

@@ -39,10 +39,10 @@ double median(std::vector<double> v) {
 // contrast vessel (300 HU), 0.8 mm voxels: what ct-bone and ct-angio were made for.
 std::shared_ptr<const io::Volume> ctCube(int n) {
   auto v = std::make_shared<io::Volume>();
-  v->geometry.dims = {n, n, n};
+  v->grid.dims = {n, n, n};
   const double spacing = 400.0 / n;
-  v->geometry.spacing = {spacing, spacing, spacing};
-  v->geometry.origin = {-200, -200, -200};
+  v->grid.spacingMm = {spacing, spacing, spacing};
+  v->grid.originLps = {-200, -200, -200};
   v->modality = "CT";
   v->description = "benchmark cube";
   v->int16Voxels.resize(static_cast<size_t>(n) * n * n);

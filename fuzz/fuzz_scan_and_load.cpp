@@ -10,7 +10,7 @@ void scanAndLoad(const std::string& path) {
   constexpr double kMaxBytes = 64.0 * 1024 * 1024;
   try {
     for (const io::SeriesInfo& s : io::scanFolder(path)) {
-      const auto& d = s.geometry.dims;
+      const auto& d = s.grid.dims;
       if (double(d[0]) * double(d[1]) * double(d[2]) * 4 > kMaxBytes) continue;
       try {
         io::loadSeries(s);

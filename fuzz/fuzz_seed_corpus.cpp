@@ -26,7 +26,7 @@ phantom::Voxels smallVolume() {
   v.grid.dims = {8, 8, 3};
   v.grid.spacingMm = {0.75, 0.75, 2.5};
   v.grid.originLps = {-3, -3, 10};
-  v.type = phantom::SampleType::Int16;
+  v.type = core::VoxelType::Int16;
   for (int i = 0; i < 8 * 8 * 3; ++i) v.int16Voxels.push_back(int16_t((i * 37) % 1400 - 1000));
   return v;
 }

@@ -17,14 +17,14 @@ add_library(sightline_io_objects OBJECT
   slice_geometry.cpp        # sorting, spacing, tilt, 4D, uneven gaps
   voxel_allocator.cpp)      # huge-page-backed voxel buffers
 target_include_directories(sightline_io_objects PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sightline_io_objects PUBLIC gdcmMSFF Threads::Threads)
+target_link_libraries(sightline_io_objects PUBLIC Sightline::core gdcmMSFF Threads::Threads)
 sightline_warnings(sightline_io_objects)
 
 if(SIGHTLINE_FUZZ)
   sightline_library(NAME io_dicom SOURCES $<TARGET_OBJECTS:sightline_io_objects> volume_files_absent.cpp)
-  target_link_libraries(sightline_io_dicom PRIVATE gdcmMSFF Threads::Threads)
+  target_link_libraries(sightline_io_dicom PUBLIC Sightline::core PRIVATE gdcmMSFF Threads::Threads)
 else()
   sightline_library(NAME io SOURCES $<TARGET_OBJECTS:sightline_io_objects>
     volume_file.cpp)        # NRRD / MetaImage / NIfTI via ITK, raw volumes
-  target_link_libraries(sightline_io PRIVATE ${ITK_LIBRARIES} gdcmMSFF Threads::Threads)
+  target_link_libraries(sightline_io PUBLIC Sightline::core PRIVATE ${ITK_LIBRARIES} gdcmMSFF Threads::Threads)
 endif()

@@ -20,7 +20,6 @@
 namespace io::detail {
 namespace {
 
-const gdcm::Tag kPixelData(0x7fe0, 0x0010);
 
 enum class PixelData { Absent, Native, Encapsulated };
 
@@ -45,22 +44,22 @@ PixelData locatePixels(const std::string& path, uint64_t valueOffset, bool expli
 
 FrameHeader classicFrame(const gdcm::DataSet& ds) {
   FrameHeader f;
-  const auto position = numbersOf(ds, gdcm::Tag(0x0020, 0x0032));
-  const auto orientation = numbersOf(ds, gdcm::Tag(0x0020, 0x0037));
+  const auto position = numbersOf(ds, gdcmTag(core::tag::ImagePositionPatient));
+  const auto orientation = numbersOf(ds, gdcmTag(core::tag::ImageOrientationPatient));
   if (position.size() == 3 && orientation.size() == 6) {
     f.positionLps = {position[0], position[1], position[2]};
     for (int i = 0; i < 6; ++i) f.orientation[i] = orientation[i];
     f.hasGeometry = true;
   }
-  auto spacing = numbersOf(ds, gdcm::Tag(0x0028, 0x0030));
-  if (spacing.size() != 2) spacing = numbersOf(ds, gdcm::Tag(0x0018, 0x1164));  // Imager Pixel Spacing
+  auto spacing = numbersOf(ds, gdcmTag(core::tag::PixelSpacing));
+  if (spacing.size() != 2) spacing = numbersOf(ds, gdcmTag(core::tag::ImagerPixelSpacing));  // Imager Pixel Spacing
   if (spacing.size() == 2) f.pixelSpacingMm = {spacing[0], spacing[1]};
-  const auto slope = numbersOf(ds, gdcm::Tag(0x0028, 0x1053));
-  const auto intercept = numbersOf(ds, gdcm::Tag(0x0028, 0x1052));
+  const auto slope = numbersOf(ds, gdcmTag(core::tag::RescaleSlope));
+  const auto intercept = numbersOf(ds, gdcmTag(core::tag::RescaleIntercept));
   if (!slope.empty() && slope[0] != 0) f.slope = slope[0];
   if (!intercept.empty()) f.intercept = intercept[0];
-  f.temporalIndex = int(integerOf(ds, gdcm::Tag(0x0020, 0x0100), 0));  // Temporal Position Identifier
-  f.kindKey = "echo=" + textOf(ds, gdcm::Tag(0x0018, 0x0086));
+  f.temporalIndex = int(integerOf(ds, gdcmTag(core::tag::TemporalPositionIdentifier), 0));  // Temporal Position Identifier
+  f.kindKey = "echo=" + textOf(ds, gdcmTag(core::tag::EchoNumbers));
   return f;
 }
 
@@ -71,8 +70,8 @@ void dropUnusableGeometry(FrameHeader& f) {
   const auto& o = f.orientation;
   const double rowNorm = std::hypot(o[0], o[1], o[2]), colNorm = std::hypot(o[3], o[4], o[5]);
   const double cosine = (o[0] * o[3] + o[1] * o[4] + o[2] * o[5]) / (rowNorm * colNorm);
-  const bool positionOk = std::all_of(f.positionLps.begin(), f.positionLps.end(),
-                                      [](double v) { return std::abs(v) < 1e7; });  // within 10 km, not NaN
+  const core::Vec3& p = f.positionLps;
+  const bool positionOk = std::abs(p.x) < 1e7 && std::abs(p.y) < 1e7 && std::abs(p.z) < 1e7;  // within 10 km, not NaN
   const bool orientationOk = rowNorm > 1e-3 && rowNorm < 1e3 && colNorm > 1e-3 && colNorm < 1e3 &&
                              std::abs(cosine) < 0.5;  // two distinct axes, not parallel
   if (!positionOk || !orientationOk) {
@@ -93,23 +92,21 @@ uint64_t fileSize(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 ? uint64_t(st.st_size) : 0;
 }
 
-std::array<double, 3> sliceNormal(const std::array<double, 6>& o) {
-  return {o[1] * o[5] - o[2] * o[4], o[2] * o[3] - o[0] * o[5], o[0] * o[4] - o[1] * o[3]};
-}
+core::Vec3 sliceNormal(const std::array<double, 6>& o) { return core::cross({o[0], o[1], o[2]}, {o[3], o[4], o[5]}); }
 
 // Where the frames of a classic (non-enhanced) multi-frame image lie along the slice normal,
 // in mm from ImagePositionPatient: GridFrameOffsetVector (RT dose), else frames
 // SpacingBetweenSlices apart. Empty when neither is given (cine: all frames at one place).
 std::vector<double> classicFrameOffsetsMm(const gdcm::DataSet& ds, int64_t frames) {
   if (frames < 2) return {};
-  std::vector<double> offsets = numbersOf(ds, gdcm::Tag(0x3004, 0x000c));
+  std::vector<double> offsets = numbersOf(ds, gdcmTag(core::tag::GridFrameOffsetVector));
   if (offsets.size() == size_t(frames)) {
     // Relative (first value 0) or absolute z positions: both measured from frame 0.
     const double first = offsets[0];
     for (double& o : offsets) o -= first;
     return offsets;
   }
-  const std::vector<double> spacing = numbersOf(ds, gdcm::Tag(0x0018, 0x0088));
+  const std::vector<double> spacing = numbersOf(ds, gdcmTag(core::tag::SpacingBetweenSlices));
   if (spacing.empty() || !(spacing[0] > 0) || !(spacing[0] < 1e6)) return {};
   offsets.clear();
   for (int64_t i = 0; i < frames; ++i) offsets.push_back(double(i) * spacing[0]);
@@ -126,7 +123,7 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   if (!passesPreflight(path, why)) return HeaderStatus::NotDicom;
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
-  if (!reader.ReadUpToTag(kPixelData, {kPixelData})) {
+  if (!reader.ReadUpToTag(gdcmTag(core::tag::PixelData), {gdcmTag(core::tag::PixelData)})) {
     why = "not a DICOM file";
     return HeaderStatus::NotDicom;
   }
@@ -137,27 +134,27 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
 
   out = DicomFileHeader{};
   out.path = path;
-  out.sopClassUid = textOf(ds, gdcm::Tag(0x0008, 0x0016));
-  out.seriesUid = textOf(ds, gdcm::Tag(0x0020, 0x000e));
-  out.description = textOf(ds, gdcm::Tag(0x0008, 0x103e));
-  out.modality = textOf(ds, gdcm::Tag(0x0008, 0x0060));
-  out.instanceNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0013), 0));
-  out.acquisitionNumber = int(integerOf(ds, gdcm::Tag(0x0020, 0x0012), 0));
+  out.sopClassUid = textOf(ds, gdcmTag(core::tag::SOPClassUID));
+  out.seriesUid = textOf(ds, gdcmTag(core::tag::SeriesInstanceUID));
+  out.description = textOf(ds, gdcmTag(core::tag::SeriesDescription));
+  out.modality = textOf(ds, gdcmTag(core::tag::Modality));
+  out.instanceNumber = int(integerOf(ds, gdcmTag(core::tag::InstanceNumber), 0));
+  out.acquisitionNumber = int(integerOf(ds, gdcmTag(core::tag::AcquisitionNumber), 0));
 
   PixelFormat& px = out.pixels;
-  px.rows = int(integerOf(ds, gdcm::Tag(0x0028, 0x0010), 0));
-  px.columns = int(integerOf(ds, gdcm::Tag(0x0028, 0x0011), 0));
+  px.rows = int(integerOf(ds, gdcmTag(core::tag::Rows), 0));
+  px.columns = int(integerOf(ds, gdcmTag(core::tag::Columns), 0));
   if (px.rows <= 0 || px.columns <= 0 || out.seriesUid.empty()) {
     why = "no image in DICOM file";
     return HeaderStatus::NotImage;
   }
-  px.samplesPerPixel = int(integerOf(ds, gdcm::Tag(0x0028, 0x0002), 1));
-  px.bitsAllocated = int(integerOf(ds, gdcm::Tag(0x0028, 0x0100), 0));
-  px.bitsStored = int(integerOf(ds, gdcm::Tag(0x0028, 0x0101), px.bitsAllocated));
-  px.isSigned = integerOf(ds, gdcm::Tag(0x0028, 0x0103), 0) == 1;
-  px.monochrome1 = textOf(ds, gdcm::Tag(0x0028, 0x0004)) == "MONOCHROME1";
-  px.numberOfFrames = std::max<int64_t>(1, integerOf(ds, gdcm::Tag(0x0028, 0x0008), 1));
-  px.transferSyntaxUid = textOf(file.GetHeader(), gdcm::Tag(0x0002, 0x0010));
+  px.samplesPerPixel = int(integerOf(ds, gdcmTag(core::tag::SamplesPerPixel), 1));
+  px.bitsAllocated = int(integerOf(ds, gdcmTag(core::tag::BitsAllocated), 0));
+  px.bitsStored = int(integerOf(ds, gdcmTag(core::tag::BitsStored), px.bitsAllocated));
+  px.isSigned = integerOf(ds, gdcmTag(core::tag::PixelRepresentation), 0) == 1;
+  px.monochrome1 = textOf(ds, gdcmTag(core::tag::PhotometricInterpretation)) == "MONOCHROME1";
+  px.numberOfFrames = std::max<int64_t>(1, integerOf(ds, gdcmTag(core::tag::NumberOfFrames), 1));
+  px.transferSyntaxUid = textOf(file.GetHeader(), gdcmTag(core::tag::TransferSyntaxUID));
   if (px.transferSyntaxUid.empty()) px.transferSyntaxUid = "1.2.840.10008.1.2";  // no meta header: implicit LE
 
   // Native little endian pixels are read in place later; other syntaxes go through GDCM.
@@ -181,7 +178,7 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
     return HeaderStatus::NotImage;
   }
 
-  out.enhanced = ds.FindDataElement(gdcm::Tag(0x5200, 0x9230));
+  out.enhanced = ds.FindDataElement(gdcmTag(core::tag::PerFrameFunctionalGroupsSequence));
   if (out.enhanced) {
     out.frames = enhancedFrames(ds, px.numberOfFrames);
   } else {
@@ -194,13 +191,13 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
       out.frames = mosaicTileFrames(first, mosaic);
     } else {
       const std::vector<double> offsets = classicFrameOffsetsMm(ds, px.numberOfFrames);
-      const std::array<double, 3> normal = sliceNormal(first.orientation);
+      const core::Vec3 normal = sliceNormal(first.orientation);
       for (int64_t i = 0; i < px.numberOfFrames; ++i) {
         out.frames.push_back(first);
         FrameHeader& f = out.frames.back();
         f.frameIndex = int(i);
         if (!offsets.empty()) {
-          for (int a = 0; a < 3; ++a) f.positionLps[size_t(a)] += offsets[size_t(i)] * normal[size_t(a)];
+          f.positionLps = f.positionLps + offsets[size_t(i)] * normal;
         }
       }
     }

@@ -5,12 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "core/vec3.h"
+
 namespace io::detail {
 
 // One 2D frame: a classic file holds one, an enhanced multi-frame file many.
 struct FrameHeader {
   int frameIndex = 0;                      // position of the frame inside its file
-  std::array<double, 3> positionLps{0, 0, 0};  // ImagePositionPatient (centre of the first voxel)
+  core::Vec3 positionLps{0, 0, 0};  // ImagePositionPatient (centre of the first voxel)
   std::array<double, 6> orientation{1, 0, 0, 0, 1, 0};  // row and column direction cosines
   bool hasGeometry = false;
   std::array<double, 2> pixelSpacingMm{1, 1};  // between rows (y), between columns (x)

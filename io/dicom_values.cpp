@@ -47,7 +47,7 @@ int64_t integerOf(const gdcm::DataSet& ds, const gdcm::Tag& tag, int64_t fallbac
   const auto* p = reinterpret_cast<const unsigned char*>(bv->GetPointer());
   // Implicit VR files carry VR::INVALID here: infer binary US/UL from the length.
   const bool text = vr == gdcm::VR::IS || vr == gdcm::VR::DS ||
-                    (vr == gdcm::VR::INVALID && tag == gdcm::Tag(0x0028, 0x0008));
+                    (vr == gdcm::VR::INVALID && tag == gdcmTag(core::tag::NumberOfFrames));
   if (text) {
     const auto v = numbersOf(ds, tag);
     // Casting a NaN or out-of-range double is undefined: such text is no number.

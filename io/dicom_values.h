@@ -8,7 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "core/dicom_tags.h"
+
 namespace io::detail {
+
+inline gdcm::Tag gdcmTag(const core::DicomTag& t) { return gdcm::Tag(t.group, t.element); }
 
 // Trimmed text of a string-valued element; "" when absent or empty.
 std::string textOf(const gdcm::DataSet& ds, const gdcm::Tag& tag);

@@ -11,7 +11,8 @@
 namespace io::detail {
 namespace {
 
-const gdcm::Tag kSharedGroups(0x5200, 0x9229), kPerFrameGroups(0x5200, 0x9230);
+const gdcm::Tag kSharedGroups = gdcmTag(core::tag::SharedFunctionalGroupsSequence),
+                 kPerFrameGroups = gdcmTag(core::tag::PerFrameFunctionalGroupsSequence);
 
 // The macro item `macro` for one frame: its own, else the shared one.
 bool macroItem(const gdcm::DataSet* perFrame, const gdcm::DataSet* shared, const gdcm::Tag& macro,
@@ -33,41 +34,41 @@ FrameHeader frameFrom(const gdcm::DataSet* perFrame, const gdcm::DataSet* shared
   f.frameIndex = index;
   gdcm::DataSet item;
   bool hasPosition = false, hasOrientation = false;
-  if (macroItem(perFrame, shared, gdcm::Tag(0x0020, 0x9113), item)) {  // Plane Position
-    const auto p = numbersOf(item, gdcm::Tag(0x0020, 0x0032));
+  if (macroItem(perFrame, shared, gdcmTag(core::tag::PlanePositionSequence), item)) {  // Plane Position
+    const auto p = numbersOf(item, gdcmTag(core::tag::ImagePositionPatient));
     if (p.size() == 3) {
       f.positionLps = {p[0], p[1], p[2]};
       hasPosition = true;
     }
   }
-  if (macroItem(perFrame, shared, gdcm::Tag(0x0020, 0x9116), item)) {  // Plane Orientation
-    const auto o = numbersOf(item, gdcm::Tag(0x0020, 0x0037));
+  if (macroItem(perFrame, shared, gdcmTag(core::tag::PlaneOrientationSequence), item)) {  // Plane Orientation
+    const auto o = numbersOf(item, gdcmTag(core::tag::ImageOrientationPatient));
     if (o.size() == 6) {
       for (int i = 0; i < 6; ++i) f.orientation[i] = o[i];
       hasOrientation = true;
     }
   }
   f.hasGeometry = hasPosition && hasOrientation;
-  if (macroItem(perFrame, shared, gdcm::Tag(0x0028, 0x9110), item)) {  // Pixel Measures
-    const auto s = numbersOf(item, gdcm::Tag(0x0028, 0x0030));
+  if (macroItem(perFrame, shared, gdcmTag(core::tag::PixelMeasuresSequence), item)) {  // Pixel Measures
+    const auto s = numbersOf(item, gdcmTag(core::tag::PixelSpacing));
     if (s.size() == 2) f.pixelSpacingMm = {s[0], s[1]};
   }
-  if (macroItem(perFrame, shared, gdcm::Tag(0x0028, 0x9145), item)) {  // Pixel Value Transformation
-    const auto slope = numbersOf(item, gdcm::Tag(0x0028, 0x1053));
-    const auto intercept = numbersOf(item, gdcm::Tag(0x0028, 0x1052));
+  if (macroItem(perFrame, shared, gdcmTag(core::tag::PixelValueTransformationSequence), item)) {  // Pixel Value Transformation
+    const auto slope = numbersOf(item, gdcmTag(core::tag::RescaleSlope));
+    const auto intercept = numbersOf(item, gdcmTag(core::tag::RescaleIntercept));
     if (!slope.empty() && slope[0] != 0) f.slope = slope[0];
     if (!intercept.empty()) f.intercept = intercept[0];
   }
-  if (macroItem(perFrame, shared, gdcm::Tag(0x0020, 0x9111), item))  // Frame Content
-    f.temporalIndex = int(integerOf(item, gdcm::Tag(0x0020, 0x9128), 0));
+  if (macroItem(perFrame, shared, gdcmTag(core::tag::FrameContentSequence), item))  // Frame Content
+    f.temporalIndex = int(integerOf(item, gdcmTag(core::tag::TemporalPositionIndex), 0));
   // Frames that are different images under one UID: frame type, complex part, echo time.
-  for (const gdcm::Tag& typeMacro : {gdcm::Tag(0x0018, 0x9226), gdcm::Tag(0x0018, 0x9329)}) {
+  for (const gdcm::Tag& typeMacro : {gdcmTag(core::tag::MRImageFrameTypeSequence), gdcmTag(core::tag::CTImageFrameTypeSequence)}) {
     if (macroItem(perFrame, shared, typeMacro, item)) {
-      f.kindKey += textOf(item, gdcm::Tag(0x0008, 0x9007)) + "|" + textOf(item, gdcm::Tag(0x0008, 0x9208));
+      f.kindKey += textOf(item, gdcmTag(core::tag::FrameType)) + "|" + textOf(item, gdcmTag(core::tag::ComplexImageComponent));
     }
   }
-  if (macroItem(perFrame, shared, gdcm::Tag(0x0018, 0x9114), item))  // MR Echo
-    f.kindKey += "|TE=" + std::to_string(doubleOf(item, gdcm::Tag(0x0018, 0x9082)));
+  if (macroItem(perFrame, shared, gdcmTag(core::tag::MREchoSequence), item))  // MR Echo
+    f.kindKey += "|TE=" + std::to_string(doubleOf(item, gdcmTag(core::tag::EffectiveEchoTime)));
   return f;
 }
 

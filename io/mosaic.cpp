@@ -15,14 +15,14 @@
 namespace io::detail {
 namespace {
 
-using Vec = std::array<double, 3>;
+using core::Vec3;
 
 // NumberOfImagesInMosaic is a US: more tiles than that is a damaged header, and would ask
 // for that many frame entries.
 constexpr int64_t kMostTiles = 65535;
 
 bool hasImageTypeValue(const gdcm::DataSet& ds, const std::string& value) {
-  const std::string type = textOf(ds, gdcm::Tag(0x0008, 0x0008));
+  const std::string type = textOf(ds, gdcmTag(core::tag::ImageType));
   size_t start = 0;
   while (start <= type.size()) {
     const size_t end = std::min(type.find('\\', start), type.size());
@@ -77,10 +77,7 @@ bool parseNumber(const std::string& text, double& value) {
   return end != text.c_str() && std::isfinite(value);
 }
 
-Vec unit(const Vec& v) {
-  const double n = std::hypot(v[0], v[1], v[2]);
-  return {v[0] / n, v[1] / n, v[2] / n};
-}
+Vec3 unit(const Vec3& v) { return (1.0 / norm(v)) * v; }
 
 // A slice spacing to trust: positive, finite, below a kilometre.
 bool usableSpacing(const std::vector<double>& v) { return !v.empty() && v[0] > 0 && v[0] < 1e6; }
@@ -148,21 +145,16 @@ MosaicHeader readMosaicHeader(const gdcm::DataSet& ds, const PixelFormat& px, co
   // Tiles step along the normal of ImageOrientationPatient, or against it when the CSA
   // SliceNormalVector points the other way (a descending acquisition).
   const auto& o = image.orientation;
-  const Vec row = unit({o[0], o[1], o[2]}), col = unit({o[3], o[4], o[5]});
-  m.sliceDirection = unit({row[1] * col[2] - row[2] * col[1], row[2] * col[0] - row[0] * col[2],
-                           row[0] * col[1] - row[1] * col[0]});
+  const Vec3 row = unit({o[0], o[1], o[2]}), col = unit({o[3], o[4], o[5]});
+  m.sliceDirection = unit(cross(row, col));
   const std::vector<std::string> normal = csaItems(csa, "SliceNormalVector");
-  Vec csaNormal{0, 0, 0};
+  Vec3 csaNormal{0, 0, 0};
   bool haveNormal = normal.size() == 3;
-  for (size_t a = 0; haveNormal && a < 3; ++a) haveNormal = parseNumber(normal[a], csaNormal[a]);
-  const double along = csaNormal[0] * m.sliceDirection[0] + csaNormal[1] * m.sliceDirection[1] +
-                       csaNormal[2] * m.sliceDirection[2];
-  if (haveNormal && along < 0) {
-    for (double& c : m.sliceDirection) c = -c;
-  }
+  for (int a = 0; haveNormal && a < 3; ++a) haveNormal = parseNumber(normal[size_t(a)], csaNormal[a]);
+  if (haveNormal && dot(csaNormal, m.sliceDirection) < 0) m.sliceDirection = -1.0 * m.sliceDirection;
 
-  std::vector<double> spacing = numbersOf(ds, gdcm::Tag(0x0018, 0x0088));  // SpacingBetweenSlices
-  if (!usableSpacing(spacing)) spacing = numbersOf(ds, gdcm::Tag(0x0018, 0x0050));  // SliceThickness
+  std::vector<double> spacing = numbersOf(ds, gdcmTag(core::tag::SpacingBetweenSlices));  // SpacingBetweenSlices
+  if (!usableSpacing(spacing)) spacing = numbersOf(ds, gdcmTag(core::tag::SliceThickness));  // SliceThickness
   if (usableSpacing(spacing)) {
     m.sliceSpacingMm = spacing[0];
   } else if (tiles > 1) {
@@ -174,7 +166,7 @@ MosaicHeader readMosaicHeader(const gdcm::DataSet& ds, const PixelFormat& px, co
 std::vector<FrameHeader> mosaicTileFrames(const FrameHeader& image, const MosaicHeader& mosaic) {
   const MosaicLayout& l = mosaic.layout;
   const auto& o = image.orientation;
-  const Vec row = unit({o[0], o[1], o[2]}), col = unit({o[3], o[4], o[5]});
+  const Vec3 row = unit({o[0], o[1], o[2]}), col = unit({o[3], o[4], o[5]});
   // Pixels from the mosaic's corner to the first tile's: half the difference of the sizes.
   const double alongRow = (l.tilesPerRow - 1) * l.tileColumns / 2.0 * image.pixelSpacingMm[1];
   const double alongColumn = (l.tilesPerRow - 1) * l.tileRows / 2.0 * image.pixelSpacingMm[0];
@@ -184,9 +176,7 @@ std::vector<FrameHeader> mosaicTileFrames(const FrameHeader& image, const Mosaic
     f.frameIndex = t;
     if (!image.hasGeometry) continue;
     const double step = t * mosaic.sliceSpacingMm;
-    for (size_t a = 0; a < 3; ++a) {
-      f.positionLps[a] = image.positionLps[a] + alongRow * row[a] + alongColumn * col[a] + step * mosaic.sliceDirection[a];
-    }
+    f.positionLps = image.positionLps + alongRow * row + alongColumn * col + step * mosaic.sliceDirection;
   }
   return tiles;
 }

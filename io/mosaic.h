@@ -18,7 +18,7 @@ namespace io::detail {
 
 struct MosaicHeader {
   MosaicLayout layout;                  // tiles == 0: not a mosaic, or kept whole (see warning)
-  std::array<double, 3> sliceDirection{0, 0, 1};  // unit step from tile t to tile t + 1
+  core::Vec3 sliceDirection{0, 0, 1};   // unit step from tile t to tile t + 1
   double sliceSpacingMm = 1;            // SpacingBetweenSlices, else SliceThickness
   std::string warning;                  // for the series' warnings; "" when all is well
 };

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "io/dicom_preflight.h"
+#include "io/dicom_values.h"
 #include "io/isolated_decode.h"
 #include "io/series.h"
 
@@ -116,8 +117,6 @@ void store(const unsigned char* src, void* dst, int64_t count, const StoredLayou
   }
 }
 
-size_t voxelBytes(VoxelType type) { return type == VoxelType::Int16 ? 2 : 4; }
-
 void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
   const PixelFormat& px = file.pixels;
   const uint64_t frameBytes = px.frameBytes();
@@ -130,7 +129,7 @@ void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& t
   std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f); delete f; });
   const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   const int64_t count = int64_t(px.rows) * px.columns;
-  const bool inPlace = uint64_t(px.bitsAllocated / 8) <= voxelBytes(type);
+  const bool inPlace = uint64_t(px.bitsAllocated / 8) <= core::voxelSize(type);
   std::vector<unsigned char> scratch(inPlace ? 0 : frameBytes);
   for (const SliceTarget& t : targets) {
     auto* buffer = inPlace ? static_cast<unsigned char*>(t.slice) : scratch.data();
@@ -160,7 +159,7 @@ void gdcmDecodeInto(const DicomFileHeader& file, const std::string& syntax, unsi
   reader.SetFileName(file.path.c_str());
   if (!reader.Read()) throw Error("cannot decode '" + file.path + "' (transfer syntax " + syntax + ")");
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
-  const gdcm::Tag pixelData(0x7fe0, 0x0010);
+  const gdcm::Tag pixelData = gdcmTag(core::tag::PixelData);
   if (!ds.FindDataElement(pixelData)) throw Error("no pixel data in '" + file.path + "'");
   const PixelFormat& px = file.pixels;
   gdcm::Image image;

@@ -85,14 +85,14 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   detail::StackLayout layout = detail::layoutStack(plan->files, frames);
   plan->slices = std::move(layout.slices);
   plan->resample = std::move(layout.resample);
-  plan->geometry = layout.geometry;
+  plan->grid = layout.grid;
 
   SeriesInfo s;
   const DicomFileHeader& first = plan->files.front();
   s.uid = group.uid;
   s.description = first.description;
   s.modality = first.modality;
-  s.geometry = layout.geometry;
+  s.grid = layout.grid;
   // Stored images: a mosaic file is one, however many slices it holds.
   std::set<int> mosaicFiles;
   for (const FrameRef& r : frames) {
@@ -149,9 +149,9 @@ std::shared_ptr<const detail::SeriesPlan> planFor(const SeriesInfo& info) {
   throw Error("series '" + info.uid + "' not found in its files");
 }
 
-void refuseAbsurdSize(const Geometry& g, VoxelType type) {
+void refuseAbsurdSize(const core::Grid& g, VoxelType type) {
   const double voxels = double(g.dims[0]) * double(g.dims[1]) * double(g.dims[2]);
-  const double bytes = voxels * (type == VoxelType::Int16 ? 2 : 4);
+  const double bytes = voxels * double(core::voxelSize(type));
   const double memory = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE));
   if (g.dims[0] <= 0 || g.dims[1] <= 0 || g.dims[2] <= 0 || bytes > memory) {
     char text[160];
@@ -173,8 +173,8 @@ void decodeMosaic(const DicomFileHeader& file, const std::vector<detail::SliceTa
 // Decodes the plan's slices, in order, into consecutive slices from `base`; one work item
 // per file so a compressed multi-frame file (or a mosaic) is decoded once.
 void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, const Progress& progress) {
-  const size_t voxelBytes = type == VoxelType::Int16 ? 2 : 4;
-  const size_t sliceBytes = size_t(plan.geometry.dims[0] * plan.geometry.dims[1]) * voxelBytes;
+  const size_t voxelBytes = core::voxelSize(type);
+  const size_t sliceBytes = size_t(plan.grid.dims[0] * plan.grid.dims[1]) * voxelBytes;
   std::vector<std::vector<detail::SliceTarget>> perFile(plan.files.size());
   for (size_t k = 0; k < plan.slices.size(); ++k) {
     const FrameRef& r = plan.slices[k];
@@ -255,17 +255,17 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
   if (!plan->volumeFile.empty()) return detail::loadVolumeFile(series, progress);
 
   auto volume = std::make_shared<Volume>();
-  volume->geometry = plan->geometry;
+  volume->grid = plan->grid;
   volume->seriesUid = series.uid;
   volume->description = series.description;
   volume->modality = series.modality;
   volume->warnings = series.warnings;
   volume->type = detail::chooseVoxelType(plan->files);
-  refuseAbsurdSize(plan->geometry, volume->type);
+  refuseAbsurdSize(plan->grid, volume->type);
 
-  const int64_t sliceVoxels = plan->geometry.dims[0] * plan->geometry.dims[1];
+  const int64_t sliceVoxels = plan->grid.dims[0] * plan->grid.dims[1];
   for (const DicomFileHeader& f : plan->files) {
-    if (f.sliceColumns() != plan->geometry.dims[0] || f.sliceRows() != plan->geometry.dims[1]) {
+    if (f.sliceColumns() != plan->grid.dims[0] || f.sliceRows() != plan->grid.dims[1]) {
       throw Error("inconsistent image size in '" + f.path + "'");
     }
     refuseShortPixelData(f);

@@ -23,7 +23,7 @@ struct Error : std::runtime_error {
 struct SeriesInfo {
   std::string uid;          // SeriesInstanceUID, with a suffix when a UID was split
   std::string description, modality;
-  Geometry geometry;        // as it will load
+  core::Grid grid;          // as it will load
   int images = 0;
   std::vector<std::string> files;
   std::vector<std::string> warnings;

@@ -9,16 +9,10 @@
 namespace io::detail {
 namespace {
 
-using Vec = std::array<double, 3>;
+using core::Vec3;
 
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec scale(const Vec& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
-Vec unit(const Vec& a) { return scale(a, 1.0 / norm(a)); }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+// Unit vector; NaN for a zero vector, as the headers' orientations are checked before.
+Vec3 unit(const Vec3& a) { return (1.0 / norm(a)) * a; }
 
 std::string mm(double v) {
   char s[32];
@@ -34,9 +28,9 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
   StackLayout out;
   auto header = [&](const FrameRef& r) -> const FrameHeader& { return files[r.file].frames[r.frame]; };
   const FrameHeader& first = header(frames.front());
-  const Vec rowDir = unit({first.orientation[0], first.orientation[1], first.orientation[2]});
-  const Vec colDir = unit({first.orientation[3], first.orientation[4], first.orientation[5]});
-  const Vec normal = cross(rowDir, colDir);
+  const Vec3 rowDir = unit({first.orientation[0], first.orientation[1], first.orientation[2]});
+  const Vec3 colDir = unit({first.orientation[3], first.orientation[4], first.orientation[5]});
+  const Vec3 normal = cross(rowDir, colDir);
   const bool positioned = std::all_of(frames.begin(), frames.end(), [&](const FrameRef& r) { return header(r).hasGeometry; });
 
   // Sort along the normal; at one position, earlier time points first.
@@ -89,12 +83,12 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
     }
   }
 
-  Geometry& g = out.geometry;
+  core::Grid& g = out.grid;
   const DicomFileHeader& f0 = files[slices.front().ref.file];
   g.dims = {f0.sliceColumns(), f0.sliceRows(), n};
   const FrameHeader& h0 = header(slices.front().ref);
-  g.origin = positioned ? h0.positionLps : Vec{0, 0, 0};
-  Vec stackDir = normal;
+  g.originLps = positioned ? h0.positionLps : Vec3{0, 0, 0};
+  Vec3 stackDir = normal;
   double stepMm = 1.0;
   if (positioned && n > 1) {
     std::vector<double> gaps;
@@ -131,8 +125,8 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
     }
     // The stack axis: from the first to the last slice, per mm along the normal. Its
     // in-plane part is the shear of a gantry tilt; it is kept, not resampled.
-    const Vec span = sub(header(slices.back().ref).positionLps, h0.positionLps);
-    const Vec perMm = scale(span, 1.0 / (slices.back().distanceMm - slices.front().distanceMm));
+    const Vec3 span = header(slices.back().ref).positionLps - h0.positionLps;
+    const Vec3 perMm = (1.0 / (slices.back().distanceMm - slices.front().distanceMm)) * span;
     stackDir = unit(perMm);
     stepMm = stepAlongNormal * norm(perMm);
     const double tiltDeg = std::acos(std::min(1.0, dot(stackDir, normal))) * 180.0 / M_PI;
@@ -141,7 +135,7 @@ StackLayout layoutStack(const std::vector<DicomFileHeader>& files, const std::ve
                              " degrees: kept as a sheared grid (slice axis not perpendicular to the slices)");
     }
   }
-  g.spacing = {h0.pixelSpacingMm[1], h0.pixelSpacingMm[0], stepMm};
+  g.spacingMm = {h0.pixelSpacingMm[1], h0.pixelSpacingMm[0], stepMm};
   if (h0.pixelSpacingInvalid) out.warnings.push_back("PixelSpacing not a positive number: 1 mm assumed");
   for (int r = 0; r < 3; ++r) {
     g.direction[r * 3 + 0] = rowDir[r];

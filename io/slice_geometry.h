@@ -12,7 +12,7 @@
 namespace io::detail {
 
 struct StackLayout {
-  Geometry geometry;
+  core::Grid grid;
   std::vector<FrameRef> slices;      // sorted along the stack, one per position
   std::vector<SliceBlend> resample;  // set when gaps are uneven (see SeriesPlan)
   std::vector<std::string> warnings;

@@ -124,12 +124,12 @@ SeriesInfo scanVolumeFile(const std::string& path) {
   s.modality = "OT";
   s.images = 1;
   s.files = {path};
-  Geometry& g = s.geometry;
+  core::Grid& g = s.grid;
   if (isRawHeader(path)) {
     const RawVolumeHeader h = readRawVolumeHeader(path);
     g.dims = h.dims;
-    g.spacing = h.spacing;
-    g.origin = h.origin;
+    g.spacingMm = {h.spacing[0], h.spacing[1], h.spacing[2]};
+    g.originLps = {h.origin[0], h.origin[1], h.origin[2]};
   } else {
     const itk::ImageIOBase::Pointer io = itkReaderFor(path);
     try {
@@ -142,8 +142,8 @@ SeriesInfo scanVolumeFile(const std::string& path) {
     }
     for (unsigned i = 0; i < io->GetNumberOfDimensions(); ++i) {
       g.dims[i] = int64_t(io->GetDimensions(i));
-      g.spacing[i] = io->GetSpacing(i);
-      g.origin[i] = io->GetOrigin(i);
+      g.spacingMm[int(i)] = io->GetSpacing(i);
+      g.originLps[int(i)] = io->GetOrigin(i);
       const auto column = io->GetDirection(i);
       for (unsigned r = 0; r < io->GetNumberOfDimensions(); ++r) g.direction[r * 3 + i] = column[r];
     }
@@ -151,7 +151,7 @@ SeriesInfo scanVolumeFile(const std::string& path) {
   }
   auto plan = std::make_shared<SeriesPlan>();
   plan->volumeFile = path;
-  plan->geometry = g;
+  plan->grid = g;
   s.plan = plan;
   return s;
 }
@@ -159,7 +159,7 @@ SeriesInfo scanVolumeFile(const std::string& path) {
 std::shared_ptr<Volume> loadVolumeFile(const SeriesInfo& series, const Progress& progress) {
   const SeriesInfo info = series.plan ? series : scanVolumeFile(series.files.at(0));
   auto v = std::make_shared<Volume>();
-  v->geometry = info.geometry;
+  v->grid = info.grid;
   v->seriesUid = info.uid;
   v->description = info.description;
   v->modality = info.modality;

@@ -6,7 +6,7 @@ sightline_library(NAME phantom_model SOURCES
   model.cpp
   voxelize.cpp
   anatomy.cpp)
-target_link_libraries(sightline_phantom_model PUBLIC Threads::Threads)
+target_link_libraries(sightline_phantom_model PUBLIC Sightline::core Threads::Threads)
 
 sightline_library(NAME phantom SOURCES
   decimal_string.cpp

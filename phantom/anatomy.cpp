@@ -17,7 +17,7 @@ constexpr double kCorticalBone = 700, kCancellousBone = 250, kDisc = 90, kCsf = 
 constexpr double kRib = 800, kPelvis = 600, kPlaque = 1200;
 
 EllipticCylinder alongZ(double x, double y, double z, double ru, double rv, double half) {
-  return {Frame{{x, y, z}, picking::kIdentity3}, ru, rv, half};
+  return {Frame{{x, y, z}, core::kIdentity3}, ru, rv, half};
 }
 
 void addBody(Phantom& p) {
@@ -28,16 +28,16 @@ void addBody(Phantom& p) {
 }
 
 void addAbdominalOrgans(Phantom& p) {
-  p.add(Ellipsoid{{{-65, -10, 45}, picking::kIdentity3}, {75, 75, 70}}, kLiver, "liver");
-  p.add(Ellipsoid{{{-40, -45, 10}, picking::kIdentity3}, {15, 15, 30}}, kFluid, "gallbladder");
+  p.add(Ellipsoid{{{-65, -10, 45}, core::kIdentity3}, {75, 75, 70}}, kLiver, "liver");
+  p.add(Ellipsoid{{{-40, -45, 10}, core::kIdentity3}, {15, 15, 30}}, kFluid, "gallbladder");
   p.add(Ellipsoid{frameRotated({95, 40, 60}, 2, -30), {28, 45, 55}}, kSpleen, "spleen");
-  p.add(Ellipsoid{{{45, -40, 80}, picking::kIdentity3}, {45, 35, 40}}, kStomach, "stomach");
+  p.add(Ellipsoid{{{45, -40, 80}, core::kIdentity3}, {45, 35, 40}}, kStomach, "stomach");
   p.add(Sphere{{45, -62, 95}, 18}, kAir, "stomach gas");
   p.add(Capsule{{-75, -70, -20}, {75, -70, -10}, 14}, kAir, "transverse colon gas");
   p.add(Sphere{{-30, -55, -60}, 9}, kAir, "small bowel gas 1");
   p.add(Sphere{{20, -60, -75}, 7}, kAir, "small bowel gas 2");
   p.add(Sphere{{-5, -45, -95}, 8}, kAir, "small bowel gas 3");
-  p.add(Ellipsoid{{{0, -40, -140}, picking::kIdentity3}, {45, 35, 30}}, kFluid, "bladder");
+  p.add(Ellipsoid{{{0, -40, -140}, core::kIdentity3}, {45, 35, 30}}, kFluid, "bladder");
   p.add(Sphere{{-80, -20, 40}, 10}, kLesion, "liver lesion");
 }
 
@@ -49,10 +49,10 @@ void addKidney(Phantom& p, double side, double z, const std::string& name) {
 }
 
 void addChest(Phantom& p) {
-  p.add(Ellipsoid{{{-80, 10, 200}, picking::kIdentity3}, {60, 80, 120}}, kLung, "right lung");
-  p.add(Ellipsoid{{{80, 10, 190}, picking::kIdentity3}, {60, 80, 120}}, kLung, "left lung");
-  p.add(Ellipsoid{{{15, -40, 150}, picking::kIdentity3}, {55, 45, 55}}, kHeart, "heart");
-  p.add(Ellipsoid{{{15, -40, 150}, picking::kIdentity3}, {40, 32, 42}}, kBloodPool,
+  p.add(Ellipsoid{{{-80, 10, 200}, core::kIdentity3}, {60, 80, 120}}, kLung, "right lung");
+  p.add(Ellipsoid{{{80, 10, 190}, core::kIdentity3}, {60, 80, 120}}, kLung, "left lung");
+  p.add(Ellipsoid{{{15, -40, 150}, core::kIdentity3}, {55, 45, 55}}, kHeart, "heart");
+  p.add(Ellipsoid{{{15, -40, 150}, core::kIdentity3}, {40, 32, 42}}, kBloodPool,
         "heart blood pool");
 }
 
@@ -136,21 +136,21 @@ Phantom demoAnatomy() {
   return p;
 }
 
-Grid demoFieldOfView(std::array<int, 3> dims) {
+core::Grid demoFieldOfView(std::array<int, 3> dims) {
   constexpr double kWidthMm = 384, kLengthMm = 320;
-  Grid g;
-  g.dims = dims;
+  core::Grid g;
+  g.dims = {dims[0], dims[1], dims[2]};
   g.spacingMm = {kWidthMm / dims[0], kWidthMm / dims[1], kLengthMm / dims[2]};
   g.originLps = {-0.5 * kWidthMm + 0.5 * g.spacingMm.x, -0.5 * kWidthMm + 0.5 * g.spacingMm.y,
                  -0.5 * kLengthMm + 0.5 * g.spacingMm.z};
   return g;
 }
 
-Grid demoGrid() { return demoFieldOfView({256, 256, 160}); }
+core::Grid demoGrid() { return demoFieldOfView({256, 256, 160}); }
 
 Voxels demoStudy() {
   VoxelizeOptions options;
-  options.type = SampleType::Int16;
+  options.type = core::VoxelType::Int16;
   options.supersample = 2;
   options.noiseSigma = 8;
   options.seed = 2026;

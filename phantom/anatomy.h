@@ -12,11 +12,11 @@ Phantom demoAnatomy();
 
 // 256 x 256 x 160 voxels of 1.5 x 1.5 x 2 mm (a 384 mm field of view, 320 mm long),
 // axial, identity direction, voxel centres from (-191.25, -191.25, -159) mm.
-Grid demoGrid();
+core::Grid demoGrid();
 
 // The same field of view (384 x 384 x 320 mm, voxel centres half a voxel inside) at another
 // matrix size, e.g. {512, 512, 300} for a benchmark series (0.75 x 0.75 x 1.0667 mm).
-Grid demoFieldOfView(std::array<int, 3> dims);
+core::Grid demoFieldOfView(std::array<int, 3> dims);
 
 // demoAnatomy() on demoGrid(), int16 HU, 2x2x2 supersampled edges, noise sigma 8 HU
 // (seed 2026): the volume the GUI shows and `sightline-cli demo` writes.

@@ -18,6 +18,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/dicom_tags.h"
 #include "phantom/decimal_string.h"
 
 namespace phantom {
@@ -48,37 +49,37 @@ bool encapsulated(TransferSyntax s) {
          s != TransferSyntax::ExplicitBigEndian;
 }
 
+gdcm::Tag gdcmTag(const core::DicomTag& t) { return gdcm::Tag(t.group, t.element); }
+
 // A string element, padded to even length as the standard requires.
-void putString(gdcm::DataSet& ds, uint16_t group, uint16_t element, gdcm::VR vr,
-               std::string value) {
+void putString(gdcm::DataSet& ds, const core::DicomTag& tag, gdcm::VR vr, std::string value) {
   if (value.size() % 2) value += (vr == gdcm::VR::UI ? '\0' : ' ');
-  gdcm::DataElement de(gdcm::Tag(group, element));
+  gdcm::DataElement de(gdcmTag(tag));
   de.SetVR(vr);
   de.SetByteValue(value.data(), static_cast<uint32_t>(value.size()));
   ds.Replace(de);
 }
 
-template <uint16_t Group, uint16_t Element>
+template <const core::DicomTag& Tag>
 void putUnsignedShort(gdcm::DataSet& ds, uint16_t value) {
-  gdcm::Attribute<Group, Element> a;
+  gdcm::Attribute<Tag.group, Tag.element> a;
   a.SetValue(value);
   ds.Replace(a.GetAsDataElement());
 }
 
 // Built by hand: gdcm::Attribute of a multi-valued tag (DimensionIndexValues is UL 1-n)
 // has no storage until sized. Bytes are little endian; GDCM swaps them for big endian.
-void putUnsignedLong(gdcm::DataSet& ds, uint16_t group, uint16_t element, uint32_t value) {
+void putUnsignedLong(gdcm::DataSet& ds, const core::DicomTag& tag, uint32_t value) {
   const char bytes[4] = {static_cast<char>(value & 0xFF), static_cast<char>((value >> 8) & 0xFF),
                          static_cast<char>((value >> 16) & 0xFF), static_cast<char>(value >> 24)};
-  gdcm::DataElement de(gdcm::Tag(group, element));
+  gdcm::DataElement de(gdcmTag(tag));
   de.SetVR(gdcm::VR::UL);
   de.SetByteValue(bytes, 4);
   ds.Replace(de);
 }
 
 // A sequence of the given items (undefined lengths, as most writers produce).
-void putSequence(gdcm::DataSet& ds, uint16_t group, uint16_t element,
-                 const std::vector<gdcm::DataSet>& items) {
+void putSequence(gdcm::DataSet& ds, const core::DicomTag& tag, const std::vector<gdcm::DataSet>& items) {
   gdcm::SmartPointer<gdcm::SequenceOfItems> sequence = new gdcm::SequenceOfItems;
   sequence->SetLengthToUndefined();
   for (const gdcm::DataSet& nested : items) {
@@ -87,7 +88,7 @@ void putSequence(gdcm::DataSet& ds, uint16_t group, uint16_t element,
     item.SetNestedDataSet(nested);
     sequence->AddItem(item);
   }
-  gdcm::DataElement de(gdcm::Tag(group, element));
+  gdcm::DataElement de(gdcmTag(tag));
   de.SetVR(gdcm::VR::SQ);
   de.SetValue(*sequence);
   de.SetVLToUndefined();
@@ -110,8 +111,6 @@ std::vector<int> permutation(int n, uint64_t seed) {
   return p;
 }
 
-Vec3 column(const Mat3& m, int c) { return {m[c], m[3 + c], m[6 + c]}; }
-
 Vec3 encodedVector(Vec3 v) { return {encodedDecimal(v.x), encodedDecimal(v.y), encodedDecimal(v.z)}; }
 
 std::string generateUid() {
@@ -120,13 +119,13 @@ std::string generateUid() {
 }
 
 void validate(const Voxels& voxels, const SeriesOptions& o) {
-  const Grid& g = voxels.grid;
+  const core::Grid& g = voxels.grid;
   for (int i = 0; i < 3; ++i)
     if (g.dims[i] < 1) throw std::runtime_error("series dimensions must be positive");
   if (g.dims[0] > 65535 || g.dims[1] > 65535)
     throw std::runtime_error("rows and columns must fit in 16 bits");
   const size_t count = static_cast<size_t>(g.voxelCount());
-  if ((voxels.type == SampleType::Int16 ? voxels.int16Voxels.size() : voxels.floatVoxels.size()) !=
+  if ((voxels.type == core::VoxelType::Int16 ? voxels.int16Voxels.size() : voxels.floatVoxels.size()) !=
       count)
     throw std::runtime_error("voxel buffer does not match the grid");
   if (o.bitsStored < 8 || o.bitsStored > 16) throw std::runtime_error("bitsStored must be 8..16");
@@ -168,71 +167,71 @@ struct SliceHeader {
     const bool ct = options.modality == Modality::CT;
     gdcm::DataSet ds;
     // SOP common, patient, study, series, frame of reference, equipment.
-    putString(ds, 0x0008, 0x0016, gdcm::VR::UI, truth.sopClassUid);
-    putString(ds, 0x0008, 0x0018, gdcm::VR::UI, sopUid);
-    putString(ds, 0x0008, 0x0008, gdcm::VR::CS,
+    putString(ds, core::tag::SOPClassUID, gdcm::VR::UI, truth.sopClassUid);
+    putString(ds, core::tag::SOPInstanceUID, gdcm::VR::UI, sopUid);
+    putString(ds, core::tag::ImageType, gdcm::VR::CS,
               ct ? "ORIGINAL\\PRIMARY\\AXIAL" : "ORIGINAL\\PRIMARY\\OTHER");
-    putString(ds, 0x0008, 0x0020, gdcm::VR::DA, "20261214");
-    putString(ds, 0x0008, 0x0030, gdcm::VR::TM, "120000");
-    putString(ds, 0x0008, 0x0023, gdcm::VR::DA, "20261214");
-    putString(ds, 0x0008, 0x0033, gdcm::VR::TM, "120000");
-    putString(ds, 0x0008, 0x0050, gdcm::VR::SH, "");
-    putString(ds, 0x0008, 0x0060, gdcm::VR::CS, ct ? "CT" : "MR");
+    putString(ds, core::tag::StudyDate, gdcm::VR::DA, "20261214");
+    putString(ds, core::tag::StudyTime, gdcm::VR::TM, "120000");
+    putString(ds, core::tag::ContentDate, gdcm::VR::DA, "20261214");
+    putString(ds, core::tag::ContentTime, gdcm::VR::TM, "120000");
+    putString(ds, core::tag::AccessionNumber, gdcm::VR::SH, "");
+    putString(ds, core::tag::Modality, gdcm::VR::CS, ct ? "CT" : "MR");
     // Not starting with a vendor prefix ("SI", "GE", "PH"...), which converters use to pick quirks.
-    putString(ds, 0x0008, 0x0070, gdcm::VR::LO, "Virtual scanner (Sightline phantom)");
-    putString(ds, 0x0008, 0x0090, gdcm::VR::PN, "");
-    putString(ds, 0x0008, 0x1030, gdcm::VR::LO, "Sightline phantom study");
-    putString(ds, 0x0008, 0x103E, gdcm::VR::LO, options.seriesDescription);
-    putString(ds, 0x0010, 0x0010, gdcm::VR::PN, options.patientName);
-    putString(ds, 0x0010, 0x0020, gdcm::VR::LO, options.patientId);
-    putString(ds, 0x0010, 0x0030, gdcm::VR::DA, "");
-    putString(ds, 0x0010, 0x0040, gdcm::VR::CS, "O");
-    putString(ds, 0x0018, 0x0050, gdcm::VR::DS, sliceThickness);
-    putString(ds, 0x0018, 0x5100, gdcm::VR::CS, "HFS");
+    putString(ds, core::tag::Manufacturer, gdcm::VR::LO, "Virtual scanner (Sightline phantom)");
+    putString(ds, core::tag::ReferringPhysicianName, gdcm::VR::PN, "");
+    putString(ds, core::tag::StudyDescription, gdcm::VR::LO, "Sightline phantom study");
+    putString(ds, core::tag::SeriesDescription, gdcm::VR::LO, options.seriesDescription);
+    putString(ds, core::tag::PatientName, gdcm::VR::PN, options.patientName);
+    putString(ds, core::tag::PatientID, gdcm::VR::LO, options.patientId);
+    putString(ds, core::tag::PatientBirthDate, gdcm::VR::DA, "");
+    putString(ds, core::tag::PatientSex, gdcm::VR::CS, "O");
+    putString(ds, core::tag::SliceThickness, gdcm::VR::DS, sliceThickness);
+    putString(ds, core::tag::PatientPosition, gdcm::VR::CS, "HFS");
     if (ct) {
-      putString(ds, 0x0018, 0x0060, gdcm::VR::DS, "120");
-      putString(ds, 0x0018, 0x1120, gdcm::VR::DS, formatDecimalString(options.gantryTiltDeg));
+      putString(ds, core::tag::KVP, gdcm::VR::DS, "120");
+      putString(ds, core::tag::GantryDetectorTilt, gdcm::VR::DS, formatDecimalString(options.gantryTiltDeg));
     } else {
-      putString(ds, 0x0018, 0x0020, gdcm::VR::CS, "GR");
-      putString(ds, 0x0018, 0x0021, gdcm::VR::CS, "SP");
-      putString(ds, 0x0018, 0x0022, gdcm::VR::CS, "");
-      putString(ds, 0x0018, 0x0023, gdcm::VR::CS, "3D");
-      putString(ds, 0x0018, 0x0080, gdcm::VR::DS, "8.1");
-      putString(ds, 0x0018, 0x0081, gdcm::VR::DS, "3.7");
-      putString(ds, 0x0018, 0x0087, gdcm::VR::DS, "3");
-      putString(ds, 0x0018, 0x0091, gdcm::VR::IS, "1");
+      putString(ds, core::tag::ScanningSequence, gdcm::VR::CS, "GR");
+      putString(ds, core::tag::SequenceVariant, gdcm::VR::CS, "SP");
+      putString(ds, core::tag::ScanOptions, gdcm::VR::CS, "");
+      putString(ds, core::tag::MRAcquisitionType, gdcm::VR::CS, "3D");
+      putString(ds, core::tag::RepetitionTime, gdcm::VR::DS, "8.1");
+      putString(ds, core::tag::EchoTime, gdcm::VR::DS, "3.7");
+      putString(ds, core::tag::MagneticFieldStrength, gdcm::VR::DS, "3");
+      putString(ds, core::tag::EchoTrainLength, gdcm::VR::IS, "1");
     }
-    putString(ds, 0x0020, 0x000D, gdcm::VR::UI, truth.studyUid);
-    putString(ds, 0x0020, 0x000E, gdcm::VR::UI, truth.seriesUid);
-    putString(ds, 0x0020, 0x0010, gdcm::VR::SH, "1");
-    putString(ds, 0x0020, 0x0011, gdcm::VR::IS, std::to_string(options.seriesNumber));
-    putString(ds, 0x0020, 0x0012, gdcm::VR::IS, "1");
-    putString(ds, 0x0020, 0x0013, gdcm::VR::IS, std::to_string(instanceNumber));
+    putString(ds, core::tag::StudyInstanceUID, gdcm::VR::UI, truth.studyUid);
+    putString(ds, core::tag::SeriesInstanceUID, gdcm::VR::UI, truth.seriesUid);
+    putString(ds, core::tag::StudyID, gdcm::VR::SH, "1");
+    putString(ds, core::tag::SeriesNumber, gdcm::VR::IS, std::to_string(options.seriesNumber));
+    putString(ds, core::tag::AcquisitionNumber, gdcm::VR::IS, "1");
+    putString(ds, core::tag::InstanceNumber, gdcm::VR::IS, std::to_string(instanceNumber));
     const Vec3 position = truth.slicePositionsLps[k];
-    putString(ds, 0x0020, 0x0032, gdcm::VR::DS,
+    putString(ds, core::tag::ImagePositionPatient, gdcm::VR::DS,
               joinDecimalStrings({position.x, position.y, position.z}));
-    putString(ds, 0x0020, 0x0037, gdcm::VR::DS, imageOrientation);
-    putString(ds, 0x0020, 0x0052, gdcm::VR::UI, truth.frameOfReferenceUid);
-    putString(ds, 0x0020, 0x1040, gdcm::VR::LO, "");
-    putString(ds, 0x0020, 0x1041, gdcm::VR::DS, formatDecimalString(dot(position, normal)));
+    putString(ds, core::tag::ImageOrientationPatient, gdcm::VR::DS, imageOrientation);
+    putString(ds, core::tag::FrameOfReferenceUID, gdcm::VR::UI, truth.frameOfReferenceUid);
+    putString(ds, core::tag::PositionReferenceIndicator, gdcm::VR::LO, "");
+    putString(ds, core::tag::SliceLocation, gdcm::VR::DS, formatDecimalString(dot(position, normal)));
     // Image pixel module.
-    putUnsignedShort<0x0028, 0x0002>(ds, 1);
-    putString(ds, 0x0028, 0x0004, gdcm::VR::CS, options.monochrome1 ? "MONOCHROME1" : "MONOCHROME2");
-    putUnsignedShort<0x0028, 0x0010>(ds, static_cast<uint16_t>(truth.grid.dims[1]));
-    putUnsignedShort<0x0028, 0x0011>(ds, static_cast<uint16_t>(truth.grid.dims[0]));
-    putString(ds, 0x0028, 0x0030, gdcm::VR::DS, pixelSpacing);
-    putUnsignedShort<0x0028, 0x0100>(ds, 16);
-    putUnsignedShort<0x0028, 0x0101>(ds, static_cast<uint16_t>(options.bitsStored));
-    putUnsignedShort<0x0028, 0x0102>(ds, static_cast<uint16_t>(options.bitsStored - 1));
-    putUnsignedShort<0x0028, 0x0103>(ds, options.signedPixels ? 1 : 0);
+    putUnsignedShort<core::tag::SamplesPerPixel>(ds, 1);
+    putString(ds, core::tag::PhotometricInterpretation, gdcm::VR::CS, options.monochrome1 ? "MONOCHROME1" : "MONOCHROME2");
+    putUnsignedShort<core::tag::Rows>(ds, static_cast<uint16_t>(truth.grid.dims[1]));
+    putUnsignedShort<core::tag::Columns>(ds, static_cast<uint16_t>(truth.grid.dims[0]));
+    putString(ds, core::tag::PixelSpacing, gdcm::VR::DS, pixelSpacing);
+    putUnsignedShort<core::tag::BitsAllocated>(ds, 16);
+    putUnsignedShort<core::tag::BitsStored>(ds, static_cast<uint16_t>(options.bitsStored));
+    putUnsignedShort<core::tag::HighBit>(ds, static_cast<uint16_t>(options.bitsStored - 1));
+    putUnsignedShort<core::tag::PixelRepresentation>(ds, options.signedPixels ? 1 : 0);
     if (ct) {
-      putString(ds, 0x0028, 0x1050, gdcm::VR::DS, "40");
-      putString(ds, 0x0028, 0x1051, gdcm::VR::DS, "400");
+      putString(ds, core::tag::WindowCenter, gdcm::VR::DS, "40");
+      putString(ds, core::tag::WindowWidth, gdcm::VR::DS, "400");
     }
     if (ct || options.rescaleSlope != 1 || options.rescaleIntercept != 0) {
-      putString(ds, 0x0028, 0x1052, gdcm::VR::DS, intercept);
-      putString(ds, 0x0028, 0x1053, gdcm::VR::DS, slope);
-      if (ct) putString(ds, 0x0028, 0x1054, gdcm::VR::LO, "HU");
+      putString(ds, core::tag::RescaleIntercept, gdcm::VR::DS, intercept);
+      putString(ds, core::tag::RescaleSlope, gdcm::VR::DS, slope);
+      if (ct) putString(ds, core::tag::RescaleType, gdcm::VR::LO, "HU");
     }
     return ds;
   }
@@ -247,9 +246,9 @@ uint16_t pixelWord(int32_t stored, const SeriesOptions& o) {
 }
 
 // The pixel data element of one slice in the requested transfer syntax.
-gdcm::DataElement pixelData(const std::vector<uint16_t>& pixels, const Grid& grid, int frames,
+gdcm::DataElement pixelData(const std::vector<uint16_t>& pixels, const core::Grid& grid, int frames,
                             const SeriesOptions& o) {
-  gdcm::DataElement raw(gdcm::Tag(0x7FE0, 0x0010));
+  gdcm::DataElement raw(gdcmTag(core::tag::PixelData));
   raw.SetVR(gdcm::VR::OW);
   raw.SetByteValue(reinterpret_cast<const char*>(pixels.data()),
                    static_cast<uint32_t>(pixels.size() * sizeof(uint16_t)));
@@ -297,57 +296,57 @@ void writeFile(const std::string& path, gdcm::DataSet ds, const SeriesOptions& o
 // (orientation, spacing, rescale) and per-frame (position, stack position) functional groups.
 void writeEnhanced(const SliceHeader& header, const SeriesTruth& truth, const WrittenFile& file,
                    const SeriesOptions& o) {
-  const Grid& g = truth.grid;
+  const core::Grid& g = truth.grid;
   const int frames = static_cast<int>(truth.frameSliceIndices.size());
   gdcm::DataSet ds = header.build(truth.frameSliceIndices.front(), 1, file.sopInstanceUid);
-  for (auto [group, element] : {std::pair<uint16_t, uint16_t>{0x0020, 0x0032}, {0x0020, 0x0037},
-                                {0x0028, 0x0030}, {0x0018, 0x0050}, {0x0020, 0x1041},
-                                {0x0028, 0x1052}, {0x0028, 0x1053}, {0x0028, 0x1054}})
-    ds.Remove(gdcm::Tag(group, element));
+  for (const core::DicomTag& t : {core::tag::ImagePositionPatient, core::tag::ImageOrientationPatient,
+                                  core::tag::PixelSpacing, core::tag::SliceThickness, core::tag::SliceLocation,
+                                  core::tag::RescaleIntercept, core::tag::RescaleSlope, core::tag::RescaleType})
+    ds.Remove(gdcmTag(t));
   const bool ct = o.modality == Modality::CT;
-  putString(ds, 0x0008, 0x0016, gdcm::VR::UI, truth.sopClassUid);
-  putString(ds, 0x0008, 0x0008, gdcm::VR::CS,
+  putString(ds, core::tag::SOPClassUID, gdcm::VR::UI, truth.sopClassUid);
+  putString(ds, core::tag::ImageType, gdcm::VR::CS,
             ct ? "ORIGINAL\\PRIMARY\\AXIAL\\NONE" : "ORIGINAL\\PRIMARY\\M\\NONE");
-  putString(ds, 0x0028, 0x0008, gdcm::VR::IS, std::to_string(frames));
+  putString(ds, core::tag::NumberOfFrames, gdcm::VR::IS, std::to_string(frames));
 
   const std::string dimensionUid = generateUid();
   gdcm::DataSet organization;
-  putString(organization, 0x0020, 0x9164, gdcm::VR::UI, dimensionUid);
-  putSequence(ds, 0x0020, 0x9221, {organization});
+  putString(organization, core::tag::DimensionOrganizationUID, gdcm::VR::UI, dimensionUid);
+  putSequence(ds, core::tag::DimensionOrganizationSequence, {organization});
   gdcm::DataSet index = organization;
-  gdcm::Attribute<0x0020, 0x9165> pointer;  // the dimension is InStackPositionNumber ...
-  pointer.SetValue(gdcm::Tag(0x0020, 0x9057));
+  gdcm::Attribute<core::tag::DimensionIndexPointer.group, core::tag::DimensionIndexPointer.element> pointer;  // the dimension is InStackPositionNumber ...
+  pointer.SetValue(gdcmTag(core::tag::InStackPositionNumber));
   index.Replace(pointer.GetAsDataElement());
-  gdcm::Attribute<0x0020, 0x9167> group;    // ... found in the Frame Content Sequence
-  group.SetValue(gdcm::Tag(0x0020, 0x9111));
+  gdcm::Attribute<core::tag::FunctionalGroupPointer.group, core::tag::FunctionalGroupPointer.element> group;    // ... found in the Frame Content Sequence
+  group.SetValue(gdcmTag(core::tag::FrameContentSequence));
   index.Replace(group.GetAsDataElement());
-  putSequence(ds, 0x0020, 0x9222, {index});
+  putSequence(ds, core::tag::DimensionIndexSequence, {index});
 
   gdcm::DataSet measures, orientation, transformation, shared;
-  putString(measures, 0x0028, 0x0030, gdcm::VR::DS, header.pixelSpacing);
-  putString(measures, 0x0018, 0x0050, gdcm::VR::DS, header.sliceThickness);
-  putString(orientation, 0x0020, 0x0037, gdcm::VR::DS, header.imageOrientation);
-  putString(transformation, 0x0028, 0x1052, gdcm::VR::DS, header.intercept);
-  putString(transformation, 0x0028, 0x1053, gdcm::VR::DS, header.slope);
-  putString(transformation, 0x0028, 0x1054, gdcm::VR::LO, ct ? "HU" : "US");
-  putSequence(shared, 0x0028, 0x9110, {measures});
-  putSequence(shared, 0x0020, 0x9116, {orientation});
-  putSequence(shared, 0x0028, 0x9145, {transformation});
-  putSequence(ds, 0x5200, 0x9229, {shared});
+  putString(measures, core::tag::PixelSpacing, gdcm::VR::DS, header.pixelSpacing);
+  putString(measures, core::tag::SliceThickness, gdcm::VR::DS, header.sliceThickness);
+  putString(orientation, core::tag::ImageOrientationPatient, gdcm::VR::DS, header.imageOrientation);
+  putString(transformation, core::tag::RescaleIntercept, gdcm::VR::DS, header.intercept);
+  putString(transformation, core::tag::RescaleSlope, gdcm::VR::DS, header.slope);
+  putString(transformation, core::tag::RescaleType, gdcm::VR::LO, ct ? "HU" : "US");
+  putSequence(shared, core::tag::PixelMeasuresSequence, {measures});
+  putSequence(shared, core::tag::PlaneOrientationSequence, {orientation});
+  putSequence(shared, core::tag::PixelValueTransformationSequence, {transformation});
+  putSequence(ds, core::tag::SharedFunctionalGroupsSequence, {shared});
 
   std::vector<gdcm::DataSet> perFrame;
   for (int k : truth.frameSliceIndices) {
     const Vec3 p = truth.slicePositionsLps[k];
     gdcm::DataSet position, content, item;
-    putString(position, 0x0020, 0x0032, gdcm::VR::DS, joinDecimalStrings({p.x, p.y, p.z}));
-    putString(content, 0x0020, 0x9056, gdcm::VR::SH, "1");
-    putUnsignedLong(content, 0x0020, 0x9057, static_cast<uint32_t>(k + 1));
-    putUnsignedLong(content, 0x0020, 0x9157, static_cast<uint32_t>(k + 1));
-    putSequence(item, 0x0020, 0x9113, {position});
-    putSequence(item, 0x0020, 0x9111, {content});
+    putString(position, core::tag::ImagePositionPatient, gdcm::VR::DS, joinDecimalStrings({p.x, p.y, p.z}));
+    putString(content, core::tag::StackID, gdcm::VR::SH, "1");
+    putUnsignedLong(content, core::tag::InStackPositionNumber, static_cast<uint32_t>(k + 1));
+    putUnsignedLong(content, core::tag::DimensionIndexValues, static_cast<uint32_t>(k + 1));
+    putSequence(item, core::tag::PlanePositionSequence, {position});
+    putSequence(item, core::tag::FrameContentSequence, {content});
     perFrame.push_back(item);
   }
-  putSequence(ds, 0x5200, 0x9230, perFrame);
+  putSequence(ds, core::tag::PerFrameFunctionalGroupsSequence, perFrame);
 
   const size_t sliceSize = static_cast<size_t>(g.dims[0]) * g.dims[1];
   std::vector<uint16_t> pixels(sliceSize * frames);
@@ -396,9 +395,9 @@ std::string csaHeader(const std::vector<CsaElement>& elements) {
   return out;
 }
 
-void putBytes(gdcm::DataSet& ds, uint16_t group, uint16_t element, gdcm::VR vr, std::string bytes) {
+void putBytes(gdcm::DataSet& ds, const core::DicomTag& tag, gdcm::VR vr, std::string bytes) {
   if (bytes.size() % 2) bytes += '\0';
-  gdcm::DataElement de(gdcm::Tag(group, element));
+  gdcm::DataElement de(gdcmTag(tag));
   de.SetVR(vr);
   de.SetByteValue(bytes.data(), static_cast<uint32_t>(bytes.size()));
   ds.Replace(de);
@@ -408,7 +407,7 @@ void putBytes(gdcm::DataSet& ds, uint16_t group, uint16_t element, gdcm::VR vr, 
 // mosaic header says (see SeriesTruth::grid).
 void writeMosaic(const SliceHeader& header, SeriesTruth& truth, const WrittenFile& file, double sliceSpacingMm,
                  const SeriesOptions& o) {
-  Grid& g = truth.grid;
+  core::Grid& g = truth.grid;
   const int nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
   int perRow = 1;
   while (perRow * perRow < nz) ++perRow;
@@ -426,21 +425,21 @@ void writeMosaic(const SliceHeader& header, SeriesTruth& truth, const WrittenFil
   for (int s = 0; s < nz; ++s) truth.slicePositionsLps[s] = g.originLps + (s * g.spacingMm.z) * k;
 
   gdcm::DataSet ds = header.build(0, 1, file.sopInstanceUid);
-  putString(ds, 0x0008, 0x0008, gdcm::VR::CS, "ORIGINAL\\PRIMARY\\M\\ND\\MOSAIC");
-  putString(ds, 0x0008, 0x0070, gdcm::VR::LO, "SIEMENS");
-  putString(ds, 0x0018, 0x0088, gdcm::VR::DS, formatDecimalString(sliceSpacingMm));
-  putString(ds, 0x0020, 0x0032, gdcm::VR::DS, joinDecimalStrings({corner.x, corner.y, corner.z}));
-  putString(ds, 0x0020, 0x1041, gdcm::VR::DS, formatDecimalString(dot(corner, normal)));
-  putUnsignedShort<0x0028, 0x0010>(ds, static_cast<uint16_t>(perRow * ny));
-  putUnsignedShort<0x0028, 0x0011>(ds, static_cast<uint16_t>(perRow * nx));
+  putString(ds, core::tag::ImageType, gdcm::VR::CS, "ORIGINAL\\PRIMARY\\M\\ND\\MOSAIC");
+  putString(ds, core::tag::Manufacturer, gdcm::VR::LO, "SIEMENS");
+  putString(ds, core::tag::SpacingBetweenSlices, gdcm::VR::DS, formatDecimalString(sliceSpacingMm));
+  putString(ds, core::tag::ImagePositionPatient, gdcm::VR::DS, joinDecimalStrings({corner.x, corner.y, corner.z}));
+  putString(ds, core::tag::SliceLocation, gdcm::VR::DS, formatDecimalString(dot(corner, normal)));
+  putUnsignedShort<core::tag::Rows>(ds, static_cast<uint16_t>(perRow * ny));
+  putUnsignedShort<core::tag::Columns>(ds, static_cast<uint16_t>(perRow * nx));
   if (o.siemensMosaic != SiemensMosaic::CsaHeader) {
-    putString(ds, 0x0019, 0x0010, gdcm::VR::LO, "SIEMENS MR HEADER");
+    putString(ds, core::tag::SiemensMrHeaderCreator, gdcm::VR::LO, "SIEMENS MR HEADER");
     const char count[2] = {static_cast<char>(nz & 0xFF), static_cast<char>(nz >> 8)};
-    putBytes(ds, 0x0019, 0x100A, gdcm::VR::US, std::string(count, 2));
+    putBytes(ds, core::tag::SiemensNumberOfImagesInMosaic, gdcm::VR::US, std::string(count, 2));
   }
   if (o.siemensMosaic != SiemensMosaic::PrivateTag) {
-    putString(ds, 0x0029, 0x0010, gdcm::VR::LO, "SIEMENS CSA HEADER");
-    putBytes(ds, 0x0029, 0x1010, gdcm::VR::OB,
+    putString(ds, core::tag::SiemensCsaHeaderCreator, gdcm::VR::LO, "SIEMENS CSA HEADER");
+    putBytes(ds, core::tag::SiemensCsaImageHeaderInfo, gdcm::VR::OB,
              csaHeader({{"EchoLinePosition", "IS", {"32"}},
                         {"NumberOfImagesInMosaic", "US", {std::to_string(nz)}},
                         {"SliceNormalVector", "FD", {formatDecimalString(k.x), formatDecimalString(k.y),
@@ -456,7 +455,7 @@ void writeMosaic(const SliceHeader& header, SeriesTruth& truth, const WrittenFil
       for (int i = 0; i < nx; ++i)
         pixels[(tileRow * ny + j) * mosaicColumns + tileColumn * nx + i] = pixelWord(stored[j * nx + i], o);
   }
-  Grid image = g;
+  core::Grid image = g;
   image.dims = {perRow * nx, perRow * ny, 1};
   ds.Replace(pixelData(pixels, image, 1, o));
   writeFile(file.path, ds, o);
@@ -468,9 +467,9 @@ const char* transferSyntaxUid(TransferSyntax syntax) {
   return gdcm::TransferSyntax::GetTSString(gdcmSyntax(syntax));
 }
 
-Grid withGantryTilt(const Grid& axial, double tiltDeg) {
+core::Grid withGantryTilt(const core::Grid& axial, double tiltDeg) {
   const double t = tiltDeg * 3.14159265358979323846 / 180.0;
-  Grid g = axial;
+  core::Grid g = axial;
   const Vec3 column{0, std::cos(t), -std::sin(t)};
   g.direction[1] = column.x;
   g.direction[4] = column.y;
@@ -481,7 +480,7 @@ Grid withGantryTilt(const Grid& axial, double tiltDeg) {
 namespace {
 
 // Identity and geometry as encoded: every DS value is what a reader decodes.
-SeriesTruth encodedTruth(const Grid& g, const SeriesOptions& o) {
+SeriesTruth encodedTruth(const core::Grid& g, const SeriesOptions& o) {
   SeriesTruth truth;
   truth.studyUid = o.studyUid.empty() ? generateUid() : o.studyUid;
   truth.seriesUid = o.seriesUid.empty() ? generateUid() : o.seriesUid;
@@ -494,7 +493,7 @@ SeriesTruth encodedTruth(const Grid& g, const SeriesOptions& o) {
 
   const int nz = g.dims[2];
   const Vec3 row = encodedVector(column(g.direction, 0)), col = encodedVector(column(g.direction, 1));
-  for (int k = 0; k < nz; ++k) truth.slicePositionsLps.push_back(encodedVector(g.worldLps(0, 0, k)));
+  for (int k = 0; k < nz; ++k) truth.slicePositionsLps.push_back(encodedVector(g.indexToLps(0, 0, k)));
   truth.grid.dims = g.dims;
   truth.grid.originLps = truth.slicePositionsLps.front();
   truth.grid.spacingMm = {encodedDecimal(g.spacingMm.x), encodedDecimal(g.spacingMm.y), g.spacingMm.z};
@@ -515,7 +514,7 @@ SeriesTruth encodedTruth(const Grid& g, const SeriesOptions& o) {
 std::vector<int32_t> storedValues(const Voxels& voxels, const SeriesTruth& truth, const SeriesOptions& o) {
   const double lo = o.signedPixels ? -std::ldexp(1.0, o.bitsStored - 1) : 0.0;
   const double hi = o.signedPixels ? std::ldexp(1.0, o.bitsStored - 1) - 1 : std::ldexp(1.0, o.bitsStored) - 1;
-  const std::array<int, 3>& d = voxels.grid.dims;
+  const auto& d = voxels.grid.dims;
   std::vector<int32_t> out(static_cast<size_t>(voxels.grid.voxelCount()));
   size_t n = 0;
   for (int k = 0; k < d[2]; ++k)
@@ -541,12 +540,12 @@ std::vector<int> instanceNumbers(int nz, const SeriesOptions& o) {
 
 SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std::string& outDir) {
   validate(voxels, o);
-  const Grid& g = voxels.grid;
+  const core::Grid& g = voxels.grid;
   const int nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
   SeriesTruth truth = encodedTruth(g, o);
   truth.storedValues = storedValues(voxels, truth, o);
 
-  const Grid& t = truth.grid;
+  const core::Grid& t = truth.grid;
   const Vec3 row = column(t.direction, 0), col = column(t.direction, 1);
   const Vec3 normal = normalized(cross(row, col));
   SliceHeader header{o,
@@ -612,10 +611,10 @@ SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& o, const std:
   return truth;
 }
 
-SeriesTruth writeSeries(const Phantom& phantom, const Grid& grid, const SeriesOptions& options,
+SeriesTruth writeSeries(const Phantom& phantom, const core::Grid& grid, const SeriesOptions& options,
                         const std::string& outDir) {
   VoxelizeOptions v = options.voxelize;
-  v.type = SampleType::Float32;
+  v.type = core::VoxelType::Float32;
   return writeSeries(voxelize(phantom, grid, v), options, outDir);
 }
 

@@ -5,7 +5,7 @@
 //   SeriesOptions o;  o.transferSyntax = TransferSyntax::JpegLossless;
 //   SeriesTruth truth = writeSeries(v, o, "/tmp/series");
 //
-// Geometry comes from the Grid: its i and j axes become ImageOrientationPatient, slice k
+// Geometry comes from the core::Grid: its i and j axes become ImageOrientationPatient, slice k
 // sits at ImagePositionPatient = world(0, 0, k). A k axis that is not the slice normal is
 // written as such (gantry tilt: see withGantryTilt()).
 #pragma once
@@ -102,7 +102,7 @@ struct SeriesTruth {
   // PixelSpacing columns/rows, k = (position[last] - position[0]) / (slices - 1). For a
   // mosaic: origin = ImagePositionPatient moved to the first tile, k = SpacingBetweenSlices
   // along the unit row x column normal (or its opposite, as SliceNormalVector says).
-  Grid grid;
+  core::Grid grid;
   std::vector<Vec3> slicePositionsLps;  // decoded ImagePositionPatient of every k
   double rescaleSlope = 1, rescaleIntercept = 0;  // decoded
   std::vector<int32_t> storedValues;  // the pixel values in the files, x fastest, every k
@@ -116,14 +116,14 @@ struct SeriesTruth {
 // already exists or cannot be written. Creates outDir if needed; never overwrites.
 SeriesTruth writeSeries(const Voxels& voxels, const SeriesOptions& options,
                         const std::string& outDir);
-SeriesTruth writeSeries(const Phantom& phantom, const Grid& grid, const SeriesOptions& options,
+SeriesTruth writeSeries(const Phantom& phantom, const core::Grid& grid, const SeriesOptions& options,
                         const std::string& outDir);
 
 // The same grid as a scanner with its gantry tilted by tiltDeg writes it: the image's
 // column direction is rotated about the patient x axis (0, cos t, -sin t) as GE and
 // Philips encode it, while slices still step along the table (the k axis is unchanged),
 // so k is no longer the slice normal. Pair with SeriesOptions::gantryTiltDeg = tiltDeg.
-Grid withGantryTilt(const Grid& axial, double tiltDeg);
+core::Grid withGantryTilt(const core::Grid& axial, double tiltDeg);
 
 const char* transferSyntaxUid(TransferSyntax syntax);
 

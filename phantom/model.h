@@ -7,7 +7,7 @@
 //   model.h    Phantom{backgroundValue, shapes}: later shapes override earlier ones;
 //              valueAt(p); spans(ray) per shape; profile(ray, lengthMm) = the exact
 //              piecewise-constant value along the ray
-//   voxelize.h Grid{dims, spacingMm, originLps, direction}, world = origin + D*(spacing.*ijk);
+//   voxelize.h core::Grid{dims, spacingMm, originLps, direction}, world = origin + D*(spacing.*ijk);
 //              voxelize(phantom, grid, VoxelizeOptions{type, noiseSigma, seed, supersample})
 //              -> Voxels (x fastest; int16 or float)
 //   anatomy.h  demoAnatomy() (abdomen CT in HU), demoGrid(), demoStudy() (voxels in memory)

@@ -21,8 +21,6 @@ Interval intersectIntervals(Interval a, Interval b) {
   return {std::max(a.t0, b.t0), std::min(a.t1, b.t1)};
 }
 
-Vec3 column(const Mat3& m, int c) { return {m[c], m[3 + c], m[6 + c]}; }
-
 // Coordinates of a vector in the frame's axes (axes^T v).
 Vec3 toLocalVector(const Frame& f, Vec3 v) {
   return {dot(column(f.axes, 0), v), dot(column(f.axes, 1), v), dot(column(f.axes, 2), v)};

@@ -5,15 +5,16 @@
 #include <variant>
 #include <vector>
 
+#include "core/vec3.h"
 #include "picking/ray.h"
-#include "picking/vec3.h"
 
 namespace phantom {
 
-using picking::Mat3;
+using core::column;
+using core::Mat3;
+using core::mul;
+using core::Vec3;
 using picking::Ray;
-using picking::Vec3;
-using picking::mul;
 
 // One interval of a ray inside a solid: ray parameters in mm along the normalised ray
 // direction, measured from the ray origin (entryMm <= exitMm).
@@ -26,7 +27,7 @@ struct Span {
 // directions in LPS). Shapes that can be oriented are defined in such a frame.
 struct Frame {
   Vec3 centreLps;
-  Mat3 axes = picking::kIdentity3;
+  Mat3 axes = core::kIdentity3;
 };
 
 // A frame whose w axis points along `wAxis` (u, v chosen perpendicular to it).

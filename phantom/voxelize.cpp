@@ -24,10 +24,10 @@ bool overlaps(const Box& a, const Box& b) {
 }
 
 // The LPS bounding box of slice k, including half a voxel around every sample.
-Box sliceBounds(const Grid& g, int k) {
+Box sliceBounds(const core::Grid& g, int k) {
   Box box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
   for (int c = 0; c < 8; ++c) {
-    const Vec3 p = g.worldLps((c & 1) ? g.dims[0] - 0.5 : -0.5, (c & 2) ? g.dims[1] - 0.5 : -0.5,
+    const Vec3 p = g.indexToLps((c & 1) ? g.dims[0] - 0.5 : -0.5, (c & 2) ? g.dims[1] - 0.5 : -0.5,
                               (c & 4) ? k + 0.5 : k - 0.5);
     for (int i = 0; i < 3; ++i) {
       box.minLps[i] = std::min(box.minLps[i], p[i]);
@@ -56,7 +56,7 @@ void paintLine(const std::vector<const Shape*>& shapes, double background, Vec3 
   }
 }
 
-void voxelizeSlice(const Phantom& phantom, const Grid& grid, const VoxelizeOptions& options,
+void voxelizeSlice(const Phantom& phantom, const core::Grid& grid, const VoxelizeOptions& options,
                    int k, Voxels& out) {
   std::vector<const Shape*> shapes;
   const Box slice = sliceBounds(grid, k);
@@ -68,15 +68,15 @@ void voxelizeSlice(const Phantom& phantom, const Grid& grid, const VoxelizeOptio
   const Vec3 fineStep = mul(grid.direction, {grid.spacingMm.x / n, 0, 0});
   for (int j = 0; j < grid.dims[1]; ++j) {
     if (n == 1) {
-      const Vec3 origin = grid.worldLps(0, j, k);
-      paintLine(shapes, phantom.backgroundValue, origin, grid.worldLps(1, j, k) - origin, nx,
-                [&](int m) { return grid.worldLps(m, j, k); }, row.data());
+      const Vec3 origin = grid.indexToLps(0, j, k);
+      paintLine(shapes, phantom.backgroundValue, origin, grid.indexToLps(1, j, k) - origin, nx,
+                [&](int m) { return grid.indexToLps(m, j, k); }, row.data());
     } else {
       std::fill(row.begin(), row.end(), 0.0);
       const double offset0 = 0.5 / n - 0.5;
       for (int b = 0; b < n; ++b) {
         for (int c = 0; c < n; ++c) {
-          const Vec3 origin = grid.worldLps(offset0, j + offset0 + double(b) / n,
+          const Vec3 origin = grid.indexToLps(offset0, j + offset0 + double(b) / n,
                                             k + offset0 + double(c) / n);
           paintLine(shapes, phantom.backgroundValue, origin, fineStep, nx * n,
                     [&](int m) { return origin + double(m) * fineStep; }, fine.data());
@@ -93,7 +93,7 @@ void voxelizeSlice(const Phantom& phantom, const Grid& grid, const VoxelizeOptio
       double v = row[i];
       if (options.noiseSigma > 0)
         v += options.noiseSigma * gaussianNoise(options.seed, static_cast<uint64_t>(base + i));
-      if (out.type == SampleType::Int16)
+      if (out.type == core::VoxelType::Int16)
         out.int16Voxels[base + i] =
             static_cast<int16_t>(std::clamp(std::round(v), -32768.0, 32767.0));
       else
@@ -111,7 +111,7 @@ double gaussianNoise(uint64_t seed, uint64_t index) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
 }
 
-Voxels voxelize(const Phantom& phantom, const Grid& grid, const VoxelizeOptions& options) {
+Voxels voxelize(const Phantom& phantom, const core::Grid& grid, const VoxelizeOptions& options) {
   for (int i = 0; i < 3; ++i) {
     if (grid.dims[i] < 1) throw std::invalid_argument("grid dimensions must be positive");
     if (!(grid.spacingMm[i] > 0)) throw std::invalid_argument("grid spacing must be positive");
@@ -121,14 +121,14 @@ Voxels voxelize(const Phantom& phantom, const Grid& grid, const VoxelizeOptions&
   Voxels out;
   out.grid = grid;
   out.type = options.type;
-  if (options.type == SampleType::Int16)
+  if (options.type == core::VoxelType::Int16)
     out.int16Voxels.resize(grid.voxelCount());
   else
     out.floatVoxels.resize(grid.voxelCount());
 
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const int threads = std::clamp(options.threads > 0 ? options.threads : int(hardware), 1,
-                                 grid.dims[2]);
+                                 static_cast<int>(grid.dims[2]));
   // Slices are dealt round-robin so threads get similar work; each writes its own slices.
   auto work = [&](int first) {
     for (int k = first; k < grid.dims[2]; k += threads) voxelizeSlice(phantom, grid, options, k, out);

@@ -13,3 +13,4 @@ sightline_library(NAME picking SOURCES
   neighbourhood.cpp
   benchmark_rays.cpp
   pick.cpp)
+target_link_libraries(sightline_picking PUBLIC Sightline::core)

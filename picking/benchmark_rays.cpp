@@ -9,20 +9,19 @@ std::vector<Ray> randomRaysThroughVolume(const VolumeView& v, int count, RayDire
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> gauss;
-  auto world = [&](Vec3 idx) {
-    return v.originLps + mul(v.direction, {idx.x * v.spacingMm.x, idx.y * v.spacingMm.y, idx.z * v.spacingMm.z});
-  };
-  const double diagonalMm = norm(world({double(v.dims[0] - 1), double(v.dims[1] - 1), double(v.dims[2] - 1)}) -
+  const core::Grid& g = v.grid;
+  auto world = [&](Vec3 idx) { return g.indexToLps(idx); };
+  const double diagonalMm = norm(world({double(g.dims[0] - 1), double(g.dims[1] - 1), double(g.dims[2] - 1)}) -
                                  world({0, 0, 0}));
   std::vector<Ray> rays;
   rays.reserve(count);
   for (int i = 0; i < count; ++i) {
     Vec3 idx;
-    for (int a = 0; a < 3; ++a) idx[a] = (0.25 + 0.5 * unit(rng)) * (v.dims[a] - 1);
+    for (int a = 0; a < 3; ++a) idx[a] = (0.25 + 0.5 * unit(rng)) * (g.dims[a] - 1);
     const Vec3 through = world(idx);
     Vec3 d;
     if (directions == RayDirections::AxisAligned) {
-      const Vec3 axis{v.direction[i % 3], v.direction[3 + i % 3], v.direction[6 + i % 3]};
+      const Vec3 axis = core::column(g.direction, i % 3);
       d = (i / 3) % 2 ? axis : -1.0 * axis;
     } else {
       d = normalized(Vec3{gauss(rng), gauss(rng), gauss(rng)});

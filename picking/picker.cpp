@@ -105,12 +105,12 @@ void pickMaximumIntensity(PickResult& r, const Scene& scene, const RaySegment& s
 
 Picker::Picker(const Scene& scene) : scene_(scene) {
   const VolumeView& v = scene.volume;
-  if (v.voxels == nullptr || v.dims[0] < 1 || v.dims[1] < 1 || v.dims[2] < 1)
+  if (v.voxels == nullptr || v.grid.dims[0] < 1 || v.grid.dims[1] < 1 || v.grid.dims[2] < 1)
     throw std::invalid_argument("the scene has no voxels");
   if (!(scene.sampleDistanceMm > 0) || !std::isfinite(scene.sampleDistanceMm))
     throw std::invalid_argument("the sample distance must be a positive number of mm");
   for (int a = 0; a < 3; ++a)
-    if (!(v.spacingMm[a] > 0) || !std::isfinite(v.spacingMm[a]))
+    if (!(v.grid.spacingMm[a] > 0) || !std::isfinite(v.grid.spacingMm[a]))
       throw std::invalid_argument("the voxel spacing must be positive");
   auto prepared = std::make_shared<Prepared>();
   prepared->frame = indexFrame(v);

@@ -1,8 +1,15 @@
 // Rays in patient space, and the camera model the GUI's pick shares with the tests.
 #pragma once
-#include "picking/vec3.h"
+#include "core/vec3.h"
 
 namespace picking {
+
+// picking reads as geometry code: core's vector types under their short names.
+using core::inverse;
+using core::kIdentity3;
+using core::Mat3;
+using core::mul;
+using core::Vec3;
 
 struct Ray {
   Vec3 originLps;

@@ -8,11 +8,10 @@ namespace picking {
 
 IndexFrame indexFrame(const VolumeView& volume) {
   IndexFrame f;
-  f.originLps = volume.originLps;
-  Mat3 m = volume.direction;  // columns scaled by the spacing: index -> world offset
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m[3 * r + c] *= volume.spacingMm[c];
-  f.valid = inverse(m, f.worldToIndex);
+  const core::Mat4 m = volume.grid.indexToLpsMatrix();
+  f.originLps = volume.grid.originLps;
+  const Mat3 indexStepLps{m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]};
+  f.valid = inverse(indexStepLps, f.worldToIndex);
   return f;
 }
 
@@ -36,7 +35,7 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   const double len = norm(ray.direction);
   if (!frame.valid || !(len > 0) || !std::isfinite(len) || vol.voxels == nullptr) return std::nullopt;
   for (int a = 0; a < 3; ++a)
-    if (vol.dims[a] < 1 || !std::isfinite(ray.originLps[a])) return std::nullopt;
+    if (vol.grid.dims[a] < 1 || !std::isfinite(ray.originLps[a])) return std::nullopt;
 
   RaySegment seg{ray.originLps, (1.0 / len) * ray.direction, 0, 0};
   const Vec3 o = worldToIndex(frame, seg.originLps);
@@ -44,7 +43,7 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
   double gridStart = 0.0, gridEnd = t1;  // the same without cropping
   for (int a = 0; a < 3; ++a) {
-    double lo = 0.0, hi = vol.dims[a] - 1.0;
+    double lo = 0.0, hi = vol.grid.dims[a] - 1.0;
     if (!clipSlab(o[a], d[a], lo, hi, gridStart, gridEnd)) return std::nullopt;
     if (scene.croppingIndex) {
       lo = std::max(lo, (*scene.croppingIndex)[2 * a]);
@@ -72,7 +71,7 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   seg.sBoxExit = tBoxExit;
   seg.exitOnClipPlane = t1 < tBoxExit;
   seg.sGridStart = gridStart;
-  const Vec3 model{d.x * vol.spacingMm.x, d.y * vol.spacingMm.y, d.z * vol.spacingMm.z};
+  const Vec3 model{d.x * vol.grid.spacingMm.x, d.y * vol.grid.spacingMm.y, d.z * vol.grid.spacingMm.z};
   seg.stepScale = 1.0 / norm(model);
   return seg;
 }

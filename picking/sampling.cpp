@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "picking/voxel_grid.h"
+#include "picking/voxel_sampler.h"
 
 namespace picking {
 
@@ -46,7 +46,7 @@ IndexLine indexLine(const IndexFrame& frame, const RaySegment& seg, double stepM
 }
 
 template <class T>
-double fetch(const VoxelGrid<T>& grid, bool linear, double x, double y, double z) {
+double fetch(const VoxelSampler<T>& grid, bool linear, double x, double y, double z) {
   return linear ? grid.linear(x, y, z) : grid.nearest(x, y, z);
 }
 
@@ -54,7 +54,7 @@ double fetch(const VoxelGrid<T>& grid, bool linear, double x, double y, double z
 // one voxel either side, scaled per axis by avgSpacing / spacing, i.e. value per average
 // spacing (= value per mm for 1 mm voxels); measured in tests/consistency.
 template <class T>
-double gradientMagnitude(const VoxelGrid<T>& grid, const Vec3& spacingMm, bool linear, Vec3 p) {
+double gradientMagnitude(const VoxelSampler<T>& grid, const Vec3& spacingMm, bool linear, Vec3 p) {
   const double avgSpacingMm = (spacingMm.x + spacingMm.y + spacingMm.z) / 3.0;
   double sum = 0;
   for (int a = 0; a < 3; ++a) {
@@ -71,7 +71,7 @@ double gradientMagnitude(const VoxelGrid<T>& grid, const Vec3& spacingMm, bool l
 
 // The one voxel-reading loop, shared by the picker and the touch-only floor.
 template <class T>
-void readValues(const VoxelGrid<T>& grid, bool linear, const IndexLine& line, int n, double* value) {
+void readValues(const VoxelSampler<T>& grid, bool linear, const IndexLine& line, int n, double* value) {
   constexpr int kAhead = 8;  // samples between a prefetch and its use
   for (int k = 0; k < n; ++k) {
     const double x = line.base.x + k * line.step.x;
@@ -86,7 +86,7 @@ void readValues(const VoxelGrid<T>& grid, bool linear, const IndexLine& line, in
 
 template <class T>
 void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine& line, int n, RaySamples& out) {
-  const VoxelGrid<T> grid(scene.volume);
+  const VoxelSampler<T> grid(scene.volume);
   const bool linear = scene.interpolation == Interpolation::Linear;
   out.value.resize(n);
   double* value = out.value.data();
@@ -108,7 +108,7 @@ void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine&
       continue;
     }
     const Vec3 p = line.base + double(k) * line.step;
-    const double g = gradientMagnitude(grid, scene.volume.spacingMm, linear, p);
+    const double g = gradientMagnitude(grid, scene.volume.grid.spacingMm, linear, p);
     // VTK multiplies its corrected scalar opacity by the (uncorrected) gradient opacity.
     opacity[k] = c.correctedOpacity(value[k]) * (std::isfinite(g) ? tf.gradientOpacity(g) : 0.0);
   }
@@ -118,7 +118,7 @@ template <class T>
 double touchTyped(const Scene& scene, const IndexLine& line, int n) {
   thread_local std::vector<double> value;
   value.resize(n);
-  readValues(VoxelGrid<T>(scene.volume), scene.interpolation == Interpolation::Linear, line, n, value.data());
+  readValues(VoxelSampler<T>(scene.volume), scene.interpolation == Interpolation::Linear, line, n, value.data());
   double sum = 0;
   for (double v : value) sum += v;
   return sum;

@@ -7,23 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "core/grid.h"
+#include "core/voxel_type.h"
+#include "picking/ray.h"
 #include "picking/transfer_function.h"
-#include "picking/vec3.h"
 
 namespace picking {
 
-enum class VoxelType { Int16, Float32 };
+using core::VoxelType;
 
-// A non-owning view of voxels, x fastest, then y, then z.
-// world(i,j,k) = originLps + direction * (spacingMm .* (i,j,k)); the direction may be
-// non-orthogonal (gantry tilt carried as a shear).
+// A non-owning view of voxels, x fastest, then y, then z, on grid (core::Grid: index <-> LPS,
+// the direction may be non-orthogonal: gantry tilt carried as a shear).
 struct VolumeView {
   const void* voxels = nullptr;
   VoxelType type = VoxelType::Int16;
-  std::array<int, 3> dims{0, 0, 0};
-  Vec3 spacingMm{1, 1, 1};
-  Vec3 originLps{0, 0, 0};
-  Mat3 direction = kIdentity3;
+  core::Grid grid;
 };
 
 enum class Interpolation { Nearest, Linear };

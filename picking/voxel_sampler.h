@@ -10,15 +10,15 @@
 namespace picking {
 
 template <class T>
-struct VoxelGrid {
+struct VoxelSampler {
   const T* voxels = nullptr;
   int dims[3] = {0, 0, 0};
   std::ptrdiff_t stride[3] = {0, 0, 0};  // 0 along an axis with one voxel: neighbours alias
 
-  explicit VoxelGrid(const VolumeView& v) : voxels(static_cast<const T*>(v.voxels)) {
+  explicit VoxelSampler(const VolumeView& v) : voxels(static_cast<const T*>(v.voxels)) {
     std::ptrdiff_t s = 1;
     for (int a = 0; a < 3; ++a) {
-      dims[a] = v.dims[a];
+      dims[a] = static_cast<int>(v.grid.dims[a]);
       stride[a] = dims[a] > 1 ? s : 0;
       s *= dims[a];
     }

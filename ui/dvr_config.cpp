@@ -108,7 +108,7 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
   if (scene.croppingIndex) {
     // Cropping planes are in model coordinates: spacing .* continuous voxel index.
     const auto& c = *scene.croppingIndex;
-    const auto& sp = data.volume->geometry.spacing;
+    const auto& sp = data.volume->grid.spacingMm;
     mapper.SetCroppingRegionPlanes(c[0] * sp[0], c[1] * sp[0], c[2] * sp[1], c[3] * sp[1],
                                    c[4] * sp[2], c[5] * sp[2]);
     mapper.SetCroppingRegionFlagsToSubVolume();

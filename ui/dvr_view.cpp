@@ -96,9 +96,9 @@ void DvrView::applyScene(const picking::Scene& scene) {
 
 void DvrView::resetCamera() {
   if (!study_) return;
-  const io::Geometry& g = study_->data.volume->geometry;
-  const std::array<double, 6> b = boundsLps(g);
-  const picking::Vec3 c = centreLps(g);
+  const core::Grid& g = study_->data.volume->grid;
+  const std::array<double, 6> b = g.boundsLps();
+  const core::Vec3 c = g.centreLps();
   vtkCamera* camera = renderer_->GetActiveCamera();
   camera->SetFocalPoint(c.x, c.y, c.z);
   camera->SetPosition(c.x, c.y - 1000.0, c.z);  // anterior of the patient (-y in LPS)
@@ -118,14 +118,14 @@ void DvrView::setVolumeShown(bool shown) {
 
 bool DvrView::volumeShown() const { return dvr_ && dvr_->volume->GetVisibility() != 0; }
 
-void DvrView::showSlice(const picking::Vec3& pointLps, const picking::Vec3& normalLps) {
+void DvrView::showSlice(const core::Vec3& pointLps, const core::Vec3& normalLps) {
   if (!study_) return;
   slice_.setPlane(pointLps, normalLps);
   slice_.setShown(true);
   render();
 }
 
-void DvrView::moveSliceTo(const picking::Vec3& pointLps) {
+void DvrView::moveSliceTo(const core::Vec3& pointLps) {
   if (!slice_.shown()) return;
   slice_.setPlane(pointLps, slice_.normalLps());
   render();
@@ -141,10 +141,10 @@ void DvrView::setSliceWindowLevel(double window, double level) {
   if (slice_.shown()) render();
 }
 
-picking::Vec3 DvrView::viewDirection() const {
+core::Vec3 DvrView::viewDirection() const {
   double d[3];
   renderer_->GetActiveCamera()->GetDirectionOfProjection(d);
-  return picking::normalized({d[0], d[1], d[2]});
+  return core::normalized({d[0], d[1], d[2]});
 }
 
 bool DvrView::rayAt(const QPointF& logicalPos, picking::Ray& ray) const {
@@ -153,7 +153,7 @@ bool DvrView::rayAt(const QPointF& logicalPos, picking::Ray& ray) const {
 
 void DvrView::render() {
   if (study_) {
-    const std::array<double, 6> b = boundsLps(study_->data.volume->geometry);
+    const std::array<double, 6> b = study_->data.volume->grid.boundsLps();
     renderer_->ResetCameraClippingRange(b.data());
   }
   window_->Render();

@@ -39,14 +39,14 @@ class DvrView : public QWidget {
   void setVolumeShown(bool shown);
   bool volumeShown() const;
 
-  void showSlice(const picking::Vec3& pointLps, const picking::Vec3& normalLps);
-  void moveSliceTo(const picking::Vec3& pointLps);  // keeps the normal
+  void showSlice(const core::Vec3& pointLps, const core::Vec3& normalLps);
+  void moveSliceTo(const core::Vec3& pointLps);  // keeps the normal
   void hideSlice();
   const ViewSlice& slice() const { return slice_; }
   void setSliceWindowLevel(double window, double level);
 
   // The viewing direction (unit, from the camera towards the focal point).
-  picking::Vec3 viewDirection() const;
+  core::Vec3 viewDirection() const;
   // The ray under a point in logical widget pixels; false outside the view.
   bool rayAt(const QPointF& logicalPos, picking::Ray& ray) const;
 
@@ -58,7 +58,7 @@ class DvrView : public QWidget {
 
  signals:
   void clicked(const QPointF& logicalPos);
-  void sliceMoved(const picking::Vec3& pointLps);
+  void sliceMoved(const core::Vec3& pointLps);
   void maximiseToggled();
 
  protected:

@@ -76,12 +76,12 @@ const char* methodLabel(picking::Method m) {
 
 bool sameCamera(const picking::Camera& a, const picking::Camera& b) {
   const double eps = 1e-6;
-  return picking::norm(a.positionLps - b.positionLps) < eps && picking::norm(a.focalPointLps - b.focalPointLps) < eps &&
-         picking::norm(a.viewUp - b.viewUp) < eps && std::abs(a.viewAngleDeg - b.viewAngleDeg) < eps &&
+  return core::norm(a.positionLps - b.positionLps) < eps && core::norm(a.focalPointLps - b.focalPointLps) < eps &&
+         core::norm(a.viewUp - b.viewUp) < eps && std::abs(a.viewAngleDeg - b.viewAngleDeg) < eps &&
          a.parallel == b.parallel && std::abs(a.parallelScaleMm - b.parallelScaleMm) < eps;
 }
 
-QString lpsText(const picking::Vec3& p) {
+QString lpsText(const core::Vec3& p) {
   return QString("(%1, %2, %3)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1).arg(p.z, 0, 'f', 1);
 }
 
@@ -418,7 +418,7 @@ void MainWindow::chooseAndLoad(const QString& path, const std::vector<io::Series
   if (series.size() > 1 && !chooseSeriesAutomatically_) {
     QStringList items;
     for (const io::SeriesInfo& s : series) {
-      const auto& d = s.geometry.dims;
+      const auto& d = s.grid.dims;
       items << QString("%1 %2 - %3 images, %4 x %5 x %6")
                    .arg(QString::fromStdString(s.modality), QString::fromStdString(s.description))
                    .arg(s.images)
@@ -511,12 +511,12 @@ void MainWindow::openStudy(std::shared_ptr<const io::Volume> volume, const QStri
   dvr_->setStudy(study_);
   const WindowLevel wl = mpr_[0]->windowLevel();
   dvr_->setSliceWindowLevel(wl.window, wl.level);
-  const io::Geometry& g = volume->geometry;
+  const core::Grid& g = volume->grid;
   setWindowTitle(QString("Sightline - %1").arg(label));
   pickLabel_->setText(QString("%1: %2 x %3 x %4 voxels of %5 x %6 x %7 mm. Click the 3D view to place a slice.")
                           .arg(QString::fromStdString(volume->description.empty() ? volume->modality : volume->description))
                           .arg(g.dims[0]).arg(g.dims[1]).arg(g.dims[2])
-                          .arg(g.spacing[0], 0, 'g', 3).arg(g.spacing[1], 0, 'g', 3).arg(g.spacing[2], 0, 'g', 3));
+                          .arg(g.spacingMm[0], 0, 'g', 3).arg(g.spacingMm[1], 0, 'g', 3).arg(g.spacingMm[2], 0, 'g', 3));
   QStringList warnings;
   for (const std::string& w : volume->warnings) warnings << QString::fromStdString(w);
   warningsLabel_->setText(warnings.size() == 1 ? "1 load warning" : QString("%1 load warnings").arg(warnings.size()));
@@ -671,13 +671,13 @@ void MainWindow::onDvrClicked(const QPointF& logicalPos) {
     statusBar()->showMessage(summary + " - nothing moved", 6000);
     return;
   }
-  const picking::Vec3 point = lastPick_->result.positionLps;
+  const core::Vec3 point = lastPick_->result.positionLps;
   dvr_->showSlice(point, dvr_->viewDirection());
   moveCrosshairs(point, nullptr);
   picks_.push_back({QString("P-%1").arg(picks_.size() + 1), point, summary});
 }
 
-void MainWindow::moveCrosshairs(const picking::Vec3& lps, MprView* except) {
+void MainWindow::moveCrosshairs(const core::Vec3& lps, MprView* except) {
   for (MprView* m : mpr_)
     if (m != except) m->setCrosshair(lps);
 }
@@ -690,10 +690,10 @@ void MainWindow::applyWindowLevel(double window, double level, MprView* except) 
 
 void MainWindow::connectPanes() {
   connect(dvr_, &DvrView::clicked, this, &MainWindow::onDvrClicked);
-  connect(dvr_, &DvrView::sliceMoved, this, [this](const picking::Vec3& p) { moveCrosshairs(p, nullptr); });
+  connect(dvr_, &DvrView::sliceMoved, this, [this](const core::Vec3& p) { moveCrosshairs(p, nullptr); });
   connect(dvr_, &DvrView::maximiseToggled, this, [this] { toggleMaximise(dvr_); });
   for (MprView* m : mpr_) {
-    const auto follow = [this, m](const picking::Vec3& p) {
+    const auto follow = [this, m](const core::Vec3& p) {
       moveCrosshairs(p, m);
       dvr_->moveSliceTo(p);
     };
@@ -705,7 +705,7 @@ void MainWindow::connectPanes() {
   }
 }
 
-void MainWindow::onCursorMoved(const picking::Vec3& lps, bool inside, std::array<int, 3> ijk, double value) {
+void MainWindow::onCursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value) {
   if (!inside) {
     cursorLabel_->setText(QString("LPS %1 mm  (outside the volume)").arg(lpsText(lps)));
     return;

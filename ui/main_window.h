@@ -114,8 +114,8 @@ class MainWindow : public QMainWindow {
 
   void sceneChanged();  // re-applies study_->scene to the renderer
   void onDvrClicked(const QPointF& logicalPos);
-  void moveCrosshairs(const picking::Vec3& lps, MprView* except);
-  void onCursorMoved(const picking::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
+  void moveCrosshairs(const core::Vec3& lps, MprView* except);
+  void onCursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void applyWindowLevel(double window, double level, MprView* except);
   void showHelp();
   void showAbout();

@@ -4,13 +4,13 @@
 #include <QString>
 #include <vector>
 
-#include "picking/vec3.h"
+#include "core/vec3.h"
 
 namespace ui {
 
 struct Markup {
   QString label;            // e.g. "P-1"
-  picking::Vec3 positionLps;
+  core::Vec3 positionLps;
   QString description;      // e.g. "wysiwyp centre, confidence 0.83"
 };
 

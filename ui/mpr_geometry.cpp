@@ -8,24 +8,14 @@
 namespace ui {
 namespace {
 
-using picking::Mat3;
-using picking::Vec3;
-
-// General 3x3 inverse (the direction may be sheared, so no transpose shortcut).
-Mat3 inverse(const Mat3& m) {
-  const double c00 = m[4] * m[8] - m[5] * m[7];
-  const double c01 = m[5] * m[6] - m[3] * m[8];
-  const double c02 = m[3] * m[7] - m[4] * m[6];
-  const double det = m[0] * c00 + m[1] * c01 + m[2] * c02;
-  const double s = det != 0 ? 1.0 / det : 0.0;
-  return {c00 * s, (m[2] * m[7] - m[1] * m[8]) * s, (m[1] * m[5] - m[2] * m[4]) * s,
-          c01 * s, (m[0] * m[8] - m[2] * m[6]) * s, (m[2] * m[3] - m[0] * m[5]) * s,
-          c02 * s, (m[1] * m[6] - m[0] * m[7]) * s, (m[0] * m[4] - m[1] * m[3]) * s};
-}
+using core::Mat3;
+using core::Vec3;
 
 // Index-space change per mm along a unit LPS direction.
-Vec3 indexPerMm(const VoxelGrid& grid, const Vec3& unitLps) {
-  Vec3 g = mul(inverse(grid.direction), unitLps);
+Vec3 indexPerMm(const core::Grid& grid, const Vec3& unitLps) {
+  Mat3 inv{};  // stays zero for a singular direction: no axis changes fastest
+  core::inverse(grid.direction, inv);
+  Vec3 g = mul(inv, unitLps);
   for (int a = 0; a < 3; ++a) g[a] /= grid.spacingMm[a];
   return g;
 }
@@ -85,39 +75,18 @@ std::string orientationLetters(const Vec3& directionLps) {
   return letters;
 }
 
-Vec3 indexToLps(const VoxelGrid& grid, const Vec3& ijk) {
-  const Vec3 mm{ijk.x * grid.spacingMm.x, ijk.y * grid.spacingMm.y, ijk.z * grid.spacingMm.z};
-  return grid.originLps + mul(grid.direction, mm);
-}
-
-Vec3 lpsToIndex(const VoxelGrid& grid, const Vec3& lps) {
-  Vec3 ijk = mul(inverse(grid.direction), lps - grid.originLps);
-  for (int a = 0; a < 3; ++a) ijk[a] /= grid.spacingMm[a];
-  return ijk;
-}
-
-double sliceStepMm(const VoxelGrid& grid, const Vec3& unitNormalLps) {
+double sliceStepMm(const core::Grid& grid, const Vec3& unitNormalLps) {
   const Vec3 g = indexPerMm(grid, unitNormalLps);
   const double fastest = std::max({std::abs(g.x), std::abs(g.y), std::abs(g.z)});
   return fastest > 0 ? 1.0 / fastest : 1.0;
 }
 
-int sliceAxis(const VoxelGrid& grid, const Vec3& unitNormalLps) {
+int sliceAxis(const core::Grid& grid, const Vec3& unitNormalLps) {
   const Vec3 g = indexPerMm(grid, unitNormalLps);
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (std::abs(g[a]) > std::abs(g[axis])) axis = a;
   return axis;
-}
-
-std::array<Vec3, 8> cornersLps(const VoxelGrid& grid) {
-  std::array<Vec3, 8> corners;
-  for (int c = 0; c < 8; ++c) {
-    const Vec3 ijk{(c & 1) ? grid.dims[0] - 1.0 : 0.0, (c & 2) ? grid.dims[1] - 1.0 : 0.0,
-                   (c & 4) ? grid.dims[2] - 1.0 : 0.0};
-    corners[static_cast<size_t>(c)] = indexToLps(grid, ijk);
-  }
-  return corners;
 }
 
 }  // namespace ui

@@ -31,7 +31,7 @@
 namespace ui {
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
 // Slicer's colour convention: each plane has a colour; a crosshair line takes the colour of
 // the plane it is the intersection with.
@@ -210,14 +210,14 @@ void MprScene::attach(vtkRenderWindow* window) {
   window->AddRenderer(overlay_);
 }
 
-void MprScene::setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps, const VoxelGrid& grid,
+void MprScene::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, const core::Grid& grid,
                          double backgroundValue) {
-  vtkMatrix4x4::Invert(imageToLps, lpsToImage_);
+  vtkMatrix4x4::Invert(modelToLps, lpsToImage_);
   reslice_->SetInputData(image);
   reslice_->SetBackgroundLevel(backgroundValue);
 
   // The output covers the volume's projection on the plane, so scrolling keeps the extent.
-  const auto corners = cornersLps(grid);
+  const auto corners = grid.cornersLps();
   extentMm_ = {1e300, -1e300, 1e300, -1e300};
   for (const Vec3& c : corners) {
     const double u = dot(c, axes_.rightLps), v = dot(c, axes_.upLps);

@@ -6,7 +6,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "picking/vec3.h"
+#include "core/vec3.h"
 #include "ui/mpr_geometry.h"
 #include "ui/window_level.h"
 
@@ -33,12 +33,12 @@ class MprScene {
 
   void attach(vtkRenderWindow* window);  // adds the image and overlay layers
 
-  // image coordinates (mm, origin 0) -> LPS is imageToLps; grid is the same geometry in index form.
-  void setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps, const VoxelGrid& grid, double backgroundValue);
+  // image coordinates (mm, origin 0) -> LPS is modelToLps; grid is the same geometry in index form.
+  void setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, const core::Grid& grid, double backgroundValue);
   void clearVolume();
   bool hasVolume() const { return hasVolume_; }
 
-  void setCrosshair(const picking::Vec3& crosshairLps);  // reslices the plane through it
+  void setCrosshair(const core::Vec3& crosshairLps);  // reslices the plane through it
   void setWindowLevel(const WindowLevel& windowLevel);
   void setTexts(const std::string& sliceText, const std::string& windowLevelText);
 
@@ -50,7 +50,7 @@ class MprScene {
   // render too, so a resize or a repaint by Qt refits.
   void updateForViewport();
   // Display point (device px, origin bottom-left, continuous) -> LPS on the slice plane.
-  picking::Vec3 displayToLps(double xDevicePx, double yDevicePxUp) const;
+  core::Vec3 displayToLps(double xDevicePx, double yDevicePxUp) const;
 
   vtkRenderer* renderer() const { return renderer_; }
   vtkImageData* sliceImage() const;
@@ -66,7 +66,7 @@ class MprScene {
   PlaneAxes axes_;
   bool hasVolume_ = false;
   double depthMm_ = 0;  // dot(crosshair, towardsViewer): the plane's offset
-  picking::Vec3 crosshairLps_;
+  core::Vec3 crosshairLps_;
   std::array<double, 4> extentMm_{0, 0, 0, 0};  // in-plane bounds of the volume: uMin, uMax, vMin, vMax
   double diagonalMm_ = 1;
   double devicePixelRatio_ = 1;

@@ -22,25 +22,14 @@
 namespace ui {
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
 constexpr int kClickSlopPx = 3;  // a press and release closer than this is a click, not a drag
 
-VoxelGrid gridOf(const io::Volume& volume) {
-  VoxelGrid grid;
-  for (int a = 0; a < 3; ++a) {
-    grid.dims[static_cast<size_t>(a)] = static_cast<int>(volume.geometry.dims[static_cast<size_t>(a)]);
-    grid.spacingMm[a] = volume.geometry.spacing[static_cast<size_t>(a)];
-    grid.originLps[a] = volume.geometry.origin[static_cast<size_t>(a)];
-  }
-  grid.direction = volume.geometry.direction;
-  return grid;
-}
-
 double voxelValue(const io::Volume& volume, const std::array<int, 3>& ijk) {
-  const auto& d = volume.geometry.dims;
+  const auto& d = volume.grid.dims;
   const size_t index = static_cast<size_t>(ijk[0] + d[0] * (ijk[1] + d[1] * static_cast<int64_t>(ijk[2])));
-  return volume.type == io::VoxelType::Int16 ? volume.int16Voxels[index] : volume.floatVoxels[index];
+  return volume.type == core::VoxelType::Int16 ? volume.int16Voxels[index] : volume.floatVoxels[index];
 }
 
 }  // namespace
@@ -67,25 +56,25 @@ MprView::MprView(PatientPlane plane, QWidget* parent)
 
 MprView::~MprView() = default;
 
-void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps,
+void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps,
                         std::shared_ptr<const io::Volume> volume) {
-  if (!image || !imageToLps || !volume || volume->voxelCount() <= 0) {
+  if (!image || !modelToLps || !volume || volume->voxelCount() <= 0) {
     clearVolume();
     return;
   }
   volume_ = std::move(volume);
   image_ = image;
-  imageToLps_ = imageToLps;
-  grid_ = gridOf(*volume_);
+  modelToLps_ = modelToLps;
+  grid_ = volume_->grid;
   double range[2];
   image->GetScalarRange(range);
   scalarSpan_ = std::max(1.0, range[1] - range[0]);
-  scene_->setVolume(image, imageToLps, grid_, range[0]);
+  scene_->setVolume(image, modelToLps, grid_, range[0]);
   defaultWindowLevel_ = defaultWindowLevel(*volume_);
   windowLevel_ = defaultWindowLevel_;
   scene_->setWindowLevel(windowLevel_);
   // The centre of the volume, from the same matrix VTK uses.
-  const auto corners = cornersLps(grid_);
+  const auto corners = grid_.cornersLps();
   crosshairLps_ = 0.5 * (corners[0] + corners[7]);
   scene_->setCrosshair(crosshairLps_);
   updateTexts();
@@ -96,7 +85,7 @@ void MprView::clearVolume() {
   scene_->clearVolume();
   volume_.reset();
   image_ = nullptr;
-  imageToLps_ = nullptr;
+  modelToLps_ = nullptr;
   render();
 }
 
@@ -142,7 +131,7 @@ std::string MprView::sliceText() const {
   if (!hasVolume()) return "";
   const Vec3 normal = sliceScrollDirection(plane_);
   const int axis = sliceAxis(grid_, normal);
-  const double index = lpsToIndex(grid_, crosshairLps_)[axis];
+  const double index = grid_.lpsToIndex(crosshairLps_)[axis];
   const int count = grid_.dims[static_cast<size_t>(axis)];
   const int slice = static_cast<int>(std::lround(index)) + 1;  // 1-based, as scanners number images
   // The position along the scroll axis, named by the side it lies on: "S 45.0 mm", "I 12.5 mm".
@@ -189,7 +178,7 @@ void MprView::stepSlices(int slices) {
   const Vec3 normal = sliceScrollDirection(plane_);
   // Keep the slice within the volume's extent along the normal.
   double lowMm = 1e300, highMm = -1e300;
-  for (const Vec3& c : cornersLps(grid_)) {
+  for (const Vec3& c : grid_.cornersLps()) {
     lowMm = std::min(lowMm, dot(c, normal));
     highMm = std::max(highMm, dot(c, normal));
   }
@@ -315,7 +304,7 @@ void MprView::moveCrosshairTo(const QPoint& pos) {
 void MprView::reportCursor(const QPoint& pos) {
   if (!hasVolume()) return;
   const Vec3 lps = widgetToLps(pos);
-  const Vec3 index = lpsToIndex(grid_, lps);
+  const Vec3 index = grid_.lpsToIndex(lps);
   std::array<int, 3> ijk{};
   bool inside = true;
   for (int a = 0; a < 3; ++a) {

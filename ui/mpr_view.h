@@ -17,7 +17,7 @@
 #include <vtkSmartPointer.h>
 
 #include "io/volume.h"
-#include "picking/vec3.h"
+#include "core/vec3.h"
 #include "ui/mpr_geometry.h"
 #include "ui/window_level.h"
 
@@ -34,16 +34,16 @@ class MprView : public QWidget {
   explicit MprView(PatientPlane plane, QWidget* parent = nullptr);
   ~MprView() override;
 
-  // image: the volume's voxels wrapped without copy (spacing set, origin 0); imageToLps maps
+  // image: the volume's voxels wrapped without copy (spacing set, origin 0); modelToLps maps
   // image coordinates (mm) to LPS: [direction | origin]. The pane keeps all three alive.
   // Centres the crosshair, fits the view and applies the data's default window/level.
-  void setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps, std::shared_ptr<const io::Volume> volume);
+  void setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, std::shared_ptr<const io::Volume> volume);
   void clearVolume();
   bool hasVolume() const;
 
   // Moves this pane's slice to contain the point and draws the cross there. Emits nothing.
-  void setCrosshair(const picking::Vec3& lps);
-  picking::Vec3 crosshair() const;
+  void setCrosshair(const core::Vec3& lps);
+  core::Vec3 crosshair() const;
 
   void setWindowLevel(double window, double level);
   WindowLevel windowLevel() const;
@@ -59,12 +59,12 @@ class MprView : public QWidget {
   vtkRenderer* renderer() const;                // its camera maps pixels to LPS
   std::array<std::string, 4> orientationLabels() const;  // left, right, top, bottom edge
   std::string sliceText() const;                // e.g. "Slice 12/40\nS 5.0 mm"
-  picking::Vec3 widgetToLps(const QPoint& widgetPos) const;  // on the slice plane
+  core::Vec3 widgetToLps(const QPoint& widgetPos) const;  // on the slice plane
 
  signals:
-  void crosshairMoved(const picking::Vec3& lps);  // the user moved the crosshair (others follow)
-  void sliceChanged(const picking::Vec3& lps);    // the user scrolled: crosshair moved along the normal
-  void cursorMoved(const picking::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
+  void crosshairMoved(const core::Vec3& lps);  // the user moved the crosshair (others follow)
+  void sliceChanged(const core::Vec3& lps);    // the user scrolled: crosshair moved along the normal
+  void cursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void windowLevelChanged(double window, double level);
   void maximiseToggled();  // double-click
 
@@ -86,10 +86,10 @@ class MprView : public QWidget {
   std::unique_ptr<MprScene> scene_;
   std::shared_ptr<const io::Volume> volume_;
   vtkSmartPointer<vtkImageData> image_;  // keeps the wrapped voxels' VTK side alive
-  vtkSmartPointer<vtkMatrix4x4> imageToLps_;
-  VoxelGrid grid_;
+  vtkSmartPointer<vtkMatrix4x4> modelToLps_;
+  core::Grid grid_;
   double scalarSpan_ = 1;  // data range, the W/L drag sensitivity
-  picking::Vec3 crosshairLps_;
+  core::Vec3 crosshairLps_;
   WindowLevel windowLevel_;
   WindowLevel defaultWindowLevel_;
   // Mouse gesture state.

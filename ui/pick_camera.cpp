@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-picking::Vec3 vec(const double* v) { return {v[0], v[1], v[2]}; }
+core::Vec3 vec(const double* v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 

@@ -32,7 +32,7 @@ QString pickSummary(const PickReport& report) {
   const picking::PickResult& r = report.result;
   const QString method = picking::methodName(report.method);
   if (!r.hit) return QString("%1: %2").arg(method, picking::missReasonText(r.reason));
-  const picking::Vec3& p = r.positionLps;
+  const core::Vec3& p = r.positionLps;
   QString text = QString("%1%2 at (%3, %4, %5) mm LPS, depth %6 mm")
                      .arg(method,
                           report.method == picking::Method::Wysiwyp

@@ -35,8 +35,4 @@ std::string defaultPresetName(const io::Volume& volume);
 // Sets the transfer function (keeping the scene's sampling) from a named preset.
 void applyPreset(picking::Scene& scene, const std::string& presetName);
 
-// The volume's centre and the LPS axis-aligned box around its eight corners.
-picking::Vec3 centreLps(const io::Geometry& geometry);
-std::array<double, 6> boundsLps(const io::Geometry& geometry);  // xmin, xmax, ymin, ...
-
 }  // namespace ui

@@ -42,7 +42,7 @@ Histogram histogramOf(const io::VoxelVector<T>& voxels, int bins) {
 }  // namespace
 
 Histogram computeHistogram(const io::Volume& volume, int bins) {
-  return volume.type == io::VoxelType::Int16 ? histogramOf(volume.int16Voxels, bins)
+  return volume.type == core::VoxelType::Int16 ? histogramOf(volume.int16Voxels, bins)
                                              : histogramOf(volume.floatVoxels, bins);
 }
 

@@ -27,9 +27,9 @@ void ViewSlice::setVolume(const VtkVolume& data) {
   slice_->VisibilityOff();
 }
 
-void ViewSlice::setPlane(const picking::Vec3& pointLps, const picking::Vec3& normalLps) {
+void ViewSlice::setPlane(const core::Vec3& pointLps, const core::Vec3& normalLps) {
   pointLps_ = pointLps;
-  normalLps_ = picking::normalized(normalLps);
+  normalLps_ = core::normalized(normalLps);
   plane_->SetOrigin(pointLps_.x, pointLps_.y, pointLps_.z);
   plane_->SetNormal(normalLps_.x, normalLps_.y, normalLps_.z);
 }

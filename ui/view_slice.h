@@ -7,7 +7,7 @@
 #include <vtkPlane.h>
 #include <vtkSmartPointer.h>
 
-#include "picking/vec3.h"
+#include "core/vec3.h"
 #include "ui/vtk_volume.h"
 
 namespace ui {
@@ -18,10 +18,10 @@ class ViewSlice {
   vtkImageSlice* prop() const { return slice_; }
 
   void setVolume(const VtkVolume& data);  // hides the slice
-  void setPlane(const picking::Vec3& pointLps, const picking::Vec3& normalLps);
+  void setPlane(const core::Vec3& pointLps, const core::Vec3& normalLps);
   void moveAlongNormal(double distanceMm);
-  picking::Vec3 pointLps() const { return pointLps_; }
-  picking::Vec3 normalLps() const { return normalLps_; }  // unit length
+  core::Vec3 pointLps() const { return pointLps_; }
+  core::Vec3 normalLps() const { return normalLps_; }  // unit length
 
   void setShown(bool shown);
   bool shown() const;
@@ -31,7 +31,7 @@ class ViewSlice {
   vtkSmartPointer<vtkImageSlice> slice_;
   vtkSmartPointer<vtkImageResliceMapper> mapper_;
   vtkSmartPointer<vtkPlane> plane_;
-  picking::Vec3 pointLps_, normalLps_{0, 0, 1};
+  core::Vec3 pointLps_, normalLps_{0, 0, 1};
 };
 
 }  // namespace ui

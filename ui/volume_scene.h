@@ -9,13 +9,8 @@ namespace ui {
 inline picking::VolumeView volumeView(const io::Volume& v) {
   picking::VolumeView view;
   view.voxels = v.data();
-  view.type = v.type == io::VoxelType::Int16 ? picking::VoxelType::Int16 : picking::VoxelType::Float32;
-  for (int a = 0; a < 3; ++a) {
-    view.dims[a] = static_cast<int>(v.geometry.dims[a]);
-    view.spacingMm[a] = v.geometry.spacing[a];
-    view.originLps[a] = v.geometry.origin[a];
-  }
-  view.direction = v.geometry.direction;
+  view.type = v.type;
+  view.grid = v.grid;
   return view;
 }
 

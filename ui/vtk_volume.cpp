@@ -54,11 +54,11 @@ vtkSmartPointer<vtkDataArray> shareVoxels(const VolumePtr& volume, const T* voxe
 
 }  // namespace
 
-vtkSmartPointer<vtkMatrix4x4> modelToLpsMatrix(const io::Geometry& g) {
+vtkSmartPointer<vtkMatrix4x4> modelToLpsMatrix(const core::Grid& g) {
   auto m = vtkSmartPointer<vtkMatrix4x4>::New();
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) m->SetElement(r, c, g.direction[3 * r + c]);
-    m->SetElement(r, 3, g.origin[r]);
+    m->SetElement(r, 3, g.originLps[r]);
   }
   return m;
 }
@@ -67,10 +67,10 @@ VtkVolume wrapVolume(VolumePtr volume) {
   if (!volume || volume->voxelCount() <= 0 || volume->data() == nullptr) {
     throw std::invalid_argument("cannot display an empty volume");
   }
-  const io::Geometry& g = volume->geometry;
+  const core::Grid& g = volume->grid;
   const vtkIdType count = volume->voxelCount();
   vtkSmartPointer<vtkDataArray> scalars =
-      volume->type == io::VoxelType::Int16
+      volume->type == core::VoxelType::Int16
           ? shareVoxels<vtkShortArray>(volume, volume->int16Voxels.data(), count)
           : shareVoxels<vtkFloatArray>(volume, volume->floatVoxels.data(), count);
 
@@ -78,7 +78,7 @@ VtkVolume wrapVolume(VolumePtr volume) {
   v.image = vtkSmartPointer<vtkImageData>::New();
   v.image->SetDimensions(static_cast<int>(g.dims[0]), static_cast<int>(g.dims[1]),
                          static_cast<int>(g.dims[2]));
-  v.image->SetSpacing(g.spacing[0], g.spacing[1], g.spacing[2]);
+  v.image->SetSpacing(g.spacingMm[0], g.spacingMm[1], g.spacingMm[2]);
   v.image->SetOrigin(0, 0, 0);
   v.image->GetPointData()->SetScalars(scalars);
   v.modelToLps = modelToLpsMatrix(g);
@@ -88,11 +88,11 @@ VtkVolume wrapVolume(VolumePtr volume) {
   return v;
 }
 
-vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, picking::Vec3 originLps,
-                                                 picking::Vec3 xAxisLps, picking::Vec3 yAxisLps,
-                                                 picking::Vec3 normalLps) {
+vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, core::Vec3 originLps,
+                                                 core::Vec3 xAxisLps, core::Vec3 yAxisLps,
+                                                 core::Vec3 normalLps) {
   auto lpsAxes = vtkSmartPointer<vtkMatrix4x4>::New();
-  const picking::Vec3 cols[4] = {xAxisLps, yAxisLps, normalLps, originLps};
+  const core::Vec3 cols[4] = {xAxisLps, yAxisLps, normalLps, originLps};
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 3; ++r) lpsAxes->SetElement(r, c, cols[c][r]);
     lpsAxes->SetElement(3, c, c == 3 ? 1.0 : 0.0);

@@ -13,7 +13,7 @@
 #include <vtkSmartPointer.h>
 
 #include "io/volume.h"
-#include "picking/vec3.h"
+#include "core/vec3.h"
 
 namespace ui {
 
@@ -30,15 +30,15 @@ struct VtkVolume {
 // VTK must only read these voxels. Throws std::invalid_argument for an empty volume.
 VtkVolume wrapVolume(std::shared_ptr<const io::Volume> volume);
 
-// M = [direction | origin] for a geometry (row-major direction, columns = i, j, k axes).
-vtkSmartPointer<vtkMatrix4x4> modelToLpsMatrix(const io::Geometry& geometry);
+// M = [direction | origin] for a grid (row-major direction, columns = i, j, k axes).
+vtkSmartPointer<vtkMatrix4x4> modelToLpsMatrix(const core::Grid& grid);
 
 // vtkImageReslice's ResliceAxes for a plane given in LPS: columns are the plane's x axis,
 // y axis and normal (unit vectors in LPS) and its origin, all mapped into model
 // coordinates by M^-1. With a non-orthogonal M the axes are no longer orthonormal in model
 // space, which is what keeps the output pixels square in LPS.
-vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, picking::Vec3 originLps,
-                                                 picking::Vec3 xAxisLps, picking::Vec3 yAxisLps,
-                                                 picking::Vec3 normalLps);
+vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, core::Vec3 originLps,
+                                                 core::Vec3 xAxisLps, core::Vec3 yAxisLps,
+                                                 core::Vec3 normalLps);
 
 }  // namespace ui

@@ -26,15 +26,15 @@ std::vector<std::string> splitCommas(const std::string& word) {
   return parts;
 }
 
-double minSpacingMm(const picking::VolumeView& v) { return std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z}); }
+double minSpacingMm(const picking::VolumeView& v) { return std::min({v.grid.spacingMm.x, v.grid.spacingMm.y, v.grid.spacingMm.z}); }
 
 // A parallel camera whose central pixel's ray is `ray`, pixels one voxel apart.
 picking::Camera cameraAlong(const picking::Ray& ray, double pixelMm) {
   picking::Camera c;
   c.positionLps = ray.originLps;
   c.focalPointLps = ray.originLps + ray.direction;
-  const picking::Vec3 d = picking::normalized(ray.direction);
-  c.viewUp = std::abs(d.z) < 0.9 ? picking::Vec3{0, 0, 1} : picking::Vec3{0, 1, 0};
+  const core::Vec3 d = core::normalized(ray.direction);
+  c.viewUp = std::abs(d.z) < 0.9 ? core::Vec3{0, 0, 1} : core::Vec3{0, 1, 0};
   c.parallel = true;
   c.parallelScaleMm = 0.5 * kViewportPx * pixelMm;
   return c;
@@ -98,7 +98,7 @@ QJsonObject runPickSweep(const picking::Scene& scene, const PickSweep& sweep, in
         seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         if (p.hit != truth[i].hit) continue;
         ++agree;
-        if (p.hit) deviation.push_back(picking::norm(p.positionLps - truth[i].positionLps));
+        if (p.hit) deviation.push_back(core::norm(p.positionLps - truth[i].positionLps));
       }
       settings.append(QJsonObject{{"sample_distance_voxels", f},
                                   {"sample_distance_mm", s.sampleDistanceMm},

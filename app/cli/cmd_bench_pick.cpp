@@ -122,12 +122,14 @@ int cli::runBenchPick(const Args& args) {
   out["rays"] = n;
   out["sample_distance_mm"] = scene.sampleDistanceMm;
   out["preset"] = QString::fromStdString(presetName);
-  out["dimensions"] = QJsonArray{scene.volume.dims[0], scene.volume.dims[1], scene.volume.dims[2]};
+  const auto& dims = scene.volume.grid.dims;
+  out["dimensions"] = QJsonArray{double(dims[0]), double(dims[1]), double(dims[2])};
   if (json) {
     std::printf("%s\n", QJsonDocument(out).toJson(QJsonDocument::Indented).constData());
   } else {
-    std::printf("%d x %d x %d voxels, %d rays, sample distance %.3f mm, preset %s\n", scene.volume.dims[0],
-                scene.volume.dims[1], scene.volume.dims[2], n, scene.sampleDistanceMm, presetName.c_str());
+    std::printf("%lld x %lld x %lld voxels, %d rays, sample distance %.3f mm, preset %s\n",
+                static_cast<long long>(dims[0]), static_cast<long long>(dims[1]), static_cast<long long>(dims[2]), n,
+                scene.sampleDistanceMm, presetName.c_str());
     printText("oblique", out);
     printText("axis-aligned", axis);
   }

@@ -41,9 +41,10 @@ int cli::runDemo(const Args& args) {
   options.seriesDescription = "Sightline demo: abdominal CT phantom";
   const phantom::Voxels voxels = phantom::demoStudy();
   const phantom::SeriesTruth truth = phantom::writeSeries(voxels, options, out.string());
-  const phantom::Grid& g = truth.grid;
-  std::printf("wrote %zu files to %s: CT %dx%dx%d, %gx%gx%g mm, series %s\n", truth.files.size(),
-              out.c_str(), g.dims[0], g.dims[1], g.dims[2], g.spacingMm.x, g.spacingMm.y,
+  const core::Grid& g = truth.grid;
+  std::printf("wrote %zu files to %s: CT %lldx%lldx%lld, %gx%gx%g mm, series %s\n", truth.files.size(),
+              out.c_str(), static_cast<long long>(g.dims[0]), static_cast<long long>(g.dims[1]),
+              static_cast<long long>(g.dims[2]), g.spacingMm.x, g.spacingMm.y,
               g.spacingMm.z, truth.seriesUid.c_str());
   return 0;
 }

@@ -41,10 +41,10 @@ QJsonObject seriesJson(const io::SeriesInfo& s, const Stats* stats) {
   o["uid"] = QString::fromStdString(s.uid);
   o["description"] = QString::fromStdString(s.description);
   o["modality"] = QString::fromStdString(s.modality);
-  o["dimensions"] = jsonArray(s.geometry.dims);
-  o["spacing"] = jsonArray(s.geometry.spacing);
-  o["origin"] = jsonArray(s.geometry.origin);
-  o["direction"] = jsonArray(s.geometry.direction);
+  o["dimensions"] = jsonArray(s.grid.dims);
+  o["spacing"] = QJsonArray{s.grid.spacingMm.x, s.grid.spacingMm.y, s.grid.spacingMm.z};
+  o["origin"] = QJsonArray{s.grid.originLps.x, s.grid.originLps.y, s.grid.originLps.z};
+  o["direction"] = jsonArray(s.grid.direction);
   o["images"] = s.images;
   QJsonArray warnings;
   for (const auto& w : s.warnings) warnings.append(QString::fromStdString(w));
@@ -54,14 +54,14 @@ QJsonObject seriesJson(const io::SeriesInfo& s, const Stats* stats) {
 }
 
 void printText(const io::SeriesInfo& s, const Stats* stats) {
-  const auto& g = s.geometry;
+  const auto& g = s.grid;
   std::printf("series %s\n", s.uid.c_str());
   std::printf("  description: %s\n  modality:    %s\n  images:      %d\n", s.description.c_str(),
               s.modality.c_str(), s.images);
   std::printf("  dimensions:  %lld x %lld x %lld\n", static_cast<long long>(g.dims[0]),
               static_cast<long long>(g.dims[1]), static_cast<long long>(g.dims[2]));
-  std::printf("  spacing:     %.6g %.6g %.6g mm\n", g.spacing[0], g.spacing[1], g.spacing[2]);
-  std::printf("  origin:      %.6g %.6g %.6g mm (LPS)\n", g.origin[0], g.origin[1], g.origin[2]);
+  std::printf("  spacing:     %.6g %.6g %.6g mm\n", g.spacingMm[0], g.spacingMm[1], g.spacingMm[2]);
+  std::printf("  origin:      %.6g %.6g %.6g mm (LPS)\n", g.originLps[0], g.originLps[1], g.originLps[2]);
   std::printf("  direction:   [%.6g %.6g %.6g; %.6g %.6g %.6g; %.6g %.6g %.6g]\n", g.direction[0], g.direction[1],
               g.direction[2], g.direction[3], g.direction[4], g.direction[5], g.direction[6], g.direction[7],
               g.direction[8]);
@@ -99,7 +99,7 @@ int cli::runInfo(const Args& args) {
     Stats st;
     if (stats) {
       const auto v = io::loadSeries(s);
-      st = v->type == io::VoxelType::Int16 ? statsOf(v->int16Voxels) : statsOf(v->floatVoxels);
+      st = v->type == core::VoxelType::Int16 ? statsOf(v->int16Voxels) : statsOf(v->floatVoxels);
     }
     if (json) {
       list.append(seriesJson(s, stats ? &st : nullptr));

@@ -37,7 +37,7 @@ PickArgs parse(const cli::Args& args) {
       if (i + 6 >= args.size()) throw std::runtime_error("--ray needs six numbers: OX OY OZ DX DY DZ");
       for (int c = 0; c < 3; ++c) p.ray.originLps[c] = cli::parseNumber("--ray", args[++i]);
       for (int c = 0; c < 3; ++c) p.ray.direction[c] = cli::parseNumber("--ray", args[++i]);
-      if (!(picking::norm(p.ray.direction) > 0)) throw std::runtime_error("--ray direction must not be zero");
+      if (!(core::norm(p.ray.direction) > 0)) throw std::runtime_error("--ray direction must not be zero");
       p.haveRay = true;
     } else if (a == "--preset") {
       p.presetName = value(i);
@@ -76,7 +76,7 @@ PickArgs parse(const cli::Args& args) {
   return p;
 }
 
-QJsonArray xyz(picking::Vec3 v) { return {v.x, v.y, v.z}; }
+QJsonArray xyz(core::Vec3 v) { return {v.x, v.y, v.z}; }
 
 QJsonObject toJson(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid) {
   QJsonObject o;
@@ -108,7 +108,7 @@ void printText(const PickArgs& a, const picking::PickResult& r) {
     if (r.reason != picking::MissReason::MissesVolume) std::printf("final opacity: %.4f\n", r.finalOpacity);
     return;
   }
-  const picking::Vec3& p = r.positionLps;
+  const core::Vec3& p = r.positionLps;
   std::printf("%s: (%.2f, %.2f, %.2f) mm LPS at %.2f mm along the ray\n", method, p.x, p.y, p.z, r.s);
   if (a.options.method == picking::Method::Wysiwyp) {
     for (auto [name, v] : {std::pair{"front", r.frontLps}, {"centre", r.centreLps}, {"back", r.backLps}})

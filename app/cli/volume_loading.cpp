@@ -29,7 +29,7 @@ std::shared_ptr<io::Volume> loadPickVolume(const std::string& dir, const std::st
 }
 
 double defaultSampleDistanceMm(const io::Volume& volume) {
-  const auto& s = volume.geometry.spacing;
+  const auto& s = volume.grid.spacingMm;
   return std::max(1e-3, std::min({s[0], s[1], s[2]}));
 }
 

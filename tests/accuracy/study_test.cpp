@@ -59,14 +59,14 @@ TEST(Study, EveryTruthIsTheDesignedStructureOnTheRayInsideTheVolume) {
   for (const StudyCase& c : theStudy().cases) {
     SCOPED_TRACE(c.name);
     EXPECT_EQ(c.truth.structure, c.designedStructure);
-    EXPECT_NEAR(picking::norm(c.ray.direction), 1.0, 1e-12);
+    EXPECT_NEAR(core::norm(c.ray.direction), 1.0, 1e-12);
     const auto span = volumeSpan(c.scene.volume, c.ray);
     ASSERT_TRUE(span);
     EXPECT_GE(c.truth.sFrontMm, span->enterMm - 1e-9);
     EXPECT_LE(c.truth.sBackMm, span->exitMm + 1e-9);
     EXPECT_GT(c.truth.thicknessMm(), 0);
     EXPECT_GT(c.truth.contribution, c.truth.runnerUpContribution);
-    const auto& s = c.scene.volume.spacingMm;
+    const auto& s = c.scene.volume.grid.spacingMm;
     EXPECT_GE(c.toleranceMm, std::max({s.x, s.y, s.z}));
   }
 }

@@ -43,7 +43,7 @@ TEST(Truth, NothingVisibleHasNoTruthAndEqualContributionsPickTheFrontMost) {
 }
 
 TEST(Truth, VolumeSpanIsTheBoxOfVoxelCentresAlsoForObliqueGrids) {
-  const phantom::Grid g = centredGrid({11, 21, 5}, {1, 0.5, 2});
+  const core::Grid g = centredGrid({11, 21, 5}, {1, 0.5, 2});
   const auto empty = voxelizePhantom({}, g);
   const picking::VolumeView view = viewOf(*empty.voxels);
   const auto span = volumeSpan(view, {{0, 0, -50}, {0, 0, 1}});
@@ -53,7 +53,7 @@ TEST(Truth, VolumeSpanIsTheBoxOfVoxelCentresAlsoForObliqueGrids) {
   EXPECT_FALSE(volumeSpan(view, {{6, 0, -50}, {0, 0, 1}}));  // x centres end at 5 mm
 
   // Rotated 90 degrees about z: the grid's i axis runs along LPS y, so x now spans +-5 mm in y.
-  const phantom::Grid r = centredGrid({11, 21, 5}, {1, 0.5, 2}, rotation({0, 0, 1}, 90));
+  const core::Grid r = centredGrid({11, 21, 5}, {1, 0.5, 2}, rotation({0, 0, 1}, 90));
   const auto rotated = voxelizePhantom({}, r);
   const auto along = volumeSpan(viewOf(*rotated.voxels), {{0, -50, 0}, {0, 1, 0}});
   ASSERT_TRUE(along);
@@ -96,7 +96,7 @@ TEST(Truth, SampledFieldRunsMatchAVoxelizedSlab) {
 
 TEST(Truth, ToleranceIsAQuarterOfTheThicknessButAtLeastOneVoxel) {
   picking::VolumeView v;
-  v.spacingMm = {0.5, 0.5, 3};
+  v.grid.spacingMm = {0.5, 0.5, 3};
   Truth thin{"t", 10, 11, 1, 0};
   Truth thick{"t", 10, 30, 1, 0};
   EXPECT_DOUBLE_EQ(toleranceMm(thin, v), 3);

@@ -22,14 +22,14 @@
 
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
 std::shared_ptr<io::Volume> smallVolume(const std::array<double, 9>& direction) {
   auto v = std::make_shared<io::Volume>();
-  v->geometry.dims = {4, 3, 2};
-  v->geometry.spacing = {0.5, 0.8, 2.5};
-  v->geometry.origin = {-10, 20, 5};
-  v->geometry.direction = direction;
+  v->grid.dims = {4, 3, 2};
+  v->grid.spacingMm = {0.5, 0.8, 2.5};
+  v->grid.originLps = {-10, 20, 5};
+  v->grid.direction = direction;
   v->int16Voxels.resize(24);
   for (int n = 0; n < 24; ++n) v->int16Voxels[n] = static_cast<int16_t>(10 * n);
   return v;
@@ -78,11 +78,11 @@ TEST(VtkVolume, ModelToLpsMatchesTheDicomGeometryEvenWhenSheared) {
   const double tilt = 0.3;  // gantry tilt carried as a shear of the k axis
   auto volume = smallVolume({0, 0, 1, 1, 0, std::sin(tilt), 0, 1, std::cos(tilt)});
   ui::VtkVolume wrapped = ui::wrapVolume(volume);
-  const io::Geometry& g = volume->geometry;
+  const core::Grid& g = volume->grid;
   for (Vec3 ijk : {Vec3{0, 0, 0}, Vec3{3, 2, 1}, Vec3{1.5, 0.25, 0.75}}) {
-    const Vec3 model{ijk.x * g.spacing[0], ijk.y * g.spacing[1], ijk.z * g.spacing[2]};
+    const Vec3 model{ijk.x * g.spacingMm[0], ijk.y * g.spacingMm[1], ijk.z * g.spacingMm[2]};
     // world = origin + direction * (spacing .* ijk), written out by hand.
-    Vec3 lps{g.origin[0], g.origin[1], g.origin[2]};
+    Vec3 lps{g.originLps[0], g.originLps[1], g.originLps[2]};
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) lps[r] += g.direction[3 * r + c] * model[c];
     expectNear(apply(wrapped.modelToLps, model), lps, 1e-12);
@@ -172,7 +172,7 @@ TEST_F(PickCamera, ClickInLogicalPixelsHitsTheDevicePixelCentre) {
   cam.viewAngleDeg = 40;
   const picking::Ray expected = picking::rayThroughPixel(cam, 200, 100, 20.5, 41.5);
   expectNear(ray.originLps, expected.originLps, 1e-9);
-  expectNear(picking::normalized(ray.direction), picking::normalized(expected.direction), 1e-12);
+  expectNear(core::normalized(ray.direction), core::normalized(expected.direction), 1e-12);
   // Left of centre and above it: -x (L is +x, the camera looks along +y) and +z.
   EXPECT_LT(ray.direction.x, 0);
   EXPECT_GT(ray.direction.z, 0);
@@ -185,10 +185,10 @@ TEST_F(PickCamera, ViewportOffsetsAndClicksOutsideTheViewport) {
   EXPECT_FALSE(ui::rayForClick(renderer, 1.0, 150, 20, ray));  // in the top half
   ASSERT_TRUE(ui::rayForClick(renderer, 1.0, 150.9, 60.2, ray));
   const picking::Ray expected = ui::rayThroughViewportPixel(renderer, 50, 10);
-  expectNear(picking::normalized(ray.direction), picking::normalized(expected.direction), 1e-12);
+  expectNear(core::normalized(ray.direction), core::normalized(expected.direction), 1e-12);
   // The viewport's central pixel looks (almost) at the focal point.
   const picking::Ray centre = ui::rayThroughViewportPixel(renderer, 50, 25);
-  const Vec3 d = picking::normalized(centre.direction);
+  const Vec3 d = core::normalized(centre.direction);
   EXPECT_NEAR(d.y, 1.0, 1e-3);
 }
 

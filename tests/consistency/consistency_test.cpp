@@ -29,14 +29,14 @@
 
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
 constexpr int kWidthPx = 144, kHeightPx = 112;  // not square: catches aspect-ratio mistakes
 constexpr int kSilhouetteLevels = 10;           // neighbour difference that marks an edge
 
 struct Case {
   std::string name;
-  consistency::GridSpec grid;
+  core::Grid grid;  // centred on the LPS origin by smoothVolume
   bool parallel = false;
   double sampleDistanceMm = 0.5;
   picking::BlendMode blend = picking::BlendMode::Composite;
@@ -49,7 +49,7 @@ struct Case {
 // gtest prints a parameter into the test's name as ctest lists it: the name, not its bytes.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
-std::array<double, 9> rotation(double zDeg, double xDeg) {
+core::Mat3 rotation(double zDeg, double xDeg) {
   const double a = zDeg * M_PI / 180, b = xDeg * M_PI / 180;
   const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
   // Rz * Rx, row-major; columns are the voxel axes in LPS.
@@ -116,8 +116,8 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   if (c.gradientOpacity) scene.tf.gradientOpacity.points = {{0, 0.2}, {60, 1.0}};  // HU per mm
 
   picking::Camera camera;
-  camera.focalPointLps = c.grid.centreLps;
-  camera.positionLps = c.grid.centreLps + 130.0 * picking::normalized(c.viewFrom);
+  camera.focalPointLps = volume->grid.centreLps();
+  camera.positionLps = camera.focalPointLps + 130.0 * core::normalized(c.viewFrom);
   camera.viewUp = {0, 0, 1};
   camera.viewAngleDeg = 30;
   camera.parallel = c.parallel;
@@ -227,12 +227,12 @@ std::vector<Case> cases() {
 
   Case clip = base;
   clip.name = "clip_plane_back";
-  clip.clipPlanes = {{{2, 0, 0}, picking::normalized({0.6, -0.3, 0.74})}};
+  clip.clipPlanes = {{{2, 0, 0}, core::normalized({0.6, -0.3, 0.74})}};
   out.push_back(clip);
 
   Case frontClip = base;
   frontClip.name = "clip_plane_front";
-  frontClip.clipPlanes = {{{3, -2, 1}, picking::normalized({-0.8, 0.5, -0.2})}};
+  frontClip.clipPlanes = {{{3, -2, 1}, core::normalized({-0.8, 0.5, -0.2})}};
   out.push_back(frontClip);
 
   Case coarse = base;

@@ -18,7 +18,7 @@ namespace consistency {
 struct Frame {
   int widthPx = 0, heightPx = 0;
   std::vector<unsigned char> grey;  // red channel, row 0 = top (Qt convention)
-  picking::Vec3 farPlanePointLps, viewDirection;  // the camera's far clipping plane
+  core::Vec3 farPlanePointLps, viewDirection;  // the camera's far clipping plane
   // What the mapper was given (model-space cropping planes, LPS clip planes).
   std::optional<std::array<double, 6>> croppingPlanesModel;
   std::vector<picking::ClipPlane> clipPlanesLps;

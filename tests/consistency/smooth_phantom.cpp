@@ -4,8 +4,8 @@
 
 namespace consistency {
 
-double smoothFieldHu(picking::Vec3 p, picking::Vec3 c) {
-  using picking::Vec3;
+double smoothFieldHu(core::Vec3 p, core::Vec3 c) {
+  using core::Vec3;
   struct Blob {
     Vec3 offsetMm;
     double sigmaMm, amplitudeHu;
@@ -31,27 +31,21 @@ double smoothFieldHu(picking::Vec3 p, picking::Vec3 c) {
   return hu;
 }
 
-std::shared_ptr<io::Volume> smoothVolume(const GridSpec& grid) {
+std::shared_ptr<io::Volume> smoothVolume(const core::Grid& grid) {
   auto v = std::make_shared<io::Volume>();
-  io::Geometry& g = v->geometry;
-  g.dims = grid.dims;
-  g.spacing = grid.spacingMm;
-  g.direction = grid.direction;
-  // Origin such that the grid's centre voxel position is grid.centreLps.
-  picking::Vec3 half;
-  for (int a = 0; a < 3; ++a) half[a] = 0.5 * (grid.dims[a] - 1) * grid.spacingMm[a];
-  const picking::Vec3 o = grid.centreLps - picking::mul(grid.direction, half);
-  g.origin = {o.x, o.y, o.z};
-  v->type = io::VoxelType::Int16;
+  core::Grid& g = v->grid;
+  g = grid;
+  g.originLps = {0, 0, 0};  // so that centreLps() below is the centre relative to the origin
+  g.originLps = core::Vec3{0, 0, 0} - g.centreLps();
+  v->type = core::VoxelType::Int16;
   v->modality = "CT";
   v->int16Voxels.resize(static_cast<size_t>(v->voxelCount()));
   size_t n = 0;
   for (int64_t k = 0; k < g.dims[2]; ++k)
     for (int64_t j = 0; j < g.dims[1]; ++j)
       for (int64_t i = 0; i < g.dims[0]; ++i) {
-        const picking::Vec3 model{i * g.spacing[0], j * g.spacing[1], k * g.spacing[2]};
-        const picking::Vec3 p = o + picking::mul(grid.direction, model);
-        v->int16Voxels[n++] = static_cast<int16_t>(std::lround(smoothFieldHu(p, grid.centreLps)));
+        const core::Vec3 p = g.indexToLps(double(i), double(j), double(k));
+        v->int16Voxels[n++] = static_cast<int16_t>(std::lround(smoothFieldHu(p, {0, 0, 0})));
       }
   return v;
 }

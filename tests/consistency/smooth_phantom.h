@@ -3,26 +3,19 @@
 // the comparison about sample positions and compositing, not about aliasing at hard edges
 // (those show up as silhouettes and are reported separately).
 #pragma once
-#include <array>
 #include <memory>
 
+#include "core/grid.h"
 #include "io/volume.h"
-#include "picking/vec3.h"
 
 namespace consistency {
 
 // -1000 HU background plus Gaussian blobs, a soft shell around the centre and a broad
 // cloud that is still visible where the volume's box cuts it.
-double smoothFieldHu(picking::Vec3 pLps, picking::Vec3 centreLps);
+double smoothFieldHu(core::Vec3 pLps, core::Vec3 centreLps);
 
-struct GridSpec {
-  std::array<int64_t, 3> dims{48, 48, 48};
-  std::array<double, 3> spacingMm{1, 1, 1};
-  std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};
-  picking::Vec3 centreLps{0, 0, 0};  // the grid's centre lands here
-};
-
-// int16 voxels sampled from smoothFieldHu at every voxel centre.
-std::shared_ptr<io::Volume> smoothVolume(const GridSpec& grid);
+// int16 voxels sampled from smoothFieldHu (centred on the LPS origin) at every voxel centre
+// of `grid` (dims, spacing, direction; its origin is moved so that its centre is at 0).
+std::shared_ptr<io::Volume> smoothVolume(const core::Grid& grid);
 
 }  // namespace consistency

@@ -8,8 +8,8 @@
 namespace consistency {
 namespace {
 
-using picking::Mat3;
-using picking::Vec3;
+using core::Mat3;
+using core::Vec3;
 
 Mat3 invert(const Mat3& m) {
   const double c0 = m[4] * m[8] - m[5] * m[7], c1 = m[5] * m[6] - m[3] * m[8],
@@ -21,15 +21,15 @@ Mat3 invert(const Mat3& m) {
 }
 
 double voxel(const picking::VolumeView& v, int i, int j, int k) {
-  const int64_t n = i + int64_t(v.dims[0]) * (j + int64_t(v.dims[1]) * k);
-  return v.type == picking::VoxelType::Int16 ? static_cast<const int16_t*>(v.voxels)[n]
+  const int64_t n = i + int64_t(v.grid.dims[0]) * (j + int64_t(v.grid.dims[1]) * k);
+  return v.type == core::VoxelType::Int16 ? static_cast<const int16_t*>(v.voxels)[n]
                                              : static_cast<const float*>(v.voxels)[n];
 }
 
 // Sample at continuous voxel index (clamp to edge).
 double sampleIndex(const picking::Scene& scene, Vec3 idx) {
   const picking::VolumeView& v = scene.volume;
-  for (int a = 0; a < 3; ++a) idx[a] = std::clamp(idx[a], 0.0, double(v.dims[a] - 1));
+  for (int a = 0; a < 3; ++a) idx[a] = std::clamp(idx[a], 0.0, double(v.grid.dims[a] - 1));
   if (scene.interpolation == picking::Interpolation::Nearest) {
     return voxel(v, int(std::floor(idx.x + 0.5)), int(std::floor(idx.y + 0.5)),
                  int(std::floor(idx.z + 0.5)));
@@ -37,8 +37,8 @@ double sampleIndex(const picking::Scene& scene, Vec3 idx) {
   int i0[3], i1[3];
   double f[3];
   for (int a = 0; a < 3; ++a) {
-    i0[a] = std::min(int(std::floor(idx[a])), v.dims[a] - 1);
-    i1[a] = std::min(i0[a] + 1, v.dims[a] - 1);
+    i0[a] = std::min(int(std::floor(idx[a])), int(v.grid.dims[a]) - 1);
+    i1[a] = std::min(i0[a] + 1, int(v.grid.dims[a]) - 1);
     f[a] = idx[a] - i0[a];
   }
   double out = 0;
@@ -79,26 +79,26 @@ struct OpacityLookup {
 
 double sampleVoxels(const picking::Scene& scene, Vec3 pLps) {
   const picking::VolumeView& v = scene.volume;
-  const Vec3 model = picking::mul(invert(v.direction), pLps - v.originLps);
-  return sampleIndex(scene, {model.x / v.spacingMm.x, model.y / v.spacingMm.y,
-                             model.z / v.spacingMm.z});
+  const Vec3 model = core::mul(invert(v.grid.direction), pLps - v.grid.originLps);
+  return sampleIndex(scene, {model.x / v.grid.spacingMm.x, model.y / v.grid.spacingMm.y,
+                             model.z / v.grid.spacingMm.z});
 }
 
 ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray,
                             const ReferenceOptions& options) {
   const picking::VolumeView& v = scene.volume;
-  const Mat3 toModel = invert(v.direction);
+  const Mat3 toModel = invert(v.grid.direction);
   // VTK marches in the dataset's model space (spacing .* index, before the UserMatrix), with
   // the ray direction normalised there; sample distance is a length in that space.
-  const Vec3 q0 = picking::mul(toModel, ray.originLps - v.originLps);
-  const Vec3 u = picking::normalized(picking::mul(toModel, ray.direction));
+  const Vec3 q0 = core::mul(toModel, ray.originLps - v.grid.originLps);
+  const Vec3 u = core::normalized(core::mul(toModel, ray.direction));
   const double h = scene.sampleDistanceMm;
   const double inf = std::numeric_limits<double>::infinity();
 
   // Proxy box = point-data bounds [0, (n-1) * spacing].
   double tEnter = -inf, tExit = inf;
   for (int a = 0; a < 3; ++a) {
-    const double hi = (v.dims[a] - 1) * v.spacingMm[a];
+    const double hi = (v.grid.dims[a] - 1) * v.grid.spacingMm[a];
     if (std::abs(u[a]) < 1e-15) {
       if (q0[a] < 0 || q0[a] > hi) return {};
       continue;
@@ -114,38 +114,38 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
   // The shader works in texture coordinates: voxel centres at (i + 0.5) / n ("adjusted").
   const auto texOf = [&](Vec3 q) {
     Vec3 t;
-    for (int a = 0; a < 3; ++a) t[a] = (q[a] / v.spacingMm[a] + 0.5) / v.dims[a];
+    for (int a = 0; a < 3; ++a) t[a] = (q[a] / v.grid.spacingMm[a] + 0.5) / v.grid.dims[a];
     return t;
   };
   // Cropping and clip planes go through the same voxel-centred mapping (the shader fix in
   // ui/dvr_config; stock VTK 9.1 uses the point-bounds matrix there).
   const auto datasetOfTex = [&](Vec3 t) {
     Vec3 q;
-    for (int a = 0; a < 3; ++a) q[a] = (t[a] * v.dims[a] - 0.5) * v.spacingMm[a];
+    for (int a = 0; a < 3; ++a) q[a] = (t[a] * v.grid.dims[a] - 0.5) * v.grid.spacingMm[a];
     return q;
   };
   Vec3 texMin, texMax;
   for (int a = 0; a < 3; ++a) {
-    texMin[a] = 0.5 / v.dims[a];
-    texMax[a] = (v.dims[a] - 0.5) / v.dims[a];
+    texMin[a] = 0.5 / v.grid.dims[a];
+    texMax[a] = (v.grid.dims[a] - 0.5) / v.grid.dims[a];
   }
   const Vec3 stepTex = texOf(h * u) - texOf({0, 0, 0});
   const Vec3 rayOrigin = texOf(q0 + tEnter * u) + stepTex;  // un-jittered: one full step in
   Vec3 dataPos = rayOrigin;
   // Termination point: where the ray meets the far clipping plane (depth buffer = 1).
-  const Vec3 dirWorld = picking::mul(v.direction, u);
-  const double tFar = dot(options.farPlanePointLps - (v.originLps + picking::mul(v.direction, q0)),
+  const Vec3 dirWorld = core::mul(v.grid.direction, u);
+  const double tFar = dot(options.farPlanePointLps - (v.grid.originLps + core::mul(v.grid.direction, q0)),
                           options.viewDirection) / dot(dirWorld, options.viewDirection);
   Vec3 stopTex = texOf(q0 + tFar * u);
 
   // Clip planes (world), as AdjustSampleRangeForClipping: keep dot(p - c, n) >= 0.
   if (!options.clipPlanesLps.empty()) {
-    const auto objOf = [&](Vec3 t) { return v.originLps + picking::mul(v.direction, datasetOfTex(t)); };
-    const auto texOfObj = [&](Vec3 w) { return texOf(picking::mul(toModel, w - v.originLps)); };
-    const Vec3 rayDirObj = picking::normalized(picking::mul(v.direction, u));
+    const auto objOf = [&](Vec3 t) { return v.grid.originLps + core::mul(v.grid.direction, datasetOfTex(t)); };
+    const auto texOfObj = [&](Vec3 w) { return texOf(core::mul(toModel, w - v.grid.originLps)); };
+    const Vec3 rayDirObj = core::normalized(core::mul(v.grid.direction, u));
     Vec3 startObj = objOf(rayOrigin - stepTex), stopObj = objOf(stopTex);
     for (const picking::ClipPlane& cp : options.clipPlanesLps) {
-      const Vec3 n = picking::normalized(cp.normal);
+      const Vec3 n = core::normalized(cp.normal);
       const double startDistance = dot(n, cp.pointLps - startObj);
       const double stopDistance = dot(n, cp.pointLps - stopObj);
       if (startDistance > 0 && stopDistance > 0) return {};
@@ -179,16 +179,16 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
   // either side, each axis scaled by avgSpacing / spacing, clamped to a quarter of the scalar
   // range, multiplied onto the corrected scalar opacity.
   const bool useGradient = scene.gradientOpacity && !scene.tf.gradientOpacity.points.empty();
-  const double avgSpacing = (v.spacingMm.x + v.spacingMm.y + v.spacingMm.z) / 3.0;
+  const double avgSpacing = (v.grid.spacingMm.x + v.grid.spacingMm.y + v.grid.spacingMm.z) / 3.0;
   const auto gradientOpacity = [&](Vec3 pos) {
     if (!useGradient) return 1.0;
-    const Vec3 idx{pos.x * v.dims[0] - 0.5, pos.y * v.dims[1] - 0.5, pos.z * v.dims[2] - 0.5};
+    const Vec3 idx{pos.x * v.grid.dims[0] - 0.5, pos.y * v.grid.dims[1] - 0.5, pos.z * v.grid.dims[2] - 0.5};
     double sum = 0;
     for (int a = 0; a < 3; ++a) {
       Vec3 lo = idx, hi = idx;
       lo[a] -= 1;
       hi[a] += 1;
-      const double g = (sampleIndex(scene, hi) - sampleIndex(scene, lo)) * avgSpacing / (2 * v.spacingMm[a]);
+      const double g = (sampleIndex(scene, hi) - sampleIndex(scene, lo)) * avgSpacing / (2 * v.grid.spacingMm[a]);
       sum += g * g;
     }
     const double magnitude = std::min(std::sqrt(sum), 0.25 * (options.scalarMax - options.scalarMin));
@@ -203,8 +203,8 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
       for (int a = 0; a < 3; ++a)
         if (!(pos[a] >= cropMin[a] && pos[a] < cropMax[a])) skip = true;
     if (!skip) {
-      const double value = sampleIndex(scene, {pos.x * v.dims[0] - 0.5, pos.y * v.dims[1] - 0.5,
-                                               pos.z * v.dims[2] - 0.5});
+      const double value = sampleIndex(scene, {pos.x * v.grid.dims[0] - 0.5, pos.y * v.grid.dims[1] - 0.5,
+                                               pos.z * v.grid.dims[2] - 0.5});
       ++out.samples;
       if (mip) {
         if (first || value > out.maxValue) out.maxValue = value;

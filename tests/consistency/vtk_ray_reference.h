@@ -20,7 +20,7 @@ struct ReferenceOptions {
   double scalarMin = 0, scalarMax = 1;  // the data's range (needed for the table)
   // The far clipping plane: an empty depth buffer puts the ray's termination point there,
   // and clip planes move that point (it then decides where a clipped ray stops).
-  picking::Vec3 farPlanePointLps, viewDirection{0, 0, 1};
+  core::Vec3 farPlanePointLps, viewDirection{0, 0, 1};
   // Cropping and clip planes exactly as the mapper holds them (this models VTK given its
   // inputs; ui/dvr_config's shader fix makes it apply them in voxel-centred texture space).
   std::optional<std::array<double, 6>> croppingPlanesModel;
@@ -39,6 +39,6 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
 
 // Trilinear (or nearest) sample of the scene's voxels at an LPS position, clamped to the
 // edge as a 3D texture is.
-double sampleVoxels(const picking::Scene& scene, picking::Vec3 pLps);
+double sampleVoxels(const picking::Scene& scene, core::Vec3 pLps);
 
 }  // namespace consistency

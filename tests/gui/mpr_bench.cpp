@@ -30,8 +30,8 @@ const ui::VtkVolume& cube(int n) {
   if (found != cache.end()) return found->second;
   auto volume = std::make_shared<io::Volume>();
   volume->modality = "CT";
-  volume->geometry.dims = {n, n, n};
-  volume->geometry.spacing = {0.7, 0.7, 0.7};
+  volume->grid.dims = {n, n, n};
+  volume->grid.spacingMm = {0.7, 0.7, 0.7};
   volume->int16Voxels.resize(static_cast<size_t>(n) * n * n);
   size_t index = 0;
   const int c = n / 2;

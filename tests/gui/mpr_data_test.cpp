@@ -17,24 +17,24 @@
 
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 using ui::MprView;
 using ui::PatientPlane;
 
 // Continuous voxel index of an LPS point by Cramer's rule (independent of ui/).
-Vec3 indexOf(const io::Geometry& g, const Vec3& lps) {
+Vec3 indexOf(const core::Grid& g, const Vec3& lps) {
   const auto& d = g.direction;
-  const Vec3 r = lps - Vec3{g.origin[0], g.origin[1], g.origin[2]};
+  const Vec3 r = lps - Vec3{g.originLps[0], g.originLps[1], g.originLps[2]};
   const Vec3 c0{d[0], d[3], d[6]}, c1{d[1], d[4], d[7]}, c2{d[2], d[5], d[8]};
   const double det = dot(c0, cross(c1, c2));
-  return {dot(r, cross(c1, c2)) / det / g.spacing[0], dot(c0, cross(r, c2)) / det / g.spacing[1],
-          dot(c0, cross(c1, r)) / det / g.spacing[2]};
+  return {dot(r, cross(c1, c2)) / det / g.spacingMm[0], dot(c0, cross(r, c2)) / det / g.spacingMm[1],
+          dot(c0, cross(c1, r)) / det / g.spacingMm[2]};
 }
 
 // Trilinear interpolation of the io voxels at an LPS point (the reslice's job, redone here).
 double trilinear(const io::Volume& v, const Vec3& lps) {
-  const Vec3 f = indexOf(v.geometry, lps);
-  const auto& n = v.geometry.dims;
+  const Vec3 f = indexOf(v.grid, lps);
+  const auto& n = v.grid.dims;
   // The cell's lower corner; a point on the last voxel plane uses the cell below it.
   auto lower = [](double x, int64_t n) { return static_cast<int>(std::min<double>(std::floor(x), static_cast<double>(n - 2))); };
   const int i = lower(f.x, n[0]), j = lower(f.y, n[1]), k = lower(f.z, n[2]);
@@ -56,8 +56,8 @@ TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
   const std::vector<io::SeriesInfo> series = io::scanFolder(folder);
   ASSERT_FALSE(series.empty());
   const std::shared_ptr<const io::Volume> volume = io::loadSeries(series.front());
-  ASSERT_EQ(volume->type, io::VoxelType::Int16);
-  const io::Geometry& g = volume->geometry;
+  ASSERT_EQ(volume->type, core::VoxelType::Int16);
+  const core::Grid& g = volume->grid;
   // The k column is sheared: not perpendicular to the i, j (image) plane.
   const Vec3 i{g.direction[0], g.direction[3], g.direction[6]}, j{g.direction[1], g.direction[4], g.direction[7]},
       k{g.direction[2], g.direction[5], g.direction[8]};
@@ -73,8 +73,8 @@ TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
     view.setWindowLevel(80, 40);  // brain
     // The crosshair at a voxel centre in the middle of the stack.
     const Vec3 centreIndex{g.dims[0] / 2.0, g.dims[1] / 2.0, std::floor(g.dims[2] / 2.0)};
-    const Vec3 centre = Vec3{g.origin[0], g.origin[1], g.origin[2]} +
-                        picking::mul(g.direction, {g.spacing[0] * centreIndex.x, g.spacing[1] * centreIndex.y, g.spacing[2] * centreIndex.z});
+    const Vec3 centre = Vec3{g.originLps[0], g.originLps[1], g.originLps[2]} +
+                        core::mul(g.direction, {g.spacingMm[0] * centreIndex.x, g.spacingMm[1] * centreIndex.y, g.spacingMm[2] * centreIndex.z});
     view.setCrosshair(centre);
     mprtest::saveScreenshot(mprtest::grabPane(view), std::string("mpr_ct_tilt_") + ui::planeName(plane));
 

@@ -9,7 +9,7 @@
 
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 using ui::PatientPlane;
 
 void expectVec(const Vec3& actual, const Vec3& expected) {
@@ -52,24 +52,8 @@ TEST(MprGeometry, OrientationLettersNameTheStrongestDirectionsFirst) {
   EXPECT_EQ(ui::orientationLetters({0.05, 0, 1}), "S");  // under 10 degrees: left out
 }
 
-TEST(MprGeometry, IndexMappingRoundTripsThroughAShearedDirection) {
-  const double t = 18.5 * M_PI / 180;
-  ui::VoxelGrid grid;
-  grid.dims = {10, 12, 14};
-  grid.spacingMm = {0.5, 0.6, 2.5};
-  grid.originLps = {-3, 4, -20};
-  grid.direction = {1, 0, 0, 0, 1, std::sin(t), 0, 0, std::cos(t)};  // k column tilted (shear)
-  const Vec3 ijk{3.25, 7.5, 11};
-  const Vec3 lps = ui::indexToLps(grid, ijk);
-  expectVec(lps, {-3 + 0.5 * 3.25, 4 + 0.6 * 7.5 + 2.5 * 11 * std::sin(t), -20 + 2.5 * 11 * std::cos(t)});
-  const Vec3 back = ui::lpsToIndex(grid, lps);
-  EXPECT_NEAR(back.x, ijk.x, 1e-9);
-  EXPECT_NEAR(back.y, ijk.y, 1e-9);
-  EXPECT_NEAR(back.z, ijk.z, 1e-9);
-}
-
 TEST(MprGeometry, SliceStepIsTheDistanceBetweenVoxelPlanes) {
-  ui::VoxelGrid grid;
+  core::Grid grid;
   grid.dims = {64, 64, 40};
   grid.spacingMm = {0.8, 0.9, 2.5};
   EXPECT_DOUBLE_EQ(ui::sliceStepMm(grid, {0, 0, 1}), 2.5);
@@ -99,15 +83,15 @@ TEST(WindowLevel, CtPresetsAndDataDrivenDefault) {
 
   io::Volume ct;
   ct.modality = "CT";
-  ct.geometry.dims = {2, 2, 2};
+  ct.grid.dims = {2, 2, 2};
   ct.int16Voxels.assign(8, -1000);
   EXPECT_DOUBLE_EQ(ui::defaultWindowLevel(ct).window, presets[3].windowLevel.window);
 
   // Not CT: the 1st..99th percentile. Values 0..9999 uniformly -> about 100..9899.
   io::Volume mr;
   mr.modality = "MR";
-  mr.type = io::VoxelType::Float32;
-  mr.geometry.dims = {100, 100, 1};
+  mr.type = core::VoxelType::Float32;
+  mr.grid.dims = {100, 100, 1};
   for (int i = 0; i < 10000; ++i) mr.floatVoxels.push_back(static_cast<float>(i));
   const ui::WindowLevel wl = ui::defaultWindowLevel(mr);
   EXPECT_NEAR(wl.level - 0.5 * wl.window, 100, 2);

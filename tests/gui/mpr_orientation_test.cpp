@@ -17,7 +17,7 @@
 namespace {
 
 using mprtest::LinearField;
-using picking::Vec3;
+using core::Vec3;
 using ui::MprView;
 using ui::PatientPlane;
 
@@ -38,24 +38,17 @@ class MprOrientationTest : public ::testing::Test {
   }
 };
 
-bool insideGrid(const io::Geometry& g, const Vec3& lps, double marginVoxels) {
-  ui::VoxelGrid grid;
-  for (size_t a = 0; a < 3; ++a) {
-    grid.dims[a] = static_cast<int>(g.dims[a]);
-    grid.spacingMm[static_cast<int>(a)] = g.spacing[a];
-    grid.originLps[static_cast<int>(a)] = g.origin[a];
-  }
-  grid.direction = g.direction;
-  const Vec3 ijk = ui::lpsToIndex(grid, lps);
+bool insideGrid(const core::Grid& g, const Vec3& lps, double marginVoxels) {
+  const Vec3 ijk = g.lpsToIndex(lps);
   for (int a = 0; a < 3; ++a)
-    if (ijk[a] < marginVoxels || ijk[a] > grid.dims[static_cast<size_t>(a)] - 1 - marginVoxels) return false;
+    if (ijk[a] < marginVoxels || ijk[a] > g.dims[static_cast<size_t>(a)] - 1 - marginVoxels) return false;
   return true;
 }
 
 TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolume) {
   // Rotated 35 degrees about S and 20 about L: the acquisition axes are far from patient axes.
-  const picking::Mat3 d = mprtest::multiply(mprtest::rotation({0, 0, 1}, 35), mprtest::rotation({1, 0, 0}, 20));
-  const io::Geometry g = mprtest::geometry({64, 60, 56}, {1.0, 1.1, 1.2}, d, {10, -20, 30});
+  const core::Mat3 d = mprtest::multiply(mprtest::rotation({0, 0, 1}, 35), mprtest::rotation({1, 0, 0}, 20));
+  const core::Grid g = mprtest::geometry({64, 60, 56}, {1.0, 1.1, 1.2}, d, {10, -20, 30});
   const LinearField field{1000, {10, 20, 40}};
   const std::array<std::array<std::string, 4>, 3> expectedLetters{{
       {"R", "L", "A", "P"},  // axial: left, right, top, bottom
@@ -123,25 +116,20 @@ TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolu
 TEST_F(MprOrientationTest, DemoAnatomyShowsPatientRightOnScreenLeft) {
   // The demo abdomen on a coarse, obliquely acquired grid.
   const phantom::Phantom anatomy = phantom::demoAnatomy();
-  phantom::Grid grid;
+  core::Grid grid;
   grid.dims = {150, 150, 100};
   grid.spacingMm = {2.6, 2.6, 3.4};
   grid.direction = mprtest::multiply(mprtest::rotation({0, 0, 1}, 12), mprtest::rotation({1, 0, 0}, 8));
   const Vec3 half{0.5 * 2.6 * 149, 0.5 * 2.6 * 149, 0.5 * 3.4 * 99};
-  grid.originLps = Vec3{0, 0, 20} - picking::mul(grid.direction, half);
+  grid.originLps = Vec3{0, 0, 20} - core::mul(grid.direction, half);
   phantom::VoxelizeOptions options;
   options.supersample = 2;
   const phantom::Voxels voxels = phantom::voxelize(anatomy, grid, options);
   auto volume = std::make_shared<io::Volume>();
   volume->modality = "CT";
-  volume->type = io::VoxelType::Int16;
+  volume->type = core::VoxelType::Int16;
   volume->int16Voxels.assign(voxels.int16Voxels.begin(), voxels.int16Voxels.end());
-  for (size_t a = 0; a < 3; ++a) {
-    volume->geometry.dims[a] = grid.dims[a];
-    volume->geometry.spacing[a] = grid.spacingMm[static_cast<int>(a)];
-    volume->geometry.origin[a] = grid.originLps[static_cast<int>(a)];
-  }
-  volume->geometry.direction = grid.direction;
+  volume->grid = grid;
 
   const int liver = anatomy.find("liver"), spleen = anatomy.find("spleen");
   ASSERT_GE(liver, 0);

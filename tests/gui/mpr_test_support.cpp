@@ -17,8 +17,8 @@
 namespace mprtest {
 namespace {
 
-using picking::Mat3;
-using picking::Vec3;
+using core::Mat3;
+using core::Vec3;
 
 // One QApplication for the whole test binary, made before any widget and only with a display.
 class QtEnvironment : public ::testing::Environment {
@@ -45,32 +45,32 @@ class QtEnvironment : public ::testing::Environment {
 
 bool haveDisplay() { return QtEnvironment::ready(); }
 
-io::Geometry geometry(std::array<int64_t, 3> dims, std::array<double, 3> spacingMm, const Mat3& direction,
+core::Grid geometry(std::array<int64_t, 3> dims, Vec3 spacingMm, const Mat3& direction,
                       const Vec3& centreLps) {
-  io::Geometry g;
+  core::Grid g;
   g.dims = dims;
-  g.spacing = spacingMm;
+  g.spacingMm = spacingMm;
   g.direction = direction;
   const Vec3 halfMm{0.5 * spacingMm[0] * (dims[0] - 1), 0.5 * spacingMm[1] * (dims[1] - 1),
                     0.5 * spacingMm[2] * (dims[2] - 1)};
   const Vec3 origin = centreLps - mul(direction, halfMm);
-  g.origin = {origin.x, origin.y, origin.z};
+  g.originLps = {origin.x, origin.y, origin.z};
   return g;
 }
 
-std::shared_ptr<const io::Volume> fieldVolume(const io::Geometry& g, const LinearField& field,
+std::shared_ptr<const io::Volume> fieldVolume(const core::Grid& g, const LinearField& field,
                                                const std::string& modality) {
   auto volume = std::make_shared<io::Volume>();
-  volume->geometry = g;
-  volume->type = io::VoxelType::Float32;
+  volume->grid = g;
+  volume->type = core::VoxelType::Float32;
   volume->modality = modality;
   volume->floatVoxels.resize(static_cast<size_t>(volume->voxelCount()));
   size_t n = 0;
   for (int64_t k = 0; k < g.dims[2]; ++k)
     for (int64_t j = 0; j < g.dims[1]; ++j)
       for (int64_t i = 0; i < g.dims[0]; ++i) {
-        const Vec3 mm{g.spacing[0] * i, g.spacing[1] * j, g.spacing[2] * k};
-        const Vec3 lps = Vec3{g.origin[0], g.origin[1], g.origin[2]} + mul(g.direction, mm);
+        const Vec3 mm{g.spacingMm[0] * i, g.spacingMm[1] * j, g.spacingMm[2] * k};
+        const Vec3 lps = Vec3{g.originLps[0], g.originLps[1], g.originLps[2]} + mul(g.direction, mm);
         volume->floatVoxels[n++] = static_cast<float>(field.at(lps));
       }
   return volume;
@@ -103,7 +103,7 @@ Vec3 pixelToLps(vtkCamera* camera, int widthPx, int heightPx, const QPoint& p, c
   camera->GetFocalPoint(f);
   camera->GetViewUp(up);
   camera->GetDirectionOfProjection(dop);
-  const Vec3 focal{f[0], f[1], f[2]}, upLps = picking::normalized({up[0], up[1], up[2]}), view{dop[0], dop[1], dop[2]};
+  const Vec3 focal{f[0], f[1], f[2]}, upLps = core::normalized({up[0], up[1], up[2]}), view{dop[0], dop[1], dop[2]};
   const Vec3 right = cross(view, upLps);
   const double mmPerPx = 2 * camera->GetParallelScale() / heightPx;
   const Vec3 onNear = focal + ((p.x() + 0.5) - 0.5 * widthPx) * mmPerPx * right +
@@ -116,7 +116,7 @@ QPointF lpsToPixel(vtkCamera* camera, int widthPx, int heightPx, const Vec3& lps
   camera->GetFocalPoint(f);
   camera->GetViewUp(up);
   camera->GetDirectionOfProjection(dop);
-  const Vec3 focal{f[0], f[1], f[2]}, upLps = picking::normalized({up[0], up[1], up[2]}), view{dop[0], dop[1], dop[2]};
+  const Vec3 focal{f[0], f[1], f[2]}, upLps = core::normalized({up[0], up[1], up[2]}), view{dop[0], dop[1], dop[2]};
   const Vec3 right = cross(view, upLps);
   const double mmPerPx = 2 * camera->GetParallelScale() / heightPx;
   return {0.5 * widthPx + dot(lps - focal, right) / mmPerPx - 0.5,

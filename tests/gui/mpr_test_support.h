@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "io/volume.h"
-#include "picking/vec3.h"
+#include "core/vec3.h"
 #include "ui/vtk_volume.h"
 
 class vtkCamera;
@@ -29,30 +29,30 @@ bool haveDisplay();
 // any displayed value can be compared with the analytic truth.
 struct LinearField {
   double offset = 1000;
-  picking::Vec3 gradient{10, 20, 40};
-  double at(const picking::Vec3& lps) const { return offset + dot(gradient, lps); }
+  core::Vec3 gradient{10, 20, 40};
+  double at(const core::Vec3& lps) const { return offset + dot(gradient, lps); }
 };
 
 // A float32 volume sampling field on the grid (io::Volume conventions, x fastest).
-std::shared_ptr<const io::Volume> fieldVolume(const io::Geometry& geometry, const LinearField& field,
+std::shared_ptr<const io::Volume> fieldVolume(const core::Grid& geometry, const LinearField& field,
                                                const std::string& modality = "MR");
 
-io::Geometry geometry(std::array<int64_t, 3> dims, std::array<double, 3> spacingMm,
-                      const picking::Mat3& direction, const picking::Vec3& centreLps);
+core::Grid geometry(std::array<int64_t, 3> dims, Vec3 spacingMm,
+                      const core::Mat3& direction, const core::Vec3& centreLps);
 
-picking::Mat3 rotation(const picking::Vec3& axis, double degrees);
-picking::Mat3 multiply(const picking::Mat3& a, const picking::Mat3& b);
+core::Mat3 rotation(const core::Vec3& axis, double degrees);
+core::Mat3 multiply(const core::Mat3& a, const core::Mat3& b);
 
 // Gives the pane a volume through the workstation's own zero-copy wrapper.
 ui::VtkVolume showVolume(ui::MprView& view, std::shared_ptr<const io::Volume> volume);
 
 // The LPS point on the plane through pointOnPlaneLps (perpendicular to the view direction)
 // seen at widget pixel p's centre, from the camera's parameters only (parallel projection).
-picking::Vec3 pixelToLps(vtkCamera* camera, int widthPx, int heightPx, const QPoint& p,
-                         const picking::Vec3& pointOnPlaneLps);
+core::Vec3 pixelToLps(vtkCamera* camera, int widthPx, int heightPx, const QPoint& p,
+                         const core::Vec3& pointOnPlaneLps);
 
 // The widget pixel whose centre shows lpsPoint (inverse of pixelToLps), as doubles.
-QPointF lpsToPixel(vtkCamera* camera, int widthPx, int heightPx, const picking::Vec3& lps);
+QPointF lpsToPixel(vtkCamera* camera, int widthPx, int heightPx, const core::Vec3& lps);
 
 // Grey (0..255) the W/L mapping gives a value: black at level - window/2, white at level + window/2.
 double expectedGrey(double value, double window, double level);

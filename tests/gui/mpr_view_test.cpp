@@ -16,7 +16,7 @@
 namespace {
 
 using mprtest::LinearField;
-using picking::Vec3;
+using core::Vec3;
 using ui::MprView;
 using ui::PatientPlane;
 
@@ -46,15 +46,15 @@ class MprViewTest : public ::testing::Test {
   }
 };
 
-io::Geometry plainGeometry() {
-  return mprtest::geometry({40, 36, 24}, {0.8, 0.9, 2.5}, picking::kIdentity3, {5, -8, 12});
+core::Grid plainGeometry() {
+  return mprtest::geometry({40, 36, 24}, {0.8, 0.9, 2.5}, core::kIdentity3, {5, -8, 12});
 }
-io::Geometry obliqueGeometry() {
-  const picking::Mat3 d = mprtest::multiply(mprtest::rotation({0, 0, 1}, 25), mprtest::rotation({1, 0, 0}, 20));
+core::Grid obliqueGeometry() {
+  const core::Mat3 d = mprtest::multiply(mprtest::rotation({0, 0, 1}, 25), mprtest::rotation({1, 0, 0}, 20));
   return mprtest::geometry({44, 40, 36}, {1.0, 1.2, 1.5}, d, {5, -8, 12});
 }
 // Gantry tilt as shear: slices 2.5 mm apart along a k axis tilted 18.5 degrees towards P.
-io::Geometry tiltedGeometry() {
+core::Grid tiltedGeometry() {
   const double t = 18.5 * M_PI / 180;
   return mprtest::geometry({40, 36, 20}, {0.8, 0.9, 2.5}, {1, 0, 0, 0, 1, std::sin(t), 0, 0, std::cos(t)}, {5, -8, 12});
 }
@@ -89,7 +89,7 @@ SlicePixel slicePixelAt(MprView& view, const Vec3& lps) {
 
 TEST_F(MprViewTest, SetCrosshairShowsTheSliceThroughThePoint) {
   const LinearField field;
-  for (const io::Geometry& g : {plainGeometry(), obliqueGeometry(), tiltedGeometry()}) {
+  for (const core::Grid& g : {plainGeometry(), obliqueGeometry(), tiltedGeometry()}) {
     for (PatientPlane plane : kPlanes) {
       MprView view(plane);
       const auto volume = mprtest::fieldVolume(g, field);
@@ -110,7 +110,7 @@ TEST_F(MprViewTest, WheelPageAndArrowKeysStepExactlyOneSlice) {
   const LinearField field;
   const double t = 18.5 * M_PI / 180;
   struct Case {
-    io::Geometry geometry;
+    core::Grid grid;
     PatientPlane plane;
     Vec3 stepLps;  // one slice, in the documented scroll direction (S, A, L)
   };
@@ -122,7 +122,7 @@ TEST_F(MprViewTest, WheelPageAndArrowKeysStepExactlyOneSlice) {
   };
   for (const Case& c : cases) {
     auto view = shownView(c.plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(c.geometry, field));
+    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(c.grid, field));
     std::vector<Vec3> emitted;
     QObject::connect(view.get(), &MprView::sliceChanged, [&](const Vec3& p) { emitted.push_back(p); });
     const Vec3 start = view->crosshair();
@@ -158,15 +158,10 @@ TEST_F(MprViewTest, WheelPageAndArrowKeysStepExactlyOneSlice) {
     expectAt(1, "Up");
     // Scrolling stops at the volume's last slice instead of leaving it.
     for (int i = 0; i < 200; ++i) mprtest::sendKey(*view, Qt::Key_PageUp);
-    const Vec3 index = ui::lpsToIndex(ui::VoxelGrid{{static_cast<int>(c.geometry.dims[0]), static_cast<int>(c.geometry.dims[1]),
-                                                     static_cast<int>(c.geometry.dims[2])},
-                                                    {c.geometry.spacing[0], c.geometry.spacing[1], c.geometry.spacing[2]},
-                                                    {c.geometry.origin[0], c.geometry.origin[1], c.geometry.origin[2]},
-                                                    c.geometry.direction},
-                                       view->crosshair());
+    const Vec3 index = c.grid.lpsToIndex(view->crosshair());
     for (int a = 0; a < 3; ++a) {
       EXPECT_GE(index[a], -0.5 - 1e-9);
-      EXPECT_LE(index[a], c.geometry.dims[static_cast<size_t>(a)] - 0.5 + 1e-9);
+      EXPECT_LE(index[a], c.grid.dims[static_cast<size_t>(a)] - 0.5 + 1e-9);
     }
   }
 }
@@ -283,7 +278,7 @@ TEST_F(MprViewTest, LeftDragWindowsRightwardsAndLevelsUpwards) {
 TEST_F(MprViewTest, CursorReportsPositionVoxelAndValue) {
   const LinearField field;
   auto view = shownView(PatientPlane::Coronal);
-  const io::Geometry g = obliqueGeometry();
+  const core::Grid g = obliqueGeometry();
   const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
   struct Report {
     Vec3 lps;
@@ -305,13 +300,13 @@ TEST_F(MprViewTest, CursorReportsPositionVoxelAndValue) {
   ASSERT_TRUE(reports[0].inside);
   // The reported voxel is the nearest one, and its value is the field at that voxel's centre.
   const std::array<int, 3> ijk = reports[0].ijk;
-  const Vec3 voxelLps = Vec3{g.origin[0], g.origin[1], g.origin[2]} +
-                        picking::mul(g.direction, {g.spacing[0] * ijk[0], g.spacing[1] * ijk[1], g.spacing[2] * ijk[2]});
+  const Vec3 voxelLps = Vec3{g.originLps[0], g.originLps[1], g.originLps[2]} +
+                        core::mul(g.direction, {g.spacingMm[0] * ijk[0], g.spacingMm[1] * ijk[1], g.spacingMm[2] * ijk[2]});
   EXPECT_NEAR(reports[0].value, field.at(voxelLps), 0.01);
   const Vec3 offset = voxelLps - expected;  // within half a voxel along each voxel axis
   for (int a = 0; a < 3; ++a) {
     const Vec3 axis{g.direction[static_cast<size_t>(a)], g.direction[static_cast<size_t>(3 + a)], g.direction[static_cast<size_t>(6 + a)]};
-    EXPECT_LE(std::abs(dot(offset, axis)), 0.5 * g.spacing[static_cast<size_t>(a)] + 1e-9);
+    EXPECT_LE(std::abs(dot(offset, axis)), 0.5 * g.spacingMm[static_cast<size_t>(a)] + 1e-9);
   }
   // The top-left corner of the pane is outside this small volume.
   mprtest::sendMouse(*view, QEvent::MouseMove, {2, 2}, Qt::NoButton, Qt::NoButton);
@@ -347,7 +342,7 @@ TEST_F(MprViewTest, NoVolumeIsBlankAndAVolumeCanBeSwappedWhileShowing) {
   mprtest::grabPane(*view);
   // A different volume replaces it: the crosshair goes to its centre and the slice is its own.
   const Vec3 centre{-40, 30, -60};
-  const io::Geometry other = mprtest::geometry({20, 30, 16}, {2, 2, 3}, mprtest::rotation({0, 1, 0}, 30), centre);
+  const core::Grid other = mprtest::geometry({20, 30, 16}, {2, 2, 3}, mprtest::rotation({0, 1, 0}, 30), centre);
   const LinearField otherField{-500, {-3, 7, 2}};
   {
     const ui::VtkVolume second = mprtest::showVolume(*view, mprtest::fieldVolume(other, otherField));
@@ -362,7 +357,7 @@ TEST_F(MprViewTest, NoVolumeIsBlankAndAVolumeCanBeSwappedWhileShowing) {
   // A single image (one slice): shown, and there is nowhere to scroll.
   const LinearField flatField{200, {1, 2, 0}};
   const ui::VtkVolume single =
-      mprtest::showVolume(*view, mprtest::fieldVolume(mprtest::geometry({30, 20, 1}, {1, 1, 5}, picking::kIdentity3, {0, 0, 7}), flatField));
+      mprtest::showVolume(*view, mprtest::fieldVolume(mprtest::geometry({30, 20, 1}, {1, 1, 5}, core::kIdentity3, {0, 0, 7}), flatField));
   const Vec3 only = view->crosshair();
   EXPECT_NEAR(only.z, 7, 1e-9);
   emittedCount = 0;

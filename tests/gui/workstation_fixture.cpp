@@ -24,7 +24,7 @@ namespace wstest {
 
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
 // One QApplication per test binary, before any widget. Settings (recent folders) go to a
 // scratch folder so tests never touch the user's.
@@ -70,8 +70,8 @@ QString QtEnvironment::folder_;
 
 }  // namespace
 
-phantom::Grid sphereGrid() {
-  phantom::Grid grid;
+core::Grid sphereGrid() {
+  core::Grid grid;
   grid.dims = {64, 56, 48};
   grid.spacingMm = {1.5, 1.5, 2.0};
   const Vec3 half{0.5 * 1.5 * 63, 0.5 * 1.5 * 55, 0.5 * 2.0 * 47};
@@ -109,24 +109,24 @@ picking::Ray cameraRay(ui::DvrView& view, const QPointF& logical) {
   const double widthPx = std::round(view.vtkWidget()->width() * dpr);
   const double heightPx = std::round(view.vtkWidget()->height() * dpr);
   const double px = std::floor(logical.x() * dpr) + 0.5, py = std::floor(logical.y() * dpr) + 0.5;
-  const Vec3 forward = picking::normalized(Vec3{focal[0], focal[1], focal[2]} - Vec3{pos[0], pos[1], pos[2]});
-  const Vec3 right = picking::normalized(picking::cross(forward, {up[0], up[1], up[2]}));
-  const Vec3 trueUp = picking::cross(right, forward);
+  const Vec3 forward = core::normalized(Vec3{focal[0], focal[1], focal[2]} - Vec3{pos[0], pos[1], pos[2]});
+  const Vec3 right = core::normalized(core::cross(forward, {up[0], up[1], up[2]}));
+  const Vec3 trueUp = core::cross(right, forward);
   const double t = std::tan(camera->GetViewAngle() * M_PI / 360.0);
   const double ndcX = 2.0 * px / widthPx - 1.0, ndcY = 1.0 - 2.0 * py / heightPx;
   const Vec3 dir = forward + (ndcX * t * widthPx / heightPx) * right + (ndcY * t) * trueUp;
-  return {{pos[0], pos[1], pos[2]}, picking::normalized(dir)};
+  return {{pos[0], pos[1], pos[2]}, core::normalized(dir)};
 }
 
-picking::Vec3 nearestToCentre(const picking::Ray& ray) {
-  const Vec3 d = picking::normalized(ray.direction);
+core::Vec3 nearestToCentre(const picking::Ray& ray) {
+  const Vec3 d = core::normalized(ray.direction);
   return ray.originLps + dot(kSphere.centreLps - ray.originLps, d) * d;
 }
 
-picking::Vec3 sphereEntry(const picking::Ray& ray) {
-  const Vec3 d = picking::normalized(ray.direction);
+core::Vec3 sphereEntry(const picking::Ray& ray) {
+  const Vec3 d = core::normalized(ray.direction);
   const Vec3 nearest = nearestToCentre(ray);
-  const double offAxis = picking::norm(nearest - kSphere.centreLps);
+  const double offAxis = core::norm(nearest - kSphere.centreLps);
   const double halfChord = std::sqrt(std::max(0.0, kSphere.radiusMm * kSphere.radiusMm - offAxis * offAxis));
   return nearest - halfChord * d;
 }

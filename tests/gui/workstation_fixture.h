@@ -20,13 +20,13 @@ namespace wstest {
 
 // The sphere the tests click: 500 HU in -1000 HU air.
 struct SphereTruth {
-  picking::Vec3 centreLps{12, -20, 35};
+  core::Vec3 centreLps{12, -20, 35};
   double radiusMm = 30;
 };
 const SphereTruth kSphere{};
 
 // 64 x 56 x 48 voxels of 1.5 x 1.5 x 2 mm, centred on the sphere.
-phantom::Grid sphereGrid();
+core::Grid sphereGrid();
 phantom::Voxels sphereVoxels();
 // The series written once per test binary; "" when it could not be written.
 QString sphereSeriesFolder();
@@ -39,8 +39,8 @@ picking::TransferFunction faintTf();
 // vtkCamera's position, focal point, view up and vertical view angle.
 picking::Ray cameraRay(ui::DvrView& view, const QPointF& logical);
 // Where a ray first enters the sphere and the point of the ray nearest its centre.
-picking::Vec3 sphereEntry(const picking::Ray& ray);
-picking::Vec3 nearestToCentre(const picking::Ray& ray);
+core::Vec3 sphereEntry(const picking::Ray& ray);
+core::Vec3 nearestToCentre(const picking::Ray& ray);
 // Millimetres one device pixel spans at the focal plane.
 double mmPerDevicePixel(ui::DvrView& view);
 

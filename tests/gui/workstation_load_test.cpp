@@ -42,12 +42,12 @@ QMessageBox* errorDialog(ui::MainWindow& window) {
 TEST_F(LoadTest, GeneratedSeriesOpensWithItsGeometryAndBecomesRecent) {
   openSphereSeries();
   ASSERT_NE(window->study(), nullptr);
-  const io::Geometry& g = window->study()->data.volume->geometry;
-  const phantom::Grid truth = sphereGrid();
+  const core::Grid& g = window->study()->data.volume->grid;
+  const core::Grid truth = sphereGrid();
   for (int a = 0; a < 3; ++a) {
     EXPECT_EQ(g.dims[a], truth.dims[a]);
-    EXPECT_NEAR(g.spacing[a], truth.spacingMm[a], 1e-6);
-    EXPECT_NEAR(g.origin[a], truth.originLps[a], 1e-3);
+    EXPECT_NEAR(g.spacingMm[a], truth.spacingMm[a], 1e-6);
+    EXPECT_NEAR(g.originLps[a], truth.originLps[a], 1e-3);
   }
   EXPECT_EQ(window->study()->label, sphereSeriesFolder());
   EXPECT_TRUE(QSettings().value("recentFolders").toStringList().contains(sphereSeriesFolder()));
@@ -75,8 +75,8 @@ TEST_F(LoadTest, StatusBarShowsPositionIndexAndValueUnderTheCursor) {
   ui::MprView* axial = window->mprView(ui::PatientPlane::Axial);
   QWidget* w = axial->vtkWidget();
   const QPoint centre(w->width() / 2, w->height() / 2);
-  const picking::Vec3 lps = axial->widgetToLps(centre);
-  ASSERT_LT(picking::norm(lps - kSphere.centreLps), 0.5 * kSphere.radiusMm);
+  const core::Vec3 lps = axial->widgetToLps(centre);
+  ASSERT_LT(core::norm(lps - kSphere.centreLps), 0.5 * kSphere.radiusMm);
   QMouseEvent move(QEvent::MouseMove, QPointF(centre), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
   QApplication::sendEvent(w, &move);
   const QString text = window->cursorStatusText();
@@ -166,10 +166,10 @@ TEST_F(LoadTest, PicksExportAsSlicerMarkupsInLps) {
   openSphereSeries();
   click(dvrCentre());
   ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
-  const picking::Vec3 first = window->lastPick()->result.positionLps;
+  const core::Vec3 first = window->lastPick()->result.positionLps;
   click(dvrCentre() + QPoint(25, 0));
   ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
-  const picking::Vec3 second = window->lastPick()->result.positionLps;
+  const core::Vec3 second = window->lastPick()->result.positionLps;
 
   QTemporaryDir dir;
   const QString path = dir.path() + "/picks.mrk.json";
@@ -184,7 +184,7 @@ TEST_F(LoadTest, PicksExportAsSlicerMarkupsInLps) {
   EXPECT_EQ(node["coordinateSystem"].toString(), "LPS");
   const QJsonArray points = node["controlPoints"].toArray();
   ASSERT_EQ(points.size(), 2);
-  const picking::Vec3 expected[2] = {first, second};
+  const core::Vec3 expected[2] = {first, second};
   for (int i = 0; i < 2; ++i) {
     const QJsonArray p = points.at(i).toObject()["position"].toArray();
     ASSERT_EQ(p.size(), 3);

@@ -18,16 +18,16 @@
 namespace wstest {
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
-double alongRay(const Vec3& error, const picking::Ray& ray) { return std::abs(dot(error, picking::normalized(ray.direction))); }
+double alongRay(const Vec3& error, const picking::Ray& ray) { return std::abs(dot(error, core::normalized(ray.direction))); }
 double acrossRay(const Vec3& error, const picking::Ray& ray) {
-  const Vec3 d = picking::normalized(ray.direction);
-  return picking::norm(error - dot(error, d) * d);
+  const Vec3 d = core::normalized(ray.direction);
+  return core::norm(error - dot(error, d) * d);
 }
 
 void expectNear(const Vec3& a, const Vec3& b, double tolMm, const char* what) {
-  EXPECT_LT(picking::norm(a - b), tolMm) << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs ("
+  EXPECT_LT(core::norm(a - b), tolMm) << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs ("
                                          << b.x << ", " << b.y << ", " << b.z << ")";
 }
 
@@ -72,7 +72,7 @@ TEST_F(PickTest, OffCentreClickLandsOnTheClickedPixel) {
   // Far enough from the centre that mixing logical and device pixels misses by millimetres.
   const QPoint at = dvrCentre() + QPoint(45, -30);
   const picking::Ray ray = cameraRay(dvr, at);
-  ASSERT_LT(picking::norm(nearestToCentre(ray) - kSphere.centreLps), 0.8 * kSphere.radiusMm);
+  ASSERT_LT(core::norm(nearestToCentre(ray) - kSphere.centreLps), 0.8 * kSphere.radiusMm);
   click(at);
   ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
   const Vec3 error = window->lastPick()->result.positionLps - nearestToCentre(ray);
@@ -179,7 +179,7 @@ TEST_F(PickTest, WheelKeysAndDragMoveTheSliceAlongItsNormalAndPanesFollow) {
   QTest::mouseRelease(w, Qt::LeftButton, Qt::ShiftModifier, dvrCentre() + QPoint(0, -40));
   const double moved = dot(dvr.slice().pointLps() - before, normal);
   EXPECT_GT(moved, 1.0);
-  EXPECT_LT(picking::norm(dvr.slice().pointLps() - before - moved * normal), 1e-9) << "a drag moves along the normal only";
+  EXPECT_LT(core::norm(dvr.slice().pointLps() - before - moved * normal), 1e-9) << "a drag moves along the normal only";
   expectCrosshairsAt(*window, dvr.slice().pointLps());
   EXPECT_TRUE(window->lastPick().has_value()) << "the drag was not taken for a click";
 }
@@ -195,7 +195,7 @@ TEST_F(PickTest, ScrollingAnMprPaneMovesTheOthersAndTheSlice) {
                     Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(w, &wheel);
   const Vec3 after = axial->crosshair();
-  ASSERT_GT(picking::norm(after - before), 0.1) << "the axial pane did not scroll";
+  ASSERT_GT(core::norm(after - before), 0.1) << "the axial pane did not scroll";
   EXPECT_NEAR(after.x, before.x, 1e-9);
   EXPECT_NEAR(after.y, before.y, 1e-9);
   expectCrosshairsAt(*window, after);

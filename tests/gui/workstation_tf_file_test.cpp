@@ -28,7 +28,7 @@
 namespace wstest {
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 using P2 = std::vector<std::array<double, 2>>;
 
 // Opaque from 200 HU on, and only where the value changes (gradient opacity): the sphere's
@@ -124,12 +124,12 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
   ASSERT_TRUE(gui.hit) << window->pickStatusText().toStdString();
   const picking::Ray ray = window->lastPick()->ray;
   const picking::Ray camera = cameraRay(*window->dvrView(), at);
-  ASSERT_LT(picking::norm(ray.originLps - camera.originLps), 1e-6);
-  ASSERT_LT(picking::norm(picking::normalized(ray.direction) - picking::normalized(camera.direction)), 1e-9);
+  ASSERT_LT(core::norm(ray.originLps - camera.originLps), 1e-6);
+  ASSERT_LT(core::norm(core::normalized(ray.direction) - core::normalized(camera.direction)), 1e-9);
 
   // Analytic: the shell TF picks at the sphere's surface, not the middle of the chord.
-  EXPECT_LT(picking::norm(gui.positionLps - sphereEntry(ray)), 3.0);
-  EXPECT_GT(picking::norm(gui.positionLps - nearestToCentre(ray)), 10.0);
+  EXPECT_LT(core::norm(gui.positionLps - sphereEntry(ray)), 3.0);
+  EXPECT_GT(core::norm(gui.positionLps - nearestToCentre(ray)), 10.0);
 
   // picking::pick on a scene built here from the volume and the TF spelled out above.
   picking::Scene direct;
@@ -139,7 +139,7 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
   direct.gradientOpacity = true;
   const picking::PickResult expected = picking::pick(direct, ray);
   ASSERT_TRUE(expected.hit);
-  EXPECT_LT(picking::norm(gui.positionLps - expected.positionLps), 1e-9);
+  EXPECT_LT(core::norm(gui.positionLps - expected.positionLps), 1e-9);
   EXPECT_EQ(gui.jump, expected.jump);
 
   // sightline-cli on the same series, ray and file.
@@ -152,7 +152,7 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
   ASSERT_EQ(cli.exitCode, 0) << cli.err;
   const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(cli.out)).object();
   ASSERT_TRUE(o.value("hit").toBool()) << cli.out;
-  EXPECT_LT(picking::norm(jsonVec(o, "position") - gui.positionLps), 1e-6) << cli.out;
+  EXPECT_LT(core::norm(jsonVec(o, "position") - gui.positionLps), 1e-6) << cli.out;
   saveArtifact("tf_file_shell_pick");
 }
 

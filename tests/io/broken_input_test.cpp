@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/dicom_tags.h"
 #include "io/series.h"
 #include "tests/io/data_paths.h"
 #include "phantom/dicom_writer.h"
@@ -45,7 +46,7 @@ std::string errorOf(const std::string& path) {
 
 std::string writeSmallSeries(const std::string& name, phantom::TransferSyntax syntax = phantom::TransferSyntax::ExplicitLittleEndian) {
   const std::string dir = iotest::scratchFolder("broken-" + name);
-  phantom::Grid g;
+  core::Grid g;
   g.dims = {16, 12, 6};
   phantom::Voxels v;
   v.grid = g;
@@ -99,8 +100,8 @@ TEST(BrokenInput, OnlyAStructuredReport) {
   const std::string dir = iotest::scratchFolder("broken-sr");
   gdcm::Writer w;
   gdcm::DataSet& ds = w.GetFile().GetDataSet();
-  auto put = [&](uint16_t g, uint16_t e, const std::string& value, gdcm::VR vr) {
-    gdcm::DataElement de(gdcm::Tag(g, e));
+  auto put = [&](const core::DicomTag& t, const std::string& value, gdcm::VR vr) {
+    gdcm::DataElement de(gdcm::Tag(t.group, t.element));
     de.SetVR(vr);
     std::string v = value;
     if (v.size() % 2) v += vr == gdcm::VR::UI ? '\0' : ' ';
@@ -109,11 +110,11 @@ TEST(BrokenInput, OnlyAStructuredReport) {
   };
   gdcm::UIDGenerator uid;
   const char* srClass = "1.2.840.10008.5.1.4.1.1.88.11";  // Basic Text SR
-  put(0x0008, 0x0016, srClass, gdcm::VR::UI);
-  put(0x0008, 0x0018, uid.Generate(), gdcm::VR::UI);
-  put(0x0008, 0x0060, "SR", gdcm::VR::CS);
-  put(0x0020, 0x000d, uid.Generate(), gdcm::VR::UI);
-  put(0x0020, 0x000e, uid.Generate(), gdcm::VR::UI);
+  put(core::tag::SOPClassUID, srClass, gdcm::VR::UI);
+  put(core::tag::SOPInstanceUID, uid.Generate(), gdcm::VR::UI);
+  put(core::tag::Modality, "SR", gdcm::VR::CS);
+  put(core::tag::StudyInstanceUID, uid.Generate(), gdcm::VR::UI);
+  put(core::tag::SeriesInstanceUID, uid.Generate(), gdcm::VR::UI);
   w.GetFile().GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
   w.SetFileName((dir + "/report.dcm").c_str());
   ASSERT_TRUE(w.Write());
@@ -188,7 +189,7 @@ TEST(BrokenInput, SymlinkLoopIsListedOnce) {
   const auto series = io::scanFolder(dir);
   ASSERT_EQ(series.size(), 1u);
   EXPECT_EQ(series[0].images, 6);
-  EXPECT_EQ(series[0].geometry.dims[2], 6);
+  EXPECT_EQ(series[0].grid.dims[2], 6);
 }
 
 TEST(BrokenInput, UnreadableFileIsSkippedWithAWarning) {

@@ -114,7 +114,7 @@ TEST(CodecIsolation, TheTimeLimitGrowsWithTheDecodedSize) {
 
 TEST(CodecIsolation, GdcmJpegCodecAbortIsAnErrorAndTheNextLoadWorks) {
   const std::string dir = iotest::scratchFolder("codec-isolation");
-  phantom::Grid g;
+  core::Grid g;
   g.dims = {16, 12, 3};
   phantom::Voxels v;
   v.grid = g;
@@ -135,7 +135,7 @@ TEST(CodecIsolation, GdcmJpegCodecAbortIsAnErrorAndTheNextLoadWorks) {
 
   // Same process, straight after: an intact JPEG series decodes to exactly the written values.
   const auto good = io::loadSeries(io::scanFolder(dir + "/good").at(0));
-  ASSERT_EQ(good->type, io::VoxelType::Int16);
+  ASSERT_EQ(good->type, core::VoxelType::Int16);
   ASSERT_EQ(good->int16Voxels.size(), v.int16Voxels.size());
   EXPECT_TRUE(std::equal(v.int16Voxels.begin(), v.int16Voxels.end(), good->int16Voxels.begin()));
 }

@@ -26,8 +26,8 @@ using phantom::SiemensMosaic;
 // 12 x 10 voxels (not square: rows and columns cannot be mixed up) of 15 x 17.5 mm, 7
 // slices (a 3 x 3 mosaic with two blank tiles) 20 mm apart, rotated about an oblique axis,
 // across the demo abdomen.
-phantom::Grid obliqueGrid() {
-  phantom::Grid g;
+core::Grid obliqueGrid() {
+  core::Grid g;
   g.dims = {12, 10, 7};
   g.spacingMm = {15, 17.5, 20};
   g.originLps = {-80.5, -70.25, -60};
@@ -38,26 +38,26 @@ phantom::Grid obliqueGrid() {
 }
 
 // Slices stepping against the row x column normal (a descending acquisition).
-phantom::Grid descendingGrid() {
-  phantom::Grid g = obliqueGrid();
+core::Grid descendingGrid() {
+  core::Grid g = obliqueGrid();
   for (int r = 0; r < 3; ++r) g.direction[size_t(r * 3 + 2)] *= -1;
   return g;
 }
 
 // Every voxel its own value, so a misplaced tile, row or column shows.
-phantom::Voxels uniqueVoxels(const phantom::Grid& grid) {
+phantom::Voxels uniqueVoxels(const core::Grid& grid) {
   phantom::Voxels v;
   v.grid = grid;
-  v.type = phantom::SampleType::Int16;
+  v.type = core::VoxelType::Int16;
   for (int k = 0; k < grid.dims[2]; ++k)
     for (int j = 0; j < grid.dims[1]; ++j)
       for (int i = 0; i < grid.dims[0]; ++i) v.int16Voxels.push_back(int16_t(i + 16 * j + 256 * k));
   return v;
 }
 
-phantom::Voxels anatomyVoxels(const phantom::Grid& grid) {
+phantom::Voxels anatomyVoxels(const core::Grid& grid) {
   phantom::VoxelizeOptions o;
-  o.type = phantom::SampleType::Float32;
+  o.type = core::VoxelType::Float32;
   return phantom::voxelize(phantom::demoAnatomy(), grid, o);
 }
 
@@ -72,21 +72,21 @@ Loaded writeAndLoad(const std::string& name, const phantom::Voxels& voxels, Seri
 // The mosaic against the same voxels written one file per slice (the loader's plain path)
 // and against the writer's truth: geometry, and every voxel.
 void expectSameAsSlices(const Loaded& mosaic, const Loaded& slices) {
-  const phantom::Grid& g = mosaic.truth.grid;
+  const core::Grid& g = mosaic.truth.grid;
   EXPECT_EQ(mosaic.info.images, 1);
   EXPECT_EQ(mosaic.info.files.size(), 1u);
   EXPECT_TRUE(mosaic.info.warnings.empty()) << mosaic.info.warnings.front();
-  EXPECT_EQ(mosaic.info.geometry.dims, (std::array<int64_t, 3>{g.dims[0], g.dims[1], g.dims[2]}));
-  EXPECT_EQ(mosaic.info.geometry.dims, slices.info.geometry.dims);
-  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(mosaic.info.geometry), truthCorners(g)), 1e-6);
+  EXPECT_EQ(mosaic.info.grid.dims, (std::array<int64_t, 3>{g.dims[0], g.dims[1], g.dims[2]}));
+  EXPECT_EQ(mosaic.info.grid.dims, slices.info.grid.dims);
+  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(mosaic.info.grid), truthCorners(g)), 1e-6);
   // Not only the corner set: origin, spacing and axes in the same order as the slices'.
   for (size_t a = 0; a < 3; ++a) {
-    EXPECT_NEAR(mosaic.info.geometry.origin[a], slices.info.geometry.origin[a], 1e-6) << a;
-    EXPECT_NEAR(mosaic.info.geometry.spacing[a], slices.info.geometry.spacing[a], 1e-6) << a;
+    EXPECT_NEAR(mosaic.info.grid.originLps[a], slices.info.grid.originLps[a], 1e-6) << a;
+    EXPECT_NEAR(mosaic.info.grid.spacingMm[a], slices.info.grid.spacingMm[a], 1e-6) << a;
   }
   for (size_t n = 0; n < 9; ++n)
-    EXPECT_NEAR(mosaic.info.geometry.direction[n], slices.info.geometry.direction[n], 1e-6) << n;
-  ASSERT_EQ(mosaic.volume->type, io::VoxelType::Int16);
+    EXPECT_NEAR(mosaic.info.grid.direction[n], slices.info.grid.direction[n], 1e-6) << n;
+  ASSERT_EQ(mosaic.volume->type, core::VoxelType::Int16);
   EXPECT_TRUE(mosaic.volume->int16Voxels == slices.volume->int16Voxels) << "voxels differ from the slice files";
 }
 
@@ -120,7 +120,7 @@ TEST(Mosaic, CountFromPrivateTagOnlyCompressed) {
 }
 
 TEST(Mosaic, OneSliceIsOneTile) {
-  phantom::Grid g = obliqueGrid();
+  core::Grid g = obliqueGrid();
   g.dims[2] = 1;
   const phantom::Voxels v = uniqueVoxels(g);
   SeriesOptions o;
@@ -143,7 +143,7 @@ TEST(Mosaic, TimeSeriesOfMosaicsIs4D) {
   const auto series = io::scanFolder(dir);
   ASSERT_EQ(series.size(), 1u);
   EXPECT_EQ(series[0].images, 2);
-  EXPECT_EQ(series[0].geometry.dims, (std::array<int64_t, 3>{12, 10, 7}));
+  EXPECT_EQ(series[0].grid.dims, (std::array<int64_t, 3>{12, 10, 7}));
   ASSERT_EQ(series[0].warnings.size(), 1u);
   EXPECT_EQ(series[0].warnings[0], "series holds 2 volumes (4D) of 7 slices; loaded the first");
   EXPECT_EQ(io::loadSeries(series[0])->int16Voxels.size(), size_t(12 * 10 * 7));
@@ -152,7 +152,7 @@ TEST(Mosaic, TimeSeriesOfMosaicsIs4D) {
 // A mosaic whose (0019,100A) count is patched in the file's bytes (explicit VR little
 // endian: tag, "US", length 2, value).
 io::SeriesInfo scanWithTileCount(const std::string& name, uint16_t count) {
-  phantom::Grid g = obliqueGrid();
+  core::Grid g = obliqueGrid();
   SeriesOptions o;
   o.modality = phantom::Modality::MR;
   o.siemensMosaic = SiemensMosaic::PrivateTag;
@@ -174,16 +174,16 @@ io::SeriesInfo scanWithTileCount(const std::string& name, uint16_t count) {
 TEST(Mosaic, UnusableTileCountKeepsTheImageWhole) {
   // 7 slices of 12x10: a 36x30 mosaic. 17 tiles would be 5 to a row, which 36 columns cannot hold.
   const io::SeriesInfo none = scanWithTileCount("count-0", 0);
-  EXPECT_EQ(none.geometry.dims, (std::array<int64_t, 3>{36, 30, 1}));
+  EXPECT_EQ(none.grid.dims, (std::array<int64_t, 3>{36, 30, 1}));
   ASSERT_EQ(none.warnings.size(), 1u);
   EXPECT_EQ(none.warnings[0], "Siemens mosaic without NumberOfImagesInMosaic: loaded as the 2D mosaic image");
   const io::SeriesInfo odd = scanWithTileCount("count-17", 17);
-  EXPECT_EQ(odd.geometry.dims, (std::array<int64_t, 3>{36, 30, 1}));
+  EXPECT_EQ(odd.grid.dims, (std::array<int64_t, 3>{36, 30, 1}));
   ASSERT_EQ(odd.warnings.size(), 1u);
   EXPECT_EQ(odd.warnings[0], "Siemens mosaic of 17 images does not tile its 36x30 image: loaded as the 2D mosaic image");
   EXPECT_EQ(io::loadSeries(odd)->voxelCount(), 36 * 30);
   // 9 tiles (the 3x3 grid, blank ones included) split fine: two slices of zeros more.
-  EXPECT_EQ(scanWithTileCount("count-9", 9).geometry.dims, (std::array<int64_t, 3>{12, 10, 9}));
+  EXPECT_EQ(scanWithTileCount("count-9", 9).grid.dims, (std::array<int64_t, 3>{12, 10, 9}));
 }
 
 // The writer's mosaic convention is not only ours: dcm2niix cuts the same file into the
@@ -200,7 +200,7 @@ TEST(Mosaic, Dcm2niixAgreesOnTheSyntheticMosaic) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const auto ref = iotest::readNifti(out + "/mosaic.nii");
   EXPECT_EQ(ref.dims, (std::array<int, 4>{12, 10, 7, 1}));
-  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(mosaic.info.geometry), iotest::cornersLps(ref)), 1e-3);
+  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(mosaic.info.grid), iotest::cornersLps(ref)), 1e-3);
   const auto ours = iotest::statsOf(*mosaic.volume);
   const auto theirs = iotest::statsOf(ref.values);
   EXPECT_EQ(ours.min, theirs.min);

@@ -78,14 +78,14 @@ std::array<Point, 8> cornersLps(const NiftiReference& nii) {
   return c;
 }
 
-std::array<Point, 8> cornersLps(const io::Geometry& g) {
+std::array<Point, 8> cornersLps(const core::Grid& g) {
   std::array<Point, 8> c{};
   for (int n = 0; n < 8; ++n) {
-    const double mm[3] = {((n & 1) ? g.dims[0] - 1.0 : 0.0) * g.spacing[0],
-                          ((n & 2) ? g.dims[1] - 1.0 : 0.0) * g.spacing[1],
-                          ((n & 4) ? g.dims[2] - 1.0 : 0.0) * g.spacing[2]};
+    const double mm[3] = {((n & 1) ? g.dims[0] - 1.0 : 0.0) * g.spacingMm[0],
+                          ((n & 2) ? g.dims[1] - 1.0 : 0.0) * g.spacingMm[1],
+                          ((n & 4) ? g.dims[2] - 1.0 : 0.0) * g.spacingMm[2]};
     for (int r = 0; r < 3; ++r) {
-      c[size_t(n)][size_t(r)] = g.origin[size_t(r)] + g.direction[size_t(r) * 3] * mm[0] +
+      c[size_t(n)][size_t(r)] = g.originLps[size_t(r)] + g.direction[size_t(r) * 3] * mm[0] +
                                 g.direction[size_t(r) * 3 + 1] * mm[1] + g.direction[size_t(r) * 3 + 2] * mm[2];
     }
   }
@@ -117,7 +117,7 @@ Stats statsOf(const std::vector<double>& values) {
 Stats statsOf(const io::Volume& v) {
   std::vector<double> values;
   values.reserve(size_t(v.voxelCount()));
-  if (v.type == io::VoxelType::Int16) {
+  if (v.type == core::VoxelType::Int16) {
     values.assign(v.int16Voxels.begin(), v.int16Voxels.end());
   } else {
     values.assign(v.floatVoxels.begin(), v.floatVoxels.end());

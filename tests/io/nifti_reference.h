@@ -22,7 +22,7 @@ NiftiReference readNifti(const std::string& path);
 
 // The eight corner voxel centres in LPS (NIfTI RAS with x and y negated).
 std::array<Point, 8> cornersLps(const NiftiReference& nii);
-std::array<Point, 8> cornersLps(const io::Geometry& g);
+std::array<Point, 8> cornersLps(const core::Grid& g);
 
 // Largest distance from a corner of `a` to the nearest corner of `b` (sets, since dcm2niix
 // may flip an axis), in mm.

@@ -35,10 +35,10 @@ inline Loaded writeAndLoad(const std::string& folder, const phantom::Voxels& vox
 }
 
 // The eight corner voxel centres of the writer's grid, in LPS.
-inline std::array<Point, 8> truthCorners(const phantom::Grid& g) {
+inline std::array<Point, 8> truthCorners(const core::Grid& g) {
   std::array<Point, 8> c{};
   for (int n = 0; n < 8; ++n) {
-    const auto p = g.worldLps((n & 1) ? g.dims[0] - 1 : 0, (n & 2) ? g.dims[1] - 1 : 0, (n & 4) ? g.dims[2] - 1 : 0);
+    const auto p = g.indexToLps((n & 1) ? g.dims[0] - 1 : 0, (n & 2) ? g.dims[1] - 1 : 0, (n & 4) ? g.dims[2] - 1 : 0);
     c[size_t(n)] = {p.x, p.y, p.z};
   }
   return c;

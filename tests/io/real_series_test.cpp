@@ -70,10 +70,10 @@ TEST(RealSeries, PcaslClassicMatchesDcm2niix) {
   const auto ref = iotest::readNifti(testsupport::testData("dicom/mr-philips-reference/1901_WIP_3DpCASL_cl.nii.gz"));
   const io::SeriesInfo& s = series[0];
   EXPECT_EQ(s.images, 40);
-  EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{96, 96, 40}));
-  EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(ref)), kCornerToleranceMm);
+  EXPECT_EQ(s.grid.dims, (std::array<int64_t, 3>{96, 96, 40}));
+  EXPECT_LT(cornerSetDistance(cornersLps(s.grid), cornersLps(ref)), kCornerToleranceMm);
   const auto v = io::loadSeries(s);
-  EXPECT_EQ(v->type, io::VoxelType::Float32);  // slope 0.1
+  EXPECT_EQ(v->type, core::VoxelType::Float32);  // slope 0.1
   expectStatsNear(iotest::statsOf(*v), iotest::statsOf(ref.values), 1e-4);
 }
 
@@ -85,9 +85,9 @@ TEST(RealSeries, PcaslEnhancedEqualsClassic) {
   ASSERT_EQ(enhanced.size(), 1u);
   EXPECT_EQ(enhanced[0].images, 40);
   EXPECT_EQ(enhanced[0].files.size(), 1u);
-  EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].geometry), cornersLps(classic[0].geometry)), 1e-6);
+  EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].grid), cornersLps(classic[0].grid)), 1e-6);
   const auto ref = iotest::readNifti(testsupport::testData("dicom/mr-philips-reference/1901_WIP_3DpCASL_enh_real.nii.gz"));
-  EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].geometry), cornersLps(ref)), kCornerToleranceMm);
+  EXPECT_LT(cornerSetDistance(cornersLps(enhanced[0].grid), cornersLps(ref)), kCornerToleranceMm);
   const auto a = io::loadSeries(classic[0]);
   const auto b = io::loadSeries(enhanced[0]);
   ASSERT_EQ(a->type, b->type);
@@ -98,7 +98,7 @@ TEST(RealSeries, PcaslEnhancedEqualsClassic) {
 // reference voxel centre mapped into our grid; an axis may be flipped). For grids without
 // shear (orthonormal direction).
 int64_t voxelsDifferingFromReference(const io::Volume& v, const iotest::NiftiReference& ref) {
-  const io::Geometry& g = v.geometry;
+  const core::Grid& g = v.grid;
   int64_t differing = 0;
   size_t n = 0;
   for (int k = 0; k < ref.dims[2]; ++k)
@@ -114,8 +114,8 @@ int64_t voxelsDifferingFromReference(const io::Volume& v, const iotest::NiftiRef
         bool inside = true;
         for (size_t a = 0; a < 3; ++a) {
           double along = 0;
-          for (size_t r = 0; r < 3; ++r) along += g.direction[r * 3 + a] * (lps[r] - g.origin[r]);
-          const double index = along / g.spacing[a];
+          for (size_t r = 0; r < 3; ++r) along += g.direction[r * 3 + a] * (lps[r] - g.originLps[r]);
+          const double index = along / g.spacingMm[a];
           ours[a] = std::llround(index);
           inside = inside && std::abs(index - double(ours[a])) < 0.01 && ours[a] >= 0 && ours[a] < g.dims[a];
         }
@@ -140,9 +140,9 @@ TEST(RealSeries, NineTransferSyntaxesDecodeToIdenticalPixels) {
     EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
     const auto ref = iotest::readNifti(testsupport::testData("dicom/transfer-syntaxes/Ref/" + std::to_string(n) + ".nii"));
     ASSERT_EQ(ref.dims, (std::array<int, 4>{64, 64, 35, 1}));
-    EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 35}));
-    EXPECT_NEAR(s.geometry.spacing[2], 3.6, 1e-6);  // SpacingBetweenSlices
-    EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(ref)), kCornerToleranceMm);
+    EXPECT_EQ(s.grid.dims, (std::array<int64_t, 3>{64, 64, 35}));
+    EXPECT_NEAR(s.grid.spacingMm[2], 3.6, 1e-6);  // SpacingBetweenSlices
+    EXPECT_LT(cornerSetDistance(cornersLps(s.grid), cornersLps(ref)), kCornerToleranceMm);
     const auto v = io::loadSeries(s);
     ASSERT_EQ(v->voxelCount(), 64 * 64 * 35);
     if (!first) {
@@ -167,8 +167,8 @@ TEST(RealSeries, PhilipsEnhancedFieldMapSplitsIntoMagnitudeAndFieldMap) {
   const auto magnitudeRef = iotest::readNifti(testsupport::testData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e1.nii"));
   const auto fieldRef = iotest::readNifti(testsupport::testData("dicom/mr-enhanced-multiframe/Ref/Philips_WIP_B0_NS_801_e2_fieldmaphz.nii"));
   for (const auto& s : series) {
-    EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 32}));
-    EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(magnitudeRef)), kCornerToleranceMm);
+    EXPECT_EQ(s.grid.dims, (std::array<int64_t, 3>{64, 64, 32}));
+    EXPECT_LT(cornerSetDistance(cornersLps(s.grid), cornersLps(magnitudeRef)), kCornerToleranceMm);
   }
   const auto magnitude = iotest::statsOf(*io::loadSeries(series[0]));
   const auto field = iotest::statsOf(*io::loadSeries(series[1]));
@@ -187,10 +187,10 @@ TEST(RealSeries, SiemensEnhanced4DLoadsTheFirstVolume) {
   ASSERT_EQ(series.size(), 1u);
   const auto& s = series[0];
   EXPECT_EQ(s.images, 24);
-  EXPECT_EQ(s.geometry.dims, (std::array<int64_t, 3>{64, 64, 6}));
+  EXPECT_EQ(s.grid.dims, (std::array<int64_t, 3>{64, 64, 6}));
   EXPECT_TRUE(hasWarning(s, "4 volumes (4D)"));
   const auto ref = iotest::readNifti(testsupport::testData("dicom/mr-enhanced-multiframe/Ref/Siemens_REST1_w_SMS_PF7-8_6.nii"));
-  EXPECT_LT(cornerSetDistance(cornersLps(s.geometry), cornersLps(ref)), kCornerToleranceMm);
+  EXPECT_LT(cornerSetDistance(cornersLps(s.grid), cornersLps(ref)), kCornerToleranceMm);
   expectStatsNear(iotest::statsOf(*io::loadSeries(s)), iotest::statsOf(ref.values), 1e-6);
 }
 
@@ -202,8 +202,8 @@ TEST(RealSeries, SagittalT1MatchesDcm2niix) {
   const auto refs = runDcm2niix(testsupport::testData("dicom/mr-philips-t1-3d"), "t1");
   ASSERT_EQ(refs.size(), 1u);
   const auto ref = iotest::readNifti(refs[0]);
-  EXPECT_EQ(series[0].geometry.dims, (std::array<int64_t, 3>{256, 256, 170}));
-  EXPECT_LT(cornerSetDistance(cornersLps(series[0].geometry), cornersLps(ref)), kCornerToleranceMm);
+  EXPECT_EQ(series[0].grid.dims, (std::array<int64_t, 3>{256, 256, 170}));
+  EXPECT_LT(cornerSetDistance(cornersLps(series[0].grid), cornersLps(ref)), kCornerToleranceMm);
   // dcm2niix applies Philips' private floating-point scale, we the standard RescaleSlope:
   // the two differ by one constant factor.
   const auto ours = iotest::statsOf(*io::loadSeries(series[0]));
@@ -227,7 +227,7 @@ void checkTiltedSeries(const io::SeriesInfo& s, const std::string& dcm2niixName,
     truth[n] = first[n];
     truth[n + 4] = last[n];
   }
-  const auto ours = cornersLps(s.geometry);
+  const auto ours = cornersLps(s.grid);
   EXPECT_LT(cornerSetDistance(ours, truth), kCornerToleranceMm);
   EXPECT_LT(cornerSetDistance(truth, ours), kCornerToleranceMm);
   if (!haveDcm2niix()) return;
@@ -236,7 +236,7 @@ void checkTiltedSeries(const io::SeriesInfo& s, const std::string& dcm2niixName,
     const auto ref = iotest::readNifti(nii);
     if (ref.dims[2] != int(s.images)) continue;
     const auto ourStats = iotest::statsOf(*io::loadSeries(s));
-    if (s.geometry.dims[2] == ref.dims[2]) {
+    if (s.grid.dims[2] == ref.dims[2]) {
       expectStatsNear(ourStats, iotest::statsOf(ref.values), 1e-6);
     } else {  // resampled for uneven gaps: interpolated values stay within the originals
       const auto refStats = iotest::statsOf(ref.values);
@@ -257,7 +257,7 @@ TEST(RealSeries, PhilipsTiltedCtCornersMatchItsSlices) {
     if (s.images == 54) tilted = &s;
   }
   ASSERT_NE(tilted, nullptr);
-  EXPECT_EQ(tilted->geometry.dims, (std::array<int64_t, 3>{512, 512, 54}));
+  EXPECT_EQ(tilted->grid.dims, (std::array<int64_t, 3>{512, 512, 54}));
   EXPECT_FALSE(hasWarning(*tilted, "uneven"));
   checkTiltedSeries(*tilted, "philips", testsupport::testData("dicom/ct-philips-phantom/S21610"));
 }
@@ -271,9 +271,9 @@ TEST(RealSeries, PhilipsPlainCtMatchesDcm2niix) {
   const auto refs = runDcm2niix(testsupport::testData("dicom/ct-philips-phantom/S21570"), "philips-plain");
   ASSERT_EQ(refs.size(), 1u);
   const auto ref = iotest::readNifti(refs[0]);
-  EXPECT_LT(cornerSetDistance(cornersLps(series[0].geometry), cornersLps(ref)), kCornerToleranceMm);
+  EXPECT_LT(cornerSetDistance(cornersLps(series[0].grid), cornersLps(ref)), kCornerToleranceMm);
   const auto v = io::loadSeries(series[0]);
-  EXPECT_EQ(v->type, io::VoxelType::Int16);  // 12-bit unsigned, intercept -1024
+  EXPECT_EQ(v->type, core::VoxelType::Int16);  // 12-bit unsigned, intercept -1024
   expectStatsNear(iotest::statsOf(*v), iotest::statsOf(ref.values), 1e-6);
 }
 
@@ -291,15 +291,15 @@ TEST(RealSeries, ClassicVolumesLoadThroughTheirHeaders) {
   SIGHTLINE_REQUIRE_TEST_DATA("volumes/voreen/nucleon.nrrd");
   const auto nrrd = io::loadSeries(io::scanFolder(testsupport::testData("volumes/voreen/nucleon.nrrd")).at(0));
   const auto vvd = io::loadSeries(io::scanFolder(testsupport::testData("volumes/voreen/nucleon.vvd")).at(0));
-  EXPECT_EQ(nrrd->geometry.dims, (std::array<int64_t, 3>{41, 41, 41}));
-  EXPECT_EQ(nrrd->type, io::VoxelType::Int16);
+  EXPECT_EQ(nrrd->grid.dims, (std::array<int64_t, 3>{41, 41, 41}));
+  EXPECT_EQ(nrrd->type, core::VoxelType::Int16);
   EXPECT_EQ(nrrd->int16Voxels, vvd->int16Voxels);  // same raw file, two headers
-  EXPECT_NEAR(vvd->geometry.spacing[0], 0.04878049, 1e-8);
+  EXPECT_NEAR(vvd->grid.spacingMm[0], 0.04878049, 1e-8);
   const auto walnut = io::loadSeries(io::scanFolder(testsupport::testData("volumes/voreen/walnut.vvd")).at(0));
-  EXPECT_EQ(walnut->geometry.dims, (std::array<int64_t, 3>{128, 96, 114}));
-  EXPECT_EQ(walnut->type, io::VoxelType::Int16);  // uint16 whose values fit
+  EXPECT_EQ(walnut->grid.dims, (std::array<int64_t, 3>{128, 96, 114}));
+  EXPECT_EQ(walnut->type, core::VoxelType::Int16);  // uint16 whose values fit
   const auto hydrogen = io::loadSeries(io::scanFolder(testsupport::testData("volumes/inviwo/hydrogenatom.dat")).at(0));
-  EXPECT_EQ(hydrogen->geometry.dims, (std::array<int64_t, 3>{128, 128, 128}));
+  EXPECT_EQ(hydrogen->grid.dims, (std::array<int64_t, 3>{128, 128, 128}));
   // The raw bytes are the truth: uint8 widened without change.
   std::ifstream raw(testsupport::testData("volumes/inviwo/hydrogenatom.raw"), std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(raw)), std::istreambuf_iterator<char>());

@@ -15,18 +15,18 @@ namespace {
 using phantom::SeriesOptions;
 
 // A volume whose value is linear in i, j and k, so linear interpolation along k is exact.
-phantom::Voxels rampVolume(const phantom::Grid& grid) {
+phantom::Voxels rampVolume(const core::Grid& grid) {
   phantom::Voxels v;
   v.grid = grid;
-  v.type = phantom::SampleType::Int16;
+  v.type = core::VoxelType::Int16;
   for (int k = 0; k < grid.dims[2]; ++k)
     for (int j = 0; j < grid.dims[1]; ++j)
       for (int i = 0; i < grid.dims[0]; ++i) v.int16Voxels.push_back(int16_t(-1000 + 3 * i + 40 * j + 100 * k));
   return v;
 }
 
-phantom::Grid axialGrid() {
-  phantom::Grid g;
+core::Grid axialGrid() {
+  core::Grid g;
   g.dims = {24, 20, 12};
   g.spacingMm = {0.75, 0.8, 2.5};
   g.originLps = {-9.5, 12.25, -40};
@@ -34,8 +34,8 @@ phantom::Grid axialGrid() {
 }
 
 // A rotation about an oblique axis: no axis is aligned with a patient axis.
-phantom::Grid obliqueGrid() {
-  phantom::Grid g = axialGrid();
+core::Grid obliqueGrid() {
+  core::Grid g = axialGrid();
   const double a = 0.4, b = 0.3;
   const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
   g.direction = {ca, -sa * cb, sa * sb, sa, ca * cb, -ca * sb, 0, sb, cb};
@@ -50,17 +50,17 @@ Loaded writeAndLoad(const std::string& name, const phantom::Voxels& voxels, cons
 }
 
 double valueAt(const io::Volume& v, size_t index) {
-  return v.type == io::VoxelType::Int16 ? double(v.int16Voxels[index]) : double(v.floatVoxels[index]);
+  return v.type == core::VoxelType::Int16 ? double(v.int16Voxels[index]) : double(v.floatVoxels[index]);
 }
 
 void expectExact(const Loaded& l, double valueTolerance = 0) {
-  const phantom::Grid& g = l.truth.grid;
-  EXPECT_EQ(l.info.geometry.dims, (std::array<int64_t, 3>{g.dims[0], g.dims[1], g.dims[2]}));
-  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(l.info.geometry), truthCorners(g)), 1e-6);
+  const core::Grid& g = l.truth.grid;
+  EXPECT_EQ(l.info.grid.dims, (std::array<int64_t, 3>{g.dims[0], g.dims[1], g.dims[2]}));
+  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(l.info.grid), truthCorners(g)), 1e-6);
   // Not only the corner set: origin and axes in the same order as the writer's grid.
-  EXPECT_NEAR(l.info.geometry.origin[0], g.originLps.x, 1e-9);
-  EXPECT_NEAR(l.info.geometry.origin[2], g.originLps.z, 1e-9);
-  for (int n = 0; n < 9; ++n) EXPECT_NEAR(l.info.geometry.direction[size_t(n)], g.direction[size_t(n)], 1e-6) << n;
+  EXPECT_NEAR(l.info.grid.originLps[0], g.originLps.x, 1e-9);
+  EXPECT_NEAR(l.info.grid.originLps[2], g.originLps.z, 1e-9);
+  for (int n = 0; n < 9; ++n) EXPECT_NEAR(l.info.grid.direction[size_t(n)], g.direction[size_t(n)], 1e-6) << n;
   ASSERT_EQ(l.volume->voxelCount(), g.voxelCount());
   int64_t wrong = 0;
   for (int64_t n = 0; n < g.voxelCount(); ++n)
@@ -71,7 +71,7 @@ void expectExact(const Loaded& l, double valueTolerance = 0) {
 TEST(SyntheticSeries, AxialAscending) {
   const Loaded l = writeAndLoad("axial", rampVolume(axialGrid()), {});
   expectExact(l);
-  EXPECT_EQ(l.volume->type, io::VoxelType::Int16);
+  EXPECT_EQ(l.volume->type, core::VoxelType::Int16);
   EXPECT_TRUE(l.info.warnings.empty());
 }
 
@@ -118,7 +118,7 @@ TEST(SyntheticSeries, IntegralRescaleStaysInt16) {
   o.rescaleIntercept = -1024;
   o.rescaleSlope = 1;
   const Loaded l = writeAndLoad("rescale-int", rampVolume(axialGrid()), o);
-  EXPECT_EQ(l.volume->type, io::VoxelType::Int16);
+  EXPECT_EQ(l.volume->type, core::VoxelType::Int16);
   expectExact(l);
 }
 
@@ -127,7 +127,7 @@ TEST(SyntheticSeries, FractionalRescaleBecomesFloat) {
   o.rescaleSlope = 0.25;
   o.rescaleIntercept = -3.5;
   const Loaded l = writeAndLoad("rescale-float", rampVolume(axialGrid()), o);
-  EXPECT_EQ(l.volume->type, io::VoxelType::Float32);
+  EXPECT_EQ(l.volume->type, core::VoxelType::Float32);
   expectExact(l, 1e-3);
 }
 
@@ -171,7 +171,7 @@ TEST(SyntheticSeries, TwoSeriesInOneFolderAreListedApart) {
     const bool isA = s.uid == ta.seriesUid;
     EXPECT_TRUE(isA || s.uid == tb.seriesUid);
     EXPECT_EQ(s.images, 12);
-    EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(s.geometry), truthCorners(isA ? ta.grid : tb.grid)), 1e-6);
+    EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(s.grid), truthCorners(isA ? ta.grid : tb.grid)), 1e-6);
   }
 }
 
@@ -189,7 +189,7 @@ TEST(SyntheticSeries, RepeatedPositionsLoadTheFirstVolume) {
   const auto series = io::scanFolder(dir);
   ASSERT_EQ(series.size(), 1u);
   EXPECT_EQ(series[0].images, 24);
-  EXPECT_EQ(series[0].geometry.dims[2], 12);
+  EXPECT_EQ(series[0].grid.dims[2], 12);
   bool warned = false;
   for (const auto& w : series[0].warnings) warned |= w.find("2 volumes (4D)") != std::string::npos;
   EXPECT_TRUE(warned);
@@ -216,7 +216,7 @@ TEST(SyntheticSeries, HandBuiltSeriesInfoReReadsHeaders) {
   info.uid = truth.seriesUid;
   for (const auto& f : truth.files) info.files.push_back(f.path);
   const auto v = io::loadSeries(info);
-  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(v->geometry), truthCorners(truth.grid)), 1e-6);
+  EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(v->grid), truthCorners(truth.grid)), 1e-6);
   EXPECT_EQ(v->int16Voxels[5], truth.rescaledValue(5));
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/dicom_tags.h"
 #include "phantom/anatomy.h"
 #include "tests/phantom/dicom_read_back.h"
 #include "tests/support/cli_run.h"
@@ -45,18 +46,18 @@ TEST_F(CliDemoTest, WritesTheDemoStudyAsOneCtSeries) {
   ASSERT_TRUE(exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("wrote 160 files"), std::string::npos) << r.out;
-  const Grid g = demoGrid();
+  const core::Grid g = demoGrid();
   ASSERT_EQ(countFiles(out), static_cast<size_t>(g.dims[2]));
 
   // Slice k = 80 (instance 81): position, orientation, spacing and HU of demoStudy().
   const test::ReadSlice s = test::readSlice((out / "IM0081.dcm").string());
   EXPECT_EQ(s.columns, g.dims[0]);
   EXPECT_EQ(s.rows, g.dims[1]);
-  EXPECT_EQ(s.text(0x0008, 0x0060), "CT");
-  EXPECT_EQ(s.decimals(0x0020, 0x0032), (std::vector<double>{-191.25, -191.25, -159 + 2 * 80}));
-  EXPECT_EQ(s.decimals(0x0020, 0x0037), (std::vector<double>{1, 0, 0, 0, 1, 0}));
-  EXPECT_EQ(s.decimals(0x0028, 0x0030), (std::vector<double>{1.5, 1.5}));
-  const double intercept = s.decimals(0x0028, 0x1052).at(0), slope = s.decimals(0x0028, 0x1053).at(0);
+  EXPECT_EQ(s.text(core::tag::Modality), "CT");
+  EXPECT_EQ(s.decimals(core::tag::ImagePositionPatient), (std::vector<double>{-191.25, -191.25, -159 + 2 * 80}));
+  EXPECT_EQ(s.decimals(core::tag::ImageOrientationPatient), (std::vector<double>{1, 0, 0, 0, 1, 0}));
+  EXPECT_EQ(s.decimals(core::tag::PixelSpacing), (std::vector<double>{1.5, 1.5}));
+  const double intercept = s.decimals(core::tag::RescaleIntercept).at(0), slope = s.decimals(core::tag::RescaleSlope).at(0);
   const Voxels v = demoStudy();
   int body = 0;
   for (int j = 0; j < g.dims[1]; ++j)

@@ -65,10 +65,10 @@ class Dcm2niixTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   // Writes the series, converts it and compares every voxel with the truth.
-  void expectAgreement(const Grid& grid, SeriesOptions o) {
+  void expectAgreement(const core::Grid& grid, SeriesOptions o) {
     const fs::path dicom = root_ / "dicom", nifti = root_ / "nifti";
     VoxelizeOptions vo;
-    vo.type = SampleType::Float32;
+    vo.type = core::VoxelType::Float32;
     const SeriesTruth truth = writeSeries(voxelize(demoAnatomy(), grid, vo), o, dicom.string());
     fs::create_directories(nifti);
     const std::string cmd = "dcm2niix -z n -b n -f out -o '" + nifti.string() + "' '" +
@@ -79,7 +79,7 @@ class Dcm2niixTest : public ::testing::Test {
     ASSERT_EQ(int64_t{n.dims[0]} * n.dims[1] * n.dims[2], truth.grid.voxelCount());
 
     // Truth grid inverse: LPS -> continuous (i, j, k).
-    const Grid& g = truth.grid;
+    const core::Grid& g = truth.grid;
     const Mat3& d = g.direction;
     const double det = d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) +
                        d[2] * (d[3] * d[7] - d[4] * d[6]);
@@ -112,8 +112,8 @@ class Dcm2niixTest : public ::testing::Test {
   fs::path root_;
 };
 
-Grid smallGrid() {
-  Grid g;
+core::Grid smallGrid() {
+  core::Grid g;
   g.dims = {40, 30, 9};
   g.spacingMm = {9, 8.5, 12};
   g.originLps = {-175.5, -123.25, -30};
@@ -129,7 +129,7 @@ TEST_F(Dcm2niixTest, AxialUnsignedWithIntercept) {
 }
 
 TEST_F(Dcm2niixTest, ObliqueReversedAndShuffledFiles) {
-  Grid g = smallGrid();
+  core::Grid g = smallGrid();
   g.direction = {0.6, 0, 0.8, 0.8, 0, -0.6, 0, 1, 0};
   g.originLps = {-120, -90, -100};
   SeriesOptions o;
@@ -147,7 +147,7 @@ TEST_F(Dcm2niixTest, JpegLosslessWithSlope) {
 }
 
 TEST_F(Dcm2niixTest, EnhancedMultiFrameWithShuffledFrames) {
-  Grid g = smallGrid();
+  core::Grid g = smallGrid();
   g.direction = {0.6, 0, 0.8, 0.8, 0, -0.6, 0, 1, 0};
   SeriesOptions o;
   o.enhancedMultiFrame = true;

@@ -25,7 +25,7 @@ bool isBinary(gdcm::VR vr) {
 void collect(const gdcm::DataSet& ds, bool recurse, Attributes& out) {
   const gdcm::DataSet::DataElementSet& elements = ds.GetDES();
   for (const gdcm::DataElement& de : elements) {
-    if (de.GetTag() == gdcm::Tag(0x7FE0, 0x0010)) continue;
+    if (de.GetTag() == gdcm::Tag(core::tag::PixelData.group, core::tag::PixelData.element)) continue;
     if (gdcm::SmartPointer<gdcm::SequenceOfItems> sq = de.GetValueAsSQ()) {
       if (recurse)
         for (size_t i = 1; i <= sq->GetNumberOfItems(); ++i)
@@ -41,9 +41,9 @@ void collect(const gdcm::DataSet& ds, bool recurse, Attributes& out) {
   }
 }
 
-std::vector<gdcm::DataSet> items(const gdcm::DataSet& ds, uint16_t group, uint16_t element) {
+std::vector<gdcm::DataSet> items(const gdcm::DataSet& ds, const core::DicomTag& t) {
   std::vector<gdcm::DataSet> out;
-  const gdcm::Tag tag(group, element);
+  const gdcm::Tag tag(t.group, t.element);
   if (!ds.FindDataElement(tag)) return out;
   gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(tag).GetValueAsSQ();
   if (!sq) return out;
@@ -53,16 +53,16 @@ std::vector<gdcm::DataSet> items(const gdcm::DataSet& ds, uint16_t group, uint16
 
 }  // namespace
 
-std::string text(const Attributes& a, uint16_t group, uint16_t element) {
-  const uint32_t wanted = uint32_t{group} << 16 | element;
+std::string text(const Attributes& a, const core::DicomTag& t) {
+  const uint32_t wanted = uint32_t{t.group} << 16 | t.element;
   for (const auto& [tag, value] : a)
     if (tag == wanted) return value;
   return {};
 }
 
-std::vector<double> decimals(const Attributes& a, uint16_t group, uint16_t element) {
+std::vector<double> decimals(const Attributes& a, const core::DicomTag& tag) {
   std::vector<double> values;
-  const std::string s = text(a, group, element);
+  const std::string s = text(a, tag);
   if (s.empty()) return values;
   size_t start = 0;
   for (;;) {
@@ -82,8 +82,8 @@ ReadSlice readSlice(const std::string& path) {
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
   out.transferSyntaxUid = reader.GetFile().GetHeader().GetDataSetTransferSyntax().GetString();
   collect(ds, false, out.attributes);
-  for (const gdcm::DataSet& item : items(ds, 0x5200, 0x9229)) collect(item, true, out.shared);
-  for (const gdcm::DataSet& item : items(ds, 0x5200, 0x9230)) {
+  for (const gdcm::DataSet& item : items(ds, core::tag::SharedFunctionalGroupsSequence)) collect(item, true, out.shared);
+  for (const gdcm::DataSet& item : items(ds, core::tag::PerFrameFunctionalGroupsSequence)) {
     out.perFrame.emplace_back();
     collect(item, true, out.perFrame.back());
   }

@@ -5,13 +5,15 @@
 #include <utility>
 #include <vector>
 
+#include "core/dicom_tags.h"
+
 namespace phantom::test {
 
 // Attributes by tag (group << 16 | element) as trimmed strings; binary values are raw bytes.
 using Attributes = std::vector<std::pair<uint32_t, std::string>>;
 
-std::string text(const Attributes& a, uint16_t group, uint16_t element);  // "" when absent
-std::vector<double> decimals(const Attributes& a, uint16_t group, uint16_t element);
+std::string text(const Attributes& a, const core::DicomTag& tag);  // "" when absent
+std::vector<double> decimals(const Attributes& a, const core::DicomTag& tag);
 
 struct ReadSlice {
   std::string transferSyntaxUid;
@@ -22,12 +24,8 @@ struct ReadSlice {
   Attributes shared;                  // enhanced: everything inside the shared functional groups
   std::vector<Attributes> perFrame;   // enhanced: everything inside each frame's groups
 
-  std::string text(uint16_t group, uint16_t element) const {
-    return test::text(attributes, group, element);
-  }
-  std::vector<double> decimals(uint16_t group, uint16_t element) const {
-    return test::decimals(attributes, group, element);
-  }
+  std::string text(const core::DicomTag& tag) const { return test::text(attributes, tag); }
+  std::vector<double> decimals(const core::DicomTag& tag) const { return test::decimals(attributes, tag); }
 };
 
 // Throws std::runtime_error when GDCM cannot read or decode the file.

@@ -12,6 +12,7 @@
 
 #include <gdcmReader.h>
 
+#include "core/dicom_tags.h"
 #include "phantom/anatomy.h"
 #include "phantom/decimal_string.h"
 #include "phantom/dicom_writer.h"
@@ -42,17 +43,17 @@ class DicomWriterTest : public ::testing::Test {
 };
 
 // A small axial grid across the demo body: 40 x 30 x 7 voxels of 9 x 8.5 x 12 mm.
-Grid smallGrid() {
-  Grid g;
+core::Grid smallGrid() {
+  core::Grid g;
   g.dims = {40, 30, 7};
   g.spacingMm = {9, 8.5, 12};
   g.originLps = {-175.5, -123.25, -30};
   return g;
 }
 
-Voxels smallVolume(const Grid& g = smallGrid()) {
+Voxels smallVolume(const core::Grid& g = smallGrid()) {
   VoxelizeOptions o;
-  o.type = SampleType::Float32;
+  o.type = core::VoxelType::Float32;
   return voxelize(demoAnatomy(), g, o);
 }
 
@@ -61,46 +62,46 @@ Vec3 column(const Mat3& m, int c) { return {m[c], m[3 + c], m[6 + c]}; }
 // Everything a loader reads from the files must equal the truth exactly.
 void expectFilesMatchTruth(const SeriesTruth& truth, const SeriesOptions& o) {
   ASSERT_FALSE(truth.files.empty());
-  const Grid& g = truth.grid;
+  const core::Grid& g = truth.grid;
   const int64_t sliceSize = int64_t{g.dims[0]} * g.dims[1];
   for (const WrittenFile& f : truth.files) {
     SCOPED_TRACE(f.path);
     ASSERT_TRUE(fs::exists(f.path));
     const ReadSlice s = readSlice(f.path);
     EXPECT_EQ(s.transferSyntaxUid, truth.transferSyntaxUid);
-    EXPECT_EQ(s.text(0x0008, 0x0016), truth.sopClassUid);
-    EXPECT_EQ(s.text(0x0008, 0x0018), f.sopInstanceUid);
-    EXPECT_EQ(s.text(0x0020, 0x000D), truth.studyUid);
-    EXPECT_EQ(s.text(0x0020, 0x000E), truth.seriesUid);
-    EXPECT_EQ(s.text(0x0020, 0x0052), truth.frameOfReferenceUid);
-    EXPECT_EQ(s.text(0x0008, 0x0060), o.modality == Modality::CT ? "CT" : "MR");
-    EXPECT_EQ(s.text(0x0008, 0x103E), o.seriesDescription);
-    EXPECT_EQ(std::stoi(s.text(0x0020, 0x0013)), f.instanceNumber);
+    EXPECT_EQ(s.text(core::tag::SOPClassUID), truth.sopClassUid);
+    EXPECT_EQ(s.text(core::tag::SOPInstanceUID), f.sopInstanceUid);
+    EXPECT_EQ(s.text(core::tag::StudyInstanceUID), truth.studyUid);
+    EXPECT_EQ(s.text(core::tag::SeriesInstanceUID), truth.seriesUid);
+    EXPECT_EQ(s.text(core::tag::FrameOfReferenceUID), truth.frameOfReferenceUid);
+    EXPECT_EQ(s.text(core::tag::Modality), o.modality == Modality::CT ? "CT" : "MR");
+    EXPECT_EQ(s.text(core::tag::SeriesDescription), o.seriesDescription);
+    EXPECT_EQ(std::stoi(s.text(core::tag::InstanceNumber)), f.instanceNumber);
     EXPECT_EQ(s.columns, g.dims[0]);
     EXPECT_EQ(s.rows, g.dims[1]);
     EXPECT_EQ(s.bitsAllocated, 16);
     EXPECT_EQ(s.bitsStored, o.bitsStored);
     EXPECT_EQ(s.highBit, o.bitsStored - 1);
     EXPECT_EQ(s.pixelRepresentation, o.signedPixels ? 1 : 0);
-    EXPECT_EQ(s.text(0x0028, 0x0004), o.monochrome1 ? "MONOCHROME1" : "MONOCHROME2");
+    EXPECT_EQ(s.text(core::tag::PhotometricInterpretation), o.monochrome1 ? "MONOCHROME1" : "MONOCHROME2");
 
-    const std::vector<double> position = s.decimals(0x0020, 0x0032);
+    const std::vector<double> position = s.decimals(core::tag::ImagePositionPatient);
     ASSERT_EQ(position.size(), 3u);
     const Vec3 expected = truth.slicePositionsLps[f.sliceIndex];
     EXPECT_EQ(position[0], expected.x);
     EXPECT_EQ(position[1], expected.y);
     EXPECT_EQ(position[2], expected.z);
-    const std::vector<double> iop = s.decimals(0x0020, 0x0037);
+    const std::vector<double> iop = s.decimals(core::tag::ImageOrientationPatient);
     ASSERT_EQ(iop.size(), 6u);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(iop[i], g.direction[3 * i]);
       EXPECT_EQ(iop[3 + i], g.direction[3 * i + 1]);
     }
-    const std::vector<double> pixelSpacing = s.decimals(0x0028, 0x0030);
+    const std::vector<double> pixelSpacing = s.decimals(core::tag::PixelSpacing);
     ASSERT_EQ(pixelSpacing.size(), 2u);
     EXPECT_EQ(pixelSpacing[0], g.spacingMm.y);
     EXPECT_EQ(pixelSpacing[1], g.spacingMm.x);
-    const std::vector<double> slope = s.decimals(0x0028, 0x1053), intercept = s.decimals(0x0028, 0x1052);
+    const std::vector<double> slope = s.decimals(core::tag::RescaleSlope), intercept = s.decimals(core::tag::RescaleIntercept);
     if (o.modality == Modality::CT || truth.rescaleSlope != 1 || truth.rescaleIntercept != 0) {
       ASSERT_EQ(slope.size(), 1u);
       ASSERT_EQ(intercept.size(), 1u);
@@ -137,18 +138,18 @@ TEST_F(DicomWriterTest, DefaultCtSeriesRoundTripsExactly) {
   expectFilesMatchTruth(truth, o);
   expectTruthMatchesVoxels(truth, v);
   // These values encode exactly, so the truth is the grid itself.
-  const Grid g = smallGrid();
+  const core::Grid g = smallGrid();
   EXPECT_EQ(truth.grid.originLps.x, g.originLps.x);
   EXPECT_EQ(truth.grid.originLps.y, g.originLps.y);
   EXPECT_EQ(truth.grid.originLps.z, g.originLps.z);
   EXPECT_EQ(truth.grid.spacingMm.x, 9);
   EXPECT_EQ(truth.grid.spacingMm.y, 8.5);
   EXPECT_EQ(truth.grid.spacingMm.z, 12);
-  EXPECT_EQ(truth.grid.direction, picking::kIdentity3);
+  EXPECT_EQ(truth.grid.direction, core::kIdentity3);
   const ReadSlice first = readSlice(truth.files.front().path);
-  EXPECT_EQ(first.text(0x0010, 0x0010), "Phantom^Sightline");
-  EXPECT_EQ(first.decimals(0x0018, 0x0050), std::vector<double>{12});
-  EXPECT_EQ(first.text(0x0028, 0x1054), "HU");
+  EXPECT_EQ(first.text(core::tag::PatientName), "Phantom^Sightline");
+  EXPECT_EQ(first.decimals(core::tag::SliceThickness), std::vector<double>{12});
+  EXPECT_EQ(first.text(core::tag::RescaleType), "HU");
   EXPECT_EQ(fs::path(truth.files.front().path).filename(), "IM0001.dcm");
 }
 
@@ -212,7 +213,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST_F(DicomWriterTest, ObliqueOrientationIsEncodedAndSampledThere) {
   // Rotation with exactly encodable cosines (3-4-5 triangles), so truth == grid.
-  Grid g = smallGrid();
+  core::Grid g = smallGrid();
   g.direction = {0.6, 0, 0.8, 0.8, 0, -0.6, 0, 1, 0};  // columns: (0.6,0.8,0) (0,0,1) (0.8,-0.6,0)
   g.originLps = {-120, -90, -100};
   const Voxels v = smallVolume(g);
@@ -232,11 +233,11 @@ TEST_F(DicomWriterTest, ObliqueOrientationIsEncodedAndSampledThere) {
     for (int j = 0; j < g.dims[1]; j += 3)
       for (int i = 0; i < g.dims[0]; i += 3)
         ASSERT_EQ(truth.rescaledValue(i + g.dims[0] * (j + int64_t{g.dims[1]} * k)),
-                  p.valueAt(truth.grid.worldLps(i, j, k)));
+                  p.valueAt(truth.grid.indexToLps(i, j, k)));
 }
 
 TEST_F(DicomWriterTest, NonExactValuesReportTheEncodedGeometry) {
-  Grid g = smallGrid();
+  core::Grid g = smallGrid();
   g.spacingMm = {1.0 / 3.0, 0.7, 2.0 / 3.0};
   g.originLps = {kPi, -std::exp(1.0), 1e-7};
   g.direction = frameRotated({}, 2, 10).axes;
@@ -262,15 +263,15 @@ TEST_F(DicomWriterTest, NonExactValuesReportTheEncodedGeometry) {
 
 TEST_F(DicomWriterTest, GantryTiltShearsTheStackAsScannersWriteIt) {
   const double tiltDeg = 18.5;
-  const Grid g = withGantryTilt(smallGrid(), tiltDeg);
+  const core::Grid g = withGantryTilt(smallGrid(), tiltDeg);
   SeriesOptions o;
   o.gantryTiltDeg = tiltDeg;
   const Voxels v = smallVolume(g);
   const SeriesTruth truth = writeSeries(v, o, dir());
   expectFilesMatchTruth(truth, o);
   const ReadSlice s = readSlice(truth.files[0].path);
-  EXPECT_EQ(s.decimals(0x0018, 0x1120), std::vector<double>{18.5});
-  const std::vector<double> iop = s.decimals(0x0020, 0x0037);
+  EXPECT_EQ(s.decimals(core::tag::GantryDetectorTilt), std::vector<double>{18.5});
+  const std::vector<double> iop = s.decimals(core::tag::ImageOrientationPatient);
   EXPECT_EQ(iop[4], encodedDecimal(std::cos(tiltDeg * kPi / 180)));
   EXPECT_EQ(iop[5], encodedDecimal(-std::sin(tiltDeg * kPi / 180)));
   // Positions step along the table (z) only; the slice normal is tilted away from it.
@@ -283,7 +284,7 @@ TEST_F(DicomWriterTest, GantryTiltShearsTheStackAsScannersWriteIt) {
   const Vec3 normal = cross(column(truth.grid.direction, 0), column(truth.grid.direction, 1));
   EXPECT_NEAR(std::acos(dot(normalized(normal), {0, 0, 1})) * 180 / kPi, tiltDeg, 1e-6);
   // Slice thickness is the distance between planes, not the table step.
-  EXPECT_NEAR(s.decimals(0x0018, 0x0050)[0], 12 * std::cos(tiltDeg * kPi / 180), 1e-12);
+  EXPECT_NEAR(s.decimals(core::tag::SliceThickness)[0], 12 * std::cos(tiltDeg * kPi / 180), 1e-12);
   expectTruthMatchesVoxels(truth, v);
 }
 
@@ -330,7 +331,7 @@ TEST_F(DicomWriterTest, InstanceOrdersAndFileNames) {
 class EnhancedTest : public DicomWriterTest, public ::testing::WithParamInterface<TransferSyntax> {};
 
 TEST_P(EnhancedTest, OneMultiFrameFileWithFunctionalGroups) {
-  const Grid g = withGantryTilt(smallGrid(), 12);
+  const core::Grid g = withGantryTilt(smallGrid(), 12);
   SeriesOptions o;
   o.enhancedMultiFrame = true;
   o.gantryTiltDeg = 12;
@@ -351,25 +352,25 @@ TEST_P(EnhancedTest, OneMultiFrameFileWithFunctionalGroups) {
 
   const ReadSlice s = readSlice(truth.files[0].path);
   EXPECT_EQ(s.transferSyntaxUid, transferSyntaxUid(GetParam()));
-  EXPECT_EQ(s.text(0x0008, 0x0016), truth.sopClassUid);
-  EXPECT_EQ(s.text(0x0028, 0x0008), "6");
+  EXPECT_EQ(s.text(core::tag::SOPClassUID), truth.sopClassUid);
+  EXPECT_EQ(s.text(core::tag::NumberOfFrames), "6");
   EXPECT_EQ(s.frames, 6);
-  EXPECT_EQ(s.text(0x0020, 0x0032), "");  // geometry lives in the functional groups
-  const Grid& t = truth.grid;
-  EXPECT_EQ(test::decimals(s.shared, 0x0028, 0x0030), (std::vector<double>{t.spacingMm.y, t.spacingMm.x}));
-  EXPECT_EQ(test::decimals(s.shared, 0x0020, 0x0037),
+  EXPECT_EQ(s.text(core::tag::ImagePositionPatient), "");  // geometry lives in the functional groups
+  const core::Grid& t = truth.grid;
+  EXPECT_EQ(test::decimals(s.shared, core::tag::PixelSpacing), (std::vector<double>{t.spacingMm.y, t.spacingMm.x}));
+  EXPECT_EQ(test::decimals(s.shared, core::tag::ImageOrientationPatient),
             (std::vector<double>{t.direction[0], t.direction[3], t.direction[6], t.direction[1],
                                  t.direction[4], t.direction[7]}));
-  EXPECT_EQ(test::decimals(s.shared, 0x0028, 0x1052), std::vector<double>{-1024});
-  EXPECT_EQ(test::decimals(s.shared, 0x0028, 0x1053), std::vector<double>{1});
+  EXPECT_EQ(test::decimals(s.shared, core::tag::RescaleIntercept), std::vector<double>{-1024});
+  EXPECT_EQ(test::decimals(s.shared, core::tag::RescaleSlope), std::vector<double>{1});
   ASSERT_EQ(s.perFrame.size(), 6u);
   const int64_t sliceSize = int64_t{t.dims[0]} * t.dims[1];
   ASSERT_EQ(static_cast<int64_t>(s.storedValues.size()), 6 * sliceSize);
   for (int f = 0; f < 6; ++f) {
     const int k = truth.frameSliceIndices[f];
     const Vec3 p = truth.slicePositionsLps[k];
-    EXPECT_EQ(test::decimals(s.perFrame[f], 0x0020, 0x0032), (std::vector<double>{p.x, p.y, p.z}));
-    const std::string stackPosition = test::text(s.perFrame[f], 0x0020, 0x9057);
+    EXPECT_EQ(test::decimals(s.perFrame[f], core::tag::ImagePositionPatient), (std::vector<double>{p.x, p.y, p.z}));
+    const std::string stackPosition = test::text(s.perFrame[f], core::tag::InStackPositionNumber);
     ASSERT_EQ(stackPosition.size(), 4u);  // UL, little endian
     uint32_t position = 0;
     for (int b = 3; b >= 0; --b) position = position << 8 | static_cast<uint8_t>(stackPosition[b]);
@@ -474,7 +475,7 @@ TEST_F(DicomWriterTest, BitsAboveHighBitAreSetButValuesSurviveMasking) {
   gdcm::Reader reader;
   reader.SetFileName(truth.files[3].path.c_str());
   ASSERT_TRUE(reader.Read());
-  const gdcm::ByteValue* raw = reader.GetFile().GetDataSet().GetDataElement(gdcm::Tag(0x7FE0, 0x0010)).GetByteValue();
+  const gdcm::ByteValue* raw = reader.GetFile().GetDataSet().GetDataElement(gdcm::Tag(core::tag::PixelData.group, core::tag::PixelData.element)).GetByteValue();
   ASSERT_NE(raw, nullptr);
   std::vector<uint16_t> words(raw->GetLength() / 2);
   std::memcpy(words.data(), raw->GetPointer(), words.size() * 2);
@@ -495,7 +496,7 @@ TEST_F(DicomWriterTest, RejectsGridsNoScannerWrites) {
   EXPECT_THROW(writeSeries(v, SeriesOptions{}, dir()), std::runtime_error);
   v.grid.direction = {1, 0, 0, 0, 1, 1, 0, 0, 0};  // k in the slice plane
   EXPECT_THROW(writeSeries(v, SeriesOptions{}, dir()), std::runtime_error);
-  v.grid.direction = picking::kIdentity3;
+  v.grid.direction = core::kIdentity3;
   v.grid.spacingMm.z = 0;
   EXPECT_THROW(writeSeries(v, SeriesOptions{}, dir()), std::runtime_error);
   v.grid.spacingMm.z = 12;
@@ -511,11 +512,11 @@ TEST_F(DicomWriterTest, PhantomOverloadAddsSeededNoise) {
   o.rescaleSlope = 0.25;  // fine steps so the noise survives quantisation
   o.rescaleIntercept = -2000;
   o.signedPixels = false;
-  const Grid g = smallGrid();
+  const core::Grid g = smallGrid();
   const SeriesTruth truth = writeSeries(demoAnatomy(), g, o, dir());
   expectFilesMatchTruth(truth, o);
   VoxelizeOptions vo = o.voxelize;
-  vo.type = SampleType::Float32;
+  vo.type = core::VoxelType::Float32;
   expectTruthMatchesVoxels(truth, voxelize(demoAnatomy(), g, vo));
   const Voxels clean = smallVolume();
   double sum2 = 0;

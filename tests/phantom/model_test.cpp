@@ -69,21 +69,21 @@ TEST(PhantomModel, ProfileMatchesDenseSamplingOfDemoAnatomy) {
 }
 
 // An oblique, anisotropic grid so that rows are not aligned with any shape.
-Grid obliqueGrid() {
-  Grid g;
+core::Grid obliqueGrid() {
+  core::Grid g;
   g.dims = {61, 47, 23};
   g.spacingMm = {6.5, 7.25, 14};
   const Frame f = frameAlong({0, 0, 0}, {0.2, -0.3, 1});
   g.direction = f.axes;
-  g.originLps = Vec3{0, 0, 0} - g.worldLps(30, 23, 11);
+  g.originLps = Vec3{0, 0, 0} - g.indexToLps(30, 23, 11);
   return g;
 }
 
 TEST(PhantomVoxelize, UnsupersampledVoxelEqualsValueAtItsCentre) {
   const Phantom p = demoAnatomy();
-  const Grid g = obliqueGrid();
+  const core::Grid g = obliqueGrid();
   VoxelizeOptions options;
-  options.type = SampleType::Float32;
+  options.type = core::VoxelType::Float32;
   options.threads = 2;
   const Voxels v = voxelize(p, g, options);
   ASSERT_EQ(v.floatVoxels.size(), static_cast<size_t>(g.voxelCount()));
@@ -91,7 +91,7 @@ TEST(PhantomVoxelize, UnsupersampledVoxelEqualsValueAtItsCentre) {
   for (int k = 0; k < g.dims[2]; ++k)
     for (int j = 0; j < g.dims[1]; ++j)
       for (int i = 0; i < g.dims[0]; ++i) {
-        const double truth = p.valueAt(g.worldLps(i, j, k));
+        const double truth = p.valueAt(g.indexToLps(i, j, k));
         if (truth != p.backgroundValue) ++distinct;
         ASSERT_EQ(v.at(i, j, k), truth) << i << " " << j << " " << k;
       }
@@ -102,7 +102,7 @@ TEST(PhantomVoxelize, Int16RoundsAndClamps) {
   Phantom p;
   p.backgroundValue = -40000;
   p.add(Box{{-1, -1, -1}, {1, 1, 1}}, 12.6);
-  Grid g;
+  core::Grid g;
   g.dims = {3, 1, 1};
   g.originLps = {-1, 0, 0};
   g.spacingMm = {1, 1, 1};
@@ -118,11 +118,11 @@ TEST(PhantomVoxelize, SupersampledSphereKeepsItsVolume) {
   p.backgroundValue = 0;
   const double radius = 9.3;
   p.add(Sphere{{0.37, -0.21, 0.11}, radius}, 1000);
-  Grid g;
+  core::Grid g;
   g.dims = {24, 24, 24};
   g.originLps = {-11.5, -11.5, -11.5};
   VoxelizeOptions options;
-  options.type = SampleType::Float32;
+  options.type = core::VoxelType::Float32;
   options.supersample = 4;
   const Voxels v = voxelize(p, g, options);
   double volume = 0;
@@ -140,10 +140,10 @@ TEST(PhantomVoxelize, SupersampledSphereKeepsItsVolume) {
 TEST(PhantomVoxelize, NoiseIsDeterministicAndHasTheRequestedSigma) {
   Phantom p;
   p.backgroundValue = 100;
-  Grid g;
+  core::Grid g;
   g.dims = {64, 64, 16};
   VoxelizeOptions options;
-  options.type = SampleType::Float32;
+  options.type = core::VoxelType::Float32;
   options.noiseSigma = 20;
   options.seed = 42;
   options.threads = 1;
@@ -164,7 +164,7 @@ TEST(PhantomVoxelize, NoiseIsDeterministicAndHasTheRequestedSigma) {
 }
 
 TEST(PhantomVoxelize, RejectsInvalidGrids) {
-  Grid g;
+  core::Grid g;
   g.dims = {0, 4, 4};
   EXPECT_THROW(voxelize(Phantom{}, g), std::invalid_argument);
   g.dims = {4, 4, 4};
@@ -191,8 +191,8 @@ TEST(PhantomAnatomy, DemoHasRealisticSizeAndValues) {
   EXPECT_EQ(p.valueAt({-80, 10, 150}), -850); // right lung
   EXPECT_EQ(p.valueAt({0, 50, -160}), 250);   // cancellous bone of a vertebra
 
-  const Grid g = demoGrid();
-  const Vec3 far = g.worldLps(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1);
+  const core::Grid g = demoGrid();
+  const Vec3 far = g.indexToLps(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1);
   EXPECT_EQ(far.x, 191.25);
   EXPECT_EQ(far.z, 159);
 }

@@ -11,8 +11,8 @@
 namespace phantom {
 namespace {
 
-Grid cubeGrid(int n) {
-  Grid g;
+core::Grid cubeGrid(int n) {
+  core::Grid g;
   g.dims = {n, n, n};
   const double spacing = 384.0 / n;
   g.spacingMm = {spacing, spacing, 320.0 / n};
@@ -23,13 +23,13 @@ Grid cubeGrid(int n) {
 // Baseline: evaluate valueAt at every voxel centre, one thread.
 void BM_VoxelizeNaive(benchmark::State& state) {
   const Phantom p = demoAnatomy();
-  const Grid g = cubeGrid(static_cast<int>(state.range(0)));
+  const core::Grid g = cubeGrid(static_cast<int>(state.range(0)));
   std::vector<float> out(g.voxelCount());
   for (auto _ : state) {
     int64_t n = 0;
     for (int k = 0; k < g.dims[2]; ++k)
       for (int j = 0; j < g.dims[1]; ++j)
-        for (int i = 0; i < g.dims[0]; ++i) out[n++] = static_cast<float>(p.valueAt(g.worldLps(i, j, k)));
+        for (int i = 0; i < g.dims[0]; ++i) out[n++] = static_cast<float>(p.valueAt(g.indexToLps(i, j, k)));
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(state.iterations() * g.voxelCount());
@@ -39,7 +39,7 @@ BENCHMARK(BM_VoxelizeNaive)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 // args: grid size, supersample, threads
 void BM_Voxelize(benchmark::State& state) {
   const Phantom p = demoAnatomy();
-  const Grid g = cubeGrid(static_cast<int>(state.range(0)));
+  const core::Grid g = cubeGrid(static_cast<int>(state.range(0)));
   VoxelizeOptions o;
   o.supersample = static_cast<int>(state.range(1));
   o.threads = static_cast<int>(state.range(2));
@@ -61,7 +61,7 @@ BENCHMARK(BM_DemoStudy)->Unit(benchmark::kMillisecond);
 
 // Writes 16 demo-sized slices (256 x 256) per iteration in the given transfer syntax.
 void BM_WriteSeries(benchmark::State& state) {
-  Grid g = demoGrid();
+  core::Grid g = demoGrid();
   g.dims[2] = 16;
   const Voxels v = voxelize(demoAnatomy(), g, {});
   SeriesOptions o;

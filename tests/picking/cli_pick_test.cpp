@@ -32,7 +32,7 @@ class CliPick : public ::testing::Test {
 
   // The phantom on the grid as a little-endian int16 NRRD in LPS.
   void writeNrrd(const phantom::Voxels& v) {
-    const phantom::Grid& g = v.grid;
+    const core::Grid& g = v.grid;
     std::ofstream f(dir_ / "series" / "volume.nrrd", std::ios::binary);
     f << "NRRD0004\ntype: short\ndimension: 3\nspace: left-posterior-superior\n";
     f << "sizes: " << g.dims[0] << " " << g.dims[1] << " " << g.dims[2] << "\nspace directions:";
@@ -74,7 +74,7 @@ Vec3 jsonVec(const std::string& json, const std::string& key) {
 }  // namespace
 
 TEST_F(CliPick, PicksThePhantomSphereOnAnObliqueAnisotropicVolume) {
-  phantom::Grid g;
+  core::Grid g;
   g.dims = {40, 40, 24};
   g.spacingMm = {0.8, 0.8, 1.5};
   g.direction = picking_test::rotation({1, 1, 0}, 25);

@@ -13,7 +13,7 @@ using picking_test::stepTf;
 
 namespace {
 
-phantom::Voxels sphereVolume(double radiusMm = 10, phantom::SampleType type = phantom::SampleType::Int16) {
+phantom::Voxels sphereVolume(double radiusMm = 10, core::VoxelType type = core::VoxelType::Int16) {
   phantom::Phantom p;
   p.add(phantom::Sphere{{0, 0, 0}, radiusMm}, 1000, "sphere");
   return picking_test::voxelize(p, cubeGrid(48, 1.0), type);
@@ -79,7 +79,7 @@ TEST(HardCases, NarrowSpikeTfPicksTheIsosurface) {
 TEST(HardCases, TinyStepsAgainstUnitDistanceKeepTheClosedForm) {
   phantom::Phantom p;
   p.add(phantom::Box{{-100, -100, -5}, {100, 100, 5}}, 1000, "slab");  // 10 mm thick, beyond the box in x, y
-  const auto v = picking_test::voxelize(p, cubeGrid(48, 1.0), phantom::SampleType::Int16, 1);
+  const auto v = picking_test::voxelize(p, cubeGrid(48, 1.0), core::VoxelType::Int16, 1);
   TransferFunction tf = stepTf(500, 0.999);
   tf.opacityUnitDistanceMm = 1000;
   const Picker picker(sceneOf(v, tf, 0.1));
@@ -144,7 +144,7 @@ TEST(HardCases, CameraInsideTheVolume) {
 
 // NaN and Inf voxels are transparent; the sphere behind them is still found.
 TEST(HardCases, NonFiniteVoxelsAreTransparent) {
-  auto v = sphereVolume(10, phantom::SampleType::Float32);
+  auto v = sphereVolume(10, core::VoxelType::Float32);
   const int n = 48;
   for (int k = 0; k < 8; ++k)
     for (int j = 20; j < 28; ++j)
@@ -169,7 +169,7 @@ TEST(HardCases, NonFiniteVoxelsAreTransparent) {
 }
 
 TEST(HardCases, HugeValuesStayFinite) {
-  auto v = sphereVolume(10, phantom::SampleType::Float32);
+  auto v = sphereVolume(10, core::VoxelType::Float32);
   for (float& x : v.floatVoxels) x = x > 0 ? 3e38f : -3e38f;
   const Picker picker(sceneOf(v, stepTf(0, 0.8)));
   const PickResult r = picker.pick({{0, 0, -60}, {0, 0, 1}});
@@ -182,7 +182,7 @@ TEST(HardCases, HugeValuesStayFinite) {
 // the slice plane, and a flat slab crossed obliquely.
 TEST(HardCases, StronglyAnisotropicObliqueVolume) {
   const Mat3 dir = picking_test::rotation({0.3, 1, 0.5}, 40);
-  phantom::Grid g;
+  core::Grid g;
   g.dims = {134, 134, 9};
   g.spacingMm = {0.3, 0.3, 5.0};
   g.direction = dir;
@@ -220,9 +220,9 @@ TEST(HardCases, UnsampleableScenesAreRefused) {
   const Picker tiny(s);
   EXPECT_THROW(tiny.pick({{0, 0, -60}, {0, 0, 1}}), std::invalid_argument);
   s.sampleDistanceMm = 0.5;
-  s.volume.direction = {1, 0, 0, 0, 1, 0, 0, 0, 0};
+  s.volume.grid.direction = {1, 0, 0, 0, 1, 0, 0, 0, 0};
   EXPECT_THROW(Picker{s}, std::invalid_argument);
-  s.volume.direction = kIdentity3;
+  s.volume.grid.direction = kIdentity3;
   s.volume.voxels = nullptr;
   EXPECT_THROW(Picker{s}, std::invalid_argument);
 }

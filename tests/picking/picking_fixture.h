@@ -11,13 +11,10 @@ namespace picking_test {
 // Scene over voxels that the caller keeps alive.
 inline picking::Scene sceneOf(const phantom::Voxels& v, picking::TransferFunction tf, double stepMm = 0.5) {
   picking::Scene s;
-  s.volume.voxels = v.type == phantom::SampleType::Int16 ? static_cast<const void*>(v.int16Voxels.data())
+  s.volume.voxels = v.type == core::VoxelType::Int16 ? static_cast<const void*>(v.int16Voxels.data())
                                                          : static_cast<const void*>(v.floatVoxels.data());
-  s.volume.type = v.type == phantom::SampleType::Int16 ? picking::VoxelType::Int16 : picking::VoxelType::Float32;
-  s.volume.dims = v.grid.dims;
-  s.volume.spacingMm = v.grid.spacingMm;
-  s.volume.originLps = v.grid.originLps;
-  s.volume.direction = v.grid.direction;
+  s.volume.type = v.type;
+  s.volume.grid = v.grid;
   s.tf = std::move(tf);
   s.sampleDistanceMm = stepMm;
   return s;
@@ -32,18 +29,18 @@ inline picking::TransferFunction stepTf(double edge, double alpha, double halfWi
 }
 
 // A cubic grid of n voxels per side centred on the LPS origin.
-inline phantom::Grid cubeGrid(int n, double spacingMm, picking::Mat3 direction = picking::kIdentity3) {
-  phantom::Grid g;
+inline core::Grid cubeGrid(int n, double spacingMm, core::Mat3 direction = core::kIdentity3) {
+  core::Grid g;
   g.dims = {n, n, n};
   g.spacingMm = {spacingMm, spacingMm, spacingMm};
   g.direction = direction;
   const double half = 0.5 * (n - 1);
-  g.originLps = picking::Vec3{} - picking::mul(direction, {spacingMm * half, spacingMm * half, spacingMm * half});
+  g.originLps = core::Vec3{} - core::mul(direction, {spacingMm * half, spacingMm * half, spacingMm * half});
   return g;
 }
 
-inline phantom::Voxels voxelize(const phantom::Phantom& p, const phantom::Grid& g,
-                                phantom::SampleType type = phantom::SampleType::Int16, int supersample = 2) {
+inline phantom::Voxels voxelize(const phantom::Phantom& p, const core::Grid& g,
+                                core::VoxelType type = core::VoxelType::Int16, int supersample = 2) {
   phantom::VoxelizeOptions o;
   o.type = type;
   o.supersample = supersample;
@@ -52,8 +49,8 @@ inline phantom::Voxels voxelize(const phantom::Phantom& p, const phantom::Grid& 
 }
 
 // Rotation by angleDeg about a unit axis (Rodrigues), for oblique direction matrices.
-inline picking::Mat3 rotation(picking::Vec3 axis, double angleDeg) {
-  const picking::Vec3 u = picking::normalized(axis);
+inline core::Mat3 rotation(core::Vec3 axis, double angleDeg) {
+  const core::Vec3 u = core::normalized(axis);
   const double a = angleDeg * std::acos(-1.0) / 180.0, c = std::cos(a), s = std::sin(a), t = 1 - c;
   return {t * u.x * u.x + c,       t * u.x * u.y - s * u.z, t * u.x * u.z + s * u.y,
           t * u.x * u.y + s * u.z, t * u.y * u.y + c,       t * u.y * u.z - s * u.x,

@@ -22,14 +22,14 @@ struct RandomCase {
 
 RandomCase randomCase(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 1);
-  phantom::Grid g;
+  core::Grid g;
   g.dims = {24 + int(u(rng) * 12), 24 + int(u(rng) * 12), 10 + int(u(rng) * 20)};
   g.spacingMm = {0.5 + u(rng), 0.5 + u(rng), 0.5 + 3 * u(rng)};
   g.direction = picking_test::rotation({u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}, 90 * u(rng));
   g.originLps = {-20 * u(rng), -20 * u(rng), -20 * u(rng)};
   phantom::Phantom p;
   p.backgroundValue = -100 + 200 * u(rng);
-  const Vec3 centre = g.worldLps(0.5 * g.dims[0], 0.5 * g.dims[1], 0.5 * g.dims[2]);
+  const Vec3 centre = g.indexToLps(0.5 * g.dims[0], 0.5 * g.dims[1], 0.5 * g.dims[2]);
   for (int i = 0; i < 4; ++i) {
     const Vec3 c = centre + Vec3{20 * (u(rng) - 0.5), 20 * (u(rng) - 0.5), 20 * (u(rng) - 0.5)};
     p.add(phantom::Sphere{c, 2 + 8 * u(rng)}, 1500 * u(rng));
@@ -63,7 +63,7 @@ TEST(Properties, RandomRaysGiveFiniteDeterministicResultsInsideTheSegment) {
   for (int c = 0; c < 8; ++c) {
     const RandomCase rc = randomCase(rng);
     const Picker picker(picking_test::sceneOf(rc.voxels, rc.tf, rc.stepMm));
-    const Vec3 centre = rc.voxels.grid.worldLps(0.5 * rc.voxels.grid.dims[0], 0.5 * rc.voxels.grid.dims[1],
+    const Vec3 centre = rc.voxels.grid.indexToLps(0.5 * rc.voxels.grid.dims[0], 0.5 * rc.voxels.grid.dims[1],
                                                 0.5 * rc.voxels.grid.dims[2]);
     for (int i = 0; i < 250; ++i, ++rays) {
       const Vec3 d = normalized({u(rng), u(rng), u(rng)});
@@ -106,14 +106,14 @@ TEST(Properties, RandomRaysGiveFiniteDeterministicResultsInsideTheSegment) {
 // function exactly, so a TF that turns opaque at f = 0 has its surface exactly on that
 // plane, crossed by the ray at s = -dot(n, o) / dot(n, d).
 TEST(Properties, StepHalvingMovesThePickByAtMostAboutOneStepAndTheErrorShrinks) {
-  phantom::Grid g = picking_test::cubeGrid(40, 1.0, picking_test::rotation({1, -2, 0.5}, 33));
+  core::Grid g = picking_test::cubeGrid(40, 1.0, picking_test::rotation({1, -2, 0.5}, 33));
   const Vec3 n = normalized({0.4, -0.3, 0.85});
   phantom::Voxels v;
   v.grid = g;
-  v.type = phantom::SampleType::Float32;
+  v.type = core::VoxelType::Float32;
   for (int k = 0; k < 40; ++k)
     for (int j = 0; j < 40; ++j)
-      for (int i = 0; i < 40; ++i) v.floatVoxels.push_back(static_cast<float>(dot(n, g.worldLps(i, j, k))));
+      for (int i = 0; i < 40; ++i) v.floatVoxels.push_back(static_cast<float>(dot(n, g.indexToLps(i, j, k))));
   TransferFunction tf;
   tf.scalarOpacity.points = {{-30, 0}, {0, 0}, {0.01, 0.3}, {8, 0.3}, {8.01, 0}, {30, 0}};
 

@@ -17,21 +17,20 @@ const std::vector<int16_t> kVoxels(40 * 30 * 20, 0);
 Scene boxScene(Mat3 direction, Vec3 spacing, Vec3 origin) {
   Scene s;
   s.volume.voxels = kVoxels.data();
-  s.volume.dims = {40, 30, 20};
-  s.volume.spacingMm = spacing;
-  s.volume.originLps = origin;
-  s.volume.direction = direction;
+  s.volume.grid.dims = {40, 30, 20};
+  s.volume.grid.spacingMm = spacing;
+  s.volume.grid.originLps = origin;
+  s.volume.grid.direction = direction;
   return s;
 }
 
 phantom::OrientedBox boxOf(const Scene& s) {
   const VolumeView& v = s.volume;
-  const Vec3 halfIdx{0.5 * (v.dims[0] - 1), 0.5 * (v.dims[1] - 1), 0.5 * (v.dims[2] - 1)};
+  const Vec3 halfIdx{0.5 * (v.grid.dims[0] - 1.0), 0.5 * (v.grid.dims[1] - 1.0), 0.5 * (v.grid.dims[2] - 1.0)};
   phantom::OrientedBox b;
-  b.frame.centreLps = v.originLps + mul(v.direction, {halfIdx.x * v.spacingMm.x, halfIdx.y * v.spacingMm.y,
-                                                      halfIdx.z * v.spacingMm.z});
-  b.frame.axes = v.direction;
-  b.halfExtentsMm = {halfIdx.x * v.spacingMm.x, halfIdx.y * v.spacingMm.y, halfIdx.z * v.spacingMm.z};
+  b.frame.centreLps = v.grid.centreLps();
+  b.frame.axes = v.grid.direction;
+  b.halfExtentsMm = {halfIdx.x * v.grid.spacingMm.x, halfIdx.y * v.grid.spacingMm.y, halfIdx.z * v.grid.spacingMm.z};
   return b;
 }
 

@@ -96,7 +96,7 @@ TEST(SceneEffects, CroppingAndClipPlanesRemoveTheFrontSphere) {
 }
 
 TEST(SceneEffects, NearestInterpolationSnapsToVoxels) {
-  const auto v = picking_test::voxelize(twoSpheres(), cubeGrid(48, 1.0), phantom::SampleType::Int16, 1);
+  const auto v = picking_test::voxelize(twoSpheres(), cubeGrid(48, 1.0), core::VoxelType::Int16, 1);
   Scene scene = sceneOf(v, stepTf(500, 0.9), 0.1);
   scene.interpolation = Interpolation::Nearest;
   PickOptions o;
@@ -113,7 +113,7 @@ TEST(Neighbourhood, RejectsAThinOccluderSeenByAMinorityOfRays) {
   phantom::Phantom p;
   p.add(phantom::Sphere{{0, 0, 8}, 10}, 1000, "sphere");
   p.add(phantom::Cylinder{{-20, 0, -10}, {20, 0, -10}, 0.5}, 1000, "wire");
-  phantom::Grid g = cubeGrid(100, 0.5);
+  core::Grid g = cubeGrid(100, 0.5);
   const auto v = picking_test::voxelize(p, g);
   const Picker picker(sceneOf(v, stepTf(500, 0.95), 0.25));
   Camera cam;

@@ -49,8 +49,8 @@ TEST_F(RestrictedAddressSpace, UndamagedSeriesLoadsWithinTheLimit) {
 TEST_F(RestrictedAddressSpace, AbsurdRowsAndColumnsAreRefusedBeforeAllocating) {
   const std::string dir = scratchFolder("as-rows-columns");
   for (const phantom::WrittenFile& f : writeSmallSeries(dir).files) {
-    setElement(f.path, tags::kRows, "US", "40000");
-    setElement(f.path, tags::kColumns, "US", "40000");
+    setElement(f.path, core::tag::Rows, "US", "40000");
+    setElement(f.path, core::tag::Columns, "US", "40000");
   }
   const ProcessResult r = runCli({"info", dir, "--stats"}, restricted());
   EXPECT_TRUE(failedWith(r, "inconsistent pixel data|does not fit"));
@@ -62,7 +62,7 @@ TEST_F(RestrictedAddressSpace, AbsurdNumberOfFramesIsRefusedBeforeAllocating) {
   const std::string dir = scratchFolder("as-frames");
   const auto files = writeSmallSeries(dir).files;
   for (size_t i = 1; i < files.size(); ++i) std::filesystem::remove(files[i].path);
-  setElement(files[0].path, tags::kNumberOfFrames, "IS", "2147483647");
+  setElement(files[0].path, core::tag::NumberOfFrames, "IS", "2147483647");
   const ProcessResult r = runCli({"info", dir, "--stats"}, restricted());
   EXPECT_TRUE(failedWith(r, "no image series"));
   EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
@@ -73,8 +73,8 @@ TEST_F(RestrictedAddressSpace, OneHugeFrameIsRefusedBeforeAllocating) {
   const std::string dir = scratchFolder("as-one-frame");
   const auto files = writeSmallSeries(dir).files;
   for (size_t i = 1; i < files.size(); ++i) std::filesystem::remove(files[i].path);
-  setElement(files[0].path, tags::kRows, "US", "30000");
-  setElement(files[0].path, tags::kColumns, "US", "30000");
+  setElement(files[0].path, core::tag::Rows, "US", "30000");
+  setElement(files[0].path, core::tag::Columns, "US", "30000");
   const ProcessResult r = runCli({"info", dir, "--stats"}, restricted());
   EXPECT_TRUE(failedWith(r, "inconsistent pixel data|does not fit"));
   EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;

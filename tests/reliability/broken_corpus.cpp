@@ -35,7 +35,6 @@ std::string editedSeries(const std::string& dir, Edit edit) {
 }
 
 std::vector<BrokenCase> makeCases() {
-  using namespace tags;
   std::vector<BrokenCase> c;
   c.push_back({"missing_path", [](const std::string& d) { return d + "/does-not-exist"; }, Expect::Error,
                "no such file or folder"});
@@ -97,35 +96,35 @@ std::vector<BrokenCase> makeCases() {
   for (const char* bits : {"0", "40"}) {
     c.push_back({std::string("bits_stored_") + bits,
                  [bits](const std::string& d) {
-                   return editedSeries(d, [bits](const std::string& f) { setElement(f, kBitsStored, "US", bits); });
+                   return editedSeries(d, [bits](const std::string& f) { setElement(f, core::tag::BitsStored, "US", bits); });
                  },
                  Expect::Error, "unsupported pixel format .*BitsStored"});
   }
   c.push_back({"wrong_vr_rows_as_text",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { setElement(f, kRows, "DS", "16"); });
+                 return editedSeries(d, [](const std::string& f) { setElement(f, core::tag::Rows, "DS", "16"); });
                },
                Expect::Loads, ""});
   c.push_back({"wrong_vr_position_binary",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { setElement(f, kImagePosition, "FD", "1\\2\\3"); });
+                 return editedSeries(d, [](const std::string& f) { setElement(f, core::tag::ImagePositionPatient, "FD", "1\\2\\3"); });
                },
                Expect::Warning, "ImagePositionPatient"});
   c.push_back({"no_image_position",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { removeElement(f, kImagePosition); });
+                 return editedSeries(d, [](const std::string& f) { removeElement(f, core::tag::ImagePositionPatient); });
                },
                Expect::Warning, "ImagePositionPatient"});
   c.push_back({"no_pixel_data",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { removeElement(f, kPixelData); });
+                 return editedSeries(d, [](const std::string& f) { removeElement(f, core::tag::PixelData); });
                },
                Expect::Error, "no image series"});
   c.push_back({"absurd_rows_columns",
                [](const std::string& d) {
                  return editedSeries(d, [](const std::string& f) {
-                   setElement(f, kRows, "US", "65535");
-                   setElement(f, kColumns, "US", "65535");
+                   setElement(f, core::tag::Rows, "US", "65535");
+                   setElement(f, core::tag::Columns, "US", "65535");
                  });
                },
                Expect::Error, "does not fit|inconsistent|pixel data"});
@@ -133,43 +132,43 @@ std::vector<BrokenCase> makeCases() {
                [](const std::string& d) {
                  const auto t = writeSmallSeries(d);
                  for (size_t i = 1; i < t.files.size(); ++i) fs::remove(t.files[i].path);
-                 setElement(t.files[0].path, kNumberOfFrames, "IS", "2147483647");
+                 setElement(t.files[0].path, core::tag::NumberOfFrames, "IS", "2147483647");
                  return d;
                },
                Expect::Error, "does not fit|inconsistent|pixel data|frames"});
   c.push_back({"nan_geometry",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { setElement(f, kImagePosition, "DS", "nan\\nan\\nan"); });
+                 return editedSeries(d, [](const std::string& f) { setElement(f, core::tag::ImagePositionPatient, "DS", "nan\\nan\\nan"); });
                },
                Expect::Warning, "ImagePositionPatient"});
   c.push_back({"garbage_geometry",
                [](const std::string& d) {
                  return editedSeries(d, [](const std::string& f) {
-                   setElement(f, kImagePosition, "DS", "abc\\def\\ghi");
-                   setElement(f, kImageOrientation, "DS", "1\\0\\0\\1\\0\\0");  // parallel axes
+                   setElement(f, core::tag::ImagePositionPatient, "DS", "abc\\def\\ghi");
+                   setElement(f, core::tag::ImageOrientationPatient, "DS", "1\\0\\0\\1\\0\\0");  // parallel axes
                  });
                },
                Expect::Warning, "ImagePositionPatient"});
   c.push_back({"huge_geometry",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { setElement(f, kImagePosition, "DS", "1e300\\-1e300\\1e300"); });
+                 return editedSeries(d, [](const std::string& f) { setElement(f, core::tag::ImagePositionPatient, "DS", "1e300\\-1e300\\1e300"); });
                },
                Expect::Warning, "ImagePositionPatient"});
   c.push_back({"one_slice_a_kilometre_away",
                [](const std::string& d) {
                  const auto t = writeSmallSeries(d);
-                 setElement(t.files.back().path, kImagePosition, "DS", "-11.25\\-11.25\\1000000");
+                 setElement(t.files.back().path, core::tag::ImagePositionPatient, "DS", "-11.25\\-11.25\\1000000");
                  return d;
                },
                Expect::Warning, "too uneven to resample"});
   c.push_back({"zero_pixel_spacing",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { setElement(f, kPixelSpacing, "DS", "0\\0"); });
+                 return editedSeries(d, [](const std::string& f) { setElement(f, core::tag::PixelSpacing, "DS", "0\\0"); });
                },
                Expect::Warning, "PixelSpacing"});
   c.push_back({"all_slices_at_one_position",
                [](const std::string& d) {
-                 return editedSeries(d, [](const std::string& f) { setElement(f, kImagePosition, "DS", "0\\0\\0"); });
+                 return editedSeries(d, [](const std::string& f) { setElement(f, core::tag::ImagePositionPatient, "DS", "0\\0\\0"); });
                },
                Expect::Warning, "volumes \\(4D\\)"});
   c.push_back({"duplicate_slices",
@@ -204,8 +203,8 @@ std::vector<BrokenCase> makeCases() {
   c.push_back({"non_image_objects_only",
                [](const std::string& d) {
                  return editedSeries(d, [](const std::string& f) {
-                   setElement(f, kSopClassUid, "UI", "1.2.840.10008.5.1.4.1.1.88.11");  // Basic Text SR
-                   for (DicomTag t : {kRows, kColumns, kPixelData}) removeElement(f, t);
+                   setElement(f, core::tag::SOPClassUID, "UI", "1.2.840.10008.5.1.4.1.1.88.11");  // Basic Text SR
+                   for (DicomTag t : {core::tag::Rows, core::tag::Columns, core::tag::PixelData}) removeElement(f, t);
                  });
                },
                Expect::Error, "no image series"});
@@ -241,11 +240,11 @@ phantom::SeriesTruth writeSmallSeries(const std::string& dir, phantom::SeriesOpt
   v.grid.dims = {16, 16, 8};
   v.grid.spacingMm = {1.5, 1.5, 2};
   v.grid.originLps = {-11.25, -11.25, -7};
-  v.type = phantom::SampleType::Int16;
+  v.type = core::VoxelType::Int16;
   for (int k = 0; k < 8; ++k)
     for (int j = 0; j < 16; ++j)
       for (int i = 0; i < 16; ++i) {
-        const phantom::Vec3 p = v.grid.worldLps(i, j, k);
+        const phantom::Vec3 p = v.grid.indexToLps(i, j, k);
         v.int16Voxels.push_back(p.x * p.x + p.y * p.y + p.z * p.z < 36 ? 1200 : -1000);
       }
   return phantom::writeSeries(v, options, dir);

@@ -4,11 +4,11 @@
 #include <cstdint>
 #include <string>
 
+#include "core/dicom_tags.h"
+
 namespace reliability {
 
-struct DicomTag {
-  uint16_t group, element;
-};
+using core::DicomTag;
 
 // Sets `tag` to `value` with the given two-letter VR (string VRs are padded to even length;
 // "US" and "FD" values are parsed as numbers, backslash-separated, and stored binary).
@@ -26,13 +26,5 @@ void setPixelDataLength(const std::string& path, uint32_t length);
 // encapsulated file's first fragment (fixing the fragment's length): GDCM's JPEG16 codec
 // reaches assert(0) on such a stream, which first aborted the loader (found by the fuzzer).
 void insertStrayBytesBeforeJpegScan(const std::string& path);
-
-namespace tags {
-constexpr DicomTag kRows{0x0028, 0x0010}, kColumns{0x0028, 0x0011}, kNumberOfFrames{0x0028, 0x0008},
-    kImagePosition{0x0020, 0x0032}, kImageOrientation{0x0020, 0x0037}, kPixelSpacing{0x0028, 0x0030},
-    kPixelData{0x7fe0, 0x0010}, kSeriesUid{0x0020, 0x000e}, kBitsAllocated{0x0028, 0x0100},
-    kBitsStored{0x0028, 0x0101},
-    kSopClassUid{0x0008, 0x0016};
-}
 
 }  // namespace reliability
