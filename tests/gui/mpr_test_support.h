@@ -37,7 +37,7 @@ struct LinearField {
 std::shared_ptr<const io::Volume> fieldVolume(const core::Grid& geometry, const LinearField& field,
                                                const std::string& modality = "MR");
 
-core::Grid geometry(std::array<int64_t, 3> dims, Vec3 spacingMm,
+core::Grid geometry(std::array<int64_t, 3> dims, core::Vec3 spacingMm,
                       const core::Mat3& direction, const core::Vec3& centreLps);
 
 core::Mat3 rotation(const core::Vec3& axis, double degrees);

@@ -6,6 +6,7 @@
 #include "picking/ray.h"
 
 using namespace picking;
+using core::normalized;  // called with braced vectors, which argument-dependent lookup cannot see
 
 namespace {
 void expectVec(Vec3 a, Vec3 b, double tol = 1e-12) {

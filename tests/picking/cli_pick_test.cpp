@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using namespace picking;
+using core::normalized;  // called with braced vectors, which argument-dependent lookup cannot see
 using testsupport::exitedInTime;
 using testsupport::ProcessResult;
 using testsupport::runCli;

@@ -8,6 +8,7 @@
 #include "tests/picking/picking_fixture.h"
 
 using namespace picking;
+using core::normalized;  // called with braced vectors, which argument-dependent lookup cannot see
 
 namespace {
 
