@@ -67,6 +67,8 @@ if(SIGHTLINE_RENDER)
     CommonCore CommonDataModel CommonTransforms ImagingCore InteractionStyle InteractionWidgets
     RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 RenderingAnnotation
     RenderingFreeType RenderingImage IOImage)
+  # render/ links these; only ui/ adds VTK's Qt widget.
+  list(TRANSFORM SIGHTLINE_VTK_COMPONENTS PREPEND VTK:: OUTPUT_VARIABLE SIGHTLINE_VTK_RENDER_LIBRARIES)
   if(SIGHTLINE_GUI)
     list(APPEND SIGHTLINE_VTK_COMPONENTS GUISupportQt)
   endif()
@@ -87,7 +89,7 @@ endif()
 # A VTK object factory (OpenGL renderer, volume mapper) is registered in each target that
 # creates VTK objects, not inherited through a static library: call this on such targets.
 function(sightline_vtk_autoinit target)
-  vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS ${target} MODULES ${SIGHTLINE_VTK_RENDER_LIBRARIES})
 endfunction()
 
 # ---- Product modules ---------------------------------------------------------------------
@@ -96,6 +98,9 @@ add_subdirectory(io)
 add_subdirectory(phantom)
 if(NOT SIGHTLINE_FUZZ)
   add_subdirectory(accuracy)
+  if(SIGHTLINE_RENDER)
+    add_subdirectory(render)
+  endif()
   add_subdirectory(ui)
   add_subdirectory(app)
   include(cmake/SightlineInstall.cmake)

@@ -31,7 +31,7 @@ picking::Mat3 rotation(picking::Vec3 axis, double angleDeg);
 picking::TransferFunction opacityTf(std::string name, std::vector<std::array<double, 2>> points);
 
 // The workstation's default scene for these voxels: sample distance = smallest spacing
-// (ui::Quality::Normal), linear interpolation, composite blending.
+// (render::Quality::Normal), linear interpolation, composite blending.
 picking::Scene defaultScene(const picking::VolumeView& volume, picking::TransferFunction tf);
 picking::VolumeView viewOf(const phantom::Voxels& voxels);
 

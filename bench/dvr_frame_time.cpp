@@ -1,5 +1,5 @@
 // DVR frame time at the sample distances of the cost-of-accuracy sweep (docs/accuracy.md):
-// the workstation's own renderer configuration (ui::makeDvr) rendering the demo study
+// the workstation's own renderer configuration (render::makeDvr) rendering the demo series
 // offscreen (Xvfb on the CI VM: Mesa's software OpenGL, no GPU).
 //   bench_dvr [--factors 2,1,0.5,0.25,0.125] [--frames N] [--size PX] [--json] [--smoke]
 // Factors are sample distances in voxels (multiples of the smallest voxel spacing).
@@ -22,10 +22,10 @@
 
 #include "picking/transfer_function.h"
 #include "phantom/voxelize.h"
-#include "ui/demo_study.h"
-#include "ui/dvr_config.h"
+#include "ui/demo_volume.h"
+#include "render/dvr_config.h"
 #include "ui/volume_scene.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace {
 
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       o.factors = {1};
     }
     const auto volume = o.smoke ? smokeVolume() : ui::demoVolume();
-    const ui::VtkVolume data = ui::wrapVolume(volume);
+    const render::VtkVolume data = render::wrapVolume(volume);
     const auto& g = volume->geometry;
     const double voxelMm = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
     double centre[3], radiusMm = 0;
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
       scene.volume = ui::volumeView(*volume);
       scene.sampleDistanceMm = f * voxelMm;
       renderer->RemoveAllViewProps();
-      ui::DvrPipeline dvr = ui::makeDvr(data, scene);
+      render::DvrPipeline dvr = render::makeDvr(data, scene);
       renderer->AddVolume(dvr.volume);
       std::vector<double> ms;
       for (int frame = 0; frame <= o.frames; ++frame) {  // frame 0 uploads the texture: not timed

@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   std::printf("| volume | 3D view px | frame (3D view) | pick, all methods | click-to-slice shown | ratio click/frame |\n");
   std::printf("| --- | --- | --- | --- | --- | --- |\n");
   for (int n : sizes) {
-    window.openStudy(ctCube(n), QString("cube %1").arg(n));
+    window.openSeries(ctCube(n), QString("cube %1").arg(n));
     window.setPreset("ct-bone");
     QApplication::processEvents();
     window.renderAll();
@@ -123,13 +123,13 @@ int main(int argc, char** argv) {
       picking::Ray ray;
       dvr->rayAt(at, ray);
       const auto p0 = Clock::now();
-      const ui::PickReport report = ui::pickAllMethods(window.study()->scene, ray, picking::Method::Wysiwyp,
+      const ui::PickReport report = ui::pickAllMethods(window.series()->scene, ray, picking::Method::Wysiwyp,
                                                        picking::Position::Centre);
       picksMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - p0).count());
       const auto t0 = Clock::now();
       window.clickDvr(at);
       window.renderAll();
-      for (auto plane : {ui::PatientPlane::Axial, ui::PatientPlane::Coronal, ui::PatientPlane::Sagittal})
+      for (auto plane : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal})
         finish(window.mprView(plane)->vtkWidget());
       finish(gl);
       clicksMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());

@@ -5,27 +5,20 @@ if(NOT SIGHTLINE_GUI)
   return()
 endif()
 
-# Qt widgets and VTK views. Adapts io's volume and picking's scene to VTK.
+# The Qt widgets on top of render/: panes, docks and the main window that wires them.
 set(CMAKE_AUTOMOC ON)
 sightline_library(NAME ui SOURCES
   main_window.cpp
-  vtk_volume.cpp
-  dvr_config.cpp
-  pick_camera.cpp
   markups_export.cpp
   profile_plot.cpp
   tf_editor.cpp
   load_worker.cpp
-  mpr_geometry.cpp
-  mpr_scene.cpp
   mpr_view.cpp
-  window_level.cpp
-  study.cpp
-  view_slice.cpp
+  open_series.cpp
   dvr_view.cpp
   pick_report.cpp
-  demo_study.cpp
+  demo_volume.cpp
   help_text.cpp)
-target_link_libraries(sightline_ui PUBLIC Sightline::io Sightline::picking Sightline::tf_file Sightline::phantom
-  Qt5::Widgets ${VTK_LIBRARIES})
+target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::phantom
+  Qt5::Widgets VTK::GUISupportQt)
 sightline_vtk_autoinit(sightline_ui)

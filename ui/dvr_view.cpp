@@ -17,7 +17,10 @@
 #include <vtkRenderer.h>
 #include <vtkRenderWindowInteractor.h>
 
-#include "ui/pick_camera.h"
+#include "render/dvr_config.h"
+#include "render/pick_camera.h"
+#include "render/view_slice.h"
+#include "ui/open_series.h"
 
 namespace ui {
 
@@ -52,23 +55,30 @@ vtkSmartPointer<vtkOrientationMarkerWidget> makeOrientationCube(vtkRenderWindowI
 }
 }  // namespace
 
-DvrView::DvrView(QWidget* parent) : QWidget(parent) {
-  window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  renderer_->SetBackground(0.06, 0.06, 0.08);
-  renderer_->SetBackground2(0.18, 0.2, 0.26);
-  renderer_->GradientBackgroundOn();
-  window_->AddRenderer(renderer_);
+// The VTK side of the pane, kept out of the header so that widget users need no VTK headers.
+struct DvrView::Vtk {
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkOrientationMarkerWidget> cube;
+  std::optional<render::DvrPipeline> dvr;
+  render::ViewSlice slice;
+};
+
+DvrView::DvrView(QWidget* parent) : QWidget(parent), vtk_(std::make_unique<Vtk>()) {
+  vtk_->renderer->SetBackground(0.06, 0.06, 0.08);
+  vtk_->renderer->SetBackground2(0.18, 0.2, 0.26);
+  vtk_->renderer->GradientBackgroundOn();
+  vtk_->window->AddRenderer(vtk_->renderer);
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
-  vtkWidget_->setRenderWindow(window_);
+  vtkWidget_->setRenderWindow(vtk_->window);
   vtkWidget_->setFocusPolicy(Qt::StrongFocus);
   vtkWidget_->installEventFilter(this);
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
-  window_->GetInteractor()->SetInteractorStyle(style);
+  vtk_->window->GetInteractor()->SetInteractorStyle(style);
   style->AddObserver(vtkCommand::StartInteractionEvent, this, &DvrView::onInteraction);
   style->AddObserver(vtkCommand::EndInteractionEvent, this, &DvrView::onInteraction);
-  cube_ = makeOrientationCube(window_->GetInteractor());
-  renderer_->AddViewProp(slice_.prop());
+  vtk_->cube = makeOrientationCube(vtk_->window->GetInteractor());
+  vtk_->renderer->AddViewProp(vtk_->slice.prop());
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(vtkWidget_);
@@ -76,100 +86,103 @@ DvrView::DvrView(QWidget* parent) : QWidget(parent) {
 
 DvrView::~DvrView() = default;
 
-void DvrView::setStudy(std::shared_ptr<const Study> study) {
-  if (dvr_) renderer_->RemoveViewProp(dvr_->volume);
-  dvr_.reset();
-  study_ = std::move(study);
-  if (!study_) return;
-  dvr_ = makeDvr(study_->data, study_->scene);
-  renderer_->AddViewProp(dvr_->volume);
-  slice_.setVolume(study_->data);
+const render::ViewSlice& DvrView::slice() const { return vtk_->slice; }
+vtkRenderer* DvrView::renderer() const { return vtk_->renderer; }
+
+void DvrView::setSeries(std::shared_ptr<const OpenSeries> series) {
+  if (vtk_->dvr) vtk_->renderer->RemoveViewProp(vtk_->dvr->volume);
+  vtk_->dvr.reset();
+  series_ = std::move(series);
+  if (!series_) return;
+  vtk_->dvr = render::makeDvr(series_->data, series_->scene);
+  vtk_->renderer->AddViewProp(vtk_->dvr->volume);
+  vtk_->slice.setVolume(series_->data);
   resetCamera();
 }
 
-void DvrView::clearStudy() { setStudy(nullptr); }
+void DvrView::clearSeries() { setSeries(nullptr); }
 
 void DvrView::applyScene(const picking::Scene& scene) {
-  if (dvr_ && study_) configureDvr(*dvr_, study_->data, scene);
+  if (vtk_->dvr && series_) render::configureDvr(*vtk_->dvr, series_->data, scene);
   render();
 }
 
 void DvrView::resetCamera() {
-  if (!study_) return;
-  const io::Geometry& g = study_->data.volume->geometry;
+  if (!series_) return;
+  const io::Geometry& g = series_->data.volume->geometry;
   const std::array<double, 6> b = boundsLps(g);
   const picking::Vec3 c = centreLps(g);
-  vtkCamera* camera = renderer_->GetActiveCamera();
+  vtkCamera* camera = vtk_->renderer->GetActiveCamera();
   camera->SetFocalPoint(c.x, c.y, c.z);
   camera->SetPosition(c.x, c.y - 1000.0, c.z);  // anterior of the patient (-y in LPS)
   camera->SetViewUp(0, 0, 1);                    // superior up
   camera->SetViewAngle(30);
-  renderer_->ResetCamera(b.data());
+  vtk_->renderer->ResetCamera(b.data());
   // ResetCamera fits the bounding sphere; come a little closer so the anatomy fills the pane.
   camera->Dolly(1.25);
-  renderer_->ResetCameraClippingRange(b.data());
+  vtk_->renderer->ResetCameraClippingRange(b.data());
   render();
 }
 
 void DvrView::setVolumeShown(bool shown) {
-  if (dvr_) dvr_->volume->SetVisibility(shown ? 1 : 0);
+  if (vtk_->dvr) vtk_->dvr->volume->SetVisibility(shown ? 1 : 0);
   render();
 }
 
-bool DvrView::volumeShown() const { return dvr_ && dvr_->volume->GetVisibility() != 0; }
+bool DvrView::volumeShown() const { return vtk_->dvr && vtk_->dvr->volume->GetVisibility() != 0; }
 
 void DvrView::showSlice(const picking::Vec3& pointLps, const picking::Vec3& normalLps) {
-  if (!study_) return;
-  slice_.setPlane(pointLps, normalLps);
-  slice_.setShown(true);
+  if (!series_) return;
+  vtk_->slice.setPlane(pointLps, normalLps);
+  vtk_->slice.setShown(true);
   render();
 }
 
 void DvrView::moveSliceTo(const picking::Vec3& pointLps) {
-  if (!slice_.shown()) return;
-  slice_.setPlane(pointLps, slice_.normalLps());
+  if (!vtk_->slice.shown()) return;
+  vtk_->slice.setPlane(pointLps, vtk_->slice.normalLps());
   render();
 }
 
 void DvrView::hideSlice() {
-  slice_.setShown(false);
+  vtk_->slice.setShown(false);
   render();
 }
 
 void DvrView::setSliceWindowLevel(double window, double level) {
-  slice_.setWindowLevel(window, level);
-  if (slice_.shown()) render();
+  vtk_->slice.setWindowLevel(window, level);
+  if (vtk_->slice.shown()) render();
 }
 
 picking::Vec3 DvrView::viewDirection() const {
   double d[3];
-  renderer_->GetActiveCamera()->GetDirectionOfProjection(d);
+  vtk_->renderer->GetActiveCamera()->GetDirectionOfProjection(d);
   return picking::normalized({d[0], d[1], d[2]});
 }
 
 bool DvrView::rayAt(const QPointF& logicalPos, picking::Ray& ray) const {
-  return rayForClick(renderer_, vtkWidget_->devicePixelRatioF(), logicalPos.x(), logicalPos.y(), ray);
+  return render::rayForClick(vtk_->renderer, vtkWidget_->devicePixelRatioF(), logicalPos.x(), logicalPos.y(), ray);
 }
 
 void DvrView::render() {
-  if (study_) {
-    const std::array<double, 6> b = boundsLps(study_->data.volume->geometry);
-    renderer_->ResetCameraClippingRange(b.data());
+  if (series_) {
+    const std::array<double, 6> b = boundsLps(series_->data.volume->geometry);
+    vtk_->renderer->ResetCameraClippingRange(b.data());
   }
-  window_->Render();
+  vtk_->window->Render();
 }
 
 void DvrView::onInteraction(vtkObject*, unsigned long event, void*) {
-  if (!dvr_) return;
+  if (!vtk_->dvr) return;
   const bool interacting = event == vtkCommand::StartInteractionEvent;
-  dvr_->mapper->SetImageSampleDistance(interacting ? kInteractiveImageSampleDistance : 1.0f);
+  vtk_->dvr->mapper->SetImageSampleDistance(interacting ? kInteractiveImageSampleDistance : 1.0f);
   if (!interacting) render();
 }
 
-double DvrView::lastRenderSeconds() const { return renderer_->GetLastRenderTimeInSeconds(); }
+double DvrView::lastRenderSeconds() const { return vtk_->renderer->GetLastRenderTimeInSeconds(); }
 
 double DvrView::mmPerLogicalPixel() const {
-  vtkCamera* camera = renderer_->GetActiveCamera();
+  vtkCamera* camera = vtk_->renderer->GetActiveCamera();
   const double heightPx = std::max(1, vtkWidget_->height());
   if (camera->GetParallelProjection()) return 2.0 * camera->GetParallelScale() / heightPx;
   const double halfAngle = camera->GetViewAngle() * M_PI / 360.0;
@@ -177,10 +190,10 @@ double DvrView::mmPerLogicalPixel() const {
 }
 
 void DvrView::stepSlice(double slices) {
-  if (!study_ || !slice_.shown()) return;
-  slice_.moveAlongNormal(slices * study_->minSpacingMm);
+  if (!series_ || !vtk_->slice.shown()) return;
+  vtk_->slice.moveAlongNormal(slices * series_->minSpacingMm);
   render();
-  emit sliceMoved(slice_.pointLps());
+  emit sliceMoved(vtk_->slice.pointLps());
 }
 
 bool DvrView::eventFilter(QObject* watched, QEvent* event) {
@@ -192,7 +205,7 @@ bool DvrView::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::MouseMove:
       return handleMouse(event);
     case QEvent::Wheel: {
-      if (!slice_.shown()) return false;  // the camera zooms
+      if (!vtk_->slice.shown()) return false;  // the camera zooms
       const auto* wheel = static_cast<QWheelEvent*>(event);
       const int notches = wheel->angleDelta().y() / 120;
       if (notches != 0) stepSlice(notches);
@@ -219,7 +232,7 @@ bool DvrView::handleMouse(QEvent* event) {
       pressed_ = true;
       dragged_ = false;
       pressPos_ = lastPos_ = mouse->pos();
-      draggingSlice_ = (mouse->modifiers() & Qt::ShiftModifier) && slice_.shown();
+      draggingSlice_ = (mouse->modifiers() & Qt::ShiftModifier) && vtk_->slice.shown();
       return draggingSlice_;  // VTK must not start panning while the slice is dragged
     case QEvent::MouseMove: {
       if (!pressed_) return false;
@@ -228,10 +241,10 @@ bool DvrView::handleMouse(QEvent* event) {
       // Dragging up pushes the slice away from the viewer, at the focal plane's scale.
       const double dyPx = lastPos_.y() - mouse->pos().y();
       lastPos_ = mouse->pos();
-      if (dyPx != 0 && study_) {
-        slice_.moveAlongNormal(dyPx * mmPerLogicalPixel());
+      if (dyPx != 0 && series_) {
+        vtk_->slice.moveAlongNormal(dyPx * mmPerLogicalPixel());
         render();
-        emit sliceMoved(slice_.pointLps());
+        emit sliceMoved(vtk_->slice.pointLps());
       }
       return true;
     }

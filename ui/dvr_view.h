@@ -1,4 +1,4 @@
-// The 3D pane: GPU ray-cast DVR of the study's scene, the view-aligned slice, and an
+// The 3D pane: GPU ray-cast DVR of the series's scene, the view-aligned slice, and an
 // orientation cube. Mouse: left-drag rotates, right-drag zooms, middle-drag (or Shift+left)
 // pans, wheel zooms; a left click without drag emits clicked() for click-to-slice. While a
 // slice is shown, the wheel, PageUp/PageDown and Up/Down move it along its normal and
@@ -10,29 +10,28 @@
 #include <memory>
 #include <optional>
 
-#include <vtkSmartPointer.h>
-
-#include <vtkRenderer.h>
-
 #include "picking/ray.h"
-#include "ui/dvr_config.h"
-#include "ui/study.h"
-#include "ui/view_slice.h"
+#include "picking/scene.h"
 
 class QVTKOpenGLNativeWidget;
-class vtkGenericOpenGLRenderWindow;
-class vtkOrientationMarkerWidget;
+class vtkObject;
+class vtkRenderer;
+
+namespace render {
+class ViewSlice;
+}
 
 namespace ui {
 
+struct OpenSeries;
 class DvrView : public QWidget {
   Q_OBJECT
  public:
   explicit DvrView(QWidget* parent = nullptr);
   ~DvrView() override;
 
-  void setStudy(std::shared_ptr<const Study> study);  // frames the camera, hides the slice
-  void clearStudy();
+  void setSeries(std::shared_ptr<const OpenSeries> series);  // frames the camera, hides the slice
+  void clearSeries();
   void applyScene(const picking::Scene& scene);        // after any scene change
   void resetCamera();  // patient seen from the front (anterior), superior up
 
@@ -42,7 +41,7 @@ class DvrView : public QWidget {
   void showSlice(const picking::Vec3& pointLps, const picking::Vec3& normalLps);
   void moveSliceTo(const picking::Vec3& pointLps);  // keeps the normal
   void hideSlice();
-  const ViewSlice& slice() const { return slice_; }
+  const render::ViewSlice& slice() const;
   void setSliceWindowLevel(double window, double level);
 
   // The viewing direction (unit, from the camera towards the focal point).
@@ -51,7 +50,7 @@ class DvrView : public QWidget {
   bool rayAt(const QPointF& logicalPos, picking::Ray& ray) const;
 
   void render();
-  vtkRenderer* renderer() const { return renderer_; }
+  vtkRenderer* renderer() const;
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtkWidget_; }
   // Duration of the last render of this view, in seconds (for the benchmark).
   double lastRenderSeconds() const;
@@ -72,12 +71,9 @@ class DvrView : public QWidget {
   double mmPerLogicalPixel() const;
 
   QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
-  vtkSmartPointer<vtkRenderer> renderer_;
-  vtkSmartPointer<vtkOrientationMarkerWidget> cube_;
-  std::shared_ptr<const Study> study_;
-  std::optional<DvrPipeline> dvr_;
-  ViewSlice slice_;
+  struct Vtk;  // render window, renderer, orientation cube, DVR pipeline, slice
+  std::unique_ptr<Vtk> vtk_;
+  std::shared_ptr<const OpenSeries> series_;
   // Click detection: a press and release closer than kClickSlopPx is a click.
   QPoint pressPos_;
   bool pressed_ = false, dragged_ = false, draggingSlice_ = false, ignoreRelease_ = false;

@@ -33,16 +33,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/demo_study.h"
+#include "ui/demo_volume.h"
 #include "ui/dvr_view.h"
+#include "ui/open_series.h"
 #include "ui/help_text.h"
 #include "ui/load_worker.h"
 #include "ui/mpr_view.h"
-#include "ui/pick_camera.h"
+#include "render/pick_camera.h"
 #include "ui/profile_plot.h"
 #include "ui/tf_editor.h"
 #include "ui/tf_file.h"
-#include "ui/window_level.h"
+#include "render/sample_quality.h"
+#include "render/window_level.h"
 
 namespace ui {
 
@@ -120,9 +122,9 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildPanes() {
   dvr_ = new DvrView;
-  mpr_[0] = new MprView(PatientPlane::Axial);
-  mpr_[1] = new MprView(PatientPlane::Coronal);
-  mpr_[2] = new MprView(PatientPlane::Sagittal);
+  mpr_[0] = new MprView(render::PatientPlane::Axial);
+  mpr_[1] = new MprView(render::PatientPlane::Coronal);
+  mpr_[2] = new MprView(render::PatientPlane::Sagittal);
   auto* grid = new QWidget;
   auto* layout = new QGridLayout(grid);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -223,8 +225,8 @@ void MainWindow::buildMenus() {
     if (maximised_) toggleMaximise(maximised_);
   });
   QMenu* wl = view->addMenu("&Window/Level");
-  for (const WindowLevelPreset& p : ctWindowLevelPresets()) {
-    const WindowLevel v = p.windowLevel;
+  for (const render::WindowLevelPreset& p : render::ctWindowLevelPresets()) {
+    const render::WindowLevel v = p.windowLevel;
     wl->addAction(QString("%1 (W %2, L %3)").arg(QString::fromStdString(p.name)).arg(v.window).arg(v.level), this,
                   [this, v] { applyWindowLevel(v.window, v.level, nullptr); });
   }
@@ -288,16 +290,16 @@ void MainWindow::buildDocks() {
   form->addRow("File", tfFileRow);
   tfEditor_ = new TfEditor;
   connect(tfEditor_, &TfEditor::opacityEdited, this, [this](const picking::PiecewiseLinear& opacity) {
-    if (!study_) return;
-    study_->scene.tf.scalarOpacity = opacity;
+    if (!series_) return;
+    series_->scene.tf.scalarOpacity = opacity;
     showTransferFunctionName();
     sceneChanged();
   });
   form->addRow(tfEditor_);
   shadeBox_ = new QCheckBox("Shading");
   connect(shadeBox_, &QCheckBox::toggled, this, [this](bool on) {
-    if (!study_) return;
-    study_->scene.tf.shade = on;
+    if (!series_) return;
+    series_->scene.tf.shade = on;
     sceneChanged();
   });
   form->addRow(shadeBox_);
@@ -307,8 +309,8 @@ void MainWindow::buildDocks() {
   qualityBox_->setCurrentIndex(1);
   qualityBox_->setToolTip("Sample distance along each ray, relative to the smallest voxel spacing");
   connect(qualityBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
-    if (!study_ || i < 0 || i >= kQualityCount) return;
-    study_->scene.sampleDistanceMm = study_->minSpacingMm * sampleDistanceFactor(static_cast<Quality>(i));
+    if (!series_ || i < 0 || i >= kQualityCount) return;
+    series_->scene.sampleDistanceMm = series_->minSpacingMm * render::sampleDistanceFactor(static_cast<render::Quality>(i));
     showQuality();  // drops the TF's own entry
     sceneChanged();
   });
@@ -316,8 +318,8 @@ void MainWindow::buildDocks() {
   blendBox_ = new QComboBox;
   blendBox_->addItems({"Composite", "Maximum intensity (MIP)"});
   connect(blendBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
-    if (!study_) return;
-    study_->scene.blend = i == 1 ? picking::BlendMode::MaximumIntensity : picking::BlendMode::Composite;
+    if (!series_) return;
+    series_->scene.blend = i == 1 ? picking::BlendMode::MaximumIntensity : picking::BlendMode::Composite;
     sceneChanged();
   });
   form->addRow("Blend", blendBox_);
@@ -350,7 +352,7 @@ void MainWindow::buildStatusBar() {
   connect(cancelButton_, &QPushButton::clicked, loader_, &LoadWorker::cancel);
   statusBar()->addWidget(cursorLabel_);
   statusBar()->addWidget(pickLabel_, 1);
-  // What the loader had to assume (tilt, gaps, 4D...) stays in view while the study is open;
+  // What the loader had to assume (tilt, gaps, 4D...) stays in view while the series is open;
   // a status message alone would be gone after a few seconds.
   warningsLabel_ = new QLabel(this);
   warningsLabel_->setObjectName("loadWarnings");
@@ -374,7 +376,7 @@ void MainWindow::connectLoader() {
           [this](const std::shared_ptr<const io::Volume>& volume, const QString& label) {
             setLoadingUi(false);
             try {
-              openStudy(volume, label);
+              openSeries(volume, label);
               addRecentFolder(label);
             } catch (const std::exception& e) {
               showLoadError(QString("cannot display %1: %2").arg(label, e.what()), label);
@@ -443,7 +445,7 @@ void MainWindow::showLoadError(const QString& message, const QString& details) {
   statusBar()->showMessage("Could not open: " + message, 10000);
   auto* box = new QMessageBox(QMessageBox::Critical, "Could Not Open", message, QMessageBox::Ok, this);
   box->setObjectName("loadErrorDialog");
-  box->setInformativeText(study_ ? "The study already open stays open." : "Use File > Open DICOM Folder to try another.");
+  box->setInformativeText(series_ ? "The study already open stays open." : "Use File > Open DICOM Folder to try another.");
   box->setDetailedText(details.isEmpty() ? message : details);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();  // not exec(): loading must not block, and tests can find and close it
@@ -483,33 +485,33 @@ void MainWindow::refreshRecentMenu() {
   recentMenu_->setEnabled(!recent.isEmpty());
 }
 
-// The preset is part of opening, so whoever reacts to studyOpened sees it (and may replace it).
-void MainWindow::openDemo() { openStudy(demoVolume(), "Demo study", kDemoPreset); }
+// The preset is part of opening, so whoever reacts to seriesOpened sees it (and may replace it).
+void MainWindow::openDemo() { openSeries(demoVolume(), "Demo study", kDemoPreset); }
 
-void MainWindow::openStudy(std::shared_ptr<const io::Volume> volume, const QString& label,
+void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QString& label,
                            const std::string& presetName) {
-  std::shared_ptr<Study> study = makeStudy(volume, label);  // throws before anything changes
-  if (!presetName.empty()) applyPreset(study->scene, presetName);
-  study_ = std::move(study);
+  std::shared_ptr<OpenSeries> series = makeOpenSeries(volume, label);  // throws before anything changes
+  if (!presetName.empty()) applyPreset(series->scene, presetName);
+  series_ = std::move(series);
   lastPick_.reset();
   profile_->clear();
   showTransferFunctionName();
   showQuality();
   for (QAction* a : {openTfAction_, saveTfAction_}) a->setEnabled(true);
-  tfEditor_->setHistogram(study_->histogram);
-  tfEditor_->setTransferFunction(study_->scene.tf);
+  tfEditor_->setHistogram(series_->histogram);
+  tfEditor_->setTransferFunction(series_->scene.tf);
   {
     const QSignalBlocker b1(shadeBox_), b3(blendBox_);
-    shadeBox_->setChecked(study_->scene.tf.shade);
+    shadeBox_->setChecked(series_->scene.tf.shade);
     blendBox_->setCurrentIndex(0);
   }
   {
     const QSignalBlocker b(hideDvrAction_);
     hideDvrAction_->setChecked(false);
   }
-  for (MprView* m : mpr_) m->setVolume(study_->data.image, study_->data.modelToLps, volume);
-  dvr_->setStudy(study_);
-  const WindowLevel wl = mpr_[0]->windowLevel();
+  for (MprView* m : mpr_) m->setVolume(series_->data.image, series_->data.modelToLps, volume);
+  dvr_->setSeries(series_);
+  const render::WindowLevel wl = mpr_[0]->windowLevel();
   dvr_->setSliceWindowLevel(wl.window, wl.level);
   const io::Geometry& g = volume->geometry;
   setWindowTitle(QString("Sightline - %1").arg(label));
@@ -524,7 +526,7 @@ void MainWindow::openStudy(std::shared_ptr<const io::Volume> volume, const QStri
   warningsLabel_->setVisible(!warnings.isEmpty());
   if (!warnings.isEmpty()) statusBar()->showMessage("warning: " + warnings.front(), 10000);
   renderAll();
-  emit studyOpened();
+  emit seriesOpened();
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -542,29 +544,29 @@ void MainWindow::dropEvent(QDropEvent* event) {
 void MainWindow::setPreset(const std::string& name) { setTransferFunction(picking::preset(name)); }
 
 void MainWindow::setTransferFunction(const picking::TransferFunction& tf) {
-  if (!study_) return;
-  study_->scene.tf = tf;
-  study_->scene.gradientOpacity = !tf.gradientOpacity.points.empty();
-  if (tf.sampleDistanceMm > 0) study_->scene.sampleDistanceMm = tf.sampleDistanceMm;
+  if (!series_) return;
+  series_->scene.tf = tf;
+  series_->scene.gradientOpacity = !tf.gradientOpacity.points.empty();
+  if (tf.sampleDistanceMm > 0) series_->scene.sampleDistanceMm = tf.sampleDistanceMm;
   showTransferFunctionName();
   showQuality();
-  tfEditor_->setTransferFunction(study_->scene.tf);
+  tfEditor_->setTransferFunction(series_->scene.tf);
   const QSignalBlocker b(shadeBox_);
-  shadeBox_->setChecked(study_->scene.tf.shade);
+  shadeBox_->setChecked(series_->scene.tf.shade);
   sceneChanged();
 }
 
 picking::TransferFunction MainWindow::transferFunctionInUse() const {
-  if (!study_) return {};
-  picking::TransferFunction tf = study_->scene.tf;
-  const double normalMm = study_->minSpacingMm * sampleDistanceFactor(Quality::Normal);
-  tf.sampleDistanceMm = study_->scene.sampleDistanceMm == normalMm ? 0.0 : study_->scene.sampleDistanceMm;
-  if (!study_->scene.gradientOpacity) tf.gradientOpacity.points.clear();
+  if (!series_) return {};
+  picking::TransferFunction tf = series_->scene.tf;
+  const double normalMm = series_->minSpacingMm * render::sampleDistanceFactor(render::Quality::Normal);
+  tf.sampleDistanceMm = series_->scene.sampleDistanceMm == normalMm ? 0.0 : series_->scene.sampleDistanceMm;
+  if (!series_->scene.gradientOpacity) tf.gradientOpacity.points.clear();
   return tf;
 }
 
 bool MainWindow::openTransferFunction(const QString& path) {
-  if (!study_) {
+  if (!series_) {
     statusBar()->showMessage("Open a study first, then its transfer function", 5000);
     return false;
   }
@@ -581,7 +583,7 @@ bool MainWindow::openTransferFunction(const QString& path) {
 }
 
 bool MainWindow::saveTransferFunction(const QString& path, QString* error) {
-  if (!study_) {
+  if (!series_) {
     if (error) *error = "no study is open: there is no transfer function to save";
     return false;
   }
@@ -597,7 +599,7 @@ bool MainWindow::saveTransferFunction(const QString& path, QString* error) {
 
 void MainWindow::showTransferFunctionName() {
   const int presets = static_cast<int>(picking::presetNames().size());
-  const picking::TransferFunction& tf = study_->scene.tf;
+  const picking::TransferFunction& tf = series_->scene.tf;
   int index = presetBox_->findText(QString::fromStdString(tf.name));
   if (index >= presets || (index >= 0 && !sameTransferFunction(tf, picking::preset(tf.name)))) index = -1;
   const QSignalBlocker b(presetBox_);
@@ -613,17 +615,17 @@ void MainWindow::showQuality() {
   const QSignalBlocker b(qualityBox_);
   while (qualityBox_->count() > kQualityCount) qualityBox_->removeItem(kQualityCount);
   for (int i = 0; i < kQualityCount; ++i)
-    if (study_->scene.sampleDistanceMm == study_->minSpacingMm * sampleDistanceFactor(static_cast<Quality>(i))) {
+    if (series_->scene.sampleDistanceMm == series_->minSpacingMm * render::sampleDistanceFactor(static_cast<render::Quality>(i))) {
       qualityBox_->setCurrentIndex(i);
       return;
     }
-  qualityBox_->addItem(QString("Transfer function's (%1 mm)").arg(study_->scene.sampleDistanceMm, 0, 'g', 4));
+  qualityBox_->addItem(QString("Transfer function's (%1 mm)").arg(series_->scene.sampleDistanceMm, 0, 'g', 4));
   qualityBox_->setCurrentIndex(kQualityCount);
 }
 
 void MainWindow::sceneChanged() {
-  if (!study_) return;
-  dvr_->applyScene(study_->scene);
+  if (!series_) return;
+  dvr_->applyScene(series_->scene);
   lastPick_.reset();  // the same click may now pick something else
 }
 
@@ -647,10 +649,10 @@ void MainWindow::setDvrShown(bool shown) {
 void MainWindow::clickDvr(const QPointF& logicalPos) { onDvrClicked(logicalPos); }
 
 void MainWindow::onDvrClicked(const QPointF& logicalPos) {
-  if (!study_) return;
+  if (!series_) return;
   picking::Ray ray;
   if (!dvr_->rayAt(logicalPos, ray)) return;
-  const picking::Camera camera = cameraFrom(dvr_->renderer());
+  const picking::Camera camera = render::cameraFrom(dvr_->renderer());
   const bool sameSpot = lastPick_ && lastPick_->result.hit && sameCamera(camera, lastClickCamera_) &&
                         std::hypot(logicalPos.x() - lastClickPos_.x(), logicalPos.y() - lastClickPos_.y()) <= kSameSpotPx;
   if (!dvr_->volumeShown() || sameSpot) {
@@ -659,7 +661,7 @@ void MainWindow::onDvrClicked(const QPointF& logicalPos) {
   }
   const picking::Method method = kMethods[methodBox_->currentIndex()];
   const picking::Position position = frontAction_->isChecked() ? picking::Position::Front : picking::Position::Centre;
-  PickReport report = pickAllMethods(study_->scene, ray, method, position);
+  PickReport report = pickAllMethods(series_->scene, ray, method, position);
   lastClickPos_ = logicalPos;
   lastClickCamera_ = camera;
   if (report.wysiwyp.profile) profile_->setProfile(*report.wysiwyp.profile, report.markers, report.wysiwyp.sEnter);
@@ -710,7 +712,7 @@ void MainWindow::onCursorMoved(const picking::Vec3& lps, bool inside, std::array
     cursorLabel_->setText(QString("LPS %1 mm  (outside the volume)").arg(lpsText(lps)));
     return;
   }
-  const bool ct = study_ && study_->data.volume->modality == "CT";
+  const bool ct = series_ && series_->data.volume->modality == "CT";
   cursorLabel_->setText(QString("LPS %1 mm  ijk (%2, %3, %4)  %5 %6")
                             .arg(lpsText(lps))
                             .arg(ijk[0]).arg(ijk[1]).arg(ijk[2])

@@ -12,9 +12,8 @@
 #include "io/series.h"
 #include "picking/ray.h"
 #include "ui/markups_export.h"
-#include "ui/mpr_geometry.h"
+#include "render/mpr_geometry.h"
 #include "ui/pick_report.h"
-#include "ui/study.h"
 
 class QAction;
 class QActionGroup;
@@ -27,6 +26,7 @@ class QPushButton;
 
 namespace ui {
 
+struct OpenSeries;
 class DvrView;
 class LoadWorker;
 class MprView;
@@ -39,11 +39,11 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Loading. openFolder works in the background and replaces the open study only on
-  // success; openStudy and openDemo replace it at once.
+  // Loading. openFolder works in the background and replaces the open series only on
+  // success; openSeries and openDemo replace it at once.
   void openFolder(const QString& path);
   // presetName: the transfer function to open with instead of the modality's default.
-  void openStudy(std::shared_ptr<const io::Volume> volume, const QString& label, const std::string& presetName = {});
+  void openSeries(std::shared_ptr<const io::Volume> volume, const QString& label, const std::string& presetName = {});
   void openDemo();
   bool loading() const;
   // For scripted starts: take the series with the most images instead of asking.
@@ -61,22 +61,22 @@ class MainWindow : public QMainWindow {
   // sample distance (if any) replaces the scene's, and its gradient opacity (if any) is on.
   void setTransferFunction(const picking::TransferFunction& tf);
   // The transfer function in use as a file holds it: the scene's TF with the editor's and
-  // the shading box's changes, the scene's sample distance unless it is the study's normal
+  // the shading box's changes, the scene's sample distance unless it is the series's normal
   // quality (which sightline-cli uses by default), gradient opacity only when on.
   picking::TransferFunction transferFunctionInUse() const;
 
   // Transfer-function files (ui/tf_file.h). Opening applies the file like a preset; a bad
   // file opens the error dialog (objectName tfErrorDialog), keeps the TF in use and returns
-  // false. Both need an open study.
+  // false. Both need an open series.
   bool openTransferFunction(const QString& path);
   bool saveTransferFunction(const QString& path, QString* error);
 
   bool saveScreenshot(const QString& path, QString* error);
   bool exportPicks(const QString& path, QString* error) const;
 
-  const Study* study() const { return study_.get(); }
+  const OpenSeries* series() const { return series_.get(); }
   DvrView* dvrView() const { return dvr_; }
-  MprView* mprView(PatientPlane plane) const { return mpr_[static_cast<int>(plane)]; }
+  MprView* mprView(render::PatientPlane plane) const { return mpr_[static_cast<int>(plane)]; }
   ProfilePlot* profilePlot() const { return profile_; }
   QString pickStatusText() const;
   QString cursorStatusText() const;
@@ -85,7 +85,7 @@ class MainWindow : public QMainWindow {
   void renderAll();
 
  signals:
-  void studyOpened();
+  void seriesOpened();
   void loadFailed(const QString& message, const QString& details);
   void loadCancelled();
 
@@ -112,7 +112,7 @@ class MainWindow : public QMainWindow {
   void addRecentFolder(const QString& path);
   void refreshRecentMenu();
 
-  void sceneChanged();  // re-applies study_->scene to the renderer
+  void sceneChanged();  // re-applies series_->scene to the renderer
   void onDvrClicked(const QPointF& logicalPos);
   void moveCrosshairs(const picking::Vec3& lps, MprView* except);
   void onCursorMoved(const picking::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
@@ -120,7 +120,7 @@ class MainWindow : public QMainWindow {
   void showHelp();
   void showAbout();
 
-  std::shared_ptr<Study> study_;
+  std::shared_ptr<OpenSeries> series_;
   DvrView* dvr_ = nullptr;
   std::array<MprView*, 3> mpr_{};
   std::array<QWidget*, 4> panes_{};

@@ -17,7 +17,7 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include "ui/mpr_scene.h"
+#include "render/mpr_scene.h"
 
 namespace ui {
 namespace {
@@ -26,8 +26,8 @@ using picking::Vec3;
 
 constexpr int kClickSlopPx = 3;  // a press and release closer than this is a click, not a drag
 
-VoxelGrid gridOf(const io::Volume& volume) {
-  VoxelGrid grid;
+render::VoxelGrid gridOf(const io::Volume& volume) {
+  render::VoxelGrid grid;
   for (int a = 0; a < 3; ++a) {
     grid.dims[static_cast<size_t>(a)] = static_cast<int>(volume.geometry.dims[static_cast<size_t>(a)]);
     grid.spacingMm[a] = volume.geometry.spacing[static_cast<size_t>(a)];
@@ -45,8 +45,8 @@ double voxelValue(const io::Volume& volume, const std::array<int, 3>& ijk) {
 
 }  // namespace
 
-MprView::MprView(PatientPlane plane, QWidget* parent)
-    : QWidget(parent), plane_(plane), scene_(std::make_unique<MprScene>(plane)) {
+MprView::MprView(render::PatientPlane plane, QWidget* parent)
+    : QWidget(parent), plane_(plane), scene_(std::make_unique<render::MprScene>(plane)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
@@ -74,18 +74,16 @@ void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps,
     return;
   }
   volume_ = std::move(volume);
-  image_ = image;
-  imageToLps_ = imageToLps;
   grid_ = gridOf(*volume_);
   double range[2];
   image->GetScalarRange(range);
   scalarSpan_ = std::max(1.0, range[1] - range[0]);
   scene_->setVolume(image, imageToLps, grid_, range[0]);
-  defaultWindowLevel_ = defaultWindowLevel(*volume_);
+  defaultWindowLevel_ = render::defaultWindowLevel(*volume_);
   windowLevel_ = defaultWindowLevel_;
   scene_->setWindowLevel(windowLevel_);
   // The centre of the volume, from the same matrix VTK uses.
-  const auto corners = cornersLps(grid_);
+  const auto corners = render::cornersLps(grid_);
   crosshairLps_ = 0.5 * (corners[0] + corners[7]);
   scene_->setCrosshair(crosshairLps_);
   updateTexts();
@@ -95,8 +93,6 @@ void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps,
 void MprView::clearVolume() {
   scene_->clearVolume();
   volume_.reset();
-  image_ = nullptr;
-  imageToLps_ = nullptr;
   render();
 }
 
@@ -119,18 +115,18 @@ void MprView::setWindowLevel(double window, double level) {
   render();
 }
 
-WindowLevel MprView::windowLevel() const { return windowLevel_; }
+render::WindowLevel MprView::windowLevel() const { return windowLevel_; }
 
 void MprView::resetView() {
   scene_->resetView();
   render();
 }
 
-PatientPlane MprView::plane() const { return plane_; }
+render::PatientPlane MprView::plane() const { return plane_; }
 QVTKOpenGLNativeWidget* MprView::vtkWidget() const { return vtkWidget_; }
 
 double MprView::sliceStepMm() const {
-  return hasVolume() ? ui::sliceStepMm(grid_, sliceScrollDirection(plane_)) : 1.0;
+  return hasVolume() ? render::sliceStepMm(grid_, render::sliceScrollDirection(plane_)) : 1.0;
 }
 
 vtkImageData* MprView::sliceImage() const { return scene_->sliceImage(); }
@@ -140,14 +136,14 @@ std::array<std::string, 4> MprView::orientationLabels() const { return scene_->o
 
 std::string MprView::sliceText() const {
   if (!hasVolume()) return "";
-  const Vec3 normal = sliceScrollDirection(plane_);
-  const int axis = sliceAxis(grid_, normal);
-  const double index = lpsToIndex(grid_, crosshairLps_)[axis];
+  const Vec3 normal = render::sliceScrollDirection(plane_);
+  const int axis = render::sliceAxis(grid_, normal);
+  const double index = render::lpsToIndex(grid_, crosshairLps_)[axis];
   const int count = grid_.dims[static_cast<size_t>(axis)];
   const int slice = static_cast<int>(std::lround(index)) + 1;  // 1-based, as scanners number images
   // The position along the scroll axis, named by the side it lies on: "S 45.0 mm", "I 12.5 mm".
   const double positionMm = dot(crosshairLps_, normal);
-  const std::string side = orientationLetters(positionMm >= 0 ? normal : -1.0 * normal);
+  const std::string side = render::orientationLetters(positionMm >= 0 ? normal : -1.0 * normal);
   char text[96];
   if (slice >= 1 && slice <= count)
     std::snprintf(text, sizeof text, "Slice %d/%d\n%s %.1f mm", slice, count, side.c_str(), std::abs(positionMm));
@@ -186,10 +182,10 @@ void MprView::render() {
 
 void MprView::stepSlices(int slices) {
   if (!hasVolume() || slices == 0) return;
-  const Vec3 normal = sliceScrollDirection(plane_);
+  const Vec3 normal = render::sliceScrollDirection(plane_);
   // Keep the slice within the volume's extent along the normal.
   double lowMm = 1e300, highMm = -1e300;
-  for (const Vec3& c : cornersLps(grid_)) {
+  for (const Vec3& c : render::cornersLps(grid_)) {
     lowMm = std::min(lowMm, dot(c, normal));
     highMm = std::max(highMm, dot(c, normal));
   }
@@ -315,7 +311,7 @@ void MprView::moveCrosshairTo(const QPoint& pos) {
 void MprView::reportCursor(const QPoint& pos) {
   if (!hasVolume()) return;
   const Vec3 lps = widgetToLps(pos);
-  const Vec3 index = lpsToIndex(grid_, lps);
+  const Vec3 index = render::lpsToIndex(grid_, lps);
   std::array<int, 3> ijk{};
   bool inside = true;
   for (int a = 0; a < 3; ++a) {
@@ -327,7 +323,7 @@ void MprView::reportCursor(const QPoint& pos) {
 
 bool MprView::handleKey(QEvent* event) {
   auto* key = static_cast<QKeyEvent*>(event);
-  const auto& presets = ctWindowLevelPresets();
+  const auto& presets = render::ctWindowLevelPresets();
   switch (key->key()) {
     case Qt::Key_PageUp:
     case Qt::Key_Up:
@@ -342,7 +338,7 @@ bool MprView::handleKey(QEvent* event) {
     case Qt::Key_3:
     case Qt::Key_4: {
       if (!hasVolume()) return true;
-      const WindowLevel wl = presets[static_cast<size_t>(key->key() - Qt::Key_1)].windowLevel;
+      const render::WindowLevel wl = presets[static_cast<size_t>(key->key() - Qt::Key_1)].windowLevel;
       setWindowLevel(wl.window, wl.level);
       emit windowLevelChanged(windowLevel_.window, windowLevel_.level);
       return true;

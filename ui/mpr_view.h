@@ -12,30 +12,31 @@
 #include <memory>
 #include <string>
 
-#include <vtkImageData.h>
-#include <vtkMatrix4x4.h>
-#include <vtkSmartPointer.h>
-
 #include "io/volume.h"
 #include "picking/vec3.h"
-#include "ui/mpr_geometry.h"
-#include "ui/window_level.h"
+#include "render/mpr_geometry.h"
+#include "render/window_level.h"
 
 class QVTKOpenGLNativeWidget;
+class vtkImageData;
+class vtkMatrix4x4;
 class vtkRenderer;
 
-namespace ui {
+namespace render {
+class MprScene;  // the VTK pipeline and overlays of one pane (render/mpr_scene.h)
+}
 
-class MprScene;  // the VTK pipeline and overlays of one pane (ui/mpr_scene.h)
+namespace ui {
 
 class MprView : public QWidget {
   Q_OBJECT
  public:
-  explicit MprView(PatientPlane plane, QWidget* parent = nullptr);
+  explicit MprView(render::PatientPlane plane, QWidget* parent = nullptr);
   ~MprView() override;
 
   // image: the volume's voxels wrapped without copy (spacing set, origin 0); imageToLps maps
-  // image coordinates (mm) to LPS: [direction | origin]. The pane keeps all three alive.
+  // image coordinates (mm) to LPS: [direction | origin]. The pane keeps the volume and the
+  // image alive (the reslice holds the image); the matrix is copied.
   // Centres the crosshair, fits the view and applies the data's default window/level.
   void setVolume(vtkImageData* image, vtkMatrix4x4* imageToLps, std::shared_ptr<const io::Volume> volume);
   void clearVolume();
@@ -46,14 +47,14 @@ class MprView : public QWidget {
   picking::Vec3 crosshair() const;
 
   void setWindowLevel(double window, double level);
-  WindowLevel windowLevel() const;
+  render::WindowLevel windowLevel() const;
 
   void resetView();  // fit the whole volume, zoom 1, no pan
-  PatientPlane plane() const;
+  render::PatientPlane plane() const;
   QVTKOpenGLNativeWidget* vtkWidget() const;
 
   // Inspection, for the status bar, the main window and tests.
-  double sliceStepMm() const;                   // one slice along sliceScrollDirection(plane())
+  double sliceStepMm() const;                   // one slice along render::sliceScrollDirection(plane())
   vtkImageData* sliceImage() const;             // the resliced 2D image, in plane coordinates
   vtkMatrix4x4* sliceToLps() const;             // plane coordinates (mm) -> LPS
   vtkRenderer* renderer() const;                // its camera maps pixels to LPS
@@ -81,22 +82,20 @@ class MprView : public QWidget {
   void moveCrosshairTo(const QPoint& widgetPos);
   void reportCursor(const QPoint& widgetPos);
 
-  PatientPlane plane_;
+  render::PatientPlane plane_;
   QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
-  std::unique_ptr<MprScene> scene_;
+  std::unique_ptr<render::MprScene> scene_;
   std::shared_ptr<const io::Volume> volume_;
-  vtkSmartPointer<vtkImageData> image_;  // keeps the wrapped voxels' VTK side alive
-  vtkSmartPointer<vtkMatrix4x4> imageToLps_;
-  VoxelGrid grid_;
+  render::VoxelGrid grid_;
   double scalarSpan_ = 1;  // data range, the W/L drag sensitivity
   picking::Vec3 crosshairLps_;
-  WindowLevel windowLevel_;
-  WindowLevel defaultWindowLevel_;
+  render::WindowLevel windowLevel_;
+  render::WindowLevel defaultWindowLevel_;
   // Mouse gesture state.
   Qt::MouseButton dragButton_ = Qt::NoButton;
   QPoint pressPos_, lastPos_;
   bool dragged_ = false;
-  WindowLevel pressWindowLevel_;
+  render::WindowLevel pressWindowLevel_;
   int wheelAccumulator_ = 0;
   bool renderPending_ = false;
 };

@@ -1,4 +1,4 @@
-// sightline: the workstation. Without a folder it opens the built-in demo study.
+// sightline: the workstation. Without a folder it opens the built-in demo series.
 //   sightline [DIR] [--preset NAME | --tf FILE.json] [--screenshot FILE.png [--pick X Y]]
 // --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
 // view's top-left, like a mouse click), writes the whole window and exits.
@@ -92,7 +92,7 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
   return std::nullopt;
 }
 
-// The scripted start: waits for the study, picks, writes the window and quits.
+// The scripted start: waits for the series, picks, writes the window and quits.
 void runScripted(QApplication& app, ui::MainWindow& window, const Options& options) {
   const auto finish = [&app, &window, options] {
     window.renderAll();
@@ -114,7 +114,7 @@ void runScripted(QApplication& app, ui::MainWindow& window, const Options& optio
   };
   // Let the window map and lay out before the first render.
   const auto whenShown = [finish] { QTimer::singleShot(300, finish); };
-  QObject::connect(&window, &ui::MainWindow::studyOpened, &app, whenShown);
+  QObject::connect(&window, &ui::MainWindow::seriesOpened, &app, whenShown);
   QObject::connect(&window, &ui::MainWindow::loadFailed, &app, [&app](const QString& message) {
     std::fprintf(stderr, "error: %s\n", message.toLocal8Bit().constData());
     app.exit(1);
@@ -142,15 +142,15 @@ int main(int argc, char** argv) {
     runScripted(app, window, options);
   }
   if (!options.preset.empty()) {
-    QObject::connect(&window, &ui::MainWindow::studyOpened, &window,
+    QObject::connect(&window, &ui::MainWindow::seriesOpened, &window,
                      [&window, options] { window.setPreset(options.preset); });
   }
   if (options.tf) {
-    QObject::connect(&window, &ui::MainWindow::studyOpened, &window,
+    QObject::connect(&window, &ui::MainWindow::seriesOpened, &window,
                      [&window, options] { window.setTransferFunction(*options.tf); });
   }
   window.show();
-  // Open after the event loop starts, so a scripted run sees studyOpened/loadFailed.
+  // Open after the event loop starts, so a scripted run sees seriesOpened/loadFailed.
   QTimer::singleShot(0, &window, [&window, options] {
     if (options.folder.isEmpty()) window.openDemo();
     else window.openFolder(options.folder);

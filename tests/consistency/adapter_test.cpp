@@ -16,9 +16,9 @@
 #include <vtkShaderProperty.h>
 
 #include "picking/ray.h"
-#include "ui/dvr_config.h"
-#include "ui/pick_camera.h"
-#include "ui/vtk_volume.h"
+#include "render/dvr_config.h"
+#include "render/pick_camera.h"
+#include "render/vtk_volume.h"
 
 namespace {
 
@@ -53,7 +53,7 @@ TEST(VtkVolume, SharesTheVoxelsAndKeepsTheVolumeAliveThroughTheImage) {
   std::weak_ptr<io::Volume> watch = volume;
   vtkSmartPointer<vtkImageData> image;
   {
-    ui::VtkVolume wrapped = ui::wrapVolume(volume);
+    render::VtkVolume wrapped = render::wrapVolume(volume);
     EXPECT_EQ(wrapped.image->GetPointData()->GetScalars()->GetVoidPointer(0), volume->data());
     EXPECT_EQ(wrapped.image->GetScalarComponentAsDouble(3, 2, 1, 0), 10.0 * (3 + 4 * (2 + 3 * 1)));
     const double* spacing = wrapped.image->GetSpacing();
@@ -77,7 +77,7 @@ TEST(VtkVolume, SharesTheVoxelsAndKeepsTheVolumeAliveThroughTheImage) {
 TEST(VtkVolume, ModelToLpsMatchesTheDicomGeometryEvenWhenSheared) {
   const double tilt = 0.3;  // gantry tilt carried as a shear of the k axis
   auto volume = smallVolume({0, 0, 1, 1, 0, std::sin(tilt), 0, 1, std::cos(tilt)});
-  ui::VtkVolume wrapped = ui::wrapVolume(volume);
+  render::VtkVolume wrapped = render::wrapVolume(volume);
   const io::Geometry& g = volume->geometry;
   for (Vec3 ijk : {Vec3{0, 0, 0}, Vec3{3, 2, 1}, Vec3{1.5, 0.25, 0.75}}) {
     const Vec3 model{ijk.x * g.spacing[0], ijk.y * g.spacing[1], ijk.z * g.spacing[2]};
@@ -91,23 +91,23 @@ TEST(VtkVolume, ModelToLpsMatchesTheDicomGeometryEvenWhenSheared) {
   // Reslice axes: the plane origin lands at its model coordinates.
   const Vec3 originLps{-9, 21, 6};
   vtkSmartPointer<vtkMatrix4x4> axes =
-      ui::resliceAxesInModel(wrapped, originLps, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
+      render::resliceAxesInModel(wrapped, originLps, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
   expectNear({axes->GetElement(0, 3), axes->GetElement(1, 3), axes->GetElement(2, 3)},
              apply(wrapped.lpsToModel, originLps), 1e-12);
 }
 
 TEST(VtkVolume, RejectsAnEmptyVolume) {
-  EXPECT_THROW(ui::wrapVolume(std::make_shared<io::Volume>()), std::invalid_argument);
+  EXPECT_THROW(render::wrapVolume(std::make_shared<io::Volume>()), std::invalid_argument);
 }
 
 TEST(DvrConfig, EnablesOnlyWhatTheSceneAsksFor) {
   auto volume = smallVolume({1, 0, 0, 0, 1, 0, 0, 0, 1});
-  ui::VtkVolume wrapped = ui::wrapVolume(volume);
+  render::VtkVolume wrapped = render::wrapVolume(volume);
   picking::Scene scene;
   scene.tf.scalarOpacity.points = {{0, 0.0}, {100, 0.4}, {200, 0.9}};
   scene.tf.opacityUnitDistanceMm = 2.0;
   scene.sampleDistanceMm = 0.3;
-  ui::DvrPipeline dvr = ui::makeDvr(wrapped, scene);
+  render::DvrPipeline dvr = render::makeDvr(wrapped, scene);
   EXPECT_FLOAT_EQ(dvr.mapper->GetSampleDistance(), 0.3f);
   EXPECT_FALSE(dvr.mapper->GetAutoAdjustSampleDistances());
   EXPECT_FALSE(dvr.mapper->GetUseJittering());
@@ -125,7 +125,7 @@ TEST(DvrConfig, EnablesOnlyWhatTheSceneAsksFor) {
   scene.croppingIndex = std::array<double, 6>{1, 2, 0, 2, 0, 1};
   scene.clipPlanes = {{{0, 0, 0}, {0, 0, 1}}};
   scene.tf.shade = true;  // shading is for composite only
-  ui::configureDvr(dvr, wrapped, scene);
+  render::configureDvr(dvr, wrapped, scene);
   EXPECT_EQ(dvr.mapper->GetBlendMode(), vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
   EXPECT_TRUE(dvr.mapper->GetCropping());
   EXPECT_DOUBLE_EQ(dvr.mapper->GetCroppingRegionPlanes()[0], 0.5);  // index 1 * 0.5 mm
@@ -139,10 +139,10 @@ TEST(DvrConfig, EnablesOnlyWhatTheSceneAsksFor) {
   EXPECT_EQ(shaders->GetNumberOfShaderReplacements(), 2);
   const vtkMTimeType before = shaders->GetMTime();
   scene.tf.opacityUnitDistanceMm = 3.0;
-  ui::configureDvr(dvr, wrapped, scene);
+  render::configureDvr(dvr, wrapped, scene);
   EXPECT_EQ(shaders->GetMTime(), before);
   scene.clipPlanes.clear();
-  ui::configureDvr(dvr, wrapped, scene);
+  render::configureDvr(dvr, wrapped, scene);
   EXPECT_EQ(shaders->GetNumberOfShaderReplacements(), 1);
   EXPECT_EQ(dvr.mapper->GetClippingPlanes(), nullptr);
 }
@@ -164,7 +164,7 @@ class PickCamera : public ::testing::Test {
 
 TEST_F(PickCamera, ClickInLogicalPixelsHitsTheDevicePixelCentre) {
   picking::Ray ray;
-  ASSERT_TRUE(ui::rayForClick(renderer, 2.0, 10.3, 20.7, ray));  // device (20.6, 41.4)
+  ASSERT_TRUE(render::rayForClick(renderer, 2.0, 10.3, 20.7, ray));  // device (20.6, 41.4)
   picking::Camera cam;
   cam.positionLps = {0, -300, 0};
   cam.focalPointLps = {0, 0, 0};
@@ -181,13 +181,13 @@ TEST_F(PickCamera, ClickInLogicalPixelsHitsTheDevicePixelCentre) {
 TEST_F(PickCamera, ViewportOffsetsAndClicksOutsideTheViewport) {
   renderer->SetViewport(0.5, 0.0, 1.0, 0.5);  // right half, bottom half: 100 x 50 px
   picking::Ray ray;
-  EXPECT_FALSE(ui::rayForClick(renderer, 1.0, 40, 80, ray));   // in the left half
-  EXPECT_FALSE(ui::rayForClick(renderer, 1.0, 150, 20, ray));  // in the top half
-  ASSERT_TRUE(ui::rayForClick(renderer, 1.0, 150.9, 60.2, ray));
-  const picking::Ray expected = ui::rayThroughViewportPixel(renderer, 50, 10);
+  EXPECT_FALSE(render::rayForClick(renderer, 1.0, 40, 80, ray));   // in the left half
+  EXPECT_FALSE(render::rayForClick(renderer, 1.0, 150, 20, ray));  // in the top half
+  ASSERT_TRUE(render::rayForClick(renderer, 1.0, 150.9, 60.2, ray));
+  const picking::Ray expected = render::rayThroughViewportPixel(renderer, 50, 10);
   expectNear(picking::normalized(ray.direction), picking::normalized(expected.direction), 1e-12);
   // The viewport's central pixel looks (almost) at the focal point.
-  const picking::Ray centre = ui::rayThroughViewportPixel(renderer, 50, 25);
+  const picking::Ray centre = render::rayThroughViewportPixel(renderer, 50, 25);
   const Vec3 d = picking::normalized(centre.direction);
   EXPECT_NEAR(d.y, 1.0, 1e-3);
 }

@@ -24,7 +24,7 @@
 #include "tests/consistency/offscreen_render.h"
 #include "tests/consistency/smooth_phantom.h"
 #include "tests/consistency/vtk_ray_reference.h"
-#include "ui/pick_camera.h"
+#include "render/pick_camera.h"
 #include "ui/volume_scene.h"
 
 namespace {
@@ -102,7 +102,7 @@ std::ofstream Consistency::csv_;
 TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   const Case& c = GetParam();
   const std::shared_ptr<io::Volume> volume = consistency::smoothVolume(c.grid);
-  const ui::VtkVolume data = ui::wrapVolume(volume);
+  const render::VtkVolume data = render::wrapVolume(volume);
 
   picking::Scene scene;
   scene.volume = ui::volumeView(*volume);
@@ -155,7 +155,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
       const bool silhouette = edge > kSilhouetteLevels;
 
       // The GUI's code path: renderer camera -> pixel-centre ray.
-      const picking::Ray ray = ui::rayThroughViewportPixel(view.renderer(), i, j);
+      const picking::Ray ray = render::rayThroughViewportPixel(view.renderer(), i, j);
       const consistency::ReferenceRay ref = consistency::simulateVtkRay(scene, ray, refOptions);
       const double refLevel = ref.drawn ? 255.0 * ref.opacity : 0.0;
       const picking::PickResult p = picking::pick(scene, ray, pickOptions);

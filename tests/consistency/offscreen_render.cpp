@@ -5,7 +5,7 @@
 #include <vtkPlaneCollection.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "ui/dvr_config.h"
+#include "render/dvr_config.h"
 
 namespace consistency {
 
@@ -19,10 +19,10 @@ OffscreenView::OffscreenView(int widthPx, int heightPx)
   renderer_->SetBackground(0, 0, 0);
 }
 
-Frame OffscreenView::render(const ui::VtkVolume& data, const picking::Scene& scene,
+Frame OffscreenView::render(const render::VtkVolume& data, const picking::Scene& scene,
                             const picking::Camera& camera) {
   renderer_->RemoveAllViewProps();
-  ui::DvrPipeline dvr = ui::makeDvr(data, scene);
+  render::DvrPipeline dvr = render::makeDvr(data, scene);
   renderer_->AddVolume(dvr.volume);
   vtkCamera* c = renderer_->GetActiveCamera();
   c->SetPosition(camera.positionLps.x, camera.positionLps.y, camera.positionLps.z);

@@ -1,4 +1,4 @@
-// Renders one DVR frame offscreen with the workstation's own pipeline (ui::makeDvr) and
+// Renders one DVR frame offscreen with the workstation's own pipeline (render::makeDvr) and
 // reads the pixels back, so the test sees exactly what the GUI would draw.
 #pragma once
 #include <array>
@@ -11,7 +11,7 @@
 
 #include "picking/ray.h"
 #include "picking/scene.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace consistency {
 
@@ -29,7 +29,7 @@ class OffscreenView {
  public:
   OffscreenView(int widthPx, int heightPx);
   // Black background, the scene's DVR, the given camera; returns the image.
-  Frame render(const ui::VtkVolume& data, const picking::Scene& scene,
+  Frame render(const render::VtkVolume& data, const picking::Scene& scene,
                const picking::Camera& camera);
   vtkRenderer* renderer() const { return renderer_; }
 

@@ -19,7 +19,7 @@ namespace {
 
 using picking::Vec3;
 using ui::MprView;
-using ui::PatientPlane;
+using render::PatientPlane;
 
 // Continuous voxel index of an LPS point by Cramer's rule (independent of ui/).
 Vec3 indexOf(const io::Geometry& g, const Vec3& lps) {
@@ -69,14 +69,14 @@ TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
     view.resize(420, 420);
     view.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-    const ui::VtkVolume wrapped = mprtest::showVolume(view, volume);
+    const render::VtkVolume wrapped = mprtest::showVolume(view, volume);
     view.setWindowLevel(80, 40);  // brain
     // The crosshair at a voxel centre in the middle of the stack.
     const Vec3 centreIndex{g.dims[0] / 2.0, g.dims[1] / 2.0, std::floor(g.dims[2] / 2.0)};
     const Vec3 centre = Vec3{g.origin[0], g.origin[1], g.origin[2]} +
                         picking::mul(g.direction, {g.spacing[0] * centreIndex.x, g.spacing[1] * centreIndex.y, g.spacing[2] * centreIndex.z});
     view.setCrosshair(centre);
-    mprtest::saveScreenshot(mprtest::grabPane(view), std::string("mpr_ct_tilt_") + ui::planeName(plane));
+    mprtest::saveScreenshot(mprtest::grabPane(view), std::string("mpr_ct_tilt_") + render::planeName(plane));
 
     // Displayed values are the trilinear interpolation of the voxels at each pixel's LPS point.
     vtkImageData* image = view.sliceImage();
@@ -84,7 +84,7 @@ TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
     double origin[3], spacing[3];
     image->GetOrigin(origin);
     image->GetSpacing(spacing);
-    const ui::PlaneAxes axes = ui::planeAxes(plane);
+    const render::PlaneAxes axes = render::planeAxes(plane);
     int checked = 0;
     for (const Vec3& offsetMm : {Vec3{0, 0, 0}, Vec3{20, 10, 0}, Vec3{-25, 15, 0}, Vec3{10, -30, 0}}) {
       const Vec3 target = centre + offsetMm.x * axes.rightLps + offsetMm.y * axes.upLps;
@@ -96,7 +96,7 @@ TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
       if (f.x < 0 || f.y < 0 || f.z < 0 || f.x > g.dims[0] - 1 || f.y > g.dims[1] - 1 || f.z > g.dims[2] - 1) continue;
       ++checked;
       EXPECT_NEAR(image->GetScalarComponentAsDouble(px, py, 0, 0), trilinear(*volume, pixelLps), 0.5)
-          << ui::planeName(plane) << " offset " << offsetMm.x << "," << offsetMm.y;
+          << render::planeName(plane) << " offset " << offsetMm.x << "," << offsetMm.y;
     }
     EXPECT_GE(checked, 3);
 

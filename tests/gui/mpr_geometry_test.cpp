@@ -4,13 +4,13 @@
 #include <cmath>
 
 #include "io/volume.h"
-#include "ui/mpr_geometry.h"
-#include "ui/window_level.h"
+#include "render/mpr_geometry.h"
+#include "render/window_level.h"
 
 namespace {
 
 using picking::Vec3;
-using ui::PatientPlane;
+using render::PatientPlane;
 
 void expectVec(const Vec3& actual, const Vec3& expected) {
   EXPECT_NEAR(actual.x, expected.x, 1e-12);
@@ -20,17 +20,17 @@ void expectVec(const Vec3& actual, const Vec3& expected) {
 
 TEST(MprGeometry, PanesFollowTheRadiologicalConvention) {
   // LPS: +x left, +y posterior, +z superior.
-  const ui::PlaneAxes axial = ui::planeAxes(PatientPlane::Axial);
+  const render::PlaneAxes axial = render::planeAxes(PatientPlane::Axial);
   expectVec(axial.rightLps, {1, 0, 0});   // screen right = patient left
   expectVec(axial.upLps, {0, -1, 0});     // anterior up
-  const ui::PlaneAxes coronal = ui::planeAxes(PatientPlane::Coronal);
+  const render::PlaneAxes coronal = render::planeAxes(PatientPlane::Coronal);
   expectVec(coronal.rightLps, {1, 0, 0});
   expectVec(coronal.upLps, {0, 0, 1});    // superior up
-  const ui::PlaneAxes sagittal = ui::planeAxes(PatientPlane::Sagittal);
+  const render::PlaneAxes sagittal = render::planeAxes(PatientPlane::Sagittal);
   expectVec(sagittal.rightLps, {0, 1, 0});  // anterior on screen left
   expectVec(sagittal.upLps, {0, 0, 1});
   for (PatientPlane p : {PatientPlane::Axial, PatientPlane::Coronal, PatientPlane::Sagittal}) {
-    const ui::PlaneAxes a = ui::planeAxes(p);
+    const render::PlaneAxes a = render::planeAxes(p);
     expectVec(cross(a.rightLps, a.upLps), a.towardsViewerLps);  // a right-handed screen
   }
   // Axial seen from the feet, coronal from the front, sagittal from the patient's left.
@@ -40,55 +40,55 @@ TEST(MprGeometry, PanesFollowTheRadiologicalConvention) {
 }
 
 TEST(MprGeometry, OrientationLettersNameTheStrongestDirectionsFirst) {
-  EXPECT_EQ(ui::orientationLetters({1, 0, 0}), "L");
-  EXPECT_EQ(ui::orientationLetters({-1, 0, 0}), "R");
-  EXPECT_EQ(ui::orientationLetters({0, -2, 0}), "A");
-  EXPECT_EQ(ui::orientationLetters({0, 1, 0}), "P");
-  EXPECT_EQ(ui::orientationLetters({0, 0, 1}), "S");
-  EXPECT_EQ(ui::orientationLetters({0, 0, -1}), "I");
+  EXPECT_EQ(render::orientationLetters({1, 0, 0}), "L");
+  EXPECT_EQ(render::orientationLetters({-1, 0, 0}), "R");
+  EXPECT_EQ(render::orientationLetters({0, -2, 0}), "A");
+  EXPECT_EQ(render::orientationLetters({0, 1, 0}), "P");
+  EXPECT_EQ(render::orientationLetters({0, 0, 1}), "S");
+  EXPECT_EQ(render::orientationLetters({0, 0, -1}), "I");
   const double c = std::cos(30 * M_PI / 180), s = std::sin(30 * M_PI / 180);
-  EXPECT_EQ(ui::orientationLetters({c, -s, 0}), "LA");
-  EXPECT_EQ(ui::orientationLetters({-s, 0, -c}), "IR");
-  EXPECT_EQ(ui::orientationLetters({0.05, 0, 1}), "S");  // under 10 degrees: left out
+  EXPECT_EQ(render::orientationLetters({c, -s, 0}), "LA");
+  EXPECT_EQ(render::orientationLetters({-s, 0, -c}), "IR");
+  EXPECT_EQ(render::orientationLetters({0.05, 0, 1}), "S");  // under 10 degrees: left out
 }
 
 TEST(MprGeometry, IndexMappingRoundTripsThroughAShearedDirection) {
   const double t = 18.5 * M_PI / 180;
-  ui::VoxelGrid grid;
+  render::VoxelGrid grid;
   grid.dims = {10, 12, 14};
   grid.spacingMm = {0.5, 0.6, 2.5};
   grid.originLps = {-3, 4, -20};
   grid.direction = {1, 0, 0, 0, 1, std::sin(t), 0, 0, std::cos(t)};  // k column tilted (shear)
   const Vec3 ijk{3.25, 7.5, 11};
-  const Vec3 lps = ui::indexToLps(grid, ijk);
+  const Vec3 lps = render::indexToLps(grid, ijk);
   expectVec(lps, {-3 + 0.5 * 3.25, 4 + 0.6 * 7.5 + 2.5 * 11 * std::sin(t), -20 + 2.5 * 11 * std::cos(t)});
-  const Vec3 back = ui::lpsToIndex(grid, lps);
+  const Vec3 back = render::lpsToIndex(grid, lps);
   EXPECT_NEAR(back.x, ijk.x, 1e-9);
   EXPECT_NEAR(back.y, ijk.y, 1e-9);
   EXPECT_NEAR(back.z, ijk.z, 1e-9);
 }
 
 TEST(MprGeometry, SliceStepIsTheDistanceBetweenVoxelPlanes) {
-  ui::VoxelGrid grid;
+  render::VoxelGrid grid;
   grid.dims = {64, 64, 40};
   grid.spacingMm = {0.8, 0.9, 2.5};
-  EXPECT_DOUBLE_EQ(ui::sliceStepMm(grid, {0, 0, 1}), 2.5);
-  EXPECT_DOUBLE_EQ(ui::sliceStepMm(grid, {0, -1, 0}), 0.9);
-  EXPECT_DOUBLE_EQ(ui::sliceStepMm(grid, {1, 0, 0}), 0.8);
-  EXPECT_EQ(ui::sliceAxis(grid, {0, 0, 1}), 2);
+  EXPECT_DOUBLE_EQ(render::sliceStepMm(grid, {0, 0, 1}), 2.5);
+  EXPECT_DOUBLE_EQ(render::sliceStepMm(grid, {0, -1, 0}), 0.9);
+  EXPECT_DOUBLE_EQ(render::sliceStepMm(grid, {1, 0, 0}), 0.8);
+  EXPECT_EQ(render::sliceAxis(grid, {0, 0, 1}), 2);
   // Gantry tilt: slices 2.5 mm apart along the tilted k axis lie 2.5 cos(t) apart along z.
   const double t = 18.5 * M_PI / 180;
   grid.direction = {1, 0, 0, 0, 1, std::sin(t), 0, 0, std::cos(t)};
-  EXPECT_NEAR(ui::sliceStepMm(grid, {0, 0, 1}), 2.5 * std::cos(t), 1e-12);
+  EXPECT_NEAR(render::sliceStepMm(grid, {0, 0, 1}), 2.5 * std::cos(t), 1e-12);
   // A sagittal acquisition (i along -y, j along -z, k along +x): axial steps cross j.
   grid.direction = {0, 0, 1, -1, 0, 0, 0, -1, 0};
-  EXPECT_DOUBLE_EQ(ui::sliceStepMm(grid, {0, 0, 1}), 0.9);
-  EXPECT_EQ(ui::sliceAxis(grid, {0, 0, 1}), 1);
-  EXPECT_DOUBLE_EQ(ui::sliceStepMm(grid, {1, 0, 0}), 2.5);
+  EXPECT_DOUBLE_EQ(render::sliceStepMm(grid, {0, 0, 1}), 0.9);
+  EXPECT_EQ(render::sliceAxis(grid, {0, 0, 1}), 1);
+  EXPECT_DOUBLE_EQ(render::sliceStepMm(grid, {1, 0, 0}), 2.5);
 }
 
 TEST(WindowLevel, CtPresetsAndDataDrivenDefault) {
-  const auto& presets = ui::ctWindowLevelPresets();
+  const auto& presets = render::ctWindowLevelPresets();
   ASSERT_EQ(presets.size(), 4u);
   EXPECT_EQ(presets[0].name, "brain");
   EXPECT_EQ(presets[1].name, "bone");
@@ -101,7 +101,7 @@ TEST(WindowLevel, CtPresetsAndDataDrivenDefault) {
   ct.modality = "CT";
   ct.geometry.dims = {2, 2, 2};
   ct.int16Voxels.assign(8, -1000);
-  EXPECT_DOUBLE_EQ(ui::defaultWindowLevel(ct).window, presets[3].windowLevel.window);
+  EXPECT_DOUBLE_EQ(render::defaultWindowLevel(ct).window, presets[3].windowLevel.window);
 
   // Not CT: the 1st..99th percentile. Values 0..9999 uniformly -> about 100..9899.
   io::Volume mr;
@@ -109,13 +109,13 @@ TEST(WindowLevel, CtPresetsAndDataDrivenDefault) {
   mr.type = io::VoxelType::Float32;
   mr.geometry.dims = {100, 100, 1};
   for (int i = 0; i < 10000; ++i) mr.floatVoxels.push_back(static_cast<float>(i));
-  const ui::WindowLevel wl = ui::defaultWindowLevel(mr);
+  const render::WindowLevel wl = render::defaultWindowLevel(mr);
   EXPECT_NEAR(wl.level - 0.5 * wl.window, 100, 2);
   EXPECT_NEAR(wl.level + 0.5 * wl.window, 9899, 2);
 
   mr.floatVoxels.assign(10000, 7.0f);  // constant: still a valid (positive) window
-  EXPECT_GT(ui::defaultWindowLevel(mr).window, 0);
-  EXPECT_DOUBLE_EQ(ui::defaultWindowLevel(mr).level, 7.0);
+  EXPECT_GT(render::defaultWindowLevel(mr).window, 0);
+  EXPECT_DOUBLE_EQ(render::defaultWindowLevel(mr).level, 7.0);
 }
 
 }  // namespace

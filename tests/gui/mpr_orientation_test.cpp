@@ -19,7 +19,7 @@ namespace {
 using mprtest::LinearField;
 using picking::Vec3;
 using ui::MprView;
-using ui::PatientPlane;
+using render::PatientPlane;
 
 constexpr PatientPlane kPlanes[3] = {PatientPlane::Axial, PatientPlane::Coronal, PatientPlane::Sagittal};
 constexpr int kWidth = 360, kHeight = 320;
@@ -39,14 +39,14 @@ class MprOrientationTest : public ::testing::Test {
 };
 
 bool insideGrid(const io::Geometry& g, const Vec3& lps, double marginVoxels) {
-  ui::VoxelGrid grid;
+  render::VoxelGrid grid;
   for (size_t a = 0; a < 3; ++a) {
     grid.dims[a] = static_cast<int>(g.dims[a]);
     grid.spacingMm[static_cast<int>(a)] = g.spacing[a];
     grid.originLps[static_cast<int>(a)] = g.origin[a];
   }
   grid.direction = g.direction;
-  const Vec3 ijk = ui::lpsToIndex(grid, lps);
+  const Vec3 ijk = render::lpsToIndex(grid, lps);
   for (int a = 0; a < 3; ++a)
     if (ijk[a] < marginVoxels || ijk[a] > grid.dims[static_cast<size_t>(a)] - 1 - marginVoxels) return false;
   return true;
@@ -64,12 +64,12 @@ TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolu
   }};
   for (size_t p = 0; p < 3; ++p) {
     auto view = shownView(kPlanes[p]);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
     const double window = 3000, level = 1000;
     view->setWindowLevel(window, level);
     const QImage frame = mprtest::grabPane(*view);
-    mprtest::saveScreenshot(frame, std::string("mpr_oblique_") + ui::planeName(kPlanes[p]));
-    EXPECT_EQ(view->orientationLabels(), expectedLetters[p]) << ui::planeName(kPlanes[p]);
+    mprtest::saveScreenshot(frame, std::string("mpr_oblique_") + render::planeName(kPlanes[p]));
+    EXPECT_EQ(view->orientationLabels(), expectedLetters[p]) << render::planeName(kPlanes[p]);
 
     vtkCamera* camera = view->renderer()->GetActiveCamera();
     const Vec3 crosshair = view->crosshair();
@@ -78,7 +78,7 @@ TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolu
     const QPoint edges[4] = {{0, kHeight / 2}, {kWidth - 1, kHeight / 2}, {kWidth / 2, 0}, {kWidth / 2, kHeight - 1}};
     for (size_t e = 0; e < 4; ++e) {
       const Vec3 towardsEdge = mprtest::pixelToLps(camera, kWidth, kHeight, edges[e], crosshair) - centre;
-      EXPECT_EQ(ui::orientationLetters(towardsEdge), expectedLetters[p][e]);
+      EXPECT_EQ(render::orientationLetters(towardsEdge), expectedLetters[p][e]);
     }
     // The pixels show the oblique volume's values at their LPS positions (away from the
     // crosshair lines and texts): a wrong direction matrix would show other values.
@@ -88,7 +88,7 @@ TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolu
       if (!insideGrid(g, lps, 1)) continue;
       ++checked;
       EXPECT_NEAR(qGray(frame.pixel(q)), mprtest::expectedGrey(field.at(lps), window, level), 4)
-          << ui::planeName(kPlanes[p]) << " pixel " << q.x() << "," << q.y();
+          << render::planeName(kPlanes[p]) << " pixel " << q.x() << "," << q.y();
     }
     EXPECT_EQ(checked, 4) << "the test's sample pixels should lie inside the volume";
 
@@ -110,10 +110,10 @@ TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolu
         }
       return false;
     };
-    EXPECT_TRUE(near(cx + 40, cy, lineColours[p][0])) << ui::planeName(kPlanes[p]) << " horizontal line";
-    EXPECT_TRUE(near(cx - 40, cy, lineColours[p][0])) << ui::planeName(kPlanes[p]) << " horizontal line";
-    EXPECT_TRUE(near(cx, cy + 40, lineColours[p][1])) << ui::planeName(kPlanes[p]) << " vertical line";
-    EXPECT_TRUE(near(cx, cy - 40, lineColours[p][1])) << ui::planeName(kPlanes[p]) << " vertical line";
+    EXPECT_TRUE(near(cx + 40, cy, lineColours[p][0])) << render::planeName(kPlanes[p]) << " horizontal line";
+    EXPECT_TRUE(near(cx - 40, cy, lineColours[p][0])) << render::planeName(kPlanes[p]) << " horizontal line";
+    EXPECT_TRUE(near(cx, cy + 40, lineColours[p][1])) << render::planeName(kPlanes[p]) << " vertical line";
+    EXPECT_TRUE(near(cx, cy - 40, lineColours[p][1])) << render::planeName(kPlanes[p]) << " vertical line";
     const QColor centrePixel = frame.pixelColor(cx, cy);
     EXPECT_EQ(centrePixel.red(), centrePixel.green()) << "the centre of the cross shows the grey image";
     EXPECT_EQ(centrePixel.green(), centrePixel.blue());
@@ -153,12 +153,12 @@ TEST_F(MprOrientationTest, DemoAnatomyShowsPatientRightOnScreenLeft) {
 
   for (PatientPlane plane : kPlanes) {
     auto view = shownView(plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, volume);
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, volume);
     view->setCrosshair(liverPoint);
     const QImage frame = mprtest::grabPane(*view);
-    mprtest::saveScreenshot(frame, std::string("mpr_demo_") + ui::planeName(plane));
-    const ui::WindowLevel wl = view->windowLevel();
-    EXPECT_DOUBLE_EQ(wl.window, ui::ctWindowLevelPresets()[3].windowLevel.window) << "CT opens in the abdomen preset";
+    mprtest::saveScreenshot(frame, std::string("mpr_demo_") + render::planeName(plane));
+    const render::WindowLevel wl = view->windowLevel();
+    EXPECT_DOUBLE_EQ(wl.window, render::ctWindowLevelPresets()[3].windowLevel.window) << "CT opens in the abdomen preset";
     vtkCamera* camera = view->renderer()->GetActiveCamera();
     const QPointF liverPixel = mprtest::lpsToPixel(camera, kWidth, kHeight, liverPoint);
     if (plane != PatientPlane::Sagittal) {
@@ -171,7 +171,7 @@ TEST_F(MprOrientationTest, DemoAnatomyShowsPatientRightOnScreenLeft) {
     const Vec3 sampleLps = mprtest::pixelToLps(camera, kWidth, kHeight, sample, liverPoint);
     ASSERT_EQ(anatomy.valueAt(sampleLps), anatomy.shapes[static_cast<size_t>(liver)].value);
     EXPECT_NEAR(qGray(frame.pixel(sample)), mprtest::expectedGrey(anatomy.valueAt(sampleLps), wl.window, wl.level), 4)
-        << ui::planeName(plane);
+        << render::planeName(plane);
   }
 }
 

@@ -18,7 +18,7 @@ namespace {
 using mprtest::LinearField;
 using picking::Vec3;
 using ui::MprView;
-using ui::PatientPlane;
+using render::PatientPlane;
 
 constexpr PatientPlane kPlanes[3] = {PatientPlane::Axial, PatientPlane::Coronal, PatientPlane::Sagittal};
 constexpr int kWidth = 320, kHeight = 280;
@@ -93,14 +93,14 @@ TEST_F(MprViewTest, SetCrosshairShowsTheSliceThroughThePoint) {
     for (PatientPlane plane : kPlanes) {
       MprView view(plane);
       const auto volume = mprtest::fieldVolume(g, field);
-      const ui::VtkVolume wrapped = mprtest::showVolume(view, volume);
+      const render::VtkVolume wrapped = mprtest::showVolume(view, volume);
       for (const Vec3& p : {Vec3{5, -8, 12}, Vec3{9.3, -3.1, 7.7}, Vec3{1.2, -12.4, 18.9}}) {
         view.setCrosshair(p);
         EXPECT_DOUBLE_EQ(view.crosshair().z, p.z);
         const SlicePixel pixel = slicePixelAt(view, p);
         ASSERT_TRUE(pixel.valid);
         // Trilinear interpolation reproduces a linear field exactly (up to float precision).
-        EXPECT_NEAR(pixel.value, field.at(pixel.lps), 0.05) << ui::planeName(plane) << " at " << p.x << "," << p.y << "," << p.z;
+        EXPECT_NEAR(pixel.value, field.at(pixel.lps), 0.05) << render::planeName(plane) << " at " << p.x << "," << p.y << "," << p.z;
       }
     }
   }
@@ -122,7 +122,7 @@ TEST_F(MprViewTest, WheelPageAndArrowKeysStepExactlyOneSlice) {
   };
   for (const Case& c : cases) {
     auto view = shownView(c.plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(c.geometry, field));
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(c.geometry, field));
     std::vector<Vec3> emitted;
     QObject::connect(view.get(), &MprView::sliceChanged, [&](const Vec3& p) { emitted.push_back(p); });
     const Vec3 start = view->crosshair();
@@ -158,7 +158,7 @@ TEST_F(MprViewTest, WheelPageAndArrowKeysStepExactlyOneSlice) {
     expectAt(1, "Up");
     // Scrolling stops at the volume's last slice instead of leaving it.
     for (int i = 0; i < 200; ++i) mprtest::sendKey(*view, Qt::Key_PageUp);
-    const Vec3 index = ui::lpsToIndex(ui::VoxelGrid{{static_cast<int>(c.geometry.dims[0]), static_cast<int>(c.geometry.dims[1]),
+    const Vec3 index = render::lpsToIndex(render::VoxelGrid{{static_cast<int>(c.geometry.dims[0]), static_cast<int>(c.geometry.dims[1]),
                                                      static_cast<int>(c.geometry.dims[2])},
                                                     {c.geometry.spacing[0], c.geometry.spacing[1], c.geometry.spacing[2]},
                                                     {c.geometry.origin[0], c.geometry.origin[1], c.geometry.origin[2]},
@@ -175,7 +175,7 @@ TEST_F(MprViewTest, ClickAndShiftMoveSetTheCrosshairToThePointUnderTheMouse) {
   const LinearField field;
   for (PatientPlane plane : kPlanes) {
     auto view = shownView(plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(obliqueGeometry(), field));
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(obliqueGeometry(), field));
     std::vector<Vec3> moved;
     QObject::connect(view.get(), &MprView::crosshairMoved, [&](const Vec3& p) { moved.push_back(p); });
     // Zoom in (right-drag up) and pan (middle-drag) first: the click must still land.
@@ -197,8 +197,8 @@ TEST_F(MprViewTest, ClickAndShiftMoveSetTheCrosshairToThePointUnderTheMouse) {
     const QPoint click(230, 70);
     const Vec3 expected = mprtest::pixelToLps(camera, kWidth, kHeight, click, before);
     QTest::mouseClick(view->vtkWidget(), Qt::LeftButton, Qt::NoModifier, click);
-    ASSERT_EQ(moved.size(), 1u) << ui::planeName(plane);
-    EXPECT_NEAR(norm(moved.back() - expected), 0, 1e-6) << ui::planeName(plane);
+    ASSERT_EQ(moved.size(), 1u) << render::planeName(plane);
+    EXPECT_NEAR(norm(moved.back() - expected), 0, 1e-6) << render::planeName(plane);
     EXPECT_NEAR(norm(view->crosshair() - expected), 0, 1e-6);
     // Radiological convention, seen on screen: right of and above the centre pixel.
     Vec3 right, up;
@@ -232,8 +232,8 @@ TEST_F(MprViewTest, ClickAndShiftMoveSetTheCrosshairToThePointUnderTheMouse) {
 
 TEST_F(MprViewTest, LeftDragWindowsRightwardsAndLevelsUpwards) {
   auto view = shownView(PatientPlane::Axial);
-  const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
-  std::vector<ui::WindowLevel> changes;
+  const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
+  std::vector<render::WindowLevel> changes;
   QObject::connect(view.get(), &MprView::windowLevelChanged,
                    [&](double w, double l) { changes.push_back({w, l}); });
   std::vector<Vec3> moved;
@@ -267,7 +267,7 @@ TEST_F(MprViewTest, LeftDragWindowsRightwardsAndLevelsUpwards) {
   EXPECT_LT(meanGrey(), greyBefore - 20);
 
   // Presets 1..4 (brain, bone, lung, abdomen), 0 the default.
-  const auto& presets = ui::ctWindowLevelPresets();
+  const auto& presets = render::ctWindowLevelPresets();
   const int keys[4] = {Qt::Key_1, Qt::Key_2, Qt::Key_3, Qt::Key_4};
   for (size_t i = 0; i < 4; ++i) {
     mprtest::sendKey(*view, keys[i]);
@@ -275,7 +275,7 @@ TEST_F(MprViewTest, LeftDragWindowsRightwardsAndLevelsUpwards) {
     EXPECT_DOUBLE_EQ(view->windowLevel().level, presets[i].windowLevel.level) << presets[i].name;
   }
   mprtest::sendKey(*view, Qt::Key_0);
-  const ui::WindowLevel data = ui::defaultWindowLevel(*wrapped.volume);
+  const render::WindowLevel data = render::defaultWindowLevel(*wrapped.volume);
   EXPECT_DOUBLE_EQ(view->windowLevel().window, data.window);
   EXPECT_DOUBLE_EQ(view->windowLevel().level, data.level);
 }
@@ -284,7 +284,7 @@ TEST_F(MprViewTest, CursorReportsPositionVoxelAndValue) {
   const LinearField field;
   auto view = shownView(PatientPlane::Coronal);
   const io::Geometry g = obliqueGeometry();
-  const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
+  const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
   struct Report {
     Vec3 lps;
     bool inside;
@@ -343,14 +343,14 @@ TEST_F(MprViewTest, NoVolumeIsBlankAndAVolumeCanBeSwappedWhileShowing) {
   mprtest::saveScreenshot(blank, "mpr_no_volume");
 
   const LinearField field;
-  const ui::VtkVolume first = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), field));
+  const render::VtkVolume first = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), field));
   mprtest::grabPane(*view);
   // A different volume replaces it: the crosshair goes to its centre and the slice is its own.
   const Vec3 centre{-40, 30, -60};
   const io::Geometry other = mprtest::geometry({20, 30, 16}, {2, 2, 3}, mprtest::rotation({0, 1, 0}, 30), centre);
   const LinearField otherField{-500, {-3, 7, 2}};
   {
-    const ui::VtkVolume second = mprtest::showVolume(*view, mprtest::fieldVolume(other, otherField));
+    const render::VtkVolume second = mprtest::showVolume(*view, mprtest::fieldVolume(other, otherField));
   }  // the pane alone keeps the second volume alive
   EXPECT_NEAR(norm(view->crosshair() - centre), 0, 1e-9);
   const SlicePixel pixel = slicePixelAt(*view, centre);
@@ -361,7 +361,7 @@ TEST_F(MprViewTest, NoVolumeIsBlankAndAVolumeCanBeSwappedWhileShowing) {
 
   // A single image (one slice): shown, and there is nowhere to scroll.
   const LinearField flatField{200, {1, 2, 0}};
-  const ui::VtkVolume single =
+  const render::VtkVolume single =
       mprtest::showVolume(*view, mprtest::fieldVolume(mprtest::geometry({30, 20, 1}, {1, 1, 5}, picking::kIdentity3, {0, 0, 7}), flatField));
   const Vec3 only = view->crosshair();
   EXPECT_NEAR(only.z, 7, 1e-9);
@@ -400,7 +400,7 @@ TEST_F(MprViewTest, SliceTextNumbersTheSliceAndNamesThePositionsSide) {
   };
   for (const Case& c : cases) {
     MprView view(c.plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
+    const render::VtkVolume wrapped = mprtest::showVolume(view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
     view.setCrosshair(c.crosshair);
     EXPECT_EQ(view.sliceText(), c.text);
   }

@@ -163,7 +163,7 @@ void WorkstationTest::openSphereSeries() {
   bool opened = false;
   QString failure;
   QObject scope;  // disconnects the lambdas (which capture locals) when this returns
-  QObject::connect(window.get(), &ui::MainWindow::studyOpened, &scope, [&opened] { opened = true; });
+  QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
   QObject::connect(window.get(), &ui::MainWindow::loadFailed, &scope,
                    [&failure](const QString& message) { failure = message.isEmpty() ? "?" : message; });
   window->openFolder(sphereSeriesFolder());

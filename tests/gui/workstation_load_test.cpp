@@ -1,6 +1,6 @@
 // Loading, failure handling and export on the real window: a generated DICOM series opens
 // through the background loader and becomes a recent folder; a broken folder shows the
-// error dialog and leaves the open study alone; Cancel keeps it too; picks export as
+// error dialog and leaves the open series alone; Cancel keeps it too; picks export as
 // Slicer markups in LPS; the screenshot is the whole window.
 #include <QApplication>
 #include <QDropEvent>
@@ -41,22 +41,22 @@ QMessageBox* errorDialog(ui::MainWindow& window) {
 
 TEST_F(LoadTest, GeneratedSeriesOpensWithItsGeometryAndBecomesRecent) {
   openSphereSeries();
-  ASSERT_NE(window->study(), nullptr);
-  const io::Geometry& g = window->study()->data.volume->geometry;
+  ASSERT_NE(window->series(), nullptr);
+  const io::Geometry& g = window->series()->data.volume->geometry;
   const phantom::Grid truth = sphereGrid();
   for (int a = 0; a < 3; ++a) {
     EXPECT_EQ(g.dims[a], truth.dims[a]);
     EXPECT_NEAR(g.spacing[a], truth.spacingMm[a], 1e-6);
     EXPECT_NEAR(g.origin[a], truth.originLps[a], 1e-3);
   }
-  EXPECT_EQ(window->study()->label, sphereSeriesFolder());
+  EXPECT_EQ(window->series()->label, sphereSeriesFolder());
   EXPECT_TRUE(QSettings().value("recentFolders").toStringList().contains(sphereSeriesFolder()));
   EXPECT_TRUE(window->windowTitle().contains(sphereSeriesFolder()));
 }
 
 TEST_F(LoadTest, DroppingAFolderOpensIt) {
   bool opened = false;
-  QObject::connect(window.get(), &ui::MainWindow::studyOpened, [&opened] { opened = true; });
+  QObject::connect(window.get(), &ui::MainWindow::seriesOpened, [&opened] { opened = true; });
   QMimeData mime;
   mime.setUrls({QUrl::fromLocalFile(sphereSeriesFolder())});
   const QPoint at(window->width() / 2, window->height() / 2);
@@ -66,13 +66,13 @@ TEST_F(LoadTest, DroppingAFolderOpensIt) {
   QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(window.get(), &drop);
   ASSERT_TRUE(waitFor([&] { return opened; }, 60000)) << "the dropped folder did not open";
-  EXPECT_EQ(window->study()->label, sphereSeriesFolder());
+  EXPECT_EQ(window->series()->label, sphereSeriesFolder());
 }
 
 TEST_F(LoadTest, StatusBarShowsPositionIndexAndValueUnderTheCursor) {
   openSphereSeries();
   // The panes start with the crosshair at the volume centre, which is the sphere's centre.
-  ui::MprView* axial = window->mprView(ui::PatientPlane::Axial);
+  ui::MprView* axial = window->mprView(render::PatientPlane::Axial);
   QWidget* w = axial->vtkWidget();
   const QPoint centre(w->width() / 2, w->height() / 2);
   const picking::Vec3 lps = axial->widgetToLps(centre);
@@ -87,7 +87,7 @@ TEST_F(LoadTest, StatusBarShowsPositionIndexAndValueUnderTheCursor) {
 
 TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
   openSphereSeries();
-  const ui::Study* before = window->study();
+  const ui::OpenSeries* before = window->series();
   const QString title = window->windowTitle();
   QTemporaryDir broken;
   QFile junk(broken.path() + "/IM0001.dcm");
@@ -104,7 +104,7 @@ TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
   EXPECT_FALSE(box->text().isEmpty());
   EXPECT_TRUE(box->detailedText().contains(broken.path())) << box->detailedText().toStdString();
   window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/gui/artifacts/load_error.png", nullptr);
-  EXPECT_EQ(window->study(), before) << "the open study was replaced";
+  EXPECT_EQ(window->series(), before) << "the open study was replaced";
   EXPECT_EQ(window->windowTitle(), title);
   box->accept();
 
@@ -112,10 +112,10 @@ TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
   failed = false;
   window->openFolder(broken.path() + "/missing");
   EXPECT_TRUE(failed);
-  EXPECT_EQ(window->study(), before);
+  EXPECT_EQ(window->series(), before);
 }
 
-// What the loader had to assume stays visible while the study is open: a status-bar label
+// What the loader had to assume stays visible while the series is open: a status-bar label
 // counts the warnings and its tooltip lists each one as io/ reports it.
 TEST_F(LoadTest, LoadWarningsStayInTheStatusBarUntilACleanStudyOpens) {
   QTemporaryDir scratch;
@@ -127,7 +127,7 @@ TEST_F(LoadTest, LoadWarningsStayInTheStatusBarUntilACleanStudyOpens) {
 
   bool opened = false;
   QObject scope;
-  QObject::connect(window.get(), &ui::MainWindow::studyOpened, &scope, [&opened] { opened = true; });
+  QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
   window->openFolder(QString::fromStdString(dir));
   ASSERT_TRUE(waitFor([&] { return opened; }, 60000)) << "the series with a gap did not open";
   QLabel* label = window->statusBar()->findChild<QLabel*>("loadWarnings");
@@ -145,10 +145,10 @@ TEST_F(LoadTest, LoadWarningsStayInTheStatusBarUntilACleanStudyOpens) {
 
 TEST_F(LoadTest, CancelKeepsTheOpenStudy) {
   openSphereSeries();
-  const ui::Study* before = window->study();
+  const ui::OpenSeries* before = window->series();
   bool cancelled = false, opened = false;
   QObject::connect(window.get(), &ui::MainWindow::loadCancelled, [&cancelled] { cancelled = true; });
-  QObject::connect(window.get(), &ui::MainWindow::studyOpened, [&opened] { opened = true; });
+  QObject::connect(window.get(), &ui::MainWindow::seriesOpened, [&opened] { opened = true; });
   window->openFolder(sphereSeriesFolder());
   QPushButton* cancel = nullptr;
   for (QPushButton* b : window->findChildren<QPushButton*>())
@@ -158,7 +158,7 @@ TEST_F(LoadTest, CancelKeepsTheOpenStudy) {
   cancel->click();
   ASSERT_TRUE(waitFor([&] { return cancelled || opened; }, 30000));
   EXPECT_TRUE(cancelled) << "the load finished before Cancel took effect";
-  EXPECT_EQ(window->study(), before);
+  EXPECT_EQ(window->series(), before);
   EXPECT_FALSE(window->loading());
 }
 

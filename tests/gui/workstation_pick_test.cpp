@@ -32,8 +32,8 @@ void expectNear(const Vec3& a, const Vec3& b, double tolMm, const char* what) {
 }
 
 void expectCrosshairsAt(ui::MainWindow& window, const Vec3& p) {
-  for (auto plane : {ui::PatientPlane::Axial, ui::PatientPlane::Coronal, ui::PatientPlane::Sagittal})
-    expectNear(window.mprView(plane)->crosshair(), p, 1e-6, ui::planeName(plane));
+  for (auto plane : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal})
+    expectNear(window.mprView(plane)->crosshair(), p, 1e-6, render::planeName(plane));
 }
 
 using PickTest = WorkstationTest;
@@ -105,7 +105,7 @@ TEST_F(PickTest, ClickOnEmptyAirSaysSoAndMovesNothing) {
   const QPoint at = dvrCentre();
   click(at);
   ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
-  const Vec3 crosshair = window->mprView(ui::PatientPlane::Axial)->crosshair();
+  const Vec3 crosshair = window->mprView(render::PatientPlane::Axial)->crosshair();
   const Vec3 slicePoint = window->dvrView()->slice().pointLps();
   click({6, 6});  // the pane's corner: air or outside the volume
   ASSERT_TRUE(window->lastPick().has_value());
@@ -154,7 +154,7 @@ TEST_F(PickTest, WheelKeysAndDragMoveTheSliceAlongItsNormalAndPanesFollow) {
   ASSERT_TRUE(dvr.slice().shown());
   const Vec3 start = dvr.slice().pointLps();
   const Vec3 normal = dvr.slice().normalLps();
-  const double step = window->study()->minSpacingMm;
+  const double step = window->series()->minSpacingMm;
   QWidget* w = dvr.vtkWidget();
 
   QWheelEvent wheel(QPointF(dvrCentre()), QPointF(w->mapToGlobal(dvrCentre())), QPoint(), QPoint(0, 240),
@@ -187,7 +187,7 @@ TEST_F(PickTest, WheelKeysAndDragMoveTheSliceAlongItsNormalAndPanesFollow) {
 TEST_F(PickTest, ScrollingAnMprPaneMovesTheOthersAndTheSlice) {
   openSphereSeries();
   click(dvrCentre());
-  ui::MprView* axial = window->mprView(ui::PatientPlane::Axial);
+  ui::MprView* axial = window->mprView(render::PatientPlane::Axial);
   const Vec3 before = axial->crosshair();
   QWidget* w = axial->vtkWidget();
   const QPoint centre(w->width() / 2, w->height() / 2);
@@ -209,8 +209,8 @@ TEST_F(PickTest, ScrollingAnMprPaneMovesTheOthersAndTheSlice) {
     QApplication::sendEvent(w, &move);
   }
   QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, centre + QPoint(60, 40));
-  const ui::WindowLevel wl = axial->windowLevel();
-  for (auto plane : {ui::PatientPlane::Coronal, ui::PatientPlane::Sagittal}) {
+  const render::WindowLevel wl = axial->windowLevel();
+  for (auto plane : {render::PatientPlane::Coronal, render::PatientPlane::Sagittal}) {
     EXPECT_DOUBLE_EQ(window->mprView(plane)->windowLevel().window, wl.window);
     EXPECT_DOUBLE_EQ(window->mprView(plane)->windowLevel().level, wl.level);
   }
@@ -222,11 +222,11 @@ TEST_F(PickTest, DoubleClickMaximisesAPaneAndBack) {
   QTest::mouseDClick(w, Qt::LeftButton, Qt::NoModifier, dvrCentre());
   ASSERT_NE(window->maximisedPane(), nullptr);
   EXPECT_TRUE(window->dvrView()->isVisible());
-  EXPECT_FALSE(window->mprView(ui::PatientPlane::Axial)->isVisible());
+  EXPECT_FALSE(window->mprView(render::PatientPlane::Axial)->isVisible());
   saveArtifact("dvr_maximised");
   QTest::mouseDClick(w, Qt::LeftButton, Qt::NoModifier, dvrCentre());
   EXPECT_EQ(window->maximisedPane(), nullptr);
-  EXPECT_TRUE(window->mprView(ui::PatientPlane::Axial)->isVisible());
+  EXPECT_TRUE(window->mprView(render::PatientPlane::Axial)->isVisible());
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
   ASSERT_EQ(visibleTfErrorDialog(*window), nullptr);
 
   // The one scene now holds the file's TF, its sample distance and gradient opacity.
-  const picking::Scene& scene = window->study()->scene;
+  const picking::Scene& scene = window->series()->scene;
   EXPECT_TRUE(ui::sameTransferFunction(scene.tf, shellTf()));
   EXPECT_EQ(scene.sampleDistanceMm, 0.6);
   EXPECT_TRUE(scene.gradientOpacity);
@@ -133,7 +133,7 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
 
   // picking::pick on a scene built here from the volume and the TF spelled out above.
   picking::Scene direct;
-  direct.volume = ui::volumeView(*window->study()->data.volume);
+  direct.volume = ui::volumeView(*window->series()->data.volume);
   direct.tf = shellTf();
   direct.sampleDistanceMm = 0.6;
   direct.gradientOpacity = true;
@@ -165,7 +165,7 @@ TEST_F(TfFileTest, TfSavedAfterAnEditorChangeReloadsEqual) {
   // A double-click in the plot's free middle adds an opacity point.
   QTest::mouseDClick(editor, Qt::LeftButton, Qt::NoModifier, QPoint(editor->width() / 2, editor->height() / 3));
   QApplication::processEvents();
-  const picking::TransferFunction edited = window->study()->scene.tf;
+  const picking::TransferFunction edited = window->series()->scene.tf;
   ASSERT_EQ(edited.scalarOpacity.points.size(), presetPoints + 1) << "the double-click added no point";
   EXPECT_EQ(editor->opacity().points, edited.scalarOpacity.points);
   EXPECT_EQ(window->findChild<QComboBox*>("presetBox")->currentText(), "Custom: ct-soft-tissue");
@@ -178,9 +178,9 @@ TEST_F(TfFileTest, TfSavedAfterAnEditorChangeReloadsEqual) {
   EXPECT_TRUE(ui::sameTransferFunction(ui::readTransferFunctionFile(path.toStdString()), edited));
 
   window->setPreset("ct-bone");
-  ASSERT_FALSE(ui::sameTransferFunction(window->study()->scene.tf, edited));
+  ASSERT_FALSE(ui::sameTransferFunction(window->series()->scene.tf, edited));
   ASSERT_TRUE(window->openTransferFunction(path));
-  EXPECT_TRUE(ui::sameTransferFunction(window->study()->scene.tf, edited));
+  EXPECT_TRUE(ui::sameTransferFunction(window->series()->scene.tf, edited));
   EXPECT_EQ(editor->opacity().points, edited.scalarOpacity.points);
   EXPECT_EQ(window->findChild<QComboBox*>("presetBox")->currentText(), "Custom: ct-soft-tissue");
 }
@@ -189,24 +189,24 @@ TEST_F(TfFileTest, QualityOtherThanNormalIsSavedAsTheSampleDistance) {
   openSphereSeries();
   auto* quality = window->findChild<QComboBox*>("qualityBox");
   quality->setCurrentIndex(2);  // High: half the smallest spacing, 1.5 mm here
-  ASSERT_EQ(window->study()->scene.sampleDistanceMm, 0.75);
+  ASSERT_EQ(window->series()->scene.sampleDistanceMm, 0.75);
   QTemporaryDir dir;
   const QString path = dir.path() + "/high.json";
   QString error;
   ASSERT_TRUE(window->saveTransferFunction(path, &error)) << error.toStdString();
   EXPECT_EQ(ui::readTransferFunctionFile(path.toStdString()).sampleDistanceMm, 0.75);
   quality->setCurrentIndex(1);
-  ASSERT_EQ(window->study()->scene.sampleDistanceMm, 1.5);
+  ASSERT_EQ(window->series()->scene.sampleDistanceMm, 1.5);
   ASSERT_TRUE(window->openTransferFunction(path));
-  EXPECT_EQ(window->study()->scene.sampleDistanceMm, 0.75);
+  EXPECT_EQ(window->series()->scene.sampleDistanceMm, 0.75);
   EXPECT_EQ(quality->currentIndex(), 2) << "0.75 mm is this study's High quality";
 }
 
 TEST_F(TfFileTest, BadFileShowsTheDialogAndKeepsTheTfInUse) {
   openSphereSeries();
   window->setPreset("ct-bone");
-  const picking::TransferFunction before = window->study()->scene.tf;
-  const double sampleBefore = window->study()->scene.sampleDistanceMm;
+  const picking::TransferFunction before = window->series()->scene.tf;
+  const double sampleBefore = window->series()->scene.sampleDistanceMm;
   QTemporaryDir dir;
   struct Case {
     const char* name;
@@ -230,8 +230,8 @@ TEST_F(TfFileTest, BadFileShowsTheDialogAndKeepsTheTfInUse) {
     ASSERT_NE(box, nullptr) << c.name << ": no error dialog";
     EXPECT_TRUE(box->text().contains(path)) << box->text().toStdString();
     EXPECT_TRUE(box->text().contains(c.problem)) << box->text().toStdString();
-    EXPECT_TRUE(ui::sameTransferFunction(window->study()->scene.tf, before)) << c.name << " changed the TF";
-    EXPECT_EQ(window->study()->scene.sampleDistanceMm, sampleBefore) << c.name;
+    EXPECT_TRUE(ui::sameTransferFunction(window->series()->scene.tf, before)) << c.name << " changed the TF";
+    EXPECT_EQ(window->series()->scene.sampleDistanceMm, sampleBefore) << c.name;
     EXPECT_EQ(window->findChild<QComboBox*>("presetBox")->currentText(), "ct-bone") << c.name;
     box->close();
     ASSERT_TRUE(waitFor([&] { return visibleTfErrorDialog(*window) == nullptr; }, 5000));

@@ -77,7 +77,7 @@ class Driver {
 
  private:
   int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
-  ui::MprView& pane() { return *w_.mprView(static_cast<ui::PatientPlane>(pick(0, 2))); }
+  ui::MprView& pane() { return *w_.mprView(static_cast<render::PatientPlane>(pick(0, 2))); }
   QPoint pointIn(QWidget* widget) {
     return {pick(0, std::max(1, widget->width() - 1)), pick(0, std::max(1, widget->height() - 1))};
   }
@@ -156,7 +156,7 @@ class Driver {
 
   // Opens a folder (good or broken) and lets the load finish.
   const char* openFolder() {
-    QSignalSpy done(&w_, &ui::MainWindow::studyOpened), failed(&w_, &ui::MainWindow::loadFailed);
+    QSignalSpy done(&w_, &ui::MainWindow::seriesOpened), failed(&w_, &ui::MainWindow::loadFailed);
     w_.openFolder(QString::fromStdString(folders_[size_t(pick(0, int(folders_.size()) - 1))]));
     QElapsedTimer t;
     t.start();
@@ -209,7 +209,7 @@ TEST(GuiStress, FiveThousandSeededInteractions) {
   w.setChooseSeriesAutomatically(true);
   w.resize(640, 480);  // small panes: software rendering under Xvfb is the cost
   w.show();
-  QSignalSpy opened(&w, &ui::MainWindow::studyOpened);
+  QSignalSpy opened(&w, &ui::MainWindow::seriesOpened);
   w.openFolder(QString::fromStdString(good));
   ASSERT_TRUE(opened.count() > 0 || opened.wait(60000));
 
@@ -227,7 +227,7 @@ TEST(GuiStress, FiveThousandSeededInteractions) {
       std::fprintf(stderr, "gui_stress: %d interactions, %.1f s, last %s, RSS %.1f MiB\n", i, clock.elapsed() / 1000.0,
                    what, residentMiB());
     }
-    ASSERT_NE(w.study(), nullptr) << "no study after interaction " << i << " (" << what << "), seed " << gSeed;
+    ASSERT_NE(w.series(), nullptr) << "no study after interaction " << i << " (" << what << "), seed " << gSeed;
   }
   while (w.loading()) QApplication::processEvents(QEventLoop::AllEvents, 20);
   const double endMiB = residentMiB();

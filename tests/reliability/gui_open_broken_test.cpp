@@ -52,10 +52,10 @@ class GuiOpenBroken : public ::testing::TestWithParam<std::string> {
     window_->show();
     const std::string good = scratch("good");
     writeSmallSeries(good);
-    QSignalSpy opened(window_.get(), &ui::MainWindow::studyOpened);
+    QSignalSpy opened(window_.get(), &ui::MainWindow::seriesOpened);
     window_->openFolder(QString::fromStdString(good));
     ASSERT_TRUE(waitFor(opened, 60000)) << "the undamaged series did not open";
-    ASSERT_NE(window_->study(), nullptr);
+    ASSERT_NE(window_->series(), nullptr);
   }
   void TearDown() override { window_.reset(); }
 
@@ -68,10 +68,10 @@ TEST_P(GuiOpenBroken, ShowsTheErrorDialogAndKeepsTheOpenStudy) {
   const std::string dir = scratch(c.name);
   const std::string path = c.build(dir);
   const FolderFingerprint before = fingerprint(dir);
-  const ui::Study* openStudy = window_->study();
+  const ui::OpenSeries* openSeries = window_->series();
 
   QSignalSpy failed(window_.get(), &ui::MainWindow::loadFailed);
-  QSignalSpy opened(window_.get(), &ui::MainWindow::studyOpened);
+  QSignalSpy opened(window_.get(), &ui::MainWindow::seriesOpened);
   window_->openFolder(QString::fromStdString(path));
   ASSERT_TRUE(waitFor(failed, 60000)) << "no loadFailed for " << c.name;
   QApplication::processEvents();
@@ -87,7 +87,7 @@ TEST_P(GuiOpenBroken, ShowsTheErrorDialogAndKeepsTheOpenStudy) {
   QApplication::processEvents();
 
   EXPECT_EQ(opened.count(), 0);
-  EXPECT_EQ(window_->study(), openStudy) << "the open study was replaced";
+  EXPECT_EQ(window_->series(), openSeries) << "the open study was replaced";
   EXPECT_FALSE(window_->loading());
   EXPECT_EQ(differences(before, fingerprint(dir)), "");
 }

@@ -1,8 +1,8 @@
-#include "ui/view_slice.h"
+#include "render/view_slice.h"
 
 #include <vtkImageProperty.h>
 
-namespace ui {
+namespace render {
 
 ViewSlice::ViewSlice()
     : slice_(vtkSmartPointer<vtkImageSlice>::New()),
@@ -47,4 +47,4 @@ void ViewSlice::setWindowLevel(double window, double level) {
   slice_->GetProperty()->SetColorLevel(level);
 }
 
-}  // namespace ui
+}  // namespace render

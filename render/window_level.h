@@ -7,7 +7,7 @@ namespace io {
 struct Volume;
 }
 
-namespace ui {
+namespace render {
 
 // Display mapping: values in [level - window/2, level + window/2] map to black..white.
 // Units are the volume's stored rescaled units (HU for CT).
@@ -28,4 +28,4 @@ const std::vector<WindowLevelPreset>& ctWindowLevelPresets();
 // otherwise the 1st..99th percentile of the voxel values.
 WindowLevel defaultWindowLevel(const io::Volume& volume);
 
-}  // namespace ui
+}  // namespace render

@@ -1,5 +1,5 @@
-// The open study: the loaded volume, its zero-copy VTK image, and the one picking::Scene that
-// both the DVR (through ui/dvr_config) and the picker read. Change the scene only through
+// The open series: the loaded volume, its zero-copy VTK image, and the one picking::Scene that
+// both the DVR (through render/dvr_config) and the picker read. Change the scene only through
 // the main window, which re-applies it to the renderer, so the two never drift apart.
 #pragma once
 #include <QString>
@@ -10,16 +10,12 @@
 #include "io/volume.h"
 #include "picking/scene.h"
 #include "ui/tf_editor.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace ui {
 
-// Rendering quality as a multiple of the smallest voxel spacing: the sample distance.
-enum class Quality { Fast, Normal, High };
-double sampleDistanceFactor(Quality quality);  // 2, 1, 0.5
-
-struct Study {
-  VtkVolume data;
+struct OpenSeries {
+  render::VtkVolume data;
   picking::Scene scene;
   QString label;  // the folder it came from, or "Demo study"
   Histogram histogram;
@@ -27,7 +23,7 @@ struct Study {
 };
 
 // Throws std::invalid_argument for an empty volume.
-std::shared_ptr<Study> makeStudy(std::shared_ptr<const io::Volume> volume, const QString& label);
+std::shared_ptr<OpenSeries> makeOpenSeries(std::shared_ptr<const io::Volume> volume, const QString& label);
 
 // The preset that shows a volume of this modality best: soft tissue for CT, else MR default.
 std::string defaultPresetName(const io::Volume& volume);

@@ -1,4 +1,4 @@
-#include "ui/demo_study.h"
+#include "ui/demo_volume.h"
 
 #include "phantom/anatomy.h"
 

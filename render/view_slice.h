@@ -8,9 +8,9 @@
 #include <vtkSmartPointer.h>
 
 #include "picking/vec3.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
-namespace ui {
+namespace render {
 
 class ViewSlice {
  public:
@@ -34,4 +34,4 @@ class ViewSlice {
   picking::Vec3 pointLps_, normalLps_{0, 0, 1};
 };
 
-}  // namespace ui
+}  // namespace render

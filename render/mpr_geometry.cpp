@@ -1,11 +1,11 @@
-#include "ui/mpr_geometry.h"
+#include "render/mpr_geometry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
-namespace ui {
+namespace render {
 namespace {
 
 using picking::Mat3;
@@ -120,4 +120,4 @@ std::array<Vec3, 8> cornersLps(const VoxelGrid& grid) {
   return corners;
 }
 
-}  // namespace ui
+}  // namespace render

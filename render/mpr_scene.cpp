@@ -1,4 +1,4 @@
-#include "ui/mpr_scene.h"
+#include "render/mpr_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +28,7 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
-namespace ui {
+namespace render {
 namespace {
 
 using picking::Vec3;
@@ -370,4 +370,4 @@ std::array<std::string, 4> MprScene::orientationLabels() const {
   return labels;
 }
 
-}  // namespace ui
+}  // namespace render

@@ -7,8 +7,8 @@
 #include <vtkSmartPointer.h>
 
 #include "picking/vec3.h"
-#include "ui/mpr_geometry.h"
-#include "ui/window_level.h"
+#include "render/mpr_geometry.h"
+#include "render/window_level.h"
 
 class vtkActor;
 class vtkActor2D;
@@ -22,7 +22,7 @@ class vtkRenderWindow;
 class vtkRenderer;
 class vtkTextActor;
 
-namespace ui {
+namespace render {
 
 class MprScene {
  public:
@@ -89,4 +89,4 @@ class MprScene {
   vtkSmartPointer<vtkTextActor> scaleLabel_;
 };
 
-}  // namespace ui
+}  // namespace render

@@ -1,11 +1,11 @@
-#include "ui/pick_camera.h"
+#include "render/pick_camera.h"
 
 #include <cmath>
 
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
 
-namespace ui {
+namespace render {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -53,4 +53,4 @@ bool rayForClick(vtkRenderer* renderer, double devicePixelRatio, double xLogical
   return true;
 }
 
-}  // namespace ui
+}  // namespace render

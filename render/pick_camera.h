@@ -9,7 +9,7 @@
 
 #include "picking/ray.h"
 
-namespace ui {
+namespace render {
 
 // The renderer's active camera as picking's camera (LPS mm, since VTK world = LPS).
 picking::Camera cameraFrom(vtkRenderer* renderer);
@@ -24,4 +24,4 @@ picking::Ray rayThroughViewportPixel(vtkRenderer* renderer, int i, int j);
 bool rayForClick(vtkRenderer* renderer, double devicePixelRatio, double xLogical,
                  double yLogical, picking::Ray& ray);
 
-}  // namespace ui
+}  // namespace render

@@ -1,4 +1,4 @@
-#include "ui/dvr_config.h"
+#include "render/dvr_config.h"
 
 #include <string>
 
@@ -8,7 +8,7 @@
 #include <vtkPlaneCollection.h>
 #include <vtkShaderProperty.h>
 
-namespace ui {
+namespace render {
 namespace {
 
 vtkSmartPointer<vtkPiecewiseFunction> toVtk(const picking::PiecewiseLinear& f) {
@@ -147,4 +147,4 @@ DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene) {
   return dvr;
 }
 
-}  // namespace ui
+}  // namespace render

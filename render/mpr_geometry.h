@@ -6,7 +6,7 @@
 
 #include "picking/vec3.h"
 
-namespace ui {
+namespace render {
 
 enum class PatientPlane { Axial, Coronal, Sagittal };
 
@@ -55,4 +55,4 @@ int sliceAxis(const VoxelGrid& grid, const picking::Vec3& unitNormalLps);
 // The eight corner points of the voxel grid (voxel centres at the extremes) in LPS.
 std::array<picking::Vec3, 8> cornersLps(const VoxelGrid& grid);
 
-}  // namespace ui
+}  // namespace render

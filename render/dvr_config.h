@@ -12,9 +12,9 @@
 #include <vtkVolumeProperty.h>
 
 #include "picking/scene.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
-namespace ui {
+namespace render {
 
 struct DvrPipeline {
   vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper;
@@ -38,4 +38,4 @@ vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene
 // init blocks with ones that use the voxel-centred matrix (docs/wysiwyp-consistency.md).
 void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping);
 
-}  // namespace ui
+}  // namespace render

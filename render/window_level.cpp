@@ -1,11 +1,11 @@
-#include "ui/window_level.h"
+#include "render/window_level.h"
 
 #include <algorithm>
 #include <cstdint>
 
 #include "io/volume.h"
 
-namespace ui {
+namespace render {
 
 const std::vector<WindowLevelPreset>& ctWindowLevelPresets() {
   // Common radiology values (W/L in HU).
@@ -42,4 +42,4 @@ WindowLevel defaultWindowLevel(const io::Volume& volume) {
   return {high - low, 0.5 * (high + low)};
 }
 
-}  // namespace ui
+}  // namespace render

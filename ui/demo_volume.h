@@ -1,4 +1,4 @@
-// The built-in demo study (the phantom's abdominal CT, in memory) and the conversion of any
+// The built-in demo series (the phantom's abdominal CT, in memory) and the conversion of any
 // voxelized phantom into an io::Volume, which the GUI tests use for analytic scenes.
 #pragma once
 #include <memory>

@@ -1,21 +1,13 @@
-#include "ui/study.h"
+#include "ui/open_series.h"
 
 #include <algorithm>
 #include <limits>
 
 #include "picking/transfer_function.h"
+#include "render/sample_quality.h"
 #include "ui/volume_scene.h"
 
 namespace ui {
-
-double sampleDistanceFactor(Quality quality) {
-  switch (quality) {
-    case Quality::Fast: return 2.0;
-    case Quality::Normal: return 1.0;
-    case Quality::High: return 0.5;
-  }
-  return 1.0;
-}
 
 std::string defaultPresetName(const io::Volume& volume) {
   return volume.modality == "MR" ? "mr-default" : "ct-soft-tissue";
@@ -25,17 +17,17 @@ void applyPreset(picking::Scene& scene, const std::string& presetName) {
   scene.tf = picking::preset(presetName);
 }
 
-std::shared_ptr<Study> makeStudy(std::shared_ptr<const io::Volume> volume, const QString& label) {
-  auto study = std::make_shared<Study>();
-  study->data = wrapVolume(volume);
-  study->label = label;
-  study->histogram = computeHistogram(*volume);
+std::shared_ptr<OpenSeries> makeOpenSeries(std::shared_ptr<const io::Volume> volume, const QString& label) {
+  auto series = std::make_shared<OpenSeries>();
+  series->data = render::wrapVolume(volume);
+  series->label = label;
+  series->histogram = computeHistogram(*volume);
   const auto& s = volume->geometry.spacing;
-  study->minSpacingMm = std::max(1e-3, std::min({s[0], s[1], s[2]}));
-  study->scene.volume = volumeView(*volume);
-  applyPreset(study->scene, defaultPresetName(*volume));
-  study->scene.sampleDistanceMm = study->minSpacingMm * sampleDistanceFactor(Quality::Normal);
-  return study;
+  series->minSpacingMm = std::max(1e-3, std::min({s[0], s[1], s[2]}));
+  series->scene.volume = volumeView(*volume);
+  applyPreset(series->scene, defaultPresetName(*volume));
+  series->scene.sampleDistanceMm = render::sampleDistanceMm(render::Quality::Normal, series->minSpacingMm);
+  return series;
 }
 
 namespace {

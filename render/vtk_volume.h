@@ -15,7 +15,7 @@
 #include "io/volume.h"
 #include "picking/vec3.h"
 
-namespace ui {
+namespace render {
 
 struct VtkVolume {
   std::shared_ptr<const io::Volume> volume;
@@ -41,4 +41,4 @@ vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, picking::Ve
                                                  picking::Vec3 xAxisLps, picking::Vec3 yAxisLps,
                                                  picking::Vec3 normalLps);
 
-}  // namespace ui
+}  // namespace render

@@ -1,0 +1,14 @@
+# The VTK rendering layer under the Qt widgets: io's volume as VTK data, the DVR configured
+# from picking's scene, the pick camera, MPR plane geometry and reslicing, window/level.
+# VTK only, never Qt, so it builds and is tested without a display and under the sanitizers.
+sightline_library(NAME render SOURCES
+  vtk_volume.cpp
+  dvr_config.cpp
+  pick_camera.cpp
+  mpr_geometry.cpp
+  mpr_scene.cpp
+  view_slice.cpp
+  window_level.cpp
+  sample_quality.cpp)
+target_link_libraries(sightline_render PUBLIC Sightline::io Sightline::picking ${SIGHTLINE_VTK_RENDER_LIBRARIES})
+sightline_vtk_autoinit(sightline_render)
