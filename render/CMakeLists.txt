@@ -9,6 +9,7 @@ sightline_library(NAME render SOURCES
   mpr_scene.cpp
   view_slice.cpp
   window_level.cpp
-  sample_quality.cpp)
+  sample_quality.cpp
+  click_spot.cpp)
 target_link_libraries(sightline_render PUBLIC Sightline::io Sightline::picking ${SIGHTLINE_VTK_RENDER_LIBRARIES})
 sightline_vtk_autoinit(sightline_render)

@@ -9,6 +9,10 @@ endif()
 set(CMAKE_AUTOMOC ON)
 sightline_library(NAME ui SOURCES
   main_window.cpp
+  click_to_slice.cpp
+  rendering_panel.cpp
+  pick_method_choice.cpp
+  recent_folders.cpp
   markups_export.cpp
   profile_plot.cpp
   tf_editor.cpp

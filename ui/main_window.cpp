@@ -1,19 +1,15 @@
 #include "ui/main_window.h"
 
 #include <QAction>
-#include <QActionGroup>
-#include <QApplication>
-#include <QCheckBox>
 #include <QComboBox>
+#include <QApplication>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
 #include <QGridLayout>
-#include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
@@ -21,67 +17,32 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QRegularExpression>
-#include <QSettings>
 #include <QStatusBar>
 #include <QTextBrowser>
 #include <QToolBar>
-#include <QToolButton>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QVBoxLayout>
 #include <vtkRenderWindow.h>
 #include <algorithm>
-#include <cmath>
 
+#include "ui/click_to_slice.h"
 #include "ui/demo_volume.h"
 #include "ui/dvr_view.h"
 #include "ui/open_series.h"
+#include "ui/pick_method_choice.h"
 #include "ui/help_text.h"
 #include "ui/load_worker.h"
 #include "ui/mpr_view.h"
-#include "render/pick_camera.h"
 #include "ui/profile_plot.h"
-#include "ui/tf_editor.h"
-#include "ui/tf_file.h"
-#include "render/sample_quality.h"
+#include "ui/recent_folders.h"
+#include "ui/rendering_panel.h"
 #include "render/window_level.h"
 
 namespace ui {
 
 namespace {
-constexpr int kMaxRecentFolders = 8;
 // Contrast vessels, kidneys and bone over a faint body: the demo's anatomy at a glance.
 const char* kDemoPreset = "ct-angio";
-const char* kRecentKey = "recentFolders";
-// A second click within this many logical pixels of the last one, with the camera unchanged,
-// is "the same spot": it hides (or shows) the DVR instead of picking again.
-constexpr double kSameSpotPx = 3.0;
-// Fast, Normal, High in the quality box; a TF's own sample distance is an extra entry after them.
-constexpr int kQualityCount = 3;
-const char* kTfFilter = "Transfer functions (*.json)";
-
-constexpr picking::Method kMethods[] = {
-    picking::Method::Wysiwyp,  picking::Method::FirstHit, picking::Method::Threshold,
-    picking::Method::Isovalue, picking::Method::MaxValue, picking::Method::MaxContribution};
-
-const char* methodLabel(picking::Method m) {
-  switch (m) {
-    case picking::Method::Wysiwyp: return "WYSIWYP (largest opacity jump)";
-    case picking::Method::FirstHit: return "First hit";
-    case picking::Method::Threshold: return "Accumulated opacity threshold";
-    case picking::Method::Isovalue: return "Per-sample isovalue (VTK)";
-    case picking::Method::MaxValue: return "Maximum value";
-    case picking::Method::MaxContribution: return "Maximum contribution";
-  }
-  return "";
-}
-
-bool sameCamera(const picking::Camera& a, const picking::Camera& b) {
-  const double eps = 1e-6;
-  return picking::norm(a.positionLps - b.positionLps) < eps && picking::norm(a.focalPointLps - b.focalPointLps) < eps &&
-         picking::norm(a.viewUp - b.viewUp) < eps && std::abs(a.viewAngleDeg - b.viewAngleDeg) < eps &&
-         a.parallel == b.parallel && std::abs(a.parallelScaleMm - b.parallelScaleMm) < eps;
-}
 
 QString lpsText(const picking::Vec3& p) {
   return QString("(%1, %2, %3)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1).arg(p.z, 0, 'f', 1);
@@ -105,7 +66,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle("Sightline");
   setAcceptDrops(true);
   loader_ = new LoadWorker(this);
+  pickChoice_ = new PickMethodChoice(this);
   buildPanes();
+  profile_ = new ProfilePlot;
+  rendering_ = new RenderingPanel;
+  clickToSlice_ = new ClickToSlice(dvr_, mpr_, profile_, pickChoice_, this);
   buildActions();
   buildMenus();
   buildToolBar();
@@ -154,49 +119,22 @@ void MainWindow::buildActions() {
     const QString dir = QFileDialog::getExistingDirectory(this, "Open DICOM Folder");
     if (!dir.isEmpty()) openFolder(dir);
   });
-  frontAction_ = new QAction("Pick &Front Surface", this);
-  frontAction_->setCheckable(true);
-  frontAction_->setShortcut(Qt::Key_F);
-  frontAction_->setToolTip("Place picks on the front of the visible structure instead of its centre (F)");
   hideDvrAction_ = new QAction("&Hide 3D Volume", this);
   hideDvrAction_->setCheckable(true);
   hideDvrAction_->setShortcut(Qt::Key_H);
   hideDvrAction_->setToolTip("Hide the volume rendering to see the slice unobstructed (H)");
   connect(hideDvrAction_, &QAction::toggled, this, [this](bool hidden) { setDvrShown(!hidden); });
-
-  openTfAction_ = new QAction("Open &Transfer Function...", this);
-  openTfAction_->setIconText("Open...");  // the Rendering dock's button
-  openTfAction_->setToolTip("Load a transfer function file (JSON): the 3D view, the picker and the editor use it");
-  connect(openTfAction_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open Transfer Function", QString(), kTfFilter);
-    if (!path.isEmpty()) openTransferFunction(path);
-  });
-  saveTfAction_ = new QAction("Save Transfer F&unction...", this);
-  saveTfAction_->setIconText("Save...");
-  saveTfAction_->setToolTip("Save the transfer function in use, with your edits, as a file sightline-cli pick --tf reads");
-  connect(saveTfAction_, &QAction::triggered, this, [this] {
-    // The TF's name as a file name (a file without "name" is named by its path).
-    QString base = QFileInfo(QString::fromStdString(transferFunctionInUse().name)).fileName();
-    if (base.endsWith(".json")) base.chop(5);
-    const QString suggested = base.replace(QRegularExpression("[^A-Za-z0-9._-]"), "_") + ".json";
-    QString path = QFileDialog::getSaveFileName(this, "Save Transfer Function", suggested, kTfFilter);
-    if (path.isEmpty()) return;
-    if (QFileInfo(path).suffix().isEmpty()) path += ".json";
-    QString error;
-    if (!saveTransferFunction(path, &error)) QMessageBox::warning(this, "Save Transfer Function", error);
-  });
-  for (QAction* a : {openTfAction_, saveTfAction_}) a->setEnabled(false);  // until a study is open
 }
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction(openAction_);
-  recentMenu_ = file->addMenu("Open &Recent");
-  refreshRecentMenu();
+  recent_ = new RecentFolders(file->addMenu("Open &Recent"), this);
+  connect(recent_, &RecentFolders::openRequested, this, &MainWindow::openFolder);
   file->addAction("Open &Demo Study", this, &MainWindow::openDemo);
   file->addSeparator();
-  file->addAction(openTfAction_);
-  file->addAction(saveTfAction_);
+  file->addAction(rendering_->openAction());
+  file->addAction(rendering_->saveAction());
   file->addSeparator();
   file->addAction("Save &Screenshot...", this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Save Screenshot", "sightline.png", "PNG images (*.png)");
@@ -204,7 +142,7 @@ void MainWindow::buildMenus() {
     if (!path.isEmpty() && !saveScreenshot(path, &error)) QMessageBox::warning(this, "Save Screenshot", error);
   }, QKeySequence("Ctrl+Shift+S"));
   file->addAction("&Export Picks (Slicer .mrk.json)...", this, [this] {
-    if (picks_.empty()) {
+    if (clickToSlice_->picks().empty()) {
       statusBar()->showMessage("No picks to export yet: click the 3D view first", 5000);
       return;
     }
@@ -232,18 +170,11 @@ void MainWindow::buildMenus() {
   }
 
   QMenu* pickMenu = menuBar()->addMenu("&Pick");
-  auto* group = methodActions_ = new QActionGroup(this);
-  for (picking::Method m : kMethods) {
-    QAction* a = pickMenu->addAction(methodLabel(m), this, [this, m] { setMethod(m); });
-    a->setCheckable(true);
-    a->setChecked(m == picking::Method::Wysiwyp);
-    a->setData(static_cast<int>(m));
-    group->addAction(a);
-  }
+  pickMenu->addActions(pickChoice_->methodActions());
   pickMenu->addSeparator();
-  pickMenu->addAction(frontAction_);
+  pickMenu->addAction(pickChoice_->frontAction());
   pickMenu->addAction("&Clear Picks", this, [this] {
-    picks_.clear();
+    clickToSlice_->clearPicks();
     statusBar()->showMessage("Picks cleared", 3000);
   });
 
@@ -259,76 +190,17 @@ void MainWindow::buildToolBar() {
   bar->addAction(openAction_);
   bar->addSeparator();
   bar->addWidget(new QLabel(" Pick: "));
-  methodBox_ = new QComboBox;
-  for (picking::Method m : kMethods) methodBox_->addItem(methodLabel(m), static_cast<int>(m));
-  methodBox_->setToolTip("Which picking method a click in the 3D view uses");
-  connect(methodBox_, qOverload<int>(&QComboBox::currentIndexChanged), this,
-          [this](int i) { setMethod(kMethods[i]); });
-  bar->addWidget(methodBox_);
-  bar->addAction(frontAction_);
+  bar->addWidget(pickChoice_->methodBox());
+  bar->addAction(pickChoice_->frontAction());
   bar->addAction(hideDvrAction_);
 }
 
 void MainWindow::buildDocks() {
-  auto* rendering = new QWidget;
-  auto* form = new QFormLayout(rendering);
-  presetBox_ = new QComboBox;
-  presetBox_->setObjectName("presetBox");
-  const std::vector<std::string> presets = picking::presetNames();
-  for (const std::string& name : presets) presetBox_->addItem(QString::fromStdString(name));
-  connect(presetBox_, qOverload<int>(&QComboBox::activated), this, [this, presets](int i) {
-    if (i >= 0 && i < static_cast<int>(presets.size())) setPreset(presets[static_cast<size_t>(i)]);
-  });
-  form->addRow("Preset", presetBox_);
-  auto* tfFileRow = new QHBoxLayout;
-  for (QAction* a : {openTfAction_, saveTfAction_}) {
-    auto* button = new QToolButton;
-    button->setDefaultAction(a);
-    tfFileRow->addWidget(button);
-  }
-  tfFileRow->addStretch();
-  form->addRow("File", tfFileRow);
-  tfEditor_ = new TfEditor;
-  connect(tfEditor_, &TfEditor::opacityEdited, this, [this](const picking::PiecewiseLinear& opacity) {
-    if (!series_) return;
-    series_->scene.tf.scalarOpacity = opacity;
-    showTransferFunctionName();
-    sceneChanged();
-  });
-  form->addRow(tfEditor_);
-  shadeBox_ = new QCheckBox("Shading");
-  connect(shadeBox_, &QCheckBox::toggled, this, [this](bool on) {
-    if (!series_) return;
-    series_->scene.tf.shade = on;
-    sceneChanged();
-  });
-  form->addRow(shadeBox_);
-  qualityBox_ = new QComboBox;
-  qualityBox_->setObjectName("qualityBox");
-  qualityBox_->addItems({"Fast (2 x voxel)", "Normal (1 x voxel)", "High (0.5 x voxel)"});
-  qualityBox_->setCurrentIndex(1);
-  qualityBox_->setToolTip("Sample distance along each ray, relative to the smallest voxel spacing");
-  connect(qualityBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
-    if (!series_ || i < 0 || i >= kQualityCount) return;
-    series_->scene.sampleDistanceMm = series_->minSpacingMm * render::sampleDistanceFactor(static_cast<render::Quality>(i));
-    showQuality();  // drops the TF's own entry
-    sceneChanged();
-  });
-  form->addRow("Quality", qualityBox_);
-  blendBox_ = new QComboBox;
-  blendBox_->addItems({"Composite", "Maximum intensity (MIP)"});
-  connect(blendBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
-    if (!series_) return;
-    series_->scene.blend = i == 1 ? picking::BlendMode::MaximumIntensity : picking::BlendMode::Composite;
-    sceneChanged();
-  });
-  form->addRow("Blend", blendBox_);
   auto* renderingDock = new QDockWidget("Rendering", this);
   renderingDock->setObjectName("renderingDock");
-  renderingDock->setWidget(rendering);
+  renderingDock->setWidget(rendering_);
   addDockWidget(Qt::RightDockWidgetArea, renderingDock);
 
-  profile_ = new ProfilePlot;
   auto* profileDock = new QDockWidget("Ray Profile", this);
   profileDock->setObjectName("profileDock");
   profileDock->setWidget(profile_);
@@ -377,7 +249,7 @@ void MainWindow::connectLoader() {
             setLoadingUi(false);
             try {
               openSeries(volume, label);
-              addRecentFolder(label);
+              recent_->add(label);
             } catch (const std::exception& e) {
               showLoadError(QString("cannot display %1: %2").arg(label, e.what()), label);
             }
@@ -452,37 +324,11 @@ void MainWindow::showLoadError(const QString& message, const QString& details) {
   emit loadFailed(message, details);
 }
 
-void MainWindow::showTransferFunctionError(const QString& message) {
-  statusBar()->showMessage("Could not open: " + message, 10000);
-  auto* box = new QMessageBox(QMessageBox::Critical, "Could Not Open Transfer Function", message, QMessageBox::Ok, this);
-  box->setObjectName("tfErrorDialog");
-  box->setInformativeText("The transfer function in use is unchanged.");
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->open();
-}
-
 void MainWindow::setLoadingUi(bool loading) {
   progress_->setVisible(loading);
   cancelButton_->setVisible(loading);
   progress_->setValue(0);
   openAction_->setEnabled(!loading);
-}
-
-void MainWindow::addRecentFolder(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value(kRecentKey).toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > kMaxRecentFolders) recent.removeLast();
-  settings.setValue(kRecentKey, recent);
-  refreshRecentMenu();
-}
-
-void MainWindow::refreshRecentMenu() {
-  recentMenu_->clear();
-  const QStringList recent = QSettings().value(kRecentKey).toStringList();
-  for (const QString& path : recent) recentMenu_->addAction(path, this, [this, path] { openFolder(path); });
-  recentMenu_->setEnabled(!recent.isEmpty());
 }
 
 // The preset is part of opening, so whoever reacts to seriesOpened sees it (and may replace it).
@@ -493,18 +339,8 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   std::shared_ptr<OpenSeries> series = makeOpenSeries(volume, label);  // throws before anything changes
   if (!presetName.empty()) applyPreset(series->scene, presetName);
   series_ = std::move(series);
-  lastPick_.reset();
-  profile_->clear();
-  showTransferFunctionName();
-  showQuality();
-  for (QAction* a : {openTfAction_, saveTfAction_}) a->setEnabled(true);
-  tfEditor_->setHistogram(series_->histogram);
-  tfEditor_->setTransferFunction(series_->scene.tf);
-  {
-    const QSignalBlocker b1(shadeBox_), b3(blendBox_);
-    shadeBox_->setChecked(series_->scene.tf.shade);
-    blendBox_->setCurrentIndex(0);
-  }
+  clickToSlice_->setSeries(series_);
+  rendering_->setSeries(series_);
   {
     const QSignalBlocker b(hideDvrAction_);
     hideDvrAction_->setChecked(false);
@@ -541,103 +377,22 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 // ---- scene and picking ----------------------------------------------------------------
 
-void MainWindow::setPreset(const std::string& name) { setTransferFunction(picking::preset(name)); }
-
-void MainWindow::setTransferFunction(const picking::TransferFunction& tf) {
-  if (!series_) return;
-  series_->scene.tf = tf;
-  series_->scene.gradientOpacity = !tf.gradientOpacity.points.empty();
-  if (tf.sampleDistanceMm > 0) series_->scene.sampleDistanceMm = tf.sampleDistanceMm;
-  showTransferFunctionName();
-  showQuality();
-  tfEditor_->setTransferFunction(series_->scene.tf);
-  const QSignalBlocker b(shadeBox_);
-  shadeBox_->setChecked(series_->scene.tf.shade);
-  sceneChanged();
-}
-
-picking::TransferFunction MainWindow::transferFunctionInUse() const {
-  if (!series_) return {};
-  picking::TransferFunction tf = series_->scene.tf;
-  const double normalMm = series_->minSpacingMm * render::sampleDistanceFactor(render::Quality::Normal);
-  tf.sampleDistanceMm = series_->scene.sampleDistanceMm == normalMm ? 0.0 : series_->scene.sampleDistanceMm;
-  if (!series_->scene.gradientOpacity) tf.gradientOpacity.points.clear();
-  return tf;
-}
-
-bool MainWindow::openTransferFunction(const QString& path) {
-  if (!series_) {
-    statusBar()->showMessage("Open a study first, then its transfer function", 5000);
-    return false;
-  }
-  picking::TransferFunction tf;
-  try {
-    tf = readTransferFunctionFile(path.toStdString());
-  } catch (const std::exception& e) {
-    showTransferFunctionError(QString::fromStdString(e.what()));
-    return false;
-  }
-  setTransferFunction(tf);
-  statusBar()->showMessage(QString("Transfer function %1 from %2").arg(QString::fromStdString(tf.name), path), 5000);
-  return true;
-}
-
+void MainWindow::setPreset(const std::string& name) { rendering_->setPreset(name); }
+void MainWindow::setTransferFunction(const picking::TransferFunction& tf) { rendering_->setTransferFunction(tf); }
+picking::TransferFunction MainWindow::transferFunctionInUse() const { return rendering_->transferFunctionInUse(); }
+bool MainWindow::openTransferFunction(const QString& path) { return rendering_->openTransferFunction(path); }
 bool MainWindow::saveTransferFunction(const QString& path, QString* error) {
-  if (!series_) {
-    if (error) *error = "no study is open: there is no transfer function to save";
-    return false;
-  }
-  try {
-    writeTransferFunctionFile(path.toStdString(), transferFunctionInUse());
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromStdString(e.what());
-    return false;
-  }
-  statusBar()->showMessage(QString("Transfer function saved to %1").arg(path), 5000);
-  return true;
-}
-
-void MainWindow::showTransferFunctionName() {
-  const int presets = static_cast<int>(picking::presetNames().size());
-  const picking::TransferFunction& tf = series_->scene.tf;
-  int index = presetBox_->findText(QString::fromStdString(tf.name));
-  if (index >= presets || (index >= 0 && !sameTransferFunction(tf, picking::preset(tf.name)))) index = -1;
-  const QSignalBlocker b(presetBox_);
-  while (presetBox_->count() > presets) presetBox_->removeItem(presets);
-  if (index < 0) {
-    presetBox_->addItem(QString("Custom: %1").arg(QString::fromStdString(tf.name)));
-    index = presets;
-  }
-  presetBox_->setCurrentIndex(index);
-}
-
-void MainWindow::showQuality() {
-  const QSignalBlocker b(qualityBox_);
-  while (qualityBox_->count() > kQualityCount) qualityBox_->removeItem(kQualityCount);
-  for (int i = 0; i < kQualityCount; ++i)
-    if (series_->scene.sampleDistanceMm == series_->minSpacingMm * render::sampleDistanceFactor(static_cast<render::Quality>(i))) {
-      qualityBox_->setCurrentIndex(i);
-      return;
-    }
-  qualityBox_->addItem(QString("Transfer function's (%1 mm)").arg(series_->scene.sampleDistanceMm, 0, 'g', 4));
-  qualityBox_->setCurrentIndex(kQualityCount);
+  return rendering_->saveTransferFunction(path, error);
 }
 
 void MainWindow::sceneChanged() {
   if (!series_) return;
   dvr_->applyScene(series_->scene);
-  lastPick_.reset();  // the same click may now pick something else
+  clickToSlice_->forgetLastPick();  // the same click may now pick something else
 }
 
-void MainWindow::setMethod(picking::Method method) {
-  const int index = static_cast<int>(std::find(std::begin(kMethods), std::end(kMethods), method) - std::begin(kMethods));
-  if (methodBox_->currentIndex() != index) methodBox_->setCurrentIndex(index);
-  for (QAction* a : methodActions_->actions())
-    if (a->data().toInt() == static_cast<int>(method)) a->setChecked(true);
-  lastPick_.reset();
-}
-
-void MainWindow::setPickFront(bool front) { frontAction_->setChecked(front); }
+void MainWindow::setMethod(picking::Method method) { pickChoice_->setMethod(method); }
+void MainWindow::setPickFront(bool front) { pickChoice_->setFront(front); }
 
 void MainWindow::setDvrShown(bool shown) {
   dvr_->setVolumeShown(shown);
@@ -646,38 +401,8 @@ void MainWindow::setDvrShown(bool shown) {
   statusBar()->showMessage(shown ? "3D volume shown" : "3D volume hidden: click the same spot or press H to show it", 4000);
 }
 
-void MainWindow::clickDvr(const QPointF& logicalPos) { onDvrClicked(logicalPos); }
-
-void MainWindow::onDvrClicked(const QPointF& logicalPos) {
-  if (!series_) return;
-  picking::Ray ray;
-  if (!dvr_->rayAt(logicalPos, ray)) return;
-  const picking::Camera camera = render::cameraFrom(dvr_->renderer());
-  const bool sameSpot = lastPick_ && lastPick_->result.hit && sameCamera(camera, lastClickCamera_) &&
-                        std::hypot(logicalPos.x() - lastClickPos_.x(), logicalPos.y() - lastClickPos_.y()) <= kSameSpotPx;
-  if (!dvr_->volumeShown() || sameSpot) {
-    setDvrShown(!dvr_->volumeShown());
-    return;
-  }
-  const picking::Method method = kMethods[methodBox_->currentIndex()];
-  const picking::Position position = frontAction_->isChecked() ? picking::Position::Front : picking::Position::Centre;
-  PickReport report = pickAllMethods(series_->scene, ray, method, position);
-  lastClickPos_ = logicalPos;
-  lastClickCamera_ = camera;
-  if (report.wysiwyp.profile) profile_->setProfile(*report.wysiwyp.profile, report.markers, report.wysiwyp.sEnter);
-  else profile_->clear();
-  const QString summary = pickSummary(report);
-  pickLabel_->setText("Last pick: " + summary);
-  lastPick_ = std::move(report);
-  if (!lastPick_->result.hit) {
-    statusBar()->showMessage(summary + " - nothing moved", 6000);
-    return;
-  }
-  const picking::Vec3 point = lastPick_->result.positionLps;
-  dvr_->showSlice(point, dvr_->viewDirection());
-  moveCrosshairs(point, nullptr);
-  picks_.push_back({QString("P-%1").arg(picks_.size() + 1), point, summary});
-}
+void MainWindow::clickDvr(const QPointF& logicalPos) { clickToSlice_->click(logicalPos); }
+const std::optional<PickReport>& MainWindow::lastPick() const { return clickToSlice_->lastPick(); }
 
 void MainWindow::moveCrosshairs(const picking::Vec3& lps, MprView* except) {
   for (MprView* m : mpr_)
@@ -691,7 +416,13 @@ void MainWindow::applyWindowLevel(double window, double level, MprView* except) 
 }
 
 void MainWindow::connectPanes() {
-  connect(dvr_, &DvrView::clicked, this, &MainWindow::onDvrClicked);
+  connect(dvr_, &DvrView::clicked, clickToSlice_, &ClickToSlice::click);
+  connect(clickToSlice_, &ClickToSlice::volumeShownRequested, this, &MainWindow::setDvrShown);
+  connect(clickToSlice_, &ClickToSlice::picked, this, [this](const QString& summary) { pickLabel_->setText("Last pick: " + summary); });
+  connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
+  connect(pickChoice_, &PickMethodChoice::methodChanged, clickToSlice_, &ClickToSlice::forgetLastPick);
+  connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
+  connect(rendering_, &RenderingPanel::message, statusBar(), &QStatusBar::showMessage);
   connect(dvr_, &DvrView::sliceMoved, this, [this](const picking::Vec3& p) { moveCrosshairs(p, nullptr); });
   connect(dvr_, &DvrView::maximiseToggled, this, [this] { toggleMaximise(dvr_); });
   for (MprView* m : mpr_) {
@@ -740,7 +471,9 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
   return true;
 }
 
-bool MainWindow::exportPicks(const QString& path, QString* error) const { return writeMarkups(path, picks_, error); }
+bool MainWindow::exportPicks(const QString& path, QString* error) const {
+  return writeMarkups(path, clickToSlice_->picks(), error);
+}
 
 void MainWindow::showHelp() {
   auto* browser = new QTextBrowser;

@@ -1,6 +1,8 @@
 // The workstation window: the 3D view and the axial, coronal and sagittal MPR panes in a
 // 2x2 grid (double-click maximises a pane and back), the rendering and ray-profile docks,
-// loading, click-to-slice, transfer-function files, export and help. docs/ui.md is the user manual.
+// menus, toolbar, status bar and loading. It wires the parts that hold the behaviour:
+// ClickToSlice (the pick flow), RenderingPanel (the scene's TF, quality, blend, shading),
+// PickMethodChoice and RecentFolders. docs/ui.md is the user manual.
 #pragma once
 #include <QMainWindow>
 #include <QPointF>
@@ -11,14 +13,11 @@
 
 #include "io/series.h"
 #include "picking/ray.h"
-#include "ui/markups_export.h"
+#include "picking/transfer_function.h"
 #include "render/mpr_geometry.h"
 #include "ui/pick_report.h"
 
 class QAction;
-class QActionGroup;
-class QCheckBox;
-class QComboBox;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -27,11 +26,14 @@ class QPushButton;
 namespace ui {
 
 struct OpenSeries;
+class ClickToSlice;
 class DvrView;
 class LoadWorker;
 class MprView;
+class PickMethodChoice;
 class ProfilePlot;
-class TfEditor;
+class RecentFolders;
+class RenderingPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -52,7 +54,7 @@ class MainWindow : public QMainWindow {
   // Click-to-slice, exactly as a click at logicalPos (Qt logical pixels) in the 3D view.
   void clickDvr(const QPointF& logicalPos);
   void setDvrShown(bool shown);
-  const std::optional<PickReport>& lastPick() const { return lastPick_; }
+  const std::optional<PickReport>& lastPick() const;
 
   void setMethod(picking::Method method);
   void setPickFront(bool front);
@@ -105,15 +107,9 @@ class MainWindow : public QMainWindow {
 
   void chooseAndLoad(const QString& path, const std::vector<io::SeriesInfo>& series);
   void showLoadError(const QString& message, const QString& details);
-  void showTransferFunctionError(const QString& message);
-  void showTransferFunctionName();  // the preset, or "Custom: NAME" once it differs from every preset
-  void showQuality();               // the quality matching the scene's sample distance, or the TF's own
   void setLoadingUi(bool loading);
-  void addRecentFolder(const QString& path);
-  void refreshRecentMenu();
 
   void sceneChanged();  // re-applies series_->scene to the renderer
-  void onDvrClicked(const QPointF& logicalPos);
   void moveCrosshairs(const picking::Vec3& lps, MprView* except);
   void onCursorMoved(const picking::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void applyWindowLevel(double window, double level, MprView* except);
@@ -126,33 +122,21 @@ class MainWindow : public QMainWindow {
   std::array<QWidget*, 4> panes_{};
   QWidget* maximised_ = nullptr;
   ProfilePlot* profile_ = nullptr;
-  TfEditor* tfEditor_ = nullptr;
+  RenderingPanel* rendering_ = nullptr;
+  PickMethodChoice* pickChoice_ = nullptr;
+  ClickToSlice* clickToSlice_ = nullptr;
+  RecentFolders* recent_ = nullptr;
   LoadWorker* loader_ = nullptr;
   bool chooseSeriesAutomatically_ = false;
 
-  QComboBox* presetBox_ = nullptr;
-  QComboBox* qualityBox_ = nullptr;
-  QComboBox* blendBox_ = nullptr;
-  QCheckBox* shadeBox_ = nullptr;
-  QComboBox* methodBox_ = nullptr;
   QAction* openAction_ = nullptr;
-  QAction* openTfAction_ = nullptr;
-  QAction* saveTfAction_ = nullptr;
-  QAction* frontAction_ = nullptr;
   QAction* hideDvrAction_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
-  QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* pickLabel_ = nullptr;
   QLabel* warningsLabel_ = nullptr;  // "N load warnings", all of them in its tooltip
   QProgressBar* progress_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
-
-  std::optional<PickReport> lastPick_;
-  QPointF lastClickPos_;
-  picking::Camera lastClickCamera_;
-  std::vector<Markup> picks_;
 };
 
 }  // namespace ui

@@ -1,0 +1,18 @@
+#include "render/click_spot.h"
+
+#include <cmath>
+
+namespace render {
+
+bool sameCamera(const picking::Camera& a, const picking::Camera& b) {
+  const double eps = 1e-6;
+  return picking::norm(a.positionLps - b.positionLps) < eps && picking::norm(a.focalPointLps - b.focalPointLps) < eps &&
+         picking::norm(a.viewUp - b.viewUp) < eps && std::abs(a.viewAngleDeg - b.viewAngleDeg) < eps &&
+         a.parallel == b.parallel && std::abs(a.parallelScaleMm - b.parallelScaleMm) < eps;
+}
+
+bool sameSpot(const ClickSpot& a, const ClickSpot& b) {
+  return sameCamera(a.camera, b.camera) && std::hypot(a.xLogical - b.xLogical, a.yLogical - b.yLogical) <= kSameSpotPx;
+}
+
+}  // namespace render

@@ -1,0 +1,49 @@
+#include "ui/click_to_slice.h"
+
+#include "render/pick_camera.h"
+#include "ui/dvr_view.h"
+#include "ui/mpr_view.h"
+#include "ui/open_series.h"
+#include "ui/pick_method_choice.h"
+#include "ui/profile_plot.h"
+
+namespace ui {
+
+ClickToSlice::ClickToSlice(DvrView* dvr, std::array<MprView*, 3> mpr, ProfilePlot* profile,
+                           const PickMethodChoice* choice, QObject* parent)
+    : QObject(parent), dvr_(dvr), mpr_(mpr), profile_(profile), choice_(choice) {}
+
+void ClickToSlice::setSeries(std::shared_ptr<const OpenSeries> series) {
+  series_ = std::move(series);
+  lastPick_.reset();
+  profile_->clear();
+}
+
+void ClickToSlice::click(const QPointF& logicalPos) {
+  if (!series_) return;
+  picking::Ray ray;
+  if (!dvr_->rayAt(logicalPos, ray)) return;
+  const render::ClickSpot spot{logicalPos.x(), logicalPos.y(), render::cameraFrom(dvr_->renderer())};
+  const bool sameSpot = lastPick_ && lastPick_->result.hit && render::sameSpot(spot, lastClick_);
+  if (!dvr_->volumeShown() || sameSpot) {
+    emit volumeShownRequested(!dvr_->volumeShown());
+    return;
+  }
+  PickReport report = pickAllMethods(series_->scene, ray, choice_->method(), choice_->position());
+  lastClick_ = spot;
+  if (report.wysiwyp.profile) profile_->setProfile(*report.wysiwyp.profile, report.markers, report.wysiwyp.sEnter);
+  else profile_->clear();
+  const QString summary = pickSummary(report);
+  emit picked(summary);
+  lastPick_ = std::move(report);
+  if (!lastPick_->result.hit) {
+    emit message(summary + " - nothing moved", 6000);
+    return;
+  }
+  const picking::Vec3 point = lastPick_->result.positionLps;
+  dvr_->showSlice(point, dvr_->viewDirection());
+  for (MprView* m : mpr_) m->setCrosshair(point);
+  picks_.push_back({QString("P-%1").arg(picks_.size() + 1), point, summary});
+}
+
+}  // namespace ui

@@ -1,0 +1,64 @@
+#include "ui/pick_method_choice.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QComboBox>
+#include <QSignalBlocker>
+#include <QWidget>
+
+namespace ui {
+
+const QList<picking::Method>& pickMethods() {
+  static const QList<picking::Method> methods{
+      picking::Method::Wysiwyp,  picking::Method::FirstHit, picking::Method::Threshold,
+      picking::Method::Isovalue, picking::Method::MaxValue, picking::Method::MaxContribution};
+  return methods;
+}
+
+const char* pickMethodLabel(picking::Method m) {
+  switch (m) {
+    case picking::Method::Wysiwyp: return "WYSIWYP (largest opacity jump)";
+    case picking::Method::FirstHit: return "First hit";
+    case picking::Method::Threshold: return "Accumulated opacity threshold";
+    case picking::Method::Isovalue: return "Per-sample isovalue (VTK)";
+    case picking::Method::MaxValue: return "Maximum value";
+    case picking::Method::MaxContribution: return "Maximum contribution";
+  }
+  return "";
+}
+
+PickMethodChoice::PickMethodChoice(QWidget* parent)
+    : QObject(parent), box_(new QComboBox), actions_(new QActionGroup(this)), frontAction_(new QAction("Pick &Front Surface", parent)) {
+  box_->setToolTip("Which picking method a click in the 3D view uses");
+  for (picking::Method m : pickMethods()) {
+    box_->addItem(pickMethodLabel(m));
+    QAction* a = actions_->addAction(pickMethodLabel(m));
+    a->setCheckable(true);
+    a->setChecked(m == method_);
+    connect(a, &QAction::triggered, this, [this, m] { setMethod(m); });
+  }
+  connect(box_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
+    if (i >= 0 && i < pickMethods().size()) setMethod(pickMethods()[i]);
+  });
+  frontAction_->setCheckable(true);
+  frontAction_->setShortcut(Qt::Key_F);
+  frontAction_->setToolTip("Place picks on the front of the visible structure instead of its centre (F)");
+  connect(frontAction_, &QAction::toggled, this, [this](bool on) { front_ = on; });
+}
+
+QList<QAction*> PickMethodChoice::methodActions() const { return actions_->actions(); }
+
+void PickMethodChoice::setMethod(picking::Method method) {
+  method_ = method;
+  const int index = pickMethods().indexOf(method);
+  {
+    const QSignalBlocker b(box_);
+    box_->setCurrentIndex(index);
+  }
+  actions_->actions()[index]->setChecked(true);
+  emit methodChanged(method);
+}
+
+void PickMethodChoice::setFront(bool front) { frontAction_->setChecked(front); }
+
+}  // namespace ui

@@ -1,0 +1,72 @@
+// The Rendering dock: transfer-function preset, TF file Open/Save, the opacity editor,
+// shading, quality and blend mode. It is the one writer of the open series' scene: every
+// change updates the scene and emits sceneChanged, after which the window re-applies it to
+// the DVR, so the renderer and the picker never drift apart. What the boxes show is held
+// explicitly (the preset in use or none, the quality or none) rather than recovered by
+// comparing sample distances or transfer functions.
+#pragma once
+#include <QWidget>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "picking/transfer_function.h"
+#include "render/sample_quality.h"
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+
+namespace ui {
+
+class TfEditor;
+struct OpenSeries;
+
+class RenderingPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RenderingPanel(QWidget* parent = nullptr);
+
+  // The series' scene as it opens (its preset, Normal quality, composite); nullptr disables.
+  void setSeries(std::shared_ptr<OpenSeries> series);
+
+  void setPreset(const std::string& name);
+  // Any transfer function: its own sample distance (if any) replaces the scene's, and its
+  // gradient opacity (if any) is on, as in sightline-cli.
+  void setTransferFunction(const picking::TransferFunction& tf);
+  // As a file holds it: the scene's TF with the editor's and the shading box's changes, the
+  // sample distance unless the quality is Normal (sightline-cli's default), gradient opacity
+  // only when on.
+  picking::TransferFunction transferFunctionInUse() const;
+
+  // A bad file opens the error dialog (objectName tfErrorDialog) and keeps the TF in use.
+  bool openTransferFunction(const QString& path);
+  bool saveTransferFunction(const QString& path, QString* error);
+
+  // File > Open/Save Transfer Function (also the dock's Open.../Save... buttons).
+  QAction* openAction() const { return openAction_; }
+  QAction* saveAction() const { return saveAction_; }
+
+ signals:
+  void sceneChanged();
+  void message(const QString& text, int timeoutMs);
+
+ private:
+  void buildActions();
+  void showPreset();   // the preset in use, or "Custom: NAME"
+  void showQuality();  // the quality in use, or the TF's own sample distance
+  void showError(const QString& message);
+
+  std::shared_ptr<OpenSeries> series_;
+  std::optional<std::string> preset_;       // the preset in use, unedited; none = custom
+  std::optional<render::Quality> quality_;  // none: a TF's own sample distance
+  QAction* openAction_ = nullptr;
+  QAction* saveAction_ = nullptr;
+  QComboBox* presetBox_ = nullptr;
+  TfEditor* tfEditor_ = nullptr;
+  QCheckBox* shadeBox_ = nullptr;
+  QComboBox* qualityBox_ = nullptr;
+  QComboBox* blendBox_ = nullptr;
+};
+
+}  // namespace ui
