@@ -23,6 +23,7 @@
 #include "io/volume.h"
 #include "ui/dvr_view.h"
 #include "ui/main_window.h"
+#include "ui/open_series.h"
 #include "ui/mpr_view.h"
 #include "ui/pick_report.h"
 

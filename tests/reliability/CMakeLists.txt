@@ -15,6 +15,6 @@ sightline_add_test(NAME reliability_cli_test LABELS unit TIMEOUT 600
 if(SIGHTLINE_GUI)
   sightline_add_test(NAME reliability_gui_open_test LABELS gui TIMEOUT 300
     SOURCES gui_open_broken_test.cpp broken_corpus.cpp dicom_edit.cpp folder_hash.cpp
-    LIBS Sightline::ui Sightline::phantom gdcmMSFF Qt5::Test)
+    LIBS Sightline::ui Sightline::phantom gdcmMSFF sightline_test_gui Qt5::Test)
   sightline_vtk_autoinit(reliability_gui_open_test)
 endif()

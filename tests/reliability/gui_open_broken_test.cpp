@@ -6,14 +6,13 @@
 #include <QApplication>
 #include <QMessageBox>
 #include <QSignalSpy>
-#include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <filesystem>
 #include <regex>
 
 #include "tests/reliability/broken_corpus.h"
 #include "tests/reliability/folder_hash.h"
+#include "tests/support/gui_app.h"
 #include "ui/main_window.h"
 
 namespace reliability {
@@ -46,6 +45,7 @@ QMessageBox* visibleLoadErrorDialog(QWidget& window) {
 class GuiOpenBroken : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
+    SIGHTLINE_REQUIRE_DISPLAY();
     window_ = std::make_unique<ui::MainWindow>();
     window_->setChooseSeriesAutomatically(true);
     window_->resize(1000, 700);
@@ -100,15 +100,3 @@ INSTANTIATE_TEST_SUITE_P(Corpus, GuiOpenBroken,
 
 }  // namespace
 }  // namespace reliability
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (qEnvironmentVariableIsEmpty("DISPLAY")) {
-    std::fprintf(stderr, "reliability_gui_open_test: no DISPLAY (run under Xvfb, as scripts/test does); skipped\n");
-    return 0;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("SightlineTests");  // keep recent-folder settings apart
-  return RUN_ALL_TESTS();
-}

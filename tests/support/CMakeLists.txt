@@ -7,3 +7,11 @@ target_link_libraries(sightline_test_support PUBLIC GTest::gtest)
 target_compile_definitions(sightline_test_support PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
 sightline_warnings(sightline_test_support)
 add_dependencies(sightline_test_support sightline-cli)
+
+# The GUI test binaries' QApplication (gui_app.h).
+if(SIGHTLINE_GUI)
+  add_library(sightline_test_gui STATIC gui_app.cpp)
+  target_include_directories(sightline_test_gui PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sightline_test_gui PUBLIC GTest::gtest Qt5::Widgets VTK::GUISupportQt)
+  sightline_warnings(sightline_test_gui)
+endif()

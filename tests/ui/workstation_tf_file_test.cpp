@@ -19,7 +19,7 @@
 #include <cstdlib>
 
 #include "picking/pick.h"
-#include "tests/gui/workstation_fixture.h"
+#include "tests/ui/workstation_fixture.h"
 #include "tests/support/cli_run.h"
 #include "ui/tf_editor.h"
 #include "ui/tf_file.h"
@@ -249,8 +249,7 @@ bool hasErrorLine(const std::string& err, const std::string& text) {
 }
 
 TEST(SightlineTfOption, TheDemoPicksThroughTheFilesTf) {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) GTEST_SKIP() << "no X display (run under Xvfb: scripts/test does)";
+  SIGHTLINE_REQUIRE_DISPLAY();
   QTemporaryDir dir;
   // Nothing opaque: the click that hits the demo's anatomy with any preset finds nothing.
   const QString clear = writeFile(dir, "clear.json", R"({"name": "clear", "scalar_opacity": [[-1000, 0], [3000, 0]]})");

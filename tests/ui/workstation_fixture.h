@@ -1,6 +1,6 @@
-// The workstation GUI tests' common ground: a QApplication under Xvfb, an analytic phantom
+// The workstation GUI tests' common ground (the QApplication: tests/support/gui_app.h): an analytic phantom
 // (a uniform sphere in air, written as a real DICOM series and loaded through the GUI), and
-// the click ray computed from the camera's parameters alone, independent of ui/pick_camera.
+// the click ray computed from the camera's parameters alone, independent of render/pick_camera.
 #pragma once
 #include <QPoint>
 #include <QPointF>
@@ -15,6 +15,8 @@
 #include "phantom/voxelize.h"
 #include "ui/dvr_view.h"
 #include "ui/main_window.h"
+#include "ui/open_series.h"
+#include "tests/support/gui_app.h"
 
 namespace wstest {
 

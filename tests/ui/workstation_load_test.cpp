@@ -24,7 +24,7 @@
 #include <filesystem>
 
 #include "io/series.h"
-#include "tests/gui/workstation_fixture.h"
+#include "tests/ui/workstation_fixture.h"
 #include "phantom/dicom_writer.h"
 #include "ui/mpr_view.h"
 
@@ -103,7 +103,7 @@ TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
   ASSERT_NE(box, nullptr) << "no error dialog";
   EXPECT_FALSE(box->text().isEmpty());
   EXPECT_TRUE(box->detailedText().contains(broken.path())) << box->detailedText().toStdString();
-  window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/gui/artifacts/load_error.png", nullptr);
+  window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/ui/artifacts/load_error.png", nullptr);
   EXPECT_EQ(window->series(), before) << "the open study was replaced";
   EXPECT_EQ(window->windowTitle(), title);
   box->accept();
@@ -136,7 +136,7 @@ TEST_F(LoadTest, LoadWarningsStayInTheStatusBarUntilACleanStudyOpens) {
   EXPECT_TRUE(label->text().startsWith(QString::number(expected.size()) + " load warning")) << label->text().toStdString();
   for (const std::string& w : expected)
     EXPECT_TRUE(label->toolTip().contains(QString::fromStdString(w))) << w << " not in " << label->toolTip().toStdString();
-  window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/gui/artifacts/load_warnings.png", nullptr);
+  window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/ui/artifacts/load_warnings.png", nullptr);
 
   ASSERT_TRUE(io::scanFolder(sphereSeriesFolder().toStdString()).at(0).warnings.empty());
   openSphereSeries();

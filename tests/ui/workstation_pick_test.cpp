@@ -11,7 +11,8 @@
 #include <QWheelEvent>
 #include <cstdlib>
 
-#include "tests/gui/workstation_fixture.h"
+#include "render/view_slice.h"
+#include "tests/ui/workstation_fixture.h"
 #include "ui/mpr_view.h"
 #include "ui/profile_plot.h"
 

@@ -1,16 +1,13 @@
-#include "tests/gui/workstation_fixture.h"
+#include "tests/ui/workstation_fixture.h"
 
 #include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QMouseEvent>
-#include <QSettings>
-#include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
-#include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
+#include <QTest>
 #include <cmath>
 #include <cstdlib>
 
@@ -26,47 +23,6 @@ namespace {
 
 using picking::Vec3;
 
-// One QApplication per test binary, before any widget. Settings (recent folders) go to a
-// scratch folder so tests never touch the user's.
-class QtEnvironment : public ::testing::Environment {
- public:
-  void SetUp() override {
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) return;
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-    app_ = std::make_unique<QApplication>(argc_, argv_);
-    QApplication::setOrganizationName("SightlineTests");
-    QApplication::setApplicationName("workstation_test");
-    settingsDir_ = std::make_unique<QTemporaryDir>();
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_->path());
-    seriesDir_ = std::make_unique<QTemporaryDir>();
-    try {
-      phantom::SeriesOptions options;
-      options.seriesDescription = "Sphere phantom";
-      phantom::writeSeries(sphereVoxels(), options, (seriesDir_->path() + "/sphere").toStdString());
-      folder_ = seriesDir_->path() + "/sphere";
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << "cannot write the sphere series: " << e.what();
-    }
-  }
-  void TearDown() override {
-    seriesDir_.reset();
-    settingsDir_.reset();
-    app_.reset();
-  }
-  static QString folder_;
-
- private:
-  int argc_ = 1;
-  char name_[32] = "workstation_test";
-  char* argv_[2] = {name_, nullptr};
-  std::unique_ptr<QApplication> app_;
-  std::unique_ptr<QTemporaryDir> settingsDir_, seriesDir_;
-};
-QString QtEnvironment::folder_;
-
-::testing::Environment* const kQtEnvironment = ::testing::AddGlobalTestEnvironment(new QtEnvironment);
 
 }  // namespace
 
@@ -88,7 +44,22 @@ phantom::Voxels sphereVoxels() {
   return phantom::voxelize(p, sphereGrid(), options);
 }
 
-QString sphereSeriesFolder() { return QtEnvironment::folder_; }
+// Written on first use, once per test binary, into a folder removed at exit.
+QString sphereSeriesFolder() {
+  static QTemporaryDir dir;
+  static const QString folder = [] {
+    try {
+      phantom::SeriesOptions options;
+      options.seriesDescription = "Sphere phantom";
+      phantom::writeSeries(sphereVoxels(), options, (dir.path() + "/sphere").toStdString());
+      return dir.path() + "/sphere";
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "cannot write the sphere series: " << e.what();
+      return QString();
+    }
+  }();
+  return folder;
+}
 
 picking::TransferFunction faintTf() {
   picking::TransferFunction tf;
@@ -149,7 +120,7 @@ bool waitFor(const std::function<bool()>& condition, int timeoutMs) {
 }
 
 void WorkstationTest::SetUp() {
-  if (!QApplication::instance()) GTEST_SKIP() << "no X display (run under Xvfb: scripts/test does)";
+  SIGHTLINE_REQUIRE_DISPLAY();
   window = std::make_unique<ui::MainWindow>();
   window->resize(1100, 760);  // small frames keep llvmpipe fast
   window->show();
@@ -185,7 +156,7 @@ void WorkstationTest::click(const QPoint& logical) {
 }
 
 void WorkstationTest::saveArtifact(const QString& name) {
-  const QString dir = QString(SIGHTLINE_BINARY_DIR) + "/tests/gui/artifacts";
+  const QString dir = QString(SIGHTLINE_BINARY_DIR) + "/tests/ui/artifacts";
   QDir().mkpath(dir);
   QString error;
   EXPECT_TRUE(window->saveScreenshot(dir + "/" + name + ".png", &error)) << error.toStdString();

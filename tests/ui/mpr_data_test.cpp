@@ -12,7 +12,7 @@
 #include <vtkImageData.h>
 
 #include "io/series.h"
-#include "tests/gui/mpr_test_support.h"
+#include "tests/ui/mpr_test_support.h"
 #include "ui/mpr_view.h"
 
 namespace {
@@ -50,7 +50,7 @@ double trilinear(const io::Volume& v, const Vec3& lps) {
 }
 
 TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
-  if (!mprtest::haveDisplay()) GTEST_SKIP() << "needs an X display: run under Xvfb (scripts/test does)";
+  SIGHTLINE_REQUIRE_DISPLAY();
   SIGHTLINE_REQUIRE_TEST_DATA("dicom/ct-ge-head-tilt");
   const std::string folder = testsupport::testData("dicom/ct-ge-head-tilt");
   const std::vector<io::SeriesInfo> series = io::scanFolder(folder);

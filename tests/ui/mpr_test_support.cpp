@@ -1,9 +1,8 @@
-#include "tests/gui/mpr_test_support.h"
+#include "tests/ui/mpr_test_support.h"
 
 #include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
-#include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <algorithm>
@@ -20,30 +19,7 @@ namespace {
 using picking::Mat3;
 using picking::Vec3;
 
-// One QApplication for the whole test binary, made before any widget and only with a display.
-class QtEnvironment : public ::testing::Environment {
- public:
-  void SetUp() override {
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) return;
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-    app_ = std::make_unique<QApplication>(argc_, argv_);
-  }
-  void TearDown() override { app_.reset(); }
-  static bool ready() { return QApplication::instance() != nullptr; }
-
- private:
-  int argc_ = 1;
-  char name_[16] = "mpr_test";
-  char* argv_[2] = {name_, nullptr};
-  std::unique_ptr<QApplication> app_;
-};
-
-::testing::Environment* const kQtEnvironment = ::testing::AddGlobalTestEnvironment(new QtEnvironment);
-
 }  // namespace
-
-bool haveDisplay() { return QtEnvironment::ready(); }
 
 io::Geometry geometry(std::array<int64_t, 3> dims, std::array<double, 3> spacingMm, const Mat3& direction,
                       const Vec3& centreLps) {
@@ -134,7 +110,7 @@ QImage grabPane(ui::MprView& view) {
 }
 
 std::string saveScreenshot(const QImage& image, const std::string& name) {
-  const std::string path = std::string(SIGHTLINE_BINARY_DIR) + "/tests/gui/" + name + ".png";
+  const std::string path = std::string(SIGHTLINE_BINARY_DIR) + "/tests/ui/" + name + ".png";
   image.save(QString::fromStdString(path));
   return path;
 }

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "picking/pick.h"
-#include "tests/consistency/offscreen_render.h"
-#include "tests/consistency/smooth_phantom.h"
-#include "tests/consistency/vtk_ray_reference.h"
+#include "tests/render/offscreen_render.h"
+#include "tests/render/smooth_phantom.h"
+#include "tests/render/vtk_ray_reference.h"
 #include "render/pick_camera.h"
 #include "ui/volume_scene.h"
 

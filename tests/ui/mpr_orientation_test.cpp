@@ -1,6 +1,6 @@
 // What the panes show on screen: orientation letters and image content for an oblique
 // volume, and the demo anatomy in radiological convention. Saves a screenshot of every pane
-// under build/tests/gui/ (look at them).
+// under build/tests/ui/ (look at them).
 #include <QApplication>
 #include <QColor>
 #include <QTest>
@@ -10,7 +10,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "tests/gui/mpr_test_support.h"
+#include "tests/ui/mpr_test_support.h"
 #include "phantom/anatomy.h"
 #include "ui/mpr_view.h"
 
@@ -27,7 +27,7 @@ constexpr int kWidth = 360, kHeight = 320;
 class MprOrientationTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!mprtest::haveDisplay()) GTEST_SKIP() << "needs an X display: run under Xvfb (scripts/test does)";
+    SIGHTLINE_REQUIRE_DISPLAY();
   }
   std::unique_ptr<MprView> shownView(PatientPlane plane) {
     auto view = std::make_unique<MprView>(plane);

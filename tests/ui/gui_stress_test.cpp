@@ -11,7 +11,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 
@@ -22,6 +21,7 @@
 
 #include "picking/transfer_function.h"
 #include "tests/reliability/broken_corpus.h"
+#include "tests/support/gui_app.h"
 #include "ui/dvr_view.h"
 #include "ui/main_window.h"
 #include "ui/mpr_view.h"
@@ -197,6 +197,7 @@ class Driver {
 };
 
 TEST(GuiStress, FiveThousandSeededInteractions) {
+  SIGHTLINE_REQUIRE_DISPLAY();
   const std::string good = scratch("good");
   reliability::writeSmallSeries(good);
   std::vector<std::string> folders{good};
@@ -249,12 +250,5 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a.rfind("--seed=", 0) == 0) gSeed = std::stoull(a.substr(7));
   }
-  if (qEnvironmentVariableIsEmpty("DISPLAY")) {
-    std::fprintf(stderr, "gui_stress_test: no DISPLAY (run under Xvfb, as scripts/test does); skipped\n");
-    return 0;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("SightlineTests");
-  return RUN_ALL_TESTS();
+  return RUN_ALL_TESTS();  // the QApplication: tests/support/gui_app.h
 }

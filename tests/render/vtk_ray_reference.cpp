@@ -1,4 +1,4 @@
-#include "tests/consistency/vtk_ray_reference.h"
+#include "tests/render/vtk_ray_reference.h"
 
 #include <algorithm>
 #include <cmath>
@@ -118,7 +118,7 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
     return t;
   };
   // Cropping and clip planes go through the same voxel-centred mapping (the shader fix in
-  // ui/dvr_config; stock VTK 9.1 uses the point-bounds matrix there).
+  // render/dvr_config; stock VTK 9.1 uses the point-bounds matrix there).
   const auto datasetOfTex = [&](Vec3 t) {
     Vec3 q;
     for (int a = 0; a < 3; ++a) q[a] = (t[a] * v.dims[a] - 0.5) * v.spacingMm[a];

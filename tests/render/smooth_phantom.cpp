@@ -1,4 +1,4 @@
-#include "tests/consistency/smooth_phantom.h"
+#include "tests/render/smooth_phantom.h"
 
 #include <cmath>
 

@@ -1,19 +1,17 @@
-# GUI tests under Xvfb (label gui).
+# The Qt widgets (ui/) under Xvfb (label gui); each binary's QApplication comes from
+# tests/support/gui_app (sightline_test_gui), and without a display its tests skip.
 
-# MPR panes (issue 5): geometry and presets, then the real widget driven by synthetic events.
-sightline_add_test(NAME mpr_geometry_test LABELS gui TIMEOUT 60
-  SOURCES mpr_geometry_test.cpp
-  LIBS Sightline::ui)
+# MPR panes (issue 5): the real widget driven by synthetic events.
 sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
   SOURCES mpr_view_test.cpp mpr_orientation_test.cpp mpr_test_support.cpp
-  LIBS Sightline::ui Sightline::phantom_model Qt5::Test)
+  LIBS Sightline::ui Sightline::phantom_model sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(mpr_view_test)
 
 # The workstation (issue 5): click-to-slice and the window's wiring on a generated DICOM
 # series; the same tests again at device pixel ratio 2 (HiDPI).
 sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
   SOURCES workstation_pick_test.cpp workstation_fixture.cpp
-  LIBS Sightline::ui Sightline::phantom Qt5::Test)
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(workstation_pick_test)
 sightline_discover_tests(workstation_pick_test LABELS gui TIMEOUT 300 SUFFIX .hidpi
   FILTER *RequestedDevicePixelRatio*:*ClickPlacesViewAlignedSlice*:*OffCentreClick*
@@ -33,13 +31,13 @@ sightline_discover_tests(mpr_view_test LABELS gui TIMEOUT 120 SUFFIX .hidpi FILT
   ENVIRONMENT QT_SCALE_FACTOR=2)
 sightline_add_test(NAME workstation_load_test LABELS gui TIMEOUT 300
   SOURCES workstation_load_test.cpp workstation_fixture.cpp
-  LIBS Sightline::ui Sightline::phantom Qt5::Test)
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(workstation_load_test)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600
   SOURCES workstation_tf_file_test.cpp workstation_fixture.cpp
-  LIBS Sightline::ui Sightline::phantom sightline_test_support Qt5::Test)
+  LIBS Sightline::ui Sightline::phantom sightline_test_support sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(workstation_tf_file_test)
 add_dependencies(workstation_tf_file_test sightline)
 # The executable itself: --screenshot/--pick smoke test and error exits.
@@ -55,5 +53,10 @@ set_tests_properties(sightline_version PROPERTIES LABELS gui PASS_REGULAR_EXPRES
 # MPR panes on real scanner data (the tilted GE head CT); skips without ../shared/data.
 sightline_add_test(NAME mpr_data_test LABELS gui data TIMEOUT 120
   SOURCES mpr_data_test.cpp mpr_test_support.cpp
-  LIBS Sightline::ui Qt5::Test)
+  LIBS Sightline::ui sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(mpr_data_test)
+# GUI stress (issue 8): 5,000 seeded random interactions with the workstation under Xvfb.
+sightline_add_test(NAME gui_stress_test LABELS gui TIMEOUT 420
+  SOURCES gui_stress_test.cpp ../reliability/broken_corpus.cpp ../reliability/dicom_edit.cpp
+  LIBS Sightline::ui Sightline::phantom gdcmMSFF sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(gui_stress_test)

@@ -1,4 +1,4 @@
-#include "tests/consistency/offscreen_render.h"
+#include "tests/render/offscreen_render.h"
 
 #include <vtkCamera.h>
 #include <vtkPlane.h>

@@ -1,5 +1,5 @@
 // An independent model of VTK 9.1's GPU ray caster (vtkOpenGLGPUVolumeRayCastMapper with
-// the settings ui/dvr_config applies), in double precision, for one pixel ray. It shares no
+// the settings render/dvr_config applies), in double precision, for one pixel ray. It shares no
 // sampling or compositing code with picking/: it checks that our reading of VTK's shader is
 // right, so that a disagreement between the picker and the image is blamed on the right side.
 // The conventions it encodes are documented in docs/wysiwyp-consistency.md.
@@ -22,7 +22,7 @@ struct ReferenceOptions {
   // and clip planes move that point (it then decides where a clipped ray stops).
   picking::Vec3 farPlanePointLps, viewDirection{0, 0, 1};
   // Cropping and clip planes exactly as the mapper holds them (this models VTK given its
-  // inputs; ui/dvr_config's shader fix makes it apply them in voxel-centred texture space).
+  // inputs; render/dvr_config's shader fix makes it apply them in voxel-centred texture space).
   std::optional<std::array<double, 6>> croppingPlanesModel;
   std::vector<picking::ClipPlane> clipPlanesLps;
 };

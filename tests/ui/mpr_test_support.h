@@ -1,4 +1,4 @@
-// Shared helpers for the MPR pane tests: a QApplication under Xvfb, volumes whose values
+// Shared helpers for the MPR pane tests (the QApplication: tests/support/gui_app.h): volumes whose values
 // encode their LPS position, and the pixel -> LPS mapping computed from the camera alone.
 #pragma once
 #include <QEvent>
@@ -13,6 +13,7 @@
 #include "io/volume.h"
 #include "picking/vec3.h"
 #include "render/vtk_volume.h"
+#include "tests/support/gui_app.h"
 
 class vtkCamera;
 
@@ -21,9 +22,6 @@ class MprView;
 }
 
 namespace mprtest {
-
-// Skips the test when no QApplication could be made (no X display).
-bool haveDisplay();
 
 // value(lps) = offset + dot(gradient, lps): trilinear reslicing reproduces it exactly, so
 // any displayed value can be compared with the analytic truth.
@@ -59,7 +57,7 @@ double expectedGrey(double value, double window, double level);
 
 // A rendered frame of the pane (forces a render), at device pixels.
 QImage grabPane(ui::MprView& view);
-// Writes the frame as PNG under the build folder's tests/gui/ and returns the path.
+// Writes the frame as PNG under the build folder's tests/ui/ and returns the path.
 std::string saveScreenshot(const QImage& image, const std::string& name);
 
 // Synthetic input events delivered like the window system's.

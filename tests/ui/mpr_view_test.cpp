@@ -10,7 +10,7 @@
 #include <vtkImageData.h>
 #include <vtkRenderer.h>
 
-#include "tests/gui/mpr_test_support.h"
+#include "tests/ui/mpr_test_support.h"
 #include "ui/mpr_view.h"
 
 namespace {
@@ -35,7 +35,7 @@ void expectedAxes(PatientPlane plane, Vec3& right, Vec3& up) {
 class MprViewTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!mprtest::haveDisplay()) GTEST_SKIP() << "needs an X display: run under Xvfb (scripts/test does)";
+    SIGHTLINE_REQUIRE_DISPLAY();
   }
   std::unique_ptr<MprView> shownView(PatientPlane plane) {
     auto view = std::make_unique<MprView>(plane);

@@ -62,7 +62,7 @@ TEST(SightlineExecutable, ScreenshotOfTheDemoWithAPick) {
   for (int y = 0; y < image.height(); y += 7)
     for (int x = 0; x < image.width(); x += 7) greys.insert(qGray(image.pixel(x, y)));
   EXPECT_GT(greys.size(), 64);
-  image.save(QString(SIGHTLINE_BINARY_DIR) + "/tests/gui/artifacts/cli_demo_pick.png");
+  image.save(QString(SIGHTLINE_BINARY_DIR) + "/tests/ui/artifacts/cli_demo_pick.png");
 }
 
 TEST(SightlineExecutable, MissingFolderIsAnErrorAndWritesNothing) {

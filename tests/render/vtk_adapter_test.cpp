@@ -1,6 +1,6 @@
-// The VTK adapter layer on its own: zero-copy wrapping and the model->LPS matrix
-// (ui/vtk_volume), the mapper/property built from a Scene (ui/dvr_config), and the
-// click -> device pixel -> ray conversion the GUI's pick uses (ui/pick_camera).
+// The VTK adapter layer on its own, without a display: zero-copy wrapping and the model->LPS matrix
+// (render/vtk_volume), the mapper/property built from a Scene (render/dvr_config), and the
+// click -> device pixel -> ray conversion the GUI's pick uses (render/pick_camera).
 #include <gtest/gtest.h>
 
 #include <cmath>
