@@ -31,7 +31,7 @@ core::Mat3 rotation(core::Vec3 axis, double angleDeg);
 picking::TransferFunction opacityTf(std::string name, std::vector<std::array<double, 2>> points);
 
 // The workstation's default scene for these voxels: sample distance = smallest spacing
-// (ui::Quality::Normal), linear interpolation, composite blending.
+// (render::Quality::Normal), linear interpolation, composite blending.
 picking::Scene defaultScene(const picking::VolumeView& volume, picking::TransferFunction tf);
 picking::VolumeView viewOf(const phantom::Voxels& voxels);
 

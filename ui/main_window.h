@@ -1,6 +1,8 @@
 // The workstation window: the 3D view and the axial, coronal and sagittal MPR panes in a
 // 2x2 grid (double-click maximises a pane and back), the rendering and ray-profile docks,
-// loading, click-to-slice, transfer-function files, export and help. docs/ui.md is the user manual.
+// menus, toolbar, status bar and loading. It wires the parts that hold the behaviour:
+// ClickToSlice (the pick flow), RenderingPanel (the scene's TF, quality, blend, shading),
+// PickMethodChoice and RecentFolders. docs/ui.md is the user manual.
 #pragma once
 #include <QMainWindow>
 #include <QPointF>
@@ -11,15 +13,11 @@
 
 #include "io/series.h"
 #include "picking/ray.h"
-#include "ui/markups_export.h"
-#include "ui/mpr_geometry.h"
+#include "picking/transfer_function.h"
+#include "render/mpr_geometry.h"
 #include "ui/pick_report.h"
-#include "ui/study.h"
 
 class QAction;
-class QActionGroup;
-class QCheckBox;
-class QComboBox;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -27,11 +25,15 @@ class QPushButton;
 
 namespace ui {
 
+struct OpenSeries;
+class ClickToSlice;
 class DvrView;
 class LoadWorker;
 class MprView;
+class PickMethodChoice;
 class ProfilePlot;
-class TfEditor;
+class RecentFolders;
+class RenderingPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -39,11 +41,11 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Loading. openFolder works in the background and replaces the open study only on
-  // success; openStudy and openDemo replace it at once.
+  // Loading. openFolder works in the background and replaces the open series only on
+  // success; openSeries and openDemo replace it at once.
   void openFolder(const QString& path);
   // presetName: the transfer function to open with instead of the modality's default.
-  void openStudy(std::shared_ptr<const io::Volume> volume, const QString& label, const std::string& presetName = {});
+  void openSeries(std::shared_ptr<const io::Volume> volume, const QString& label, const std::string& presetName = {});
   void openDemo();
   bool loading() const;
   // For scripted starts: take the series with the most images instead of asking.
@@ -52,7 +54,7 @@ class MainWindow : public QMainWindow {
   // Click-to-slice, exactly as a click at logicalPos (Qt logical pixels) in the 3D view.
   void clickDvr(const QPointF& logicalPos);
   void setDvrShown(bool shown);
-  const std::optional<PickReport>& lastPick() const { return lastPick_; }
+  const std::optional<PickReport>& lastPick() const;
 
   void setMethod(picking::Method method);
   void setPickFront(bool front);
@@ -61,22 +63,22 @@ class MainWindow : public QMainWindow {
   // sample distance (if any) replaces the scene's, and its gradient opacity (if any) is on.
   void setTransferFunction(const picking::TransferFunction& tf);
   // The transfer function in use as a file holds it: the scene's TF with the editor's and
-  // the shading box's changes, the scene's sample distance unless it is the study's normal
+  // the shading box's changes, the scene's sample distance unless it is the series's normal
   // quality (which sightline-cli uses by default), gradient opacity only when on.
   picking::TransferFunction transferFunctionInUse() const;
 
   // Transfer-function files (ui/tf_file.h). Opening applies the file like a preset; a bad
   // file opens the error dialog (objectName tfErrorDialog), keeps the TF in use and returns
-  // false. Both need an open study.
+  // false. Both need an open series.
   bool openTransferFunction(const QString& path);
   bool saveTransferFunction(const QString& path, QString* error);
 
   bool saveScreenshot(const QString& path, QString* error);
   bool exportPicks(const QString& path, QString* error) const;
 
-  const Study* study() const { return study_.get(); }
+  const OpenSeries* series() const { return series_.get(); }
   DvrView* dvrView() const { return dvr_; }
-  MprView* mprView(PatientPlane plane) const { return mpr_[static_cast<int>(plane)]; }
+  MprView* mprView(render::PatientPlane plane) const { return mpr_[static_cast<int>(plane)]; }
   ProfilePlot* profilePlot() const { return profile_; }
   QString pickStatusText() const;
   QString cursorStatusText() const;
@@ -85,7 +87,7 @@ class MainWindow : public QMainWindow {
   void renderAll();
 
  signals:
-  void studyOpened();
+  void seriesOpened();
   void loadFailed(const QString& message, const QString& details);
   void loadCancelled();
 
@@ -105,54 +107,36 @@ class MainWindow : public QMainWindow {
 
   void chooseAndLoad(const QString& path, const std::vector<io::SeriesInfo>& series);
   void showLoadError(const QString& message, const QString& details);
-  void showTransferFunctionError(const QString& message);
-  void showTransferFunctionName();  // the preset, or "Custom: NAME" once it differs from every preset
-  void showQuality();               // the quality matching the scene's sample distance, or the TF's own
   void setLoadingUi(bool loading);
-  void addRecentFolder(const QString& path);
-  void refreshRecentMenu();
 
-  void sceneChanged();  // re-applies study_->scene to the renderer
-  void onDvrClicked(const QPointF& logicalPos);
+  void sceneChanged();  // re-applies series_->scene to the renderer
   void moveCrosshairs(const core::Vec3& lps, MprView* except);
   void onCursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void applyWindowLevel(double window, double level, MprView* except);
   void showHelp();
   void showAbout();
 
-  std::shared_ptr<Study> study_;
+  std::shared_ptr<OpenSeries> series_;
   DvrView* dvr_ = nullptr;
   std::array<MprView*, 3> mpr_{};
   std::array<QWidget*, 4> panes_{};
   QWidget* maximised_ = nullptr;
   ProfilePlot* profile_ = nullptr;
-  TfEditor* tfEditor_ = nullptr;
+  RenderingPanel* rendering_ = nullptr;
+  PickMethodChoice* pickChoice_ = nullptr;
+  ClickToSlice* clickToSlice_ = nullptr;
+  RecentFolders* recent_ = nullptr;
   LoadWorker* loader_ = nullptr;
   bool chooseSeriesAutomatically_ = false;
 
-  QComboBox* presetBox_ = nullptr;
-  QComboBox* qualityBox_ = nullptr;
-  QComboBox* blendBox_ = nullptr;
-  QCheckBox* shadeBox_ = nullptr;
-  QComboBox* methodBox_ = nullptr;
   QAction* openAction_ = nullptr;
-  QAction* openTfAction_ = nullptr;
-  QAction* saveTfAction_ = nullptr;
-  QAction* frontAction_ = nullptr;
   QAction* hideDvrAction_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
-  QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* pickLabel_ = nullptr;
   QLabel* warningsLabel_ = nullptr;  // "N load warnings", all of them in its tooltip
   QProgressBar* progress_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
-
-  std::optional<PickReport> lastPick_;
-  QPointF lastClickPos_;
-  picking::Camera lastClickCamera_;
-  std::vector<Markup> picks_;
 };
 
 }  // namespace ui

@@ -17,7 +17,7 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include "ui/mpr_scene.h"
+#include "render/mpr_scene.h"
 
 namespace ui {
 namespace {
@@ -34,8 +34,8 @@ double voxelValue(const io::Volume& volume, const std::array<int, 3>& ijk) {
 
 }  // namespace
 
-MprView::MprView(PatientPlane plane, QWidget* parent)
-    : QWidget(parent), plane_(plane), scene_(std::make_unique<MprScene>(plane)) {
+MprView::MprView(render::PatientPlane plane, QWidget* parent)
+    : QWidget(parent), plane_(plane), scene_(std::make_unique<render::MprScene>(plane)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
@@ -63,14 +63,12 @@ void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps,
     return;
   }
   volume_ = std::move(volume);
-  image_ = image;
-  modelToLps_ = modelToLps;
   grid_ = volume_->grid;
   double range[2];
   image->GetScalarRange(range);
   scalarSpan_ = std::max(1.0, range[1] - range[0]);
   scene_->setVolume(image, modelToLps, grid_, range[0]);
-  defaultWindowLevel_ = defaultWindowLevel(*volume_);
+  defaultWindowLevel_ = render::defaultWindowLevel(*volume_);
   windowLevel_ = defaultWindowLevel_;
   scene_->setWindowLevel(windowLevel_);
   // The centre of the volume, from the same matrix VTK uses.
@@ -84,8 +82,6 @@ void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps,
 void MprView::clearVolume() {
   scene_->clearVolume();
   volume_.reset();
-  image_ = nullptr;
-  modelToLps_ = nullptr;
   render();
 }
 
@@ -108,18 +104,18 @@ void MprView::setWindowLevel(double window, double level) {
   render();
 }
 
-WindowLevel MprView::windowLevel() const { return windowLevel_; }
+render::WindowLevel MprView::windowLevel() const { return windowLevel_; }
 
 void MprView::resetView() {
   scene_->resetView();
   render();
 }
 
-PatientPlane MprView::plane() const { return plane_; }
+render::PatientPlane MprView::plane() const { return plane_; }
 QVTKOpenGLNativeWidget* MprView::vtkWidget() const { return vtkWidget_; }
 
 double MprView::sliceStepMm() const {
-  return hasVolume() ? ui::sliceStepMm(grid_, sliceScrollDirection(plane_)) : 1.0;
+  return hasVolume() ? render::sliceStepMm(grid_, render::sliceScrollDirection(plane_)) : 1.0;
 }
 
 vtkImageData* MprView::sliceImage() const { return scene_->sliceImage(); }
@@ -129,14 +125,14 @@ std::array<std::string, 4> MprView::orientationLabels() const { return scene_->o
 
 std::string MprView::sliceText() const {
   if (!hasVolume()) return "";
-  const Vec3 normal = sliceScrollDirection(plane_);
-  const int axis = sliceAxis(grid_, normal);
+  const Vec3 normal = render::sliceScrollDirection(plane_);
+  const int axis = render::sliceAxis(grid_, normal);
   const double index = grid_.lpsToIndex(crosshairLps_)[axis];
   const int count = grid_.dims[static_cast<size_t>(axis)];
   const int slice = static_cast<int>(std::lround(index)) + 1;  // 1-based, as scanners number images
   // The position along the scroll axis, named by the side it lies on: "S 45.0 mm", "I 12.5 mm".
   const double positionMm = dot(crosshairLps_, normal);
-  const std::string side = orientationLetters(positionMm >= 0 ? normal : -1.0 * normal);
+  const std::string side = render::orientationLetters(positionMm >= 0 ? normal : -1.0 * normal);
   char text[96];
   if (slice >= 1 && slice <= count)
     std::snprintf(text, sizeof text, "Slice %d/%d\n%s %.1f mm", slice, count, side.c_str(), std::abs(positionMm));
@@ -175,7 +171,7 @@ void MprView::render() {
 
 void MprView::stepSlices(int slices) {
   if (!hasVolume() || slices == 0) return;
-  const Vec3 normal = sliceScrollDirection(plane_);
+  const Vec3 normal = render::sliceScrollDirection(plane_);
   // Keep the slice within the volume's extent along the normal.
   double lowMm = 1e300, highMm = -1e300;
   for (const Vec3& c : grid_.cornersLps()) {
@@ -316,7 +312,7 @@ void MprView::reportCursor(const QPoint& pos) {
 
 bool MprView::handleKey(QEvent* event) {
   auto* key = static_cast<QKeyEvent*>(event);
-  const auto& presets = ctWindowLevelPresets();
+  const auto& presets = render::ctWindowLevelPresets();
   switch (key->key()) {
     case Qt::Key_PageUp:
     case Qt::Key_Up:
@@ -331,7 +327,7 @@ bool MprView::handleKey(QEvent* event) {
     case Qt::Key_3:
     case Qt::Key_4: {
       if (!hasVolume()) return true;
-      const WindowLevel wl = presets[static_cast<size_t>(key->key() - Qt::Key_1)].windowLevel;
+      const render::WindowLevel wl = presets[static_cast<size_t>(key->key() - Qt::Key_1)].windowLevel;
       setWindowLevel(wl.window, wl.level);
       emit windowLevelChanged(windowLevel_.window, windowLevel_.level);
       return true;

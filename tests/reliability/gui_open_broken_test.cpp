@@ -6,14 +6,13 @@
 #include <QApplication>
 #include <QMessageBox>
 #include <QSignalSpy>
-#include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <filesystem>
 #include <regex>
 
 #include "tests/reliability/broken_corpus.h"
 #include "tests/reliability/folder_hash.h"
+#include "tests/support/gui_app.h"
 #include "ui/main_window.h"
 
 namespace reliability {
@@ -46,16 +45,17 @@ QMessageBox* visibleLoadErrorDialog(QWidget& window) {
 class GuiOpenBroken : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
+    SIGHTLINE_REQUIRE_DISPLAY();
     window_ = std::make_unique<ui::MainWindow>();
     window_->setChooseSeriesAutomatically(true);
     window_->resize(1000, 700);
     window_->show();
     const std::string good = scratch("good");
     writeSmallSeries(good);
-    QSignalSpy opened(window_.get(), &ui::MainWindow::studyOpened);
+    QSignalSpy opened(window_.get(), &ui::MainWindow::seriesOpened);
     window_->openFolder(QString::fromStdString(good));
     ASSERT_TRUE(waitFor(opened, 60000)) << "the undamaged series did not open";
-    ASSERT_NE(window_->study(), nullptr);
+    ASSERT_NE(window_->series(), nullptr);
   }
   void TearDown() override { window_.reset(); }
 
@@ -68,10 +68,10 @@ TEST_P(GuiOpenBroken, ShowsTheErrorDialogAndKeepsTheOpenStudy) {
   const std::string dir = scratch(c.name);
   const std::string path = c.build(dir);
   const FolderFingerprint before = fingerprint(dir);
-  const ui::Study* openStudy = window_->study();
+  const ui::OpenSeries* openSeries = window_->series();
 
   QSignalSpy failed(window_.get(), &ui::MainWindow::loadFailed);
-  QSignalSpy opened(window_.get(), &ui::MainWindow::studyOpened);
+  QSignalSpy opened(window_.get(), &ui::MainWindow::seriesOpened);
   window_->openFolder(QString::fromStdString(path));
   ASSERT_TRUE(waitFor(failed, 60000)) << "no loadFailed for " << c.name;
   QApplication::processEvents();
@@ -87,7 +87,7 @@ TEST_P(GuiOpenBroken, ShowsTheErrorDialogAndKeepsTheOpenStudy) {
   QApplication::processEvents();
 
   EXPECT_EQ(opened.count(), 0);
-  EXPECT_EQ(window_->study(), openStudy) << "the open study was replaced";
+  EXPECT_EQ(window_->series(), openSeries) << "the open study was replaced";
   EXPECT_FALSE(window_->loading());
   EXPECT_EQ(differences(before, fingerprint(dir)), "");
 }
@@ -100,15 +100,3 @@ INSTANTIATE_TEST_SUITE_P(Corpus, GuiOpenBroken,
 
 }  // namespace
 }  // namespace reliability
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (qEnvironmentVariableIsEmpty("DISPLAY")) {
-    std::fprintf(stderr, "reliability_gui_open_test: no DISPLAY (run under Xvfb, as scripts/test does); skipped\n");
-    return 0;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("SightlineTests");  // keep recent-folder settings apart
-  return RUN_ALL_TESTS();
-}

@@ -1,0 +1,150 @@
+#include "render/dvr_config.h"
+
+#include <string>
+
+#include <vtkColorTransferFunction.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
+#include <vtkShaderProperty.h>
+
+namespace render {
+namespace {
+
+vtkSmartPointer<vtkPiecewiseFunction> toVtk(const picking::PiecewiseLinear& f) {
+  auto out = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  for (const auto& p : f.points) out->AddPoint(p[0], p[1]);
+  return out;
+}
+
+vtkSmartPointer<vtkColorTransferFunction> colorToVtk(const picking::TransferFunction& tf) {
+  auto out = vtkSmartPointer<vtkColorTransferFunction>::New();
+  for (const auto& c : tf.color) out->AddRGBPoint(c[0], c[1], c[2], c[3]);
+  if (tf.color.empty()) out->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  return out;
+}
+
+// Replacements for VTK 9.1's //VTK::Cropping::Init and //VTK::Clipping::Init: the same code
+// with ip_inverseTextureDataAdjusted (dataset -> voxel-centred texture), the matrix the ray
+// origin and step are built with, instead of in_inverseTextureDatasetMatrix.
+constexpr const char* kCroppingInit = R"glsl(
+  for (int i = 0; i < 3; ++i) {
+    vec4 lo = vec4(0.0, 0.0, 0.0, 1.0);
+    vec4 hi = vec4(0.0, 0.0, 0.0, 1.0);
+    lo[i] = in_croppingPlanes[2 * i];
+    hi[i] = in_croppingPlanes[2 * i + 1];
+    lo = ip_inverseTextureDataAdjusted * lo;
+    hi = ip_inverseTextureDataAdjusted * hi;
+    croppingPlanesTexture[2 * i] = lo[i] / lo.w;
+    croppingPlanesTexture[2 * i + 1] = hi[i] / hi.w;
+  }
+)glsl";
+
+constexpr const char* kClippingInit = R"glsl(
+  clip_rayDirObj = normalize((in_volumeMatrix[0] * vec4(rayDir, 0.0)).xyz);
+  clip_numPlanes = int(in_clippingPlanes[0]);
+  clip_objToTexMat = ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0];
+  clip_texToObjMat = inverse(clip_objToTexMat);
+  if (!AdjustSampleRangeForClipping(g_rayOrigin, g_rayTermination)) {
+    discard;
+  }
+  g_dataPos = g_rayOrigin;
+  g_terminatePos = g_rayTermination;
+  g_terminatePointMax = length(g_terminatePos.xyz - g_dataPos.xyz) / length(g_dirStep);
+)glsl";
+
+}  // namespace
+
+void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping) {
+  vtkShaderProperty* shaders = volume->GetShaderProperty();
+  // Unchanged replacements keep the compiled shader (a TF edit must not recompile it).
+  bool hasCropping = false, hasClipping = false;
+  for (int i = 0; i < shaders->GetNumberOfShaderReplacements(); ++i) {
+    std::string name, value;
+    bool first = false, all = false;
+    shaders->GetNthShaderReplacement(i, name, first, value, all);
+    hasCropping |= name == "//VTK::Cropping::Init";
+    hasClipping |= name == "//VTK::Clipping::Init";
+  }
+  if (hasCropping == cropping && hasClipping == clipping) return;
+  shaders->ClearAllFragmentShaderReplacements();
+  // Only while the feature is on: the replaced code uses its declarations.
+  if (cropping) shaders->AddFragmentShaderReplacement("//VTK::Cropping::Init", true, kCroppingInit, false);
+  if (clipping) shaders->AddFragmentShaderReplacement("//VTK::Clipping::Init", true, kClippingInit, false);
+}
+
+vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene) {
+  const picking::TransferFunction& tf = scene.tf;
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetIndependentComponents(true);
+  property->SetScalarOpacity(toVtk(tf.scalarOpacity));
+  property->SetColor(colorToVtk(tf));
+  property->SetScalarOpacityUnitDistance(tf.opacityUnitDistanceMm);
+  const bool useGradientOpacity = scene.gradientOpacity && !tf.gradientOpacity.points.empty();
+  if (useGradientOpacity) property->SetGradientOpacity(toVtk(tf.gradientOpacity));
+  property->SetDisableGradientOpacity(!useGradientOpacity);
+  property->SetInterpolationType(scene.interpolation == picking::Interpolation::Linear
+                                     ? VTK_LINEAR_INTERPOLATION
+                                     : VTK_NEAREST_INTERPOLATION);
+  // Shading changes colour only, never opacity: on only when the TF asks for it.
+  property->SetShade(tf.shade && scene.blend == picking::BlendMode::Composite);
+  return property;
+}
+
+void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene& scene) {
+  vtkGPUVolumeRayCastMapper& mapper = *dvr.mapper;
+  mapper.SetInputData(data.image);
+  mapper.SetBlendMode(scene.blend == picking::BlendMode::MaximumIntensity
+                          ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+                          : vtkVolumeMapper::COMPOSITE_BLEND);
+  // Sample distance is measured along the ray in model coordinates (before M); with an
+  // orthonormal direction matrix that is LPS mm.
+  mapper.SetAutoAdjustSampleDistances(false);
+  mapper.SetLockSampleDistanceToInputSpacing(false);
+  mapper.SetSampleDistance(static_cast<float>(scene.sampleDistanceMm));
+  mapper.SetImageSampleDistance(1.0f);
+  mapper.SetUseJittering(false);
+
+  if (scene.croppingIndex) {
+    // Cropping planes are in model coordinates: spacing .* continuous voxel index.
+    const auto& c = *scene.croppingIndex;
+    const auto& sp = data.volume->grid.spacingMm;
+    mapper.SetCroppingRegionPlanes(c[0] * sp[0], c[1] * sp[0], c[2] * sp[1], c[3] * sp[1],
+                                   c[4] * sp[2], c[5] * sp[2]);
+    mapper.SetCroppingRegionFlagsToSubVolume();
+    mapper.CroppingOn();
+  } else {
+    mapper.CroppingOff();
+  }
+
+  // Clip planes are in world (LPS) coordinates; VTK keeps dot(p - origin, normal) >= 0,
+  // the same half-space as picking::ClipPlane.
+  if (scene.clipPlanes.empty()) {
+    mapper.SetClippingPlanes(static_cast<vtkPlaneCollection*>(nullptr));  // no clipping code at all
+  } else {
+    auto planes = vtkSmartPointer<vtkPlaneCollection>::New();
+    for (const auto& cp : scene.clipPlanes) {
+      auto plane = vtkSmartPointer<vtkPlane>::New();
+      plane->SetOrigin(cp.pointLps.x, cp.pointLps.y, cp.pointLps.z);
+      plane->SetNormal(cp.normal.x, cp.normal.y, cp.normal.z);
+      planes->AddItem(plane);
+    }
+    mapper.SetClippingPlanes(planes);
+  }
+
+  dvr.property = volumePropertyFor(scene);
+  dvr.volume->SetMapper(dvr.mapper);
+  dvr.volume->SetProperty(dvr.property);
+  dvr.volume->SetUserMatrix(data.modelToLps);
+  fixVtkPlaneConversion(dvr.volume, scene.croppingIndex.has_value(), !scene.clipPlanes.empty());
+}
+
+DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene) {
+  DvrPipeline dvr;
+  dvr.mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+  dvr.volume = vtkSmartPointer<vtkVolume>::New();
+  configureDvr(dvr, data, scene);
+  return dvr;
+}
+
+}  // namespace render

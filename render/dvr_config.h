@@ -1,0 +1,41 @@
+// The DVR pipeline configured from the one scene description (picking/scene.h).
+//
+// The renderer enables only what the scene asks for, and everything that changes what is
+// visible comes from the Scene, so the picker (which reads the same Scene) composites what
+// is drawn. Fixed choices that the picker relies on: no jittering, no automatic sample
+// distance changes, image sample distance 1 (one ray per pixel). See
+// docs/wysiwyp-consistency.md for the VTK conventions this matches.
+#pragma once
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include "picking/scene.h"
+#include "render/vtk_volume.h"
+
+namespace render {
+
+struct DvrPipeline {
+  vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper;
+  vtkSmartPointer<vtkVolumeProperty> property;
+  vtkSmartPointer<vtkVolume> volume;  // UserMatrix = M (model -> LPS)
+};
+
+// Builds mapper + property + prop for `data` and applies `scene` (see configureDvr).
+DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene);
+
+// Re-applies a changed scene to an existing pipeline (TF edits, cropping, clip planes...).
+void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene& scene);
+
+// The TF pieces as VTK functions (colour white where the TF has none).
+vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene);
+
+// VTK 9.1's shader converts cropping and clip planes with the texture<->dataset matrix that
+// spans the point bounds, while its samples use voxel-centred texture coordinates, so its
+// planes act ~(n-1)/n scaled about the volume's centre (up to half a voxel off near the
+// faces) and a clip plane moves the ray start slightly off the ray. This replaces the two
+// init blocks with ones that use the voxel-centred matrix (docs/wysiwyp-consistency.md).
+void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping);
+
+}  // namespace render

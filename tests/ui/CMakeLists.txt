@@ -1,0 +1,62 @@
+# The Qt widgets (ui/) under Xvfb (label gui); each binary's QApplication comes from
+# tests/support/gui_app (sightline_test_gui), and without a display its tests skip.
+
+# MPR panes (issue 5): the real widget driven by synthetic events.
+sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
+  SOURCES mpr_view_test.cpp mpr_orientation_test.cpp mpr_test_support.cpp
+  LIBS Sightline::ui Sightline::phantom_model sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(mpr_view_test)
+
+# The workstation (issue 5): click-to-slice and the window's wiring on a generated DICOM
+# series; the same tests again at device pixel ratio 2 (HiDPI).
+sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
+  SOURCES workstation_pick_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(workstation_pick_test)
+sightline_discover_tests(workstation_pick_test LABELS gui TIMEOUT 300 SUFFIX .hidpi
+  FILTER *RequestedDevicePixelRatio*:*ClickPlacesViewAlignedSlice*:*OffCentreClick*
+  ENVIRONMENT QT_SCALE_FACTOR=2)
+
+# MPR scrolling speed (figures in docs/performance.md); the smoke test only checks it runs.
+add_executable(mpr_bench mpr_bench.cpp)
+target_link_libraries(mpr_bench PRIVATE Sightline::ui Qt5::Test benchmark::benchmark)
+sightline_warnings(mpr_bench)
+sightline_vtk_autoinit(mpr_bench)
+add_test(NAME mpr_bench_smoke COMMAND mpr_bench
+  --benchmark_filter=BM_StepFrame/256/0 --benchmark_min_time=0.01)
+set_tests_properties(mpr_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+
+# HiDPI: clicks and the cursor report must land where the user pointed at device pixel ratio 2.
+sightline_discover_tests(mpr_view_test LABELS gui TIMEOUT 120 SUFFIX .hidpi FILTER *Click*:*Cursor*
+  ENVIRONMENT QT_SCALE_FACTOR=2)
+sightline_add_test(NAME workstation_load_test LABELS gui TIMEOUT 300
+  SOURCES workstation_load_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(workstation_load_test)
+# Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
+# picks with picking::pick and sightline-cli pick --tf.
+sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600
+  SOURCES workstation_tf_file_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_support sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(workstation_tf_file_test)
+add_dependencies(workstation_tf_file_test sightline)
+# The executable itself: --screenshot/--pick smoke test and error exits.
+sightline_add_test(NAME workstation_cli_test LABELS gui TIMEOUT 600
+  SOURCES workstation_cli_test.cpp
+  LIBS Qt5::Core Qt5::Gui)
+add_dependencies(workstation_cli_test sightline)
+add_test(NAME sightline_help COMMAND sightline --help)
+add_test(NAME sightline_version COMMAND sightline --version)
+set_tests_properties(sightline_help PROPERTIES LABELS gui PASS_REGULAR_EXPRESSION "--screenshot FILE")
+set_tests_properties(sightline_version PROPERTIES LABELS gui PASS_REGULAR_EXPRESSION "^sightline ${PROJECT_VERSION}")
+
+# MPR panes on real scanner data (the tilted GE head CT); skips without ../shared/data.
+sightline_add_test(NAME mpr_data_test LABELS gui data TIMEOUT 120
+  SOURCES mpr_data_test.cpp mpr_test_support.cpp
+  LIBS Sightline::ui sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(mpr_data_test)
+# GUI stress (issue 8): 5,000 seeded random interactions with the workstation under Xvfb.
+sightline_add_test(NAME gui_stress_test LABELS gui TIMEOUT 420
+  SOURCES gui_stress_test.cpp ../reliability/broken_corpus.cpp ../reliability/dicom_edit.cpp
+  LIBS Sightline::ui Sightline::phantom gdcmMSFF sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(gui_stress_test)
