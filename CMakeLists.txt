@@ -57,6 +57,8 @@ find_package(Threads REQUIRED)
 find_package(GDCM REQUIRED)
 find_package(Qt5 REQUIRED COMPONENTS Core)  # JSON for transfer-function files and sightline-cli
 if(NOT SIGHTLINE_FUZZ)
+  find_package(Qt5 REQUIRED COMPONENTS Network)  # DICOMweb (pacs/)
+  find_package(DCMTK REQUIRED CONFIG)            # DIMSE and DICOM SR (pacs/)
   find_package(ITK REQUIRED COMPONENTS
     ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI)
   # Include folders and the IO factory registration for the targets that use ITK_LIBRARIES.
@@ -95,6 +97,7 @@ add_subdirectory(core)
 add_subdirectory(picking)
 add_subdirectory(io)
 add_subdirectory(phantom)
+add_subdirectory(pacs)
 if(NOT SIGHTLINE_FUZZ)
   add_subdirectory(accuracy)
   add_subdirectory(ui)

@@ -8,11 +8,17 @@ add_executable(sightline-cli
   cli/cmd_demo.cpp
   cli/cmd_study.cpp
   cli/study_output.cpp
-  cli/bench_sweep.cpp)
+  cli/bench_sweep.cpp
+  cli/terminal_text.cpp
+  cli/password_prompt.cpp
+  cli/pacs_session.cpp
+  cli/cmd_pacs.cpp
+  cli/cmd_pacs_query.cpp
+  cli/cmd_pacs_get.cpp)
 target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sightline-cli PRIVATE Sightline::io Sightline::picking Sightline::phantom
-  Sightline::accuracy Sightline::tf_file Qt5::Core)
+  Sightline::accuracy Sightline::tf_file Sightline::pacs Qt5::Core)
 sightline_warnings(sightline-cli)
 
 if(SIGHTLINE_GUI)

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/terminal_text.h"
 
 namespace {
 
@@ -23,6 +24,11 @@ const Command kCommands[] = {
      "       [--sample-distances VOXELS,... [--neighbourhood-sizes K,...]]"},
     {"demo", cli::runDemo, "demo OUTDIR"},
     {"study", cli::runStudy, "study [--out DIR] [--json] [--data DIR]"},
+    {"pacs", cli::runPacs,
+     "pacs echo|studies|series|get|store --server NAME [--servers FILE] [--timeout S] ...\n"
+     "       studies [--patient-name P] [--patient-id ID] [--date YYYYMMDD[-YYYYMMDD]] [--modality M]\n"
+     "               [--accession A] [--json]\n"
+     "       series --study UID [--json];  get --series UID | --study UID --out DIR;  store FILE..."},
 };
 
 void printHelp() {
@@ -52,10 +58,10 @@ int main(int argc, char** argv) {
     try {
       return c.run(cli::Args(argv + 2, argv + argc));
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
+      std::fprintf(stderr, "error: %s\n", cli::terminalSafe(e.what()).c_str());
       return 1;
     }
   }
-  std::fprintf(stderr, "error: unknown command '%s' (try --help)\n", name.c_str());
+  std::fprintf(stderr, "error: unknown command '%s' (try --help)\n", cli::terminalSafe(name).c_str());
   return 2;
 }

@@ -1,0 +1,73 @@
+#include "cli/terminal_text.h"
+
+#include <cstdio>
+
+namespace cli {
+
+namespace {
+std::string byteEscape(unsigned char c) {
+  char s[8];
+  std::snprintf(s, sizeof s, "\\x%02x", c);
+  return s;
+}
+
+// Length of the valid UTF-8 sequence at s[i] (0 when invalid) and its code point.
+size_t utf8At(const std::string& s, size_t i, unsigned& cp) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  size_t n;
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2, cp = c & 0x1F;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3, cp = c & 0x0F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4, cp = c & 0x07;
+  } else {
+    return 0;
+  }
+  if (i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    const unsigned char t = static_cast<unsigned char>(s[i + k]);
+    if ((t & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (t & 0x3F);
+  }
+  const bool overlong = (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000);
+  if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  return n;
+}
+}  // namespace
+
+std::string terminalSafe(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c == '\\') {
+      out += "\\\\";
+      ++i;
+    } else if (c < 0x20 || c == 0x7F) {
+      out += byteEscape(c);
+      ++i;
+    } else if (c < 0x80) {
+      out += char(c);
+      ++i;
+    } else {
+      unsigned cp = 0;
+      const size_t n = utf8At(s, i, cp);
+      if (n == 0) {
+        out += byteEscape(c);
+        ++i;
+      } else if (cp < 0xA0) {  // C1 controls (CSI is U+009B)
+        char e[8];
+        std::snprintf(e, sizeof e, "\\u%04x", cp);
+        out += e;
+        i += n;
+      } else {
+        out.append(s, i, n);
+        i += n;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace cli

@@ -1,0 +1,330 @@
+#include "pacs/dimse_client.h"
+
+#include <dcmtk/config/osconfig.h>  // must come first
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmnet/scu.h>
+
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+#include "pacs/dcmtk_setup.h"
+
+namespace pacs {
+
+namespace {
+
+const char* const kUncompressed[] = {UID_LittleEndianExplicitTransferSyntax, UID_LittleEndianImplicitTransferSyntax};
+
+std::string hex(Uint16 status) {
+  char s[8];
+  std::snprintf(s, sizeof s, "0x%04X", status);
+  return s;
+}
+
+// A DcmSCU whose C-STORE sub-operations (during a C-GET) go into a RetrieveFolder.
+class Scu : public DcmSCU {
+ public:
+  RetrieveFolder* folder = nullptr;
+  const RetrieveProgress* progress = nullptr;
+  RetrieveOutcome outcome;
+  std::exception_ptr failure;
+
+  OFCondition handleSTORERequest(const T_ASC_PresentationContextID, DcmDataset* incoming, OFBool& continueSession,
+                                 Uint16& status) override {
+    std::unique_ptr<DcmDataset> dataset(incoming);
+    status = STATUS_STORE_Refused_OutOfResources;
+    if (!folder || !dataset) return EC_IllegalParameter;
+    try {
+      OFString uid;
+      dataset->findAndGetOFString(DCM_SOPInstanceUID, uid);
+      E_TransferSyntax xfer = dataset->getOriginalXfer();
+      if (xfer == EXS_Unknown) xfer = EXS_LittleEndianExplicit;
+      const bool added = folder->add(uid.c_str(), [&](const std::string& temp) {
+        DcmFileFormat file(dataset.get(), OFFalse);  // takes the dataset over
+        dataset.release();
+        const OFCondition c = file.saveFile(temp.c_str(), xfer);
+        if (c.bad()) throw std::runtime_error("cannot write '" + temp + "': " + c.text());
+      });
+      status = STATUS_Success;
+      ++outcome.received;
+      outcome.written += added ? 1 : 0;
+      if (*progress && !(*progress)(outcome.received)) {
+        outcome.cancelled = true;
+        continueSession = OFFalse;
+      }
+    } catch (...) {
+      failure = std::current_exception();
+      continueSession = OFFalse;
+    }
+    return EC_Normal;
+  }
+};
+
+class Association {
+ public:
+  Association(const std::string& name, const DimseEndpoint& e, const ClientOptions& o) : name_(name), endpoint_(e) {
+    prepareDcmtk();
+    const Uint32 t = Uint32(o.timeoutS < 1 ? 1 : o.timeoutS);
+    scu.setAETitle(e.callingAet.c_str());
+    scu.setPeerHostName(e.host.c_str());
+    scu.setPeerPort(Uint16(e.port));
+    scu.setPeerAETitle(e.calledAet.c_str());
+    scu.setConnectionTimeout(Sint32(t));
+    scu.setACSETimeout(t);
+    scu.setDIMSETimeout(t);
+    scu.setDIMSEBlockingMode(DIMSE_NONBLOCKING);
+    scu.setMaxReceivePDULength(ASC_MAXIMUMPDUSIZE);
+  }
+  ~Association() {
+    if (scu.isConnected()) scu.abortAssociation();
+  }
+
+  void offer(const char* abstractSyntax, std::vector<std::string> transferSyntaxes,
+             T_ASC_SC_ROLE role = ASC_SC_ROLE_DEFAULT) {
+    OFList<OFString> ts;
+    for (const std::string& s : transferSyntaxes) ts.push_back(s.c_str());
+    scu.addPresentationContext(abstractSyntax, ts, role);
+  }
+
+  void open() {
+    OFCondition c = scu.initNetwork();
+    if (c.bad()) throw std::runtime_error("DICOM network setup failed: " + std::string(c.text()));
+    c = scu.negotiateAssociation();
+    if (c == DUL_ASSOCIATIONREJECTED) {
+      throw std::runtime_error("server '" + name_ + "' rejected the association (called AE '" + endpoint_.calledAet +
+                               "', calling AE '" + endpoint_.callingAet + "')");
+    }
+    if (c.bad()) {
+      throw std::runtime_error("cannot reach server '" + name_ + "' at " + endpoint_.host + ":" +
+                               std::to_string(endpoint_.port) + ": " + c.text());
+    }
+  }
+
+  T_ASC_PresentationContextID context(const char* abstractSyntax, const char* what) {
+    const T_ASC_PresentationContextID id = scu.findAnyPresentationContextID(abstractSyntax, "");
+    if (id == 0) throw std::runtime_error("server '" + name_ + "' does not accept " + what);
+    return id;
+  }
+
+  [[noreturn]] void lost(const std::string& during, const OFCondition& c) {
+    if (c == DUL_PEERABORTEDASSOCIATION) {
+      throw std::runtime_error("server '" + name_ + "' aborted the association during " + during +
+                               " (does it know calling AE '" + endpoint_.callingAet + "'?)");
+    }
+    throw std::runtime_error("server '" + name_ + "': " + during + " failed: " + c.text());
+  }
+
+  void release() { scu.releaseAssociation(); }
+
+  Scu scu;
+
+ private:
+  std::string name_;
+  DimseEndpoint endpoint_;
+};
+
+std::string get(DcmDataset* ds, const DcmTagKey& tag) {
+  OFString v;
+  if (ds) ds->findAndGetOFStringArray(tag, v);
+  return v.c_str();
+}
+
+int number(DcmDataset* ds, const DcmTagKey& tag) {
+  const std::string s = get(ds, tag);
+  try {
+    return s.empty() ? -1 : std::stoi(s);
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+std::vector<std::string> split(const std::string& multi) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= multi.size() && !multi.empty()) {
+    const size_t end = multi.find('\\', start);
+    out.push_back(multi.substr(start, end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+// Runs a C-FIND and returns the matches' datasets; throws on a refusal.
+template <class Record, class Read>
+std::vector<Record> find(Association& a, const std::string& name, DcmDataset& keys, Read read) {
+  OFList<QRResponse*> responses;
+  const OFCondition c = a.scu.sendFINDRequest(a.context(UID_FINDStudyRootQueryRetrieveInformationModel, "queries (C-FIND)"),
+                                              &keys, &responses);
+  std::vector<Record> out;
+  Uint16 final = 0;
+  for (QRResponse* r : responses) {
+    if (r->m_dataset && DICOM_PENDING_STATUS(r->m_status)) out.push_back(read(r->m_dataset));
+    final = r->m_status;
+    delete r;
+  }
+  if (c.bad()) a.lost("a query", c);
+  if (final != STATUS_Success) {
+    throw std::runtime_error("server '" + name + "' refused the query (C-FIND status " + hex(final) + ")");
+  }
+  a.release();
+  return out;
+}
+
+}  // namespace
+
+DimseClient::DimseClient(const Server& server, const ClientOptions& options)
+    : name_(server.name), endpoint_(*server.dimse), options_(options) {}
+
+void DimseClient::echo() {
+  Association a(name_, endpoint_, options_);
+  a.offer(UID_VerificationSOPClass, {UID_LittleEndianExplicitTransferSyntax, UID_LittleEndianImplicitTransferSyntax});
+  a.open();
+  const OFCondition c = a.scu.sendECHORequest(0);
+  if (c.bad()) a.lost("C-ECHO", c);
+  a.release();
+}
+
+std::vector<StudyRecord> DimseClient::findStudies(const StudyQuery& q) {
+  checkStudyQuery(q);
+  Association a(name_, endpoint_, options_);
+  a.offer(UID_FINDStudyRootQueryRetrieveInformationModel, {kUncompressed[0], kUncompressed[1]});
+  a.open();
+  DcmDataset keys;
+  keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
+  keys.putAndInsertString(DCM_StudyInstanceUID, "");
+  keys.putAndInsertString(DCM_PatientName, q.patientName.c_str());
+  keys.putAndInsertString(DCM_PatientID, q.patientId.c_str());
+  keys.putAndInsertString(DCM_StudyDate, q.date.c_str());
+  keys.putAndInsertString(DCM_StudyDescription, "");
+  keys.putAndInsertString(DCM_AccessionNumber, q.accession.c_str());
+  keys.putAndInsertString(DCM_ModalitiesInStudy, q.modality.c_str());
+  keys.putAndInsertString(DCM_NumberOfStudyRelatedSeries, "");
+  keys.putAndInsertString(DCM_NumberOfStudyRelatedInstances, "");
+  return find<StudyRecord>(a, name_, keys, [](DcmDataset* ds) {
+    StudyRecord s;
+    s.uid = get(ds, DCM_StudyInstanceUID);
+    s.patientName = get(ds, DCM_PatientName);
+    s.patientId = get(ds, DCM_PatientID);
+    s.date = get(ds, DCM_StudyDate);
+    s.description = get(ds, DCM_StudyDescription);
+    s.accession = get(ds, DCM_AccessionNumber);
+    s.modalities = split(get(ds, DCM_ModalitiesInStudy));
+    s.series = number(ds, DCM_NumberOfStudyRelatedSeries);
+    s.images = number(ds, DCM_NumberOfStudyRelatedInstances);
+    return s;
+  });
+}
+
+std::vector<SeriesRecord> DimseClient::findSeries(const std::string& studyUid, const std::string& seriesUid) {
+  Association a(name_, endpoint_, options_);
+  a.offer(UID_FINDStudyRootQueryRetrieveInformationModel, {kUncompressed[0], kUncompressed[1]});
+  a.open();
+  DcmDataset keys;
+  keys.putAndInsertString(DCM_QueryRetrieveLevel, "SERIES");
+  keys.putAndInsertString(DCM_StudyInstanceUID, studyUid.c_str());
+  keys.putAndInsertString(DCM_SeriesInstanceUID, seriesUid.c_str());
+  keys.putAndInsertString(DCM_Modality, "");
+  keys.putAndInsertString(DCM_SeriesDescription, "");
+  keys.putAndInsertString(DCM_SeriesNumber, "");
+  keys.putAndInsertString(DCM_NumberOfSeriesRelatedInstances, "");
+  return find<SeriesRecord>(a, name_, keys, [](DcmDataset* ds) {
+    SeriesRecord s;
+    s.studyUid = get(ds, DCM_StudyInstanceUID);
+    s.uid = get(ds, DCM_SeriesInstanceUID);
+    s.modality = get(ds, DCM_Modality);
+    s.description = get(ds, DCM_SeriesDescription);
+    s.number = number(ds, DCM_SeriesNumber);
+    s.images = number(ds, DCM_NumberOfSeriesRelatedInstances);
+    return s;
+  });
+}
+
+RetrieveOutcome DimseClient::retrieve(const std::string& studyUid, const std::string& seriesUid, RetrieveFolder& folder,
+                                      const RetrieveProgress& progress) {
+  Association a(name_, endpoint_, options_);
+  a.offer(UID_GETStudyRootQueryRetrieveInformationModel, {kUncompressed[0], kUncompressed[1]});
+  // Every storage class with the SCP role: the server sends the images back on this
+  // association as C-STORE sub-operations. Offering compressed syntaxes too keeps images
+  // as stored (no transcoding on the server).
+  const std::vector<std::string> syntaxes = {UID_LittleEndianExplicitTransferSyntax,
+                                             UID_LittleEndianImplicitTransferSyntax,
+                                             UID_JPEGProcess14SV1TransferSyntax,
+                                             UID_JPEGLSLosslessTransferSyntax,
+                                             UID_JPEG2000LosslessOnlyTransferSyntax,
+                                             UID_RLELosslessTransferSyntax,
+                                             UID_BigEndianExplicitTransferSyntax};
+  for (int i = 0; i < numberOfDcmLongSCUStorageSOPClassUIDs; ++i) {
+    a.offer(dcmLongSCUStorageSOPClassUIDs[i], syntaxes, ASC_SC_ROLE_SCP);
+  }
+  a.open();
+  a.scu.folder = &folder;
+  a.scu.progress = &progress;
+  DcmDataset keys;
+  keys.putAndInsertString(DCM_QueryRetrieveLevel, seriesUid.empty() ? "STUDY" : "SERIES");
+  keys.putAndInsertString(DCM_StudyInstanceUID, studyUid.c_str());
+  if (!seriesUid.empty()) keys.putAndInsertString(DCM_SeriesInstanceUID, seriesUid.c_str());
+  OFList<RetrieveResponse*> responses;
+  const OFCondition c =
+      a.scu.sendCGETRequest(a.context(UID_GETStudyRootQueryRetrieveInformationModel, "retrieves (C-GET)"), &keys, &responses);
+  Uint16 final = STATUS_Success;
+  int failedSubOperations = 0;
+  for (RetrieveResponse* r : responses) {
+    final = r->m_status;
+    failedSubOperations = r->m_numberOfFailedSubops;
+    delete r;
+  }
+  if (a.scu.failure) std::rethrow_exception(a.scu.failure);
+  if (a.scu.outcome.cancelled) return a.scu.outcome;  // ~Association aborts it
+  if (c.bad()) a.lost("the retrieve (after " + std::to_string(a.scu.outcome.received) + " images)", c);
+  if (final != STATUS_Success) {
+    throw std::runtime_error("server '" + name_ + "' ended the retrieve with C-GET status " + hex(final) + " (" +
+                             std::to_string(failedSubOperations) + " images failed)");
+  }
+  a.release();
+  return a.scu.outcome;
+}
+
+int DimseClient::store(const std::vector<std::string>& files) {
+  // One presentation context per SOP class and transfer syntax among the files.
+  std::vector<std::pair<std::string, std::string>> classes(files.size());
+  std::set<std::pair<std::string, std::string>> contexts;
+  for (size_t i = 0; i < files.size(); ++i) {
+    DcmFileFormat f;
+    const OFCondition c = f.loadFile(files[i].c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_metaOnly);
+    OFString sopClass, ts;
+    f.getMetaInfo()->findAndGetOFString(DCM_MediaStorageSOPClassUID, sopClass);
+    f.getMetaInfo()->findAndGetOFString(DCM_TransferSyntaxUID, ts);
+    if (c.bad() || sopClass.empty() || ts.empty()) throw std::runtime_error("'" + files[i] + "' is not a DICOM file");
+    classes[i] = {sopClass.c_str(), ts.c_str()};
+    contexts.insert(classes[i]);
+  }
+  if (contexts.size() > 127) throw std::runtime_error("more than 127 kinds of DICOM file to store at once");
+  Association a(name_, endpoint_, options_);
+  for (const auto& [sopClass, ts] : contexts) a.offer(sopClass.c_str(), {ts});
+  a.open();
+  int stored = 0;
+  for (size_t i = 0; i < files.size(); ++i) {
+    const T_ASC_PresentationContextID id = a.scu.findPresentationContextID(classes[i].first.c_str(), classes[i].second.c_str());
+    if (id == 0) {
+      throw std::runtime_error("server '" + name_ + "' does not accept '" + files[i] + "' (SOP class " + classes[i].first + ")");
+    }
+    Uint16 status = 0;
+    const OFCondition c = a.scu.sendSTORERequest(id, files[i].c_str(), nullptr, status);
+    if (c.bad()) a.lost("storing '" + files[i] + "'", c);
+    if (status != STATUS_Success) {
+      throw std::runtime_error("server '" + name_ + "' refused '" + files[i] + "' (C-STORE status " + hex(status) + ")");
+    }
+    ++stored;
+  }
+  a.release();
+  return stored;
+}
+
+}  // namespace pacs

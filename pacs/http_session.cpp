@@ -1,0 +1,113 @@
+#include "pacs/http_session.h"
+
+#include <QEventLoop>
+#include <QNetworkAccessManager>
+#include <QNetworkReply>
+#include <QNetworkRequest>
+#include <QSslCertificate>
+#include <QSslConfiguration>
+#include <QUrl>
+
+#include <exception>
+#include <stdexcept>
+
+namespace pacs {
+
+HttpSession::HttpSession(std::string serverName, const std::string& user, const std::string& password, double timeoutS,
+                         const std::string& caCertificates)
+    : serverName_(std::move(serverName)),
+      timeoutMs_(int(timeoutS * 1000)),
+      net_(std::make_unique<QNetworkAccessManager>()),
+      caCertificates_(caCertificates) {
+  if (!user.empty()) {
+    authorization_ = "Basic " + QByteArray::fromStdString(user + ":" + password).toBase64().toStdString();
+  }
+}
+
+HttpSession::~HttpSession() = default;
+
+HttpReply HttpSession::get(const std::string& url, const std::string& accept, const DataHandler& onData) {
+  return run("GET", url, accept, {}, nullptr, onData);
+}
+
+HttpReply HttpSession::post(const std::string& url, const std::string& contentType, const std::string& body,
+                            const std::string& accept) {
+  return run("POST", url, accept, contentType, &body, {});
+}
+
+HttpReply HttpSession::run(const std::string& method, const std::string& url, const std::string& accept,
+                           const std::string& contentType, const std::string* body, const DataHandler& onData) {
+  const QUrl qurl(QString::fromStdString(url), QUrl::StrictMode);
+  if (!qurl.isValid() || (qurl.scheme() != "http" && qurl.scheme() != "https")) {
+    throw std::runtime_error("server '" + serverName_ + "': not a valid http(s) URL");
+  }
+  QNetworkRequest request(qurl);
+  request.setRawHeader("Accept", QByteArray::fromStdString(accept));
+  if (!authorization_.empty()) request.setRawHeader("Authorization", QByteArray::fromStdString(authorization_));
+  if (!contentType.empty()) request.setHeader(QNetworkRequest::ContentTypeHeader, QByteArray::fromStdString(contentType));
+  request.setTransferTimeout(timeoutMs_);  // restarts whenever bytes move
+  request.setAttribute(QNetworkRequest::RedirectPolicyAttribute, QNetworkRequest::ManualRedirectPolicy);
+  if (!caCertificates_.empty() && qurl.scheme() == "https") {
+    QSslConfiguration ssl = QSslConfiguration::defaultConfiguration();
+    const auto extra = QSslCertificate::fromPath(QString::fromStdString(caCertificates_));
+    if (extra.isEmpty()) throw std::runtime_error("server '" + serverName_ + "': no certificate in its ca-certificates file");
+    ssl.addCaCertificates(extra);
+    request.setSslConfiguration(ssl);
+  }
+
+  QNetworkReply* reply = body ? net_->post(request, QByteArray::fromStdString(*body))
+                              : net_->sendCustomRequest(request, QByteArray::fromStdString(method));
+  HttpReply out;
+  bool streaming = false;
+  std::exception_ptr failure;
+  QEventLoop loop;
+  auto readHead = [&] {
+    if (out.status) return;
+    out.status = reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt();
+    out.contentType = reply->header(QNetworkRequest::ContentTypeHeader).toString().toStdString();
+    streaming = onData && out.status == 200;
+  };
+  QObject::connect(reply, &QNetworkReply::metaDataChanged, &loop, readHead);
+  QObject::connect(reply, &QNetworkReply::readyRead, &loop, [&] {
+    readHead();
+    const QByteArray chunk = reply->readAll();
+    if (!streaming) {
+      if (out.body.size() < 1 << 26) out.body.append(chunk.constData(), size_t(chunk.size()));
+      return;
+    }
+    if (out.cancelled || failure) return;
+    try {  // exceptions must not cross Qt's event loop: kept, rethrown below
+      if (!onData(out, chunk.constData(), size_t(chunk.size()))) out.cancelled = true;
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    if (out.cancelled || failure) reply->abort();
+  });
+  QObject::connect(reply, &QNetworkReply::finished, &loop, &QEventLoop::quit);
+  if (!reply->isFinished()) loop.exec();
+  std::unique_ptr<QNetworkReply> owned(reply);
+  readHead();
+  if (failure) std::rethrow_exception(failure);
+  const QByteArray rest = reply->readAll();
+  if (!out.cancelled && !rest.isEmpty()) {
+    if (streaming) {
+      if (!onData(out, rest.constData(), size_t(rest.size()))) out.cancelled = true;
+    } else {
+      out.body.append(rest.constData(), size_t(rest.size()));
+    }
+  }
+  if (out.cancelled) return out;
+  const auto error = reply->error();
+  if (error == QNetworkReply::OperationCanceledError) {
+    throw std::runtime_error("server '" + serverName_ + "' did not answer within " + std::to_string(timeoutMs_ / 1000) + " s");
+  }
+  if (out.status == 401 || out.status == 403) {
+    throw std::runtime_error("server '" + serverName_ + "' refused the credentials (HTTP " + std::to_string(out.status) + ")");
+  }
+  if (out.status == 0 || (error != QNetworkReply::NoError && out.status < 400)) {
+    throw std::runtime_error("server '" + serverName_ + "': " + reply->errorString().toStdString());
+  }
+  return out;
+}
+
+}  // namespace pacs

@@ -1,0 +1,45 @@
+// Blocking HTTP(S) requests over Qt Network for the DICOMweb client: Basic authentication in
+// a header (never in the URL), a timeout on any wait for the next bytes, streaming of large
+// answers, cancellation. Lives on one thread, which needs a QCoreApplication in the process.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+
+class QNetworkAccessManager;
+
+namespace pacs {
+
+struct HttpReply {
+  int status = 0;
+  std::string contentType;
+  std::string body;  // empty when the body went to a streaming handler
+  bool cancelled = false;
+};
+
+class HttpSession {
+ public:
+  // serverName appears in error messages; caCertificates ("" = system only) is a PEM file.
+  HttpSession(std::string serverName, const std::string& user, const std::string& password, double timeoutS,
+              const std::string& caCertificates);
+  ~HttpSession();
+
+  // Streams a 200 answer's body to onData (return false to cancel); any other status keeps
+  // its body in the reply. Throws std::runtime_error when the connection fails or times out.
+  using DataHandler = std::function<bool(const HttpReply& head, const char* data, size_t size)>;
+  HttpReply get(const std::string& url, const std::string& accept, const DataHandler& onData = {});
+  HttpReply post(const std::string& url, const std::string& contentType, const std::string& body,
+                 const std::string& accept);
+
+ private:
+  HttpReply run(const std::string& method, const std::string& url, const std::string& accept,
+                const std::string& contentType, const std::string* body, const DataHandler& onData);
+
+  std::string serverName_;
+  std::string authorization_;
+  int timeoutMs_;
+  std::unique_ptr<QNetworkAccessManager> net_;
+  std::string caCertificates_;
+};
+
+}  // namespace pacs
