@@ -23,8 +23,11 @@ const char kDicomJson[] = "application/dicom+json";
 // transfer-syntax=* asks for the images as stored (no transcoding on the server).
 const char kMultipartDicom[] = "multipart/related; type=\"application/dicom\"; transfer-syntax=*";
 
+// DICOM wildcards (* ?), the PN separator (^) and list commas stay literal: Orthanc does
+// not decode them in query values. Everything else outside the unreserved set is encoded,
+// so a value cannot add parameters (&, =) or end the URL (#).
 std::string percentEncoded(const std::string& value) {
-  return QUrl::toPercentEncoding(QString::fromStdString(value)).toStdString();
+  return QUrl::toPercentEncoding(QString::fromStdString(value), "*?^,").toStdString();
 }
 
 void addParameter(std::string& params, const char* key, const std::string& value) {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "cli/commands.h"
+#include "cli/terminal_text.h"
 #include "io/series.h"
 
 namespace {
@@ -55,9 +56,10 @@ QJsonObject seriesJson(const io::SeriesInfo& s, const Stats* stats) {
 
 void printText(const io::SeriesInfo& s, const Stats* stats) {
   const auto& g = s.grid;
-  std::printf("series %s\n", s.uid.c_str());
-  std::printf("  description: %s\n  modality:    %s\n  images:      %d\n", s.description.c_str(),
-              s.modality.c_str(), s.images);
+  // Header strings are untrusted: escaped, so an ESC byte in a header cannot reach the terminal.
+  std::printf("series %s\n", cli::terminalSafe(s.uid).c_str());
+  std::printf("  description: %s\n  modality:    %s\n  images:      %d\n", cli::terminalSafe(s.description).c_str(),
+              cli::terminalSafe(s.modality).c_str(), s.images);
   std::printf("  dimensions:  %lld x %lld x %lld\n", static_cast<long long>(g.dims[0]),
               static_cast<long long>(g.dims[1]), static_cast<long long>(g.dims[2]));
   std::printf("  spacing:     %.6g %.6g %.6g mm\n", g.spacingMm[0], g.spacingMm[1], g.spacingMm[2]);
@@ -66,7 +68,7 @@ void printText(const io::SeriesInfo& s, const Stats* stats) {
               g.direction[2], g.direction[3], g.direction[4], g.direction[5], g.direction[6], g.direction[7],
               g.direction[8]);
   if (stats) std::printf("  stats:       min %.6g  max %.6g  mean %.6g\n", stats->min, stats->max, stats->mean);
-  for (const auto& w : s.warnings) std::printf("  warning:     %s\n", w.c_str());
+  for (const auto& w : s.warnings) std::printf("  warning:     %s\n", cli::terminalSafe(w).c_str());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "cli/terminal_text.h"
 #include "io/series.h"
 
 namespace cli {
@@ -24,7 +25,7 @@ std::shared_ptr<io::Volume> loadPickVolume(const std::string& dir, const std::st
   if (!volume || volume->voxelCount() == 0) throw std::runtime_error("series " + chosen->uid + " holds no voxels");
   // What the loader had to assume (tilt, gaps, 4D, ...) bears on the pick: say it, on stderr
   // so that --json output stays one JSON document.
-  for (const std::string& w : volume->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const std::string& w : volume->warnings) std::fprintf(stderr, "warning: %s\n", cli::terminalSafe(w).c_str());
   return volume;
 }
 

@@ -1,0 +1,11 @@
+# PACS tests (label pacs): each binary starts its own Orthanc (orthanc_server.h) in a
+# temporary folder and uploads phantom series through its REST API.
+add_library(sightline_pacs_testing STATIC orthanc_server.cpp pacs_fixture.cpp)
+target_link_libraries(sightline_pacs_testing PUBLIC Sightline::pacs Sightline::io Sightline::phantom GTest::gtest
+  PRIVATE DCMTK::dcmdata Qt5::Core)
+target_compile_definitions(sightline_pacs_testing PRIVATE SIGHTLINE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+sightline_warnings(sightline_pacs_testing)
+
+sightline_add_test(NAME pacs_query_retrieve LABELS pacs TIMEOUT 120
+  SOURCES pacs_query_retrieve_test.cpp
+  LIBS sightline_pacs_testing sightline_test_support Qt5::Core)

@@ -1,0 +1,91 @@
+#include "tests/pacs/pacs_fixture.h"
+
+#include <dcmtk/config/osconfig.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+
+#include <QCoreApplication>
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace pacstest {
+
+void ensureQtApplication() {
+  static int argc = 1;
+  static char name[] = "pacs-test";
+  static char* argv[] = {name, nullptr};
+  static QCoreApplication* app = QCoreApplication::instance() ? nullptr : new QCoreApplication(argc, argv);
+  (void)app;
+}
+
+std::string scratchFolder(const std::string& name) {
+  const auto dir = fs::path(SIGHTLINE_BINARY_DIR) / "pacs-test-scratch" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::vector<std::string> WrittenSeries::files() const {
+  std::vector<std::string> out;
+  for (const auto& f : truth.files) out.push_back(f.path);
+  return out;
+}
+
+WrittenSeries writePhantomSeries(const std::string& folder, std::array<int, 3> dims, const phantom::SeriesOptions& options) {
+  phantom::Voxels v;
+  v.grid.dims = dims;
+  v.grid.spacingMm = {0.8, 0.8, 2.5};
+  v.grid.originLps = {-20, -30, 100};
+  v.int16Voxels.resize(size_t(v.grid.voxelCount()));
+  for (int k = 0; k < dims[2]; ++k) {
+    for (int j = 0; j < dims[1]; ++j) {
+      for (int i = 0; i < dims[0]; ++i) {
+        const int di = i - dims[0] / 2, dj = j - dims[1] / 2;
+        v.int16Voxels[size_t(i + dims[0] * (j + dims[1] * k))] = int16_t((di * di + dj * dj < dims[0] * dims[0] / 9 ? 300 : -100) + 7 * k + (i ^ j) % 13);
+      }
+    }
+  }
+  WrittenSeries s;
+  s.folder = scratchFolder(folder);
+  s.truth = phantom::writeSeries(v, options, s.folder);
+  return s;
+}
+
+std::string attribute(const std::string& file, unsigned group, unsigned element) {
+  DcmFileFormat f;
+  if (f.loadFile(file.c_str()).bad()) return {};
+  OFString v;
+  f.getDataset()->findAndGetOFStringArray(DcmTagKey(Uint16(group), Uint16(element)), v);
+  return v.c_str();
+}
+
+std::shared_ptr<io::Volume> loadOnlySeries(const std::string& dir) {
+  const auto series = io::scanFolder(dir);
+  if (series.size() != 1) throw std::runtime_error(dir + " holds " + std::to_string(series.size()) + " series, not 1");
+  return io::loadSeries(series[0]);
+}
+
+::testing::AssertionResult voxelIdentical(const io::Volume& a, const io::Volume& b) {
+  if (a.geometry.dims != b.geometry.dims) return ::testing::AssertionFailure() << "dimensions differ";
+  for (int c = 0; c < 3; ++c) {
+    if (a.geometry.spacing[c] != b.geometry.spacing[c] || a.geometry.origin[c] != b.geometry.origin[c])
+      return ::testing::AssertionFailure() << "geometry differs on axis " << c;
+  }
+  if (a.geometry.direction != b.geometry.direction) return ::testing::AssertionFailure() << "directions differ";
+  if (a.type != b.type) return ::testing::AssertionFailure() << "voxel types differ";
+  const bool same = a.type == io::VoxelType::Int16 ? a.int16Voxels == b.int16Voxels : a.floatVoxels == b.floatVoxels;
+  if (!same) return ::testing::AssertionFailure() << "voxel values differ";
+  return ::testing::AssertionSuccess();
+}
+
+int filesEndingWith(const std::string& dir, const std::string& suffix) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) ++n;
+  }
+  return n;
+}
+
+}  // namespace pacstest
