@@ -68,9 +68,10 @@ class Scu : public DcmSCU {
 
 class Association {
  public:
-  Association(const std::string& name, const DimseEndpoint& e, const ClientOptions& o) : name_(name), endpoint_(e) {
+  Association(const std::string& name, const DimseEndpoint& e, const ClientOptions& o)
+      : name_(name), endpoint_(e), timeoutS_(Uint32(o.timeoutS < 1 ? 1 : o.timeoutS)) {
     prepareDcmtk();
-    const Uint32 t = Uint32(o.timeoutS < 1 ? 1 : o.timeoutS);
+    const Uint32 t = timeoutS_;
     scu.setAETitle(e.callingAet.c_str());
     scu.setPeerHostName(e.host.c_str());
     scu.setPeerPort(Uint16(e.port));
@@ -117,6 +118,9 @@ class Association {
       throw std::runtime_error("server '" + name_ + "' aborted the association during " + during +
                                " (does it know calling AE '" + endpoint_.callingAet + "'?)");
     }
+    if (c == DIMSE_NODATAAVAILABLE) {
+      throw std::runtime_error("server '" + name_ + "' did not answer within " + std::to_string(timeoutS_) + " s during " + during);
+    }
     throw std::runtime_error("server '" + name_ + "': " + during + " failed: " + c.text());
   }
 
@@ -127,6 +131,7 @@ class Association {
  private:
   std::string name_;
   DimseEndpoint endpoint_;
+  Uint32 timeoutS_;
 };
 
 std::string get(DcmDataset* ds, const DcmTagKey& tag) {

@@ -88,7 +88,7 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
   std::unique_ptr<QNetworkReply> owned(reply);
   readHead();
   if (failure) std::rethrow_exception(failure);
-  const QByteArray rest = reply->readAll();
+  const QByteArray rest = reply->isOpen() ? reply->readAll() : QByteArray();
   if (!out.cancelled && !rest.isEmpty()) {
     if (streaming) {
       if (!onData(out, rest.constData(), size_t(rest.size()))) out.cancelled = true;

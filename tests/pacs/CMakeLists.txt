@@ -9,3 +9,7 @@ sightline_warnings(sightline_pacs_testing)
 sightline_add_test(NAME pacs_query_retrieve LABELS pacs TIMEOUT 120
   SOURCES pacs_query_retrieve_test.cpp
   LIBS sightline_pacs_testing sightline_test_support Qt5::Core)
+
+sightline_add_test(NAME pacs_interrupted_retrieve LABELS pacs TIMEOUT 180
+  SOURCES pacs_interrupted_retrieve_test.cpp
+  LIBS sightline_pacs_testing)

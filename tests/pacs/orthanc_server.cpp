@@ -61,9 +61,10 @@ std::string OrthancServer::missingReason() {
   return {};
 }
 
-OrthancServer::OrthancServer(const std::string& folder) : folder_(folder) {
+OrthancServer::OrthancServer(const std::string& folder, const std::string& seedStorage) : folder_(folder) {
   fs::remove_all(folder_);
   fs::create_directories(folder_);
+  if (!seedStorage.empty()) fs::copy(seedStorage, storageFolder(), fs::copy_options::recursive);
   for (int attempt = 0; attempt < 5; ++attempt) {
     if (startOnce()) return;
   }
@@ -77,7 +78,7 @@ std::string OrthancServer::dicomWebUrl() const { return "http://127.0.0.1:" + st
 bool OrthancServer::startOnce() {
   httpPort_ = freePort();
   dicomPort_ = freePort();
-  const std::string config = folder_ + "/orthanc.json", db = folder_ + "/db";
+  const std::string config = folder_ + "/orthanc.json", db = storageFolder();
   std::ofstream(config) << "{\"Name\": \"sightline-test\", \"StorageDirectory\": \"" << db << "\", \"IndexDirectory\": \""
                         << db << "\",\n \"HttpPort\": " << httpPort_ << ", \"DicomPort\": " << dicomPort_
                         << ", \"DicomAet\": \"" << kAet << "\", \"DicomCheckCalledAet\": true,\n"

@@ -22,13 +22,16 @@ class OrthancServer {
   // "" when Orthanc or its DICOMweb plugin is not installed (tests skip, saying so).
   static std::string missingReason();
 
-  explicit OrthancServer(const std::string& folder);
+  // seedStorage: a stopped server's storage folder (storageFolder()) to start from, so a
+  // test gets uploaded images without uploading them again.
+  explicit OrthancServer(const std::string& folder, const std::string& seedStorage = "");
   ~OrthancServer();
 
   int httpPort() const { return httpPort_; }
   int dicomPort() const { return dicomPort_; }
   pid_t pid() const { return pid_; }
   std::string dicomWebUrl() const;
+  std::string storageFolder() const { return folder_ + "/db"; }
 
   // POST /instances, one file at a time, over one kept-alive connection.
   void upload(const std::vector<std::string>& files);

@@ -6,6 +6,9 @@
 #include <QCoreApplication>
 
 #include <filesystem>
+#include <fstream>
+
+#include "tests/pacs/orthanc_server.h"
 
 namespace fs = std::filesystem;
 
@@ -26,13 +29,30 @@ std::string scratchFolder(const std::string& name) {
   return dir.string();
 }
 
-std::vector<std::string> WrittenSeries::files() const {
-  std::vector<std::string> out;
-  for (const auto& f : truth.files) out.push_back(f.path);
-  return out;
-}
+namespace {
+fs::path cacheFolder(const std::string& name) { return fs::path(SIGHTLINE_BINARY_DIR) / "pacs-test-cache" / name; }
 
-WrittenSeries writePhantomSeries(const std::string& folder, std::array<int, 3> dims, const phantom::SeriesOptions& options) {
+std::vector<std::string> linesOf(const fs::path& file) {
+  std::vector<std::string> lines;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+}  // namespace
+
+WrittenSeries phantomSeries(const std::string& name, std::array<int, 3> dims, const phantom::SeriesOptions& options) {
+  const fs::path dir = cacheFolder(name), record = cacheFolder(name + ".uids");
+  WrittenSeries s;
+  s.folder = dir.string();
+  if (const auto lines = linesOf(record); lines.size() > 2) {  // study, series, files
+    s.studyUid = lines[0];
+    s.seriesUid = lines[1];
+    s.files.assign(lines.begin() + 2, lines.end());
+    if (!options.studyUid.empty() && options.studyUid != s.studyUid) {
+      throw std::runtime_error("cached series " + name + " belongs to another study");
+    }
+    return s;
+  }
   phantom::Voxels v;
   v.grid.dims = dims;
   v.grid.spacingMm = {0.8, 0.8, 2.5};
@@ -46,10 +66,36 @@ WrittenSeries writePhantomSeries(const std::string& folder, std::array<int, 3> d
       }
     }
   }
-  WrittenSeries s;
-  s.folder = scratchFolder(folder);
-  s.truth = phantom::writeSeries(v, options, s.folder);
+  fs::remove_all(dir);
+  const phantom::SeriesTruth truth = phantom::writeSeries(v, options, s.folder);
+  s.studyUid = truth.studyUid;
+  s.seriesUid = truth.seriesUid;
+  std::ofstream out(record.string() + ".tmp");
+  out << s.studyUid << "\n" << s.seriesUid << "\n";
+  for (const auto& f : truth.files) {
+    s.files.push_back(f.path);
+    out << f.path << "\n";
+  }
+  out.close();
+  fs::rename(record.string() + ".tmp", record);
   return s;
+}
+
+std::string seededStorage(const std::string& name, const std::vector<WrittenSeries>& series) {
+  const fs::path dir = cacheFolder("orthanc-" + name), record = cacheFolder("orthanc-" + name + ".uids");
+  std::string uids;
+  for (const auto& s : series) uids += s.seriesUid + "\n";
+  const auto lines = linesOf(record);
+  std::string recorded;
+  for (const auto& l : lines) recorded += l + "\n";
+  if (recorded == uids && fs::is_directory(dir / "db")) return (dir / "db").string();
+  fs::remove(record);
+  {
+    OrthancServer server(dir.string());
+    for (const auto& s : series) server.upload(s.files);
+  }
+  std::ofstream(record) << uids;
+  return (dir / "db").string();
 }
 
 std::string attribute(const std::string& file, unsigned group, unsigned element) {

@@ -18,13 +18,18 @@ void ensureQtApplication();
 // A fresh, empty folder under the build tree.
 std::string scratchFolder(const std::string& name);
 
-// A phantom series written to `folder`: a blob pattern on a dims grid, CT or MR.
+// A phantom series (a disc pattern on a dims grid, CT or MR) written by the phantom
+// generator. ctest runs every test in its own process, so a series is written once per
+// build tree under the name (with its UIDs beside it) and reused by later processes.
 struct WrittenSeries {
-  std::string folder;
-  phantom::SeriesTruth truth;
-  std::vector<std::string> files() const;
+  std::string folder, studyUid, seriesUid;
+  std::vector<std::string> files;
 };
-WrittenSeries writePhantomSeries(const std::string& folder, std::array<int, 3> dims, const phantom::SeriesOptions& options);
+WrittenSeries phantomSeries(const std::string& name, std::array<int, 3> dims, const phantom::SeriesOptions& options);
+
+// The storage folder of a stopped Orthanc that holds `series` (uploaded through its REST
+// API), made once per build tree like phantomSeries and copied into each test's server.
+std::string seededStorage(const std::string& name, const std::vector<WrittenSeries>& series);
 
 // An attribute of a DICOM file, read with DCMTK (not with the writer's own library).
 std::string attribute(const std::string& file, unsigned group, unsigned element);

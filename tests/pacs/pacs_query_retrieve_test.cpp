@@ -38,26 +38,25 @@ class PacsQueryRetrieve : public ::testing::TestWithParam<std::string> {
     if (!OrthancServer::missingReason().empty() || uploaded) return;
     pacstest::ensureQtApplication();
     uploaded = new Uploaded;
-    uploaded->server = std::make_unique<OrthancServer>(pacstest::scratchFolder("orthanc-query"));
     phantom::SeriesOptions a;
     a.patientName = "Doe^Jane";
     a.patientId = "PAT-A";
     a.seriesDescription = "axial soft tissue";
     a.seriesNumber = 2;
-    uploaded->series.push_back(pacstest::writePhantomSeries("study-a-1", {40, 36, 12}, a));
-    a.studyUid = uploaded->series[0].truth.studyUid;
-    a.frameOfReferenceUid = uploaded->series[0].truth.frameOfReferenceUid;
+    uploaded->series.push_back(pacstest::phantomSeries("query-a-1", {40, 36, 12}, a));
+    a.studyUid = uploaded->series[0].studyUid;
     a.seriesDescription = "bone";
     a.seriesNumber = 3;
     a.transferSyntax = phantom::TransferSyntax::JpegLossless;
-    uploaded->series.push_back(pacstest::writePhantomSeries("study-a-2", {24, 24, 6}, a));
+    uploaded->series.push_back(pacstest::phantomSeries("query-a-2", {24, 24, 6}, a));
     phantom::SeriesOptions b;
     b.modality = phantom::Modality::MR;
     b.patientName = "Roe^Richard";
     b.patientId = "PAT-B";
     b.seriesDescription = "t1";
-    uploaded->series.push_back(pacstest::writePhantomSeries("study-b", {20, 20, 5}, b));
-    for (const auto& s : uploaded->series) uploaded->server->upload(s.files());
+    uploaded->series.push_back(pacstest::phantomSeries("query-b", {20, 20, 5}, b));
+    uploaded->server = std::make_unique<OrthancServer>(pacstest::scratchFolder("orthanc-query"),
+                                                       pacstest::seededStorage("query", uploaded->series));
     uploaded->serversFile = uploaded->server->writeServersFile(pacstest::scratchFolder("servers-query") + "/servers.json");
     ::setenv(OrthancServer::kPasswordEnv, OrthancServer::kPassword, 1);
   }
@@ -76,18 +75,27 @@ class PacsQueryRetrieve : public ::testing::TestWithParam<std::string> {
     argv.insert(argv.end(), args.begin() + 1, args.end());
     return testsupport::runCli(argv);
   }
+  // Checks, grouped below into few tests: ctest runs each test in a process of its own,
+  // and each process starts (and stops) an Orthanc.
+  void EchoAnswers();
+  void StudiesEqualTheUploadedStudies();
+  void StudyFiltersSelect();
+  void SeriesEqualTheUploadedSeries();
+  void RetrievedSeriesIsVoxelIdenticalAndAgainCompletesIt();
+  void StudyRetrieveBringsEverySeries();
+  void UnknownSeriesIsAnError();
   static QJsonObject json(const ProcessResult& r) { return QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object(); }
 };
 
-std::string first(const pacstest::WrittenSeries& s) { return s.truth.files.at(0).path; }
+std::string first(const pacstest::WrittenSeries& s) { return s.files.at(0); }
 
-TEST_P(PacsQueryRetrieve, EchoAnswers) {
+void PacsQueryRetrieve::EchoAnswers() {
   const ProcessResult r = pacs({"echo"});
   ASSERT_TRUE(testsupport::exitedInTime(r));
   EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 
-TEST_P(PacsQueryRetrieve, StudiesEqualTheUploadedStudies) {
+void PacsQueryRetrieve::StudiesEqualTheUploadedStudies() {
   const ProcessResult r = pacs({"studies", "--json"});
   ASSERT_TRUE(testsupport::exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -96,22 +104,22 @@ TEST_P(PacsQueryRetrieve, StudiesEqualTheUploadedStudies) {
   ASSERT_EQ(byUid.size(), 2u) << r.out;
   for (size_t n : {size_t(0), size_t(2)}) {
     const auto& s = uploaded->series[n];
-    ASSERT_EQ(byUid.count(s.truth.studyUid), 1u) << s.truth.studyUid;
-    const QJsonObject o = byUid[s.truth.studyUid];
+    ASSERT_EQ(byUid.count(s.studyUid), 1u) << s.studyUid;
+    const QJsonObject o = byUid[s.studyUid];
     const std::string file = first(s);
     EXPECT_EQ(o.value("patient_name").toString().toStdString(), pacstest::attribute(file, 0x0010, 0x0010));
     EXPECT_EQ(o.value("patient_id").toString().toStdString(), pacstest::attribute(file, 0x0010, 0x0020));
     EXPECT_EQ(o.value("date").toString().toStdString(), pacstest::attribute(file, 0x0008, 0x0020));
     EXPECT_EQ(o.value("description").toString().toStdString(), pacstest::attribute(file, 0x0008, 0x1030));
     EXPECT_EQ(o.value("modalities").toArray(), QJsonArray{QString::fromStdString(pacstest::attribute(file, 0x0008, 0x0060))});
-    const int images = n == 0 ? int(uploaded->series[0].truth.files.size() + uploaded->series[1].truth.files.size())
-                              : int(s.truth.files.size());
+    const int images = n == 0 ? int(uploaded->series[0].files.size() + uploaded->series[1].files.size())
+                              : int(s.files.size());
     EXPECT_EQ(o.value("series").toInt(), n == 0 ? 2 : 1);
     EXPECT_EQ(o.value("images").toInt(), images);
   }
 }
 
-TEST_P(PacsQueryRetrieve, StudyFiltersSelect) {
+void PacsQueryRetrieve::StudyFiltersSelect() {
   auto uids = [&](std::vector<std::string> filter) {
     filter.insert(filter.begin(), "studies");
     filter.push_back("--json");
@@ -121,7 +129,7 @@ TEST_P(PacsQueryRetrieve, StudyFiltersSelect) {
     for (const auto& v : json(r).value("studies").toArray()) out.push_back(v.toObject().value("uid").toString().toStdString());
     return out;
   };
-  const std::vector<std::string> a{uploaded->series[0].truth.studyUid}, b{uploaded->series[2].truth.studyUid};
+  const std::vector<std::string> a{uploaded->series[0].studyUid}, b{uploaded->series[2].studyUid};
   EXPECT_EQ(uids({"--patient-id", "PAT-B"}), b);
   EXPECT_EQ(uids({"--patient-name", "Doe*"}), a);
   EXPECT_EQ(uids({"--modality", "MR"}), b);
@@ -129,8 +137,8 @@ TEST_P(PacsQueryRetrieve, StudyFiltersSelect) {
   EXPECT_EQ(uids({"--patient-id", "PAT-A", "--date", pacstest::attribute(first(uploaded->series[0]), 0x0008, 0x0020)}), a);
 }
 
-TEST_P(PacsQueryRetrieve, SeriesEqualTheUploadedSeries) {
-  const ProcessResult r = pacs({"series", "--study", uploaded->series[0].truth.studyUid, "--json"});
+void PacsQueryRetrieve::SeriesEqualTheUploadedSeries() {
+  const ProcessResult r = pacs({"series", "--study", uploaded->series[0].studyUid, "--json"});
   ASSERT_TRUE(testsupport::exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::map<std::string, QJsonObject> byUid;
@@ -138,22 +146,22 @@ TEST_P(PacsQueryRetrieve, SeriesEqualTheUploadedSeries) {
   ASSERT_EQ(byUid.size(), 2u) << r.out;
   for (size_t n : {size_t(0), size_t(1)}) {
     const auto& s = uploaded->series[n];
-    const QJsonObject o = byUid[s.truth.seriesUid];
+    const QJsonObject o = byUid[s.seriesUid];
     EXPECT_EQ(o.value("number").toInt(), std::stoi(pacstest::attribute(first(s), 0x0020, 0x0011)));
     EXPECT_EQ(o.value("modality").toString().toStdString(), pacstest::attribute(first(s), 0x0008, 0x0060));
     EXPECT_EQ(o.value("description").toString().toStdString(), pacstest::attribute(first(s), 0x0008, 0x103E));
-    EXPECT_EQ(o.value("images").toInt(), int(s.truth.files.size()));
+    EXPECT_EQ(o.value("images").toInt(), int(s.files.size()));
   }
 }
 
-TEST_P(PacsQueryRetrieve, RetrievedSeriesIsVoxelIdenticalAndAgainCompletesIt) {
+void PacsQueryRetrieve::RetrievedSeriesIsVoxelIdenticalAndAgainCompletesIt() {
   for (size_t n : {size_t(0), size_t(1)}) {  // uncompressed and JPEG lossless
     const auto& s = uploaded->series[n];
     const std::string out = pacstest::scratchFolder("get-" + GetParam() + std::to_string(n));
-    ProcessResult r = pacs({"get", "--series", s.truth.seriesUid, "--out", out});
+    ProcessResult r = pacs({"get", "--series", s.seriesUid, "--out", out});
     ASSERT_TRUE(testsupport::exitedInTime(r));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(pacstest::filesEndingWith(out, ".dcm"), int(s.truth.files.size()));
+    EXPECT_EQ(pacstest::filesEndingWith(out, ".dcm"), int(s.files.size()));
     EXPECT_TRUE(pacstest::voxelIdentical(*pacstest::loadOnlySeries(out), *pacstest::loadOnlySeries(s.folder)));
 
     // A folder missing two images (and holding a stale temporary file) is completed.
@@ -161,7 +169,7 @@ TEST_P(PacsQueryRetrieve, RetrievedSeriesIsVoxelIdenticalAndAgainCompletesIt) {
     fs::remove(*it++);
     fs::remove(*it);
     std::ofstream(out + "/1.2.3.dcm.partial") << "half";
-    r = pacs({"get", "--series", s.truth.seriesUid, "--out", out});
+    r = pacs({"get", "--series", s.seriesUid, "--out", out});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("(2 new)"), std::string::npos) << r.out;
     EXPECT_EQ(pacstest::filesEndingWith(out, ".partial"), 0);
@@ -169,14 +177,14 @@ TEST_P(PacsQueryRetrieve, RetrievedSeriesIsVoxelIdenticalAndAgainCompletesIt) {
   }
 }
 
-TEST_P(PacsQueryRetrieve, StudyRetrieveBringsEverySeries) {
+void PacsQueryRetrieve::StudyRetrieveBringsEverySeries() {
   const std::string out = pacstest::scratchFolder("get-study-" + GetParam());
-  const ProcessResult r = pacs({"get", "--study", uploaded->series[0].truth.studyUid, "--out", out});
+  const ProcessResult r = pacs({"get", "--study", uploaded->series[0].studyUid, "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(io::scanFolder(out).size(), 2u);
 }
 
-TEST_P(PacsQueryRetrieve, UnknownSeriesIsAnError) {
+void PacsQueryRetrieve::UnknownSeriesIsAnError() {
   const ProcessResult r = pacs({"get", "--series", "1.2.3.4.5.6.7", "--out", pacstest::scratchFolder("get-none")});
   ASSERT_TRUE(testsupport::exitedInTime(r));
   EXPECT_NE(r.exitCode, 0);
@@ -211,6 +219,19 @@ TEST_P(PacsQueryRetrieve, RefusalsAreClearErrors) {
   e = {};
   e.httpPort = e.dicomPort = pacstest::freePort();
   expectRefusal(pacs({"echo"}, uploaded->server->writeServersFile(dir + "/nobody.json", e)), "");
+}
+
+TEST_P(PacsQueryRetrieve, QueriesAnswerWhatWasUploaded) {
+  EchoAnswers();
+  StudiesEqualTheUploadedStudies();
+  StudyFiltersSelect();
+  SeriesEqualTheUploadedSeries();
+}
+
+TEST_P(PacsQueryRetrieve, RetrievesAreVoxelIdenticalAndComplete) {
+  RetrievedSeriesIsVoxelIdenticalAndAgainCompletesIt();
+  StudyRetrieveBringsEverySeries();
+  UnknownSeriesIsAnError();
 }
 
 INSTANTIATE_TEST_SUITE_P(Protocols, PacsQueryRetrieve, ::testing::Values("web", "dimse"),
