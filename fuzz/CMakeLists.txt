@@ -1,4 +1,4 @@
-# libFuzzer targets over the bytes-to-volume path (issue 8); built only with
+# libFuzzer targets over the bytes-to-volume path (issue 8) and the PACS answers (issue 16); built only with
 # -DSIGHTLINE_FUZZ=ON and clang. The top level instruments every target of such a build
 # (fuzzer-no-link + ASan + UBSan), so io/ is covered, not only these harnesses.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -8,6 +8,14 @@ endif()
 foreach(harness fuzz_dicom_file fuzz_dicom_series)
   add_executable(${harness} ${harness}.cpp fuzz_input.cpp fuzz_scan_and_load.cpp)
   target_link_libraries(${harness} PRIVATE Sightline::io_dicom)
+  target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
+  sightline_warnings(${harness})
+endforeach()
+
+# Untrusted server answers (pacs/): WADO-RS multipart bodies and QIDO-RS JSON.
+foreach(harness fuzz_multipart fuzz_qido_json)
+  add_executable(${harness} ${harness}.cpp)
+  target_link_libraries(${harness} PRIVATE Sightline::pacs_formats)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
   sightline_warnings(${harness})
 endforeach()

@@ -85,8 +85,23 @@ int main(int argc, char** argv) {
       std::ofstream(out / "series" / ("seed-" + std::to_string(n)), std::ios::binary) << fuzz::joinFiles({mosaic});
       ++n;
     }
+    // PACS answers: a WADO-RS body of two slices, QIDO-RS studies and series.
+    fs::create_directories(out / "multipart");
+    fs::create_directories(out / "qido");
+    std::string wado = std::string(1, '\x07') + "multipart/related; type=\"application/dicom\"; boundary=sightline-seed\n";
+    for (int s = 0; s < 2; ++s) {
+      wado += "--sightline-seed\r\nContent-Type: application/dicom\r\n\r\n" +
+              readAll((work / "0" / ("IM000" + std::to_string(s + 1) + ".dcm")).string()) + "\r\n";
+    }
+    std::ofstream(out / "multipart" / "seed-0", std::ios::binary) << wado + "--sightline-seed--\r\n";
+    std::ofstream(out / "qido" / "seed-0") << R"([{"0020000D": {"vr": "UI", "Value": ["1.2.3"]}, )"
+                                              R"("00100010": {"vr": "PN", "Value": [{"Alphabetic": "Doe^Jane"}]}, )"
+                                              R"("00080061": {"vr": "CS", "Value": ["CT", "SR"]}, )"
+                                              R"("00201206": {"vr": "IS", "Value": [2]}, "00201208": {"vr": "IS", "Value": ["18"]}}])";
+    std::ofstream(out / "qido" / "seed-1") << R"([{"0020000E": {"vr": "UI", "Value": ["1.2.3.4"]}, )"
+                                              R"("00200011": {"vr": "IS", "Value": [7]}, "0008103E": {"vr": "LO"}}])";
     fs::remove_all(work);
-    std::printf("fuzz_seed_corpus: %d file seeds and %d series seeds in %s\n", n, n, out.c_str());
+    std::printf("fuzz_seed_corpus: %d file seeds and %d series seeds, multipart and QIDO seeds in %s\n", n, n, out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -18,7 +18,8 @@ if(NOT SIGHTLINE_FUZZ)
     http_session.cpp     # blocking Qt Network requests with timeout and streaming
     dicomweb_client.cpp  # QIDO-RS, WADO-RS, STOW-RS
     dimse_client.cpp     # C-ECHO, C-FIND, C-GET, C-STORE
-    client.cpp)          # the client for a server's protocol
+    client.cpp           # the client for a server's protocol
+    sr_writer.cpp)       # picks and rulers as a TID 1500 Measurement Report
   target_link_libraries(sightline_pacs PUBLIC Sightline::pacs_formats Qt5::Core
-    PRIVATE Qt5::Network DCMTK::dcmnet DCMTK::dcmdata DCMTK::oflog)
+    PRIVATE Qt5::Network DCMTK::dcmnet DCMTK::dcmsr DCMTK::dcmdata DCMTK::oflog)
 endif()

@@ -1,6 +1,7 @@
 // sightline-cli pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]
-//   [--position front|centre] [--sample-distance MM] [--series UID] [--json]
-// Casts one ray (LPS mm) through the series and prints what the chosen method picks.
+//   [--position front|centre] [--sample-distance MM] [--series UID] [--json] [--sr FILE.dcm]
+// Casts one ray (LPS mm) through the series and prints what the chosen method picks;
+// --sr also writes the pick as a DICOM SR Measurement Report (pacs/sr_writer.h).
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -11,6 +12,8 @@
 #include "cli/commands.h"
 #include "cli/number_args.h"
 #include "cli/volume_loading.h"
+#include "io/series.h"
+#include "pacs/sr_writer.h"
 #include "picking/pick.h"
 #include "ui/tf_file.h"
 #include "ui/volume_scene.h"
@@ -18,7 +21,7 @@
 namespace {
 
 struct PickArgs {
-  std::string dir, presetName, tfFile, seriesUid;
+  std::string dir, presetName, tfFile, seriesUid, srFile;
   picking::Ray ray;
   bool haveRay = false, json = false;
   picking::PickOptions options;
@@ -62,6 +65,8 @@ PickArgs parse(const cli::Args& args) {
       p.seriesUid = value(i);
     } else if (a == "--json") {
       p.json = true;
+    } else if (a == "--sr") {
+      p.srFile = value(i);
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option '" + a + "' for pick");
     } else if (p.dir.empty()) {
@@ -118,6 +123,21 @@ void printText(const PickArgs& a, const picking::PickResult& r) {
   std::printf("final opacity: %.4f\n", r.finalOpacity);
 }
 
+// The pick as a TID 1500 report; patient, study and frame of reference from the series.
+void writeSr(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid) {
+  if (!r.hit) throw std::runtime_error("nothing was picked, so no SR was written");
+  std::string source;
+  for (const io::SeriesInfo& s : io::scanFolder(a.dir)) {
+    if (s.uid == seriesUid && !s.files.empty()) source = s.files.front();
+  }
+  if (source.empty()) throw std::runtime_error("the series is not a DICOM series; an SR needs one");
+  pacs::SrPick pick;
+  pick.lps = {r.positionLps.x, r.positionLps.y, r.positionLps.z};
+  pick.method = picking::methodName(a.options.method);
+  pick.position = a.options.position == picking::Position::Front ? "front" : "centre";
+  pacs::writeMeasurementReport(source, {{pick}, {}}, a.srFile);
+}
+
 }  // namespace
 
 int cli::runPick(const Args& args) {
@@ -142,5 +162,6 @@ int cli::runPick(const Args& args) {
     std::printf("%s\n", QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).constData());
   else
     printText(a, r);
+  if (!a.srFile.empty()) writeSr(a, r, volume->seriesUid);
   return 0;
 }

@@ -18,7 +18,7 @@ const Command kCommands[] = {
     {"info", cli::runInfo, "info DIR [--json] [--stats]"},
     {"pick", cli::runPick,
      "pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]\n"
-     "       [--position front|centre] [--sample-distance MM] [--series UID] [--json]"},
+     "       [--position front|centre] [--sample-distance MM] [--series UID] [--json] [--sr FILE.dcm]"},
     {"bench-pick", cli::runBenchPick,
      "bench-pick DIR [--rays N] [--sample-distance MM] [--preset NAME] [--series UID] [--json]\n"
      "       [--sample-distances VOXELS,... [--neighbourhood-sizes K,...]]"},

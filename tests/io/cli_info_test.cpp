@@ -71,3 +71,31 @@ TEST(CliInfo, BadInputIsOneErrorLine) {
 }
 
 }  // namespace
+
+// Header strings are untrusted: an ESC or BEL byte in a header (here the series
+// description, written by the phantom writer as a corrupt file would carry it) reaches the
+// terminal escaped in the text form, and unchanged, as valid JSON, in the JSON form.
+TEST(CliInfo, ControlCharactersInHeadersAreEscaped) {
+  const std::string dir = iotest::scratchFolder("cli-info-escape");
+  phantom::Voxels v;
+  v.grid.dims = {4, 4, 2};
+  v.int16Voxels.assign(32, 0);
+  phantom::SeriesOptions o;
+  const std::string hostile = "evil\x1b]0;owned\x07\x1b[2J";
+  o.seriesDescription = hostile;
+  phantom::writeSeries(v, o, dir);
+  ProcessResult r = runInfo({dir});
+  ASSERT_TRUE(exitedInTime(r));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << "an ESC byte reached the terminal";
+  EXPECT_EQ(r.out.find('\x07'), std::string::npos) << "a BEL byte reached the terminal";
+  EXPECT_NE(r.out.find("evil\\x1b]0;owned\\x07\\x1b[2J"), std::string::npos) << r.out;
+
+  r = runInfo({dir, "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
+  QJsonParseError err{};
+  const auto doc = QJsonDocument::fromJson(QByteArray::fromStdString(r.out), &err);
+  ASSERT_EQ(err.error, QJsonParseError::NoError) << r.out;
+  EXPECT_EQ(doc.object()["series"].toArray()[0].toObject()["description"].toString().toStdString(), hostile);
+}

@@ -13,3 +13,11 @@ sightline_add_test(NAME pacs_query_retrieve LABELS pacs TIMEOUT 120
 sightline_add_test(NAME pacs_interrupted_retrieve LABELS pacs TIMEOUT 180
   SOURCES pacs_interrupted_retrieve_test.cpp
   LIBS sightline_pacs_testing)
+
+sightline_add_test(NAME pacs_formats LABELS unit pacs TIMEOUT 60
+  SOURCES pacs_formats_test.cpp
+  LIBS sightline_pacs_testing)
+
+sightline_add_test(NAME pacs_sr LABELS pacs TIMEOUT 120
+  SOURCES pacs_sr_test.cpp
+  LIBS sightline_pacs_testing sightline_test_support Qt5::Core)
