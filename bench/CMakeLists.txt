@@ -34,3 +34,13 @@ if(SIGHTLINE_GUI)
   add_test(NAME bench_workstation_smoke COMMAND bench_workstation --smoke)
   set_tests_properties(bench_workstation_smoke PROPERTIES LABELS bench-smoke TIMEOUT 180)
 endif()
+
+# PACS retrieve: sightline-cli pacs get over DICOMweb and DIMSE beside curl and getscu, on
+# a local Orthanc the benchmark starts (docs/performance.md, "PACS retrieve").
+add_executable(bench_pacs_retrieve bench_pacs_retrieve.cpp)
+target_link_libraries(bench_pacs_retrieve PRIVATE sightline_pacs_testing Sightline::phantom Qt5::Core)
+target_compile_definitions(bench_pacs_retrieve PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
+add_dependencies(bench_pacs_retrieve sightline-cli)
+sightline_warnings(bench_pacs_retrieve)
+add_test(NAME bench_pacs_retrieve_smoke COMMAND bench_pacs_retrieve --smoke)
+set_tests_properties(bench_pacs_retrieve_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)

@@ -121,8 +121,11 @@ RetrieveOutcome DicomWebClient::retrieve(const std::string& studyUid, const std:
       parser = std::make_unique<MultipartParser>(boundary, onPart);
     }
     parser->feed(data, n);
-    return keepGoing;
+    // Past the close delimiter nothing more is needed: stop without waiting for the server
+    // (or a TLS proxy) to close the connection.
+    return keepGoing && !parser->complete();
   });
+  if (parser && parser->complete()) return outcome;
   if (r.cancelled) {
     outcome.cancelled = true;
     return outcome;

@@ -43,6 +43,10 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
   }
   QNetworkRequest request(qurl);
   request.setRawHeader("Accept", QByteArray::fromStdString(accept));
+  // Qt asks for gzip by default, and Orthanc then compresses a WADO-RS series on the fly:
+  // 17 s instead of 2 s for 300 CT images on localhost (docs/performance.md). Images hardly
+  // compress; the answers come as they are.
+  request.setRawHeader("Accept-Encoding", "identity");
   if (!authorization_.empty()) request.setRawHeader("Authorization", QByteArray::fromStdString(authorization_));
   if (!contentType.empty()) request.setHeader(QNetworkRequest::ContentTypeHeader, QByteArray::fromStdString(contentType));
   request.setTransferTimeout(timeoutMs_);  // restarts whenever bytes move

@@ -21,3 +21,7 @@ sightline_add_test(NAME pacs_formats LABELS unit pacs TIMEOUT 60
 sightline_add_test(NAME pacs_sr LABELS pacs TIMEOUT 120
   SOURCES pacs_sr_test.cpp
   LIBS sightline_pacs_testing sightline_test_support Qt5::Core)
+
+sightline_add_test(NAME pacs_https LABELS pacs TIMEOUT 120
+  SOURCES pacs_https_test.cpp
+  LIBS sightline_pacs_testing sightline_test_support)
