@@ -51,79 +51,82 @@ void MultipartParser::feed(const char* data, size_t size) {
   if (state_ == State::Done) return;  // the epilogue is ignored
   buffer_.append(data, size);
   step();
+  // One erase per feed, not one per part: a chunk may hold many images.
+  buffer_.erase(0, pos_);
+  scanFrom_ = scanFrom_ > pos_ ? scanFrom_ - pos_ : 0;
+  pos_ = 0;
 }
 
+// Indices are into buffer_; pos_ is where the unconsumed bytes start.
 void MultipartParser::step() {
   for (;;) {
+    const size_t left = buffer_.size() - pos_;
     switch (state_) {
       case State::Preamble: {
         // The first delimiter starts the body or follows a line break of the preamble.
-        size_t at = buffer_.compare(0, delimiter_.size(), delimiter_) == 0 ? 0 : std::string::npos;
+        size_t at = buffer_.compare(pos_, delimiter_.size(), delimiter_) == 0 ? pos_ : std::string::npos;
         if (at == std::string::npos) {
-          at = buffer_.find("\r\n" + delimiter_, scanFrom_);
+          at = buffer_.find("\r\n" + delimiter_, std::max(scanFrom_, pos_));
           if (at != std::string::npos) at += 2;
         }
         if (at == std::string::npos) {
-          if (buffer_.size() > kMaxHeaderBytes) throw MalformedMultipart("multipart response: no boundary in its first 64 KiB");
+          if (left > kMaxHeaderBytes) throw MalformedMultipart("multipart response: no boundary in its first 64 KiB");
           scanFrom_ = buffer_.size() > delimiter_.size() + 2 ? buffer_.size() - delimiter_.size() - 2 : 0;
           return;
         }
-        buffer_.erase(0, at + delimiter_.size());
-        scanFrom_ = 0;
+        pos_ = at + delimiter_.size();
         state_ = State::AfterDelimiter;
         break;
       }
       case State::AfterDelimiter: {
         // "--" closes the body; otherwise optional padding, then CRLF.
-        if (buffer_.size() < 2) return;
-        if (buffer_.compare(0, 2, "--") == 0) {
+        if (left < 2) return;
+        if (buffer_.compare(pos_, 2, "--") == 0) {
           state_ = State::Done;
-          buffer_.clear();
+          pos_ = buffer_.size();
           return;
         }
-        const size_t eol = buffer_.find("\r\n");
+        const size_t eol = buffer_.find("\r\n", pos_);
         if (eol == std::string::npos) {
-          if (buffer_.size() > kMaxHeaderBytes) throw MalformedMultipart("multipart response: a delimiter line does not end");
+          if (left > kMaxHeaderBytes) throw MalformedMultipart("multipart response: a delimiter line does not end");
           return;
         }
-        for (size_t i = 0; i < eol; ++i) {
+        for (size_t i = pos_; i < eol; ++i) {
           if (buffer_[i] != ' ' && buffer_[i] != '\t') throw MalformedMultipart("multipart response: text after a delimiter");
         }
-        buffer_.erase(0, eol + 2);
+        pos_ = eol + 2;
         state_ = State::Headers;
         break;
       }
       case State::Headers: {
-        size_t end;
-        size_t skip;
-        if (buffer_.compare(0, 2, "\r\n") == 0) {
-          end = 0;  // a part without headers
+        size_t end, skip;
+        if (buffer_.compare(pos_, 2, "\r\n") == 0) {
+          end = pos_;  // a part without headers
           skip = 2;
         } else {
-          end = buffer_.find("\r\n\r\n");
+          end = buffer_.find("\r\n\r\n", pos_);
           skip = 4;
           if (end == std::string::npos) {
-            if (buffer_.size() > kMaxHeaderBytes) throw MalformedMultipart("multipart response: part headers longer than 64 KiB");
+            if (left > kMaxHeaderBytes) throw MalformedMultipart("multipart response: part headers longer than 64 KiB");
             return;
           }
         }
-        if (end > kMaxHeaderBytes) throw MalformedMultipart("multipart response: part headers longer than 64 KiB");
-        headers_ = buffer_.substr(0, end);
-        buffer_.erase(0, end + skip);
-        scanFrom_ = 0;
+        if (end - pos_ > kMaxHeaderBytes) throw MalformedMultipart("multipart response: part headers longer than 64 KiB");
+        headers_ = buffer_.substr(pos_, end - pos_);
+        pos_ = end + skip;
+        scanFrom_ = pos_;
         state_ = State::Body;
         break;
       }
       case State::Body: {
         const std::string marker = "\r\n" + delimiter_;
-        const size_t at = buffer_.find(marker, scanFrom_);
+        const size_t at = buffer_.find(marker, std::max(scanFrom_, pos_));
         if (at == std::string::npos) {
           scanFrom_ = buffer_.size() >= marker.size() ? buffer_.size() - marker.size() + 1 : 0;
           return;
         }
-        std::string body = buffer_.substr(0, at);
-        buffer_.erase(0, at + marker.size());
-        scanFrom_ = 0;
+        std::string body = buffer_.substr(pos_, at - pos_);
+        pos_ = at + marker.size();
         state_ = State::AfterDelimiter;
         ++parts_;
         onPart_(headers_, std::move(body));

@@ -38,6 +38,7 @@ class MultipartParser {
   std::string delimiter_;  // "--" + boundary
   PartHandler onPart_;
   std::string buffer_;
+  size_t pos_ = 0;         // start of the bytes not consumed yet
   size_t scanFrom_ = 0;    // where the next search for a delimiter may start
   std::string headers_;
   State state_ = State::Preamble;
