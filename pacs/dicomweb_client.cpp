@@ -102,6 +102,7 @@ RetrieveOutcome DicomWebClient::retrieve(const std::string& studyUid, const std:
   std::unique_ptr<MultipartParser> parser;
   bool keepGoing = true;
   auto onPart = [&](const std::string&, std::string&& bytes) {
+    if (!keepGoing) return;  // cancelled: the rest of this chunk is not written
     const std::string uid = mediaStorageSopInstanceUid(bytes);
     if (uid.empty()) throw std::runtime_error("server '" + name_ + "' sent a part that is not a DICOM file");
     const bool added = folder.add(uid, [&](const std::string& temp) {

@@ -4,6 +4,7 @@
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmnet/dcmtrans.h>
 #include <dcmtk/dcmnet/scu.h>
 
 #include <cstdio>
@@ -80,6 +81,10 @@ class Association {
     scu.setACSETimeout(t);
     scu.setDIMSETimeout(t);
     scu.setDIMSEBlockingMode(DIMSE_NONBLOCKING);
+    // A server that stops in the middle of a message is caught by the socket timeouts, which
+    // DCMTK keeps process-wide (60 s by default); the last association's timeout wins.
+    dcmSocketReceiveTimeout.set(Sint32(t));
+    dcmSocketSendTimeout.set(Sint32(t));
     scu.setMaxReceivePDULength(ASC_MAXIMUMPDUSIZE);
   }
   ~Association() {
@@ -118,8 +123,9 @@ class Association {
       throw std::runtime_error("server '" + name_ + "' aborted the association during " + during +
                                " (does it know calling AE '" + endpoint_.callingAet + "'?)");
     }
-    if (c == DIMSE_NODATAAVAILABLE) {
-      throw std::runtime_error("server '" + name_ + "' did not answer within " + std::to_string(timeoutS_) + " s during " + during);
+    if (c == DIMSE_NODATAAVAILABLE || c == DIMSE_READPDVFAILED) {
+      throw std::runtime_error("server '" + name_ + "' did not answer within " + std::to_string(timeoutS_) +
+                               " s (or the connection broke) during " + during);
     }
     throw std::runtime_error("server '" + name_ + "': " + during + " failed: " + c.text());
   }

@@ -61,6 +61,9 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
 
   QNetworkReply* reply = body ? net_->post(request, QByteArray::fromStdString(*body))
                               : net_->sendCustomRequest(request, QByteArray::fromStdString(method));
+  // A streamed answer is held at most 4 MiB ahead of the handler: memory stays bounded for
+  // any series, and a cancel or a failing server is noticed near where the data is.
+  if (onData) reply->setReadBufferSize(4 << 20);
   HttpReply out;
   bool streaming = false;
   std::exception_ptr failure;

@@ -54,7 +54,7 @@ WrittenSeries phantomSeries(const std::string& name, std::array<int, 3> dims, co
     return s;
   }
   phantom::Voxels v;
-  v.grid.dims = dims;
+  v.grid.dims = {dims[0], dims[1], dims[2]};
   v.grid.spacingMm = {0.8, 0.8, 2.5};
   v.grid.originLps = {-20, -30, 100};
   v.int16Voxels.resize(size_t(v.grid.voxelCount()));
@@ -113,14 +113,17 @@ std::shared_ptr<io::Volume> loadOnlySeries(const std::string& dir) {
 }
 
 ::testing::AssertionResult voxelIdentical(const io::Volume& a, const io::Volume& b) {
-  if (a.geometry.dims != b.geometry.dims) return ::testing::AssertionFailure() << "dimensions differ";
+  const core::Grid &g = a.grid, &h = b.grid;
+  if (g.dims != h.dims) return ::testing::AssertionFailure() << "dimensions differ";
   for (int c = 0; c < 3; ++c) {
-    if (a.geometry.spacing[c] != b.geometry.spacing[c] || a.geometry.origin[c] != b.geometry.origin[c])
+    if (g.spacingMm[c] != h.spacingMm[c] || g.originLps[c] != h.originLps[c])
       return ::testing::AssertionFailure() << "geometry differs on axis " << c;
   }
-  if (a.geometry.direction != b.geometry.direction) return ::testing::AssertionFailure() << "directions differ";
+  for (int r = 0; r < 9; ++r) {
+    if (g.direction[r] != h.direction[r]) return ::testing::AssertionFailure() << "directions differ";
+  }
   if (a.type != b.type) return ::testing::AssertionFailure() << "voxel types differ";
-  const bool same = a.type == io::VoxelType::Int16 ? a.int16Voxels == b.int16Voxels : a.floatVoxels == b.floatVoxels;
+  const bool same = a.type == core::VoxelType::Int16 ? a.int16Voxels == b.int16Voxels : a.floatVoxels == b.floatVoxels;
   if (!same) return ::testing::AssertionFailure() << "voxel values differ";
   return ::testing::AssertionSuccess();
 }

@@ -19,9 +19,10 @@ using pacstest::OrthancServer;
 namespace {
 
 // 160 images of 256 x 256 (128 KiB each, 20 MiB): more than localhost's socket buffers
-// hold, so stopping or killing the server at image 10 interrupts the transfer.
+// and the DICOMweb client's 4 MiB read buffer hold, so stopping or killing the server at
+// image 3 interrupts the transfer.
 const std::array<int, 3> kDims{256, 256, 160};
-const int kStopAt = 10;
+const int kStopAt = 3;
 
 pacstest::WrittenSeries* source = nullptr;
 std::string* seed = nullptr;                // a stopped Orthanc's storage holding `source`
