@@ -14,6 +14,7 @@ add_subdirectory(picking)
 add_subdirectory(accuracy)
 add_subdirectory(io)
 add_subdirectory(reliability)
+add_subdirectory(pacs)
 
 # Installing: the installed programs run outside the source tree; the .deb (label package).
 if(SIGHTLINE_GUI)
