@@ -5,6 +5,7 @@ sightline_library(NAME phantom_model SOURCES
   shapes.cpp
   model.cpp
   voxelize.cpp
+  centreline.cpp
   anatomy.cpp)
 target_link_libraries(sightline_phantom_model PUBLIC Sightline::core Threads::Threads)
 

@@ -56,12 +56,16 @@ void addChest(Phantom& p) {
         "heart blood pool");
 }
 
+// The aorta's and iliacs' axes; demoAortoIliacAxis() gives them to the trace tests.
+const Vec3 kAortaTop{15, 15, 400}, kBifurcation{15, 15, -90};
+const Vec3 kRightIliacEnd{-60, 30, -200}, kLeftIliacEnd{75, 30, -200};
+
 void addVessels(Phantom& p) {
-  const Vec3 bifurcation{15, 15, -90};
-  p.add(Cylinder{bifurcation, {15, 15, 400}, 12}, kArtery, "aorta");
+  const Vec3 bifurcation = kBifurcation;
+  p.add(Cylinder{bifurcation, kAortaTop, 12}, kArtery, "aorta");
   p.add(Sphere{bifurcation, 12}, kArtery, "aortic bifurcation");
-  p.add(Capsule{bifurcation, {-60, 30, -200}, 7}, kArtery, "right iliac artery");
-  p.add(Capsule{bifurcation, {75, 30, -200}, 7}, kArtery, "left iliac artery");
+  p.add(Capsule{bifurcation, kRightIliacEnd, 7}, kArtery, "right iliac artery");
+  p.add(Capsule{bifurcation, kLeftIliacEnd, 7}, kArtery, "left iliac artery");
   p.add(Cylinder{{-20, 20, -200}, {-20, 20, 400}, 13}, kVein, "inferior vena cava");
   p.add(Capsule{{15, 15, -5}, {-52, 48, -25}, 3}, kArtery, "right renal artery");
   p.add(Capsule{{15, 15, -5}, {52, 48, -15}, 3}, kArtery, "left renal artery");
@@ -155,6 +159,10 @@ Voxels demoStudy() {
   options.noiseSigma = 8;
   options.seed = 2026;
   return voxelize(demoAnatomy(), demoGrid(), options);
+}
+
+std::vector<Vec3> demoAortoIliacAxis(bool left) {
+  return {kAortaTop, kBifurcation, left ? kLeftIliacEnd : kRightIliacEnd};
 }
 
 }  // namespace phantom

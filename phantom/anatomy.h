@@ -22,4 +22,8 @@ core::Grid demoFieldOfView(std::array<int, 3> dims);
 // (seed 2026): the volume the GUI shows and `sightline-cli demo` writes.
 Voxels demoStudy();
 
+// The axis of the aorta (radius 12 mm, from z = 400 down to its bifurcation) and of one
+// iliac artery (radius 7 mm) as polyline vertices: top, bifurcation, iliac end.
+std::vector<Vec3> demoAortoIliacAxis(bool left);
+
 }  // namespace phantom

@@ -12,5 +12,8 @@ sightline_library(NAME picking SOURCES
   picker.cpp
   neighbourhood.cpp
   benchmark_rays.cpp
+  polyline.cpp
+  recentre.cpp
+  trace.cpp
   pick.cpp)
 target_link_libraries(sightline_picking PUBLIC Sightline::core)

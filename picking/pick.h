@@ -25,6 +25,8 @@ struct PickOptions {
   double isovalueOpacity = 0.05;   // per-sample opacity (vtkVolumePicker's default)
   double nothingVisibleFloor = 0.02;  // final A or best jump below this: nothing visible
   bool wantProfile = false;
+  // WYSIWYP only: every interval of the ray in PickResult::intervals (the trace's candidates).
+  bool wantIntervals = false;
   // WYSIWYP's derivative scale: A' and A'' by central differences over +-N samples, i.e.
   // at N * sampleDistanceMm. 1 = plain differences; raise for noisy data (docs/picking.md).
   int derivativeScaleSteps = 1;
@@ -67,6 +69,7 @@ struct PickResult {
   int samples = 0;               // samples taken along the segment
   int neighbourhoodRays = 0, neighbourhoodInliers = 0;  // pickAtPixel with a neighbourhood
   std::optional<Profile> profile;
+  std::vector<Interval> intervals;  // with wantIntervals: all of WYSIWYP's, front to back
 };
 
 // Prepares a scene once (geometry, opacity table) for many picks; the voxels are not

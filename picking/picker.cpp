@@ -56,6 +56,7 @@ void pickWysiwyp(PickResult& r, const RaySegment& seg, const PickOptions& o, dou
     p.chosen = search.best;
     r.profile = std::move(p);
   }
+  if (o.wantIntervals) r.intervals = search.intervals;
   if (search.best < 0 || r.finalOpacity < o.nothingVisibleFloor ||
       search.intervals[search.best].jump < o.nothingVisibleFloor)
     return miss(r, MissReason::NothingVisible);
@@ -94,6 +95,7 @@ void pickMaximumIntensity(PickResult& r, const Scene& scene, const RaySegment& s
   if (!fires) return miss(r, why);
   place(r, seg, r.sMaxValue);
   if (o.method == Method::Wysiwyp) {
+    if (o.wantIntervals) r.intervals = {{r.s, r.s, alpha}};
     r.sFront = r.sCentre = r.sBack = r.s;
     r.frontLps = r.centreLps = r.backLps = r.positionLps;
     r.jump = alpha;
