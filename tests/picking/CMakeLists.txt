@@ -14,7 +14,7 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
 
 # The trace against analytic centrelines (helix, tortuous vessel, the demo's aorta).
 sightline_add_test(NAME trace_tests LABELS unit TIMEOUT 120
-  SOURCES test_trace.cpp
+  SOURCES trace_test.cpp
   LIBS Sightline::picking Sightline::phantom_model)
 
 # The real executable, end to end on a generated volume (needs sightline-cli built).
