@@ -93,6 +93,7 @@ endfunction()
 # ---- Product modules ---------------------------------------------------------------------
 add_subdirectory(core)
 add_subdirectory(picking)
+add_subdirectory(reformat)
 add_subdirectory(io)
 add_subdirectory(phantom)
 if(NOT SIGHTLINE_FUZZ)

@@ -1,0 +1,35 @@
+#include "reformat/volume_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+#include "picking/voxel_grid.h"
+
+namespace reformat {
+namespace {
+
+template <class T>
+std::function<double(picking::Vec3)> reader(const picking::VolumeView& v) {
+  const picking::VoxelGrid<T> grid(v);
+  const double tol = 1e-6;
+  return [grid, tol](picking::Vec3 x) {
+    for (int a = 0; a < 3; ++a)
+      if (!(x[a] >= -tol && x[a] <= grid.dims[a] - 1 + tol)) return std::numeric_limits<double>::quiet_NaN();
+    return grid.linear(x.x, x.y, x.z);
+  };
+}
+
+}  // namespace
+
+VolumeSampler::VolumeSampler(const picking::VolumeView& volume) : frame_(picking::indexFrame(volume)) {
+  if (volume.voxels == nullptr || volume.dims[0] < 1 || volume.dims[1] < 1 || volume.dims[2] < 1)
+    throw std::invalid_argument("the volume has no voxels");
+  if (!frame_.valid) throw std::invalid_argument("the volume's geometry is singular");
+  finest_ = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
+  read_ = volume.type == picking::VoxelType::Int16 ? reader<int16_t>(volume) : reader<float>(volume);
+}
+
+}  // namespace reformat
