@@ -3,6 +3,10 @@ add_executable(sightline-cli
   cli/main.cpp
   cli/cmd_info.cpp
   cli/cmd_pick.cpp
+  cli/pick_scene.cpp
+  cli/cmd_trace.cpp
+  cli/rays_file.cpp
+  cli/cmd_cpr.cpp
   cli/cmd_bench_pick.cpp
   cli/volume_loading.cpp
   cli/cmd_demo.cpp
@@ -12,7 +16,7 @@ add_executable(sightline-cli
 target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sightline-cli PRIVATE Sightline::io Sightline::picking Sightline::phantom
-  Sightline::accuracy Sightline::tf_file Qt5::Core)
+  Sightline::accuracy Sightline::tf_file Sightline::markups Sightline::reformat Qt5::Core)
 sightline_warnings(sightline-cli)
 
 if(SIGHTLINE_GUI)

@@ -10,10 +10,9 @@
 
 #include "cli/commands.h"
 #include "cli/number_args.h"
+#include "cli/pick_scene.h"
 #include "cli/volume_loading.h"
 #include "picking/pick.h"
-#include "ui/tf_file.h"
-#include "ui/volume_scene.h"
 
 namespace {
 
@@ -123,20 +122,9 @@ void printText(const PickArgs& a, const picking::PickResult& r) {
 int cli::runPick(const Args& args) {
   const PickArgs a = parse(args);
   // Bad TF input fails before the (slower) load; without one, the GUI's default preset.
-  picking::TransferFunction tf;
-  if (!a.tfFile.empty()) tf = ui::readTransferFunctionFile(a.tfFile);
-  if (!a.presetName.empty()) tf = picking::preset(a.presetName);
+  std::optional<picking::TransferFunction> tf = cli::chosenTransferFunction(a.presetName, a.tfFile);
   const auto volume = loadPickVolume(a.dir, a.seriesUid);
-  if (a.tfFile.empty() && a.presetName.empty())
-    tf = picking::preset(volume->modality == "MR" ? "mr-default" : "ct-soft-tissue");
-
-  picking::Scene scene;
-  scene.volume = ui::volumeView(*volume);
-  scene.sampleDistanceMm = a.sampleDistanceMm > 0 ? a.sampleDistanceMm
-                           : tf.sampleDistanceMm > 0 ? tf.sampleDistanceMm
-                                                      : defaultSampleDistanceMm(*volume);
-  scene.gradientOpacity = !tf.gradientOpacity.points.empty();
-  scene.tf = std::move(tf);
+  const picking::Scene scene = pickScene(*volume, std::move(tf), a.sampleDistanceMm);
   const picking::PickResult r = picking::Picker(scene).pick(a.ray, a.options);
   if (a.json)
     std::printf("%s\n", QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).constData());

@@ -13,5 +13,7 @@ int runPick(const Args& args);       // cmd_pick.cpp     (picking)
 int runBenchPick(const Args& args);  // cmd_bench_pick.cpp
 int runDemo(const Args& args);       // cmd_demo.cpp     (phantom generator)
 int runStudy(const Args& args);      // cmd_study.cpp    (evaluation)
+int runTrace(const Args& args);      // cmd_trace.cpp    (picking's trace)
+int runCpr(const Args& args);        // cmd_cpr.cpp      (reformat)
 
 }  // namespace cli

@@ -21,6 +21,12 @@ const Command kCommands[] = {
     {"bench-pick", cli::runBenchPick,
      "bench-pick DIR [--rays N] [--sample-distance MM] [--preset NAME] [--series UID] [--json]\n"
      "       [--sample-distances VOXELS,... [--neighbourhood-sizes K,...]]"},
+    {"trace", cli::runTrace,
+     "trace DIR --rays RAYS.json [--preset NAME | --tf FILE] [--series UID] [--json]\n"
+     "       [--mrk OUT.mrk.json]"},
+    {"cpr", cli::runCpr,
+     "cpr DIR --curve FILE.mrk.json --out FILE.nrrd [--width MM] [--pixel MM]\n"
+     "       [--mode straightened|stretched] [--rotation DEG] [--series UID]"},
     {"demo", cli::runDemo, "demo OUTDIR"},
     {"study", cli::runStudy, "study [--out DIR] [--json] [--data DIR]"},
 };

@@ -1,0 +1,58 @@
+#include "cli/rays_file.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+#include <stdexcept>
+
+namespace cli {
+namespace {
+
+constexpr qint64 kMaxFileBytes = 64 << 20;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error("rays file " + path + ": " + what);
+}
+
+bool readVec3(const QJsonValue& v, picking::Vec3& out) {
+  const QJsonArray a = v.toArray();
+  if (!v.isArray() || a.size() != 3) return false;
+  for (int c = 0; c < 3; ++c) {
+    if (!a[c].isDouble() || !std::isfinite(a[c].toDouble())) return false;
+    out[c] = a[c].toDouble();
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<picking::Ray> readRaysFile(const std::string& path) {
+  const QString qpath = QString::fromStdString(path);
+  const QFileInfo info(qpath);
+  if (!info.exists()) fail(path, "does not exist");
+  if (!info.isFile()) fail(path, "is not a regular file");
+  if (info.size() > kMaxFileBytes) fail(path, "is too large (" + std::to_string(info.size()) + " bytes)");
+  QFile file(qpath);
+  if (!file.open(QIODevice::ReadOnly)) fail(path, "cannot be read: " + file.errorString().toStdString());
+  QJsonParseError err;
+  const QJsonDocument doc = QJsonDocument::fromJson(file.read(kMaxFileBytes), &err);
+  if (doc.isNull()) fail(path, "invalid JSON: " + err.errorString().toStdString());
+  if (!doc.isObject() || !doc.object().value("rays").isArray()) fail(path, "needs a \"rays\" array");
+  const QJsonArray rays = doc.object().value("rays").toArray();
+  if (rays.isEmpty()) fail(path, "holds no rays");
+  std::vector<picking::Ray> out;
+  for (int i = 0; i < rays.size(); ++i) {
+    const QJsonObject r = rays[i].toObject();
+    picking::Ray ray;
+    if (!readVec3(r.value("origin"), ray.originLps) || !readVec3(r.value("direction"), ray.direction))
+      fail(path, "ray " + std::to_string(i + 1) + " needs an origin and a direction of three finite numbers each");
+    if (!(picking::norm(ray.direction) > 0)) fail(path, "ray " + std::to_string(i + 1) + " has a zero direction");
+    out.push_back(ray);
+  }
+  return out;
+}
+
+}  // namespace cli
