@@ -34,3 +34,10 @@ if(SIGHTLINE_GUI)
   add_test(NAME bench_workstation_smoke COMMAND bench_workstation --smoke)
   set_tests_properties(bench_workstation_smoke PROPERTIES LABELS bench-smoke TIMEOUT 180)
 endif()
+
+# Trace per mouse move and the curved-MPR pane's numerics (docs/performance.md, "Trace and CPR").
+add_executable(bench_trace bench_trace.cpp)
+target_link_libraries(bench_trace PRIVATE Sightline::picking Sightline::reformat benchmark::benchmark)
+sightline_warnings(bench_trace)
+add_test(NAME bench_trace_smoke COMMAND bench_trace --smoke)
+set_tests_properties(bench_trace_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
