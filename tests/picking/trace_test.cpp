@@ -198,6 +198,26 @@ TEST(Trace, BridgesAShortGapAndEndsAtALongOne) {
   }
 }
 
+TEST(Trace, SeesTheScenesClipping) {
+  // The renderer's clip plane keeps x <= 10: the trace ends where the vessel is cut away.
+  const CrossingCase k;
+  const phantom::Voxels v = picking_test::voxelize(k.phantom(), k.grid());
+  Scene scene = sceneOf(v, vesselTf());
+  scene.clipPlanes = {{{10, 0, 0}, {-1, 0, 0}}};
+  const Picker picker(scene);
+  const TraceResult r = trace(picker, strokeAlong(k.vessel, k.view, 0.1, 0.9, 200));
+  EXPECT_EQ(r.status, TraceStatus::Ended);
+  int points = 0;
+  for (const auto& q : r.points)
+    if (q) {
+      ++points;
+      EXPECT_LE(q->x, 10.0 + 1e-6);
+    }
+  EXPECT_GE(points, 100);
+  ASSERT_GE(r.curve.size(), 2u);
+  EXPECT_GT(r.curve.back().x, 5.0);
+}
+
 TEST(Trace, AStrokeOverNothingGivesAStatusAndNoCurve) {
   const CrossingCase k;
   const phantom::Voxels v = picking_test::voxelize(k.phantom(), k.grid());
@@ -230,7 +250,8 @@ TEST(Trace, DemoAortaIntoTheLeftIliac) {
   // from the front and 27 degrees to the right (looking posterior and to the patient's right).
   const double tTop = (400 + 45) / axis.lengthMm;
   const double tEnd = 1 - 15 / axis.lengthMm;
-  const TraceResult r = trace(picker, strokeAlong(axis, {-0.5, 1, 0}, tTop, tEnd, 250));
+  const std::vector<Ray> stroke = strokeAlong(axis, {-0.5, 1, 0}, tTop, tEnd, 250);
+  const TraceResult r = trace(picker, stroke);
   const Deviation d = deviation(axis, r);
   EXPECT_EQ(r.status, TraceStatus::Tracing);
   EXPECT_GE(d.points, 240);
@@ -247,6 +268,13 @@ TEST(Trace, DemoAortaIntoTheLeftIliac) {
     else
       EXPECT_LE(e, 2 * 2.0) << q.x << " " << q.y << " " << q.z;
   }
+  // Without recentring the curve runs along the opaque aorta's visible front (radius 12 mm),
+  // far off its axis.
+  TraceOptions plain;
+  plain.recentre = false;
+  double worst = 0;
+  for (const Vec3& q : trace(picker, stroke, plain).curve) worst = std::max(worst, phantom::distanceToCentreline(axis, q));
+  EXPECT_GT(worst, 6.0);
 }
 
 }  // namespace
