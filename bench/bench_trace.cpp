@@ -68,10 +68,10 @@ void build(Fixture& f) {
       }
   picking::VolumeView& view = f.scene.volume;
   view.voxels = f.voxels.data();
-  view.type = picking::VoxelType::Int16;
-  view.dims = {n, n, n};
-  view.spacingMm = {spacing, spacing, spacing};
-  view.originLps = {-half, -half, -half};
+  view.type = core::VoxelType::Int16;
+  view.grid.dims = {n, n, n};
+  view.grid.spacingMm = {spacing, spacing, spacing};
+  view.grid.originLps = {-half, -half, -half};
   f.scene.tf = picking::preset("ct-angio");
   f.scene.sampleDistanceMm = 0.5;
   f.picker = std::make_unique<picking::Picker>(f.scene);

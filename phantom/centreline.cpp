@@ -13,14 +13,14 @@ constexpr double kPi = 3.14159265358979323846;
 // Two unit vectors perpendicular to the unit vector w and to each other.
 void perpendicular(Vec3 w, Vec3& u, Vec3& v) {
   const Vec3 helper = std::abs(w.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  u = picking::normalized(picking::cross(w, helper));
-  v = picking::cross(w, u);
+  u = core::normalized(core::cross(w, helper));
+  v = core::cross(w, u);
 }
 
 }  // namespace
 
 Centreline helix(Vec3 centreLps, Vec3 axisLps, double radiusMm, double pitchMm, double turns) {
-  const Vec3 w = picking::normalized(axisLps);
+  const Vec3 w = core::normalized(axisLps);
   Vec3 u, v;
   perpendicular(w, u, v);
   Centreline c;
@@ -37,7 +37,7 @@ Centreline tortuous(Vec3 startLps, Vec3 endLps, double amplitude1Mm, double wave
                     double waves2) {
   const Vec3 axis = endLps - startLps;
   Vec3 u, v;
-  perpendicular(picking::normalized(axis), u, v);
+  perpendicular(core::normalized(axis), u, v);
   Centreline c;
   c.at = [=](double t) {
     return startLps + t * axis + (amplitude1Mm * std::sin(kPi * waves1 * t)) * u +
@@ -47,7 +47,7 @@ Centreline tortuous(Vec3 startLps, Vec3 endLps, double amplitude1Mm, double wave
   Vec3 prev = c.at(0);
   for (int i = 1; i <= n; ++i) {
     const Vec3 p = c.at(double(i) / n);
-    c.lengthMm += picking::norm(p - prev);
+    c.lengthMm += core::norm(p - prev);
     prev = p;
   }
   return c;
@@ -56,7 +56,7 @@ Centreline tortuous(Vec3 startLps, Vec3 endLps, double amplitude1Mm, double wave
 Centreline polylineCentreline(std::vector<Vec3> vertices) {
   if (vertices.size() < 2) throw std::invalid_argument("a polyline centreline needs two vertices");
   std::vector<double> s{0};
-  for (size_t i = 1; i < vertices.size(); ++i) s.push_back(s.back() + picking::norm(vertices[i] - vertices[i - 1]));
+  for (size_t i = 1; i < vertices.size(); ++i) s.push_back(s.back() + core::norm(vertices[i] - vertices[i - 1]));
   Centreline c;
   c.lengthMm = s.back();
   c.at = [vertices, s](double t) {
@@ -82,7 +82,7 @@ double distanceToCentreline(const Centreline& centreline, Vec3 pLps, double* tNe
   int best = 0;
   double bestD = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= n; ++i) {
-    const double d = picking::norm(centreline.at(double(i) / n) - pLps);
+    const double d = core::norm(centreline.at(double(i) / n) - pLps);
     if (d < bestD) {
       bestD = d;
       best = i;
@@ -92,13 +92,13 @@ double distanceToCentreline(const Centreline& centreline, Vec3 pLps, double* tNe
   const double g = 0.5 * (std::sqrt(5.0) - 1);
   for (int it = 0; it < 60; ++it) {
     const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-    if (picking::norm(centreline.at(a) - pLps) < picking::norm(centreline.at(b) - pLps))
+    if (core::norm(centreline.at(a) - pLps) < core::norm(centreline.at(b) - pLps))
       hi = b;
     else
       lo = a;
   }
   const double t = 0.5 * (lo + hi);
-  const double d = picking::norm(centreline.at(t) - pLps);
+  const double d = core::norm(centreline.at(t) - pLps);
   if (tNearest) *tNearest = d < bestD ? t : double(best) / n;
   return std::min(d, bestD);
 }

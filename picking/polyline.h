@@ -3,9 +3,11 @@
 #pragma once
 #include <vector>
 
-#include "picking/vec3.h"
+#include "core/vec3.h"
 
 namespace picking {
+
+using core::Vec3;
 
 using Polyline = std::vector<Vec3>;
 

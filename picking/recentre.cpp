@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "picking/voxel_grid.h"
+#include "picking/voxel_sampler.h"
 
 namespace picking {
 namespace {
@@ -13,7 +13,7 @@ template <class T>
 struct OpacityProbe {
   const Scene& scene;
   const IndexFrame& frame;
-  VoxelGrid<T> grid;
+  VoxelSampler<T> grid;
   double operator()(Vec3 pLps) const {
     const Vec3 x = worldToIndex(frame, pLps);
     for (int a = 0; a < 3; ++a)
@@ -74,12 +74,12 @@ Vec3 recentreWith(const OpacityProbe<T>& opacity, double stepMm, Vec3 p, Vec3 ta
 }  // namespace
 
 Vec3 recentre(const Scene& scene, const IndexFrame& frame, Vec3 pointLps, Vec3 tangent, const RecentreOptions& o) {
-  const Vec3& sp = scene.volume.spacingMm;
+  const Vec3& sp = scene.volume.grid.spacingMm;
   const double stepMm = 0.25 * std::min({sp.x, sp.y, sp.z});
   if (scene.volume.type == VoxelType::Int16)
-    return recentreWith(OpacityProbe<int16_t>{scene, frame, VoxelGrid<int16_t>(scene.volume)}, stepMm, pointLps,
+    return recentreWith(OpacityProbe<int16_t>{scene, frame, VoxelSampler<int16_t>(scene.volume)}, stepMm, pointLps,
                         tangent, o);
-  return recentreWith(OpacityProbe<float>{scene, frame, VoxelGrid<float>(scene.volume)}, stepMm, pointLps, tangent,
+  return recentreWith(OpacityProbe<float>{scene, frame, VoxelSampler<float>(scene.volume)}, stepMm, pointLps, tangent,
                       o);
 }
 

@@ -5,10 +5,10 @@
 
 namespace reformat {
 
-using picking::cross;
-using picking::dot;
-using picking::norm;
-using picking::normalized;
+using core::cross;
+using core::dot;
+using core::norm;
+using core::normalized;
 
 Vec3 rotateAbout(Vec3 v, Vec3 axis, double angleDeg) {
   const double a = angleDeg * std::acos(-1.0) / 180.0, c = std::cos(a), s = std::sin(a);

@@ -35,9 +35,9 @@ Image curvedReformat(const picking::VolumeView& volume, const picking::Polyline&
   // the chord from the curve's start to its end (rotated with it).
   picking::Vec3 fixed = frames.front().normal;
   if (o.mode == CprMode::Stretched) {
-    const picking::Vec3 chord = picking::normalized(frames.back().pointLps - frames.front().pointLps);
-    const picking::Vec3 d = fixed - picking::dot(fixed, chord) * chord;
-    if (picking::norm(d) > 1e-6) fixed = picking::normalized(d);
+    const picking::Vec3 chord = core::normalized(frames.back().pointLps - frames.front().pointLps);
+    const picking::Vec3 d = fixed - core::dot(fixed, chord) * chord;
+    if (core::norm(d) > 1e-6) fixed = core::normalized(d);
   }
   for (int y = 0; y < img.height; ++y) {
     const CurveFrame& f = frames[y];

@@ -6,14 +6,14 @@
 #include <limits>
 #include <stdexcept>
 
-#include "picking/voxel_grid.h"
+#include "picking/voxel_sampler.h"
 
 namespace reformat {
 namespace {
 
 template <class T>
 std::function<double(picking::Vec3)> reader(const picking::VolumeView& v) {
-  const picking::VoxelGrid<T> grid(v);
+  const picking::VoxelSampler<T> grid(v);
   const double tol = 1e-6;
   return [grid, tol](picking::Vec3 x) {
     for (int a = 0; a < 3; ++a)
@@ -25,11 +25,11 @@ std::function<double(picking::Vec3)> reader(const picking::VolumeView& v) {
 }  // namespace
 
 VolumeSampler::VolumeSampler(const picking::VolumeView& volume) : frame_(picking::indexFrame(volume)) {
-  if (volume.voxels == nullptr || volume.dims[0] < 1 || volume.dims[1] < 1 || volume.dims[2] < 1)
+  if (volume.voxels == nullptr || volume.grid.dims[0] < 1 || volume.grid.dims[1] < 1 || volume.grid.dims[2] < 1)
     throw std::invalid_argument("the volume has no voxels");
   if (!frame_.valid) throw std::invalid_argument("the volume's geometry is singular");
-  finest_ = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
-  read_ = volume.type == picking::VoxelType::Int16 ? reader<int16_t>(volume) : reader<float>(volume);
+  finest_ = std::min({volume.grid.spacingMm.x, volume.grid.spacingMm.y, volume.grid.spacingMm.z});
+  read_ = volume.type == core::VoxelType::Int16 ? reader<int16_t>(volume) : reader<float>(volume);
 }
 
 }  // namespace reformat

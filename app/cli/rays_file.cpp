@@ -49,7 +49,7 @@ std::vector<picking::Ray> readRaysFile(const std::string& path) {
     picking::Ray ray;
     if (!readVec3(r.value("origin"), ray.originLps) || !readVec3(r.value("direction"), ray.direction))
       fail(path, "ray " + std::to_string(i + 1) + " needs an origin and a direction of three finite numbers each");
-    if (!(picking::norm(ray.direction) > 0)) fail(path, "ray " + std::to_string(i + 1) + " has a zero direction");
+    if (!(core::norm(ray.direction) > 0)) fail(path, "ray " + std::to_string(i + 1) + " has a zero direction");
     out.push_back(ray);
   }
   return out;

@@ -20,14 +20,14 @@ inline double handJitterMm(int i) {
 inline std::vector<picking::Ray> strokeAlong(const phantom::Centreline& c, picking::Vec3 viewDir, double ta, double tb,
                                              int n, double jitterScale = 1.0) {
   using picking::Vec3;
-  const Vec3 d = picking::normalized(viewDir);
+  const Vec3 d = core::normalized(viewDir);
   std::vector<picking::Ray> rays;
   for (int i = 0; i < n; ++i) {
     const double t = ta + (tb - ta) * i / (n - 1);
     const double h = 1e-4;
     Vec3 tangent = c.at(std::min(1.0, t + h)) - c.at(std::max(0.0, t - h));
-    tangent = picking::normalized(tangent - picking::dot(tangent, d) * d);  // on screen
-    const Vec3 across = picking::normalized(picking::cross(d, tangent));
+    tangent = core::normalized(tangent - core::dot(tangent, d) * d);  // on screen
+    const Vec3 across = core::normalized(core::cross(d, tangent));
     const Vec3 p = c.at(t) + (jitterScale * handJitterMm(i)) * across;
     rays.push_back({p - 300.0 * d, d});
   }

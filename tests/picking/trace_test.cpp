@@ -26,7 +26,7 @@ TransferFunction vesselTf(double backgroundAlpha = 0.0) {
 }
 
 // A grid of spacing sp, rotated by `rot`, covering the box [lo, hi] (LPS) with a margin.
-phantom::Grid gridAround(Vec3 lo, Vec3 hi, Vec3 sp, Mat3 rot) {
+core::Grid gridAround(Vec3 lo, Vec3 hi, Vec3 sp, Mat3 rot) {
   // The box's corners in the rotated frame give the index extent.
   Mat3 inv = kIdentity3;
   if (!inverse(rot, inv)) throw std::invalid_argument("singular rotation");
@@ -36,7 +36,7 @@ phantom::Grid gridAround(Vec3 lo, Vec3 hi, Vec3 sp, Mat3 rot) {
     const Vec3 q = mul(inv, p);
     for (int a = 0; a < 3; ++a) mn[a] = std::min(mn[a], q[a]), mx[a] = std::max(mx[a], q[a]);
   }
-  phantom::Grid g;
+  core::Grid g;
   g.spacingMm = sp;
   g.direction = rot;
   for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<int>(std::ceil((mx[a] - mn[a]) / sp[a])) + 1;
@@ -44,7 +44,7 @@ phantom::Grid gridAround(Vec3 lo, Vec3 hi, Vec3 sp, Mat3 rot) {
   return g;
 }
 
-double maxSpacing(const phantom::Grid& g) { return std::max({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z}); }
+double maxSpacing(const core::Grid& g) { return std::max({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z}); }
 
 struct Deviation {
   double maxPointMm = 0, maxCurveMm = 0;
@@ -76,7 +76,7 @@ TEST(Trace, HelixOnAnObliqueAnisotropicGrid) {
   const phantom::Centreline c = phantom::helix({0, 0, 0}, {0.2, 0.1, 1}, 14, 32, 1.5);
   phantom::Phantom p;
   phantom::addTube(p, c, 2.5, 300, "helix");
-  const phantom::Grid g = gridAround({-20, -20, -30}, {20, 20, 30}, {0.7, 0.7, 1.2}, rotation({1, 2, 3}, 25));
+  const core::Grid g = gridAround({-20, -20, -30}, {20, 20, 30}, {0.7, 0.7, 1.2}, rotation({1, 2, 3}, 25));
   const phantom::Voxels v = picking_test::voxelize(p, g);
   const Picker picker(sceneOf(v, vesselTf()));
   // Seen from the side (20 degrees off), the helix is a sinusoid whose depth swings by 28 mm.
@@ -113,7 +113,7 @@ struct CrossingCase {
     p.add(phantom::Cylinder{crossingCentre + Vec3{0, 0, -40}, crossingCentre + Vec3{0, 0, 40}, crossingRadius}, 150,
           "crossing");
   }
-  phantom::Grid grid() const {
+  core::Grid grid() const {
     return gridAround({-40, -22, -25}, {40, 12, 25}, {0.8, 0.8, 1.0}, rotation({0, 1, 1}, 15));
   }
 };
@@ -235,7 +235,7 @@ TEST(Trace, AStrokeOverNothingGivesAStatusAndNoCurve) {
 
 TEST(Trace, DemoAortaIntoTheLeftIliac) {
   // The demo anatomy around the aorta's lower end, at the demo's 1.5 x 1.5 x 2 mm.
-  phantom::Grid g;
+  core::Grid g;
   g.spacingMm = {1.5, 1.5, 2.0};
   g.originLps = {-60, -40, -210};
   g.dims = {110, 70, 130};

@@ -111,7 +111,7 @@ TEST_F(TraceCprCli, TracesTheHelixSavesItAndReadsItStraightened) {
   // The markup holds the printed curve (LPS, as Slicer reads it).
   const markups::CurveMarkup m = markups::readCurveMarkup(at("trace.mrk.json"));
   ASSERT_EQ(m.pointsLps.size(), size_t(curve.size()));
-  for (int i = 0; i < curve.size(); ++i) EXPECT_LT(picking::norm(m.pointsLps[i] - vec(curve[i])), 1e-9);
+  for (int i = 0; i < curve.size(); ++i) EXPECT_LT(core::norm(m.pointsLps[i] - vec(curve[i])), 1e-9);
 
   const testsupport::ProcessResult c = runCli({"cpr", series(), "--curve", at("trace.mrk.json"), "--out",
                                                at("cpr.nrrd"), "--width", "20", "--pixel", "0.25"});

@@ -38,7 +38,7 @@ TEST(CrossSection, EllipticTubeMinimumAndMaximumDiameter) {
   phantom::Phantom p;
   p.add(phantom::EllipticCylinder{f, 2.5, 4, 20}, kLumen, "ellipse");
   const TubeVolume v = tubeVolume(p, obliqueGrid(16, {0.5, 0.5, 0.8}, rotation({2, 1, 0}, 15)));
-  const Vec3 w = picking::mul(f.axes, {0, 0, 1});
+  const Vec3 w = core::mul(f.axes, {0, 0, 1});
   const CrossSection cs = crossSection(v.view(), {Vec3{} - 10.0 * w, 10.0 * w}, 10, {});
   ASSERT_TRUE(cs.lumen.valid);
   EXPECT_NEAR(cs.lumen.minDiameterMm, 5, 0.5 * v.finestMm());

@@ -100,14 +100,14 @@ TEST(CurvedReformat, StretchedRowsKeepOneDirection) {
   o.rotationDeg = 90;
   const Image turned = curvedReformat(v.view(), line, o);
   const std::vector<CurveFrame> frames = curveFrames(line, o.pixelMm, 90);
-  const Vec3 chord = picking::normalized(line.back() - line.front());
-  Vec3 d = frames.front().normal - picking::dot(frames.front().normal, chord) * chord;
-  d = picking::normalized(d);
+  const Vec3 chord = core::normalized(line.back() - line.front());
+  Vec3 d = frames.front().normal - core::dot(frames.front().normal, chord) * chord;
+  d = core::normalized(d);
   EXPECT_LT(std::abs(d.y), 1e-9);  // in the vessel's plane
   const int skip = static_cast<int>(std::ceil(2 * kRadius / o.pixelMm));
   int rows = 0;
   for (int y = skip; y < turned.height - skip; ++y) {
-    const double across = std::sqrt(1 - std::pow(picking::dot(frames[y].tangent, d), 2));
+    const double across = std::sqrt(1 - std::pow(core::dot(frames[y].tangent, d), 2));
     if (across < 0.5) continue;  // rows nearly along the vessel measure curvature, not the tube
     double l = 0, r = 0;
     ASSERT_TRUE(rowLumen(&turned.values[size_t(y) * turned.width], turned.width, 0.5 * kLumen, l, r)) << y;

@@ -20,11 +20,8 @@ struct TubeVolume {
   picking::VolumeView view() const {
     picking::VolumeView v;
     v.voxels = voxels.floatVoxels.data();
-    v.type = picking::VoxelType::Float32;
-    v.dims = voxels.grid.dims;
-    v.spacingMm = voxels.grid.spacingMm;
-    v.originLps = voxels.grid.originLps;
-    v.direction = voxels.grid.direction;
+    v.type = core::VoxelType::Float32;
+    v.grid = voxels.grid;
     return v;
   }
   double finestMm() const {
@@ -38,8 +35,8 @@ struct TubeVolume {
 };
 
 // Rotation by angleDeg about a unit axis (Rodrigues).
-inline picking::Mat3 rotation(Vec3 axis, double angleDeg) {
-  const Vec3 u = picking::normalized(axis);
+inline core::Mat3 rotation(Vec3 axis, double angleDeg) {
+  const Vec3 u = core::normalized(axis);
   const double a = angleDeg * std::acos(-1.0) / 180.0, c = std::cos(a), s = std::sin(a), t = 1 - c;
   return {t * u.x * u.x + c,       t * u.x * u.y - s * u.z, t * u.x * u.z + s * u.y,
           t * u.x * u.y + s * u.z, t * u.y * u.y + c,       t * u.y * u.z - s * u.x,
@@ -47,20 +44,20 @@ inline picking::Mat3 rotation(Vec3 axis, double angleDeg) {
 }
 
 // A grid of spacing sp rotated by rot whose box holds the cube [-halfMm, halfMm]^3.
-inline phantom::Grid obliqueGrid(double halfMm, Vec3 sp, picking::Mat3 rot) {
-  phantom::Grid g;
+inline core::Grid obliqueGrid(double halfMm, Vec3 sp, core::Mat3 rot) {
+  core::Grid g;
   g.spacingMm = sp;
   g.direction = rot;
   const double reach = halfMm * std::sqrt(3.0);
   for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<int>(std::ceil(2 * reach / sp[a])) + 1;
-  g.originLps = Vec3{} - picking::mul(rot, {0.5 * (g.dims[0] - 1) * sp.x, 0.5 * (g.dims[1] - 1) * sp.y,
+  g.originLps = Vec3{} - core::mul(rot, {0.5 * (g.dims[0] - 1) * sp.x, 0.5 * (g.dims[1] - 1) * sp.y,
                                             0.5 * (g.dims[2] - 1) * sp.z});
   return g;
 }
 
-inline TubeVolume tubeVolume(const phantom::Phantom& p, const phantom::Grid& g) {
+inline TubeVolume tubeVolume(const phantom::Phantom& p, const core::Grid& g) {
   phantom::VoxelizeOptions o;
-  o.type = phantom::SampleType::Float32;
+  o.type = core::VoxelType::Float32;
   o.supersample = 3;  // partial-volume edges: the half-maximum level sits on the wall
   o.threads = 2;
   return {phantom::voxelize(p, g, o)};
