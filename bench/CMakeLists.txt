@@ -44,3 +44,10 @@ add_dependencies(bench_pacs_retrieve sightline-cli)
 sightline_warnings(bench_pacs_retrieve)
 add_test(NAME bench_pacs_retrieve_smoke COMMAND bench_pacs_retrieve --smoke)
 set_tests_properties(bench_pacs_retrieve_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Trace per mouse move and the curved-MPR pane's numerics (docs/performance.md, "Trace and CPR").
+add_executable(bench_trace bench_trace.cpp)
+target_link_libraries(bench_trace PRIVATE Sightline::picking Sightline::reformat benchmark::benchmark)
+sightline_warnings(bench_trace)
+add_test(NAME bench_trace_smoke COMMAND bench_trace --smoke)
+set_tests_properties(bench_trace_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)

@@ -14,5 +14,7 @@ int runBenchPick(const Args& args);  // cmd_bench_pick.cpp
 int runDemo(const Args& args);       // cmd_demo.cpp     (phantom generator)
 int runStudy(const Args& args);      // cmd_study.cpp    (evaluation)
 int runPacs(const Args& args);       // cmd_pacs*.cpp    (PACS: DICOMweb and DIMSE)
+int runTrace(const Args& args);      // cmd_trace.cpp    (picking's trace)
+int runCpr(const Args& args);        // cmd_cpr.cpp      (reformat)
 
 }  // namespace cli
