@@ -25,7 +25,7 @@
 #include "ui/demo_study.h"
 #include "ui/dvr_config.h"
 #include "ui/volume_scene.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace {
 
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       o.factors = {1};
     }
     const auto volume = o.smoke ? smokeVolume() : ui::demoVolume();
-    const ui::VtkVolume data = ui::wrapVolume(volume);
+    const render::VtkVolume data = render::wrapVolume(volume);
     const auto& g = volume->grid;
     const double voxelMm = std::min({g.spacingMm[0], g.spacingMm[1], g.spacingMm[2]});
     double centre[3], radiusMm = 0;

@@ -9,7 +9,6 @@ endif()
 set(CMAKE_AUTOMOC ON)
 sightline_library(NAME ui SOURCES
   main_window.cpp
-  vtk_volume.cpp
   dvr_config.cpp
   pick_camera.cpp
   markups_export.cpp
@@ -26,6 +25,6 @@ sightline_library(NAME ui SOURCES
   pick_report.cpp
   demo_study.cpp
   help_text.cpp)
-target_link_libraries(sightline_ui PUBLIC Sightline::io Sightline::picking Sightline::tf_file Sightline::phantom
+target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::io Sightline::picking Sightline::tf_file Sightline::phantom
   Qt5::Widgets ${VTK_LIBRARIES})
 sightline_vtk_autoinit(sightline_ui)

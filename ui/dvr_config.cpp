@@ -91,7 +91,7 @@ vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene
   return property;
 }
 
-void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene& scene) {
+void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene) {
   vtkGPUVolumeRayCastMapper& mapper = *dvr.mapper;
   mapper.SetInputData(data.image);
   mapper.SetBlendMode(scene.blend == picking::BlendMode::MaximumIntensity
@@ -139,7 +139,7 @@ void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene&
   fixVtkPlaneConversion(dvr.volume, scene.croppingIndex.has_value(), !scene.clipPlanes.empty());
 }
 
-DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene) {
+DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene) {
   DvrPipeline dvr;
   dvr.mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
   dvr.volume = vtkSmartPointer<vtkVolume>::New();

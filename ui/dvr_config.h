@@ -12,7 +12,7 @@
 #include <vtkVolumeProperty.h>
 
 #include "picking/scene.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace ui {
 
@@ -23,10 +23,10 @@ struct DvrPipeline {
 };
 
 // Builds mapper + property + prop for `data` and applies `scene` (see configureDvr).
-DvrPipeline makeDvr(const VtkVolume& data, const picking::Scene& scene);
+DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene);
 
 // Re-applies a changed scene to an existing pipeline (TF edits, cropping, clip planes...).
-void configureDvr(DvrPipeline& dvr, const VtkVolume& data, const picking::Scene& scene);
+void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene);
 
 // The TF pieces as VTK functions (colour white where the TF has none).
 vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene);

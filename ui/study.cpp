@@ -26,7 +26,7 @@ void applyPreset(picking::Scene& scene, const std::string& presetName) {
 
 std::shared_ptr<Study> makeStudy(std::shared_ptr<const io::Volume> volume, const QString& label) {
   auto study = std::make_shared<Study>();
-  study->data = wrapVolume(volume);
+  study->data = render::wrapVolume(volume);
   study->label = label;
   study->histogram = computeHistogram(*volume);
   const auto& s = volume->grid.spacingMm;

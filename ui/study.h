@@ -10,7 +10,7 @@
 #include "io/volume.h"
 #include "picking/scene.h"
 #include "ui/tf_editor.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace ui {
 
@@ -19,7 +19,7 @@ enum class Quality { Fast, Normal, High };
 double sampleDistanceFactor(Quality quality);  // 2, 1, 0.5
 
 struct Study {
-  VtkVolume data;
+  render::VtkVolume data;
   picking::Scene scene;
   QString label;  // the folder it came from, or "Demo study"
   Histogram histogram;

@@ -21,7 +21,7 @@ ViewSlice::ViewSlice()
   slice_->VisibilityOff();
 }
 
-void ViewSlice::setVolume(const VtkVolume& data) {
+void ViewSlice::setVolume(const render::VtkVolume& data) {
   mapper_->SetInputData(data.image);
   slice_->SetUserMatrix(data.modelToLps);
   slice_->VisibilityOff();

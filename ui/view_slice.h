@@ -8,7 +8,7 @@
 #include <vtkSmartPointer.h>
 
 #include "core/vec3.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace ui {
 
@@ -17,7 +17,7 @@ class ViewSlice {
   ViewSlice();
   vtkImageSlice* prop() const { return slice_; }
 
-  void setVolume(const VtkVolume& data);  // hides the slice
+  void setVolume(const render::VtkVolume& data);  // hides the slice
   void setPlane(const core::Vec3& pointLps, const core::Vec3& normalLps);
   void moveAlongNormal(double distanceMm);
   core::Vec3 pointLps() const { return pointLps_; }

@@ -1,5 +1,5 @@
 // The VTK adapter layer on its own: zero-copy wrapping and the model->LPS matrix
-// (ui/vtk_volume), the mapper/property built from a Scene (ui/dvr_config), and the
+// (render/vtk_volume), the mapper/property built from a Scene (ui/dvr_config), and the
 // click -> device pixel -> ray conversion the GUI's pick uses (ui/pick_camera).
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@
 #include "picking/ray.h"
 #include "ui/dvr_config.h"
 #include "ui/pick_camera.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace {
 
@@ -53,7 +53,7 @@ TEST(VtkVolume, SharesTheVoxelsAndKeepsTheVolumeAliveThroughTheImage) {
   std::weak_ptr<io::Volume> watch = volume;
   vtkSmartPointer<vtkImageData> image;
   {
-    ui::VtkVolume wrapped = ui::wrapVolume(volume);
+    render::VtkVolume wrapped = render::wrapVolume(volume);
     EXPECT_EQ(wrapped.image->GetPointData()->GetScalars()->GetVoidPointer(0), volume->data());
     EXPECT_EQ(wrapped.image->GetScalarComponentAsDouble(3, 2, 1, 0), 10.0 * (3 + 4 * (2 + 3 * 1)));
     const double* spacing = wrapped.image->GetSpacing();
@@ -77,7 +77,7 @@ TEST(VtkVolume, SharesTheVoxelsAndKeepsTheVolumeAliveThroughTheImage) {
 TEST(VtkVolume, ModelToLpsMatchesTheDicomGeometryEvenWhenSheared) {
   const double tilt = 0.3;  // gantry tilt carried as a shear of the k axis
   auto volume = smallVolume({0, 0, 1, 1, 0, std::sin(tilt), 0, 1, std::cos(tilt)});
-  ui::VtkVolume wrapped = ui::wrapVolume(volume);
+  render::VtkVolume wrapped = render::wrapVolume(volume);
   const core::Grid& g = volume->grid;
   for (Vec3 ijk : {Vec3{0, 0, 0}, Vec3{3, 2, 1}, Vec3{1.5, 0.25, 0.75}}) {
     const Vec3 model{ijk.x * g.spacingMm[0], ijk.y * g.spacingMm[1], ijk.z * g.spacingMm[2]};
@@ -91,18 +91,18 @@ TEST(VtkVolume, ModelToLpsMatchesTheDicomGeometryEvenWhenSheared) {
   // Reslice axes: the plane origin lands at its model coordinates.
   const Vec3 originLps{-9, 21, 6};
   vtkSmartPointer<vtkMatrix4x4> axes =
-      ui::resliceAxesInModel(wrapped, originLps, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
+      render::resliceAxesInModel(wrapped, originLps, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
   expectNear({axes->GetElement(0, 3), axes->GetElement(1, 3), axes->GetElement(2, 3)},
              apply(wrapped.lpsToModel, originLps), 1e-12);
 }
 
 TEST(VtkVolume, RejectsAnEmptyVolume) {
-  EXPECT_THROW(ui::wrapVolume(std::make_shared<io::Volume>()), std::invalid_argument);
+  EXPECT_THROW(render::wrapVolume(std::make_shared<io::Volume>()), std::invalid_argument);
 }
 
 TEST(DvrConfig, EnablesOnlyWhatTheSceneAsksFor) {
   auto volume = smallVolume({1, 0, 0, 0, 1, 0, 0, 0, 1});
-  ui::VtkVolume wrapped = ui::wrapVolume(volume);
+  render::VtkVolume wrapped = render::wrapVolume(volume);
   picking::Scene scene;
   scene.tf.scalarOpacity.points = {{0, 0.0}, {100, 0.4}, {200, 0.9}};
   scene.tf.opacityUnitDistanceMm = 2.0;

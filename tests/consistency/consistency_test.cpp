@@ -102,7 +102,7 @@ std::ofstream Consistency::csv_;
 TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   const Case& c = GetParam();
   const std::shared_ptr<io::Volume> volume = consistency::smoothVolume(c.grid);
-  const ui::VtkVolume data = ui::wrapVolume(volume);
+  const render::VtkVolume data = render::wrapVolume(volume);
 
   picking::Scene scene;
   scene.volume = ui::volumeView(*volume);

@@ -19,7 +19,7 @@ OffscreenView::OffscreenView(int widthPx, int heightPx)
   renderer_->SetBackground(0, 0, 0);
 }
 
-Frame OffscreenView::render(const ui::VtkVolume& data, const picking::Scene& scene,
+Frame OffscreenView::render(const render::VtkVolume& data, const picking::Scene& scene,
                             const picking::Camera& camera) {
   renderer_->RemoveAllViewProps();
   ui::DvrPipeline dvr = ui::makeDvr(data, scene);

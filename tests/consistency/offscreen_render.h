@@ -11,7 +11,7 @@
 
 #include "picking/ray.h"
 #include "picking/scene.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace consistency {
 
@@ -29,7 +29,7 @@ class OffscreenView {
  public:
   OffscreenView(int widthPx, int heightPx);
   // Black background, the scene's DVR, the given camera; returns the image.
-  Frame render(const ui::VtkVolume& data, const picking::Scene& scene,
+  Frame render(const render::VtkVolume& data, const picking::Scene& scene,
                const picking::Camera& camera);
   vtkRenderer* renderer() const { return renderer_; }
 

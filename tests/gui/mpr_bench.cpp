@@ -13,7 +13,7 @@
 #include <map>
 
 #include "ui/mpr_view.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 namespace {
 
@@ -21,11 +21,11 @@ using ui::MprView;
 using ui::PatientPlane;
 
 // Volumes built so far, owned by main() so that they die before Qt and VTK shut down.
-std::map<int, ui::VtkVolume>* volumeCache = nullptr;
+std::map<int, render::VtkVolume>* volumeCache = nullptr;
 
 // A CT-like int16 cube (spherical shells, -1000..1000), 0.7 mm voxels; built once per size.
-const ui::VtkVolume& cube(int n) {
-  std::map<int, ui::VtkVolume>& cache = *volumeCache;
+const render::VtkVolume& cube(int n) {
+  std::map<int, render::VtkVolume>& cache = *volumeCache;
   auto found = cache.find(n);
   if (found != cache.end()) return found->second;
   auto volume = std::make_shared<io::Volume>();
@@ -41,12 +41,12 @@ const ui::VtkVolume& cube(int n) {
         const int r2 = (i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c);
         volume->int16Voxels[index++] = static_cast<int16_t>(r2 % 2001 - 1000);
       }
-  return cache.emplace(n, ui::wrapVolume(volume)).first->second;
+  return cache.emplace(n, render::wrapVolume(volume)).first->second;
 }
 
 struct Pane {
   explicit Pane(int n, PatientPlane plane) : view(plane) {
-    const ui::VtkVolume& v = cube(n);
+    const render::VtkVolume& v = cube(n);
     view.resize(512, 512);
     view.show();
     (void)QTest::qWaitForWindowExposed(&view);
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
-  std::map<int, ui::VtkVolume> volumes;
+  std::map<int, render::VtkVolume> volumes;
   volumeCache = &volumes;
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

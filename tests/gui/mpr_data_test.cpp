@@ -69,7 +69,7 @@ TEST(MprDataTest, TiltedHeadCtShowsTruePatientPlanes) {
     view.resize(420, 420);
     view.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-    const ui::VtkVolume wrapped = mprtest::showVolume(view, volume);
+    const render::VtkVolume wrapped = mprtest::showVolume(view, volume);
     view.setWindowLevel(80, 40);  // brain
     // The crosshair at a voxel centre in the middle of the stack.
     const Vec3 centreIndex{g.dims[0] / 2.0, g.dims[1] / 2.0, std::floor(g.dims[2] / 2.0)};

@@ -57,7 +57,7 @@ TEST_F(MprOrientationTest, LettersAndImageMatchTheDirectionMatrixOfAnObliqueVolu
   }};
   for (size_t p = 0; p < 3; ++p) {
     auto view = shownView(kPlanes[p]);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
     const double window = 3000, level = 1000;
     view->setWindowLevel(window, level);
     const QImage frame = mprtest::grabPane(*view);
@@ -141,7 +141,7 @@ TEST_F(MprOrientationTest, DemoAnatomyShowsPatientRightOnScreenLeft) {
 
   for (PatientPlane plane : kPlanes) {
     auto view = shownView(plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, volume);
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, volume);
     view->setCrosshair(liverPoint);
     const QImage frame = mprtest::grabPane(*view);
     mprtest::saveScreenshot(frame, std::string("mpr_demo_") + ui::planeName(plane));

@@ -92,8 +92,8 @@ Mat3 multiply(const Mat3& a, const Mat3& b) {
   return m;
 }
 
-ui::VtkVolume showVolume(ui::MprView& view, std::shared_ptr<const io::Volume> volume) {
-  ui::VtkVolume wrapped = ui::wrapVolume(std::move(volume));
+render::VtkVolume showVolume(ui::MprView& view, std::shared_ptr<const io::Volume> volume) {
+  render::VtkVolume wrapped = render::wrapVolume(std::move(volume));
   view.setVolume(wrapped.image, wrapped.modelToLps, wrapped.volume);
   return wrapped;
 }

@@ -12,7 +12,7 @@
 
 #include "io/volume.h"
 #include "core/vec3.h"
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 class vtkCamera;
 
@@ -44,7 +44,7 @@ core::Mat3 rotation(const core::Vec3& axis, double degrees);
 core::Mat3 multiply(const core::Mat3& a, const core::Mat3& b);
 
 // Gives the pane a volume through the workstation's own zero-copy wrapper.
-ui::VtkVolume showVolume(ui::MprView& view, std::shared_ptr<const io::Volume> volume);
+render::VtkVolume showVolume(ui::MprView& view, std::shared_ptr<const io::Volume> volume);
 
 // The LPS point on the plane through pointOnPlaneLps (perpendicular to the view direction)
 // seen at widget pixel p's centre, from the camera's parameters only (parallel projection).

@@ -93,7 +93,7 @@ TEST_F(MprViewTest, SetCrosshairShowsTheSliceThroughThePoint) {
     for (PatientPlane plane : kPlanes) {
       MprView view(plane);
       const auto volume = mprtest::fieldVolume(g, field);
-      const ui::VtkVolume wrapped = mprtest::showVolume(view, volume);
+      const render::VtkVolume wrapped = mprtest::showVolume(view, volume);
       for (const Vec3& p : {Vec3{5, -8, 12}, Vec3{9.3, -3.1, 7.7}, Vec3{1.2, -12.4, 18.9}}) {
         view.setCrosshair(p);
         EXPECT_DOUBLE_EQ(view.crosshair().z, p.z);
@@ -122,7 +122,7 @@ TEST_F(MprViewTest, WheelPageAndArrowKeysStepExactlyOneSlice) {
   };
   for (const Case& c : cases) {
     auto view = shownView(c.plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(c.grid, field));
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(c.grid, field));
     std::vector<Vec3> emitted;
     QObject::connect(view.get(), &MprView::sliceChanged, [&](const Vec3& p) { emitted.push_back(p); });
     const Vec3 start = view->crosshair();
@@ -170,7 +170,7 @@ TEST_F(MprViewTest, ClickAndShiftMoveSetTheCrosshairToThePointUnderTheMouse) {
   const LinearField field;
   for (PatientPlane plane : kPlanes) {
     auto view = shownView(plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(obliqueGeometry(), field));
+    const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(obliqueGeometry(), field));
     std::vector<Vec3> moved;
     QObject::connect(view.get(), &MprView::crosshairMoved, [&](const Vec3& p) { moved.push_back(p); });
     // Zoom in (right-drag up) and pan (middle-drag) first: the click must still land.
@@ -227,7 +227,7 @@ TEST_F(MprViewTest, ClickAndShiftMoveSetTheCrosshairToThePointUnderTheMouse) {
 
 TEST_F(MprViewTest, LeftDragWindowsRightwardsAndLevelsUpwards) {
   auto view = shownView(PatientPlane::Axial);
-  const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
+  const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
   std::vector<ui::WindowLevel> changes;
   QObject::connect(view.get(), &MprView::windowLevelChanged,
                    [&](double w, double l) { changes.push_back({w, l}); });
@@ -279,7 +279,7 @@ TEST_F(MprViewTest, CursorReportsPositionVoxelAndValue) {
   const LinearField field;
   auto view = shownView(PatientPlane::Coronal);
   const core::Grid g = obliqueGeometry();
-  const ui::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
+  const render::VtkVolume wrapped = mprtest::showVolume(*view, mprtest::fieldVolume(g, field));
   struct Report {
     Vec3 lps;
     bool inside;
@@ -338,14 +338,14 @@ TEST_F(MprViewTest, NoVolumeIsBlankAndAVolumeCanBeSwappedWhileShowing) {
   mprtest::saveScreenshot(blank, "mpr_no_volume");
 
   const LinearField field;
-  const ui::VtkVolume first = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), field));
+  const render::VtkVolume first = mprtest::showVolume(*view, mprtest::fieldVolume(plainGeometry(), field));
   mprtest::grabPane(*view);
   // A different volume replaces it: the crosshair goes to its centre and the slice is its own.
   const Vec3 centre{-40, 30, -60};
   const core::Grid other = mprtest::geometry({20, 30, 16}, {2, 2, 3}, mprtest::rotation({0, 1, 0}, 30), centre);
   const LinearField otherField{-500, {-3, 7, 2}};
   {
-    const ui::VtkVolume second = mprtest::showVolume(*view, mprtest::fieldVolume(other, otherField));
+    const render::VtkVolume second = mprtest::showVolume(*view, mprtest::fieldVolume(other, otherField));
   }  // the pane alone keeps the second volume alive
   EXPECT_NEAR(norm(view->crosshair() - centre), 0, 1e-9);
   const SlicePixel pixel = slicePixelAt(*view, centre);
@@ -356,7 +356,7 @@ TEST_F(MprViewTest, NoVolumeIsBlankAndAVolumeCanBeSwappedWhileShowing) {
 
   // A single image (one slice): shown, and there is nowhere to scroll.
   const LinearField flatField{200, {1, 2, 0}};
-  const ui::VtkVolume single =
+  const render::VtkVolume single =
       mprtest::showVolume(*view, mprtest::fieldVolume(mprtest::geometry({30, 20, 1}, {1, 1, 5}, core::kIdentity3, {0, 0, 7}), flatField));
   const Vec3 only = view->crosshair();
   EXPECT_NEAR(only.z, 7, 1e-9);
@@ -395,7 +395,7 @@ TEST_F(MprViewTest, SliceTextNumbersTheSliceAndNamesThePositionsSide) {
   };
   for (const Case& c : cases) {
     MprView view(c.plane);
-    const ui::VtkVolume wrapped = mprtest::showVolume(view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
+    const render::VtkVolume wrapped = mprtest::showVolume(view, mprtest::fieldVolume(plainGeometry(), LinearField{}));
     view.setCrosshair(c.crosshair);
     EXPECT_EQ(view.sliceText(), c.text);
   }

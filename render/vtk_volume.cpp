@@ -1,4 +1,4 @@
-#include "ui/vtk_volume.h"
+#include "render/vtk_volume.h"
 
 #include <map>
 #include <mutex>
@@ -8,7 +8,7 @@
 #include <vtkPointData.h>
 #include <vtkShortArray.h>
 
-namespace ui {
+namespace render {
 namespace {
 
 using VolumePtr = std::shared_ptr<const io::Volume>;
@@ -102,4 +102,4 @@ vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, core::Vec3 
   return axes;
 }
 
-}  // namespace ui
+}  // namespace render

@@ -15,7 +15,7 @@
 #include "io/volume.h"
 #include "core/vec3.h"
 
-namespace ui {
+namespace render {
 
 struct VtkVolume {
   std::shared_ptr<const io::Volume> volume;
@@ -41,4 +41,4 @@ vtkSmartPointer<vtkMatrix4x4> resliceAxesInModel(const VtkVolume& v, core::Vec3 
                                                  core::Vec3 xAxisLps, core::Vec3 yAxisLps,
                                                  core::Vec3 normalLps);
 
-}  // namespace ui
+}  // namespace render
