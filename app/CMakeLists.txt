@@ -13,6 +13,12 @@ target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sightline-cli PRIVATE Sightline::io Sightline::picking Sightline::phantom
   Sightline::accuracy Sightline::tf_file Qt5::Core)
+# reslice runs the workstation's own VTK reslice (render/, no Qt widgets).
+if(SIGHTLINE_RENDER)
+  target_sources(sightline-cli PRIVATE cli/cmd_reslice.cpp)
+  target_link_libraries(sightline-cli PRIVATE Sightline::render)
+  target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_RENDER=1)
+endif()
 sightline_warnings(sightline-cli)
 
 if(SIGHTLINE_GUI)

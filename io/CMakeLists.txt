@@ -9,6 +9,7 @@ add_library(sightline_io_objects OBJECT
   file_walk.cpp             # recursive listing, symlink-loop safe
   isolated_decode.cpp       # codecs in a child process, so their aborts cannot kill ours
   mosaic.cpp                # Siemens mosaics: tile count, tile positions, tile copy
+  nrrd_writer.cpp           # float images with LPS geometry as NRRD
   parallel_for.cpp          # all-core work with progress and cancellation
   pixel_decode.cpp          # stored pixels -> rescaled int16/float, in place
   raw_volume_header.cpp     # Inviwo .dat and Voreen .vvd headers

@@ -13,5 +13,6 @@ int runPick(const Args& args);       // cmd_pick.cpp     (picking)
 int runBenchPick(const Args& args);  // cmd_bench_pick.cpp
 int runDemo(const Args& args);       // cmd_demo.cpp     (phantom generator)
 int runStudy(const Args& args);      // cmd_study.cpp    (evaluation)
+int runReslice(const Args& args);    // cmd_reslice.cpp  (render: oblique planes and slabs)
 
 }  // namespace cli

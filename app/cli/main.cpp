@@ -21,6 +21,11 @@ const Command kCommands[] = {
     {"bench-pick", cli::runBenchPick,
      "bench-pick DIR [--rays N] [--sample-distance MM] [--preset NAME] [--series UID] [--json]\n"
      "       [--sample-distances VOXELS,... [--neighbourhood-sizes K,...]]"},
+#if SIGHTLINE_RENDER
+    {"reslice", cli::runReslice,
+     "reslice DIR --point X Y Z --normal NX NY NZ [--up UX UY UZ] [--size W H] [--pixel MM]\n"
+     "       [--slab MM --slab-mode mip|minip|mean] [--series UID] --out FILE.nrrd"},
+#endif
     {"demo", cli::runDemo, "demo OUTDIR"},
     {"study", cli::runStudy, "study [--out DIR] [--json] [--data DIR]"},
 };
