@@ -1,7 +1,7 @@
 # render/ without a display: plane geometry and the VTK reslice against the tests' own
 # trilinear sampling; sightline-cli reslice end to end; a real MR against dcm2niix's volume.
-add_library(sightline_render_testing STATIC trilinear_reference.cpp reslice_phantoms.cpp)
-target_link_libraries(sightline_render_testing PUBLIC sightline_io_testing Sightline::phantom GTest::gtest)
+add_library(sightline_render_testing STATIC trilinear_reference.cpp reslice_phantoms.cpp nrrd_read_back.cpp)
+target_link_libraries(sightline_render_testing PUBLIC Sightline::render sightline_io_testing Sightline::phantom GTest::gtest)
 target_compile_definitions(sightline_render_testing PRIVATE SIGHTLINE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 sightline_warnings(sightline_render_testing)
 
@@ -12,3 +12,12 @@ sightline_add_test(NAME render_slice_plane LABELS unit TIMEOUT 60
 sightline_add_test(NAME render_reslice LABELS unit TIMEOUT 120
   SOURCES reslice_test.cpp
   LIBS Sightline::render sightline_render_testing)
+
+# Drives the real executable; reads its NRRD back through ITK.
+sightline_add_test(NAME render_cli_reslice LABELS unit TIMEOUT 120
+  SOURCES cli_reslice_test.cpp
+  LIBS sightline_render_testing sightline_test_support)
+
+sightline_add_test(NAME render_reslice_data LABELS data TIMEOUT 120
+  SOURCES reslice_data_test.cpp
+  LIBS sightline_render_testing sightline_test_support)

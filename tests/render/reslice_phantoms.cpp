@@ -89,8 +89,8 @@ phantom::Grid phantomGrid(GridKind kind) {
   throw std::logic_error("unknown grid kind");
 }
 
-std::shared_ptr<io::Volume> writeAndLoadPhantom(GridKind kind) {
-  const std::string dir = iotest::scratchFolder(std::string("reslice-") + gridName(kind));
+PhantomSeries writeAndLoadPhantom(GridKind kind, const std::string& folder) {
+  const std::string dir = iotest::scratchFolder(folder);
   phantom::SeriesOptions options;
   options.rescaleSlope = 0.5;
   options.rescaleIntercept = -1024;
@@ -99,7 +99,7 @@ std::shared_ptr<io::Volume> writeAndLoadPhantom(GridKind kind) {
   phantom::writeSeries(body(), phantomGrid(kind), options, dir);
   const auto series = io::scanFolder(dir);
   if (series.size() != 1) throw std::runtime_error("expected one phantom series");
-  return io::loadSeries(series[0]);
+  return {dir, io::loadSeries(series[0])};
 }
 
 }  // namespace rendertest

@@ -16,8 +16,13 @@ const char* gridName(GridKind kind);
 // The grid of each kind, centred near the LPS origin, 40..64 voxels a side.
 phantom::Grid phantomGrid(GridKind kind);
 
+struct PhantomSeries {
+  std::string dir;
+  std::shared_ptr<io::Volume> volume;
+};
+
 // Writes the phantom on that grid (CT, rescale slope 0.5 / intercept -1024 so stored values
-// are not HU) into a scratch folder named after the kind and loads it.
-std::shared_ptr<io::Volume> writeAndLoadPhantom(GridKind kind);
+// are not HU) into the fresh scratch folder `folder` and loads it.
+PhantomSeries writeAndLoadPhantom(GridKind kind, const std::string& folder);
 
 }  // namespace rendertest

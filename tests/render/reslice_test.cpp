@@ -30,7 +30,7 @@ const Loaded& loaded(GridKind kind) {
   auto it = cache.find(kind);
   if (it == cache.end()) {
     Loaded l;
-    l.volume = rendertest::writeAndLoadPhantom(kind);
+    l.volume = rendertest::writeAndLoadPhantom(kind, std::string("reslice-") + rendertest::gridName(kind)).volume;
     l.truth = rendertest::fieldOf(*l.volume);
     l.range = l.truth.maxValue() - l.truth.minValue();
     it = cache.emplace(kind, std::move(l)).first;
@@ -108,24 +108,6 @@ struct SlabCase {
   double thicknessMm;
 };
 
-// The slab's truth: the tests' trilinear samples along the normal every <= 0.1 voxel of the
-// smallest spacing from -T/2 to +T/2, reduced by max, min or the trapezoid mean. Pixels
-// whose slab leaves the volume are not compared.
-std::optional<double> slabTruth(const Loaded& l, const render::SlicePlane& plane, const Vec3& lps, SlabMode mode,
-                                double thicknessMm) {
-  const double step = 0.1 * smallestSpacing(*l.volume);
-  const int steps = static_cast<int>(std::ceil(thicknessMm / step));
-  double best = mode == SlabMode::Mip ? -1e300 : 1e300, sum = 0;
-  for (int s = 0; s <= steps; ++s) {
-    const double offset = -0.5 * thicknessMm + thicknessMm * s / steps;
-    const std::optional<double> v = l.truth.at(lps + offset * plane.normalLps);
-    if (!v) return std::nullopt;
-    best = mode == SlabMode::Mip ? std::max(best, *v) : std::min(best, *v);
-    sum += (s == 0 || s == steps ? 0.5 : 1.0) * *v;
-  }
-  return mode == SlabMode::Mean ? sum / steps : best;
-}
-
 const char* modeName(SlabMode mode) {
   switch (mode) {
     case SlabMode::Mip:
@@ -148,7 +130,9 @@ TEST_P(SlabImage, MatchesFineSamplingAlongTheNormal) {
   reslice.setVolume(render::wrapVolume(l.volume));
   reslice.setPlane(plane, {c.thicknessMm, c.mode});
   const render::SliceImage slab = reslice.image();
-  const Comparison cmp = compare(plane, slab, [&](const Vec3& lps) { return slabTruth(l, plane, lps, c.mode, c.thicknessMm); });
+  const Comparison cmp = compare(plane, slab, [&](const Vec3& lps) {
+    return rendertest::slabAlongNormal(l.truth, lps, plane.normalLps, c.thicknessMm, 0.1 * smallestSpacing(*l.volume), c.mode);
+  });
   ASSERT_GT(cmp.errors.size(), size_t{100 * 90 / 4});
   EXPECT_LE(rendertest::quantile(cmp.errors, 0.99), 0.02 * l.range);
   // A slab is not the thin plane: somewhere it differs by more than the tolerance.

@@ -85,6 +85,20 @@ TrilinearField fieldOf(const iotest::NiftiReference& nii) {
   return f;
 }
 
+std::optional<double> slabAlongNormal(const TrilinearField& field, const Vec3& lps, const Vec3& unitNormal,
+                                      double thicknessMm, double stepMm, render::SlabMode mode) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(thicknessMm / stepMm)));
+  const bool max = mode == render::SlabMode::Mip;
+  double best = max ? -1e300 : 1e300, sum = 0;
+  for (int s = 0; s <= steps; ++s) {
+    const std::optional<double> v = field.at(lps + (-0.5 * thicknessMm + thicknessMm * s / steps) * unitNormal);
+    if (!v) return std::nullopt;
+    best = max ? std::max(best, *v) : std::min(best, *v);
+    sum += (s == 0 || s == steps ? 0.5 : 1.0) * *v;
+  }
+  return mode == render::SlabMode::Mean ? sum / steps : best;
+}
+
 double quantile(std::vector<double> values, double q) {
   if (values.empty()) return 0;
   const size_t k = std::min(values.size() - 1, static_cast<size_t>(std::ceil(q * values.size())) - 1);

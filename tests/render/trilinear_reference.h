@@ -7,6 +7,7 @@
 
 #include "io/volume.h"
 #include "picking/vec3.h"
+#include "render/plane_reslice.h"
 #include "tests/io/nifti_reference.h"
 
 namespace rendertest {
@@ -32,6 +33,12 @@ struct TrilinearField {
 TrilinearField fieldOf(const io::Volume& volume);
 // From dcm2niix's NIfTI: LPS -> RAS (x, y negated) -> voxel index through the inverse sform.
 TrilinearField fieldOf(const iotest::NiftiReference& nifti);
+
+// A slab's truth: trilinear samples of `field` from -T/2 to +T/2 along the unit normal,
+// at most stepMm apart, reduced by max, min or the trapezoid mean. Empty when any sample
+// is outside the volume.
+std::optional<double> slabAlongNormal(const TrilinearField& field, const Vec3& lps, const Vec3& unitNormal,
+                                      double thicknessMm, double stepMm, render::SlabMode mode);
 
 // The q-quantile (0..1) of values, e.g. 0.99 for the p99 error.
 double quantile(std::vector<double> values, double q);
