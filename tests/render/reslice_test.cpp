@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <ostream>
 
 #include "render/plane_reslice.h"
 #include "tests/render/reslice_phantoms.h"
@@ -69,6 +70,10 @@ struct PlaneCase {
   double pixelMm;
 };
 
+void PrintTo(const PlaneCase& c, std::ostream* os) {
+  *os << rendertest::gridName(c.grid) << " normal (" << c.normal.x << ", " << c.normal.y << ", " << c.normal.z << ")";
+}
+
 class ThinPlane : public ::testing::TestWithParam<PlaneCase> {};
 
 TEST_P(ThinPlane, MatchesTrilinearSamplingOfTheVoxels) {
@@ -118,6 +123,10 @@ const char* modeName(SlabMode mode) {
       return "mean";
   }
   return "";
+}
+
+void PrintTo(const SlabCase& c, std::ostream* os) {
+  *os << rendertest::gridName(c.grid) << " " << modeName(c.mode) << " " << c.thicknessMm << " mm";
 }
 
 class SlabImage : public ::testing::TestWithParam<SlabCase> {};
