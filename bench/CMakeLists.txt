@@ -34,3 +34,12 @@ if(SIGHTLINE_GUI)
   add_test(NAME bench_workstation_smoke COMMAND bench_workstation --smoke)
   set_tests_properties(bench_workstation_smoke PROPERTIES LABELS bench-smoke TIMEOUT 180)
 endif()
+
+# Oblique planes and slabs through render::PlaneReslice, no display (docs/performance.md).
+if(SIGHTLINE_RENDER)
+  add_executable(bench_reslice reslice_time.cpp)
+  target_link_libraries(bench_reslice PRIVATE Sightline::render)
+  sightline_warnings(bench_reslice)
+  add_test(NAME bench_reslice_smoke COMMAND bench_reslice --smoke)
+  set_tests_properties(bench_reslice_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+endif()
