@@ -738,7 +738,9 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
   return true;
 }
 
-bool MainWindow::exportPicks(const QString& path, QString* error) const { return writeMarkups(path, picks_, error); }
+bool MainWindow::exportPicks(const QString& path, QString* error) const {
+  return writeMarkupsFile(path, Markups{picks_, {}, {}}, error);
+}
 
 void MainWindow::showHelp() {
   auto* browser = new QTextBrowser;

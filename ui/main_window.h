@@ -11,7 +11,7 @@
 
 #include "io/series.h"
 #include "picking/ray.h"
-#include "ui/markups_export.h"
+#include "ui/markups_file.h"
 #include "ui/mpr_geometry.h"
 #include "ui/pick_report.h"
 #include "ui/study.h"
@@ -152,7 +152,7 @@ class MainWindow : public QMainWindow {
   std::optional<PickReport> lastPick_;
   QPointF lastClickPos_;
   picking::Camera lastClickCamera_;
-  std::vector<Markup> picks_;
+  std::vector<MarkupPoint> picks_;
 };
 
 }  // namespace ui
