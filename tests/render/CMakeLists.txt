@@ -21,3 +21,7 @@ sightline_add_test(NAME render_cli_reslice LABELS unit TIMEOUT 120
 sightline_add_test(NAME render_reslice_data LABELS data TIMEOUT 120
   SOURCES reslice_data_test.cpp
   LIBS sightline_render_testing sightline_test_support)
+
+sightline_add_test(NAME render_pick_slab LABELS unit TIMEOUT 60
+  SOURCES pick_slab_test.cpp
+  LIBS Sightline::render Sightline::phantom)
