@@ -25,3 +25,7 @@ sightline_add_test(NAME render_reslice_data LABELS data TIMEOUT 120
 sightline_add_test(NAME render_pick_slab LABELS unit TIMEOUT 60
   SOURCES pick_slab_test.cpp
   LIBS Sightline::render Sightline::phantom)
+
+sightline_add_test(NAME render_oblique_frame LABELS unit TIMEOUT 60
+  SOURCES oblique_frame_test.cpp
+  LIBS Sightline::render)
