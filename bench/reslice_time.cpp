@@ -2,7 +2,8 @@
 // own render::PlaneReslice on a 512x512x300 int16 CT-sized volume (0.7 x 0.7 x 1 mm), a
 // 512 x 512 plane through its centre. Baseline in the same run: the thin oblique plane (the
 // slabs' ratios are against it); the axial plane beside it shows VTK's fast path for planes
-// on the voxel grid. Median of --runs, each a fresh plane (a new position along the
+// on the voxel grid. Last row: one step of a crosshair drag in the axial pane without the
+// drawing (the frame rotates by 1 degree, the coronal and sagittal panes reslice). Median of --runs, each a fresh plane (a new position along the
 // normal, as scrolling), wall time and the process's CPU time (all threads).
 //   bench_reslice [--size N] [--slices N] [--runs N]   (defaults 512 300 15)
 //   bench_reslice --smoke                               (ctest: 64x64x40, 2 runs)
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "render/oblique_frame.h"
 #include "render/plane_reslice.h"
 
 namespace {
@@ -121,5 +123,23 @@ int main(int argc, char** argv) {
     if (baseline == 0) baseline = t.wallMs;
     std::printf("%-24s %10.1f %10.1f %10.2f\n", row.name, t.wallMs, t.cpuMs, t.wallMs / baseline);
   }
+  // A crosshair drag step: rotate, then the two other panes' planes are resliced.
+  render::ObliqueFrame frame;
+  render::PlaneReslice coronal, sagittal;
+  coronal.setVolume(render::wrapVolume(volume));
+  sagittal.setVolume(render::wrapVolume(volume));
+  std::vector<double> wall, cpu;
+  for (int r = 0; r < runs; ++r) {
+    const double c0 = cpuSeconds();
+    const auto t0 = Clock::now();
+    frame.rotate(render::MprPane::Axial, 1.0);
+    coronal.setPlane(frame.plane(render::MprPane::Coronal, {0, 0, 0}, side, side, 0.7));
+    sagittal.setPlane(frame.plane(render::MprPane::Sagittal, {0, 0, 0}, side, side, 0.7));
+    if (coronal.image().values.empty() || sagittal.image().values.empty()) std::abort();
+    wall.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+    cpu.push_back(1e3 * (cpuSeconds() - c0));
+  }
+  const Timing step{median(wall), median(cpu)};
+  std::printf("%-24s %10.1f %10.1f %10.2f\n", "rotation step, 2 panes", step.wallMs, step.cpuMs, step.wallMs / baseline);
   return 0;
 }
