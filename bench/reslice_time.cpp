@@ -40,9 +40,9 @@ double median(std::vector<double> v) {
 // Smooth structure at every scale (so interpolation is not trivially constant), in HU.
 std::shared_ptr<io::Volume> makeVolume(int n, int slices) {
   auto v = std::make_shared<io::Volume>();
-  v->geometry.dims = {n, n, slices};
-  v->geometry.spacing = {0.7, 0.7, 1.0};
-  v->geometry.origin = {-0.35 * (n - 1), -0.35 * (n - 1), -0.5 * (slices - 1)};
+  v->grid.dims = {n, n, slices};
+  v->grid.spacingMm = {0.7, 0.7, 1.0};
+  v->grid.originLps = {-0.35 * (n - 1), -0.35 * (n - 1), -0.5 * (slices - 1)};
   v->modality = "CT";
   v->int16Voxels.resize(static_cast<size_t>(n) * n * slices);
   for (int k = 0; k < slices; ++k)

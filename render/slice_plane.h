@@ -10,11 +10,11 @@
 #pragma once
 #include <optional>
 
-#include "picking/vec3.h"
+#include "core/vec3.h"
 
 namespace render {
 
-using picking::Vec3;
+using core::Vec3;
 
 struct SlicePlane {
   Vec3 centreLps;           // lies on the plane; the image's centre

@@ -17,7 +17,7 @@ const char* kSchema =
     "Schema/markups-schema-v1.0.3.json#";
 constexpr qint64 kMaxFileBytes = 64 * 1024 * 1024;
 
-QJsonObject controlPoint(int id, const QString& label, const picking::Vec3& p, const QString& description) {
+QJsonObject controlPoint(int id, const QString& label, const core::Vec3& p, const QString& description) {
   QJsonObject o;
   o["id"] = QString::number(id);
   o["label"] = label;
@@ -62,7 +62,7 @@ QJsonArray measurement(const char* name, double value, const char* units) {
 double lengthMm(const LineMarkup& line) { return norm(line.pointsLps[1] - line.pointsLps[0]); }
 
 double angleDeg(const AngleMarkup& angle) {
-  const picking::Vec3 a = angle.pointsLps[0] - angle.pointsLps[1], b = angle.pointsLps[2] - angle.pointsLps[1];
+  const core::Vec3 a = angle.pointsLps[0] - angle.pointsLps[1], b = angle.pointsLps[2] - angle.pointsLps[1];
   if (!(norm(a) > 0) || !(norm(b) > 0)) return 0;
   // atan2 of |a x b| and a . b stays accurate near 0 and 180 degrees, unlike acos.
   return std::atan2(norm(cross(a, b)), dot(a, b)) * 180.0 / M_PI;

@@ -10,24 +10,24 @@
 #include <stdexcept>
 #include <vector>
 
-#include "picking/vec3.h"
+#include "core/vec3.h"
 
 namespace ui {
 
 struct MarkupPoint {
   QString label;  // e.g. "P-1"
-  picking::Vec3 positionLps;
+  core::Vec3 positionLps;
   QString description;  // e.g. "wysiwyp centre, confidence 0.83"
 };
 
 struct LineMarkup {
   QString name;  // e.g. "L-1"
-  std::array<picking::Vec3, 2> pointsLps;
+  std::array<core::Vec3, 2> pointsLps;
 };
 
 struct AngleMarkup {
   QString name;  // e.g. "A-1"
-  std::array<picking::Vec3, 3> pointsLps;  // [1] is the vertex
+  std::array<core::Vec3, 3> pointsLps;  // [1] is the vertex
 };
 
 struct Markups {

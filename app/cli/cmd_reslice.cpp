@@ -109,19 +109,11 @@ void refuseOutputInsideInput(const std::string& input, const std::string& out) {
   if (!fs::is_directory(target)) throw std::runtime_error("the folder of --out " + out + " does not exist");
 }
 
-// The continuous voxel index of an LPS point, for the bounds check.
-Vec3 lpsToIndex(const io::Geometry& g, const Vec3& lps) {
-  picking::Mat3 inv;
-  if (!picking::inverse(g.direction, inv)) throw std::runtime_error("the series' direction matrix is singular");
-  Vec3 ijk = picking::mul(inv, lps - Vec3{g.origin[0], g.origin[1], g.origin[2]});
-  for (int a = 0; a < 3; ++a) ijk[a] /= g.spacing[a];
-  return ijk;
-}
+double smallestSpacingMm(const core::Grid& g) { return std::min({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z}); }
 
-double diagonalMm(const io::Geometry& g) {
-  double sum = 0;
-  for (int a = 0; a < 3; ++a) sum += std::pow((g.dims[a] - 1) * g.spacing[a], 2);
-  return std::max(std::sqrt(sum), *std::min_element(g.spacing.begin(), g.spacing.end()));
+double diagonalMm(const core::Grid& g) {
+  const auto corners = g.cornersLps();
+  return std::max(norm(corners[7] - corners[0]), smallestSpacingMm(g));
 }
 
 std::string xyz(const Vec3& v) {
@@ -138,21 +130,21 @@ int cli::runReslice(const Args& args) {
   render::makeSlicePlane(*a.point, *a.normal, a.up, a.width, a.height, 1.0);
   refuseOutputInsideInput(a.dir, a.out);
   const auto volume = loadPickVolume(a.dir, a.seriesUid);
-  const io::Geometry& g = volume->geometry;
+  const core::Grid& g = volume->grid;
 
   // A point up to one voxel beyond the outermost voxel centres is still on the volume.
-  const Vec3 ijk = lpsToIndex(g, *a.point);
+  const Vec3 ijk = g.lpsToIndex(*a.point);  // NaN for a singular direction: refused below
   for (int axis = 0; axis < 3; ++axis)
     if (!(ijk[axis] >= -1 && ijk[axis] <= g.dims[axis]))
       throw std::runtime_error("--point " + xyz(*a.point) + " is outside the volume (its first voxel is at " +
-                               xyz(Vec3{g.origin[0], g.origin[1], g.origin[2]}) + "; see sightline-cli info)");
+                               xyz(g.originLps) + "; see sightline-cli info)");
   const double diagonal = diagonalMm(g);
   if (a.slab.thicknessMm > diagonal) {
     char text[160];
     std::snprintf(text, sizeof text, "--slab %.6g mm is thicker than the volume (%.1f mm corner to corner)", a.slab.thicknessMm, diagonal);
     throw std::runtime_error(text);
   }
-  const double smallest = *std::min_element(g.spacing.begin(), g.spacing.end());
+  const double smallest = smallestSpacingMm(g);
   const double pixel = a.pixelMm > 0 ? a.pixelMm : smallest;
   if (pixel > diagonal) throw std::runtime_error("--pixel is larger than the whole volume");
   const render::SlicePlane plane = render::makeSlicePlane(*a.point, *a.normal, a.up, a.width, a.height, pixel);

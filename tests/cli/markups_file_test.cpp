@@ -17,7 +17,7 @@
 
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
 QString scratch(const QString& name) {
   const auto dir = std::filesystem::path(SIGHTLINE_BINARY_DIR) / "markups-test-scratch";

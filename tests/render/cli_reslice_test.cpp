@@ -17,7 +17,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using picking::Vec3;
+using core::Vec3;
 using testsupport::exitedInTime;
 
 struct Fixture {
@@ -58,7 +58,7 @@ TEST(CliReslice, WritesThePlaneInLpsWithHuValues) {
   ASSERT_TRUE(exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const rendertest::ReadBack nrrd = rendertest::readNrrd(out);
-  ASSERT_EQ(nrrd.volume->geometry.dims, (std::array<int64_t, 3>{120, 100, 1}));
+  ASSERT_EQ(nrrd.volume->grid.dims, (std::array<int64_t, 3>{120, 100, 1}));
 
   // The plane from the flags: n = normal, up' = up's projection, right = n x up'.
   const Vec3 point{2, -3, 1}, n = normalized(Vec3{0.3, -0.5, 0.8}), up{0, 0.2, 1};
@@ -118,7 +118,7 @@ TEST(CliReslice, DefaultsAreTheIssuesOnes) {
   ASSERT_TRUE(exitedInTime(r));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const rendertest::ReadBack nrrd = rendertest::readNrrd(out);
-  EXPECT_EQ(nrrd.volume->geometry.dims, (std::array<int64_t, 3>{256, 256, 1}));
+  EXPECT_EQ(nrrd.volume->grid.dims, (std::array<int64_t, 3>{256, 256, 1}));
   EXPECT_NEAR(norm(nrrd.axis(0)), 1.2, 1e-9);
   EXPECT_NEAR(norm(nrrd.axis(1)), 1.2, 1e-9);
   const Vec3 n = normalized(Vec3{0.2, 1, 0.3}), s{0, 0, 1};

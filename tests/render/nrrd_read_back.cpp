@@ -4,18 +4,17 @@
 
 namespace rendertest {
 
-picking::Vec3 ReadBack::axis(int a) const {
-  const io::Geometry& g = volume->geometry;
-  return {g.direction[a] * g.spacing[a], g.direction[3 + a] * g.spacing[a], g.direction[6 + a] * g.spacing[a]};
+core::Vec3 ReadBack::axis(int a) const {
+  const core::Grid& g = volume->grid;
+  return g.spacingMm[a] * core::column(g.direction, a);
 }
 
-picking::Vec3 ReadBack::pixelLps(int col, int row) const {
-  const io::Geometry& g = volume->geometry;
-  return picking::Vec3{g.origin[0], g.origin[1], g.origin[2]} + double(col) * axis(0) + double(row) * axis(1);
+core::Vec3 ReadBack::pixelLps(int col, int row) const {
+  return volume->grid.originLps + double(col) * axis(0) + double(row) * axis(1);
 }
 
 float ReadBack::at(int col, int row) const {
-  const int64_t n = col + volume->geometry.dims[0] * row;
+  const int64_t n = col + volume->grid.dims[0] * row;
   return volume->type == io::VoxelType::Float32 ? volume->floatVoxels[n] : volume->int16Voxels[n];
 }
 

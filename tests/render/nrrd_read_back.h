@@ -5,15 +5,15 @@
 #include <string>
 
 #include "io/series.h"
-#include "picking/vec3.h"
+#include "core/vec3.h"
 
 namespace rendertest {
 
 struct ReadBack {
   io::SeriesInfo info;
   std::shared_ptr<io::Volume> volume;
-  picking::Vec3 axis(int a) const;                 // LPS step of index axis a (mm)
-  picking::Vec3 pixelLps(int col, int row) const;  // centre of sample (col, row, 0)
+  core::Vec3 axis(int a) const;                 // LPS step of index axis a (mm)
+  core::Vec3 pixelLps(int col, int row) const;  // centre of sample (col, row, 0)
   float at(int col, int row) const;
 };
 

@@ -27,20 +27,17 @@ const SpherePick& spherePick() {
     phantom::Phantom p;
     p.backgroundValue = 0;
     p.add(phantom::Sphere{x.centre, x.radius}, 100, "sphere");
-    phantom::Grid g;
+    core::Grid g;
     g.dims = {64, 64, 64};
     g.originLps = {-31.5, -31.5, -31.5};
     phantom::VoxelizeOptions o;
-    o.type = phantom::SampleType::Float32;
+    o.type = core::VoxelType::Float32;
     o.supersample = 3;
     x.voxels = phantom::voxelize(p, g, o);
     picking::Scene scene;
     scene.volume.voxels = x.voxels.floatVoxels.data();
-    scene.volume.type = picking::VoxelType::Float32;
-    scene.volume.dims = g.dims;
-    scene.volume.spacingMm = g.spacingMm;
-    scene.volume.originLps = g.originLps;
-    scene.volume.direction = g.direction;
+    scene.volume.type = core::VoxelType::Float32;
+    scene.volume.grid = g;
     scene.tf.scalarOpacity.points = {{40, 0.0}, {60, 0.04}};  // faint: the whole chord shows
     scene.sampleDistanceMm = 0.25;
     picking::Ray ray;

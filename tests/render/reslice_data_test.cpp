@@ -15,7 +15,7 @@
 
 namespace {
 
-using picking::Vec3;
+using core::Vec3;
 
 struct Reference {
   rendertest::TrilinearField field;
@@ -36,7 +36,7 @@ Reference pcaslReference() {
 double p99Error(const rendertest::ReadBack& nrrd, size_t minCompared,
                 const std::function<std::optional<double>(const Vec3&)>& truthAt) {
   std::vector<double> errors;
-  const auto& dims = nrrd.volume->geometry.dims;
+  const auto& dims = nrrd.volume->grid.dims;
   for (int row = 0; row < dims[1]; ++row)
     for (int col = 0; col < dims[0]; ++col)
       if (const auto truth = truthAt(nrrd.pixelLps(col, row))) errors.push_back(std::abs(nrrd.at(col, row) - *truth));

@@ -11,8 +11,8 @@
 namespace rendertest {
 namespace {
 
-using picking::Mat3;
-using picking::Vec3;
+using core::Mat3;
+using core::Vec3;
 
 Mat3 rotation(int axis, double degrees) {
   const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
@@ -48,9 +48,9 @@ phantom::Phantom body() {
 }
 
 // Centres the grid's voxel box on the LPS origin.
-phantom::Grid centred(phantom::Grid g) {
+core::Grid centred(core::Grid g) {
   g.originLps = {0, 0, 0};
-  const Vec3 far = g.worldLps(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1);
+  const Vec3 far = g.indexToLps(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1);
   g.originLps = -0.5 * far;
   return g;
 }
@@ -69,8 +69,8 @@ const char* gridName(GridKind kind) {
   return "";
 }
 
-phantom::Grid phantomGrid(GridKind kind) {
-  phantom::Grid g;
+core::Grid phantomGrid(GridKind kind) {
+  core::Grid g;
   switch (kind) {
     case GridKind::Oblique:  // rotated about all three axes, slightly anisotropic
       g.dims = {56, 52, 40};

@@ -14,7 +14,7 @@ enum class GridKind { Oblique, Anisotropic, Tilted };
 const char* gridName(GridKind kind);
 
 // The grid of each kind, centred near the LPS origin, 40..64 voxels a side.
-phantom::Grid phantomGrid(GridKind kind);
+core::Grid phantomGrid(GridKind kind);
 
 struct PhantomSeries {
   std::string dir;

@@ -40,7 +40,7 @@ const Loaded& loaded(GridKind kind) {
 }
 
 double smallestSpacing(const io::Volume& v) {
-  return *std::min_element(v.geometry.spacing.begin(), v.geometry.spacing.end());
+  return std::min({v.grid.spacingMm.x, v.grid.spacingMm.y, v.grid.spacingMm.z});
 }
 
 struct Comparison {

@@ -7,15 +7,15 @@
 namespace rendertest {
 namespace {
 
-picking::Mat3 inverted(const picking::Mat3& m) {
-  picking::Mat3 inv;
-  if (!picking::inverse(m, inv)) throw std::runtime_error("singular voxel-to-LPS matrix");
+core::Mat3 inverted(const core::Mat3& m) {
+  core::Mat3 inv;
+  if (!core::inverse(m, inv)) throw std::runtime_error("singular voxel-to-LPS matrix");
   return inv;
 }
 
 }  // namespace
 
-Vec3 TrilinearField::index(const Vec3& lps) const { return picking::mul(indexFromLps, lps) + indexOffset; }
+Vec3 TrilinearField::index(const Vec3& lps) const { return core::mul(indexFromLps, lps) + indexOffset; }
 
 std::optional<double> TrilinearField::at(const Vec3& lps) const {
   const Vec3 ijk = index(lps);
@@ -47,17 +47,17 @@ double TrilinearField::maxValue() const { return *std::max_element(values.begin(
 
 TrilinearField fieldOf(const io::Volume& v) {
   TrilinearField f;
-  f.dims = v.geometry.dims;
+  f.dims = v.grid.dims;
   const int64_t n = v.voxelCount();
   f.values.resize(static_cast<size_t>(n));
   for (int64_t i = 0; i < n; ++i)
     f.values[static_cast<size_t>(i)] = v.type == io::VoxelType::Int16 ? v.int16Voxels[i] : v.floatVoxels[i];
-  const auto& g = v.geometry;
-  picking::Mat3 m{};  // index -> LPS offset: direction columns scaled by the spacing
+  const auto& g = v.grid;
+  core::Mat3 m{};  // index -> LPS offset: direction columns scaled by the spacing
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m[3 * r + c] = g.direction[3 * r + c] * g.spacing[c];
+    for (int c = 0; c < 3; ++c) m[3 * r + c] = g.direction[3 * r + c] * g.spacingMm[c];
   f.indexFromLps = inverted(m);
-  f.indexOffset = -1.0 * picking::mul(f.indexFromLps, Vec3{g.origin[0], g.origin[1], g.origin[2]});
+  f.indexOffset = -1.0 * core::mul(f.indexFromLps, g.originLps);
   return f;
 }
 
@@ -67,21 +67,21 @@ TrilinearField fieldOf(const iotest::NiftiReference& nii) {
   f.values = nii.values;
   f.values.resize(static_cast<size_t>(f.dims[0] * f.dims[1] * f.dims[2]));
   // ras = S * ijk + t, lps = diag(-1, -1, 1) * ras, so ijk = S^-1 (diag(-1,-1,1) lps - t).
-  picking::Mat3 s{};
+  core::Mat3 s{};
   Vec3 t;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) s[3 * r + c] = nii.sformRas[4 * r + c];
     t[r] = nii.sformRas[4 * r + 3];
   }
-  const picking::Mat3 inv = inverted(s);
-  const picking::Mat3 flip{-1, 0, 0, 0, -1, 0, 0, 0, 1};
+  const core::Mat3 inv = inverted(s);
+  const core::Mat3 flip{-1, 0, 0, 0, -1, 0, 0, 0, 1};
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
       double sum = 0;
       for (int k = 0; k < 3; ++k) sum += inv[3 * r + k] * flip[3 * k + c];
       f.indexFromLps[3 * r + c] = sum;
     }
-  f.indexOffset = -1.0 * picking::mul(inv, t);
+  f.indexOffset = -1.0 * core::mul(inv, t);
   return f;
 }
 

@@ -6,19 +6,19 @@
 #include <vector>
 
 #include "io/volume.h"
-#include "picking/vec3.h"
+#include "core/vec3.h"
 #include "render/plane_reslice.h"
 #include "tests/io/nifti_reference.h"
 
 namespace rendertest {
 
-using picking::Vec3;
+using core::Vec3;
 
 struct TrilinearField {
   std::array<int64_t, 3> dims{0, 0, 0};
   std::vector<double> values;  // x fastest
   // Continuous index = indexFromLps * lps + indexOffset (an affine map, shear allowed).
-  picking::Mat3 indexFromLps{};
+  core::Mat3 indexFromLps{};
   Vec3 indexOffset;
 
   Vec3 index(const Vec3& lps) const;
