@@ -51,3 +51,12 @@ target_link_libraries(bench_trace PRIVATE Sightline::picking Sightline::reformat
 sightline_warnings(bench_trace)
 add_test(NAME bench_trace_smoke COMMAND bench_trace --smoke)
 set_tests_properties(bench_trace_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Oblique planes and slabs through render::PlaneReslice, no display (docs/performance.md).
+if(SIGHTLINE_RENDER)
+  add_executable(bench_reslice reslice_time.cpp)
+  target_link_libraries(bench_reslice PRIVATE Sightline::render)
+  sightline_warnings(bench_reslice)
+  add_test(NAME bench_reslice_smoke COMMAND bench_reslice --smoke)
+  set_tests_properties(bench_reslice_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+endif()

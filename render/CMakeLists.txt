@@ -10,6 +10,10 @@ sightline_library(NAME render SOURCES
   view_slice.cpp
   window_level.cpp
   sample_quality.cpp
-  click_spot.cpp)
+  click_spot.cpp
+  slice_plane.cpp    # one oblique plane geometry (standard library only)
+  plane_reslice.cpp  # thin planes and slabs through vtkImageReslice
+  pick_slab.cpp      # the picked plane and its slab from the WYSIWYP interval
+  oblique_frame.cpp) # double-oblique MPR: the three planes rotated about the crosshair
 target_link_libraries(sightline_render PUBLIC Sightline::io Sightline::picking ${SIGHTLINE_VTK_RENDER_LIBRARIES})
 sightline_vtk_autoinit(sightline_render)

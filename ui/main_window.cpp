@@ -472,7 +472,7 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportPicks(const QString& path, QString* error) const {
-  return writeMarkups(path, clickToSlice_->picks(), error);
+  return writeMarkupsFile(path, Markups{clickToSlice_->picks(), {}, {}}, error);
 }
 
 void MainWindow::showHelp() {

@@ -16,5 +16,6 @@ int runStudy(const Args& args);      // cmd_study.cpp    (evaluation)
 int runPacs(const Args& args);       // cmd_pacs*.cpp    (PACS: DICOMweb and DIMSE)
 int runTrace(const Args& args);      // cmd_trace.cpp    (picking's trace)
 int runCpr(const Args& args);        // cmd_cpr.cpp      (reformat)
+int runReslice(const Args& args);    // cmd_reslice.cpp  (render: oblique planes and slabs)
 
 }  // namespace cli

@@ -28,6 +28,11 @@ const Command kCommands[] = {
     {"cpr", cli::runCpr,
      "cpr DIR --curve FILE.mrk.json --out FILE.nrrd [--width MM] [--pixel MM]\n"
      "       [--mode straightened|stretched] [--rotation DEG] [--series UID]"},
+#if SIGHTLINE_RENDER
+    {"reslice", cli::runReslice,
+     "reslice DIR --point X Y Z --normal NX NY NZ [--up UX UY UZ] [--size W H] [--pixel MM]\n"
+     "       [--slab MM --slab-mode mip|minip|mean] [--series UID] --out FILE.nrrd"},
+#endif
     {"demo", cli::runDemo, "demo OUTDIR"},
     {"study", cli::runStudy, "study [--out DIR] [--json] [--data DIR]"},
     {"pacs", cli::runPacs,
