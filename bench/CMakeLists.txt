@@ -11,7 +11,7 @@ set_tests_properties(bench_pick_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 add_executable(bench_load bench_load.cpp)
 target_link_libraries(bench_load PRIVATE Sightline::io Sightline::phantom ${ITK_LIBRARIES})
 sightline_warnings(bench_load)
-add_test(NAME bench_load_smoke COMMAND bench_load --smoke --dir ${CMAKE_BINARY_DIR}/bench-load-smoke)
+add_test(NAME bench_load_smoke COMMAND bench_load --smoke --root ${CMAKE_BINARY_DIR}/bench-load-smoke)
 set_tests_properties(bench_load_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 
 # DVR frame time at the cost-of-accuracy sample distances (docs/accuracy.md), offscreen.

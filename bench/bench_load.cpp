@@ -1,15 +1,22 @@
-// Loading benchmark: a generated 512x512x300 int16 CT series, warm cache, read by
-// Sightline's loader, `cat`, dcm2niix and a plain ITK ImageSeriesReader + GDCMImageIO.
-// Each reader runs in its own process so its peak RSS is its own (wait4); the median wall
-// time of several runs is reported, with the CPU time (user + system, all threads) that
-// stays meaningful on a busy machine, and for the in-process readers the time spent in the
-// load call itself. Figures go to docs/performance.md ("Loading").
+// Loading benchmark: generated DICOM series in the layouts scanners write, warm cache, read
+// by Sightline's loader, `cat`, dcm2niix and (--with-itk) a plain ITK ImageSeriesReader +
+// GDCMImageIO. Runs are interleaved: each round runs every reader once, in turn, so the page
+// cache and free memory are churned between two loads of one reader (dcm2niix writes its NIfTI),
+// as on a workstation that opens a study after other work. Each reader runs in its own process
+// so its peak RSS is its own (wait4); medians of the rounds are reported, with the CPU time
+// (user + system, all threads) and for the in-process readers the time in the load call itself.
+// Figures go to docs/performance.md ("Loading").
 //
-//   bench_load [--size N] [--slices N] [--runs N] [--dir DIR] [--syntax S]   (defaults 512 300 5)
-//   bench_load --smoke                                            (ctest: 64x64x20, 1 run)
-// --syntax: explicit-le (default), jpeg-lossless, jpeg-ls, jpeg2000 or rle. Compressed files
-// are decoded in child processes (io/isolated_decode.h); the cost of one such child is
-// measured on its own as well ("decoder child" line).
+//   bench_load [--series NAME,...] [--runs N] [--root DIR] [--syntax S] [--with-itk]
+//   bench_load --smoke                 (ctest: the small layouts, 1 round)
+// Series (written once under --root, default $TMPDIR/sightline-bench-load, never committed):
+//   ct300   512x512x300  signed 16-bit, RescaleIntercept -1024 (GE-style CT)
+//   ct1200  512x512x1200 the same layout
+//   mr200   384x384x200  unsigned 12-bit, RescaleSlope 2.36 (Philips-style MR)
+//   ct2000  512x512x2000 the CT layout, 1 GiB stored
+// Default: all four. --syntax: explicit-le (default), jpeg-lossless, jpeg-ls, jpeg2000 or rle.
+// Compressed files are decoded in child processes (io/isolated_decode.h); the cost of one
+// such child is measured on its own as well ("decoder child" line, --isolation).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -139,20 +146,84 @@ Run runChild(const std::vector<std::string>& argv) {
 }
 
 
-void writeSeriesIfMissing(const std::string& dir, int size, int slices, phantom::TransferSyntax syntax) {
-  if (fs::exists(dir) && size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())) == size_t(slices)) return;
+// One series layout as a scanner writes it.
+struct Layout {
+  std::string name;
+  int columns, rows, slices;
+  bool signedPixels;
+  int bitsStored;
+  double slope, intercept;
+  const char* what;
+};
+
+const std::vector<Layout>& layouts() {
+  static const std::vector<Layout> all = {
+      {"ct300", 512, 512, 300, true, 16, 1, -1024, "signed 16-bit, intercept -1024 (GE-style CT)"},
+      {"ct1200", 512, 512, 1200, true, 16, 1, -1024, "signed 16-bit, intercept -1024 (GE-style CT)"},
+      {"mr200", 384, 384, 200, false, 12, 2.36, 0, "unsigned 12-bit, slope 2.36 (Philips-style MR)"},
+      {"ct2000", 512, 512, 2000, true, 16, 1, -1024, "signed 16-bit, intercept -1024 (GE-style CT)"},
+      {"ct-smoke", 64, 64, 20, true, 16, 1, -1024, "signed 16-bit, intercept -1024"},
+      {"mr-smoke", 48, 48, 12, false, 12, 2.36, 0, "unsigned 12-bit, slope 2.36"},
+  };
+  return all;
+}
+
+double storedMiB(const Layout& l) { return double(l.columns) * l.rows * l.slices * 2 / (1024.0 * 1024.0); }
+
+// Stored values cycle through most of the layout's range, so no loader can shortcut them.
+void writeSeriesIfMissing(const Layout& l, const std::string& dir, phantom::TransferSyntax syntax) {
+  if (fs::exists(dir) && size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())) == size_t(l.slices)) return;
   fs::remove_all(dir);
+  std::fprintf(stderr, "writing %s (%dx%dx%d) into %s\n", l.name.c_str(), l.columns, l.rows, l.slices, dir.c_str());
   phantom::Voxels v;
-  v.grid.dims = {size, size, slices};
+  v.grid.dims = {l.columns, l.rows, l.slices};
   v.grid.spacingMm = {0.7, 0.7, 1.0};
-  v.int16Voxels.resize(size_t(v.grid.voxelCount()));
-  for (size_t n = 0; n < v.int16Voxels.size(); ++n) v.int16Voxels[n] = int16_t(int(n % 4001) - 1000);
+  const size_t count = size_t(v.grid.voxelCount());
+  const int levels = l.signedPixels ? 4001 : (1 << l.bitsStored);
+  auto stored = [&](size_t n) { return int(n % size_t(levels)); };
+  if (l.slope == 1) {
+    v.int16Voxels.resize(count);
+    for (size_t n = 0; n < count; ++n) v.int16Voxels[n] = int16_t(stored(n) + int(l.intercept));
+  } else {
+    v.type = phantom::SampleType::Float32;
+    v.floatVoxels.resize(count);
+    for (size_t n = 0; n < count; ++n) v.floatVoxels[n] = float(stored(n) * l.slope + l.intercept);
+  }
   phantom::SeriesOptions o;
-  o.rescaleIntercept = -1024;
-  o.signedPixels = false;
-  o.bitsStored = 12;
+  o.modality = l.slope == 1 ? phantom::Modality::CT : phantom::Modality::MR;
+  o.rescaleSlope = l.slope;
+  o.rescaleIntercept = l.intercept;
+  o.signedPixels = l.signedPixels;
+  o.bitsStored = l.bitsStored;
   o.transferSyntax = syntax;
   phantom::writeSeries(v, o, dir);
+}
+
+struct Reader {
+  std::string name;
+  std::vector<std::string> argv;
+  std::vector<double> wall, inner, cpu, peak;
+};
+
+void report(const Layout& l, const std::vector<Reader>& readers) {
+  std::printf("\n%s: %dx%dx%d, %s, %.1f MiB stored, %zu interleaved round(s)\n", l.name.c_str(), l.columns, l.rows,
+              l.slices, l.what, storedMiB(l), readers.front().wall.size());
+  std::printf("%-18s %10s %12s %10s %10s\n", "reader", "wall s", "in-call s", "cpu s", "peak MiB");
+  for (const Reader& r : readers) {
+    char innerText[32] = "-";
+    if (!r.inner.empty()) std::snprintf(innerText, sizeof innerText, "%.3f", median(r.inner));
+    std::printf("%-18s %10.3f %12s %10.3f %10.1f\n", r.name.c_str(), median(r.wall), innerText, median(r.cpu), median(r.peak));
+  }
+  auto wallOf = [&](const std::string& name) {
+    for (const Reader& r : readers)
+      if (r.name == name) return median(r.wall);
+    return 0.0;
+  };
+  const double ours = wallOf("sightline"), cat = wallOf("cat"), dcm2niix = wallOf("dcm2niix");
+  std::fflush(stdout);
+  std::printf("sightline wall vs cat %.2fx (target <= 1.0)", cat > 0 ? ours / cat : 0);
+  if (dcm2niix > 0) std::printf(", vs dcm2niix %.2fx (target <= 0.6)", ours / dcm2niix);
+  std::printf("; memory target %.1f MiB (1.1 x stored + 40)\n", 1.1 * storedMiB(l) + 40);
 }
 
 }  // namespace
@@ -162,8 +233,10 @@ int main(int argc, char** argv) {
   if (args.size() == 2 && args[0] == "--child-sightline") return loadWithSightline(args[1]);
   if (args.size() == 2 && args[0] == "--child-itk") return loadWithItk(args[1]);
   if (args.size() == 2 && args[0] == "--child-isolation") return isolationOverhead(args[1]);
-  int size = 512, slices = 300, runs = 5;
-  std::string dir, syntaxName = "explicit-le";
+  int runs = 5;
+  bool withItk = false, isolation = false;
+  std::string root = (fs::temp_directory_path() / "sightline-bench-load").string(), syntaxName = "explicit-le";
+  std::vector<std::string> names = {"ct300", "ct1200", "mr200", "ct2000"};
   const std::vector<std::pair<std::string, phantom::TransferSyntax>> syntaxes = {
       {"explicit-le", phantom::TransferSyntax::ExplicitLittleEndian},
       {"jpeg-lossless", phantom::TransferSyntax::JpegLossless},
@@ -174,15 +247,23 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < args.size(); ++i) {
     const bool hasValue = i + 1 < args.size();
     if (args[i] == "--smoke") {
-      size = 64, slices = 20, runs = 1;
-    } else if (args[i] == "--size" && hasValue) {
-      size = std::atoi(args[++i].c_str());
-    } else if (args[i] == "--slices" && hasValue) {
-      slices = std::atoi(args[++i].c_str());
+      names = {"ct-smoke", "mr-smoke"}, runs = 1, isolation = true;
+    } else if (args[i] == "--series" && hasValue) {
+      names.clear();
+      std::string list = args[++i];
+      for (size_t at = 0; at <= list.size();) {
+        const size_t comma = std::min(list.find(',', at), list.size());
+        names.push_back(list.substr(at, comma - at));
+        at = comma + 1;
+      }
     } else if (args[i] == "--runs" && hasValue) {
-      runs = std::atoi(args[++i].c_str());
-    } else if (args[i] == "--dir" && hasValue) {
-      dir = args[++i];
+      runs = std::max(1, std::atoi(args[++i].c_str()));
+    } else if (args[i] == "--root" && hasValue) {
+      root = args[++i];
+    } else if (args[i] == "--with-itk") {
+      withItk = true;
+    } else if (args[i] == "--isolation") {
+      isolation = true;
     } else if (args[i] == "--syntax" && hasValue) {
       syntaxName = args[++i];
       const auto known = std::find_if(syntaxes.begin(), syntaxes.end(), [&](const auto& s) { return s.first == syntaxName; });
@@ -196,54 +277,51 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (dir.empty()) {
-    const std::string suffix = syntaxName == "explicit-le" ? "" : "-" + syntaxName;
-    dir = (fs::temp_directory_path() / ("sightline-bench-load-" + std::to_string(size) + "x" + std::to_string(slices) + suffix)).string();
-  }
-  writeSeriesIfMissing(dir, size, slices, syntax);
-  const std::string self = fs::canonical("/proc/self/exe").string();
-  const std::string niftiOut = dir + "-dcm2niix";
-  fs::create_directories(niftiOut);
-
-  struct Reader {
-    const char* name;
-    std::vector<std::string> argv;
-  };
-  std::vector<Reader> readers = {
-      {"cat", {"sh", "-c", "cat '" + dir + "'/* > /dev/null"}},
-      {"sightline", {self, "--child-sightline", dir}},
-      {"itk-series-reader", {self, "--child-itk", dir}},
-  };
-  const bool haveDcm2niix = std::system("command -v dcm2niix > /dev/null 2>&1") == 0;
-  if (haveDcm2niix) readers.push_back({"dcm2niix", {"dcm2niix", "-o", niftiOut, "-f", "bench", "-w", "1", dir}});
-
-  const double voxelMiB = double(size) * size * slices * 2 / (1024.0 * 1024.0);
-  std::printf("series %dx%dx%d int16 (%.1f MiB of voxels, %s) in %s, median of %d warm run(s)\n", size, size,
-              slices, voxelMiB, syntaxName.c_str(), dir.c_str(), runs);
-  std::printf("%-18s %10s %12s %10s %10s\n", "reader", "wall s", "in-call s", "cpu s", "peak MiB");
-  runChild({"sh", "-c", "cat '" + dir + "'/* > /dev/null"});  // warm the page cache
-  bool allOk = true;
-  for (const Reader& r : readers) {
-    std::vector<double> wall, inner, cpu, peak;
-    for (int i = 0; i < runs; ++i) {
-      const Run run = runChild(r.argv);
-      if (!run.ok) std::fprintf(stderr, "error: %s failed (run %d)\n", r.name, i + 1);
-      allOk &= run.ok;
-      wall.push_back(run.wallSeconds);
-      if (run.innerSeconds >= 0) inner.push_back(run.innerSeconds);
-      peak.push_back(run.peakMiB);
-      cpu.push_back(run.cpuSeconds);
+  std::vector<Layout> chosen;
+  for (const std::string& n : names) {
+    const auto it = std::find_if(layouts().begin(), layouts().end(), [&](const Layout& l) { return l.name == n; });
+    if (it == layouts().end()) {
+      std::fprintf(stderr, "error: unknown series '%s' (ct300, ct1200, mr200, ct2000)\n", n.c_str());
+      return 2;
     }
-    char innerText[32] = "-";
-    if (!inner.empty()) std::snprintf(innerText, sizeof innerText, "%.3f", median(inner));
-    std::printf("%-18s %10.3f %12s %10.3f %10.1f\n", r.name, median(wall), innerText, median(cpu), median(peak));
+    chosen.push_back(*it);
   }
-  std::printf("memory target: %.1f MiB (1.2 x voxels + 40 MiB)\n", 1.2 * voxelMiB + 40);
-  const Run isolation = runChild({self, "--child-isolation", dir});
-  if (!isolation.ok) std::fprintf(stderr, "error: the decoder child measurement failed\n");
-  allOk &= isolation.ok;
-  std::printf("decoder child, volume loaded: start (fork) %.3f ms, then %.3f ms per file (medians)\n",
-              isolation.innerSeconds, isolation.secondValue);
-  fs::remove_all(niftiOut);
+  const std::string self = fs::canonical("/proc/self/exe").string();
+  const bool haveDcm2niix = std::system("command -v dcm2niix > /dev/null 2>&1") == 0;
+  const std::string suffix = syntaxName == "explicit-le" ? "" : "-" + syntaxName;
+  std::printf("transfer syntax %s, series under %s\n", syntaxName.c_str(), root.c_str());
+  bool allOk = true;
+  for (const Layout& l : chosen) {
+    const std::string dir = root + "/" + l.name + suffix, niftiOut = dir + "-dcm2niix";
+    writeSeriesIfMissing(l, dir, syntax);
+    fs::create_directories(niftiOut);
+    std::vector<Reader> readers = {{"sightline", {self, "--child-sightline", dir}, {}, {}, {}, {}},
+                                   {"cat", {"sh", "-c", "cat '" + dir + "'/* > /dev/null"}, {}, {}, {}, {}}};
+    if (haveDcm2niix) readers.push_back({"dcm2niix", {"dcm2niix", "-o", niftiOut, "-f", "bench", "-w", "1", dir}, {}, {}, {}, {}});
+    if (withItk) readers.push_back({"itk-series-reader", {self, "--child-itk", dir}, {}, {}, {}, {}});
+    runChild({"sh", "-c", "cat '" + dir + "'/* > /dev/null"});  // warm the page cache
+    for (int round = 0; round < runs; ++round) {
+      // Each round starts one reader later, so no reader always follows the same one.
+      for (size_t step = 0; step < readers.size(); ++step) {
+        Reader& r = readers[(size_t(round) + step) % readers.size()];
+        const Run run = runChild(r.argv);
+        if (!run.ok) std::fprintf(stderr, "error: %s failed on %s (round %d)\n", r.name.c_str(), l.name.c_str(), round + 1);
+        allOk &= run.ok;
+        r.wall.push_back(run.wallSeconds);
+        if (run.innerSeconds >= 0) r.inner.push_back(run.innerSeconds);
+        r.peak.push_back(run.peakMiB);
+        r.cpu.push_back(run.cpuSeconds);
+      }
+    }
+    report(l, readers);
+    if (isolation) {
+      const Run cost = runChild({self, "--child-isolation", dir});
+      if (!cost.ok) std::fprintf(stderr, "error: the decoder child measurement failed\n");
+      allOk &= cost.ok;
+      std::printf("decoder child, volume loaded: start (fork) %.3f ms, then %.3f ms per file (medians)\n",
+                  cost.innerSeconds, cost.secondValue);
+    }
+    fs::remove_all(niftiOut);
+  }
   return allOk ? 0 : 1;
 }

@@ -1,8 +1,10 @@
 // The allocator behind Volume's voxel vectors. A 150 MiB series in 4 KiB pages costs ~38,000
 // page faults when the buffer is first written; on the VMs we measured each costs ~15 us, so
 // faulting the buffer in took longer (0.6 s) than reading every file. Large buffers are
-// therefore mapped 2 MiB-aligned and marked for transparent huge pages (MADV_HUGEPAGE), which
-// cuts the faults 512-fold (docs/performance.md, "Loading"). Small buffers use operator new.
+// therefore mapped 2 MiB-aligned and marked for transparent huge pages (MADV_HUGEPAGE) as far
+// as free 2 MiB blocks reach (so the kernel never compacts memory for them), and faulted in on
+// every core at once before they are written (docs/performance.md, "Loading"). Small buffers
+// use operator new.
 #pragma once
 #include <cstddef>
 #include <new>

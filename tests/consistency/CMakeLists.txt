@@ -7,3 +7,7 @@ sightline_add_test(NAME vtk_adapter_test LABELS gui
   SOURCES adapter_test.cpp
   LIBS Sightline::ui)
 sightline_vtk_autoinit(vtk_adapter_test)
+sightline_add_test(NAME texture_memory_test LABELS gui
+  SOURCES texture_memory_test.cpp
+  LIBS Sightline::ui VTK::glew VTK::opengl)  # OpenGL queried directly
+sightline_vtk_autoinit(texture_memory_test)
