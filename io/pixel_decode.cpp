@@ -109,15 +109,18 @@ void convertAs(const unsigned char* src, Dst* dst, int64_t count, const StoredLa
 }
 
 // Converts `count` stored values at `src` into the slice at `dst` (src may equal dst).
-void store(const unsigned char* src, void* dst, int64_t count, const StoredLayout& s, const FrameHeader& frame, VoxelType type) {
-  if (type == VoxelType::Int16) {
+void store(const unsigned char* src, void* dst, int64_t count, const StoredLayout& s, const FrameHeader& frame,
+           const VoxelEncoding& e) {
+  if (e.type == VoxelType::Float32) {
+    convertAs(src, static_cast<float*>(dst), count, s, frame.slope, frame.intercept);
+  } else if (e.perFrameRescale) {
     convertAs(src, static_cast<int16_t*>(dst), count, s, frame.slope, frame.intercept);
   } else {
-    convertAs(src, static_cast<float*>(dst), count, s, frame.slope, frame.intercept);
+    convertAs(src, static_cast<int16_t*>(dst), count, s, 1.0, double(e.offset));
   }
 }
 
-void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, const VoxelEncoding& e) {
   const PixelFormat& px = file.pixels;
   const uint64_t frameBytes = px.frameBytes();
   if (px.pixelDataBytes < frameBytes * uint64_t(px.numberOfFrames)) {
@@ -129,7 +132,7 @@ void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& t
   std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f); delete f; });
   const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   const int64_t count = int64_t(px.rows) * px.columns;
-  const bool inPlace = uint64_t(px.bitsAllocated / 8) <= core::voxelSize(type);
+  const bool inPlace = uint64_t(px.bitsAllocated / 8) <= core::voxelSize(e.type);
   std::vector<unsigned char> scratch(inPlace ? 0 : frameBytes);
   for (const SliceTarget& t : targets) {
     auto* buffer = inPlace ? static_cast<unsigned char*>(t.slice) : scratch.data();
@@ -144,7 +147,7 @@ void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& t
       }
       done += uint64_t(got);
     }
-    store(buffer, t.slice, count, layout, file.frames[size_t(t.frame)], type);
+    store(buffer, t.slice, count, layout, file.frames[size_t(t.frame)], e);
   }
 }
 
@@ -214,7 +217,7 @@ DecoderPool& decoders() {
   return pool;
 }
 
-void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, const VoxelEncoding& e) {
   // GDCM allocates (and zeroes) whatever length an element declares before reading it: a
   // 1 kB file declaring 4 GB of pixel data would cost 4 GB and seconds. Walk it first.
   std::string damage;
@@ -229,7 +232,7 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
                                                         syntaxName(px.transferSyntaxUid), isolatedDecodeTimeoutS(bytes));
   const int64_t count = int64_t(px.rows) * px.columns;
   for (const SliceTarget& t : targets)
-    store(decoded + uint64_t(t.frame) * frameBytes, t.slice, count, layout, file.frames[size_t(t.frame)], type);
+    store(decoded + uint64_t(t.frame) * frameBytes, t.slice, count, layout, file.frames[size_t(t.frame)], e);
 }
 
 }  // namespace
@@ -241,22 +244,47 @@ void prepareDecoding(const std::vector<DicomFileHeader>& files, size_t threads) 
   if (compressed) decoders().prepare(threads);
 }
 
-VoxelType chooseVoxelType(const std::vector<DicomFileHeader>& files) {
+VoxelEncoding chooseEncoding(const std::vector<DicomFileHeader>& files, bool blended) {
+  VoxelEncoding e;
+  bool shared = true, integralFits = true;
+  const FrameHeader* first = nullptr;
+  bool unsigned16 = false, over16 = false;
   for (const DicomFileHeader& f : files) {
     const int bits = f.pixels.bitsStored;
-    if (bits > 16 || bits <= 0) return VoxelType::Float32;
+    if (bits > 16 || bits <= 0) over16 = true;
+    unsigned16 |= !f.pixels.isSigned && bits == 16;
     const double lo = f.pixels.isSigned ? -std::ldexp(1.0, bits - 1) : 0.0;
     const double hi = f.pixels.isSigned ? std::ldexp(1.0, bits - 1) - 1 : std::ldexp(1.0, bits) - 1;
     for (const FrameHeader& fr : f.frames) {
-      if (!integral(fr.slope) || !integral(fr.intercept)) return VoxelType::Float32;
+      if (!first) first = &fr;
+      shared &= fr.slope == first->slope && fr.intercept == first->intercept;
+      if (!integral(fr.slope) || !integral(fr.intercept)) integralFits = false;
       const double a = lo * fr.slope + fr.intercept, b = hi * fr.slope + fr.intercept;
-      if (std::min(a, b) < -32768 || std::max(a, b) > 32767) return VoxelType::Float32;
+      if (std::min(a, b) < -32768 || std::max(a, b) > 32767) integralFits = false;
     }
   }
-  return VoxelType::Int16;
+  if (over16 || !first) {
+    e.type = over16 ? VoxelType::Float32 : VoxelType::Int16;
+    return e;
+  }
+  // A signed/unsigned mix (never seen in one series) cannot share the offset: per-frame rules.
+  const bool mixed = unsigned16 && std::any_of(files.begin(), files.end(), [](const DicomFileHeader& f) {
+    return f.pixels.isSigned || f.pixels.bitsStored != 16;
+  });
+  if (!blended && shared && !mixed && std::isfinite(first->slope) && std::isfinite(first->intercept) && first->slope > 0) {
+    e.offset = unsigned16 ? -32768 : 0;
+    e.rescale = {first->slope, first->intercept - e.offset * first->slope};
+    return e;
+  }
+  if (integralFits) {
+    e.perFrameRescale = true;
+    return e;
+  }
+  e.type = VoxelType::Float32;
+  return e;
 }
 
-void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type) {
+void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, const VoxelEncoding& e) {
   if (file.pixels.samplesPerPixel != 1) {
     throw Error("colour images are not supported ('" + file.path + "' has " +
                 std::to_string(file.pixels.samplesPerPixel) + " samples per pixel)");
@@ -270,9 +298,9 @@ void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& t
                 std::to_string(px.bitsAllocated) + ", BitsStored " + std::to_string(px.bitsStored) + ")");
   }
   if (file.pixels.nativeLittleEndian) {
-    decodeNative(file, targets, type);
+    decodeNative(file, targets, e);
   } else {
-    decodeWithGdcm(file, targets, type);
+    decodeWithGdcm(file, targets, e);
   }
 }
 

@@ -10,9 +10,23 @@
 
 namespace io::detail {
 
-// Int16 when every frame's rescale is integral and maps the whole stored range into
-// int16; Float32 otherwise.
-VoxelType chooseVoxelType(const std::vector<DicomFileHeader>& files);
+// How stored values become voxels. Int16: voxel = stored * m + b in integers (exact), with
+// (m, b) = (1, offset) when every frame shares one rescale, which `rescale` then carries (the
+// offset is -32768 for unsigned 16-bit data, else 0), or each frame's own integral rescale
+// (rescale identity). Float32: voxel = stored * slope + intercept of its frame.
+struct VoxelEncoding {
+  VoxelType type = VoxelType::Int16;
+  Rescale rescale;
+  bool perFrameRescale = false;  // Int16 only: apply each frame's integral rescale
+  int offset = 0;                // Int16 with one shared rescale
+};
+
+// 16 bits whenever the data allows: one rescale shared by every frame (a positive slope, the
+// stored range moved into int16 when unsigned), or integral per-frame rescales mapping the
+// stored range into int16; float otherwise (frames whose rescales differ otherwise, BitsStored
+// above 16). `blended`: the slices are interpolated afterwards (uneven gaps), and an int16
+// blend rounds, so int16 only where it holds the values themselves (integral rescales).
+VoxelEncoding chooseEncoding(const std::vector<DicomFileHeader>& files, bool blended = false);
 
 struct SliceTarget {
   int frame = 0;         // frame inside the file
@@ -27,6 +41,6 @@ void prepareDecoding(const std::vector<DicomFileHeader>& files, size_t threads);
 // pread straight into the target slice; anything else goes through GDCM's codecs, run in a
 // child process (io/isolated_decode.h).
 // Throws io::Error naming the file when pixels are truncated, inconsistent or undecodable.
-void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, VoxelType type);
+void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, const VoxelEncoding& encoding);
 
 }  // namespace io::detail

@@ -112,6 +112,9 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   if (!first.mosaicWarning.empty()) s.warnings.push_back(first.mosaicWarning);
   if (first.pixels.monochrome1) s.warnings.push_back("MONOCHROME1: values kept as rescaled (low values display bright on the scanner)");
   if (first.pixels.samplesPerPixel != 1) s.warnings.push_back("colour images: cannot be loaded as a volume");
+  const detail::VoxelEncoding encoding = detail::chooseEncoding(plan->files, !plan->resample.empty());
+  s.voxelType = encoding.type;
+  s.rescale = encoding.rescale;
   s.plan = plan;
   return s;
 }
@@ -163,17 +166,18 @@ void refuseAbsurdSize(const core::Grid& g, VoxelType type) {
 }
 
 // A mosaic is decoded whole into a scratch image, then its tiles are copied into their slices.
-void decodeMosaic(const DicomFileHeader& file, const std::vector<detail::SliceTarget>& tiles, VoxelType type,
-                  size_t voxelBytes) {
+void decodeMosaic(const DicomFileHeader& file, const std::vector<detail::SliceTarget>& tiles,
+                  const detail::VoxelEncoding& encoding, size_t voxelBytes) {
   std::vector<char> mosaic(size_t(file.pixels.rows) * size_t(file.pixels.columns) * voxelBytes);
-  detail::decodeFrames(file, {detail::SliceTarget{0, mosaic.data()}}, type);
+  detail::decodeFrames(file, {detail::SliceTarget{0, mosaic.data()}}, encoding);
   detail::scatterTiles(mosaic.data(), file.pixels.columns, file.mosaic, voxelBytes, tiles);
 }
 
 // Decodes the plan's slices, in order, into consecutive slices from `base`; one work item
 // per file so a compressed multi-frame file (or a mosaic) is decoded once.
-void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, const Progress& progress) {
-  const size_t voxelBytes = core::voxelSize(type);
+void decodeSlices(const detail::SeriesPlan& plan, const detail::VoxelEncoding& encoding, void* base,
+                  const Progress& progress) {
+  const size_t voxelBytes = core::voxelSize(encoding.type);
   const size_t sliceBytes = size_t(plan.grid.dims[0] * plan.grid.dims[1]) * voxelBytes;
   std::vector<std::vector<detail::SliceTarget>> perFile(plan.files.size());
   for (size_t k = 0; k < plan.slices.size(); ++k) {
@@ -189,9 +193,9 @@ void decodeSlices(const detail::SeriesPlan& plan, VoxelType type, void* base, co
       [&](size_t i) {
         const DicomFileHeader& file = plan.files[work[i]];
         if (file.mosaic.tiles > 0) {
-          decodeMosaic(file, perFile[work[i]], type, voxelBytes);
+          decodeMosaic(file, perFile[work[i]], encoding, voxelBytes);
         } else {
-          detail::decodeFrames(file, perFile[work[i]], type);
+          detail::decodeFrames(file, perFile[work[i]], encoding);
         }
       },
       progress);
@@ -260,7 +264,9 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
   volume->description = series.description;
   volume->modality = series.modality;
   volume->warnings = series.warnings;
-  volume->type = detail::chooseVoxelType(plan->files);
+  const detail::VoxelEncoding encoding = detail::chooseEncoding(plan->files, !plan->resample.empty());
+  volume->type = encoding.type;
+  volume->rescale = encoding.rescale;
   refuseAbsurdSize(plan->grid, volume->type);
 
   const int64_t sliceVoxels = plan->grid.dims[0] * plan->grid.dims[1];
@@ -274,18 +280,18 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
   if (plan->resample.empty()) {
     if (type == VoxelType::Int16) {
       volume->int16Voxels.resize(size_t(volume->voxelCount()));
-      decodeSlices(*plan, type, volume->int16Voxels.data(), progress);
+      decodeSlices(*plan, encoding, volume->int16Voxels.data(), progress);
     } else {
       volume->floatVoxels.resize(size_t(volume->voxelCount()));
-      decodeSlices(*plan, type, volume->floatVoxels.data(), progress);
+      decodeSlices(*plan, encoding, volume->floatVoxels.data(), progress);
     }
   } else if (type == VoxelType::Int16) {
     VoxelVector<int16_t> source(plan->slices.size() * size_t(sliceVoxels));
-    decodeSlices(*plan, type, source.data(), progress);
+    decodeSlices(*plan, encoding, source.data(), progress);
     volume->int16Voxels = blendSlices(source, plan->resample, size_t(sliceVoxels));
   } else {
     VoxelVector<float> source(plan->slices.size() * size_t(sliceVoxels));
-    decodeSlices(*plan, type, source.data(), progress);
+    decodeSlices(*plan, encoding, source.data(), progress);
     volume->floatVoxels = blendSlices(source, plan->resample, size_t(sliceVoxels));
   }
   return volume;

@@ -24,6 +24,8 @@ struct SeriesInfo {
   std::string uid;          // SeriesInstanceUID, with a suffix when a UID was split
   std::string description, modality;
   core::Grid grid;          // as it will load
+  VoxelType voxelType = VoxelType::Int16;  // as it will load (from the headers)
+  Rescale rescale;                         // as it will load: value = voxel * slope + intercept
   int images = 0;
   std::vector<std::string> files;
   std::vector<std::string> warnings;

@@ -24,7 +24,6 @@ struct SeriesPlan {
   std::vector<FrameRef> slices;     // the decoded slices, sorted along the stack
   std::vector<SliceBlend> resample;  // empty: slices are the volume's k slices as they are
   core::Grid grid;
-  VoxelType type = VoxelType::Int16;
   std::string volumeFile;  // set instead of the above for NRRD/MetaImage/NIfTI/raw volumes
 };
 

@@ -14,11 +14,21 @@ namespace io {
 
 using core::VoxelType;
 
-// Voxels x fastest, then y, then z, rescaled (HU for CT): int16 where exact, else float.
-// With gantry tilt the grid's k column is not orthogonal to the slice plane (docs/io.md).
+// value = voxel * slope + intercept: the one linear map from what the voxels hold to the
+// physical values (HU for CT), for the whole volume. Identity for float voxels.
+struct Rescale {
+  double slope = 1, intercept = 0;
+  double value(double voxel) const { return voxel * slope + intercept; }
+  bool operator==(const Rescale& o) const { return slope == o.slope && intercept == o.intercept; }
+};
+
+// Voxels x fastest, then y, then z. Int16 voxels hold the stored integers (unsigned 16-bit
+// ones offset by -32768, which the intercept takes back) and `rescale` maps them to values;
+// float voxels (frames with rescales no single one covers, 32-bit or float data) hold the values.
 struct Volume {
   core::Grid grid;
   VoxelType type = VoxelType::Int16;
+  Rescale rescale;
   VoxelVector<int16_t> int16Voxels;  // used when type == Int16
   VoxelVector<float> floatVoxels;    // used when type == Float32
   std::string seriesUid, description, modality;
@@ -27,6 +37,9 @@ struct Volume {
   const void* data() const {
     return type == VoxelType::Int16 ? static_cast<const void*>(int16Voxels.data())
                                     : static_cast<const void*>(floatVoxels.data());
+  }
+  double valueAt(int64_t index) const {
+    return type == VoxelType::Int16 ? rescale.value(int16Voxels[size_t(index)]) : floatVoxels[size_t(index)];
   }
   int64_t voxelCount() const { return grid.voxelCount(); }
 };

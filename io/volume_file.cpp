@@ -38,14 +38,13 @@ itk::ImageIOBase::Pointer itkReaderFor(const std::string& path) {
   throw Error("cannot read volume file '" + path + "'");
 }
 
-// uint16 voxels in int16Voxels' memory: keep int16 when all fit, else widen to float.
+// uint16 voxels stay 16-bit: moved down by 32768 in place (x - 32768 as two's complement
+// int16), which the rescale's intercept takes back.
+constexpr Rescale kUnsigned16{1, 32768};
 void settleUnsigned16(Volume& v) {
-  const auto* u = reinterpret_cast<const uint16_t*>(v.int16Voxels.data());
-  const bool fits = std::all_of(u, u + v.int16Voxels.size(), [](uint16_t x) { return x <= 32767; });
-  if (fits) return;
-  v.floatVoxels.assign(u, u + v.int16Voxels.size());
-  v.type = VoxelType::Float32;
-  VoxelVector<int16_t>().swap(v.int16Voxels);
+  auto* u = reinterpret_cast<uint16_t*>(v.int16Voxels.data());
+  for (size_t i = 0, n = v.int16Voxels.size(); i < n; ++i) u[i] ^= 0x8000;
+  v.rescale = kUnsigned16;
 }
 
 template <class T>
@@ -127,6 +126,7 @@ SeriesInfo scanVolumeFile(const std::string& path) {
   core::Grid& g = s.grid;
   if (isRawHeader(path)) {
     const RawVolumeHeader h = readRawVolumeHeader(path);
+    if (h.bytesPerVoxel == 2) s.rescale = kUnsigned16;
     g.dims = h.dims;
     g.spacingMm = {h.spacing[0], h.spacing[1], h.spacing[2]};
     g.originLps = {h.origin[0], h.origin[1], h.origin[2]};
@@ -148,6 +148,10 @@ SeriesInfo scanVolumeFile(const std::string& path) {
       for (unsigned r = 0; r < io->GetNumberOfDimensions(); ++r) g.direction[r * 3 + i] = column[r];
     }
     if (io->GetNumberOfDimensions() == 2) g.dims[2] = 1;
+    using C = itk::IOComponentEnum;
+    const C type = io->GetComponentType();
+    if (type == C::USHORT) s.rescale = kUnsigned16;
+    if (type != C::USHORT && type != C::SHORT && type != C::UCHAR && type != C::CHAR) s.voxelType = VoxelType::Float32;
   }
   auto plan = std::make_shared<SeriesPlan>();
   plan->volumeFile = path;

@@ -29,7 +29,10 @@ SampleClassifier::SampleClassifier(const Scene& scene) {
   const double unit = scene.tf.opacityUnitDistanceMm > 0 ? scene.tf.opacityUnitDistanceMm : 1.0;
   stepOverUnit = stepMm / unit;
   maximumIntensity = scene.blend == BlendMode::MaximumIntensity;
-  correctedOpacity = OpacityTable(scene.tf.scalarOpacity, stepOverUnit, scene.volume.type);
+  // In voxel units, as the renderer's table over the texture (picking/transfer_function.h).
+  correctedOpacity = OpacityTable(scalarInVoxelUnits(scene.tf.scalarOpacity, scene.volume.rescale), stepOverUnit,
+                                  scene.volume.type);
+  gradientOpacity = gradientInVoxelUnits(scene.tf.gradientOpacity, scene.volume.rescale);
   useGradientOpacity = scene.gradientOpacity && !scene.tf.gradientOpacity.points.empty();
 }
 
@@ -84,8 +87,14 @@ void readValues(const VoxelSampler<T>& grid, bool linear, const IndexLine& line,
   }
 }
 
+// Samples are classified in voxel units; what the picker reports is in data values.
+void toValues(const Rescale& r, std::vector<double>& value) {
+  if (r.identity()) return;
+  for (double& v : value) v = r.value(v);  // NaN stays NaN
+}
+
 template <class T>
-void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine& line, int n, RaySamples& out) {
+void classifyTyped(const Scene& scene, const SampleClassifier& c, const IndexLine& line, int n, RaySamples& out) {
   const VoxelSampler<T> grid(scene.volume);
   const bool linear = scene.interpolation == Interpolation::Linear;
   out.value.resize(n);
@@ -101,7 +110,6 @@ void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine&
     for (int k = 0; k < n; ++k) opacity[k] = std::isnan(value[k]) ? 0.0 : c.correctedOpacity(value[k]);
     return;
   }
-  const TransferFunction& tf = scene.tf;
   for (int k = 0; k < n; ++k) {
     if (std::isnan(value[k])) {
       opacity[k] = 0;
@@ -110,8 +118,14 @@ void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine&
     const Vec3 p = line.base + double(k) * line.step;
     const double g = gradientMagnitude(grid, scene.volume.grid.spacingMm, linear, p);
     // VTK multiplies its corrected scalar opacity by the (uncorrected) gradient opacity.
-    opacity[k] = c.correctedOpacity(value[k]) * (std::isfinite(g) ? tf.gradientOpacity(g) : 0.0);
+    opacity[k] = c.correctedOpacity(value[k]) * (std::isfinite(g) ? c.gradientOpacity(g) : 0.0);
   }
+}
+
+template <class T>
+void sampleTyped(const Scene& scene, const SampleClassifier& c, const IndexLine& line, int n, RaySamples& out) {
+  classifyTyped<T>(scene, c, line, n, out);
+  toValues(scene.volume.rescale, out.value);
 }
 
 template <class T>

@@ -37,13 +37,14 @@ struct SampleClassifier {
   explicit SampleClassifier(const Scene& scene);
   double stepMm = 0.5;
   double stepOverUnit = 0.5;
-  OpacityTable correctedOpacity;  // scalar opacity, corrected for the step
+  OpacityTable correctedOpacity;  // scalar opacity in voxel units, corrected for the step
+  PiecewiseLinear gradientOpacity;  // in voxel units
   bool useGradientOpacity = false;
   bool maximumIntensity = false;
 };
 
 struct RaySamples {
-  std::vector<double> value;    // interpolated data value; NaN where it is not finite
+  std::vector<double> value;    // interpolated data value (rescaled); NaN where it is not finite
   std::vector<double> opacity;  // corrected per-sample opacity (empty for maximum intensity)
 };
 

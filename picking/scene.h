@@ -21,6 +21,7 @@ using core::VoxelType;
 struct VolumeView {
   const void* voxels = nullptr;
   VoxelType type = VoxelType::Int16;
+  Rescale rescale;
   core::Grid grid;
 };
 

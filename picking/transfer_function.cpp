@@ -18,4 +18,22 @@ double PiecewiseLinear::operator()(double x) const {
   return a[1] + (x - a[0]) / width * (b[1] - a[1]);
 }
 
+PiecewiseLinear scalarInVoxelUnits(const PiecewiseLinear& f, const Rescale& r) {
+  PiecewiseLinear out = f;
+  for (auto& p : out.points) p[0] = r.voxel(p[0]);
+  return out;
+}
+
+PiecewiseLinear gradientInVoxelUnits(const PiecewiseLinear& f, const Rescale& r) {
+  PiecewiseLinear out = f;
+  for (auto& p : out.points) p[0] /= r.slope;
+  return out;
+}
+
+std::vector<std::array<double, 4>> colorInVoxelUnits(const std::vector<std::array<double, 4>>& color, const Rescale& r) {
+  std::vector<std::array<double, 4>> out = color;
+  for (auto& c : out) c[0] = r.voxel(c[0]);
+  return out;
+}
+
 }  // namespace picking

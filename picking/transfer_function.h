@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "picking/rescale.h"
+
 namespace picking {
 
 // Piecewise-linear function, clamped outside its points (as vtkPiecewiseFunction).
@@ -21,6 +23,12 @@ struct TransferFunction {
   bool shade = false;                        // does not affect picking
   double sampleDistanceMm = 0.0;             // 0 = not specified by the TF
 };
+
+// The functions in voxel units, for a volume whose voxels map to values through `r` (both
+// consumers of a Scene use these: the renderer's texture and the picker's samples hold voxels).
+PiecewiseLinear scalarInVoxelUnits(const PiecewiseLinear& f, const Rescale& r);
+PiecewiseLinear gradientInVoxelUnits(const PiecewiseLinear& f, const Rescale& r);  // |grad| scales by 1/slope
+std::vector<std::array<double, 4>> colorInVoxelUnits(const std::vector<std::array<double, 4>>& color, const Rescale& r);
 
 // Built-in presets: ct-bone, ct-soft-tissue, ct-angio, ct-foggy, mr-default (at least).
 std::vector<std::string> presetNames();

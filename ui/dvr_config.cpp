@@ -17,10 +17,10 @@ vtkSmartPointer<vtkPiecewiseFunction> toVtk(const picking::PiecewiseLinear& f) {
   return out;
 }
 
-vtkSmartPointer<vtkColorTransferFunction> colorToVtk(const picking::TransferFunction& tf) {
+vtkSmartPointer<vtkColorTransferFunction> colorToVtk(const std::vector<std::array<double, 4>>& color) {
   auto out = vtkSmartPointer<vtkColorTransferFunction>::New();
-  for (const auto& c : tf.color) out->AddRGBPoint(c[0], c[1], c[2], c[3]);
-  if (tf.color.empty()) out->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  for (const auto& c : color) out->AddRGBPoint(c[0], c[1], c[2], c[3]);
+  if (color.empty()) out->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
   return out;
 }
 
@@ -75,13 +75,16 @@ void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping) {
 
 vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene) {
   const picking::TransferFunction& tf = scene.tf;
+  // The texture holds the voxels (stored integers), so the TF goes to VTK in voxel units,
+  // as the picker classifies its samples (picking/transfer_function.h).
+  const picking::Rescale& r = scene.volume.rescale;
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   property->SetIndependentComponents(true);
-  property->SetScalarOpacity(toVtk(tf.scalarOpacity));
-  property->SetColor(colorToVtk(tf));
+  property->SetScalarOpacity(toVtk(picking::scalarInVoxelUnits(tf.scalarOpacity, r)));
+  property->SetColor(colorToVtk(picking::colorInVoxelUnits(tf.color, r)));
   property->SetScalarOpacityUnitDistance(tf.opacityUnitDistanceMm);
   const bool useGradientOpacity = scene.gradientOpacity && !tf.gradientOpacity.points.empty();
-  if (useGradientOpacity) property->SetGradientOpacity(toVtk(tf.gradientOpacity));
+  if (useGradientOpacity) property->SetGradientOpacity(toVtk(picking::gradientInVoxelUnits(tf.gradientOpacity, r)));
   property->SetDisableGradientOpacity(!useGradientOpacity);
   property->SetInterpolationType(scene.interpolation == picking::Interpolation::Linear
                                      ? VTK_LINEAR_INTERPOLATION

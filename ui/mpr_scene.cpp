@@ -211,7 +211,8 @@ void MprScene::attach(vtkRenderWindow* window) {
 }
 
 void MprScene::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, const core::Grid& grid,
-                         double backgroundValue) {
+                         double backgroundValue, const picking::Rescale& rescale) {
+  rescale_ = rescale;
   vtkMatrix4x4::Invert(modelToLps, lpsToImage_);
   reslice_->SetInputData(image);
   reslice_->SetBackgroundLevel(backgroundValue);
@@ -278,8 +279,9 @@ void MprScene::updateCrossLines(double gapMm) {
 }
 
 void MprScene::setWindowLevel(const WindowLevel& windowLevel) {
-  imageActor_->GetProperty()->SetColorWindow(windowLevel.window);
-  imageActor_->GetProperty()->SetColorLevel(windowLevel.level);
+  const WindowLevel voxels = inVoxelUnits(windowLevel, rescale_);
+  imageActor_->GetProperty()->SetColorWindow(voxels.window);
+  imageActor_->GetProperty()->SetColorLevel(voxels.level);
 }
 
 void MprScene::setTexts(const std::string& sliceText, const std::string& windowLevelText) {

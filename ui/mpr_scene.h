@@ -34,7 +34,9 @@ class MprScene {
   void attach(vtkRenderWindow* window);  // adds the image and overlay layers
 
   // image coordinates (mm, origin 0) -> LPS is modelToLps; grid is the same geometry in index form.
-  void setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, const core::Grid& grid, double backgroundValue);
+  // `rescale` maps the image's voxels to the values window/level is given in.
+  void setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, const core::Grid& grid, double backgroundValue,
+                 const picking::Rescale& rescale);
   void clearVolume();
   bool hasVolume() const { return hasVolume_; }
 
@@ -63,6 +65,7 @@ class MprScene {
   void updateCrossLines(double gapMm);  // half the central gap, in mm
 
   PatientPlane plane_;
+  picking::Rescale rescale_;  // the image's voxels -> values (window/level is in values)
   PlaneAxes axes_;
   bool hasVolume_ = false;
   double depthMm_ = 0;  // dot(crosshair, towardsViewer): the plane's offset

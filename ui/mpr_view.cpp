@@ -29,7 +29,7 @@ constexpr int kClickSlopPx = 3;  // a press and release closer than this is a cl
 double voxelValue(const io::Volume& volume, const std::array<int, 3>& ijk) {
   const auto& d = volume.grid.dims;
   const size_t index = static_cast<size_t>(ijk[0] + d[0] * (ijk[1] + d[1] * static_cast<int64_t>(ijk[2])));
-  return volume.type == core::VoxelType::Int16 ? volume.int16Voxels[index] : volume.floatVoxels[index];
+  return volume.valueAt(int64_t(index));
 }
 
 }  // namespace
@@ -68,8 +68,9 @@ void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps,
   grid_ = volume_->grid;
   double range[2];
   image->GetScalarRange(range);
-  scalarSpan_ = std::max(1.0, range[1] - range[0]);
-  scene_->setVolume(image, modelToLps, grid_, range[0]);
+  const picking::Rescale rescale{volume_->rescale.slope, volume_->rescale.intercept};
+  scalarSpan_ = std::max(1.0, (range[1] - range[0]) * rescale.slope);  // in values, as window/level
+  scene_->setVolume(image, modelToLps, grid_, range[0], rescale);
   defaultWindowLevel_ = defaultWindowLevel(*volume_);
   windowLevel_ = defaultWindowLevel_;
   scene_->setWindowLevel(windowLevel_);

@@ -14,7 +14,7 @@ namespace {
 constexpr double kGrabRadiusPx = 7;
 
 template <typename T>
-Histogram histogramOf(const io::VoxelVector<T>& voxels, int bins) {
+Histogram histogramOf(const io::VoxelVector<T>& voxels, int bins, const io::Rescale& rescale) {
   Histogram h;
   h.counts.assign(static_cast<size_t>(bins), 0.0);
   bool any = false;
@@ -28,8 +28,9 @@ Histogram histogramOf(const io::VoxelVector<T>& voxels, int bins) {
   }
   if (!any) return h;
   if (hi <= lo) hi = lo + 1;
-  h.minValue = lo;
-  h.maxValue = hi;
+  // Binned in voxel units; the rescale is linear, so only the axis needs it.
+  h.minValue = rescale.value(lo);
+  h.maxValue = rescale.value(hi);
   const double scale = bins / (hi - lo);
   for (T v : voxels) {
     const double d = static_cast<double>(v);
@@ -42,8 +43,8 @@ Histogram histogramOf(const io::VoxelVector<T>& voxels, int bins) {
 }  // namespace
 
 Histogram computeHistogram(const io::Volume& volume, int bins) {
-  return volume.type == core::VoxelType::Int16 ? histogramOf(volume.int16Voxels, bins)
-                                             : histogramOf(volume.floatVoxels, bins);
+  return volume.type == core::VoxelType::Int16 ? histogramOf(volume.int16Voxels, bins, volume.rescale)
+                                               : histogramOf(volume.floatVoxels, bins, volume.rescale);
 }
 
 TfEditor::TfEditor(QWidget* parent) : QWidget(parent) {

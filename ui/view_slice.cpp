@@ -16,12 +16,13 @@ ViewSlice::ViewSlice()
   mapper_->AutoAdjustImageQualityOff();  // keep linear interpolation while rotating
   slice_->SetMapper(mapper_);
   slice_->GetProperty()->SetInterpolationTypeToLinear();
-  slice_->GetProperty()->SetColorWindow(400);
-  slice_->GetProperty()->SetColorLevel(40);
+  setWindowLevel(windowLevel_.window, windowLevel_.level);
   slice_->VisibilityOff();
 }
 
 void ViewSlice::setVolume(const VtkVolume& data) {
+  rescale_ = {data.volume->rescale.slope, data.volume->rescale.intercept};
+  setWindowLevel(windowLevel_.window, windowLevel_.level);
   mapper_->SetInputData(data.image);
   slice_->SetUserMatrix(data.modelToLps);
   slice_->VisibilityOff();
@@ -43,8 +44,10 @@ void ViewSlice::setShown(bool shown) { slice_->SetVisibility(shown ? 1 : 0); }
 bool ViewSlice::shown() const { return slice_->GetVisibility() != 0; }
 
 void ViewSlice::setWindowLevel(double window, double level) {
-  slice_->GetProperty()->SetColorWindow(window);
-  slice_->GetProperty()->SetColorLevel(level);
+  windowLevel_ = {window, level};
+  const WindowLevel voxels = inVoxelUnits(windowLevel_, rescale_);
+  slice_->GetProperty()->SetColorWindow(voxels.window);
+  slice_->GetProperty()->SetColorLevel(voxels.level);
 }
 
 }  // namespace ui

@@ -9,6 +9,7 @@
 
 #include "core/vec3.h"
 #include "ui/vtk_volume.h"
+#include "ui/window_level.h"
 
 namespace ui {
 
@@ -32,6 +33,8 @@ class ViewSlice {
   vtkSmartPointer<vtkImageResliceMapper> mapper_;
   vtkSmartPointer<vtkPlane> plane_;
   core::Vec3 pointLps_, normalLps_{0, 0, 1};
+  WindowLevel windowLevel_;   // in values
+  picking::Rescale rescale_;  // the shown volume's voxels -> values
 };
 
 }  // namespace ui

@@ -27,9 +27,7 @@ WindowLevel defaultWindowLevel(const io::Volume& volume) {
   std::vector<float> sample;
   sample.reserve(static_cast<size_t>(count / stride + 1));
   for (int64_t i = 0; i < count; i += stride) {
-    sample.push_back(volume.type == core::VoxelType::Int16
-                         ? static_cast<float>(volume.int16Voxels[static_cast<size_t>(i)])
-                         : volume.floatVoxels[static_cast<size_t>(i)]);
+    sample.push_back(static_cast<float>(volume.valueAt(i)));
   }
   auto percentile = [&sample](double q) {
     auto nth = sample.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(sample.size() - 1));

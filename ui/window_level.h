@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "picking/rescale.h"
+
 namespace io {
 struct Volume;
 }
@@ -20,6 +22,11 @@ struct WindowLevelPreset {
   std::string name;  // "brain", "bone", "lung", "abdomen"
   WindowLevel windowLevel;
 };
+
+// The same mapping for an image of voxels that map to values through `r` (slope > 0).
+inline WindowLevel inVoxelUnits(const WindowLevel& wl, const picking::Rescale& r) {
+  return {wl.window / r.slope, r.voxel(wl.level)};
+}
 
 // The CT presets in the order of their keyboard shortcuts 1..4 in the MPR panes.
 const std::vector<WindowLevelPreset>& ctWindowLevelPresets();

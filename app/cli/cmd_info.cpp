@@ -4,6 +4,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -16,8 +17,9 @@ struct Stats {
   double min = 0, max = 0, mean = 0;
 };
 
+// Of the values: the voxels' extremes and mean through the volume's rescale (a positive slope).
 template <class T>
-Stats statsOf(const io::VoxelVector<T>& v) {
+Stats statsOf(const io::VoxelVector<T>& v, const io::Rescale& r) {
   Stats s;
   if (v.empty()) return s;
   double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest(), sum = 0;
@@ -26,8 +28,10 @@ Stats statsOf(const io::VoxelVector<T>& v) {
     hi = std::max(hi, double(x));
     sum += double(x);
   }
-  return {lo, hi, sum / double(v.size())};
+  return {r.value(lo), r.value(hi), r.value(sum / double(v.size()))};
 }
+
+const char* voxelTypeName(io::VoxelType t) { return t == io::VoxelType::Int16 ? "int16" : "float32"; }
 
 template <class T, size_t N>
 QJsonArray jsonArray(const std::array<T, N>& a) {
@@ -46,6 +50,8 @@ QJsonObject seriesJson(const io::SeriesInfo& s, const Stats* stats) {
   o["origin"] = QJsonArray{s.grid.originLps.x, s.grid.originLps.y, s.grid.originLps.z};
   o["direction"] = jsonArray(s.grid.direction);
   o["images"] = s.images;
+  o["voxel_type"] = voxelTypeName(s.voxelType);
+  o["rescale"] = QJsonObject{{"slope", s.rescale.slope}, {"intercept", s.rescale.intercept}};
   QJsonArray warnings;
   for (const auto& w : s.warnings) warnings.append(QString::fromStdString(w));
   o["warnings"] = warnings;
@@ -65,6 +71,8 @@ void printText(const io::SeriesInfo& s, const Stats* stats) {
   std::printf("  direction:   [%.6g %.6g %.6g; %.6g %.6g %.6g; %.6g %.6g %.6g]\n", g.direction[0], g.direction[1],
               g.direction[2], g.direction[3], g.direction[4], g.direction[5], g.direction[6], g.direction[7],
               g.direction[8]);
+  std::printf("  voxels:      %s, value = voxel * %.10g %c %.10g\n", voxelTypeName(s.voxelType), s.rescale.slope,
+              s.rescale.intercept < 0 ? '-' : '+', std::abs(s.rescale.intercept));
   if (stats) std::printf("  stats:       min %.6g  max %.6g  mean %.6g\n", stats->min, stats->max, stats->mean);
   for (const auto& w : s.warnings) std::printf("  warning:     %s\n", w.c_str());
 }
@@ -99,7 +107,7 @@ int cli::runInfo(const Args& args) {
     Stats st;
     if (stats) {
       const auto v = io::loadSeries(s);
-      st = v->type == core::VoxelType::Int16 ? statsOf(v->int16Voxels) : statsOf(v->floatVoxels);
+      st = v->type == core::VoxelType::Int16 ? statsOf(v->int16Voxels, v->rescale) : statsOf(v->floatVoxels, v->rescale);
     }
     if (json) {
       list.append(seriesJson(s, stats ? &st : nullptr));

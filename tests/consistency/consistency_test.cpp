@@ -37,6 +37,7 @@ constexpr int kSilhouetteLevels = 10;           // neighbour difference that mar
 struct Case {
   std::string name;
   core::Grid grid;  // centred on the LPS origin by smoothVolume
+  io::Rescale rescale;  // how the voxels are stored (issue 13)
   bool parallel = false;
   double sampleDistanceMm = 0.5;
   picking::BlendMode blend = picking::BlendMode::Composite;
@@ -101,7 +102,7 @@ std::ofstream Consistency::csv_;
 
 TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   const Case& c = GetParam();
-  const std::shared_ptr<io::Volume> volume = consistency::smoothVolume(c.grid);
+  const std::shared_ptr<io::Volume> volume = consistency::smoothVolume(c.grid, c.rescale);
   const ui::VtkVolume data = ui::wrapVolume(volume);
 
   picking::Scene scene;
@@ -130,8 +131,8 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
 
   const auto [lo, hi] = std::minmax_element(volume->int16Voxels.begin(), volume->int16Voxels.end());
   consistency::ReferenceOptions refOptions;
-  refOptions.scalarMin = *lo;
-  refOptions.scalarMax = *hi;
+  refOptions.scalarMin = volume->rescale.value(*lo);  // the reference works in values
+  refOptions.scalarMax = volume->rescale.value(*hi);
   refOptions.farPlanePointLps = frame.farPlanePointLps;
   refOptions.viewDirection = frame.viewDirection;
   refOptions.croppingPlanesModel = frame.croppingPlanesModel;
@@ -265,6 +266,19 @@ std::vector<Case> cases() {
   mip.name = "mip";
   mip.blend = picking::BlendMode::MaximumIntensity;
   out.push_back(mip);
+
+  // Issue 13: stored integers with a fractional slope (Philips-style), the TF in values; both
+  // the texture and the picker work in voxel units, the reference in values.
+  Case slope = base;
+  slope.name = "fractional_slope";
+  slope.rescale = {2.36, -1024};
+  out.push_back(slope);
+
+  Case slopeGradient = oblique;
+  slopeGradient.name = "fractional_slope_gradient_opacity";
+  slopeGradient.rescale = {0.37, 13.5};
+  slopeGradient.gradientOpacity = true;
+  out.push_back(slopeGradient);
   return out;
 }
 

@@ -31,13 +31,14 @@ double smoothFieldHu(core::Vec3 p, core::Vec3 c) {
   return hu;
 }
 
-std::shared_ptr<io::Volume> smoothVolume(const core::Grid& grid) {
+std::shared_ptr<io::Volume> smoothVolume(const core::Grid& grid, const io::Rescale& rescale) {
   auto v = std::make_shared<io::Volume>();
   core::Grid& g = v->grid;
   g = grid;
   g.originLps = {0, 0, 0};  // so that centreLps() below is the centre relative to the origin
   g.originLps = core::Vec3{0, 0, 0} - g.centreLps();
   v->type = core::VoxelType::Int16;
+  v->rescale = rescale;
   v->modality = "CT";
   v->int16Voxels.resize(static_cast<size_t>(v->voxelCount()));
   size_t n = 0;
@@ -45,7 +46,7 @@ std::shared_ptr<io::Volume> smoothVolume(const core::Grid& grid) {
     for (int64_t j = 0; j < g.dims[1]; ++j)
       for (int64_t i = 0; i < g.dims[0]; ++i) {
         const core::Vec3 p = g.indexToLps(double(i), double(j), double(k));
-        v->int16Voxels[n++] = static_cast<int16_t>(std::lround(smoothFieldHu(p, {0, 0, 0})));
+        v->int16Voxels[n++] = static_cast<int16_t>(std::lround((smoothFieldHu(p, {0, 0, 0}) - rescale.intercept) / rescale.slope));
       }
   return v;
 }

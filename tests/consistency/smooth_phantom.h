@@ -15,7 +15,8 @@ namespace consistency {
 double smoothFieldHu(core::Vec3 pLps, core::Vec3 centreLps);
 
 // int16 voxels sampled from smoothFieldHu (centred on the LPS origin) at every voxel centre
-// of `grid` (dims, spacing, direction; its origin is moved so that its centre is at 0).
-std::shared_ptr<io::Volume> smoothVolume(const core::Grid& grid);
+// of `grid` (dims, spacing, direction; its origin is moved so that its centre is at 0), stored
+// through `rescale` as a scanner stores them: voxel = round((HU - intercept) / slope).
+std::shared_ptr<io::Volume> smoothVolume(const core::Grid& grid, const io::Rescale& rescale = {});
 
 }  // namespace consistency

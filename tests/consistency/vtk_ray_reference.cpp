@@ -22,8 +22,10 @@ Mat3 invert(const Mat3& m) {
 
 double voxel(const picking::VolumeView& v, int i, int j, int k) {
   const int64_t n = i + int64_t(v.grid.dims[0]) * (j + int64_t(v.grid.dims[1]) * k);
-  return v.type == core::VoxelType::Int16 ? static_cast<const int16_t*>(v.voxels)[n]
-                                             : static_cast<const float*>(v.voxels)[n];
+  // In data values: the reference applies the TF as given, not in the voxel units both
+  // consumers use, so a fractional rescale is checked too.
+  return v.rescale.value(v.type == core::VoxelType::Int16 ? static_cast<const int16_t*>(v.voxels)[n]
+                                                          : static_cast<const float*>(v.voxels)[n]);
 }
 
 // Sample at continuous voxel index (clamp to edge).

@@ -2,6 +2,9 @@
 // geometry, and one `error:` line with a non-zero exit for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -55,6 +58,43 @@ TEST(CliInfo, JsonDescribesTheSeries) {
   EXPECT_EQ(stats["min"].toDouble(), -100);
   EXPECT_EQ(stats["max"].toDouble(), 299);
   EXPECT_DOUBLE_EQ(stats["mean"].toDouble(), 99.5);
+  EXPECT_EQ(s["voxel_type"].toString(), "int16");
+  EXPECT_EQ(s["rescale"].toObject(), (QJsonObject{{"slope", 1}, {"intercept", 0}}));
+}
+
+// Philips-style MR: 12-bit unsigned with a fractional slope. The voxels stay the stored
+// integers; info says so, and its statistics are those of the values, computed here from the
+// written truth (stored * slope + intercept) independently of io.
+TEST(CliInfo, FractionalSlopeIsReportedAndStatsAreOfTheValues) {
+  const std::string dir = iotest::scratchFolder("cli-info-slope");
+  phantom::Voxels v;
+  v.grid.dims = {12, 10, 4};
+  v.type = phantom::SampleType::Float32;
+  for (int n = 0; n < 480; ++n) v.floatVoxels.push_back(float((n * 37 % 4096) * 2.36 + 5.5));
+  phantom::SeriesOptions o;
+  o.modality = phantom::Modality::MR;
+  o.signedPixels = false;
+  o.bitsStored = 12;
+  o.rescaleSlope = 2.36;
+  o.rescaleIntercept = 5.5;
+  const auto truth = phantom::writeSeries(v, o, dir);
+  const ProcessResult r = runInfo({dir, "--json", "--stats"});
+  ASSERT_TRUE(exitedInTime(r));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const QJsonObject s = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object()["series"].toArray()[0].toObject();
+  EXPECT_EQ(s["voxel_type"].toString(), "int16");
+  EXPECT_EQ(s["rescale"].toObject()["slope"].toDouble(), 2.36);
+  EXPECT_EQ(s["rescale"].toObject()["intercept"].toDouble(), 5.5);
+  double lo = 1e300, hi = -1e300, sum = 0;
+  for (int64_t n = 0; n < 480; ++n) {
+    lo = std::min(lo, truth.rescaledValue(n));
+    hi = std::max(hi, truth.rescaledValue(n));
+    sum += truth.rescaledValue(n);
+  }
+  const QJsonObject stats = s["stats"].toObject();
+  EXPECT_NEAR(stats["min"].toDouble(), lo, 1e-6 * std::abs(lo) + 1e-9);
+  EXPECT_NEAR(stats["max"].toDouble(), hi, 1e-6 * std::abs(hi));
+  EXPECT_NEAR(stats["mean"].toDouble(), sum / 480, 1e-6 * std::abs(sum / 480));
 }
 
 TEST(CliInfo, BadInputIsOneErrorLine) {

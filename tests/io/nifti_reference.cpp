@@ -117,11 +117,7 @@ Stats statsOf(const std::vector<double>& values) {
 Stats statsOf(const io::Volume& v) {
   std::vector<double> values;
   values.reserve(size_t(v.voxelCount()));
-  if (v.type == core::VoxelType::Int16) {
-    values.assign(v.int16Voxels.begin(), v.int16Voxels.end());
-  } else {
-    values.assign(v.floatVoxels.begin(), v.floatVoxels.end());
-  }
+  for (int64_t n = 0; n < v.voxelCount(); ++n) values.push_back(v.valueAt(n));
   return statsOf(values);
 }
 

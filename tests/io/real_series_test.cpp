@@ -73,7 +73,8 @@ TEST(RealSeries, PcaslClassicMatchesDcm2niix) {
   EXPECT_EQ(s.grid.dims, (std::array<int64_t, 3>{96, 96, 40}));
   EXPECT_LT(cornerSetDistance(cornersLps(s.grid), cornersLps(ref)), kCornerToleranceMm);
   const auto v = io::loadSeries(s);
-  EXPECT_EQ(v->type, core::VoxelType::Float32);  // slope 0.1
+  EXPECT_EQ(v->type, core::VoxelType::Int16);  // the stored integers; slope 0.1 in the rescale
+  EXPECT_NE(v->rescale.slope, 1.0);
   expectStatsNear(iotest::statsOf(*v), iotest::statsOf(ref.values), 1e-4);
 }
 
@@ -91,6 +92,8 @@ TEST(RealSeries, PcaslEnhancedEqualsClassic) {
   const auto a = io::loadSeries(classic[0]);
   const auto b = io::loadSeries(enhanced[0]);
   ASSERT_EQ(a->type, b->type);
+  EXPECT_TRUE(a->rescale == b->rescale);
+  EXPECT_EQ(a->int16Voxels, b->int16Voxels);
   EXPECT_EQ(a->floatVoxels, b->floatVoxels);
 }
 
@@ -120,7 +123,7 @@ int64_t voxelsDifferingFromReference(const io::Volume& v, const iotest::NiftiRef
           inside = inside && std::abs(index - double(ours[a])) < 0.01 && ours[a] >= 0 && ours[a] < g.dims[a];
         }
         const size_t at = size_t((ours[2] * g.dims[1] + ours[1]) * g.dims[0] + ours[0]);
-        if (!inside || v.int16Voxels[at] != ref.values[n]) ++differing;
+        if (!inside || v.valueAt(int64_t(at)) != ref.values[n]) ++differing;
       }
   return differing;
 }

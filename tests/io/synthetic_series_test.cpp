@@ -2,6 +2,7 @@
 // as encoded and the stored values. Each geometry and encoding option must load to it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/series.h"
@@ -50,7 +51,7 @@ Loaded writeAndLoad(const std::string& name, const phantom::Voxels& voxels, cons
 }
 
 double valueAt(const io::Volume& v, size_t index) {
-  return v.type == core::VoxelType::Int16 ? double(v.int16Voxels[index]) : double(v.floatVoxels[index]);
+  return v.valueAt(int64_t(index));
 }
 
 void expectExact(const Loaded& l, double valueTolerance = 0) {
@@ -122,13 +123,97 @@ TEST(SyntheticSeries, IntegralRescaleStaysInt16) {
   expectExact(l);
 }
 
-TEST(SyntheticSeries, FractionalRescaleBecomesFloat) {
+// Issue 13: the stored integers stay 16-bit, with one rescale per volume carrying the slope and
+// intercept. Each layout below is checked against the writer's truth: the voxels are the stored
+// values (moved by -32768 for unsigned 16-bit), the rescale the written one, the values
+// stored * slope + intercept.
+void expectStoredPlusRescale(const Loaded& l, int offset, double slope, double intercept) {
+  ASSERT_EQ(l.volume->type, io::VoxelType::Int16);
+  EXPECT_EQ(l.info.voxelType, io::VoxelType::Int16) << "the scan must say what the load gives";
+  EXPECT_EQ(l.volume->rescale.slope, slope);
+  EXPECT_DOUBLE_EQ(l.volume->rescale.intercept, intercept - offset * slope);
+  EXPECT_TRUE(l.info.rescale == l.volume->rescale);
+  int64_t wrongVoxels = 0, wrongValues = 0;
+  for (int64_t n = 0; n < l.volume->voxelCount(); ++n) {
+    if (l.volume->int16Voxels[size_t(n)] != l.truth.storedValues[size_t(n)] + offset) ++wrongVoxels;
+    const double truth = l.truth.rescaledValue(n);
+    if (std::abs(l.volume->valueAt(n) - truth) > 1e-9 * std::max(1.0, std::abs(truth))) ++wrongValues;
+  }
+  EXPECT_EQ(wrongVoxels, 0);
+  EXPECT_EQ(wrongValues, 0);
+}
+
+phantom::Voxels valuesVolume(const phantom::Grid& grid, double slope, double intercept, int lo, int hi) {
+  phantom::Voxels v;
+  v.grid = grid;
+  v.type = phantom::SampleType::Float32;
+  for (int64_t n = 0; n < grid.voxelCount(); ++n) v.floatVoxels.push_back(float(lo + n * 7919 % (hi - lo + 1)) * float(slope) + float(intercept));
+  return v;
+}
+
+TEST(SyntheticSeries, GeStyleSignedWithInterceptKeepsTheStoredIntegers) {
   SeriesOptions o;
-  o.rescaleSlope = 0.25;
-  o.rescaleIntercept = -3.5;
-  const Loaded l = writeAndLoad("rescale-float", rampVolume(axialGrid()), o);
-  EXPECT_EQ(l.volume->type, core::VoxelType::Float32);
-  expectExact(l, 1e-3);
+  o.signedPixels = true;
+  o.bitsStored = 16;
+  o.rescaleIntercept = -1024;
+  const Loaded l = writeAndLoad("ge-signed", valuesVolume(axialGrid(), 1, -1024, -2000, 31000), o);
+  expectStoredPlusRescale(l, 0, 1, -1024);
+}
+
+TEST(SyntheticSeries, PhilipsStyleTwelveBitFractionalSlopeKeepsTheStoredIntegers) {
+  SeriesOptions o;
+  o.modality = phantom::Modality::MR;
+  o.signedPixels = false;
+  o.bitsStored = 12;
+  o.rescaleSlope = 2.36;
+  const Loaded l = writeAndLoad("philips-12bit", valuesVolume(axialGrid(), 2.36, 0, 0, 4095), o);
+  expectStoredPlusRescale(l, 0, 2.36, 0);
+}
+
+TEST(SyntheticSeries, UnsignedSixteenBitFullRangeStaysSixteenBit) {
+  SeriesOptions o;
+  o.modality = phantom::Modality::MR;
+  o.signedPixels = false;
+  o.bitsStored = 16;
+  o.rescaleSlope = 0.5;
+  o.rescaleIntercept = 10;
+  const Loaded l = writeAndLoad("unsigned-16", valuesVolume(axialGrid(), 0.5, 10, 0, 65535), o);
+  expectStoredPlusRescale(l, -32768, 0.5, 10);
+  EXPECT_GT(*std::max_element(l.truth.storedValues.begin(), l.truth.storedValues.end()), 60000) << "beyond int16";
+}
+
+// Frames whose slopes differ share no rescale: float, with each frame's own values.
+TEST(SyntheticSeries, FramesWithDifferentSlopesBecomeFloat) {
+  const std::string dir = iotest::scratchFolder("synthetic-per-frame-slopes");
+  phantom::Grid lower = axialGrid();
+  lower.dims[2] = 6;
+  phantom::Grid upper = lower;
+  upper.originLps = lower.worldLps(0, 0, 6);
+  SeriesOptions o;
+  o.signedPixels = false;
+  o.bitsStored = 12;
+  o.seriesUid = "1.2.826.0.1.3680043.2.1125.13.1";
+  o.studyUid = "1.2.826.0.1.3680043.2.1125.13.2";
+  o.frameOfReferenceUid = "1.2.826.0.1.3680043.2.1125.13.3";
+  o.rescaleSlope = 0.7;
+  o.filePrefix = "A";
+  const phantom::SeriesTruth a = phantom::writeSeries(valuesVolume(lower, 0.7, 0, 0, 4095), o, dir);
+  o.rescaleSlope = 1.3;
+  o.filePrefix = "B";
+  const phantom::SeriesTruth b = phantom::writeSeries(valuesVolume(upper, 1.3, 0, 0, 4095), o, dir);
+  const auto series = io::scanFolder(dir);
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series[0].voxelType, io::VoxelType::Float32);
+  const auto v = io::loadSeries(series[0]);
+  ASSERT_EQ(v->type, io::VoxelType::Float32);
+  EXPECT_TRUE(v->rescale == io::Rescale{});
+  ASSERT_EQ(v->voxelCount(), 2 * lower.voxelCount());
+  int64_t wrong = 0;
+  for (int64_t n = 0; n < lower.voxelCount(); ++n) {
+    wrong += std::abs(v->valueAt(n) - a.rescaledValue(n)) > 1e-3;
+    wrong += std::abs(v->valueAt(lower.voxelCount() + n) - b.rescaledValue(n)) > 1e-3;
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(SyntheticSeries, Monochrome1KeepsValuesAndWarns) {
@@ -194,7 +279,7 @@ TEST(SyntheticSeries, RepeatedPositionsLoadTheFirstVolume) {
   for (const auto& w : series[0].warnings) warned |= w.find("2 volumes (4D)") != std::string::npos;
   EXPECT_TRUE(warned);
   const auto vol = io::loadSeries(series[0]);
-  for (int64_t n = 0; n < vol->voxelCount(); n += 97) EXPECT_EQ(vol->int16Voxels[size_t(n)], truth.rescaledValue(n));
+  for (int64_t n = 0; n < vol->voxelCount(); n += 97) EXPECT_EQ(vol->valueAt(n), truth.rescaledValue(n));
 }
 
 TEST(SyntheticSeries, ProgressRisesToOneAndCancelStops) {
@@ -217,7 +302,7 @@ TEST(SyntheticSeries, HandBuiltSeriesInfoReReadsHeaders) {
   for (const auto& f : truth.files) info.files.push_back(f.path);
   const auto v = io::loadSeries(info);
   EXPECT_LT(iotest::cornerSetDistance(iotest::cornersLps(v->grid), truthCorners(truth.grid)), 1e-6);
-  EXPECT_EQ(v->int16Voxels[5], truth.rescaledValue(5));
+  EXPECT_EQ(v->valueAt(5), truth.rescaledValue(5));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     scene_effects_test.cpp
     properties_test.cpp
     noise_test.cpp
+    rescale_test.cpp
   LIBS Sightline::picking Sightline::phantom_model)
 
 # The real executable, end to end on a generated volume (needs sightline-cli built).
