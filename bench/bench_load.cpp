@@ -185,7 +185,7 @@ void writeSeriesIfMissing(const Layout& l, const std::string& dir, phantom::Tran
     v.int16Voxels.resize(count);
     for (size_t n = 0; n < count; ++n) v.int16Voxels[n] = int16_t(stored(n) + int(l.intercept));
   } else {
-    v.type = phantom::SampleType::Float32;
+    v.type = core::VoxelType::Float32;
     v.floatVoxels.resize(count);
     for (size_t n = 0; n < count; ++n) v.floatVoxels[n] = float(stored(n) * l.slope + l.intercept);
   }

@@ -31,7 +31,6 @@ Stats statsOf(const io::VoxelVector<T>& v, const io::Rescale& r) {
   return {r.value(lo), r.value(hi), r.value(sum / double(v.size()))};
 }
 
-const char* voxelTypeName(io::VoxelType t) { return t == io::VoxelType::Int16 ? "int16" : "float32"; }
 
 template <class T, size_t N>
 QJsonArray jsonArray(const std::array<T, N>& a) {
@@ -50,7 +49,7 @@ QJsonObject seriesJson(const io::SeriesInfo& s, const Stats* stats) {
   o["origin"] = QJsonArray{s.grid.originLps.x, s.grid.originLps.y, s.grid.originLps.z};
   o["direction"] = jsonArray(s.grid.direction);
   o["images"] = s.images;
-  o["voxel_type"] = voxelTypeName(s.voxelType);
+  o["voxel_type"] = core::voxelTypeName(s.voxelType);
   o["rescale"] = QJsonObject{{"slope", s.rescale.slope}, {"intercept", s.rescale.intercept}};
   QJsonArray warnings;
   for (const auto& w : s.warnings) warnings.append(QString::fromStdString(w));
@@ -71,7 +70,7 @@ void printText(const io::SeriesInfo& s, const Stats* stats) {
   std::printf("  direction:   [%.6g %.6g %.6g; %.6g %.6g %.6g; %.6g %.6g %.6g]\n", g.direction[0], g.direction[1],
               g.direction[2], g.direction[3], g.direction[4], g.direction[5], g.direction[6], g.direction[7],
               g.direction[8]);
-  std::printf("  voxels:      %s, value = voxel * %.10g %c %.10g\n", voxelTypeName(s.voxelType), s.rescale.slope,
+  std::printf("  voxels:      %s, value = voxel * %.10g %c %.10g\n", core::voxelTypeName(s.voxelType), s.rescale.slope,
               s.rescale.intercept < 0 ? '-' : '+', std::abs(s.rescale.intercept));
   if (stats) std::printf("  stats:       min %.6g  max %.6g  mean %.6g\n", stats->min, stats->max, stats->mean);
   for (const auto& w : s.warnings) std::printf("  warning:     %s\n", w.c_str());

@@ -45,7 +45,7 @@ std::vector<Texture3d> textures3d() {
 
 std::shared_ptr<io::Volume> rampVolume(io::VoxelType type) {
   auto v = std::make_shared<io::Volume>();
-  v->geometry.dims = {48, 40, 36};
+  v->grid.dims = {48, 40, 36};
   v->type = type;
   const size_t n = size_t(v->voxelCount());
   if (type == io::VoxelType::Int16) {

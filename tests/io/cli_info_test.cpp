@@ -69,7 +69,7 @@ TEST(CliInfo, FractionalSlopeIsReportedAndStatsAreOfTheValues) {
   const std::string dir = iotest::scratchFolder("cli-info-slope");
   phantom::Voxels v;
   v.grid.dims = {12, 10, 4};
-  v.type = phantom::SampleType::Float32;
+  v.type = core::VoxelType::Float32;
   for (int n = 0; n < 480; ++n) v.floatVoxels.push_back(float((n * 37 % 4096) * 2.36 + 5.5));
   phantom::SeriesOptions o;
   o.modality = phantom::Modality::MR;

@@ -143,10 +143,10 @@ void expectStoredPlusRescale(const Loaded& l, int offset, double slope, double i
   EXPECT_EQ(wrongValues, 0);
 }
 
-phantom::Voxels valuesVolume(const phantom::Grid& grid, double slope, double intercept, int lo, int hi) {
+phantom::Voxels valuesVolume(const core::Grid& grid, double slope, double intercept, int lo, int hi) {
   phantom::Voxels v;
   v.grid = grid;
-  v.type = phantom::SampleType::Float32;
+  v.type = core::VoxelType::Float32;
   for (int64_t n = 0; n < grid.voxelCount(); ++n) v.floatVoxels.push_back(float(lo + n * 7919 % (hi - lo + 1)) * float(slope) + float(intercept));
   return v;
 }
@@ -185,10 +185,10 @@ TEST(SyntheticSeries, UnsignedSixteenBitFullRangeStaysSixteenBit) {
 // Frames whose slopes differ share no rescale: float, with each frame's own values.
 TEST(SyntheticSeries, FramesWithDifferentSlopesBecomeFloat) {
   const std::string dir = iotest::scratchFolder("synthetic-per-frame-slopes");
-  phantom::Grid lower = axialGrid();
+  core::Grid lower = axialGrid();
   lower.dims[2] = 6;
-  phantom::Grid upper = lower;
-  upper.originLps = lower.worldLps(0, 0, 6);
+  core::Grid upper = lower;
+  upper.originLps = lower.indexToLps(0, 0, 6);
   SeriesOptions o;
   o.signedPixels = false;
   o.bitsStored = 12;

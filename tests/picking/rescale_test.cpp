@@ -12,8 +12,6 @@
 
 namespace {
 
-using picking::Vec3;
-
 constexpr int kN = 40;
 constexpr double kSlope = 2.36, kIntercept = -1024;
 
@@ -35,9 +33,9 @@ picking::Scene sceneOf(const void* voxels, picking::VoxelType type, picking::Res
   s.volume.voxels = voxels;
   s.volume.type = type;
   s.volume.rescale = rescale;
-  s.volume.dims = {kN, kN, kN};
-  s.volume.spacingMm = {0.8, 0.8, 1.1};
-  s.volume.originLps = {-10, 5, 30};
+  s.volume.grid.dims = {kN, kN, kN};
+  s.volume.grid.spacingMm = {0.8, 0.8, 1.1};
+  s.volume.grid.originLps = {-10, 5, 30};
   s.tf.scalarOpacity.points = {{-700, 0}, {-100, 0.05}, {150, 0.25}, {600, 0.9}};
   s.tf.gradientOpacity.points = {{0, 0.3}, {90, 1}};
   s.sampleDistanceMm = 0.5;
