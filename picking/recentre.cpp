@@ -20,7 +20,7 @@ struct OpacityProbe {
       if (!(x[a] >= -0.5 && x[a] <= grid.dims[a] - 0.5)) return 0.0;  // outside the volume
     const double v = scene.interpolation == Interpolation::Linear ? grid.linear(x.x, x.y, x.z)
                                                                    : grid.nearest(x.x, x.y, x.z);
-    return std::isfinite(v) ? scene.tf.scalarOpacity(v) : 0.0;
+    return std::isfinite(v) ? scene.tf.scalarOpacity(scene.volume.rescale.value(v)) : 0.0;  // TF in values
   }
 };
 

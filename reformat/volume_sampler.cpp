@@ -14,11 +14,12 @@ namespace {
 template <class T>
 std::function<double(picking::Vec3)> reader(const picking::VolumeView& v) {
   const picking::VoxelSampler<T> grid(v);
+  const picking::Rescale rescale = v.rescale;  // stored voxels -> values (HU for CT)
   const double tol = 1e-6;
-  return [grid, tol](picking::Vec3 x) {
+  return [grid, rescale, tol](picking::Vec3 x) {
     for (int a = 0; a < 3; ++a)
       if (!(x[a] >= -tol && x[a] <= grid.dims[a] - 1 + tol)) return std::numeric_limits<double>::quiet_NaN();
-    return grid.linear(x.x, x.y, x.z);
+    return rescale.value(grid.linear(x.x, x.y, x.z));
   };
 }
 

@@ -53,11 +53,20 @@ void PlaneReslice::setPlane(const SlicePlane& plane, const Slab& slab) {
   reslice_->SetOutputOrigin(-0.5 * (plane.width - 1) * plane.pixelMm, -0.5 * (plane.height - 1) * plane.pixelMm, 0);
   reslice_->SetOutputExtent(0, plane.width - 1, 0, plane.height - 1, 0, 0);
   reslice_->SetSlabNumberOfSlices(samples);
+  const bool flipped = volume_.volume->rescale.slope < 0;  // the largest value is the smallest voxel
   switch (slab.mode) {
     case SlabMode::Mip:
+      if (flipped) {
+        reslice_->SetSlabModeToMin();
+        break;
+      }
       reslice_->SetSlabModeToMax();
       break;
     case SlabMode::MinIp:
+      if (flipped) {
+        reslice_->SetSlabModeToMax();
+        break;
+      }
       reslice_->SetSlabModeToMin();
       break;
     case SlabMode::Mean:
@@ -81,6 +90,12 @@ SliceImage PlaneReslice::image() {
   for (int row = 0; row < image.height; ++row)
     std::copy_n(in + static_cast<size_t>(image.height - 1 - row) * image.width, image.width,
                 image.values.begin() + static_cast<std::ptrdiff_t>(row) * image.width);
+  // VTK reslices the stored voxels; the image holds values (HU for CT). The rescale is
+  // linear, so a mean or a max of stored voxels maps to the mean or max of values (setPlane
+  // swaps max and min for a negative slope).
+  const io::Rescale rescale = volume_.volume->rescale;
+  if (!(rescale == io::Rescale{}))
+    for (float& v : image.values) v = static_cast<float>(rescale.value(v));
   return image;
 }
 

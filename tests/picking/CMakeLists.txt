@@ -10,6 +10,7 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     scene_effects_test.cpp
     properties_test.cpp
     noise_test.cpp
+    rescale_test.cpp
   LIBS Sightline::picking Sightline::phantom_model)
 
 # The trace against analytic centrelines (helix, tortuous vessel, the demo's aorta).

@@ -13,6 +13,11 @@ if(SIGHTLINE_GUI)
     SOURCES consistency_test.cpp smooth_phantom.cpp vtk_ray_reference.cpp offscreen_render.cpp
     LIBS Sightline::render)
   sightline_vtk_autoinit(consistency_test)
+  # The DVR's 3D texture read back from OpenGL: 2 bytes per voxel for int16 volumes.
+  sightline_add_test(NAME texture_memory_test LABELS gui
+    SOURCES texture_memory_test.cpp
+    LIBS Sightline::render VTK::glew VTK::opengl)  # OpenGL queried directly
+  sightline_vtk_autoinit(texture_memory_test)
 endif()
 
 # render/ without a display: plane geometry and the VTK reslice against the tests' own

@@ -51,7 +51,7 @@ TrilinearField fieldOf(const io::Volume& v) {
   const int64_t n = v.voxelCount();
   f.values.resize(static_cast<size_t>(n));
   for (int64_t i = 0; i < n; ++i)
-    f.values[static_cast<size_t>(i)] = v.type == io::VoxelType::Int16 ? v.int16Voxels[i] : v.floatVoxels[i];
+    f.values[static_cast<size_t>(i)] = v.valueAt(i);  // values (HU), as the reslice writes them
   const auto& g = v.grid;
   core::Mat3 m{};  // index -> LPS offset: direction columns scaled by the spacing
   for (int r = 0; r < 3; ++r)
