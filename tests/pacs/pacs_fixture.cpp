@@ -98,11 +98,11 @@ std::string seededStorage(const std::string& name, const std::vector<WrittenSeri
   return (dir / "db").string();
 }
 
-std::string attribute(const std::string& file, unsigned group, unsigned element) {
+std::string attribute(const std::string& file, const core::DicomTag& tag) {
   DcmFileFormat f;
   if (f.loadFile(file.c_str()).bad()) return {};
   OFString v;
-  f.getDataset()->findAndGetOFStringArray(DcmTagKey(Uint16(group), Uint16(element)), v);
+  f.getDataset()->findAndGetOFStringArray(DcmTagKey(tag.group, tag.element), v);
   return v.c_str();
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/dicom_tags.h"
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
 
@@ -32,7 +33,7 @@ WrittenSeries phantomSeries(const std::string& name, std::array<int, 3> dims, co
 std::string seededStorage(const std::string& name, const std::vector<WrittenSeries>& series);
 
 // An attribute of a DICOM file, read with DCMTK (not with the writer's own library).
-std::string attribute(const std::string& file, unsigned group, unsigned element);
+std::string attribute(const std::string& file, const core::DicomTag& tag);
 
 // Loads the one series under `dir` through io/ (as sightline-cli info and the GUI do).
 std::shared_ptr<io::Volume> loadOnlySeries(const std::string& dir);

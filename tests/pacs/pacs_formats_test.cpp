@@ -119,7 +119,7 @@ TEST(DicomMeta, SopInstanceUidOfAPhantomFile) {
   std::stringstream bytes;
   bytes << in.rdbuf();
   const std::string uid = pacs::mediaStorageSopInstanceUid(bytes.str());
-  EXPECT_EQ(uid, pacstest::attribute(s.files[0], 0x0008, 0x0018));
+  EXPECT_EQ(uid, pacstest::attribute(s.files[0], core::tag::SOPInstanceUID));
   EXPECT_EQ(pacs::mediaStorageSopInstanceUid(bytes.str().substr(0, 140)), "");
   EXPECT_EQ(pacs::mediaStorageSopInstanceUid("not dicom"), "");
 }

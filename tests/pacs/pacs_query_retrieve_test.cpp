@@ -107,11 +107,11 @@ void PacsQueryRetrieve::StudiesEqualTheUploadedStudies() {
     ASSERT_EQ(byUid.count(s.studyUid), 1u) << s.studyUid;
     const QJsonObject o = byUid[s.studyUid];
     const std::string file = first(s);
-    EXPECT_EQ(o.value("patient_name").toString().toStdString(), pacstest::attribute(file, 0x0010, 0x0010));
-    EXPECT_EQ(o.value("patient_id").toString().toStdString(), pacstest::attribute(file, 0x0010, 0x0020));
-    EXPECT_EQ(o.value("date").toString().toStdString(), pacstest::attribute(file, 0x0008, 0x0020));
-    EXPECT_EQ(o.value("description").toString().toStdString(), pacstest::attribute(file, 0x0008, 0x1030));
-    EXPECT_EQ(o.value("modalities").toArray(), QJsonArray{QString::fromStdString(pacstest::attribute(file, 0x0008, 0x0060))});
+    EXPECT_EQ(o.value("patient_name").toString().toStdString(), pacstest::attribute(file, core::tag::PatientName));
+    EXPECT_EQ(o.value("patient_id").toString().toStdString(), pacstest::attribute(file, core::tag::PatientID));
+    EXPECT_EQ(o.value("date").toString().toStdString(), pacstest::attribute(file, core::tag::StudyDate));
+    EXPECT_EQ(o.value("description").toString().toStdString(), pacstest::attribute(file, core::tag::StudyDescription));
+    EXPECT_EQ(o.value("modalities").toArray(), QJsonArray{QString::fromStdString(pacstest::attribute(file, core::tag::Modality))});
     const int images = n == 0 ? int(uploaded->series[0].files.size() + uploaded->series[1].files.size())
                               : int(s.files.size());
     EXPECT_EQ(o.value("series").toInt(), n == 0 ? 2 : 1);
@@ -134,7 +134,7 @@ void PacsQueryRetrieve::StudyFiltersSelect() {
   EXPECT_EQ(uids({"--patient-name", "Doe*"}), a);
   EXPECT_EQ(uids({"--modality", "MR"}), b);
   EXPECT_EQ(uids({"--date", "20200101-20201231"}), std::vector<std::string>{});
-  EXPECT_EQ(uids({"--patient-id", "PAT-A", "--date", pacstest::attribute(first(uploaded->series[0]), 0x0008, 0x0020)}), a);
+  EXPECT_EQ(uids({"--patient-id", "PAT-A", "--date", pacstest::attribute(first(uploaded->series[0]), core::tag::StudyDate)}), a);
 }
 
 void PacsQueryRetrieve::SeriesEqualTheUploadedSeries() {
@@ -147,9 +147,9 @@ void PacsQueryRetrieve::SeriesEqualTheUploadedSeries() {
   for (size_t n : {size_t(0), size_t(1)}) {
     const auto& s = uploaded->series[n];
     const QJsonObject o = byUid[s.seriesUid];
-    EXPECT_EQ(o.value("number").toInt(), std::stoi(pacstest::attribute(first(s), 0x0020, 0x0011)));
-    EXPECT_EQ(o.value("modality").toString().toStdString(), pacstest::attribute(first(s), 0x0008, 0x0060));
-    EXPECT_EQ(o.value("description").toString().toStdString(), pacstest::attribute(first(s), 0x0008, 0x103E));
+    EXPECT_EQ(o.value("number").toInt(), std::stoi(pacstest::attribute(first(s), core::tag::SeriesNumber)));
+    EXPECT_EQ(o.value("modality").toString().toStdString(), pacstest::attribute(first(s), core::tag::Modality));
+    EXPECT_EQ(o.value("description").toString().toStdString(), pacstest::attribute(first(s), core::tag::SeriesDescription));
     EXPECT_EQ(o.value("images").toInt(), int(s.files.size()));
   }
 }

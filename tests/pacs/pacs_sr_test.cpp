@@ -91,9 +91,9 @@ TEST_F(PacsSr, PickReportIsValidAndHoldsThePick) {
   for (auto [group, element] : {std::pair{0x0010u, 0x0010u}, {0x0010u, 0x0020u}, {0x0020u, 0x000Du}}) {
     EXPECT_EQ(pacstest::attribute(out, group, element), pacstest::attribute(source, group, element));
   }
-  EXPECT_NE(pacstest::attribute(out, 0x0020, 0x000E), series_.seriesUid);
-  EXPECT_NE(pacstest::attribute(out, 0x0008, 0x0018), pacstest::attribute(source, 0x0008, 0x0018));
-  EXPECT_EQ(items[0].frameOfReference, pacstest::attribute(source, 0x0020, 0x0052)) << "the series' frame of reference";
+  EXPECT_NE(pacstest::attribute(out, core::tag::SeriesInstanceUID), series_.seriesUid);
+  EXPECT_NE(pacstest::attribute(out, core::tag::SOPInstanceUID), pacstest::attribute(source, core::tag::SOPInstanceUID));
+  EXPECT_EQ(items[0].frameOfReference, pacstest::attribute(source, core::tag::FrameOfReferenceUID)) << "the series' frame of reference";
 
   // A second write to the same file is refused, never overwritten.
   const ProcessResult again = testsupport::runCli({"pick", series_.folder, "--ray", "-1.2", "-200", "118.75", "0", "1", "0", "--sr", out});
@@ -134,7 +134,7 @@ TEST_F(PacsSr, StoredReportsAreFoundByAQuery) {
     const std::string file = dir + "/" + protocol + ".dcm";
     pacs::SrPick pick{{1, 2, 3}, "wysiwyp", "centre"};
     pacs::writeMeasurementReport(series_.files.at(0), {{pick}, {}}, file);
-    srSeries.push_back(pacstest::attribute(file, 0x0020, 0x000E));
+    srSeries.push_back(pacstest::attribute(file, core::tag::SeriesInstanceUID));
     const ProcessResult r = testsupport::runCli({"pacs", "store", "--servers", servers, "--server", protocol, file});
     ASSERT_TRUE(testsupport::exitedInTime(r));
     EXPECT_EQ(r.exitCode, 0) << r.err;
