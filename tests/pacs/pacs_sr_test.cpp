@@ -88,8 +88,8 @@ TEST_F(PacsSr, PickReportIsValidAndHoldsThePick) {
   EXPECT_NE(d.out.find("wysiwyp-front"), std::string::npos) << "the picking method and position";
 
   const std::string source = series_.files.at(0);
-  for (auto [group, element] : {std::pair{0x0010u, 0x0010u}, {0x0010u, 0x0020u}, {0x0020u, 0x000Du}}) {
-    EXPECT_EQ(pacstest::attribute(out, group, element), pacstest::attribute(source, group, element));
+  for (const core::DicomTag& tag : {core::tag::PatientName, core::tag::PatientID, core::tag::StudyInstanceUID}) {
+    EXPECT_EQ(pacstest::attribute(out, tag), pacstest::attribute(source, tag)) << tag.keyword;
   }
   EXPECT_NE(pacstest::attribute(out, core::tag::SeriesInstanceUID), series_.seriesUid);
   EXPECT_NE(pacstest::attribute(out, core::tag::SOPInstanceUID), pacstest::attribute(source, core::tag::SOPInstanceUID));
