@@ -78,12 +78,14 @@ void MprView::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps,
   scene_->setCrosshair(crosshairLps_);
   updateTexts();
   render();
+  emit planeChanged();
 }
 
 void MprView::clearVolume() {
   scene_->clearVolume();
   volume_.reset();
   render();
+  emit planeChanged();
 }
 
 bool MprView::hasVolume() const { return volume_ != nullptr; }
@@ -94,6 +96,7 @@ void MprView::setCrosshair(const Vec3& lps) {
   scene_->setCrosshair(lps);
   updateTexts();
   render();
+  emit planeChanged();
 }
 
 Vec3 MprView::crosshair() const { return crosshairLps_; }

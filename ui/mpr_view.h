@@ -69,6 +69,9 @@ class MprView : public QWidget {
   void cursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void windowLevelChanged(double window, double level);
   void maximiseToggled();  // double-click
+  // The slice plane moved or turned, by the user or by a call (setVolume, setCrosshair, ...):
+  // overlays drawn in the pane (rulers, curves) redraw their cut with the new plane.
+  void planeChanged();
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
