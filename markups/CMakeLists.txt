@@ -1,4 +1,6 @@
-# Slicer markups files for curves: Qt Core only (JSON), so sightline-cli links it without
-# the GUI libraries, and the workstation saves and loads traced curves with the same code.
-sightline_library(NAME markups SOURCES curve_markup.cpp)
+# The one markups library: the session's points, rulers, angles and curves as a plain model
+# (markups.h, standard library only) and as Slicer .mrk.json files (markups_file.h, Qt Core
+# JSON), so sightline-cli links it without the GUI libraries and the workstation, the trace
+# and the SR writer share it.
+sightline_library(NAME markups SOURCES markups.cpp markups_file.cpp curve_markup.cpp)
 target_link_libraries(sightline_markups PUBLIC Sightline::picking Qt5::Core)

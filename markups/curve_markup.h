@@ -1,33 +1,23 @@
-// A curve as a 3D Slicer "Curve" markup (.mrk.json, schema markups-schema-v1.0.3): the
-// traced centreline's control points in LPS millimetres, so Slicer opens it as a curve and
-// sightline-cli cpr and the workstation read it back.
+// A traced curve as a 3D Slicer "Curve" markup: the trace's and sightline-cli cpr's view of
+// the one markups library (markups_file.h), which does the reading and writing.
 #pragma once
 #include <string>
 
-#include "picking/polyline.h"
+#include "markups/markups_file.h"
 
 namespace markups {
 
-struct CurveMarkup {
-  std::string name = "Trace";  // Slicer's node name; control points are labelled name-1, -2, ...
-  picking::Polyline pointsLps;
-};
+using CurveMarkup = Curve;
 
-// The file's text: one Curve node, "coordinateSystem": "LPS", "coordinateUnits": "mm",
-// shortest round-trip numbers, its length as a measurement.
+// A file with just this curve (its length as a measurement).
 std::string curveMarkupJson(const CurveMarkup& curve);
 
-// Throws std::runtime_error with one line naming the file and the problem when the curve
-// has fewer than two points or a non-finite coordinate, or the file cannot be written; an
-// existing file is only replaced once the new one is complete.
+// Throws MarkupsError (one line naming the file) when the curve has fewer than two points or
+// a non-finite coordinate, or the file cannot be written.
 void writeCurveMarkup(const std::string& path, const CurveMarkup& curve);
 
-// Reads the first Curve node of a markups file. Accepts LPS or RAS coordinates (RAS is
-// converted: x and y negated) in mm or um; control points whose positionStatus is "missing"
-// are skipped. Throws std::runtime_error with one line naming the file and the problem: not
-// a readable regular file, over 16 MiB, not JSON, no markups array, no Curve node, an
-// unknown coordinate system or unit, a malformed or non-finite position, fewer than two
-// points.
+// The first Curve node of a markups file; nodes of types Sightline has no model for are
+// skipped. Throws MarkupsError for what readMarkupsFile refuses and for a file without a curve.
 CurveMarkup readCurveMarkup(const std::string& path);
 
 }  // namespace markups

@@ -1,9 +1,6 @@
 # The transfer-function file: Qt Core only, so sightline-cli links it in a build without the GUI.
 sightline_library(NAME tf_file SOURCES tf_file.cpp)
 target_link_libraries(sightline_tf_file PUBLIC Sightline::picking Qt5::Core)
-# The Slicer markups file (points, rulers, angles): Qt Core only as well.
-sightline_library(NAME markups_file SOURCES markups_file.cpp)
-target_link_libraries(sightline_markups_file PUBLIC Sightline::picking Qt5::Core)
 if(NOT SIGHTLINE_GUI)
   return()
 endif()
@@ -25,6 +22,6 @@ sightline_library(NAME ui SOURCES
   pick_report.cpp
   demo_volume.cpp
   help_text.cpp)
-target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups_file Sightline::phantom
+target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::phantom
   Qt5::Widgets VTK::GUISupportQt)
 sightline_vtk_autoinit(sightline_ui)

@@ -1,5 +1,7 @@
 #include "ui/click_to_slice.h"
 
+#include <string>
+
 #include "render/pick_camera.h"
 #include "ui/dvr_view.h"
 #include "ui/mpr_view.h"
@@ -43,7 +45,7 @@ void ClickToSlice::click(const QPointF& logicalPos) {
   const core::Vec3 point = lastPick_->result.positionLps;
   dvr_->showSlice(point, dvr_->viewDirection());
   for (MprView* m : mpr_) m->setCrosshair(point);
-  picks_.push_back({QString("P-%1").arg(picks_.size() + 1), point, summary});
+  picks_.push_back({"P-" + std::to_string(picks_.size() + 1), point, summary.toStdString()});
 }
 
 }  // namespace ui

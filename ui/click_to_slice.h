@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "render/click_spot.h"
-#include "ui/markups_file.h"
+#include "markups/markups.h"
 #include "ui/pick_report.h"
 
 namespace ui {
@@ -36,7 +36,7 @@ class ClickToSlice : public QObject {
   void forgetLastPick() { lastPick_.reset(); }
 
   const std::optional<PickReport>& lastPick() const { return lastPick_; }
-  const std::vector<MarkupPoint>& picks() const { return picks_; }
+  const std::vector<markups::Point>& picks() const { return picks_; }
   void clearPicks() { picks_.clear(); }
 
  signals:
@@ -52,7 +52,7 @@ class ClickToSlice : public QObject {
   std::shared_ptr<const OpenSeries> series_;
   std::optional<PickReport> lastPick_;
   render::ClickSpot lastClick_;
-  std::vector<MarkupPoint> picks_;
+  std::vector<markups::Point> picks_;
 };
 
 }  // namespace ui

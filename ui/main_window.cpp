@@ -25,6 +25,7 @@
 #include <vtkRenderWindow.h>
 #include <algorithm>
 
+#include "markups/markups_file.h"
 #include "ui/click_to_slice.h"
 #include "ui/demo_volume.h"
 #include "ui/dvr_view.h"
@@ -472,7 +473,13 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportPicks(const QString& path, QString* error) const {
-  return writeMarkupsFile(path, Markups{clickToSlice_->picks(), {}, {}}, error);
+  try {
+    markups::writeMarkupsFile(path.toStdString(), markups::Document{clickToSlice_->picks(), {}, {}, {}});
+    return true;
+  } catch (const markups::MarkupsError& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
 }
 
 void MainWindow::showHelp() {

@@ -15,7 +15,6 @@
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
 #include "render/mpr_geometry.h"
-#include "ui/markups_file.h"
 #include "ui/pick_report.h"
 
 class QAction;

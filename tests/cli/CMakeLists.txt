@@ -10,8 +10,3 @@ set_tests_properties(cli_help cli_version PROPERTIES LABELS unit)
 sightline_add_test(NAME tf_file_test LABELS unit TIMEOUT 60
   SOURCES tf_file_test.cpp
   LIBS Sightline::tf_file)
-
-# The Slicer markups file (ui/markups_file; Qt Core only, like the TF file).
-sightline_add_test(NAME markups_file_test LABELS unit TIMEOUT 60
-  SOURCES markups_file_test.cpp
-  LIBS Sightline::markups_file)
