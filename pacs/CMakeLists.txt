@@ -17,9 +17,10 @@ if(NOT SIGHTLINE_FUZZ)
     dcmtk_setup.cpp      # TCP_NODELAY, logger, dictionary
     http_session.cpp     # blocking Qt Network requests with timeout and streaming
     dicomweb_client.cpp  # QIDO-RS, WADO-RS, STOW-RS
+    dimse_tls.cpp        # DICOM TLS layer from the servers file's "tls"
     dimse_client.cpp     # C-ECHO, C-FIND, C-GET, C-STORE
     client.cpp           # the client for a server's protocol
     sr_writer.cpp)       # picks and rulers as a TID 1500 Measurement Report
   target_link_libraries(sightline_pacs PUBLIC Sightline::pacs_formats Qt5::Core
-    PRIVATE Qt5::Network DCMTK::dcmnet DCMTK::dcmsr DCMTK::dcmdata DCMTK::oflog)
+    PRIVATE Qt5::Network DCMTK::dcmnet DCMTK::dcmtls DCMTK::dcmsr DCMTK::dcmdata DCMTK::oflog)
 endif()

@@ -6,6 +6,7 @@
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmnet/dcmtrans.h>
 #include <dcmtk/dcmnet/scu.h>
+#include <dcmtk/dcmtls/tlslayer.h>
 
 #include <cstdio>
 #include <exception>
@@ -15,12 +16,11 @@
 #include <stdexcept>
 
 #include "pacs/dcmtk_setup.h"
+#include "pacs/dimse_tls.h"
 
 namespace pacs {
 
 namespace {
-
-const char* const kUncompressed[] = {UID_LittleEndianExplicitTransferSyntax, UID_LittleEndianImplicitTransferSyntax};
 
 std::string hex(Uint16 status) {
   char s[8];
@@ -35,6 +35,8 @@ class Scu : public DcmSCU {
   const RetrieveProgress* progress = nullptr;
   RetrieveOutcome outcome;
   std::exception_ptr failure;
+
+  using DcmSCU::useSecureConnection;  // protected: DCMTK's DcmTLSSCU would fix the layer's options itself
 
   OFCondition handleSTORERequest(const T_ASC_PresentationContextID, DcmDataset* incoming, OFBool& continueSession,
                                  Uint16& status) override {
@@ -67,9 +69,22 @@ class Scu : public DcmSCU {
   }
 };
 
+// A presentation context to offer: an abstract syntax, its transfer syntaxes, our role.
+struct Offer {
+  const char* abstractSyntax;
+  std::vector<const char*> transferSyntaxes;
+  T_ASC_SC_ROLE role = ASC_SC_ROLE_DEFAULT;
+};
+
+const std::vector<const char*> kUncompressedSyntaxes = {UID_LittleEndianExplicitTransferSyntax,
+                                                        UID_LittleEndianImplicitTransferSyntax};
+
+// One negotiated association, for every operation: the network with its timeouts, the AE
+// titles, the offered presentation contexts and, for a "tls" server, the TLS layer. Open
+// when constructed; aborted when destroyed unless released.
 class Association {
  public:
-  Association(const std::string& name, const DimseEndpoint& e, const ClientOptions& o)
+  Association(const std::string& name, const DimseEndpoint& e, const ClientOptions& o, const std::vector<Offer>& offers)
       : name_(name), endpoint_(e), timeoutS_(Uint32(o.timeoutS < 1 ? 1 : o.timeoutS)) {
     prepareDcmtk();
     const Uint32 t = timeoutS_;
@@ -86,30 +101,16 @@ class Association {
     dcmSocketReceiveTimeout.set(Sint32(t));
     dcmSocketSendTimeout.set(Sint32(t));
     scu.setMaxReceivePDULength(ASC_MAXIMUMPDUSIZE);
+    for (const Offer& offer : offers) {
+      OFList<OFString> ts;
+      for (const char* s : offer.transferSyntaxes) ts.push_back(s);
+      scu.addPresentationContext(offer.abstractSyntax, ts, offer.role);
+    }
+    if (e.tls) tls_ = makeTlsLayer(name_, *e.tls);
+    open();
   }
   ~Association() {
     if (scu.isConnected()) scu.abortAssociation();
-  }
-
-  void offer(const char* abstractSyntax, std::vector<std::string> transferSyntaxes,
-             T_ASC_SC_ROLE role = ASC_SC_ROLE_DEFAULT) {
-    OFList<OFString> ts;
-    for (const std::string& s : transferSyntaxes) ts.push_back(s.c_str());
-    scu.addPresentationContext(abstractSyntax, ts, role);
-  }
-
-  void open() {
-    OFCondition c = scu.initNetwork();
-    if (c.bad()) throw std::runtime_error("DICOM network setup failed: " + std::string(c.text()));
-    c = scu.negotiateAssociation();
-    if (c == DUL_ASSOCIATIONREJECTED) {
-      throw std::runtime_error("server '" + name_ + "' rejected the association (called AE '" + endpoint_.calledAet +
-                               "', calling AE '" + endpoint_.callingAet + "')");
-    }
-    if (c.bad()) {
-      throw std::runtime_error("cannot reach server '" + name_ + "' at " + endpoint_.host + ":" +
-                               std::to_string(endpoint_.port) + ": " + c.text());
-    }
   }
 
   T_ASC_PresentationContextID context(const char* abstractSyntax, const char* what) {
@@ -132,12 +133,43 @@ class Association {
 
   void release() { scu.releaseAssociation(); }
 
-  Scu scu;
-
  private:
+  void open() {
+    OFCondition c = scu.initNetwork();
+    if (c.bad()) throw std::runtime_error("DICOM network setup failed: " + std::string(c.text()));
+    if (tls_) {  // after initNetwork: the layer is set on its network
+      c = scu.useSecureConnection(tls_.get());
+      if (c.bad()) throw std::runtime_error("server '" + name_ + "': TLS set-up failed: " + c.text());
+    }
+    c = scu.negotiateAssociation();
+    if (c == DUL_ASSOCIATIONREJECTED) {
+      throw std::runtime_error("server '" + name_ + "' rejected the association (called AE '" + endpoint_.calledAet +
+                               "', calling AE '" + endpoint_.callingAet + "')");
+    }
+    const std::string where = endpoint_.host + ":" + std::to_string(endpoint_.port);
+    if (c.module() == OFM_dcmtls || (c.module() == OFM_dcmnet && c.code() == DULC_TLSERROR)) {
+      throw std::runtime_error("TLS handshake with server '" + name_ + "' at " + where + " failed (" + c.text() +
+                               "): is \"ca\" the certificate that signed the server's, does the server accept \"cert\", "
+                               "and does it speak TLS on this port?");
+    }
+    if (c == DUL_PEERABORTEDASSOCIATION && endpoint_.tls) {
+      throw std::runtime_error("server '" + name_ + "' at " + where + " closed the TLS connection at once (does it trust " +
+                               (endpoint_.tls->cert.empty() ? std::string("clients without a certificate") : "\"cert\" '" + endpoint_.tls->cert + "'") + "?)");
+    }
+    if (c.bad()) {
+      // A TLS server answers plain DIMSE by closing the connection (or not at all: the timeout).
+      throw std::runtime_error("cannot reach server '" + name_ + "' at " + where + ": " + c.text() +
+                               (endpoint_.tls ? "" : " (if the server wants DICOM TLS, add \"tls\" to its \"dimse\" entry)"));
+    }
+  }
+
   std::string name_;
   DimseEndpoint endpoint_;
   Uint32 timeoutS_;
+  std::unique_ptr<DcmTLSTransportLayer> tls_;  // outlives scu's connection (declared before scu)
+
+ public:
+  Scu scu;
 };
 
 std::string get(DcmDataset* ds, const DcmTagKey& tag) {
@@ -194,9 +226,7 @@ DimseClient::DimseClient(const Server& server, const ClientOptions& options)
     : name_(server.name), endpoint_(*server.dimse), options_(options) {}
 
 void DimseClient::echo() {
-  Association a(name_, endpoint_, options_);
-  a.offer(UID_VerificationSOPClass, {UID_LittleEndianExplicitTransferSyntax, UID_LittleEndianImplicitTransferSyntax});
-  a.open();
+  Association a(name_, endpoint_, options_, {{UID_VerificationSOPClass, kUncompressedSyntaxes}});
   const OFCondition c = a.scu.sendECHORequest(0);
   if (c.bad()) a.lost("C-ECHO", c);
   a.release();
@@ -204,9 +234,7 @@ void DimseClient::echo() {
 
 std::vector<StudyRecord> DimseClient::findStudies(const StudyQuery& q) {
   checkStudyQuery(q);
-  Association a(name_, endpoint_, options_);
-  a.offer(UID_FINDStudyRootQueryRetrieveInformationModel, {kUncompressed[0], kUncompressed[1]});
-  a.open();
+  Association a(name_, endpoint_, options_, {{UID_FINDStudyRootQueryRetrieveInformationModel, kUncompressedSyntaxes}});
   DcmDataset keys;
   keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
   keys.putAndInsertString(DCM_StudyInstanceUID, "");
@@ -234,9 +262,7 @@ std::vector<StudyRecord> DimseClient::findStudies(const StudyQuery& q) {
 }
 
 std::vector<SeriesRecord> DimseClient::findSeries(const std::string& studyUid, const std::string& seriesUid) {
-  Association a(name_, endpoint_, options_);
-  a.offer(UID_FINDStudyRootQueryRetrieveInformationModel, {kUncompressed[0], kUncompressed[1]});
-  a.open();
+  Association a(name_, endpoint_, options_, {{UID_FINDStudyRootQueryRetrieveInformationModel, kUncompressedSyntaxes}});
   DcmDataset keys;
   keys.putAndInsertString(DCM_QueryRetrieveLevel, "SERIES");
   keys.putAndInsertString(DCM_StudyInstanceUID, studyUid.c_str());
@@ -259,22 +285,21 @@ std::vector<SeriesRecord> DimseClient::findSeries(const std::string& studyUid, c
 
 RetrieveOutcome DimseClient::retrieve(const std::string& studyUid, const std::string& seriesUid, RetrieveFolder& folder,
                                       const RetrieveProgress& progress) {
-  Association a(name_, endpoint_, options_);
-  a.offer(UID_GETStudyRootQueryRetrieveInformationModel, {kUncompressed[0], kUncompressed[1]});
   // Every storage class with the SCP role: the server sends the images back on this
   // association as C-STORE sub-operations. Offering compressed syntaxes too keeps images
   // as stored (no transcoding on the server).
-  const std::vector<std::string> syntaxes = {UID_LittleEndianExplicitTransferSyntax,
+  const std::vector<const char*> syntaxes = {UID_LittleEndianExplicitTransferSyntax,
                                              UID_LittleEndianImplicitTransferSyntax,
                                              UID_JPEGProcess14SV1TransferSyntax,
                                              UID_JPEGLSLosslessTransferSyntax,
                                              UID_JPEG2000LosslessOnlyTransferSyntax,
                                              UID_RLELosslessTransferSyntax,
                                              UID_BigEndianExplicitTransferSyntax};
+  std::vector<Offer> offers = {{UID_GETStudyRootQueryRetrieveInformationModel, kUncompressedSyntaxes}};
   for (int i = 0; i < numberOfDcmLongSCUStorageSOPClassUIDs; ++i) {
-    a.offer(dcmLongSCUStorageSOPClassUIDs[i], syntaxes, ASC_SC_ROLE_SCP);
+    offers.push_back({dcmLongSCUStorageSOPClassUIDs[i], syntaxes, ASC_SC_ROLE_SCP});
   }
-  a.open();
+  Association a(name_, endpoint_, options_, offers);
   a.scu.folder = &folder;
   a.scu.progress = &progress;
   DcmDataset keys;
@@ -317,9 +342,9 @@ int DimseClient::store(const std::vector<std::string>& files) {
     contexts.insert(classes[i]);
   }
   if (contexts.size() > 127) throw std::runtime_error("more than 127 kinds of DICOM file to store at once");
-  Association a(name_, endpoint_, options_);
-  for (const auto& [sopClass, ts] : contexts) a.offer(sopClass.c_str(), {ts});
-  a.open();
+  std::vector<Offer> offers;
+  for (const auto& [sopClass, ts] : contexts) offers.push_back({sopClass.c_str(), {ts.c_str()}});
+  Association a(name_, endpoint_, options_, offers);
   int stored = 0;
   for (size_t i = 0; i < files.size(); ++i) {
     const T_ASC_PresentationContextID id = a.scu.findPresentationContextID(classes[i].first.c_str(), classes[i].second.c_str());

@@ -1,11 +1,14 @@
 #include "pacs/servers_file.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
 #include <cstdlib>
+#include <initializer_list>
 #include <set>
 #include <stdexcept>
 
@@ -24,9 +27,48 @@ std::string text(const QJsonObject& o, const char* key, const std::string& path,
   return v.toString().toStdString();
 }
 
+// A misspelt key ("verfy") must not silently turn a check off.
+void onlyKnownKeys(const QJsonObject& o, std::initializer_list<const char*> known, const char* object,
+                   const std::string& path, const std::string& where) {
+  for (const QString& key : o.keys()) {
+    bool ok = false;
+    std::string list;
+    for (const char* k : known) {
+      ok = ok || key == k;
+      list += std::string(list.empty() ? "" : ", ") + "\"" + k + "\"";
+    }
+    if (!ok) fail(path, where + ": unknown key \"" + key.toStdString() + "\" in \"" + object + "\" (known: " + list + ")");
+  }
+}
+
+// Relative certificate paths are read from the servers file's folder, wherever the program runs.
+std::string besideFile(const std::string& file, const std::string& path) {
+  if (file.empty() || file.front() == '/') return file;
+  const QFileInfo servers(QString::fromStdString(path));
+  return QDir(servers.absolutePath()).filePath(QString::fromStdString(file)).toStdString();
+}
+
+DimseTls readTls(const QJsonValue& v, const std::string& path, const std::string& where) {
+  if (!v.isObject()) fail(path, where + ": \"tls\" must be an object");
+  const QJsonObject o = v.toObject();
+  onlyKnownKeys(o, {"ca", "cert", "key", "verify"}, "tls", path, where);
+  DimseTls t;
+  t.ca = besideFile(text(o, "ca", path, where), path);
+  t.cert = besideFile(text(o, "cert", path, where), path);
+  t.key = besideFile(text(o, "key", path, where), path);
+  if (o.contains("verify")) {
+    if (!o.value("verify").isBool()) fail(path, where + ": \"verify\" must be true or false");
+    t.verify = o.value("verify").toBool();
+  }
+  if (t.cert.empty() != t.key.empty()) fail(path, where + ": \"tls\" needs both \"cert\" and \"key\", or neither");
+  if (t.verify && t.ca.empty()) fail(path, where + ": \"tls\" needs \"ca\" (the certificate that signed the server's) unless \"verify\" is false");
+  return t;
+}
+
 DimseEndpoint readDimse(const QJsonValue& v, const std::string& path, const std::string& where) {
   if (!v.isObject()) fail(path, where + ": \"dimse\" must be an object");
   const QJsonObject o = v.toObject();
+  onlyKnownKeys(o, {"host", "port", "called-aet", "calling-aet", "tls"}, "dimse", path, where);
   DimseEndpoint d;
   d.host = text(o, "host", path, where);
   d.calledAet = text(o, "called-aet", path, where);
@@ -36,6 +78,7 @@ DimseEndpoint readDimse(const QJsonValue& v, const std::string& path, const std:
     if (port < 1 || port > 65535 || port != int(port)) fail(path, where + ": \"port\" must be 1..65535");
     d.port = int(port);
   }
+  if (o.contains("tls")) d.tls = readTls(o.value("tls"), path, where);
   if (d.host.empty() || d.calledAet.empty()) fail(path, where + ": \"dimse\" needs \"host\" and \"called-aet\"");
   for (const std::string* aet : {&d.calledAet, &d.callingAet}) {
     if (aet->size() > 16) fail(path, where + ": AE title '" + *aet + "' is longer than 16 characters");

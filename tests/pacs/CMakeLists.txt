@@ -29,3 +29,7 @@ sightline_add_test(NAME pacs_https LABELS pacs TIMEOUT 120
 sightline_add_test(NAME pacs_malformed LABELS pacs TIMEOUT 60
   SOURCES pacs_malformed_test.cpp
   LIBS sightline_pacs_testing sightline_test_support)
+
+sightline_add_test(NAME pacs_dimse_tls LABELS pacs TIMEOUT 120
+  SOURCES pacs_dimse_tls_test.cpp
+  LIBS sightline_pacs_testing sightline_test_support Qt5::Core)

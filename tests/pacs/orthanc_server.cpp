@@ -61,7 +61,8 @@ std::string OrthancServer::missingReason() {
   return {};
 }
 
-OrthancServer::OrthancServer(const std::string& folder, const std::string& seedStorage) : folder_(folder) {
+OrthancServer::OrthancServer(const std::string& folder, const std::string& seedStorage, const std::string& extraConfig)
+    : folder_(folder), extraConfig_(extraConfig) {
   fs::remove_all(folder_);
   fs::create_directories(folder_);
   if (!seedStorage.empty()) fs::copy(seedStorage, storageFolder(), fs::copy_options::recursive);
@@ -88,6 +89,7 @@ bool OrthancServer::startOnce() {
                         << "\", \"Host\": \"127.0.0.1\", \"Port\": " << freePort() << "}},\n"
                         << " \"Plugins\": [\"" << kPlugin << "\"],\n"
                         << " \"DicomWeb\": {\"Enable\": true, \"Root\": \"/dicom-web/\"},\n"
+                        << (extraConfig_.empty() ? "" : " " + extraConfig_ + ",\n")
                         << " \"SaveJobs\": false, \"StableAge\": 1, \"HttpThreadsCount\": 4, \"DicomThreadsCount\": 2}\n";
   const std::string binary = orthancBinary(), log = folder_ + "/orthanc.log";
   pid_ = ::fork();

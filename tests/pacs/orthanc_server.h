@@ -23,8 +23,9 @@ class OrthancServer {
   static std::string missingReason();
 
   // seedStorage: a stopped server's storage folder (storageFolder()) to start from, so a
-  // test gets uploaded images without uploading them again.
-  explicit OrthancServer(const std::string& folder, const std::string& seedStorage = "");
+  // test gets uploaded images without uploading them again. extraConfig: more members of
+  // the configuration object ("\"DicomTlsEnabled\": true, ..."), "" for none.
+  explicit OrthancServer(const std::string& folder, const std::string& seedStorage = "", const std::string& extraConfig = "");
   ~OrthancServer();
 
   int httpPort() const { return httpPort_; }
@@ -51,6 +52,7 @@ class OrthancServer {
   bool startOnce();
 
   std::string folder_;
+  std::string extraConfig_;
   int httpPort_ = 0, dicomPort_ = 0;
   pid_t pid_ = -1;
 };

@@ -164,6 +164,44 @@ TEST(ServersFile, MistakesAreErrors) {
   EXPECT_THROW(pacs::readServersFile("/nonexistent/servers.json"), std::runtime_error);
 }
 
+TEST(ServersFile, DimseTlsKeysRead) {
+  const std::string path = writeFile("tls", R"({"servers": [
+     {"name": "tls", "dimse": {"host": "h", "port": 2762, "called-aet": "PACS",
+                               "tls": {"ca": "ca.pem", "cert": "/etc/me.pem", "key": "me.key", "verify": true}}},
+     {"name": "insecure", "dimse": {"host": "h", "called-aet": "PACS", "tls": {"verify": false}}},
+     {"name": "plain", "dimse": {"host": "h", "called-aet": "PACS"}}
+   ]})");
+  const auto servers = pacs::readServersFile(path);
+  ASSERT_EQ(servers.size(), 3u);
+  const std::string folder = path.substr(0, path.rfind('/'));
+  ASSERT_TRUE(servers[0].dimse->tls);
+  EXPECT_EQ(servers[0].dimse->tls->ca, folder + "/ca.pem");  // relative: beside the servers file
+  EXPECT_EQ(servers[0].dimse->tls->cert, "/etc/me.pem");
+  EXPECT_EQ(servers[0].dimse->tls->key, folder + "/me.key");
+  EXPECT_TRUE(servers[0].dimse->tls->verify);
+  ASSERT_TRUE(servers[1].dimse->tls);
+  EXPECT_FALSE(servers[1].dimse->tls->verify);
+  EXPECT_TRUE(servers[1].dimse->tls->ca.empty());
+  EXPECT_FALSE(servers[2].dimse->tls);
+}
+
+TEST(ServersFile, DimseTlsMistakesAreErrors) {
+  for (const char* bad : {R"({"servers": [{"name": "a", "dimse": {"host": "h", "called-aet": "P", "tls": {"ca": "c", "verfy": false}}}]})",
+                          R"({"servers": [{"name": "a", "dimse": {"host": "h", "called-aet": "P", "tsl": {"ca": "c"}}}]})",
+                          R"({"servers": [{"name": "a", "dimse": {"host": "h", "called-aet": "P", "tls": true}}]})",
+                          R"({"servers": [{"name": "a", "dimse": {"host": "h", "called-aet": "P", "tls": {}}}]})",
+                          R"({"servers": [{"name": "a", "dimse": {"host": "h", "called-aet": "P", "tls": {"ca": "c", "cert": "x"}}}]})",
+                          R"({"servers": [{"name": "a", "dimse": {"host": "h", "called-aet": "P", "tls": {"ca": "c", "verify": "yes"}}}]})"}) {
+    EXPECT_THROW(pacs::readServersFile(writeFile("bad-tls", bad)), std::runtime_error) << bad;
+  }
+  try {
+    pacs::readServersFile(writeFile("bad-tls-key", R"({"servers": [{"name": "a", "dimse": {"host": "h", "called-aet": "P", "tls": {"ca": "c", "verfy": false}}}]})"));
+    FAIL() << "a misspelt key was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key \"verfy\""), std::string::npos) << e.what();
+  }
+}
+
 TEST(ServersFile, DefaultPathFollowsXdg) {
   const char* saved = std::getenv("XDG_CONFIG_HOME");
   const std::string keep = saved ? saved : "";
