@@ -12,8 +12,8 @@ foreach(harness fuzz_dicom_file fuzz_dicom_series)
   sightline_warnings(${harness})
 endforeach()
 
-# Untrusted server answers (pacs/): WADO-RS multipart bodies and QIDO-RS JSON.
-foreach(harness fuzz_multipart fuzz_qido_json)
+# Untrusted server answers (pacs/): HTTP response framing, WADO-RS multipart bodies and QIDO-RS JSON.
+foreach(harness fuzz_http_response fuzz_multipart fuzz_qido_json)
   add_executable(${harness} ${harness}.cpp)
   target_link_libraries(${harness} PRIVATE Sightline::pacs_formats)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)

@@ -94,6 +94,16 @@ int main(int argc, char** argv) {
               readAll((work / "0" / ("IM000" + std::to_string(s + 1) + ".dcm")).string()) + "\r\n";
     }
     std::ofstream(out / "multipart" / "seed-0", std::ios::binary) << wado + "--sightline-seed--\r\n";
+    // The same body as HTTP answers: chunked (as Orthanc streams it) and with a length.
+    fs::create_directories(out / "http");
+    const std::string body = wado.substr(wado.find('\n') + 1) + "--sightline-seed--\r\n";
+    const std::string head = std::string(1, '\x05') + "HTTP/1.1 200 OK\r\nContent-Type: " + wado.substr(1, wado.find('\n') - 1) + "\r\n";
+    char size[32];
+    std::snprintf(size, sizeof size, "%zx", body.size());
+    std::ofstream(out / "http" / "seed-0", std::ios::binary)
+        << head + "Transfer-Encoding: chunked\r\n\r\n" + size + "\r\n" + body + "\r\n0\r\n\r\n";
+    std::ofstream(out / "http" / "seed-1", std::ios::binary)
+        << head + "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
     std::ofstream(out / "qido" / "seed-0") << R"([{"0020000D": {"vr": "UI", "Value": ["1.2.3"]}, )"
                                               R"("00100010": {"vr": "PN", "Value": [{"Alphabetic": "Doe^Jane"}]}, )"
                                               R"("00080061": {"vr": "CS", "Value": ["CT", "SR"]}, )"
@@ -101,7 +111,7 @@ int main(int argc, char** argv) {
     std::ofstream(out / "qido" / "seed-1") << R"([{"0020000E": {"vr": "UI", "Value": ["1.2.3.4"]}, )"
                                               R"("00200011": {"vr": "IS", "Value": [7]}, "0008103E": {"vr": "LO"}}])";
     fs::remove_all(work);
-    std::printf("fuzz_seed_corpus: %d file seeds and %d series seeds, multipart and QIDO seeds in %s\n", n, n, out.c_str());
+    std::printf("fuzz_seed_corpus: %d file seeds and %d series seeds, HTTP, multipart and QIDO seeds in %s\n", n, n, out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

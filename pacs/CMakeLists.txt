@@ -6,6 +6,7 @@ sightline_library(NAME pacs_formats SOURCES
   multipart.cpp          # multipart/related bodies (WADO-RS), streaming
   qido_json.cpp          # QIDO-RS DICOM JSON -> study and series records
   dicom_meta.cpp         # SOP Instance UID from a Part 10 file's meta group
+  http_response.cpp      # HTTP/1.1 response framing (length, chunked, until close), streaming
   query.cpp)             # query checks
 target_link_libraries(sightline_pacs_formats PUBLIC Qt5::Core)
 
@@ -16,6 +17,7 @@ if(NOT SIGHTLINE_FUZZ)
     retrieve_folder.cpp  # temporary names, rename when complete
     dcmtk_setup.cpp      # TCP_NODELAY, logger, dictionary
     http_session.cpp     # blocking Qt Network requests with timeout and streaming
+    plain_http.cpp       # a streamed GET over a plain socket (WADO-RS over http://)
     dicomweb_client.cpp  # QIDO-RS, WADO-RS, STOW-RS
     dimse_tls.cpp        # DICOM TLS layer from the servers file's "tls"
     dimse_client.cpp     # C-ECHO, C-FIND, C-GET, C-STORE

@@ -11,6 +11,8 @@
 #include <exception>
 #include <stdexcept>
 
+#include "pacs/plain_http.h"
+
 namespace pacs {
 
 HttpSession::HttpSession(std::string serverName, const std::string& user, const std::string& password, double timeoutS,
@@ -40,6 +42,20 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
   const QUrl qurl(QString::fromStdString(url), QUrl::StrictMode);
   if (!qurl.isValid() || (qurl.scheme() != "http" && qurl.scheme() != "https")) {
     throw std::runtime_error("server '" + serverName_ + "': not a valid http(s) URL");
+  }
+  if (method == "GET" && onData && qurl.scheme() == "http") {
+    // A streamed retrieve over plain HTTP reads the socket directly (plain_http.h).
+    PlainHttpRequest plain;
+    plain.serverName = serverName_;
+    plain.host = qurl.host().toStdString();
+    plain.port = qurl.port(80);
+    plain.target = qurl.path(QUrl::FullyEncoded).toStdString();
+    if (plain.target.empty()) plain.target = "/";
+    if (qurl.hasQuery()) plain.target += "?" + qurl.query(QUrl::FullyEncoded).toStdString();
+    plain.headers = {{"Accept", accept}, {"Accept-Encoding", "identity"}};
+    if (!authorization_.empty()) plain.headers.emplace_back("Authorization", authorization_);
+    plain.timeoutMs = timeoutMs_;
+    return plainHttpGet(plain, onData);
   }
   QNetworkRequest request(qurl);
   request.setRawHeader("Accept", QByteArray::fromStdString(accept));

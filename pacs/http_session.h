@@ -25,7 +25,8 @@ class HttpSession {
   ~HttpSession();
 
   // Streams a 200 answer's body to onData (return false to cancel); any other status keeps
-  // its body in the reply. Throws std::runtime_error when the connection fails or times out.
+  // its body in the reply. A streamed GET of an http:// URL reads the socket directly
+  // (plain_http.h); https:// and the other requests go through Qt Network. Throws std::runtime_error when the connection fails or times out.
   using DataHandler = std::function<bool(const HttpReply& head, const char* data, size_t size)>;
   HttpReply get(const std::string& url, const std::string& accept, const DataHandler& onData = {});
   HttpReply post(const std::string& url, const std::string& contentType, const std::string& body,

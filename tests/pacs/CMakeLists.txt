@@ -15,7 +15,7 @@ sightline_add_test(NAME pacs_interrupted_retrieve LABELS pacs TIMEOUT 180
   LIBS sightline_pacs_testing)
 
 sightline_add_test(NAME pacs_formats LABELS unit pacs TIMEOUT 60
-  SOURCES pacs_formats_test.cpp
+  SOURCES pacs_formats_test.cpp http_response_test.cpp
   LIBS sightline_pacs_testing)
 
 sightline_add_test(NAME pacs_sr LABELS pacs TIMEOUT 120
