@@ -3,14 +3,16 @@
 // DICOMweb (WADO-RS) and DIMSE (C-GET) by `sightline-cli pacs get`, beside DCMTK's getscu
 // and curl (WADO-RS, the multipart body saved as one file), each a fresh process into an
 // empty folder; median wall time of several runs, in the same invocation, as images per
-// second. sightline-cli's figures include its start (about 0.5 s on the 2-core VM, mostly
-// dynamic linking and GDCM's dictionaries, before any network), so pacs::Client's retrieve
-// is also timed inside this process, from connecting to the last file renamed into place.
+// second. sightline-cli's figures include its start (loading its ~86 shared libraries: VTK,
+// ITK, GDCM, DCMTK, Qt; timed alone as `--version` beside `getscu --version`), so
+// pacs::Client's retrieve is also timed inside this process, from connecting to the last
+// file renamed into place.
 // Figures go to docs/performance.md ("PACS retrieve").
 //
 //   bench_pacs_retrieve [--size N] [--slices N] [--runs N]   (defaults 512 300 3)
 //   bench_pacs_retrieve --smoke                               (ctest: 64x64x10, 1 run)
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,9 +42,20 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+// CPU seconds (user + system) a child used, from wait4, or this process so far.
+double cpuSeconds(const rusage& u) {
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+}
+double ownCpuSeconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return cpuSeconds(u);
+}
+
 // Runs argv (no shell) with extra environment entries; returns its wall seconds, or -1
-// when it failed.
-double timed(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
+// when it failed, and its CPU seconds in *cpu: on a machine shared with other work the
+// wall time swings with the load, the client's own CPU time much less.
+double timed(const std::vector<std::string>& argv, const std::vector<std::string>& env, double* cpu = nullptr) {
   const auto t0 = Clock::now();
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -57,7 +70,9 @@ double timed(const std::vector<std::string>& argv, const std::vector<std::string
     ::_exit(127);
   }
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  if (cpu) *cpu = cpuSeconds(usage);
   const double s = std::chrono::duration<double>(Clock::now() - t0).count();
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
 }
@@ -126,24 +141,6 @@ int main(int argc, char** argv) {
         {"sightline-cli pacs get (DIMSE C-GET)", {cli, "pacs", "get", "--servers", servers, "--server", "dimse", "--series", truth.seriesUid, "--out"}, {}, false},
         {"getscu (DCMTK), TCP_NODELAY=1", {"getscu", "-S", "-aet", OrthancServer::kCallingAet, "-aec", OrthancServer::kAet, "-k", "QueryRetrieveLevel=SERIES", "-k", "StudyInstanceUID=" + truth.studyUid, "-k", "SeriesInstanceUID=" + truth.seriesUid, "127.0.0.1", port, "-od"}, {"TCP_NODELAY=1"}, false},
     };
-    std::vector<std::vector<double>> seconds(rows.size());
-    for (int run = 0; run < runs; ++run) {
-      for (size_t r = 0; r < rows.size(); ++r) {  // interleaved, so the rows share the machine's state
-        const std::string dir = out(std::to_string(r), run);
-        fs::create_directories(dir);
-        std::vector<std::string> args = rows[r].args;
-        args.push_back(rows[r].oneFile ? dir + "/series.multipart" : dir);
-        const double s = timed(args, rows[r].env);
-        const int n = filesIn(dir);
-        if (s < 0 || (!rows[r].oneFile && n != slices)) {
-          std::fprintf(stderr, "error: %s failed (%d of %d files)\n", rows[r].name.c_str(), n, slices);
-          fs::remove_all(work);
-          return 1;
-        }
-        seconds[r].push_back(s);
-        fs::remove_all(dir);
-      }
-    }
     // In-process: pacs::Client's retrieve alone, DICOMweb then DIMSE.
     pacs::Server web, dimse;
     web.name = "web";
@@ -151,31 +148,68 @@ int main(int argc, char** argv) {
     web.user = OrthancServer::kUser;
     dimse.name = "dimse";
     dimse.dimse = pacs::DimseEndpoint{"127.0.0.1", server.dicomPort(), OrthancServer::kAet, OrthancServer::kCallingAet};
-    std::vector<std::vector<double>> inProcess(2);
+    std::vector<std::vector<double>> seconds(rows.size());
+    std::vector<std::vector<double>> inProcess(2), cpuSecondsOf(rows.size()), inProcessCpu(2);
+    // One run: every row, then both in-process retrieves, so all share the machine's and the
+    // server's state (its storage cache) alike.
     for (int run = 0; run < runs; ++run) {
+      for (size_t r = 0; r < rows.size(); ++r) {  // interleaved, so the rows share the machine's state
+        const std::string dir = out(std::to_string(r), run);
+        fs::create_directories(dir);
+        std::vector<std::string> args = rows[r].args;
+        args.push_back(rows[r].oneFile ? dir + "/series.multipart" : dir);
+        double cpu = 0;
+        const double s = timed(args, rows[r].env, &cpu);
+        const int n = filesIn(dir);
+        if (s < 0 || (!rows[r].oneFile && n != slices)) {
+          std::fprintf(stderr, "error: %s failed (%d of %d files)\n", rows[r].name.c_str(), n, slices);
+          fs::remove_all(work);
+          return 1;
+        }
+        seconds[r].push_back(s);
+        cpuSecondsOf[r].push_back(cpu);
+        fs::remove_all(dir);
+      }
       for (int p = 0; p < 2; ++p) {
         const std::string dir = out("in-process-" + std::to_string(p), run);
         const auto t0 = Clock::now();
+        const double cpu0 = ownCpuSeconds();
         pacs::RetrieveFolder folder(dir);
         const auto outcome = pacs::makeClient(p == 0 ? web : dimse, OrthancServer::kPassword)
                                  ->retrieve(truth.studyUid, truth.seriesUid, folder, {});
         inProcess[size_t(p)].push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+        inProcessCpu[size_t(p)].push_back(ownCpuSeconds() - cpu0);
         if (outcome.received != slices) throw std::runtime_error("an in-process retrieve came back incomplete");
         fs::remove_all(dir);
       }
     }
+    // Start-up alone (no network): what the CLI rows carry beyond the transfer.
+    std::vector<double> cliStart, getscuStart;
+    for (int run = 0; run < runs; ++run) {
+      cliStart.push_back(timed({cli, "--version"}, {}));
+      getscuStart.push_back(timed({"getscu", "--version"}, {}));
+    }
     const double mib = double(v.int16Voxels.size()) * 2 / (1 << 20);
     std::printf("series: %dx%dx%d int16, %.1f MiB of voxels, %d runs (medians)\n\n", size, size, slices, mib, runs);
-    std::printf("| retrieve | wall s | images/s | vs its peer |\n| --- | --- | --- | --- |\n");
+    std::printf("| retrieve | wall s (min-max) | images/s | vs its peer | client CPU s | CPU vs its peer |\n"
+                "| --- | --- | --- | --- | --- | --- |\n");
     for (size_t r = 0; r < rows.size(); ++r) {
       const double s = median(seconds[r]), peer = median(seconds[r ^ 1]);
-      std::printf("| %s | %.3f | %.0f | %.2fx |\n", rows[r].name.c_str(), s, slices / s, peer / s);
+      const double c = median(cpuSecondsOf[r]), cpeer = median(cpuSecondsOf[r ^ 1]);
+      std::printf("| %s | %.3f (%.2f-%.2f) | %.0f | %.2fx | %.3f | %.2fx |\n", rows[r].name.c_str(), s,
+                  *std::min_element(seconds[r].begin(), seconds[r].end()), *std::max_element(seconds[r].begin(), seconds[r].end()),
+                  slices / s, peer / s, c, cpeer / c);
     }
     for (int p = 0; p < 2; ++p) {
-      const double s = median(inProcess[size_t(p)]);
-      std::printf("| pacs::Client in-process (%s) | %.3f | %.0f | %.2fx vs %s |\n", p == 0 ? "DICOMweb" : "DIMSE", s, slices / s,
-                  median(seconds[p == 0 ? 1 : 3]) / s, p == 0 ? "curl" : "getscu");
+      const auto& w = inProcess[size_t(p)];
+      const double s = median(w), c = median(inProcessCpu[size_t(p)]);
+      const size_t peer = p == 0 ? 1 : 3;
+      std::printf("| pacs::Client in-process (%s) | %.3f (%.2f-%.2f) | %.0f | %.2fx vs %s | %.3f | %.2fx |\n",
+                  p == 0 ? "DICOMweb" : "DIMSE", s, *std::min_element(w.begin(), w.end()), *std::max_element(w.begin(), w.end()),
+                  slices / s, median(seconds[peer]) / s, p == 0 ? "curl" : "getscu", c, median(cpuSecondsOf[peer]) / c);
     }
+    std::printf("\nstart-up alone (--version, no network): sightline-cli %.3f s, getscu %.3f s\n", median(cliStart),
+                median(getscuStart));
     server.stop();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
