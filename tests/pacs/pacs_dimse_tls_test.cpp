@@ -3,8 +3,9 @@
 // the openssl CLI: a CA that signs the server's and the client's, and a second CA that
 // signs nothing of the server's. Checks: echo, a query, a store and a C-GET over TLS (the
 // retrieved series loads voxel-identical to the folder it was uploaded from); a servers
-// file trusting the wrong CA, a client certificate the server does not trust, and plain
-// DIMSE to the TLS port each end in one error line and a non-zero exit within the timeout.
+// file trusting the wrong CA, a client certificate the server does not trust, plain DIMSE
+// to the TLS port and an unreadable certificate file each end in one error line and a
+// non-zero exit within the timeout; with "verify": false the wrong CA connects.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -129,6 +130,13 @@ TEST_F(PacsDimseTls, EchoQueryStoreAndRetrieveOverTls) {
 TEST_F(PacsDimseTls, ServerCertificateFromAnotherCaIsRefused) {
   expectOneError(testsupport::runCli({"pacs", "echo", "--servers", trusting("other-ca", "client"), "--server", "tls"}),
                  "TLS handshake");
+  // "verify": false is what lets the same server through (testing only, docs/pacs.md).
+  const ProcessResult r = testsupport::runCli({"pacs", "echo", "--servers",
+                                               serversFile("unverified", "{\"ca\": \"other-ca.pem\", \"cert\": \"client.pem\", "
+                                                                         "\"key\": \"client.key\", \"verify\": false}"),
+                                               "--server", "tls"});
+  ASSERT_TRUE(testsupport::exitedInTime(r));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 
 TEST_F(PacsDimseTls, ClientCertificateTheServerDoesNotTrustIsRefused) {
