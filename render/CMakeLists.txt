@@ -11,6 +11,8 @@ sightline_library(NAME render SOURCES
   window_level.cpp
   sample_quality.cpp
   click_spot.cpp
+  measure_geometry.cpp  # what a view draws of a ruler or angle (standard library only)
+  measure_overlay.cpp   # rulers and angles over a pane, on a layer of their own
   slice_plane.cpp    # one oblique plane geometry (standard library only)
   plane_reslice.cpp  # thin planes and slabs through vtkImageReslice
   pick_slab.cpp      # the picked plane and its slab from the WYSIWYP interval

@@ -10,6 +10,8 @@ set(CMAKE_AUTOMOC ON)
 sightline_library(NAME ui SOURCES
   main_window.cpp
   click_to_slice.cpp
+  measure_tool.cpp
+  measurements_dock.cpp
   rendering_panel.cpp
   pick_method_choice.cpp
   recent_folders.cpp

@@ -38,6 +38,7 @@ class ClickToSlice : public QObject {
   const std::optional<PickReport>& lastPick() const { return lastPick_; }
   const std::vector<markups::Point>& picks() const { return picks_; }
   void clearPicks() { picks_.clear(); }
+  void addPicks(const std::vector<markups::Point>& points) { picks_.insert(picks_.end(), points.begin(), points.end()); }
 
  signals:
   void volumeShownRequested(bool shown);  // the same spot again, or a click on the hidden volume

@@ -33,6 +33,8 @@
 #include "ui/pick_method_choice.h"
 #include "ui/help_text.h"
 #include "ui/load_worker.h"
+#include "ui/measure_tool.h"
+#include "ui/measurements_dock.h"
 #include "ui/mpr_view.h"
 #include "ui/profile_plot.h"
 #include "ui/recent_folders.h"
@@ -72,6 +74,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   profile_ = new ProfilePlot;
   rendering_ = new RenderingPanel;
   clickToSlice_ = new ClickToSlice(dvr_, mpr_, profile_, pickChoice_, this);
+  measure_ = new MeasureTool(dvr_, mpr_, pickChoice_, this);
   buildActions();
   buildMenus();
   buildToolBar();
@@ -142,9 +145,13 @@ void MainWindow::buildMenus() {
     QString error;
     if (!path.isEmpty() && !saveScreenshot(path, &error)) QMessageBox::warning(this, "Save Screenshot", error);
   }, QKeySequence("Ctrl+Shift+S"));
+  file->addAction("Open &Markups (Slicer .mrk.json)...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open Markups", QString(), "Slicer markups (*.mrk.json *.json)");
+    if (!path.isEmpty()) openMarkups(path);
+  }, QKeySequence("Ctrl+Shift+O"));
   file->addAction("&Export Picks (Slicer .mrk.json)...", this, [this] {
-    if (clickToSlice_->picks().empty()) {
-      statusBar()->showMessage("No picks to export yet: click the 3D view first", 5000);
+    if (clickToSlice_->picks().empty() && measure_->measurements().empty()) {
+      statusBar()->showMessage("No picks or measurements to export yet: click the 3D view first", 5000);
       return;
     }
     const QString path = QFileDialog::getSaveFileName(this, "Export Picks", "picks.mrk.json", "Slicer markups (*.mrk.json)");
@@ -179,6 +186,13 @@ void MainWindow::buildMenus() {
     statusBar()->showMessage("Picks cleared", 3000);
   });
 
+  QMenu* measureMenu = menuBar()->addMenu("&Measure");
+  measureMenu->addAction(measure_->rulerAction());
+  measureMenu->addAction(measure_->angleAction());
+  measureMenu->addAction(measure_->centreAction());
+  measureMenu->addSeparator();
+  measureMenu->addAction("Clear &Measurements", measure_, &MeasureTool::clear);
+
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Mouse, Keys and Conventions", this, &MainWindow::showHelp, QKeySequence::HelpContents);
   help->addAction("&About Sightline", this, &MainWindow::showAbout);
@@ -194,6 +208,9 @@ void MainWindow::buildToolBar() {
   bar->addWidget(pickChoice_->methodBox());
   bar->addAction(pickChoice_->frontAction());
   bar->addAction(hideDvrAction_);
+  bar->addSeparator();
+  bar->addAction(measure_->rulerAction());
+  bar->addAction(measure_->angleAction());
 }
 
 void MainWindow::buildDocks() {
@@ -212,6 +229,11 @@ void MainWindow::buildDocks() {
   viewMenu_->addSeparator();
   viewMenu_->addAction(renderingDock->toggleViewAction());
   viewMenu_->addAction(profileDock->toggleViewAction());
+
+  auto* measurementsDock = new MeasurementsDock(measure_, this);
+  tabifyDockWidget(profileDock, measurementsDock);
+  profileDock->raise();
+  viewMenu_->addAction(measurementsDock->toggleViewAction());
 }
 
 void MainWindow::buildStatusBar() {
@@ -341,6 +363,7 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   if (!presetName.empty()) applyPreset(series->scene, presetName);
   series_ = std::move(series);
   clickToSlice_->setSeries(series_);
+  measure_->setSeries(series_);
   rendering_->setSeries(series_);
   {
     const QSignalBlocker b(hideDvrAction_);
@@ -417,7 +440,15 @@ void MainWindow::applyWindowLevel(double window, double level, MprView* except) 
 }
 
 void MainWindow::connectPanes() {
-  connect(dvr_, &DvrView::clicked, clickToSlice_, &ClickToSlice::click);
+  connect(dvr_, &DvrView::clicked, this, [this](const QPointF& p) {
+    if (measure_->active()) measure_->placeAtDvr(p);  // a ruler's or angle's point, not a slice
+    else clickToSlice_->click(p);
+  });
+  connect(measure_, &MeasureTool::message, statusBar(), &QStatusBar::showMessage);
+  connect(measure_, &MeasureTool::focusRequested, this, [this](const core::Vec3& p) {
+    moveCrosshairs(p, nullptr);
+    dvr_->moveSliceTo(p);
+  });
   connect(clickToSlice_, &ClickToSlice::volumeShownRequested, this, &MainWindow::setDvrShown);
   connect(clickToSlice_, &ClickToSlice::picked, this, [this](const QString& summary) { pickLabel_->setText("Last pick: " + summary); });
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
@@ -474,12 +505,36 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
 
 bool MainWindow::exportPicks(const QString& path, QString* error) const {
   try {
-    markups::writeMarkupsFile(path.toStdString(), markups::Document{clickToSlice_->picks(), {}, {}, {}});
+    markups::Document document = measure_->measurements();
+    document.points = clickToSlice_->picks();
+    markups::writeMarkupsFile(path.toStdString(), document);
     return true;
   } catch (const markups::MarkupsError& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;
   }
+}
+
+bool MainWindow::openMarkups(const QString& path) {
+  markups::Document document;
+  try {
+    document = markups::readMarkupsFile(path.toStdString());
+  } catch (const markups::MarkupsError& e) {
+    statusBar()->showMessage("Could not open: " + QString::fromStdString(e.what()), 10000);
+    auto* box = new QMessageBox(QMessageBox::Critical, "Could Not Open Markups", QString::fromStdString(e.what()),
+                                QMessageBox::Ok, this);
+    box->setObjectName("markupsErrorDialog");
+    box->setInformativeText("The picks and measurements are unchanged.");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    return false;
+  }
+  clickToSlice_->addPicks(document.points);
+  measure_->addMeasurements(document);
+  statusBar()->showMessage(QString("Opened %1: %2 points, %3 rulers, %4 angles, %5 curves")
+                               .arg(path).arg(document.points.size()).arg(document.lines.size())
+                               .arg(document.angles.size()).arg(document.curves.size()), 8000);
+  return true;
 }
 
 void MainWindow::showHelp() {

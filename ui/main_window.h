@@ -29,6 +29,7 @@ struct OpenSeries;
 class ClickToSlice;
 class DvrView;
 class LoadWorker;
+class MeasureTool;
 class MprView;
 class PickMethodChoice;
 class ProfilePlot;
@@ -74,7 +75,14 @@ class MainWindow : public QMainWindow {
   bool saveTransferFunction(const QString& path, QString* error);
 
   bool saveScreenshot(const QString& path, QString* error);
+  // File > Export Picks: the picks, rulers, angles and curves as one Slicer markups file.
   bool exportPicks(const QString& path, QString* error) const;
+  // File > Open Markups: adds the file's points to the picks and its rulers, angles and
+  // curves to the measurements. A file that cannot be read (not Slicer markups, another
+  // coordinate system, ...) opens the error dialog (objectName markupsErrorDialog), changes
+  // nothing and returns false.
+  bool openMarkups(const QString& path);
+  MeasureTool* measureTool() const { return measure_; }
 
   const OpenSeries* series() const { return series_.get(); }
   DvrView* dvrView() const { return dvr_; }
@@ -125,6 +133,7 @@ class MainWindow : public QMainWindow {
   RenderingPanel* rendering_ = nullptr;
   PickMethodChoice* pickChoice_ = nullptr;
   ClickToSlice* clickToSlice_ = nullptr;
+  MeasureTool* measure_ = nullptr;
   RecentFolders* recent_ = nullptr;
   LoadWorker* loader_ = nullptr;
   bool chooseSeriesAutomatically_ = false;

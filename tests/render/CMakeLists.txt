@@ -5,6 +5,10 @@ sightline_add_test(NAME render_test LABELS unit TIMEOUT 120
           click_spot_test.cpp
   LIBS Sightline::render)
 sightline_vtk_autoinit(render_test)
+# What a view draws of a ruler or angle (render/measure_geometry; standard library only).
+sightline_add_test(NAME render_measure_geometry LABELS unit TIMEOUT 60
+  SOURCES measure_geometry_test.cpp
+  LIBS Sightline::render)
 
 # WYSIWYP consistency: the DVR image against the picker's compositing (issue 6). It renders,
 # so it needs an X display (label gui) and is built with the GUI only.

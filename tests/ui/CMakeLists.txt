@@ -33,6 +33,12 @@ sightline_add_test(NAME workstation_load_test LABELS gui TIMEOUT 300
   SOURCES workstation_load_test.cpp workstation_fixture.cpp
   LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(workstation_load_test)
+# Rulers and angles (issue 14 part 4): DVR and MPR placement against an analytic sphere on an
+# oblique grid, the dock, markups export/import and bad files.
+sightline_add_test(NAME measure_tool_test LABELS gui TIMEOUT 300
+  SOURCES measure_tool_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(measure_tool_test)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600

@@ -1,0 +1,286 @@
+// The ruler and angle tools, their dock and markups export/import in the real window
+// (issue 14 part 4), on a sphere written as a real DICOM series on an oblique, anisotropic
+// grid and opened through the loader. Truth: where each click's ray (built from the
+// camera's own parameters, tests/ui/workstation_fixture) first meets the analytic sphere,
+// and the analytic circle an axial slice cuts from it.
+#include <QApplication>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <cmath>
+
+#include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderer.h>
+
+#include "markups/markups_file.h"
+#include "phantom/dicom_writer.h"
+#include "phantom/model.h"
+#include "tests/ui/workstation_fixture.h"
+#include "ui/measure_tool.h"
+#include "ui/mpr_view.h"
+
+namespace {
+
+using core::Vec3;
+using ui::MeasureTool;
+
+const Vec3 kCentre{-8, 14, 40};
+constexpr double kRadius = 26;
+
+core::Mat3 rotation(Vec3 axis, double deg) {
+  const Vec3 u = core::normalized(axis);
+  const double a = deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a), t = 1 - c;
+  return {t * u.x * u.x + c,       t * u.x * u.y - s * u.z, t * u.x * u.z + s * u.y,
+          t * u.x * u.y + s * u.z, t * u.y * u.y + c,       t * u.y * u.z - s * u.x,
+          t * u.x * u.z - s * u.y, t * u.y * u.z + s * u.x, t * u.z * u.z + c};
+}
+
+// 0.9 x 1.1 x 1.6 mm voxels, the axes turned 20 degrees about an oblique axis, centred on the sphere.
+core::Grid obliqueGrid() {
+  core::Grid g;
+  g.dims = {76, 64, 44};
+  g.spacingMm = {0.9, 1.1, 1.6};
+  g.direction = rotation({1, 1, 0.5}, 20);
+  const Vec3 halfIndex{0.5 * 75 * 0.9, 0.5 * 63 * 1.1, 0.5 * 43 * 1.6};
+  g.originLps = kCentre - mul(g.direction, halfIndex);
+  return g;
+}
+constexpr double kHalfVoxel = 0.5 * 0.9;  // half the finest spacing
+
+QString obliqueSeries() {
+  static QTemporaryDir dir;
+  static const QString folder = [] {
+    phantom::Phantom p;
+    p.backgroundValue = -1000;
+    p.add(phantom::Sphere{kCentre, kRadius}, 500, "sphere");
+    phantom::VoxelizeOptions options;
+    options.supersample = 3;
+    phantom::SeriesOptions series;
+    series.seriesDescription = "Oblique sphere";
+    phantom::writeSeries(phantom::voxelize(p, obliqueGrid(), options), series, (dir.path() + "/oblique").toStdString());
+    return dir.path() + "/oblique";
+  }();
+  return folder;
+}
+
+// Opaque from just below the half-way value between air and sphere, sampled every 0.3 mm (a
+// TF file's own sample distance): the front of a pick is the surface, to a fraction of a sample.
+picking::TransferFunction surfaceTf() {
+  picking::TransferFunction tf;
+  tf.name = "test-surface";
+  tf.sampleDistanceMm = 0.3;
+  tf.scalarOpacity.points = {{-1000, 0.0}, {-270, 0.0}, {-230, 1.0}, {3000, 1.0}};
+  tf.color = {{-1000, 1, 1, 1}, {3000, 1, 1, 1}};
+  tf.opacityUnitDistanceMm = 1.0;
+  return tf;
+}
+
+Vec3 entry(const picking::Ray& ray) {
+  const Vec3 d = core::normalized(ray.direction);
+  const Vec3 nearest = ray.originLps + dot(kCentre - ray.originLps, d) * d;
+  const double off = norm(nearest - kCentre);
+  return nearest - std::sqrt(std::max(0.0, kRadius * kRadius - off * off)) * d;
+}
+
+class MeasureToolTest : public wstest::WorkstationTest {
+ protected:
+  void SetUp() override {
+    WorkstationTest::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
+    bool opened = false;
+    QObject scope;
+    QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
+    window->openFolder(obliqueSeries());
+    ASSERT_TRUE(wstest::waitFor([&] { return opened; }, 60000)) << "loading timed out";
+    window->setTransferFunction(surfaceTf());
+    window->renderAll();
+    QApplication::processEvents();
+  }
+  MeasureTool& tool() { return *window->measureTool(); }
+  ui::DvrView& dvr() { return *window->dvrView(); }
+  // A click in the 3D view; returns the analytic surface point under it.
+  Vec3 clickDvrAt(const QPoint& p) {
+    const Vec3 truth = entry(wstest::cameraRay(dvr(), p));
+    QTest::mouseClick(dvr().vtkWidget(), Qt::LeftButton, Qt::NoModifier, p);
+    QApplication::processEvents();
+    return truth;
+  }
+  void turnCamera(double azimuthDeg, double elevationDeg) {
+    vtkCamera* camera = dvr().renderer()->GetActiveCamera();
+    camera->Azimuth(azimuthDeg);
+    camera->Elevation(elevationDeg);
+    camera->OrthogonalizeViewUp();
+    dvr().renderer()->ResetCameraClippingRange();
+    dvr().render();
+    QApplication::processEvents();
+  }
+  // The logical widget pixel of an LPS point in an MPR pane, from its VTK camera.
+  static QPoint mprPixel(ui::MprView& pane, const Vec3& lps) {
+    vtkRenderer* r = pane.renderer();
+    r->SetWorldPoint(lps.x, lps.y, lps.z, 1);
+    r->WorldToDisplay();
+    double d[3];
+    r->GetDisplayPoint(d);
+    const double dpr = pane.vtkWidget()->devicePixelRatioF();
+    return {int(std::lround(d[0] / dpr)), int(std::lround(pane.vtkWidget()->height() - d[1] / dpr))};
+  }
+};
+
+TEST_F(MeasureToolTest, RulerBetweenFrontPicksFromBothSidesMeasuresTheSphere) {
+  tool().setKind(MeasureTool::Kind::Ruler);
+  const QPoint centre = dvrCentre();
+  const Vec3 front = clickDvrAt(centre + QPoint(3, -2));
+  ASSERT_EQ(tool().pendingPoints().size(), 1u) << window->statusBar()->currentMessage().toStdString();
+  EXPECT_LT(norm(tool().pendingPoints()[0] - front), kHalfVoxel);
+  turnCamera(180, 0);  // the same sphere seen from behind
+  const Vec3 back = clickDvrAt(centre + QPoint(-4, 5));
+  ASSERT_EQ(tool().measurements().lines.size(), 1u);
+  const markups::Line& line = tool().measurements().lines[0];
+  EXPECT_LT(norm(line.pointsLps[1] - back), kHalfVoxel);
+  // Against the analytic chord between the two rays' surface points (about the diameter).
+  EXPECT_NEAR(line.lengthMm(), norm(back - front), kHalfVoxel);
+  EXPECT_GT(line.lengthMm(), 2 * kRadius - 1.0);
+  EXPECT_EQ(line.name, "L-1");
+  // A click-to-slice did not happen: the tool took the clicks.
+  EXPECT_FALSE(window->lastPick().has_value());
+  auto* table = window->findChild<QTableWidget*>("measurementsTable");
+  ASSERT_NE(table, nullptr);
+  ASSERT_EQ(table->rowCount(), 1);
+  EXPECT_EQ(table->item(0, 1)->text(), QString("%1 mm").arg(line.lengthMm(), 0, 'f', 1));
+  saveArtifact("ruler_dvr");
+}
+
+TEST_F(MeasureToolTest, AngleOfThreeSurfacePicksIsTheGeometrys) {
+  tool().setKind(MeasureTool::Kind::Angle);
+  const QPoint centre = dvrCentre();
+  std::vector<Vec3> truth;
+  truth.push_back(clickDvrAt(centre));
+  turnCamera(90, 0);
+  truth.push_back(clickDvrAt(centre));  // the vertex
+  turnCamera(0, 70);
+  truth.push_back(clickDvrAt(centre + QPoint(10, 0)));
+  ASSERT_EQ(tool().measurements().angles.size(), 1u) << window->statusBar()->currentMessage().toStdString();
+  const markups::Angle& angle = tool().measurements().angles[0];
+  const double expected = markups::Angle{"truth", {truth[0], truth[1], truth[2]}}.angleDeg();
+  EXPECT_NEAR(angle.angleDeg(), expected, 1.0);
+  EXPECT_GT(expected, 30.0);  // a real angle, not a degenerate one
+  saveArtifact("angle_dvr");
+}
+
+TEST_F(MeasureToolTest, RulerAcrossTheAxialSliceMeasuresTheCircleItCuts) {
+  ui::MprView& axial = *window->mprView(render::PatientPlane::Axial);
+  // Through the crosshair at 12 mm above the centre: a circle of radius sqrt(r^2 - 12^2).
+  window->mprView(render::PatientPlane::Axial)->setCrosshair(kCentre + Vec3{0, 0, 12});
+  QApplication::processEvents();
+  vtkMatrix4x4* m = axial.sliceToLps();
+  const double z = m->GetElement(2, 3);  // the slice actually shown (on a voxel plane)
+  const double rho = std::sqrt(kRadius * kRadius - (z - kCentre.z) * (z - kCentre.z));
+  tool().setKind(MeasureTool::Kind::Ruler);
+  const Vec3 left = kCentre + Vec3{rho, 0, z - kCentre.z}, right = kCentre + Vec3{-rho, 0, z - kCentre.z};
+  QTest::mouseClick(axial.vtkWidget(), Qt::LeftButton, Qt::NoModifier, mprPixel(axial, left));
+  QTest::mouseClick(axial.vtkWidget(), Qt::LeftButton, Qt::NoModifier, mprPixel(axial, right));
+  QApplication::processEvents();
+  ASSERT_EQ(tool().measurements().lines.size(), 1u);
+  const markups::Line& line = tool().measurements().lines[0];
+  // A click lands on a pixel: the pane's mm per pixel bounds the error at each end.
+  const double mmPerPx = 2 * axial.renderer()->GetActiveCamera()->GetParallelScale() / axial.vtkWidget()->height();
+  EXPECT_NEAR(line.lengthMm(), 2 * rho, std::max(kHalfVoxel, 1.5 * mmPerPx));
+  for (const Vec3& p : line.pointsLps) EXPECT_NEAR(p.z, z, 1e-6);  // on the slice
+  // The clicks placed points only: the crosshair stayed.
+  EXPECT_NEAR(axial.crosshair().z, kCentre.z + 12, 1.0);
+  saveArtifact("ruler_mpr");
+}
+
+TEST_F(MeasureToolTest, DockSelectionMovesTheCrosshairsAndDeleteRemoves) {
+  tool().setKind(MeasureTool::Kind::Ruler);
+  tool().placePoint(kCentre + Vec3{-10, 0, 5});
+  tool().placePoint(kCentre + Vec3{10, 4, 5});
+  tool().setKind(MeasureTool::Kind::Angle);
+  for (const Vec3& p : {Vec3{20, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 20, 0}}) tool().placePoint(kCentre + p);
+  auto* table = window->findChild<QTableWidget*>("measurementsTable");
+  ASSERT_EQ(table->rowCount(), 2);
+  EXPECT_EQ(table->item(1, 1)->text(), QString("90.0\u00b0"));
+  table->selectRow(0);
+  QApplication::processEvents();
+  const Vec3 middle = kCentre + Vec3{0, 2, 5};
+  for (auto plane : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal})
+    EXPECT_LT(norm(window->mprView(plane)->crosshair() - middle), 1e-9);
+  window->findChild<QPushButton*>("deleteMeasurementButton")->click();
+  QApplication::processEvents();
+  ASSERT_EQ(table->rowCount(), 1);
+  EXPECT_EQ(table->item(0, 0)->text(), "A-1");
+  EXPECT_TRUE(tool().measurements().lines.empty());
+}
+
+TEST_F(MeasureToolTest, ExportThenOpenGivesBackEveryMeasurementExactly) {
+  window->clickDvr(dvrCentre());  // a pick, exported as a point
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
+  tool().setKind(MeasureTool::Kind::Ruler);
+  tool().placePoint({1.0 / 3, -2.0 / 7, 40.125});
+  tool().placePoint({-12.5, 30.0000001, 41});
+  tool().setKind(MeasureTool::Kind::Angle);
+  for (const Vec3& p : {Vec3{20, 0.1, 3}, Vec3{0, 0, 1e-9}, Vec3{0, 20, -5}}) tool().placePoint(p);
+  tool().setKind(MeasureTool::Kind::None);
+  const markups::Document before = tool().measurements();
+  QTemporaryDir dir;
+  const QString path = dir.path() + "/session.mrk.json";
+  QString error;
+  ASSERT_TRUE(window->exportPicks(path, &error)) << error.toStdString();
+  tool().clear();
+  ASSERT_TRUE(window->openMarkups(path));
+  const markups::Document& after = tool().measurements();
+  ASSERT_EQ(after.lines.size(), 1u);
+  ASSERT_EQ(after.angles.size(), 1u);
+  EXPECT_EQ(after.lines[0].name, before.lines[0].name);
+  for (int p = 0; p < 2; ++p)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(after.lines[0].pointsLps[size_t(p)][c], before.lines[0].pointsLps[size_t(p)][c]);
+  for (int p = 0; p < 3; ++p)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(after.angles[0].pointsLps[size_t(p)][c], before.angles[0].pointsLps[size_t(p)][c]);
+  // The file holds the pick too, as Slicer reads it.
+  EXPECT_EQ(markups::readMarkupsFile(path.toStdString()).points.size(), 1u);
+  EXPECT_EQ(window->findChild<QTableWidget*>("measurementsTable")->rowCount(), 2);
+}
+
+TEST_F(MeasureToolTest, ABadFileShowsTheDialogAndChangesNothing) {
+  tool().setKind(MeasureTool::Kind::Ruler);
+  tool().placePoint(kCentre);
+  tool().placePoint(kCentre + Vec3{0, 0, 10});
+  const markups::Document before = tool().measurements();
+  QTemporaryDir dir;
+  const auto write = [&](const char* name, const QByteArray& text) {
+    QFile f(dir.path() + "/" + name);
+    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(text);
+    return f.fileName();
+  };
+  const QByteArray schema = R"("@schema": "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#")";
+  const QString files[] = {
+      write("tf.json", R"({"name": "ct-bone", "scalar_opacity": [[0, 0]]})"),
+      write("ijk.mrk.json", "{" + schema + R"(, "markups": [{"type": "Line", "coordinateSystem": "IJK", "controlPoints": [{"position": [1, 2, 3]}, {"position": [4, 5, 6]}]}]})"),
+      // A good ruler before a broken angle: nothing of the file is taken.
+      write("half.mrk.json", "{" + schema + R"(, "markups": [{"type": "Line", "controlPoints": [{"position": [1, 2, 3]}, {"position": [4, 5, 6]}]}, {"type": "Angle", "controlPoints": [{"position": [1, 2, 3]}]}]})"),
+      dir.path() + "/absent.mrk.json"};
+  for (const QString& file : files) {
+    EXPECT_FALSE(window->openMarkups(file)) << file.toStdString();
+    QMessageBox* shown = nullptr;
+    for (QMessageBox* box : window->findChildren<QMessageBox*>("markupsErrorDialog"))
+      if (box->isVisible()) shown = box;
+    ASSERT_NE(shown, nullptr) << file.toStdString();
+    EXPECT_TRUE(shown->text().contains(QFileInfo(file).fileName())) << shown->text().toStdString();
+    shown->close();
+    QApplication::processEvents();
+    ASSERT_EQ(tool().measurements().lines.size(), 1u);
+    EXPECT_TRUE(tool().measurements().angles.empty());
+    for (int p = 0; p < 2; ++p)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(tool().measurements().lines[0].pointsLps[size_t(p)][c], before.lines[0].pointsLps[size_t(p)][c]);
+  }
+  EXPECT_TRUE(window->lastPick() == std::nullopt);
+}
+
+}  // namespace

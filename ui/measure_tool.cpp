@@ -1,0 +1,307 @@
+#include "ui/measure_tool.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QEvent>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderWindow.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "render/measure_overlay.h"
+#include "ui/dvr_view.h"
+#include "ui/mpr_view.h"
+#include "ui/open_series.h"
+#include "ui/pick_method_choice.h"
+
+namespace ui {
+namespace {
+
+constexpr int kClickSlopPx = 4;  // as the panes' own click detection
+
+std::string labelOf(const std::string& name, const QString& value) { return name + "  " + value.toStdString(); }
+
+QString mmText(double mm) { return QString("%1 mm").arg(mm, 0, 'f', 1); }
+QString degText(double deg) { return QString("%1\u00b0").arg(deg, 0, 'f', 1); }
+
+}  // namespace
+
+MeasureTool::MeasureTool(DvrView* dvr, std::array<MprView*, 3> mpr, const PickMethodChoice* choice, QWidget* window)
+    : QObject(window), dvr_(dvr), mpr_(mpr), choice_(choice) {
+  rulerAction_ = new QAction("&Ruler", window);
+  rulerAction_->setObjectName("rulerAction");
+  rulerAction_->setShortcut(Qt::Key_M);
+  rulerAction_->setToolTip("Ruler (M): click two points in any pane; in the 3D view each is a pick");
+  angleAction_ = new QAction("&Angle", window);
+  angleAction_->setObjectName("angleAction");
+  angleAction_->setShortcut(Qt::Key_A);
+  angleAction_->setToolTip("Angle (A): click three points, the second is the vertex");
+  for (QAction* a : {rulerAction_, angleAction_}) {
+    a->setCheckable(true);
+    window->addAction(a);
+  }
+  connect(rulerAction_, &QAction::toggled, this, [this](bool on) {
+    if (on) setKind(Kind::Ruler);
+    else if (kind_ == Kind::Ruler) setKind(Kind::None);
+  });
+  connect(angleAction_, &QAction::toggled, this, [this](bool on) {
+    if (on) setKind(Kind::Angle);
+    else if (kind_ == Kind::Angle) setKind(Kind::None);
+  });
+  centreAction_ = new QAction("Measure at Pick &Centre", window);
+  centreAction_->setCheckable(true);
+  centreAction_->setToolTip("3D view: endpoints at the centre of the picked structure instead of its front surface");
+
+  dvrOverlay_ = std::make_unique<render::MeasureOverlay>(dvr_->renderer());
+  for (int i = 0; i < 3; ++i) {
+    mprOverlays_[size_t(i)] = std::make_unique<render::MeasureOverlay>(mpr_[size_t(i)]->renderer());
+    mpr_[size_t(i)]->vtkWidget()->installEventFilter(this);
+    connect(mpr_[size_t(i)], &MprView::planeChanged, this, [this, i] { updatePane(i); });
+  }
+  dvr_->vtkWidget()->installEventFilter(this);
+}
+
+MeasureTool::~MeasureTool() = default;
+
+void MeasureTool::setSeries(std::shared_ptr<const OpenSeries> series) {
+  series_ = std::move(series);
+  pending_.clear();
+  redraw();
+}
+
+void MeasureTool::setKind(Kind kind) {
+  kind_ = kind;
+  pending_.clear();
+  const QSignalBlocker r(rulerAction_), a(angleAction_);
+  rulerAction_->setChecked(kind == Kind::Ruler);
+  angleAction_->setChecked(kind == Kind::Angle);
+  if (kind == Kind::Ruler) emit message("Ruler: click two points (Escape cancels, M ends)", 5000);
+  if (kind == Kind::Angle) emit message("Angle: click three points, the second is the vertex (Escape cancels, A ends)", 5000);
+  redraw();
+}
+
+picking::Position MeasureTool::pickPosition() const {
+  return centreAction_->isChecked() ? picking::Position::Centre : picking::Position::Front;
+}
+
+bool MeasureTool::placeAtDvr(const QPointF& logicalPos) {
+  picking::Ray ray;
+  if (!series_ || !dvr_->rayAt(logicalPos, ray)) return false;
+  picking::PickOptions options;
+  options.method = choice_->method();
+  options.position = pickPosition();
+  const picking::PickResult r = picking::pick(series_->scene, ray, options);
+  if (!r.hit) {
+    emit message(QString("Measure: %1 - no point placed").arg(picking::missReasonText(r.reason)), 5000);
+    return false;
+  }
+  placePoint(r.positionLps);
+  return true;
+}
+
+void MeasureTool::placeAtMpr(MprView* pane, const QPoint& widgetPos) {
+  if (pane->hasVolume()) placePoint(pane->widgetToLps(widgetPos));
+}
+
+void MeasureTool::placePoint(const core::Vec3& lps) {
+  if (!active()) return;
+  pending_.push_back(lps);
+  const size_t needed = kind_ == Kind::Ruler ? 2 : 3;
+  if (pending_.size() >= needed) finishMeasurement();
+  else redraw();
+}
+
+void MeasureTool::finishMeasurement() {
+  if (kind_ == Kind::Ruler) {
+    measurements_.lines.push_back({nextName('L').toStdString(), {pending_[0], pending_[1]}});
+    emit message(QString("%1: %2").arg(nameAt(int(measurements_.lines.size()) - 1), mmText(measurements_.lines.back().lengthMm())), 8000);
+  } else {
+    measurements_.angles.push_back({nextName('A').toStdString(), {pending_[0], pending_[1], pending_[2]}});
+    emit message(QString("%1: %2").arg(nameAt(count() - 1), degText(measurements_.angles.back().angleDeg())), 8000);
+  }
+  pending_.clear();
+  redraw();
+  emit measurementsChanged();
+}
+
+QString MeasureTool::nextName(char prefix) const {
+  const auto taken = [this](const std::string& name) {
+    for (const markups::Line& l : measurements_.lines)
+      if (l.name == name) return true;
+    for (const markups::Angle& a : measurements_.angles)
+      if (a.name == name) return true;
+    return false;
+  };
+  size_t n = (prefix == 'L' ? measurements_.lines.size() : measurements_.angles.size()) + 1;
+  while (taken(std::string(1, prefix) + "-" + std::to_string(n))) ++n;
+  return QString("%1-%2").arg(prefix).arg(n);
+}
+
+int MeasureTool::count() const { return int(measurements_.lines.size() + measurements_.angles.size()); }
+
+QString MeasureTool::nameAt(int row) const {
+  const size_t lines = measurements_.lines.size();
+  return QString::fromStdString(size_t(row) < lines ? measurements_.lines[size_t(row)].name
+                                                    : measurements_.angles[size_t(row) - lines].name);
+}
+
+QString MeasureTool::valueTextAt(int row) const {
+  const size_t lines = measurements_.lines.size();
+  return size_t(row) < lines ? mmText(measurements_.lines[size_t(row)].lengthMm())
+                             : degText(measurements_.angles[size_t(row) - lines].angleDeg());
+}
+
+core::Vec3 MeasureTool::focusPointAt(int row) const {
+  const size_t lines = measurements_.lines.size();
+  if (size_t(row) < lines) {
+    const auto& p = measurements_.lines[size_t(row)].pointsLps;
+    return 0.5 * (p[0] + p[1]);
+  }
+  return measurements_.angles[size_t(row) - lines].pointsLps[1];
+}
+
+void MeasureTool::addMeasurements(const markups::Document& d) {
+  measurements_.lines.insert(measurements_.lines.end(), d.lines.begin(), d.lines.end());
+  measurements_.angles.insert(measurements_.angles.end(), d.angles.begin(), d.angles.end());
+  measurements_.curves.insert(measurements_.curves.end(), d.curves.begin(), d.curves.end());
+  selected_ = -1;
+  redraw();
+  emit measurementsChanged();
+}
+
+void MeasureTool::remove(int row) {
+  if (row < 0 || row >= count()) return;
+  const size_t lines = measurements_.lines.size();
+  if (size_t(row) < lines) measurements_.lines.erase(measurements_.lines.begin() + row);
+  else measurements_.angles.erase(measurements_.angles.begin() + (row - int(lines)));
+  selected_ = -1;
+  redraw();
+  emit measurementsChanged();
+}
+
+void MeasureTool::clear() {
+  measurements_ = {};
+  pending_.clear();
+  selected_ = -1;
+  redraw();
+  emit measurementsChanged();
+}
+
+void MeasureTool::select(int row) {
+  selected_ = row >= 0 && row < count() ? row : -1;
+  redraw();
+  if (selected_ >= 0) emit focusRequested(focusPointAt(selected_));
+}
+
+// ---- drawing ----------------------------------------------------------------------------
+
+namespace {
+
+struct Shape {
+  std::vector<core::Vec3> points;
+  std::string label;
+  bool selected;
+};
+
+std::vector<Shape> shapesOf(const MeasureTool& tool) {
+  std::vector<Shape> shapes;
+  const markups::Document& m = tool.measurements();
+  int row = 0;
+  for (const markups::Line& l : m.lines) {
+    shapes.push_back({{l.pointsLps[0], l.pointsLps[1]}, labelOf(l.name, tool.valueTextAt(row)), row == tool.selected()});
+    ++row;
+  }
+  for (const markups::Angle& a : m.angles) {
+    shapes.push_back({{a.pointsLps.begin(), a.pointsLps.end()}, labelOf(a.name, tool.valueTextAt(row)), row == tool.selected()});
+    ++row;
+  }
+  if (!tool.pendingPoints().empty()) shapes.push_back({tool.pendingPoints(), "", true});
+  return shapes;
+}
+
+}  // namespace
+
+void MeasureTool::updatePane(int pane) {
+  MprView* view = mpr_[size_t(pane)];
+  std::vector<render::MeasureGeometry> drawn;
+  if (view->hasVolume()) {
+    vtkMatrix4x4* m = view->sliceToLps();
+    const core::Vec3 origin{m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3)};
+    const core::Vec3 normal{m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)};
+    const double tolerance = 0.5 * view->sliceStepMm();  // what this slice stands for
+    for (const Shape& s : shapesOf(*this)) {
+      render::MeasureGeometry g = render::measureOnPlane(s.points, s.label, origin, normal, tolerance);
+      g.selected = s.selected;
+      if (!g.points.empty()) drawn.push_back(std::move(g));
+    }
+  }
+  mprOverlays_[size_t(pane)]->show(drawn);
+}
+
+void MeasureTool::redraw() {
+  std::vector<render::MeasureGeometry> whole;
+  if (series_)
+    for (const Shape& s : shapesOf(*this)) {
+      whole.push_back(render::wholeMeasure(s.points, s.label));
+      whole.back().selected = s.selected;
+    }
+  dvrOverlay_->show(whole);
+  for (int i = 0; i < 3; ++i) updatePane(i);
+  scheduleRender();
+}
+
+void MeasureTool::scheduleRender() {
+  // One render of each pane per event-loop turn, as the panes themselves do.
+  if (renderPending_) return;
+  renderPending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    renderPending_ = false;
+    dvr_->render();
+    for (MprView* m : mpr_) m->vtkWidget()->renderWindow()->Render();
+  });
+}
+
+// ---- mouse --------------------------------------------------------------------------------
+
+bool MeasureTool::eventFilter(QObject* watched, QEvent* event) {
+  if (!active()) return false;
+  const QEvent::Type type = event->type();
+  if (type == QEvent::KeyPress && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+    if (pending_.empty()) setKind(Kind::None);
+    else {
+      pending_.clear();
+      redraw();
+    }
+    return true;
+  }
+  if (type != QEvent::MouseButtonPress && type != QEvent::MouseButtonDblClick && type != QEvent::MouseButtonRelease)
+    return false;
+  auto* mouse = static_cast<QMouseEvent*>(event);
+  if (mouse->button() != Qt::LeftButton) return false;
+  if (watched == dvr_->vtkWidget()) {
+    // A quick second click in the 3D view is a point, not "maximise the pane".
+    if (type != QEvent::MouseButtonDblClick) return false;
+    placeAtDvr(mouse->localPos());
+    return true;
+  }
+  const auto it = std::find_if(mpr_.begin(), mpr_.end(), [watched](MprView* m) { return m->vtkWidget() == watched; });
+  if (it == mpr_.end()) return false;
+  const size_t i = size_t(it - mpr_.begin());
+  // The left button places points while a tool is on (no window/level drag, no crosshair
+  // move); right and middle drags, the wheel and keys stay the pane's.
+  if (type == QEvent::MouseButtonRelease) {
+    if (pressed_[i] && (mouse->pos() - pressPos_[i]).manhattanLength() <= kClickSlopPx) placeAtMpr(*it, mouse->pos());
+    pressed_[i] = false;
+  } else {
+    pressed_[i] = true;
+    pressPos_[i] = mouse->pos();
+  }
+  return true;
+}
+
+}  // namespace ui
