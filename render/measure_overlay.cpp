@@ -42,8 +42,7 @@ vtkIdType add(vtkPolyData* data, const core::Vec3& p) { return data->GetPoints()
 }  // namespace
 
 MeasureOverlay::MeasureOverlay(vtkRenderer* pane)
-    : pane_(pane),
-      renderer_(vtkSmartPointer<vtkRenderer>::New()),
+    : renderer_(vtkSmartPointer<vtkRenderer>::New()),
       lines_(vtkSmartPointer<vtkPolyData>::New()),
       selectedLines_(vtkSmartPointer<vtkPolyData>::New()),
       points_(vtkSmartPointer<vtkPolyData>::New()) {

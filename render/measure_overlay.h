@@ -31,7 +31,7 @@ class MeasureOverlay {
   int labelCount() const;  // labels shown, for tests
 
  private:
-  vtkSmartPointer<vtkRenderer> pane_, renderer_;
+  vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkPolyData> lines_, selectedLines_, points_;
   vtkSmartPointer<vtkActor> lineActor_, selectedActor_, pointActor_;
   std::vector<vtkSmartPointer<vtkTextActor>> labels_;

@@ -43,6 +43,18 @@ lung, abdomen; 0: the data's default. View &gt; Window/Level applies a preset to
 <li>Right-drag: zoom. Middle-drag: pan. R: reset the pane.</li>
 </ul>
 
+<h3>Measurements</h3>
+<ul>
+<li><b>M</b> (Measure &gt; Ruler, toolbar): each left click places a ruler's end, two make a ruler.
+<b>A</b> (Angle): three clicks, the second is the vertex. Press the key again to stop; <b>Escape</b> drops
+the points placed so far.</li>
+<li>In an MPR pane a point is where you click on the slice; in the 3D view it is a pick along the click's
+ray with the Pick menu's method, at the <b>front surface</b> of what is seen (Measure &gt; Measure at Pick
+Centre for its centre). Dragging still rotates, zooms and pans.</li>
+<li>Every view shows the rulers and angles it contains or crosses, with the length (mm) or angle (degrees).
+The <b>Measurements</b> dock lists them: select one to move the crosshairs to it, <b>Delete</b> removes it.</li>
+</ul>
+
 <h3>Rendering dock</h3>
 <p>Transfer-function preset; the opacity editor over the histogram (drag a point, double-click to add,
 right-click to remove); shading; quality (sample distance 2x, 1x or 0.5x the smallest voxel spacing);
@@ -54,7 +66,8 @@ composite or maximum-intensity blending. The picker always uses exactly these se
 A folder with several series asks which one. Loading runs in the background (Cancel in the status
 bar); if it fails the study already open stays open.</li>
 <li>File &gt; Save Screenshot (Ctrl+Shift+S) writes the whole window as PNG.</li>
-<li>File &gt; Export Picks (Ctrl+E) writes every pick as a 3D Slicer markups file (.mrk.json, LPS).</li>
+<li>File &gt; Export Picks (Ctrl+E) writes every pick, ruler and angle as a 3D Slicer markups file (.mrk.json, LPS);
+File &gt; Open Markups (Ctrl+Shift+O) reads one back (points, rulers, angles, curves; LPS or RAS).</li>
 </ul>
 
 <h3>Conventions</h3>

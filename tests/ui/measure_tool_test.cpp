@@ -13,6 +13,7 @@
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cmath>
+#include <iostream>
 
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
@@ -103,6 +104,11 @@ class MeasureToolTest : public wstest::WorkstationTest {
     QApplication::processEvents();
   }
   MeasureTool& tool() { return *window->measureTool(); }
+  // For the tests that place points without the 3D view: its volume hidden renders fast.
+  void hideVolume() {
+    window->setDvrShown(false);
+    QApplication::processEvents();
+  }
   ui::DvrView& dvr() { return *window->dvrView(); }
   // A click in the 3D view; returns the analytic surface point under it.
   Vec3 clickDvrAt(const QPoint& p) {
@@ -145,6 +151,8 @@ TEST_F(MeasureToolTest, RulerBetweenFrontPicksFromBothSidesMeasuresTheSphere) {
   EXPECT_LT(norm(line.pointsLps[1] - back), kHalfVoxel);
   // Against the analytic chord between the two rays' surface points (about the diameter).
   EXPECT_NEAR(line.lengthMm(), norm(back - front), kHalfVoxel);
+  std::cout << "ruler " << line.lengthMm() << " mm, analytic " << norm(back - front) << " mm, ends off by "
+            << norm(line.pointsLps[0] - front) << " and " << norm(line.pointsLps[1] - back) << " mm\n";
   EXPECT_GT(line.lengthMm(), 2 * kRadius - 1.0);
   EXPECT_EQ(line.name, "L-1");
   // A click-to-slice did not happen: the tool took the clicks.
@@ -169,11 +177,13 @@ TEST_F(MeasureToolTest, AngleOfThreeSurfacePicksIsTheGeometrys) {
   const markups::Angle& angle = tool().measurements().angles[0];
   const double expected = markups::Angle{"truth", {truth[0], truth[1], truth[2]}}.angleDeg();
   EXPECT_NEAR(angle.angleDeg(), expected, 1.0);
+  std::cout << "angle " << angle.angleDeg() << " deg, analytic " << expected << " deg\n";
   EXPECT_GT(expected, 30.0);  // a real angle, not a degenerate one
   saveArtifact("angle_dvr");
 }
 
 TEST_F(MeasureToolTest, RulerAcrossTheAxialSliceMeasuresTheCircleItCuts) {
+  hideVolume();
   ui::MprView& axial = *window->mprView(render::PatientPlane::Axial);
   // Through the crosshair at 12 mm above the centre: a circle of radius sqrt(r^2 - 12^2).
   window->mprView(render::PatientPlane::Axial)->setCrosshair(kCentre + Vec3{0, 0, 12});
@@ -191,6 +201,7 @@ TEST_F(MeasureToolTest, RulerAcrossTheAxialSliceMeasuresTheCircleItCuts) {
   // A click lands on a pixel: the pane's mm per pixel bounds the error at each end.
   const double mmPerPx = 2 * axial.renderer()->GetActiveCamera()->GetParallelScale() / axial.vtkWidget()->height();
   EXPECT_NEAR(line.lengthMm(), 2 * rho, std::max(kHalfVoxel, 1.5 * mmPerPx));
+  std::cout << "axial ruler " << line.lengthMm() << " mm, analytic chord " << 2 * rho << " mm, " << mmPerPx << " mm/px\n";
   for (const Vec3& p : line.pointsLps) EXPECT_NEAR(p.z, z, 1e-6);  // on the slice
   // The clicks placed points only: the crosshair stayed.
   EXPECT_NEAR(axial.crosshair().z, kCentre.z + 12, 1.0);
@@ -198,6 +209,7 @@ TEST_F(MeasureToolTest, RulerAcrossTheAxialSliceMeasuresTheCircleItCuts) {
 }
 
 TEST_F(MeasureToolTest, DockSelectionMovesTheCrosshairsAndDeleteRemoves) {
+  hideVolume();
   tool().setKind(MeasureTool::Kind::Ruler);
   tool().placePoint(kCentre + Vec3{-10, 0, 5});
   tool().placePoint(kCentre + Vec3{10, 4, 5});
@@ -248,6 +260,7 @@ TEST_F(MeasureToolTest, ExportThenOpenGivesBackEveryMeasurementExactly) {
 }
 
 TEST_F(MeasureToolTest, ABadFileShowsTheDialogAndChangesNothing) {
+  hideVolume();
   tool().setKind(MeasureTool::Kind::Ruler);
   tool().placePoint(kCentre);
   tool().placePoint(kCentre + Vec3{0, 0, 10});
