@@ -68,7 +68,7 @@ if(SIGHTLINE_RENDER)
   set(SIGHTLINE_VTK_COMPONENTS
     CommonCore CommonDataModel CommonTransforms ImagingCore InteractionStyle InteractionWidgets
     RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 RenderingAnnotation
-    RenderingFreeType RenderingImage IOImage)
+    RenderingFreeType RenderingImage IOImage FiltersCore FiltersSources)
   # render/ links these; only ui/ adds VTK's Qt widget.
   list(TRANSFORM SIGHTLINE_VTK_COMPONENTS PREPEND VTK:: OUTPUT_VARIABLE SIGHTLINE_VTK_RENDER_LIBRARIES)
   if(SIGHTLINE_GUI)

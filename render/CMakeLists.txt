@@ -14,6 +14,8 @@ sightline_library(NAME render SOURCES
   slice_plane.cpp    # one oblique plane geometry (standard library only)
   plane_reslice.cpp  # thin planes and slabs through vtkImageReslice
   pick_slab.cpp      # the picked plane and its slab from the WYSIWYP interval
-  oblique_frame.cpp) # double-oblique MPR: the three planes rotated about the crosshair
-target_link_libraries(sightline_render PUBLIC Sightline::io Sightline::picking ${SIGHTLINE_VTK_RENDER_LIBRARIES})
+  oblique_frame.cpp  # double-oblique MPR: the three planes rotated about the crosshair
+  curve_overlay.cpp  # a traced curve in the 3D view and cut by an MPR plane
+  reformat_image_scene.cpp)  # a CPR or cross-section image with window/level and markers
+target_link_libraries(sightline_render PUBLIC Sightline::io Sightline::picking Sightline::reformat ${SIGHTLINE_VTK_RENDER_LIBRARIES})
 sightline_vtk_autoinit(sightline_render)

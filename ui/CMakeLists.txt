@@ -21,7 +21,10 @@ sightline_library(NAME ui SOURCES
   dvr_view.cpp
   pick_report.cpp
   demo_volume.cpp
-  help_text.cpp)
-target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::phantom
+  help_text.cpp
+  trace_tool.cpp     # trace mode in the 3D view
+  curve_editor.cpp   # the curve in 3D and MPR, control-point drags, curve files
+  cpr_view.cpp)      # the curved-MPR and cross-section dock
+target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
   Qt5::Widgets VTK::GUISupportQt)
 sightline_vtk_autoinit(sightline_ui)

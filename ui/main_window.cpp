@@ -27,6 +27,9 @@
 
 #include "markups/markups_file.h"
 #include "ui/click_to_slice.h"
+#include "ui/cpr_view.h"
+#include "ui/curve_editor.h"
+#include "ui/trace_tool.h"
 #include "ui/demo_volume.h"
 #include "ui/dvr_view.h"
 #include "ui/open_series.h"
@@ -72,6 +75,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   profile_ = new ProfilePlot;
   rendering_ = new RenderingPanel;
   clickToSlice_ = new ClickToSlice(dvr_, mpr_, profile_, pickChoice_, this);
+  trace_ = new TraceTool(dvr_, this);
+  curve_ = new CurveEditor(dvr_, mpr_, this);
+  cpr_ = new CprView;
   buildActions();
   buildMenus();
   buildToolBar();
@@ -151,6 +157,15 @@ void MainWindow::buildMenus() {
     QString error;
     if (!path.isEmpty() && !exportPicks(path, &error)) QMessageBox::warning(this, "Export Picks", error);
   }, QKeySequence("Ctrl+E"));
+  file->addAction("Open C&urve (Slicer .mrk.json)...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open Curve", QString(), "Slicer markups (*.mrk.json *.json)");
+    if (!path.isEmpty()) openCurve(path);
+  });
+  file->addAction("Save Cur&ve (Slicer .mrk.json)...", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save Curve", "curve.mrk.json", "Slicer markups (*.mrk.json)");
+    QString error;
+    if (!path.isEmpty() && !saveCurve(path, &error)) QMessageBox::warning(this, "Save Curve", error);
+  });
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
@@ -179,6 +194,11 @@ void MainWindow::buildMenus() {
     statusBar()->showMessage("Picks cleared", 3000);
   });
 
+  QMenu* traceMenu = menuBar()->addMenu("&Trace");
+  traceMenu->addAction(trace_->toolAction());
+  traceMenu->addAction(trace_->recentreAction());
+  traceMenu->addAction("&Clear Curve", curve_, &CurveEditor::clear);
+
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Mouse, Keys and Conventions", this, &MainWindow::showHelp, QKeySequence::HelpContents);
   help->addAction("&About Sightline", this, &MainWindow::showAbout);
@@ -194,6 +214,7 @@ void MainWindow::buildToolBar() {
   bar->addWidget(pickChoice_->methodBox());
   bar->addAction(pickChoice_->frontAction());
   bar->addAction(hideDvrAction_);
+  bar->addAction(trace_->toolAction());
 }
 
 void MainWindow::buildDocks() {
@@ -209,7 +230,20 @@ void MainWindow::buildDocks() {
   resizeDocks({renderingDock, profileDock}, {320, 520}, Qt::Vertical);
   resizeDocks({renderingDock}, {400}, Qt::Horizontal);
 
+  // The curved MPR beside the 2x2 grid rather than in it: the curve stays visible in 3D and
+  // MPR while it is read and dragged (docs/trace.md).
+  auto* cprDock = new QDockWidget("Curved MPR", this);
+  cprDock->setObjectName("cprDock");
+  cprDock->setWidget(cpr_);
+  addDockWidget(Qt::LeftDockWidgetArea, cprDock);
+  resizeDocks({cprDock}, {420}, Qt::Horizontal);
+  cprDock->hide();
+  connect(curve_, &CurveEditor::curveChanged, cprDock, [this, cprDock] {
+    if (curve_->hasCurve()) cprDock->show();
+  });
+
   viewMenu_->addSeparator();
+  viewMenu_->addAction(cprDock->toggleViewAction());
   viewMenu_->addAction(renderingDock->toggleViewAction());
   viewMenu_->addAction(profileDock->toggleViewAction());
 }
@@ -341,6 +375,8 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   if (!presetName.empty()) applyPreset(series->scene, presetName);
   series_ = std::move(series);
   clickToSlice_->setSeries(series_);
+  trace_->setSeries(series_);
+  cpr_->setSeries(series_);
   rendering_->setSeries(series_);
   {
     const QSignalBlocker b(hideDvrAction_);
@@ -350,6 +386,8 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   dvr_->setSeries(series_);
   const render::WindowLevel wl = mpr_[0]->windowLevel();
   dvr_->setSliceWindowLevel(wl.window, wl.level);
+  cpr_->setWindowLevel(wl.window, wl.level);
+  curve_->setSeries(series_);  // after the panes have the volume: it draws in them
   const core::Grid& g = volume->grid;
   setWindowTitle(QString("Sightline - %1").arg(label));
   pickLabel_->setText(QString("%1: %2 x %3 x %4 voxels of %5 x %6 x %7 mm. Click the 3D view to place a slice.")
@@ -390,6 +428,7 @@ void MainWindow::sceneChanged() {
   if (!series_) return;
   dvr_->applyScene(series_->scene);
   clickToSlice_->forgetLastPick();  // the same click may now pick something else
+  trace_->sceneChanged();
 }
 
 void MainWindow::setMethod(picking::Method method) { pickChoice_->setMethod(method); }
@@ -414,6 +453,7 @@ void MainWindow::applyWindowLevel(double window, double level, MprView* except) 
   for (MprView* m : mpr_)
     if (m != except) m->setWindowLevel(window, level);
   dvr_->setSliceWindowLevel(window, level);
+  cpr_->setWindowLevel(window, level);
 }
 
 void MainWindow::connectPanes() {
@@ -423,6 +463,9 @@ void MainWindow::connectPanes() {
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
   connect(pickChoice_, &PickMethodChoice::methodChanged, clickToSlice_, &ClickToSlice::forgetLastPick);
   connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
+  connect(trace_, &TraceTool::message, statusBar(), &QStatusBar::showMessage);
+  connect(trace_, &TraceTool::traced, curve_, &CurveEditor::setTracedCurve);
+  connect(curve_, &CurveEditor::curveChanged, this, [this] { cpr_->setCurve(curve_->controlPoints()); });
   connect(rendering_, &RenderingPanel::message, statusBar(), &QStatusBar::showMessage);
   connect(dvr_, &DvrView::sliceMoved, this, [this](const core::Vec3& p) { moveCrosshairs(p, nullptr); });
   connect(dvr_, &DvrView::maximiseToggled, this, [this] { toggleMaximise(dvr_); });
@@ -481,6 +524,23 @@ bool MainWindow::exportPicks(const QString& path, QString* error) const {
     return false;
   }
 }
+
+bool MainWindow::openCurve(const QString& path) {
+  QString error;
+  if (series_ && curve_->open(path, &error)) {
+    statusBar()->showMessage(QString("Opened curve %1").arg(path), 5000);
+    return true;
+  }
+  if (!series_) error = "open a series before a curve";
+  auto* box = new QMessageBox(QMessageBox::Critical, "Open Curve", error, QMessageBox::Ok, this);
+  box->setObjectName("curveErrorDialog");
+  box->setInformativeText("The curve shown stays as it was.");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+  return false;
+}
+
+bool MainWindow::saveCurve(const QString& path, QString* error) const { return curve_->save(path, error); }
 
 void MainWindow::showHelp() {
   auto* browser = new QTextBrowser;

@@ -27,6 +27,9 @@ namespace ui {
 
 struct OpenSeries;
 class ClickToSlice;
+class CprView;
+class CurveEditor;
+class TraceTool;
 class DvrView;
 class LoadWorker;
 class MprView;
@@ -72,6 +75,14 @@ class MainWindow : public QMainWindow {
   // false. Both need an open series.
   bool openTransferFunction(const QString& path);
   bool saveTransferFunction(const QString& path, QString* error);
+
+  // Traced curves (docs/trace.md) as Slicer Curve markups. A bad file opens the error dialog
+  // (objectName curveErrorDialog), keeps the curve and returns false.
+  bool openCurve(const QString& path);
+  bool saveCurve(const QString& path, QString* error) const;
+  TraceTool* traceTool() const { return trace_; }
+  CurveEditor* curveEditor() const { return curve_; }
+  CprView* cprView() const { return cpr_; }
 
   bool saveScreenshot(const QString& path, QString* error);
   bool exportPicks(const QString& path, QString* error) const;
@@ -125,6 +136,9 @@ class MainWindow : public QMainWindow {
   RenderingPanel* rendering_ = nullptr;
   PickMethodChoice* pickChoice_ = nullptr;
   ClickToSlice* clickToSlice_ = nullptr;
+  TraceTool* trace_ = nullptr;
+  CurveEditor* curve_ = nullptr;
+  CprView* cpr_ = nullptr;
   RecentFolders* recent_ = nullptr;
   LoadWorker* loader_ = nullptr;
   bool chooseSeriesAutomatically_ = false;

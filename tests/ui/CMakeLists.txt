@@ -60,3 +60,8 @@ sightline_add_test(NAME gui_stress_test LABELS gui TIMEOUT 420
   SOURCES gui_stress_test.cpp ../reliability/broken_corpus.cpp ../reliability/dicom_edit.cpp
   LIBS Sightline::ui Sightline::phantom gdcmMSFF sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(gui_stress_test)
+# Trace mode, the curve in 3D and MPR, the curved-MPR dock (issue 15); runs sightline-cli trace.
+sightline_add_test(NAME trace_gui_test LABELS gui TIMEOUT 300
+  SOURCES trace_gui_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_support sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(trace_gui_test)
