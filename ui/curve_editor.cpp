@@ -120,12 +120,13 @@ int CurveEditor::controlPointAt(MprView* pane, const QPoint& widgetPos) const {
 void CurveEditor::moveControlPoint(int index, const Vec3& lps) {
   if (index < 0 || index >= static_cast<int>(points_.size())) return;
   points_[index] = lps;
+  // The 3D view is redrawn when the drag ends: a full-quality DVR frame per mouse move would
+  // make the drag lag (seconds on llvmpipe, docs/performance.md); the MPR panes are cheap.
   dvrOverlay_->setCurve(points_, points_);
   for (int i = 0; i < 3; ++i) {
     mprOverlays_[i]->setCurve(points_, points_);
     redrawPane(i);
   }
-  dvr_->render();
   emit curveChanged();
 }
 

@@ -27,6 +27,21 @@ accumulated opacity A and its derivatives along the last ray, the candidate inte
 one highlighted) and where every method would have picked.</li>
 </ul>
 
+<h3>Trace and curved MPR</h3>
+<ul>
+<li><b>T</b> (Trace in the toolbar or the Trace menu) turns the trace tool on: a <b>left-drag</b> in
+the 3D view along a vessel you see traces its centreline (every mouse move picks along its ray and
+keeps to the vessel it started on). <b>Ctrl+left-drag</b> traces without the tool. The status bar
+counts the moves on the vessel and the gaps bridged, or says the trace ended. Trace &gt; Recentre
+moves the curve onto the vessel's axis (on by default).</li>
+<li>The curve is drawn in the 3D view and, near the slice, in each MPR pane (a ring where it
+crosses the slice); <b>drag a control point</b> in an MPR pane to move it in that slice.</li>
+<li>The <b>Curved MPR</b> dock shows the straightened (or stretched) CPR, rotatable about the
+curve, and the cross-section at the marked position with the lumen's minimum and maximum
+diameter and area; the wheel or a drag on the CPR moves the cross-section.</li>
+<li>File &gt; Save Curve / Open Curve: Slicer Curve markups (.mrk.json, LPS).</li>
+</ul>
+
 <h3>3D view navigation</h3>
 <ul>
 <li>Left-drag: rotate. Right-drag: zoom. Middle-drag or Shift+left-drag (no slice shown): pan.

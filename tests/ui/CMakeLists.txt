@@ -65,3 +65,11 @@ sightline_add_test(NAME trace_gui_test LABELS gui TIMEOUT 300
   SOURCES trace_gui_test.cpp workstation_fixture.cpp
   LIBS Sightline::ui Sightline::phantom sightline_test_support sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(trace_gui_test)
+# Trace and curved-MPR speed (figures in docs/performance.md); the smoke test only checks it runs.
+add_executable(trace_bench trace_bench.cpp)
+target_link_libraries(trace_bench PRIVATE Sightline::ui Qt5::Test benchmark::benchmark)
+sightline_warnings(trace_bench)
+sightline_vtk_autoinit(trace_bench)
+add_test(NAME trace_bench_smoke COMMAND trace_bench
+  --benchmark_filter=BM_TraceStroke|BM_CrossSectionStep --benchmark_min_time=0.01)
+set_tests_properties(trace_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)

@@ -4,7 +4,10 @@
 // control-point drag in an MPR pane moves the curve and the CPR follows; the CPR of a straight
 // tube is centred on its middle column and the cross-section measures the tube's diameter;
 // curve files round-trip and a bad one changes nothing; a stroke over nothing makes no curve.
+#include <QAction>
 #include <QApplication>
+#include <QComboBox>
+#include <QSlider>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -21,6 +24,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include <vtkCamera.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -80,24 +84,40 @@ picking::TransferFunction vesselTf() {
   return tf;
 }
 
+// One window for the suite (loading the series is most of a test's time); each test starts
+// from no curve, the tool off, the CPR at 0 degrees straightened and the camera reset.
 class TraceGuiTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    SIGHTLINE_REQUIRE_DISPLAY();
-    window = std::make_unique<ui::MainWindow>();
-    window->resize(1200, 800);
-    window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  static void SetUpTestSuite() {
+    if (!testsupport::haveDisplay()) return;
+    shared = new ui::MainWindow;
+    shared->resize(1200, 800);
+    shared->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(shared));
     bool opened = false;
     QObject scope;
-    QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
-    window->openFolder(seriesFolder());
+    QObject::connect(shared, &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
+    shared->openFolder(seriesFolder());
     ASSERT_TRUE(wstest::waitFor([&] { return opened; }, 60000)) << "loading timed out";
-    window->setTransferFunction(vesselTf());
+    shared->setTransferFunction(vesselTf());
     QApplication::processEvents();
+  }
+  static void TearDownTestSuite() {
+    delete shared;
+    shared = nullptr;
+  }
+  void SetUp() override {
+    SIGHTLINE_REQUIRE_DISPLAY();
+    ASSERT_NE(shared, nullptr);
+    ASSERT_NE(shared->series(), nullptr) << "the series did not open";
+    window = shared;
+    window->curveEditor()->clear();
+    window->traceTool()->toolAction()->setChecked(false);
+    window->findChild<QSlider*>("cprRotation")->setValue(0);
+    window->findChild<QComboBox*>("cprMode")->setCurrentIndex(0);
+    window->dvrView()->resetCamera();
     window->renderAll();
   }
-  void TearDown() override { window.reset(); }
 
   // Logical widget position of an LPS point through a pane's renderer.
   static QPointF toWidget(QVTKOpenGLNativeWidget* w, vtkRenderer* r, const Vec3& p) {
@@ -152,8 +172,10 @@ class TraceGuiTest : public ::testing::Test {
     return m.hasMatch() ? m.captured(1).toDouble() : NAN;
   }
 
-  std::unique_ptr<ui::MainWindow> window;
+  static ui::MainWindow* shared;
+  ui::MainWindow* window = nullptr;
 };
+ui::MainWindow* TraceGuiTest::shared = nullptr;
 
 TEST_F(TraceGuiTest, StrokeThroughTheDvrTracesTheVesselAsTheCliDoes) {
   const std::vector<Vec3> stroke = vesselStroke(160);
@@ -211,6 +233,57 @@ TEST_F(TraceGuiTest, StrokeThroughTheDvrTracesTheVesselAsTheCliDoes) {
     EXPECT_LT(core::norm(Vec3{a[0].toDouble(), a[1].toDouble(), a[2].toDouble()} - tool.curve()[i]), 1e-6) << i;
   }
   saveArtifact("trace_stroke");
+}
+
+TEST_F(TraceGuiTest, WithTheToolOnAPlainDragTracesAndDoesNotTurnTheCamera) {
+  vtkCamera* camera = window->dvrView()->renderer()->GetActiveCamera();
+  double before[3];
+  camera->GetPosition(before);
+  window->traceTool()->toolAction()->trigger();  // as the toolbar button or T
+  ASSERT_TRUE(window->traceTool()->toolAction()->isChecked());
+  QVTKOpenGLNativeWidget* w = window->dvrView()->vtkWidget();
+  vtkRenderer* r = window->dvrView()->renderer();
+  const std::vector<Vec3> stroke = vesselStroke(80);
+  send(w, QEvent::MouseButtonPress, toWidget(w, r, stroke.front()), Qt::LeftButton, Qt::NoModifier);
+  for (size_t i = 1; i < stroke.size(); ++i)
+    send(w, QEvent::MouseMove, toWidget(w, r, stroke[i]), Qt::LeftButton, Qt::NoModifier);
+  send(w, QEvent::MouseButtonRelease, toWidget(w, r, stroke.back()), Qt::NoButton, Qt::NoModifier);
+  QApplication::processEvents();
+  double after[3];
+  camera->GetPosition(after);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(after[c], before[c]) << "the stroke rotated the camera";
+  EXPECT_TRUE(window->curveEditor()->hasCurve());
+  EXPECT_EQ(window->traceTool()->rays().size(), stroke.size());
+}
+
+TEST_F(TraceGuiTest, RotationSliderTurnsTheCprAboutTheCurve) {
+  setStraightTubeCurve();
+  const reformat::Image at0 = window->cprView()->cprImage();
+  auto* slider = window->findChild<QSlider*>("cprRotation");
+  ASSERT_NE(slider, nullptr);
+  slider->setValue(180);
+  // Half a turn about the curve mirrors every row across the middle column.
+  const reformat::Image& at180 = window->cprView()->cprImage();
+  ASSERT_EQ(at180.width, at0.width);
+  ASSERT_EQ(at180.height, at0.height);
+  double worst = 0;
+  for (int y = 0; y < at0.height; ++y)
+    for (int x = 0; x < at0.width; ++x) {
+      const float a = at0.at(at0.width - 1 - x, y), b = at180.at(x, y);
+      if (std::isnan(a) || std::isnan(b)) EXPECT_EQ(std::isnan(a), std::isnan(b));
+      else worst = std::max(worst, double(std::abs(a - b)));
+    }
+  EXPECT_LT(worst, 1e-2) << "HU";
+  // A straight curve has no bends: stretched equals straightened.
+  slider->setValue(0);
+  window->findChild<QComboBox*>("cprMode")->setCurrentIndex(1);
+  const reformat::Image& stretched = window->cprView()->cprImage();
+  ASSERT_EQ(stretched.values.size(), at0.values.size());
+  worst = 0;
+  for (size_t i = 0; i < at0.values.size(); ++i)
+    if (std::isfinite(at0.values[i]) && std::isfinite(stretched.values[i]))
+      worst = std::max(worst, double(std::abs(at0.values[i] - stretched.values[i])));
+  EXPECT_LT(worst, 1e-2) << "HU";
 }
 
 TEST_F(TraceGuiTest, StrokeOverNothingVisibleSaysSoAndMakesNoCurve) {
