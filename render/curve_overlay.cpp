@@ -10,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
@@ -80,7 +81,7 @@ vtkSmartPointer<vtkActor> actorFor(vtkAlgorithmOutput* port, vtkPolyData* data, 
 }  // namespace
 
 CurveOverlay::CurveOverlay(vtkRenderer* renderer, Style style)
-    : renderer_(renderer),
+    : renderer_(style == Style::Volume ? vtkSmartPointer<vtkRenderer>::New() : vtkSmartPointer<vtkRenderer>(renderer)),
       style_(style),
       lines_(vtkSmartPointer<vtkPolyData>::New()),
       points_(vtkSmartPointer<vtkPolyData>::New()),
@@ -96,6 +97,12 @@ CurveOverlay::CurveOverlay(vtkRenderer* renderer, Style style)
   glyphs_->SetScaleModeToScaleByScalar();
   glyphs_->OrientOff();
   if (style_ == Style::Volume) {
+    layerWindow_ = renderer->GetRenderWindow();
+    renderer_->SetLayer(1);
+    renderer_->InteractiveOff();
+    renderer_->SetActiveCamera(renderer->GetActiveCamera());
+    if (layerWindow_->GetNumberOfLayers() < 2) layerWindow_->SetNumberOfLayers(2);
+    layerWindow_->AddRenderer(renderer_);
     tube_ = vtkSmartPointer<vtkTubeFilter>::New();
     tube_->SetInputData(lines_);
     tube_->SetNumberOfSides(10);
@@ -127,6 +134,7 @@ CurveOverlay::~CurveOverlay() {
   renderer_->RemoveActor(lineActor_);
   renderer_->RemoveActor(pointActor_);
   if (crossingActor_) renderer_->RemoveActor(crossingActor_);
+  if (layerWindow_) layerWindow_->RemoveRenderer(renderer_);
 }
 
 void CurveOverlay::setCurve(const picking::Polyline& curve, const picking::Polyline& controlPoints) {

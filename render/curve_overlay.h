@@ -1,5 +1,6 @@
 // A traced curve and its control points drawn in a renderer whose world is LPS mm: in the 3D
-// view as a tube with a sphere per control point; in an MPR pane as the parts of the curve
+// view as a tube with a sphere per control point, in a layer over the rendering (a curve
+// traced inside an opaque vessel would otherwise be hidden by it); in an MPR pane as the parts of the curve
 // within a slab about the slice plane, projected onto it, with the control points in that
 // slab (the ones that can be dragged there) and a ring where the curve crosses the plane.
 #pragma once
@@ -12,6 +13,7 @@
 class vtkActor;
 class vtkGlyph3D;
 class vtkPolyData;
+class vtkRenderWindow;
 class vtkRenderer;
 class vtkTubeFilter;
 
@@ -28,7 +30,9 @@ picking::Polyline curvePlaneCrossings(const picking::Polyline& curve, const core
 class CurveOverlay {
  public:
   enum class Style { Volume, Slice };
-  CurveOverlay(vtkRenderer* renderer, Style style);  // adds its actors, hidden until setCurve
+  // Adds its actors (hidden until setCurve) to the renderer, or for Volume to a renderer of
+  // its own in the window's layer 1 sharing the renderer's camera.
+  CurveOverlay(vtkRenderer* renderer, Style style);
   ~CurveOverlay();                                   // removes them
   CurveOverlay(const CurveOverlay&) = delete;
   CurveOverlay& operator=(const CurveOverlay&) = delete;
@@ -48,6 +52,7 @@ class CurveOverlay {
   void rebuild();
 
   vtkSmartPointer<vtkRenderer> renderer_;  // held: the pane may go first
+  vtkSmartPointer<vtkRenderWindow> layerWindow_;  // Volume: the window renderer_ was added to
   Style style_;
   picking::Polyline curve_, control_;
   core::Vec3 planePoint_, towards_{0, 0, 1};
