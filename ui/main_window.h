@@ -27,6 +27,9 @@ namespace ui {
 
 struct OpenSeries;
 class ClickToSlice;
+class CprView;
+class CurveEditor;
+class TraceTool;
 class DvrView;
 class LoadWorker;
 class MeasureTool;
@@ -74,11 +77,19 @@ class MainWindow : public QMainWindow {
   bool openTransferFunction(const QString& path);
   bool saveTransferFunction(const QString& path, QString* error);
 
+  // Traced curves (docs/trace.md) as Slicer Curve markups. A bad file opens the error dialog
+  // (objectName curveErrorDialog), keeps the curve and returns false.
+  bool openCurve(const QString& path);
+  bool saveCurve(const QString& path, QString* error) const;
+  TraceTool* traceTool() const { return trace_; }
+  CurveEditor* curveEditor() const { return curve_; }
+  CprView* cprView() const { return cpr_; }
+
   bool saveScreenshot(const QString& path, QString* error);
   // File > Export Picks: the picks, rulers, angles and curves as one Slicer markups file.
   bool exportPicks(const QString& path, QString* error) const;
-  // File > Open Markups: adds the file's points to the picks and its rulers, angles and
-  // curves to the measurements. A file that cannot be read (not Slicer markups, another
+  // File > Open Markups: adds the file's points to the picks, its rulers and angles to the
+  // measurements, and shows its first curve in the curve editor (others are kept for export). A file that cannot be read (not Slicer markups, another
   // coordinate system, ...) opens the error dialog (objectName markupsErrorDialog), changes
   // nothing and returns false.
   bool openMarkups(const QString& path);
@@ -134,6 +145,9 @@ class MainWindow : public QMainWindow {
   PickMethodChoice* pickChoice_ = nullptr;
   ClickToSlice* clickToSlice_ = nullptr;
   MeasureTool* measure_ = nullptr;
+  TraceTool* trace_ = nullptr;
+  CurveEditor* curve_ = nullptr;
+  CprView* cpr_ = nullptr;
   RecentFolders* recent_ = nullptr;
   LoadWorker* loader_ = nullptr;
   bool chooseSeriesAutomatically_ = false;
