@@ -26,7 +26,13 @@ sightline_library(NAME ui SOURCES
   help_text.cpp
   trace_tool.cpp     # trace mode in the 3D view
   curve_editor.cpp   # the curve in 3D and MPR, control-point drags, curve files
-  cpr_view.cpp)      # the curved-MPR and cross-section dock
+  cpr_view.cpp       # the curved-MPR and cross-section dock
+  pacs_dialog.cpp      # File > Open from PACS: query, study/series tables, retrieve
+  pacs_worker.cpp      # PACS jobs on a worker thread
+  pacs_cache.cpp       # the local cache of retrieved series
+  pacs_store.cpp       # File > Store Picks to PACS
+  servers_editor.cpp   # the servers file in the GUI
+  sr_export.cpp)       # picks as a DICOM SR
 target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
-  Qt5::Widgets VTK::GUISupportQt)
+  Sightline::pacs Qt5::Widgets VTK::GUISupportQt)
 sightline_vtk_autoinit(sightline_ui)

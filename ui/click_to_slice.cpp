@@ -46,6 +46,8 @@ void ClickToSlice::click(const QPointF& logicalPos) {
   dvr_->showSlice(point, dvr_->viewDirection());
   for (MprView* m : mpr_) m->setCrosshair(point);
   picks_.push_back({"P-" + std::to_string(picks_.size() + 1), point, summary.toStdString()});
+  picksHow_.push_back({picking::methodName(lastPick_->method),
+                       lastPick_->position == picking::Position::Front ? "front" : "centre"});
 }
 
 }  // namespace ui

@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "render/click_spot.h"
@@ -37,8 +38,21 @@ class ClickToSlice : public QObject {
 
   const std::optional<PickReport>& lastPick() const { return lastPick_; }
   const std::vector<markups::Point>& picks() const { return picks_; }
-  void clearPicks() { picks_.clear(); }
-  void addPicks(const std::vector<markups::Point>& points) { picks_.insert(picks_.end(), points.begin(), points.end()); }
+  // How each of picks() was made, one per pick, as the DICOM SR records it (method
+  // "wysiwyp", "first-hit", ...; position "front" or "centre"); picks opened from a markups
+  // file are "imported" / "file".
+  struct PickHow {
+    std::string method, position;
+  };
+  const std::vector<PickHow>& picksHow() const { return picksHow_; }
+  void clearPicks() {
+    picks_.clear();
+    picksHow_.clear();
+  }
+  void addPicks(const std::vector<markups::Point>& points) {
+    picks_.insert(picks_.end(), points.begin(), points.end());
+    picksHow_.resize(picks_.size(), PickHow{"imported", "file"});
+  }
 
  signals:
   void volumeShownRequested(bool shown);  // the same spot again, or a click on the hidden volume
@@ -54,6 +68,7 @@ class ClickToSlice : public QObject {
   std::optional<PickReport> lastPick_;
   render::ClickSpot lastClick_;
   std::vector<markups::Point> picks_;
+  std::vector<PickHow> picksHow_;
 };
 
 }  // namespace ui

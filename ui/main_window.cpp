@@ -33,6 +33,11 @@
 #include "ui/demo_volume.h"
 #include "ui/dvr_view.h"
 #include "ui/open_series.h"
+#include "pacs/servers_file.h"
+#include "ui/pacs_cache.h"
+#include "ui/pacs_dialog.h"
+#include "ui/pacs_store.h"
+#include "ui/sr_export.h"
 #include "ui/pick_method_choice.h"
 #include "ui/help_text.h"
 #include "ui/load_worker.h"
@@ -129,6 +134,18 @@ void MainWindow::buildActions() {
     const QString dir = QFileDialog::getExistingDirectory(this, "Open DICOM Folder");
     if (!dir.isEmpty()) openFolder(dir);
   });
+  openPacsAction_ = new QAction("Open from &PACS...", this);
+  openPacsAction_->setObjectName("openFromPacsAction");
+  connect(openPacsAction_, &QAction::triggered, this, [this] {
+    auto* dialog = new PacsDialog(QString::fromStdString(pacs::defaultServersPath()), PacsCache::defaultRoot(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &PacsDialog::folderReady, this, [this, dialog](const QString& folder) {
+      dialog->close();
+      openFolder(folder);
+    });
+    dialog->show();
+  });
+  pacsStore_ = new PacsStore(QString::fromStdString(pacs::defaultServersPath()), this);
   hideDvrAction_ = new QAction("&Hide 3D Volume", this);
   hideDvrAction_->setCheckable(true);
   hideDvrAction_->setShortcut(Qt::Key_H);
@@ -142,6 +159,7 @@ void MainWindow::buildMenus() {
   recent_ = new RecentFolders(file->addMenu("Open &Recent"), this);
   connect(recent_, &RecentFolders::openRequested, this, &MainWindow::openFolder);
   file->addAction("Open &Demo Study", this, &MainWindow::openDemo);
+  file->addAction(openPacsAction_);
   file->addSeparator();
   file->addAction(rendering_->openAction());
   file->addAction(rendering_->saveAction());
@@ -155,15 +173,25 @@ void MainWindow::buildMenus() {
     const QString path = QFileDialog::getOpenFileName(this, "Open Markups", QString(), "Slicer markups (*.mrk.json *.json)");
     if (!path.isEmpty()) openMarkups(path);
   }, QKeySequence("Ctrl+Shift+O"));
-  file->addAction("&Export Picks (Slicer .mrk.json)...", this, [this] {
+  file->addAction("&Export Picks (Slicer .mrk.json or DICOM SR)...", this, [this] {
     if (clickToSlice_->picks().empty() && measure_->measurements().empty()) {
       statusBar()->showMessage("No picks or measurements to export yet: click the 3D view first", 5000);
       return;
     }
-    const QString path = QFileDialog::getSaveFileName(this, "Export Picks", "picks.mrk.json", "Slicer markups (*.mrk.json)");
+    const QString path = QFileDialog::getSaveFileName(this, "Export Picks", "picks.mrk.json",
+                                                      "Slicer markups (*.mrk.json);;DICOM SR (*.dcm)");
     QString error;
     if (!path.isEmpty() && !exportPicks(path, &error)) QMessageBox::warning(this, "Export Picks", error);
   }, QKeySequence("Ctrl+E"));
+  file->addAction("S&tore Picks to PACS...", this, [this] {
+    if (clickToSlice_->picks().empty()) {
+      statusBar()->showMessage("No picks to store yet: click the 3D view first", 5000);
+      return;
+    }
+    pacsStore_->chooseServerAndStore([this](const QString& path) {
+      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(), path);
+    });
+  })->setObjectName("storePicksToPacsAction");
   file->addAction("Open C&urve (Slicer .mrk.json)...", this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open Curve", QString(), "Slicer markups (*.mrk.json *.json)");
     if (!path.isEmpty()) openCurve(path);
@@ -546,6 +574,16 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportPicks(const QString& path, QString* error) const {
+  if (path.endsWith(".dcm", Qt::CaseInsensitive)) {  // DICOM SR (ui/sr_export.h)
+    try {
+      if (!series_) throw std::runtime_error("no series open");
+      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(), path);
+      return true;
+    } catch (const std::exception& e) {
+      if (error) *error = QString::fromStdString(e.what());
+      return false;
+    }
+  }
   try {
     markups::Document document = measure_->measurements();
     document.points = clickToSlice_->picks();

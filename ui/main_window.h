@@ -34,6 +34,7 @@ class DvrView;
 class LoadWorker;
 class MeasureTool;
 class MprView;
+class PacsStore;
 class PickMethodChoice;
 class ProfilePlot;
 class RecentFolders;
@@ -154,6 +155,8 @@ class MainWindow : public QMainWindow {
 
   QAction* openAction_ = nullptr;
   QAction* hideDvrAction_ = nullptr;
+  QAction* openPacsAction_ = nullptr;  // File > Open from PACS (ui/pacs_dialog.h)
+  PacsStore* pacsStore_ = nullptr;     // File > Store Picks to PACS
   QMenu* viewMenu_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* pickLabel_ = nullptr;

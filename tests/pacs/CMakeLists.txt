@@ -33,3 +33,11 @@ sightline_add_test(NAME pacs_malformed LABELS pacs TIMEOUT 60
 sightline_add_test(NAME pacs_dimse_tls LABELS pacs TIMEOUT 120
   SOURCES pacs_dimse_tls_test.cpp
   LIBS sightline_pacs_testing sightline_test_support Qt5::Core)
+
+# The PACS GUI (File > Open from PACS, SR export, Store to PACS) under Xvfb: label gui too.
+if(SIGHTLINE_GUI)
+  sightline_add_test(NAME pacs_gui LABELS pacs gui TIMEOUT 180
+    SOURCES pacs_gui_test.cpp
+    LIBS sightline_pacs_testing Sightline::ui sightline_test_gui sightline_test_support Qt5::Test)
+  sightline_vtk_autoinit(pacs_gui)
+endif()

@@ -1,0 +1,65 @@
+// PACS work off the GUI thread: query studies and series, retrieve series into the local
+// cache with progress and Cancel, store files. Each job runs on its own QThread and makes
+// its own pacs::Client there (a client belongs to one thread; DICOMweb's Qt Network
+// session needs the thread that made it). Results come back as queued signals on the GUI
+// thread; one job at a time.
+#pragma once
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <atomic>
+#include <functional>
+#include <vector>
+
+#include "pacs/query.h"
+#include "pacs/servers_file.h"
+
+class QThread;
+
+namespace ui {
+
+class PacsWorker : public QObject {
+  Q_OBJECT
+ public:
+  // One series to retrieve into the cache (cacheRoot/<study>/<series>, ui/pacs_cache.h).
+  struct Item {
+    QString studyUid, seriesUid;
+  };
+
+  explicit PacsWorker(QObject* parent = nullptr);
+  ~PacsWorker() override;  // cancels and waits for a running job
+
+  bool busy() const { return thread_ != nullptr && !jobDone_; }
+  void setTimeout(double seconds) { timeoutS_ = seconds; }
+
+  // Each returns false (and does nothing) while a job runs. The password is only handed to
+  // the client (pacs::makeClient); it is never kept beyond the job.
+  bool findStudies(const pacs::Server& server, const QString& password, const pacs::StudyQuery& query);
+  bool findSeries(const pacs::Server& server, const QString& password, const QString& studyUid);
+  // Asks the server how many images each series has, then retrieves them one after the
+  // other; a series is marked complete in the cache only when every listed image is there.
+  bool retrieve(const pacs::Server& server, const QString& password, const QString& cacheRoot,
+                const std::vector<Item>& items);
+  bool store(const pacs::Server& server, const QString& password, const QStringList& files);
+  void cancel() { cancel_ = true; }
+
+ signals:
+  void studiesFound(const std::vector<pacs::StudyRecord>& studies);
+  void seriesFound(const QString& studyUid, const std::vector<pacs::SeriesRecord>& series);
+  void progress(int received, int expected);  // over the whole job; expected -1 when unknown
+  void retrieved(int images, int newImages);  // every series complete in the cache
+  void stored(int accepted);
+  void failed(const QString& message);
+  void cancelled(int received);
+
+ private:
+  using Deliver = std::function<void()>;
+  bool start(std::function<Deliver()> job);
+
+  QThread* thread_ = nullptr;
+  std::atomic<bool> cancel_{false};
+  std::atomic<bool> jobDone_{false};
+  double timeoutS_ = 30;
+};
+
+}  // namespace ui

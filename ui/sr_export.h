@@ -1,0 +1,18 @@
+// The session's picks as a DICOM SR (pacs/sr_writer.h, TID 1500): patient, study and Frame
+// of Reference from an image of the open series, found again in the folder it was loaded
+// from; each pick with its method and position (front/centre). Rulers are not in the GUI's
+// picks yet, so the report holds picks only.
+#pragma once
+#include <QString>
+#include <vector>
+
+#include "ui/click_to_slice.h"
+
+namespace ui {
+
+// Throws std::runtime_error (one line) when the folder holds no image of the series, there
+// are no picks, or writing fails; never overwrites `outPath`.
+void writePicksSr(const QString& seriesFolder, const std::string& seriesUid, const std::vector<markups::Point>& picks,
+                  const std::vector<ClickToSlice::PickHow>& how, const QString& outPath);
+
+}  // namespace ui
