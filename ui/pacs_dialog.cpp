@@ -181,6 +181,7 @@ void PacsDialog::buildUi() {
   progress_ = new QProgressBar(this);
   progress_->setObjectName("retrieveProgress");
   progress_->setTextVisible(true);
+  progress_->setFormat(QString());  // "received / expected images" while retrieving
   progress_->setValue(0);
   retrieve_ = new QPushButton("Retrieve and Open", this);
   retrieve_->setObjectName("retrieveButton");

@@ -141,7 +141,7 @@ ServersEditor::ServersEditor(QString path, QWidget* parent) : QDialog(parent), p
     storeServer(shown_);
     showServer(row);
   });
-  connect(name_, &QLineEdit::textEdited, this, [this](const QString& text) {
+  connect(name_, &QLineEdit::textChanged, this, [this](const QString& text) {
     if (QListWidgetItem* item = list_->item(shown_)) item->setText(text);
   });
   connect(add, &QPushButton::clicked, this, &ServersEditor::addServer);

@@ -12,16 +12,23 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QFile>
 #include <QInputDialog>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTest>
 #include <QTimer>
+
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -39,6 +46,7 @@
 #include "ui/pacs_cache.h"
 #include "ui/pacs_dialog.h"
 #include "ui/pacs_worker.h"
+#include "ui/servers_editor.h"
 
 using pacstest::OrthancServer;
 namespace fs = std::filesystem;
@@ -123,11 +131,14 @@ class PacsGui : public ::testing::TestWithParam<std::string> {
       return nullptr;
     }
     action->trigger();
-    auto* dialog = window_->findChild<ui::PacsDialog*>("pacsDialog");
+    ui::PacsDialog* dialog = nullptr;  // the one just opened (closed ones may await deletion)
+    for (auto* d : window_->findChildren<ui::PacsDialog*>("pacsDialog"))
+      if (d->isVisible()) dialog = d;
     if (!dialog) return nullptr;
     auto* combo = child<QComboBox>(dialog, "serverCombo");
-    combo->setCurrentIndex(combo->findText(QString::fromStdString(GetParam())));
-    EXPECT_EQ(combo->currentText().toStdString(), GetParam());
+    if (combo->findText(QString::fromStdString(GetParam())) >= 0) {
+      combo->setCurrentIndex(combo->findText(QString::fromStdString(GetParam())));
+    }
     return dialog;
   }
   // Search with the fields as they are; waits for the study table (and its series).
@@ -181,6 +192,9 @@ TEST_P(PacsGui, QueryListsTheUploadedStudiesAndTheirSeries) {
   ASSERT_EQ(series->rowCount(), 1);
   EXPECT_EQ(series->item(0, 2)->text().toStdString(), pacstest::attribute(file, core::tag::SeriesDescription));
   EXPECT_EQ(series->item(0, 3)->text().toInt(), int(small_.files.size()));
+
+  // For a person to look at (build/pacs-test-scratch/gui-dialog-*.png).
+  dialog->grab().save(QString::fromStdString(pacstest::scratchFolder("gui-dialog-" + GetParam()) + "/dialog.png"));
 
   // A wildcard name selects the one study.
   child<QLineEdit>(dialog, "patientNameEdit")->setText("Gui*");
@@ -256,6 +270,181 @@ TEST_P(PacsGui, CancelLeavesAConsistentCacheAndNothingOpenedThenRetrieveComplete
   ASSERT_TRUE(waitFor([&] { return ready.count() == 1 && opened(); }, 60000));
   EXPECT_EQ(pacstest::filesEndingWith(folder, ".dcm"), int(large_.files.size()));
   EXPECT_TRUE(pacstest::voxelIdentical(*window_->series()->data.volume, *pacstest::loadOnlySeries(large_.folder)));
+}
+
+// Answers the next modal dialog named `name` (a QInputDialog) with `text`, from the event loop.
+void answerDialog(const char* name, const QString& text, bool* answered) {
+  QTimer::singleShot(20, [name, text, answered] {
+    auto* ask = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+    if (!ask || ask->objectName() != name) return answerDialog(name, text, answered);  // not open yet
+    ask->setTextValue(text);
+    *answered = true;
+    ask->accept();
+  });
+}
+
+TEST_P(PacsGui, RefusalsShowTheErrorDialogWithThePacsErrorAndOpenNothing) {
+  const std::string home = std::getenv("XDG_CONFIG_HOME");
+  const std::string servers = home + "/sightline/servers.json";
+  OrthancServer::Entries refused;
+  const char* wrongPassword = "not-the-password";
+  if (GetParam() == "web") setenv(OrthancServer::kPasswordEnv, wrongPassword, 1);
+  else refused.callingAet = "NOBODY";  // not in Orthanc's DicomModalities
+  OrthancServer::Entries nobody;
+  nobody.httpPort = nobody.dicomPort = pacstest::freePort();
+  for (const auto& entries : {refused, nobody}) {
+    server_->writeServersFile(servers, entries);
+    ui::PacsDialog* dialog = openDialog();
+    ASSERT_TRUE(dialog);
+    search(dialog);
+    QMessageBox* box = nullptr;
+    ASSERT_TRUE(waitFor([&] { return (box = errorDialog()) != nullptr; }));
+    const std::string text = box->text().toStdString();
+    EXPECT_EQ(box->textFormat(), Qt::PlainText);
+    EXPECT_FALSE(text.empty());
+    EXPECT_EQ(text.find(wrongPassword), std::string::npos) << "the password must never be shown";
+    EXPECT_EQ(text.find(OrthancServer::kPassword), std::string::npos);
+    // The dialog shows the pacs/ client's own error, word for word.
+    try {
+      const pacs::Server s = pacs::findServer(pacs::readServersFile(servers), GetParam());
+      const char* env = std::getenv(OrthancServer::kPasswordEnv);
+      pacs::makeClient(s, env ? env : "")->findStudies({});
+      ADD_FAILURE() << "the client accepted what the dialog refused";
+    } catch (const std::exception& e) {
+      EXPECT_EQ(text, e.what());
+    }
+    EXPECT_EQ(child<QTableWidget>(dialog, "studyTable")->rowCount(), 0);
+    box->close();
+    dialog->close();
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+  }
+  EXPECT_EQ(window_->series(), nullptr);
+}
+
+TEST_P(PacsGui, PasswordIsAskedWhenItsVariableIsUnset) {
+  if (GetParam() != "web") GTEST_SKIP() << "DIMSE has no password";
+  unsetenv(OrthancServer::kPasswordEnv);
+  ui::PacsDialog* dialog = openDialog();
+  ASSERT_TRUE(dialog);
+  bool answered = false;
+  answerDialog("pacsPasswordDialog", OrthancServer::kPassword, &answered);
+  search(dialog);
+  EXPECT_TRUE(answered);
+  EXPECT_EQ(errorDialog(), nullptr);
+  EXPECT_GE(rowOf(child<QTableWidget>(dialog, "studyTable"), small_.studyUid), 0);
+}
+
+// dsrdump +Pl prints a point as (POINT,"frame of reference UID",x/y/z).
+std::vector<std::array<double, 3>> pointsIn(const std::string& dump) {
+  std::vector<std::array<double, 3>> out;
+  const std::regex point(R"re(SCOORD3D:[^=]*=\(POINT,"[0-9.]*",([-0-9.e+]+)/([-0-9.e+]+)/([-0-9.e+]+)\))re");
+  for (std::sregex_iterator it(dump.begin(), dump.end(), point), end; it != end; ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])});
+  return out;
+}
+
+TEST_P(PacsGui, PicksExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
+  for (const char* tool : {"/usr/bin/dciodvfy", "/usr/bin/dsrdump"})
+    if (::access(tool, X_OK) != 0) GTEST_SKIP() << tool << " is not installed (scripts/setup installs it)";
+  // Retrieved from the PACS, as a clinician would have it, then a click in the 3D view.
+  ui::PacsDialog* dialog = openDialog();
+  ASSERT_TRUE(dialog);
+  search(dialog);
+  selectSeries(dialog, small_);
+  child<QPushButton>(dialog, "retrieveButton")->click();
+  ASSERT_TRUE(waitFor([&] { return opened(); }));
+  QWidget* dvr = window_->dvrView();
+  window_->clickDvr(QPointF(dvr->width() / 2.0, dvr->height() / 2.0));
+  ASSERT_TRUE(window_->lastPick() && window_->lastPick()->result.hit) << window_->pickStatusText().toStdString();
+  const core::Vec3 pick = window_->lastPick()->result.positionLps;
+
+  const QString sr = QString::fromStdString(pacstest::scratchFolder("gui-sr-" + GetParam())) + "/picks.dcm";
+  QString error;
+  ASSERT_TRUE(window_->exportPicks(sr, &error)) << error.toStdString();
+  const auto v = testsupport::runProcess({"/usr/bin/dciodvfy", sr.toStdString()});
+  EXPECT_TRUE(testsupport::linesStartingWith(v.err + v.out, "Error").empty()) << v.err << v.out;
+  const auto d = testsupport::runProcess({"/usr/bin/dsrdump", "+Pl", "+Pu", sr.toStdString()});
+  ASSERT_EQ(d.exitCode, 0) << d.err;
+  const auto points = pointsIn(d.out);
+  ASSERT_EQ(points.size(), 1u) << d.out;
+  EXPECT_NEAR(points[0][0], pick.x, 0.01);
+  EXPECT_NEAR(points[0][1], pick.y, 0.01);
+  EXPECT_NEAR(points[0][2], pick.z, 0.01);
+  EXPECT_NE(d.out.find("wysiwyp-centre"), std::string::npos) << "the method and position of the pick";
+  EXPECT_EQ(pacstest::attribute(sr.toStdString(), core::tag::StudyInstanceUID), small_.studyUid);
+
+  // File > Store Picks to PACS, the test's server chosen; then a query finds the report.
+  bool answered = false;
+  answerDialog("storeServerDialog", QString::fromStdString(GetParam()), &answered);
+  window_->findChild<QAction*>("storePicksToPacsAction")->trigger();
+  EXPECT_TRUE(answered);
+  ASSERT_TRUE(waitFor([&] {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (w->objectName() == "pacsStoreResultDialog" && w->isVisible()) return true;
+    return errorDialog() != nullptr;
+  }));
+  ASSERT_EQ(errorDialog(), nullptr) << errorDialog()->text().toStdString();
+  const pacs::Server s = pacs::findServer(pacs::readServersFile(std::string(std::getenv("XDG_CONFIG_HOME")) +
+                                                                "/sightline/servers.json"),
+                                          GetParam());
+  int reports = 0;
+  for (const pacs::SeriesRecord& r : pacs::makeClient(s, OrthancServer::kPassword)->findSeries(small_.studyUid))
+    reports += r.modality == "SR";
+  EXPECT_EQ(reports, 1) << "exactly the one report stored, nothing else";
+}
+
+// The servers editor writes the servers file's own form, which the dialog then uses.
+TEST_P(PacsGui, ServersWrittenByTheEditorAreTheFileFormAndWork) {
+  const QString path = QString::fromStdString(std::getenv("XDG_CONFIG_HOME")) + "/sightline/servers.json";
+  QFile::remove(path);
+  {
+    ui::ServersEditor editor(path, window_.get());
+    editor.show();
+    child<QPushButton>(&editor, "addServerButton")->click();
+    child<QLineEdit>(&editor, "serverNameEdit")->setText("hospital");
+    if (GetParam() == "web") {
+      child<QLineEdit>(&editor, "dicomwebUrlEdit")->setText(QString::fromStdString(server_->dicomWebUrl()));
+      child<QLineEdit>(&editor, "userEdit")->setText(OrthancServer::kUser);
+      child<QLineEdit>(&editor, "passwordEnvEdit")->setText(OrthancServer::kPasswordEnv);
+    } else {
+      child<QComboBox>(&editor, "protocolCombo")->setCurrentText("DIMSE");
+      child<QLineEdit>(&editor, "hostEdit")->setText("127.0.0.1");
+      child<QSpinBox>(&editor, "portSpin")->setValue(server_->dicomPort());
+      child<QLineEdit>(&editor, "calledAetEdit")->setText(OrthancServer::kAet);
+      child<QLineEdit>(&editor, "callingAetEdit")->setText(OrthancServer::kCallingAet);
+    }
+    editor.grab().save(QString::fromStdString(pacstest::scratchFolder("gui-servers-" + GetParam()) + "/editor.png"));
+    child<QPushButton>(&editor, "addServerButton")->click();  // a second one, then removed again
+    child<QPushButton>(&editor, "removeServerButton")->click();
+    child<QPushButton>(&editor, "saveServersButton")->click();
+    EXPECT_EQ(editor.result(), QDialog::Accepted);
+  }
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QJsonArray list = QJsonDocument::fromJson(file.readAll()).object().value("servers").toArray();
+  ASSERT_EQ(list.size(), 1);
+  const QJsonObject o = list.at(0).toObject();
+  EXPECT_EQ(o.value("name").toString(), "hospital");
+  if (GetParam() == "web") {
+    EXPECT_EQ(o.keys(), (QStringList{"dicomweb", "name", "password-env", "user"}));
+    EXPECT_EQ(o.value("password-env").toString(), OrthancServer::kPasswordEnv);
+  } else {
+    EXPECT_EQ(o.keys(), (QStringList{"dimse", "name"}));
+    const QJsonObject d = o.value("dimse").toObject();
+    EXPECT_EQ(d.keys(), (QStringList{"called-aet", "calling-aet", "host", "port"}));
+    EXPECT_EQ(d.value("port").toInt(), server_->dicomPort());
+  }
+  file.seek(0);
+  EXPECT_FALSE(file.readAll().contains(OrthancServer::kPassword)) << "never a password";
+
+  ui::PacsDialog* dialog = openDialog();  // its combo holds "hospital" only
+  ASSERT_TRUE(dialog);
+  auto* combo = child<QComboBox>(dialog, "serverCombo");
+  ASSERT_EQ(combo->count(), 1);
+  EXPECT_EQ(combo->currentText(), "hospital");
+  search(dialog);
+  EXPECT_EQ(errorDialog(), nullptr);
+  EXPECT_GE(rowOf(child<QTableWidget>(dialog, "studyTable"), small_.studyUid), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Protocols, PacsGui, ::testing::Values("web", "dimse"));
