@@ -81,8 +81,11 @@ composite or maximum-intensity blending. The picker always uses exactly these se
 A folder with several series asks which one. Loading runs in the background (Cancel in the status
 bar); if it fails the study already open stays open.</li>
 <li>File &gt; Save Screenshot (Ctrl+Shift+S) writes the whole window as PNG.</li>
-<li>File &gt; Export Picks (Ctrl+E) writes every pick, ruler and angle as a 3D Slicer markups file (.mrk.json, LPS);
+<li>File &gt; Export Picks (Ctrl+E) writes every pick, ruler and angle as a 3D Slicer markups file (.mrk.json, LPS)
+or its picks and rulers as a DICOM SR (.dcm); File &gt; Store Picks to PACS sends that SR to a server;
 File &gt; Open Markups (Ctrl+Shift+O) reads one back (points, rulers, angles, curves; LPS or RAS).</li>
+<li>File &gt; Open from PACS queries a PACS and retrieves a series into the local cache (progress and
+Cancel); a series already complete there opens without the network.</li>
 </ul>
 
 <h3>Conventions</h3>

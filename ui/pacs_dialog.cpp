@@ -94,7 +94,7 @@ PacsDialog::PacsDialog(QString serversPath, QString cacheRoot, QWidget* parent)
     studySelected();  // the Cached column
     const QString folder = pendingFolder_;
     pendingFolder_.clear();
-    emit folderReady(folder);
+    if (!closeWhenIdle_) emit folderReady(folder);
   });
   connect(worker_, &PacsWorker::cancelled, this, [this](int received) {
     pendingFolder_.clear();
@@ -106,6 +106,16 @@ PacsDialog::PacsDialog(QString serversPath, QString cacheRoot, QWidget* parent)
 }
 
 PacsDialog::~PacsDialog() = default;
+
+void PacsDialog::done(int result) {
+  if (!worker_->busy()) {
+    QDialog::done(result);
+    return;
+  }
+  closeWhenIdle_ = true;
+  worker_->cancel();
+  status_->setText("Cancelling, then closing...");
+}
 
 QString PacsDialog::cacheRoot() const { return QDir::cleanPath(cacheFolder_->text().trimmed()); }
 
@@ -266,6 +276,7 @@ std::optional<QString> PacsDialog::passwordFor(const pacs::Server& server) {
 }
 
 void PacsDialog::setBusy(bool busy, const QString& status) {
+  if (!busy && closeWhenIdle_) QMetaObject::invokeMethod(this, [this] { QDialog::done(QDialog::Rejected); }, Qt::QueuedConnection);
   search_->setEnabled(!busy);
   retrieve_->setEnabled(!busy);
   serverCombo_->setEnabled(!busy);

@@ -41,6 +41,10 @@ class PacsDialog : public QDialog {
   // One error dialog (objectName pacsErrorDialog), opened without blocking.
   static void showError(QWidget* parent, const QString& title, const QString& message);
 
+  // Closing while a job runs cancels it and closes when the worker is done, so the GUI
+  // thread never waits for the network.
+  void done(int result) override;
+
  signals:
   // A retrieved (or already cached) series or study folder, complete: open it as a folder.
   void folderReady(const QString& folder);
@@ -65,6 +69,7 @@ class PacsDialog : public QDialog {
   std::map<std::string, QString> passwords_;  // typed this session, in memory only
   PacsWorker* worker_ = nullptr;
   QString pendingFolder_;  // what a running retrieve opens when it completes
+  bool closeWhenIdle_ = false;
 
   QComboBox* serverCombo_ = nullptr;
   QLineEdit *patientName_ = nullptr, *patientId_ = nullptr, *dateFrom_ = nullptr, *dateTo_ = nullptr,

@@ -20,6 +20,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -75,6 +76,7 @@ bool waitFor(const std::function<bool()>& condition, int timeoutMs = 30000) {
   while (!condition()) {
     if (elapsed.elapsed() > timeoutMs) return false;
     QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);  // as the main loop would
   }
   return true;
 }
@@ -92,8 +94,11 @@ QMessageBox* errorDialog() {
   return nullptr;
 }
 
-class PacsGui : public ::testing::TestWithParam<std::string> {
+// Each test over one protocol, "web" (DICOMweb) or "dimse": PacsGui runs it over both,
+// PacsGuiWeb over DICOMweb only (the dialog's own logic, or passwords, which DIMSE lacks).
+class PacsGuiBase : public ::testing::Test {
  protected:
+  virtual std::string protocol() const = 0;
   void SetUp() override {
     SIGHTLINE_REQUIRE_DISPLAY();
     if (const std::string why = OrthancServer::missingReason(); !why.empty()) GTEST_SKIP() << why;
@@ -101,7 +106,7 @@ class PacsGui : public ::testing::TestWithParam<std::string> {
     large_ = largeSeries();
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string(test->name());
-    name = name.substr(0, name.find('/')) + "-" + GetParam();
+    name = name.substr(0, name.find('/')) + "-" + protocol();
     server_ = std::make_unique<OrthancServer>(pacstest::scratchFolder("orthanc-gui-" + name),
                                               pacstest::seededStorage("gui", {small_, large_}));
     // The window's defaults (servers file in XDG config, cache in XDG cache), in scratch folders.
@@ -136,8 +141,8 @@ class PacsGui : public ::testing::TestWithParam<std::string> {
       if (d->isVisible()) dialog = d;
     if (!dialog) return nullptr;
     auto* combo = child<QComboBox>(dialog, "serverCombo");
-    if (combo->findText(QString::fromStdString(GetParam())) >= 0) {
-      combo->setCurrentIndex(combo->findText(QString::fromStdString(GetParam())));
+    if (combo->findText(QString::fromStdString(protocol())) >= 0) {
+      combo->setCurrentIndex(combo->findText(QString::fromStdString(protocol())));
     }
     return dialog;
   }
@@ -172,6 +177,15 @@ class PacsGui : public ::testing::TestWithParam<std::string> {
   QString cache_;
 };
 
+class PacsGui : public PacsGuiBase, public ::testing::WithParamInterface<std::string> {
+ protected:
+  std::string protocol() const override { return GetParam(); }
+};
+class PacsGuiWeb : public PacsGuiBase {
+ protected:
+  std::string protocol() const override { return "web"; }
+};
+
 TEST_P(PacsGui, QueryListsTheUploadedStudiesAndTheirSeries) {
   ui::PacsDialog* dialog = openDialog();
   ASSERT_TRUE(dialog);
@@ -194,7 +208,7 @@ TEST_P(PacsGui, QueryListsTheUploadedStudiesAndTheirSeries) {
   EXPECT_EQ(series->item(0, 3)->text().toInt(), int(small_.files.size()));
 
   // For a person to look at (build/pacs-test-scratch/gui-dialog-*.png).
-  dialog->grab().save(QString::fromStdString(pacstest::scratchFolder("gui-dialog-" + GetParam()) + "/dialog.png"));
+  dialog->grab().save(QString::fromStdString(pacstest::scratchFolder("gui-dialog-" + protocol()) + "/dialog.png"));
 
   // A wildcard name selects the one study.
   child<QLineEdit>(dialog, "patientNameEdit")->setText("Gui*");
@@ -272,6 +286,25 @@ TEST_P(PacsGui, CancelLeavesAConsistentCacheAndNothingOpenedThenRetrieveComplete
   EXPECT_TRUE(pacstest::voxelIdentical(*window_->series()->data.volume, *pacstest::loadOnlySeries(large_.folder)));
 }
 
+TEST_F(PacsGuiWeb, ClosingTheDialogDuringARetrieveCancelsItAndOpensNothing) {
+  QPointer<ui::PacsDialog> dialog = openDialog();
+  ASSERT_TRUE(dialog);
+  search(dialog);
+  selectSeries(dialog, large_);
+  QObject::connect(dialog->worker(), &ui::PacsWorker::progress, dialog, [&](int received, int) {
+    if (received >= kCancelAt && dialog->isVisible()) dialog->close();
+  });
+  child<QPushButton>(dialog, "retrieveButton")->click();
+  ASSERT_TRUE(waitFor([&] { return dialog.isNull(); })) << "the dialog did not close";
+  const std::string folder = seriesFolder(large_).toStdString();
+  EXPECT_EQ(pacstest::filesEndingWith(folder, ".partial"), 0);
+  EXPECT_LT(pacstest::filesEndingWith(folder, ".dcm"), int(large_.files.size()));
+  EXPECT_FALSE(ui::PacsCache(cache_).isComplete(QString::fromStdString(large_.studyUid), QString::fromStdString(large_.seriesUid)));
+  QCoreApplication::processEvents();
+  EXPECT_EQ(window_->series(), nullptr);
+  EXPECT_FALSE(window_->loading());
+}
+
 // Answers the next modal dialog named `name` (a QInputDialog) with `text`, from the event loop.
 void answerDialog(const char* name, const QString& text, bool* answered) {
   QTimer::singleShot(20, [name, text, answered] {
@@ -288,7 +321,7 @@ TEST_P(PacsGui, RefusalsShowTheErrorDialogWithThePacsErrorAndOpenNothing) {
   const std::string servers = home + "/sightline/servers.json";
   OrthancServer::Entries refused;
   const char* wrongPassword = "not-the-password";
-  if (GetParam() == "web") setenv(OrthancServer::kPasswordEnv, wrongPassword, 1);
+  if (protocol() == "web") setenv(OrthancServer::kPasswordEnv, wrongPassword, 1);
   else refused.callingAet = "NOBODY";  // not in Orthanc's DicomModalities
   OrthancServer::Entries nobody;
   nobody.httpPort = nobody.dicomPort = pacstest::freePort();
@@ -306,7 +339,7 @@ TEST_P(PacsGui, RefusalsShowTheErrorDialogWithThePacsErrorAndOpenNothing) {
     EXPECT_EQ(text.find(OrthancServer::kPassword), std::string::npos);
     // The dialog shows the pacs/ client's own error, word for word.
     try {
-      const pacs::Server s = pacs::findServer(pacs::readServersFile(servers), GetParam());
+      const pacs::Server s = pacs::findServer(pacs::readServersFile(servers), protocol());
       const char* env = std::getenv(OrthancServer::kPasswordEnv);
       pacs::makeClient(s, env ? env : "")->findStudies({});
       ADD_FAILURE() << "the client accepted what the dialog refused";
@@ -321,8 +354,7 @@ TEST_P(PacsGui, RefusalsShowTheErrorDialogWithThePacsErrorAndOpenNothing) {
   EXPECT_EQ(window_->series(), nullptr);
 }
 
-TEST_P(PacsGui, PasswordIsAskedWhenItsVariableIsUnset) {
-  if (GetParam() != "web") GTEST_SKIP() << "DIMSE has no password";
+TEST_F(PacsGuiWeb, PasswordIsAskedWhenItsVariableIsUnset) {
   unsetenv(OrthancServer::kPasswordEnv);
   ui::PacsDialog* dialog = openDialog();
   ASSERT_TRUE(dialog);
@@ -358,7 +390,7 @@ TEST_P(PacsGui, PicksExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
   ASSERT_TRUE(window_->lastPick() && window_->lastPick()->result.hit) << window_->pickStatusText().toStdString();
   const core::Vec3 pick = window_->lastPick()->result.positionLps;
 
-  const QString sr = QString::fromStdString(pacstest::scratchFolder("gui-sr-" + GetParam())) + "/picks.dcm";
+  const QString sr = QString::fromStdString(pacstest::scratchFolder("gui-sr-" + protocol())) + "/picks.dcm";
   QString error;
   ASSERT_TRUE(window_->exportPicks(sr, &error)) << error.toStdString();
   const auto v = testsupport::runProcess({"/usr/bin/dciodvfy", sr.toStdString()});
@@ -375,7 +407,7 @@ TEST_P(PacsGui, PicksExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
 
   // File > Store Picks to PACS, the test's server chosen; then a query finds the report.
   bool answered = false;
-  answerDialog("storeServerDialog", QString::fromStdString(GetParam()), &answered);
+  answerDialog("storeServerDialog", QString::fromStdString(protocol()), &answered);
   window_->findChild<QAction*>("storePicksToPacsAction")->trigger();
   EXPECT_TRUE(answered);
   ASSERT_TRUE(waitFor([&] {
@@ -386,7 +418,7 @@ TEST_P(PacsGui, PicksExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
   ASSERT_EQ(errorDialog(), nullptr) << errorDialog()->text().toStdString();
   const pacs::Server s = pacs::findServer(pacs::readServersFile(std::string(std::getenv("XDG_CONFIG_HOME")) +
                                                                 "/sightline/servers.json"),
-                                          GetParam());
+                                          protocol());
   int reports = 0;
   for (const pacs::SeriesRecord& r : pacs::makeClient(s, OrthancServer::kPassword)->findSeries(small_.studyUid))
     reports += r.modality == "SR";
@@ -402,7 +434,7 @@ TEST_P(PacsGui, ServersWrittenByTheEditorAreTheFileFormAndWork) {
     editor.show();
     child<QPushButton>(&editor, "addServerButton")->click();
     child<QLineEdit>(&editor, "serverNameEdit")->setText("hospital");
-    if (GetParam() == "web") {
+    if (protocol() == "web") {
       child<QLineEdit>(&editor, "dicomwebUrlEdit")->setText(QString::fromStdString(server_->dicomWebUrl()));
       child<QLineEdit>(&editor, "userEdit")->setText(OrthancServer::kUser);
       child<QLineEdit>(&editor, "passwordEnvEdit")->setText(OrthancServer::kPasswordEnv);
@@ -413,7 +445,7 @@ TEST_P(PacsGui, ServersWrittenByTheEditorAreTheFileFormAndWork) {
       child<QLineEdit>(&editor, "calledAetEdit")->setText(OrthancServer::kAet);
       child<QLineEdit>(&editor, "callingAetEdit")->setText(OrthancServer::kCallingAet);
     }
-    editor.grab().save(QString::fromStdString(pacstest::scratchFolder("gui-servers-" + GetParam()) + "/editor.png"));
+    editor.grab().save(QString::fromStdString(pacstest::scratchFolder("gui-servers-" + protocol()) + "/editor.png"));
     child<QPushButton>(&editor, "addServerButton")->click();  // a second one, then removed again
     child<QPushButton>(&editor, "removeServerButton")->click();
     child<QPushButton>(&editor, "saveServersButton")->click();
@@ -425,7 +457,7 @@ TEST_P(PacsGui, ServersWrittenByTheEditorAreTheFileFormAndWork) {
   ASSERT_EQ(list.size(), 1);
   const QJsonObject o = list.at(0).toObject();
   EXPECT_EQ(o.value("name").toString(), "hospital");
-  if (GetParam() == "web") {
+  if (protocol() == "web") {
     EXPECT_EQ(o.keys(), (QStringList{"dicomweb", "name", "password-env", "user"}));
     EXPECT_EQ(o.value("password-env").toString(), OrthancServer::kPasswordEnv);
   } else {
