@@ -17,8 +17,8 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <cstdlib>
 
+#include "pacs/password.h"
 #include "ui/pacs_cache.h"
 #include "ui/pacs_worker.h"
 #include "ui/servers_editor.h"
@@ -250,29 +250,29 @@ std::optional<pacs::Server> PacsDialog::currentServer() const {
   return servers_[size_t(i)];
 }
 
-std::optional<std::pair<pacs::Server, QString>> PacsDialog::serverWithPassword(const pacs::Server& server,
-                                                                             QWidget* parent) {
-  if (server.user.empty()) return std::pair{server, QString()};
-  if (!server.passwordEnv.empty()) {
-    if (const char* value = std::getenv(server.passwordEnv.c_str())) return std::pair{server, QString::fromUtf8(value)};
-  }
-  QInputDialog ask(parent);
-  ask.setObjectName("pacsPasswordDialog");
-  ask.setWindowTitle("PACS Password");
-  ask.setLabelText(QString("Password for %1 on %2:").arg(QString::fromStdString(server.user), QString::fromStdString(server.name)));
-  ask.setTextEchoMode(QLineEdit::Password);
-  if (ask.exec() != QDialog::Accepted) return std::nullopt;
-  return std::pair{server, ask.textValue()};
+std::optional<QString> PacsDialog::askPassword(const pacs::Server& server, QWidget* parent, bool* asked) {
+  bool declined = false;
+  const std::string password = pacs::passwordFor(server, [&](const std::string& question) {
+    if (asked) *asked = true;
+    QInputDialog ask(parent);
+    ask.setObjectName("pacsPasswordDialog");
+    ask.setWindowTitle("PACS Password");
+    ask.setLabelText(QString::fromStdString(question));
+    ask.setTextEchoMode(QLineEdit::Password);
+    declined = ask.exec() != QDialog::Accepted;
+    return ask.textValue().toStdString();
+  });
+  if (declined) return std::nullopt;
+  return QString::fromStdString(password);
 }
 
-std::optional<QString> PacsDialog::passwordFor(const pacs::Server& server) {
+std::optional<QString> PacsDialog::sessionPassword(const pacs::Server& server) {
   if (auto it = passwords_.find(server.name); it != passwords_.end()) return it->second;
-  auto answer = serverWithPassword(server, this);
-  if (!answer) return std::nullopt;
+  bool asked = false;
+  auto password = askPassword(server, this, &asked);
   // Kept in memory while the dialog lives, so each search need not ask again; never written.
-  const bool prompted = !server.user.empty() && (server.passwordEnv.empty() || !std::getenv(server.passwordEnv.c_str()));
-  if (prompted) passwords_[server.name] = answer->second;
-  return answer->second;
+  if (password && asked) passwords_[server.name] = *password;
+  return password;
 }
 
 void PacsDialog::setBusy(bool busy, const QString& status) {
@@ -317,7 +317,7 @@ void PacsDialog::search() {
     showError(this, "Search", QString::fromStdString(e.what()));
     return;
   }
-  const auto password = passwordFor(*server);
+  const auto password = sessionPassword(*server);
   if (!password) return;
   studies_->setRowCount(0);
   series_->setRowCount(0);
@@ -357,7 +357,7 @@ void PacsDialog::studySelected() {
   const auto server = currentServer();
   series_->setRowCount(0);
   if (study.isEmpty() || !server || worker_->busy()) return;
-  const auto password = passwordFor(*server);
+  const auto password = sessionPassword(*server);
   if (!password) return;
   setBusy(true, "Listing the study's series...");
   worker_->findSeries(*server, *password, study);
@@ -417,7 +417,7 @@ void PacsDialog::retrieve() {
     emit folderReady(folder);
     return;
   }
-  const auto password = passwordFor(*server);
+  const auto password = sessionPassword(*server);
   if (!password) return;
   pendingFolder_ = folder;
   progress_->setRange(0, 0);

@@ -34,10 +34,11 @@ class PacsDialog : public QDialog {
   PacsWorker* worker() const { return worker_; }
   QString cacheRoot() const;
 
-  // The chosen server with its password, asking for the password (QInputDialog, password
-  // mode) when its variable is not set; nullopt when there is none or the user declined.
+  // The server's password as pacs::passwordFor finds it ("" without a user, else its
+  // variable's value), asking (QInputDialog in password mode, objectName pacsPasswordDialog)
+  // when the variable is unset; nullopt when the user declined. *asked: whether it was typed.
   // Also used by Store to PACS.
-  static std::optional<std::pair<pacs::Server, QString>> serverWithPassword(const pacs::Server& server, QWidget* parent);
+  static std::optional<QString> askPassword(const pacs::Server& server, QWidget* parent, bool* asked = nullptr);
   // One error dialog (objectName pacsErrorDialog), opened without blocking.
   static void showError(QWidget* parent, const QString& title, const QString& message);
 
@@ -58,7 +59,7 @@ class PacsDialog : public QDialog {
   void retrieve();
   void setBusy(bool busy, const QString& status);
   std::optional<pacs::Server> currentServer() const;
-  std::optional<QString> passwordFor(const pacs::Server& server);
+  std::optional<QString> sessionPassword(const pacs::Server& server);  // typed ones kept in passwords_
   void fail(const QString& message);
   void showStudies(const std::vector<pacs::StudyRecord>& studies);
   void showSeries(const QString& studyUid, const std::vector<pacs::SeriesRecord>& series);

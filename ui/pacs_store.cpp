@@ -66,12 +66,12 @@ void PacsStore::chooseServerAndStore(const std::function<void(const QString& pat
     PacsDialog::showError(window_, "Store to PACS", QString::fromStdString(e.what()));
     return;
   }
-  const auto withPassword = PacsDialog::serverWithPassword(server, window_);
-  if (!withPassword) {
+  const auto password = PacsDialog::askPassword(server, window_);
+  if (!password) {
     reportDir_.reset();
     return;
   }
-  worker_->store(withPassword->first, withPassword->second, {path});
+  worker_->store(server, *password, {path});
 }
 
 }  // namespace ui

@@ -267,6 +267,9 @@ TEST_P(PacsGui, CancelLeavesAConsistentCacheAndNothingOpenedThenRetrieveComplete
   ticker.stop();
   EXPECT_GT(ticksWhileBusy, 0) << "the GUI thread was blocked during the retrieve";
   EXPECT_GE(maxProgress, kCancelAt);
+  auto* bar = child<QProgressBar>(dialog, "retrieveProgress");  // images received / listed
+  EXPECT_EQ(bar->maximum(), int(large_.files.size()));
+  EXPECT_GE(bar->value(), kCancelAt);
   const std::string folder = seriesFolder(large_).toStdString();
   const int kept = pacstest::filesEndingWith(folder, ".dcm");
   EXPECT_EQ(pacstest::filesEndingWith(folder, ".partial"), 0);
