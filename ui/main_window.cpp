@@ -184,12 +184,14 @@ void MainWindow::buildMenus() {
     if (!path.isEmpty() && !exportPicks(path, &error)) QMessageBox::warning(this, "Export Picks", error);
   }, QKeySequence("Ctrl+E"));
   file->addAction("S&tore Picks to PACS...", this, [this] {
-    if (clickToSlice_->picks().empty()) {
-      statusBar()->showMessage("No picks to store yet: click the 3D view first", 5000);
+    if (clickToSlice_->picks().empty() && measure_->measurements().lines.empty()) {
+      statusBar()->showMessage("No picks or rulers to store yet: click the 3D view first", 5000);
       return;
     }
     pacsStore_->chooseServerAndStore([this](const QString& path) {
-      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(), path);
+      if (!series_) throw std::runtime_error("no series open");
+      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(),
+                   measure_->measurements().lines, path);
     });
   })->setObjectName("storePicksToPacsAction");
   file->addAction("Open C&urve (Slicer .mrk.json)...", this, [this] {
@@ -577,7 +579,8 @@ bool MainWindow::exportPicks(const QString& path, QString* error) const {
   if (path.endsWith(".dcm", Qt::CaseInsensitive)) {  // DICOM SR (ui/sr_export.h)
     try {
       if (!series_) throw std::runtime_error("no series open");
-      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(), path);
+      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(),
+                   measure_->measurements().lines, path);
       return true;
     } catch (const std::exception& e) {
       if (error) *error = QString::fromStdString(e.what());

@@ -8,8 +8,9 @@
 namespace ui {
 
 void writePicksSr(const QString& seriesFolder, const std::string& seriesUid, const std::vector<markups::Point>& picks,
-                  const std::vector<ClickToSlice::PickHow>& how, const QString& outPath) {
-  if (picks.empty()) throw std::runtime_error("no picks to report");
+                  const std::vector<ClickToSlice::PickHow>& how, const std::vector<markups::Line>& rulers,
+                  const QString& outPath) {
+  if (picks.empty() && rulers.empty()) throw std::runtime_error("no picks or rulers to report");
   if (how.size() != picks.size()) throw std::logic_error("one method per pick expected");
   std::string source;
   try {
@@ -25,6 +26,10 @@ void writePicksSr(const QString& seriesFolder, const std::string& seriesUid, con
   for (size_t i = 0; i < picks.size(); ++i) {
     const core::Vec3& p = picks[i].positionLps;
     content.picks.push_back({{p.x, p.y, p.z}, how[i].method, how[i].position});
+  }
+  for (const markups::Line& line : rulers) {
+    const core::Vec3 &a = line.pointsLps[0], &b = line.pointsLps[1];
+    content.rulers.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}});
   }
   pacs::writeMeasurementReport(source, content, outPath.toStdString());
 }

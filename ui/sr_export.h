@@ -1,7 +1,7 @@
-// The session's picks as a DICOM SR (pacs/sr_writer.h, TID 1500): patient, study and Frame
-// of Reference from an image of the open series, found again in the folder it was loaded
-// from; each pick with its method and position (front/centre). Rulers are not in the GUI's
-// picks yet, so the report holds picks only.
+// The session's picks and rulers as a DICOM SR (pacs/sr_writer.h, TID 1500): patient, study
+// and Frame of Reference from an image of the open series, found again in the folder it was
+// loaded from; each pick with its method and position (front/centre), each ruler with its
+// ends and length. Angles have no place in the writer's report yet and are left out.
 #pragma once
 #include <QString>
 #include <vector>
@@ -11,8 +11,9 @@
 namespace ui {
 
 // Throws std::runtime_error (one line) when the folder holds no image of the series, there
-// are no picks, or writing fails; never overwrites `outPath`.
+// are neither picks nor rulers, or writing fails; never overwrites `outPath`.
 void writePicksSr(const QString& seriesFolder, const std::string& seriesUid, const std::vector<markups::Point>& picks,
-                  const std::vector<ClickToSlice::PickHow>& how, const QString& outPath);
+                  const std::vector<ClickToSlice::PickHow>& how, const std::vector<markups::Line>& rulers,
+                  const QString& outPath);
 
 }  // namespace ui

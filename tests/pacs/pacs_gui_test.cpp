@@ -43,6 +43,7 @@
 #include "tests/support/process_runner.h"
 #include "ui/dvr_view.h"
 #include "ui/main_window.h"
+#include "ui/measure_tool.h"
 #include "ui/open_series.h"
 #include "ui/pacs_cache.h"
 #include "ui/pacs_dialog.h"
@@ -378,7 +379,20 @@ std::vector<std::array<double, 3>> pointsIn(const std::string& dump) {
   return out;
 }
 
-TEST_P(PacsGui, PicksExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
+// dsrdump +Pl prints a polyline as (POLYLINE,"UID",x/y/z,x/y/z,...): its points.
+std::vector<std::array<double, 3>> polylinesIn(const std::string& dump) {
+  std::vector<std::array<double, 3>> out;
+  const std::regex line(R"re(SCOORD3D:[^=]*=\(POLYLINE,"[0-9.]*",([^)]*)\))re");
+  const std::regex point(R"re(([-0-9.e+]+)/([-0-9.e+]+)/([-0-9.e+]+))re");
+  for (std::sregex_iterator it(dump.begin(), dump.end(), line), end; it != end; ++it) {
+    const std::string list = (*it)[1];
+    for (std::sregex_iterator p(list.begin(), list.end(), point); p != end; ++p)
+      out.push_back({std::stod((*p)[1]), std::stod((*p)[2]), std::stod((*p)[3])});
+  }
+  return out;
+}
+
+TEST_P(PacsGui, PicksAndRulersExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
   for (const char* tool : {"/usr/bin/dciodvfy", "/usr/bin/dsrdump"})
     if (::access(tool, X_OK) != 0) GTEST_SKIP() << tool << " is not installed (scripts/setup installs it)";
   // Retrieved from the PACS, as a clinician would have it, then a click in the 3D view.
@@ -392,6 +406,14 @@ TEST_P(PacsGui, PicksExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
   window_->clickDvr(QPointF(dvr->width() / 2.0, dvr->height() / 2.0));
   ASSERT_TRUE(window_->lastPick() && window_->lastPick()->result.hit) << window_->pickStatusText().toStdString();
   const core::Vec3 pick = window_->lastPick()->result.positionLps;
+  // A ruler between two points placed through the measure tool (3 4 12 mm apart: 13 mm).
+  const core::Vec3 rulerA{-10, -20, 110}, rulerB{-7, -16, 122};
+  ui::MeasureTool* measure = window_->measureTool();
+  measure->setKind(ui::MeasureTool::Kind::Ruler);
+  measure->placePoint(rulerA);
+  measure->placePoint(rulerB);
+  measure->setKind(ui::MeasureTool::Kind::None);
+  ASSERT_EQ(measure->measurements().lines.size(), 1u);
 
   const QString sr = QString::fromStdString(pacstest::scratchFolder("gui-sr-" + protocol())) + "/picks.dcm";
   QString error;
@@ -406,6 +428,16 @@ TEST_P(PacsGui, PicksExportAsValidSrThenStoreToPacsIsFoundByAQuery) {
   EXPECT_NEAR(points[0][1], pick.y, 0.01);
   EXPECT_NEAR(points[0][2], pick.z, 0.01);
   EXPECT_NE(d.out.find("wysiwyp-centre"), std::string::npos) << "the method and position of the pick";
+  const auto ruler = polylinesIn(d.out);
+  ASSERT_EQ(ruler.size(), 2u) << d.out;
+  const std::array<double, 3> a{rulerA.x, rulerA.y, rulerA.z}, b{rulerB.x, rulerB.y, rulerB.z};
+  for (size_t c = 0; c < 3; ++c) {
+    EXPECT_NEAR(ruler[0][c], a[c], 0.01);
+    EXPECT_NEAR(ruler[1][c], b[c], 0.01);
+  }
+  std::smatch length;
+  ASSERT_TRUE(std::regex_search(d.out, length, std::regex(R"re(Length"\)="([0-9.]+)" \(mm,UCUM)re"))) << d.out;
+  EXPECT_NEAR(std::stod(length[1]), 13.0, 0.01) << "the ruler's length in mm";
   EXPECT_EQ(pacstest::attribute(sr.toStdString(), core::tag::StudyInstanceUID), small_.studyUid);
 
   // File > Store Picks to PACS, the test's server chosen; then a query finds the report.
