@@ -49,6 +49,8 @@ void BM_TraceStroke(benchmark::State& state) {
   std::vector<QPointF> moves;
   for (size_t i = 445; i + 15 < axis.size(); i += 2) moves.push_back(toWidget(axis[i]));
   ui::TraceTool& tool = *window->traceTool();
+  // The window would show each stroke's curve (a full-quality 3D frame, the dock): not per move.
+  QObject::disconnect(&tool, &ui::TraceTool::traced, nullptr, nullptr);
   for (auto _ : state) {
     tool.begin();
     for (const QPointF& m : moves) tool.moveTo(m);
