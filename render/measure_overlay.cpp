@@ -1,7 +1,6 @@
 #include "render/measure_overlay.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
 #include <vtkPoints.h>
@@ -103,8 +102,6 @@ void MeasureOverlay::show(const std::vector<MeasureGeometry>& measures) {
   }
   for (vtkPolyData* d : {lines_.Get(), selectedLines_.Get(), points_.Get()}) d->Modified();
 }
-
-int MeasureOverlay::labelCount() const { return int(labels_.size()); }
 
 vtkRenderer* MeasureOverlay::renderer() const { return renderer_; }
 

@@ -28,7 +28,6 @@ class MeasureOverlay {
   // Replaces what is drawn; the caller renders the window.
   void show(const std::vector<MeasureGeometry>& measures);
   vtkRenderer* renderer() const;
-  int labelCount() const;  // labels shown, for tests
 
  private:
   vtkSmartPointer<vtkRenderer> renderer_;

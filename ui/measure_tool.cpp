@@ -1,7 +1,6 @@
 #include "ui/measure_tool.h"
 
 #include <QAction>
-#include <QActionGroup>
 #include <QEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -11,7 +10,6 @@
 #include <vtkRenderWindow.h>
 
 #include <algorithm>
-#include <cstdio>
 
 #include "render/measure_overlay.h"
 #include "ui/dvr_view.h"

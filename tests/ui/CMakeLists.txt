@@ -39,6 +39,8 @@ sightline_add_test(NAME measure_tool_test LABELS gui TIMEOUT 300
   SOURCES measure_tool_test.cpp workstation_fixture.cpp
   LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(measure_tool_test)
+sightline_discover_tests(measure_tool_test LABELS gui TIMEOUT 300 SUFFIX .hidpi FILTER *AxialSlice*
+  ENVIRONMENT QT_SCALE_FACTOR=2)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600

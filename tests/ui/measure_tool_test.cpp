@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -15,9 +16,13 @@
 #include <cmath>
 #include <iostream>
 
+#include <vtkActor2DCollection.h>
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkTextActor.h>
 
 #include "markups/markups_file.h"
 #include "phantom/dicom_writer.h"
@@ -87,6 +92,24 @@ Vec3 entry(const picking::Ray& ray) {
   const Vec3 nearest = ray.originLps + dot(kCentre - ray.originLps, d) * d;
   const double off = norm(nearest - kCentre);
   return nearest - std::sqrt(std::max(0.0, kRadius * kRadius - off * off)) * d;
+}
+
+// The measurement labels ("L-1  42.3 mm") a pane's window draws, read from its renderers.
+QStringList measureLabels(QVTKOpenGLNativeWidget* widget) {
+  QStringList labels;
+  vtkRendererCollection* renderers = widget->renderWindow()->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* r = renderers->GetNextItem()) {
+    vtkActor2DCollection* actors = r->GetActors2D();
+    actors->InitTraversal();
+    while (vtkActor2D* a = actors->GetNextActor2D()) {
+      auto* text = vtkTextActor::SafeDownCast(a);
+      if (!text || !text->GetVisibility() || !text->GetInput()) continue;
+      const QString s = QString::fromUtf8(text->GetInput());
+      if (s.contains(QRegularExpression("^[LA]-\\d+ "))) labels << s;
+    }
+  }
+  return labels;
 }
 
 class MeasureToolTest : public wstest::WorkstationTest {
@@ -206,6 +229,20 @@ TEST_F(MeasureToolTest, RulerAcrossTheAxialSliceMeasuresTheCircleItCuts) {
   // The clicks placed points only: the crosshair stayed.
   EXPECT_NEAR(axial.crosshair().z, kCentre.z + 12, 1.0);
   saveArtifact("ruler_mpr");
+  // Shown where it lies (axial; coronal through the centre) and where it crosses (sagittal);
+  // gone from the axial pane once its slice moves 10 mm away.
+  window->renderAll();
+  QApplication::processEvents();
+  ui::MprView& coronal = *window->mprView(render::PatientPlane::Coronal);
+  ui::MprView& sagittal = *window->mprView(render::PatientPlane::Sagittal);
+  EXPECT_EQ(measureLabels(axial.vtkWidget()), QStringList{"L-1  " + QString::number(line.lengthMm(), 'f', 1) + " mm"});
+  EXPECT_EQ(measureLabels(coronal.vtkWidget()).size(), 1);
+  EXPECT_EQ(measureLabels(sagittal.vtkWidget()).size(), 1);
+  EXPECT_EQ(measureLabels(window->dvrView()->vtkWidget()).size(), 1);
+  axial.setCrosshair(kCentre + Vec3{0, 0, 22});
+  QApplication::processEvents();
+  EXPECT_TRUE(measureLabels(axial.vtkWidget()).isEmpty());
+  EXPECT_EQ(measureLabels(sagittal.vtkWidget()).size(), 1);
 }
 
 TEST_F(MeasureToolTest, DockSelectionMovesTheCrosshairsAndDeleteRemoves) {
