@@ -488,6 +488,15 @@ void MainWindow::connectPanes() {
     moveCrosshairs(p, nullptr);
     dvr_->moveSliceTo(p);
   });
+  // One tool at a time: trace mode takes the 3D view's left button, so it would swallow a
+  // ruler's clicks there, and a ruler click would end a stroke.
+  for (QAction* a : {measure_->rulerAction(), measure_->angleAction()})
+    connect(a, &QAction::toggled, this, [this](bool on) {
+      if (on) trace_->toolAction()->setChecked(false);
+    });
+  connect(trace_->toolAction(), &QAction::toggled, this, [this](bool on) {
+    if (on) measure_->setKind(MeasureTool::Kind::None);
+  });
   connect(clickToSlice_, &ClickToSlice::volumeShownRequested, this, &MainWindow::setDvrShown);
   connect(clickToSlice_, &ClickToSlice::picked, this, [this](const QString& summary) { pickLabel_->setText("Last pick: " + summary); });
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);

@@ -3,6 +3,7 @@
 // grid and opened through the loader. Truth: where each click's ray (built from the
 // camera's own parameters, tests/ui/workstation_fixture) first meets the analytic sphere,
 // and the analytic circle an axial slice cuts from it.
+#include <QAction>
 #include <QApplication>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -30,6 +31,7 @@
 #include "tests/ui/workstation_fixture.h"
 #include "ui/measure_tool.h"
 #include "ui/mpr_view.h"
+#include "ui/trace_tool.h"
 
 namespace {
 
@@ -265,6 +267,25 @@ TEST_F(MeasureToolTest, DockSelectionMovesTheCrosshairsAndDeleteRemoves) {
   ASSERT_EQ(table->rowCount(), 1);
   EXPECT_EQ(table->item(0, 0)->text(), "A-1");
   EXPECT_TRUE(tool().measurements().lines.empty());
+}
+
+TEST_F(MeasureToolTest, RulerAngleAndTraceAreOneToolAtATime) {
+  hideVolume();
+  QAction* trace = window->traceTool()->toolAction();
+  trace->trigger();
+  ASSERT_TRUE(trace->isChecked());
+  tool().rulerAction()->trigger();
+  EXPECT_EQ(tool().kind(), MeasureTool::Kind::Ruler);
+  EXPECT_FALSE(trace->isChecked());
+  tool().angleAction()->trigger();
+  EXPECT_EQ(tool().kind(), MeasureTool::Kind::Angle);
+  EXPECT_FALSE(tool().rulerAction()->isChecked());
+  tool().placePoint(kCentre);
+  trace->trigger();
+  EXPECT_TRUE(trace->isChecked());
+  EXPECT_EQ(tool().kind(), MeasureTool::Kind::None);
+  EXPECT_TRUE(tool().pendingPoints().empty());
+  EXPECT_FALSE(tool().angleAction()->isChecked());
 }
 
 TEST_F(MeasureToolTest, ExportThenOpenGivesBackEveryMeasurementExactly) {
