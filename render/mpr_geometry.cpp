@@ -46,6 +46,20 @@ Vec3 sliceScrollDirection(PatientPlane plane) {
   return {};
 }
 
+// Each plane has a colour; a crosshair line takes the colour of the plane it is the
+// intersection with.
+Rgb planeColour(PatientPlane plane) {
+  switch (plane) {
+    case PatientPlane::Axial:
+      return {241, 90, 90};
+    case PatientPlane::Coronal:
+      return {110, 200, 110};
+    case PatientPlane::Sagittal:
+      return {237, 213, 90};
+  }
+  return {255, 255, 255};
+}
+
 const char* planeName(PatientPlane plane) {
   switch (plane) {
     case PatientPlane::Axial:

@@ -25,6 +25,20 @@ PlaneAxes planeAxes(PatientPlane plane);
 // The direction "next slice" moves along: superior (axial), anterior (coronal), left (sagittal).
 core::Vec3 sliceScrollDirection(PatientPlane plane);
 
+using Rgb = std::array<unsigned char, 3>;
+// Slicer's colour convention: axial red, coronal green, sagittal yellow.
+Rgb planeColour(PatientPlane plane);
+constexpr Rgb kPickedPlaneColour{90, 200, 235};
+
+// One crosshair line: the cut of another plane with the pane's, in that plane's colour.
+struct CrossLine {
+  core::Vec3 directionLps;  // unit, in the pane's plane
+  Rgb colour;
+};
+
+// Rotation handles sit on each crosshair line, this far from the centre (logical pixels).
+constexpr double kRotationHandleOffsetPx = 70;
+
 // "Axial", "Coronal", "Sagittal".
 const char* planeName(PatientPlane plane);
 

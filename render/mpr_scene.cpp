@@ -29,23 +29,10 @@
 #include <vtkUnsignedCharArray.h>
 
 namespace render {
+
 namespace {
 
 using core::Vec3;
-
-// Slicer's colour convention: each plane has a colour; a crosshair line takes the colour of
-// the plane it is the intersection with.
-std::array<unsigned char, 3> planeColour(PatientPlane plane) {
-  switch (plane) {
-    case PatientPlane::Axial:
-      return {241, 90, 90};
-    case PatientPlane::Coronal:
-      return {110, 200, 110};
-    case PatientPlane::Sagittal:
-      return {237, 213, 90};
-  }
-  return {255, 255, 255};
-}
 
 // The patient plane (other than the pane's) whose normal is along the given in-plane axis.
 PatientPlane planeNormalTo(const Vec3& axisLps) {
@@ -73,11 +60,24 @@ vtkSmartPointer<vtkMatrix4x4> matrixFromAxes(const PlaneAxes& axes, double depth
   return m;
 }
 
+// The default cross: lines along the pane's right and up, coloured as the patient planes
+// they are nearest to the cut of.
+std::array<CrossLine, 2> defaultCrossLines(const PlaneAxes& axes) {
+  return {CrossLine{axes.rightLps, planeColour(planeNormalTo(axes.upLps))},
+          CrossLine{axes.upLps, planeColour(planeNormalTo(axes.rightLps))}};
+}
+
+constexpr double kHandleHalfSizePx = 5;
+
 }  // namespace
 
-MprScene::MprScene(PatientPlane plane)
-    : plane_(plane),
-      axes_(planeAxes(plane)),
+MprScene::MprScene(PatientPlane plane) : MprScene(planeName(plane), planeColour(plane), planeAxes(plane)) {}
+
+MprScene::MprScene(const std::string& name, const Rgb& colour, const PlaneAxes& axes)
+    : name_(name),
+      colour_(colour),
+      axes_(axes),
+      crossLineSpecs_(defaultCrossLines(axes)),
       renderer_(vtkSmartPointer<vtkRenderer>::New()),
       overlay_(vtkSmartPointer<vtkRenderer>::New()),
       reslice_(vtkSmartPointer<vtkImageReslice>::New()),
@@ -115,12 +115,10 @@ void MprScene::buildOverlays() {
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colours->SetNumberOfComponents(3);
-  const auto horizontalColour = planeColour(planeNormalTo(axes_.upLps));
-  const auto verticalColour = planeColour(planeNormalTo(axes_.rightLps));
   for (vtkIdType segment = 0; segment < 4; ++segment) {
     const vtkIdType ends[2] = {2 * segment, 2 * segment + 1};
     lines->InsertNextCell(2, ends);
-    colours->InsertNextTypedTuple(segment < 2 ? horizontalColour.data() : verticalColour.data());
+    colours->InsertNextTypedTuple(crossLineSpecs_[segment < 2 ? 0 : 1].colour.data());
   }
   crossLines_ = vtkSmartPointer<vtkPolyData>::New();
   crossLines_->SetPoints(crossPoints_);
@@ -135,6 +133,30 @@ void MprScene::buildOverlays() {
   crossActor_->GetProperty()->LightingOff();
   crossActor_->VisibilityOff();
   overlay_->AddViewProp(crossActor_);
+
+  // Rotation handles: a small filled square on each side of each line (Slicer, OHIF).
+  handlePoints_ = vtkSmartPointer<vtkPoints>::New();
+  handlePoints_->SetNumberOfPoints(16);
+  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  auto handleColours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  handleColours->SetNumberOfComponents(3);
+  for (vtkIdType h = 0; h < 4; ++h) {
+    const vtkIdType corners[4] = {4 * h, 4 * h + 1, 4 * h + 2, 4 * h + 3};
+    quads->InsertNextCell(4, corners);
+    handleColours->InsertNextTypedTuple(crossLineSpecs_[h < 2 ? 0 : 1].colour.data());
+  }
+  handles_ = vtkSmartPointer<vtkPolyData>::New();
+  handles_->SetPoints(handlePoints_);
+  handles_->SetPolys(quads);
+  handles_->GetCellData()->SetScalars(handleColours);
+  auto handleMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  handleMapper->SetInputData(handles_);
+  handleMapper->SetScalarModeToUseCellData();
+  handleActor_ = vtkSmartPointer<vtkActor>::New();
+  handleActor_->SetMapper(handleMapper);
+  handleActor_->GetProperty()->LightingOff();
+  handleActor_->VisibilityOff();
+  overlay_->AddViewProp(handleActor_);
 
   // Orientation letters at the middle of the left, right, top and bottom edges.
   const double positions[4][2] = {{0.01, 0.5}, {0.99, 0.5}, {0.5, 0.99}, {0.5, 0.01}};
@@ -154,13 +176,12 @@ void MprScene::buildOverlays() {
     overlay_->AddViewProp(text);
     letters_[e] = text;
   }
-  const Vec3 edges[4] = {-1.0 * axes_.rightLps, axes_.rightLps, axes_.upLps, -1.0 * axes_.upLps};
-  for (size_t e = 0; e < 4; ++e) letters_[e]->SetInput(orientationLetters(edges[e]).c_str());
+  updateLetters();
 
   // Corner texts: plane name (top left), W/L (top right), slice (bottom left). Plain text
   // actors: vtkCornerAnnotation refits its font on every text change, which costs more
   // than the whole slice frame.
-  const auto colour = planeColour(plane_);
+  const auto colour = colour_;
   const double corners[3][2] = {{0.01, 0.99}, {0.99, 0.99}, {0.01, 0.01}};
   for (size_t c = 0; c < 3; ++c) {
     auto text = vtkSmartPointer<vtkTextActor>::New();
@@ -174,7 +195,7 @@ void MprScene::buildOverlays() {
     overlay_->AddViewProp(text);
     cornerTexts_[c] = text;
   }
-  cornerTexts_[0]->SetInput(planeName(plane_));
+  cornerTexts_[0]->SetInput(name_.c_str());
 
   // Scale bar: a horizontal bar with end ticks at the bottom right, in viewport pixels.
   scalePoints_ = vtkSmartPointer<vtkPoints>::New();
@@ -217,29 +238,17 @@ void MprScene::setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, const co
   reslice_->SetInputData(image);
   reslice_->SetBackgroundLevel(backgroundValue);
 
-  // The output covers the volume's projection on the plane, so scrolling keeps the extent.
+  grid_ = grid;
+  smallestSpacingMm_ = std::min({grid.spacingMm.x, grid.spacingMm.y, grid.spacingMm.z});
+  negativeSlope_ = rescale.slope < 0;
   const auto corners = grid.cornersLps();
-  extentMm_ = {1e300, -1e300, 1e300, -1e300};
-  for (const Vec3& c : corners) {
-    const double u = dot(c, axes_.rightLps), v = dot(c, axes_.upLps);
-    extentMm_[0] = std::min(extentMm_[0], u);
-    extentMm_[1] = std::max(extentMm_[1], u);
-    extentMm_[2] = std::min(extentMm_[2], v);
-    extentMm_[3] = std::max(extentMm_[3], v);
-  }
   diagonalMm_ = std::max(1.0, norm(corners[7] - corners[0]) + norm(corners[6] - corners[1]));
-  const double widthMm = extentMm_[1] - extentMm_[0], heightMm = extentMm_[3] - extentMm_[2];
-  // Pixels as fine as the finest voxel spacing, at most 1024 a side (keeps 512^3 scrolling light).
-  const double finest = std::min({grid.spacingMm.x, grid.spacingMm.y, grid.spacingMm.z});
-  const double pixelMm = std::max(finest, std::max(widthMm, heightMm) / 1023.0);
-  const int nx = static_cast<int>(std::floor(widthMm / pixelMm)) + 1;
-  const int ny = static_cast<int>(std::floor(heightMm / pixelMm)) + 1;
-  reslice_->SetOutputSpacing(pixelMm, pixelMm, 1);
-  reslice_->SetOutputOrigin(extentMm_[0], extentMm_[2], 0);
-  reslice_->SetOutputExtent(0, nx - 1, 0, ny - 1, 0, 0);
+  updateExtent();
+  configureSlab(reslice_, slab_, smallestSpacingMm_, negativeSlope_);
   hasVolume_ = true;
   imageActor_->VisibilityOn();
   crossActor_->VisibilityOn();
+  handleActor_->SetVisibility(handlesShown_);
   for (auto& letter : letters_) letter->VisibilityOn();
   scaleActor_->VisibilityOn();
   scaleLabel_->VisibilityOn();
@@ -251,6 +260,7 @@ void MprScene::clearVolume() {
   reslice_->SetInputData(nullptr);
   imageActor_->VisibilityOff();
   crossActor_->VisibilityOff();
+  handleActor_->VisibilityOff();
   for (auto& letter : letters_) letter->VisibilityOff();
   scaleActor_->VisibilityOff();
   scaleLabel_->VisibilityOff();
@@ -267,13 +277,92 @@ void MprScene::setCrosshair(const Vec3& crosshairLps) {
   imageActor_->SetUserMatrix(sliceToLps_);
 }
 
+void MprScene::updateExtent() {
+  // The output covers the volume's projection on the plane, so scrolling keeps the extent.
+  extentMm_ = {1e300, -1e300, 1e300, -1e300};
+  for (const Vec3& c : grid_.cornersLps()) {
+    const double u = dot(c, axes_.rightLps), v = dot(c, axes_.upLps);
+    extentMm_[0] = std::min(extentMm_[0], u);
+    extentMm_[1] = std::max(extentMm_[1], u);
+    extentMm_[2] = std::min(extentMm_[2], v);
+    extentMm_[3] = std::max(extentMm_[3], v);
+  }
+  const double widthMm = extentMm_[1] - extentMm_[0], heightMm = extentMm_[3] - extentMm_[2];
+  // Pixels as fine as the finest voxel spacing, at most 1024 a side (keeps 512^3 scrolling light).
+  const double pixelMm = std::max(smallestSpacingMm_, std::max(widthMm, heightMm) / 1023.0);
+  const int nx = static_cast<int>(std::floor(widthMm / pixelMm)) + 1;
+  const int ny = static_cast<int>(std::floor(heightMm / pixelMm)) + 1;
+  const double* spacing = reslice_->GetOutputSpacing();
+  reslice_->SetOutputSpacing(pixelMm, pixelMm, spacing[2]);
+  reslice_->SetOutputOrigin(extentMm_[0], extentMm_[2], 0);
+  reslice_->SetOutputExtent(0, nx - 1, 0, ny - 1, 0, 0);
+}
+
+void MprScene::updateLetters() {
+  const Vec3 edges[4] = {-1.0 * axes_.rightLps, axes_.rightLps, axes_.upLps, -1.0 * axes_.upLps};
+  for (size_t e = 0; e < 4; ++e) letters_[e]->SetInput(orientationLetters(edges[e]).c_str());
+}
+
+void MprScene::setAxes(const PlaneAxes& axes) {
+  axes_ = axes;
+  if (hasVolume_) updateExtent();
+  updateLetters();
+  setCrossLines(defaultCrossLines(axes_));
+  setCrosshair(crosshairLps_);
+}
+
+void MprScene::setCrossLines(const std::array<CrossLine, 2>& lines) {
+  crossLineSpecs_ = lines;
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(crossLines_->GetCellData()->GetScalars());
+  auto* handleColours = vtkUnsignedCharArray::SafeDownCast(handles_->GetCellData()->GetScalars());
+  for (vtkIdType i = 0; i < 4; ++i) {
+    colours->SetTypedTuple(i, lines[i < 2 ? 0 : 1].colour.data());
+    handleColours->SetTypedTuple(i, lines[i < 2 ? 0 : 1].colour.data());
+  }
+  colours->Modified();
+  handleColours->Modified();
+}
+
+void MprScene::setRotationHandlesShown(bool shown) {
+  handlesShown_ = shown;
+  handleActor_->SetVisibility(shown && hasVolume_);
+}
+
+void MprScene::setSlab(const Slab& slab) {
+  slab_ = slab;
+  configureSlab(reslice_, slab_, smallestSpacingMm_, negativeSlope_);
+}
+
+double MprScene::depthExtentMm() const {
+  double low = 1e300, high = -1e300;
+  for (const Vec3& c : grid_.cornersLps()) {
+    low = std::min(low, dot(c, axes_.towardsViewerLps));
+    high = std::max(high, dot(c, axes_.towardsViewerLps));
+  }
+  return hasVolume_ ? high - low : 0;
+}
+
+void MprScene::updateHandles(double mmPerLogicalPx) {
+  const Vec3 onPlane = crosshairLps_ + (depthMm_ - dot(crosshairLps_, axes_.towardsViewerLps)) * axes_.towardsViewerLps;
+  const double offset = kRotationHandleOffsetPx * mmPerLogicalPx, half = kHandleHalfSizePx * mmPerLogicalPx;
+  for (int h = 0; h < 4; ++h) {
+    const Vec3& d = crossLineSpecs_[h < 2 ? 0 : 1].directionLps;
+    const Vec3 c = onPlane + ((h % 2 == 0 ? 1.0 : -1.0) * offset) * d;
+    const Vec3 a = half * axes_.rightLps, b = half * axes_.upLps;
+    const Vec3 corners[4] = {c - a - b, c + a - b, c + a + b, c - a + b};
+    for (int k = 0; k < 4; ++k) handlePoints_->SetPoint(4 * h + k, corners[k].x, corners[k].y, corners[k].z);
+  }
+  handlePoints_->Modified();
+}
+
 void MprScene::updateCrossLines(double gapMm) {
-  const double u = dot(crosshairLps_, axes_.rightLps), v = dot(crosshairLps_, axes_.upLps);
   const double reach = 10 * diagonalMm_;  // lines span any zoom and pan
-  const Vec3 onPlane = depthMm_ * axes_.towardsViewerLps;
-  auto at = [&](double du, double dv) { return onPlane + (u + du) * axes_.rightLps + (v + dv) * axes_.upLps; };
-  const Vec3 ends[8] = {at(-reach, 0), at(-gapMm, 0), at(gapMm, 0), at(reach, 0),
-                        at(0, -reach), at(0, -gapMm), at(0, gapMm), at(0, reach)};
+  // The crosshair on this pane's plane (it lies there unless the slab moved the plane).
+  const Vec3 onPlane = crosshairLps_ + (depthMm_ - dot(crosshairLps_, axes_.towardsViewerLps)) * axes_.towardsViewerLps;
+  const Vec3& a = crossLineSpecs_[0].directionLps;
+  const Vec3& b = crossLineSpecs_[1].directionLps;
+  const Vec3 ends[8] = {onPlane - reach * a, onPlane - gapMm * a, onPlane + gapMm * a, onPlane + reach * a,
+                        onPlane - reach * b, onPlane - gapMm * b, onPlane + gapMm * b, onPlane + reach * b};
   for (int i = 0; i < 8; ++i) crossPoints_->SetPoint(i, ends[i].x, ends[i].y, ends[i].z);
   crossPoints_->Modified();
 }
@@ -323,7 +412,9 @@ void MprScene::updateForViewport() {
   camera->SetViewUp(axes_.upLps.x, axes_.upLps.y, axes_.upLps.z);
   camera->SetParallelScale(fitScale / zoom_);
   camera->SetClippingRange(0.5 * distance, 1.5 * distance);
-  updateCrossLines(8 * devicePixelRatio * 2 * camera->GetParallelScale() / height);
+  const double mmPerLogicalPx = devicePixelRatio * 2 * camera->GetParallelScale() / height;
+  updateCrossLines(8 * mmPerLogicalPx);
+  updateHandles(mmPerLogicalPx);
 
   const int fontPx = static_cast<int>(std::lround(16 * devicePixelRatio));
   for (auto& letter : letters_) letter->GetTextProperty()->SetFontSize(fontPx);

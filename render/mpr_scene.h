@@ -1,5 +1,7 @@
-// The VTK side of one MPR pane: reslice pipeline, camera, crosshair and overlays.
-// Everything here is in LPS mm (VTK world) or device pixels; no Qt.
+// The VTK side of one MPR pane: reslice pipeline (thin or slab), camera, crosshair with its
+// rotation handles, and overlays. The pane's plane is any frame (right, up, towards the
+// viewer) through the crosshair: a patient plane, a rotated (double-oblique) plane or the
+// picked plane. Everything here is in LPS mm (VTK world) or device pixels; no Qt.
 #pragma once
 #include <array>
 #include <string>
@@ -8,6 +10,7 @@
 
 #include "core/vec3.h"
 #include "render/mpr_geometry.h"
+#include "render/plane_reslice.h"
 #include "render/window_level.h"
 
 class vtkActor;
@@ -27,6 +30,7 @@ namespace render {
 class MprScene {
  public:
   explicit MprScene(PatientPlane plane);
+  MprScene(const std::string& name, const Rgb& colour, const PlaneAxes& axes);
   ~MprScene();
   MprScene(const MprScene&) = delete;
   MprScene& operator=(const MprScene&) = delete;
@@ -41,6 +45,18 @@ class MprScene {
   bool hasVolume() const { return hasVolume_; }
 
   void setCrosshair(const core::Vec3& crosshairLps);  // reslices the plane through it
+  // Turns the plane (through the crosshair) to a new frame; refits the image extent.
+  void setAxes(const PlaneAxes& axes);
+  const PlaneAxes& axes() const { return axes_; }
+  // The two crosshair lines; by default along the pane's right and up.
+  void setCrossLines(const std::array<CrossLine, 2>& lines);
+  const std::array<CrossLine, 2>& crossLines() const { return crossLineSpecs_; }
+  void setRotationHandlesShown(bool shown);
+  // A slab about the plane (thickness 0: thin), kept while the plane moves.
+  void setSlab(const Slab& slab);
+  const Slab& slab() const { return slab_; }
+  // The volume's extent along the pane's normal (the thickest useful slab), mm.
+  double depthExtentMm() const;
   void setWindowLevel(const WindowLevel& windowLevel);
   void setTexts(const std::string& sliceText, const std::string& windowLevelText);
 
@@ -61,12 +77,22 @@ class MprScene {
 
  private:
   void buildOverlays();
+  void updateExtent();
+  void updateLetters();
+  void updateHandles(double mmPerLogicalPx);
   void updateScaleBar(int widthPx, int heightPx, double devicePixelRatio);
   void updateCrossLines(double gapMm);  // half the central gap, in mm
 
-  PatientPlane plane_;
+  std::string name_;
+  Rgb colour_;
   picking::Rescale rescale_;  // the image's voxels -> values (window/level is in values)
   PlaneAxes axes_;
+  std::array<CrossLine, 2> crossLineSpecs_;
+  bool handlesShown_ = false;
+  Slab slab_;
+  core::Grid grid_;
+  double smallestSpacingMm_ = 1;
+  bool negativeSlope_ = false;
   bool hasVolume_ = false;
   double depthMm_ = 0;  // dot(crosshair, towardsViewer): the plane's offset
   core::Vec3 crosshairLps_;
@@ -84,6 +110,9 @@ class MprScene {
   vtkSmartPointer<vtkPoints> crossPoints_;
   vtkSmartPointer<vtkPolyData> crossLines_;
   vtkSmartPointer<vtkActor> crossActor_;
+  vtkSmartPointer<vtkPoints> handlePoints_;
+  vtkSmartPointer<vtkPolyData> handles_;
+  vtkSmartPointer<vtkActor> handleActor_;
   std::array<vtkSmartPointer<vtkTextActor>, 4> letters_;
   std::array<vtkSmartPointer<vtkTextActor>, 3> cornerTexts_;  // name, W/L, slice
   vtkSmartPointer<vtkPoints> scalePoints_;

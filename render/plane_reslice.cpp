@@ -17,14 +17,26 @@ int slabSampleCount(double thicknessMm, double stepMm) {
   return static_cast<int>(std::ceil(thicknessMm / stepMm - 1e-9)) + 1;
 }
 
+void configureSlab(vtkImageReslice* reslice, const Slab& slab, double smallestSpacingMm, bool negativeSlope) {
+  const int samples = slabSampleCount(slab.thicknessMm, 0.5 * smallestSpacingMm);
+  const double stepMm = samples > 1 ? slab.thicknessMm / (samples - 1) : 1.0;
+  const double* spacing = reslice->GetOutputSpacing();
+  reslice->SetOutputSpacing(spacing[0], spacing[1], stepMm);
+  reslice->SetSlabNumberOfSlices(samples);
+  reslice->SetSlabTrapezoidIntegration(1);
+  reslice->SetSlabSliceSpacingFraction(1.0);
+  const bool max = (slab.mode == SlabMode::Mip) != negativeSlope;
+  if (slab.mode == SlabMode::Mean) reslice->SetSlabModeToMean();
+  else if (max) reslice->SetSlabModeToMax();
+  else reslice->SetSlabModeToMin();
+}
+
 PlaneReslice::PlaneReslice()
     : reslice_(vtkSmartPointer<vtkImageReslice>::New()), axes_(vtkSmartPointer<vtkMatrix4x4>::New()) {
   reslice_->SetInterpolationModeToLinear();
   reslice_->SetOutputDimensionality(2);
   reslice_->SetOutputScalarType(VTK_FLOAT);  // interpolated HU keep their fractions
   reslice_->SetResliceAxes(axes_);
-  reslice_->SetSlabTrapezoidIntegration(1);
-  reslice_->SetSlabSliceSpacingFraction(1.0);
 }
 
 void PlaneReslice::setVolume(const VtkVolume& volume) {
@@ -47,32 +59,10 @@ void PlaneReslice::setPlane(const SlicePlane& plane, const Slab& slab) {
   // Output (x right, y up, z along the normal; mm from the centre) -> LPS -> model coordinates.
   axes_->DeepCopy(resliceAxesInModel(volume_, plane.centreLps, plane.rightLps, plane.upLps, plane.normalLps));
   axes_->Modified();
-  const int samples = slabSampleCount(slab.thicknessMm, 0.5 * smallestSpacingMm_);
-  const double stepMm = samples > 1 ? slab.thicknessMm / (samples - 1) : 1.0;
-  reslice_->SetOutputSpacing(plane.pixelMm, plane.pixelMm, stepMm);
+  reslice_->SetOutputSpacing(plane.pixelMm, plane.pixelMm, 1);
   reslice_->SetOutputOrigin(-0.5 * (plane.width - 1) * plane.pixelMm, -0.5 * (plane.height - 1) * plane.pixelMm, 0);
   reslice_->SetOutputExtent(0, plane.width - 1, 0, plane.height - 1, 0, 0);
-  reslice_->SetSlabNumberOfSlices(samples);
-  const bool flipped = volume_.volume->rescale.slope < 0;  // the largest value is the smallest voxel
-  switch (slab.mode) {
-    case SlabMode::Mip:
-      if (flipped) {
-        reslice_->SetSlabModeToMin();
-        break;
-      }
-      reslice_->SetSlabModeToMax();
-      break;
-    case SlabMode::MinIp:
-      if (flipped) {
-        reslice_->SetSlabModeToMax();
-        break;
-      }
-      reslice_->SetSlabModeToMin();
-      break;
-    case SlabMode::Mean:
-      reslice_->SetSlabModeToMean();
-      break;
-  }
+  configureSlab(reslice_, slab, smallestSpacingMm_, volume_.volume->rescale.slope < 0);
 }
 
 SliceImage PlaneReslice::image() {

@@ -28,6 +28,12 @@ struct Slab {
 // stepMm apart, the first and last on the slab's faces.
 int slabSampleCount(double thicknessMm, double stepMm);
 
+// Configures a 2D vtkImageReslice for the slab (sample count, spacing along the output z,
+// max/min/mean swapped for a negative rescale slope, where the largest value is the
+// smallest voxel): the one slab set-up behind PlaneReslice and the MPR panes. The output's
+// x and y spacing are kept.
+void configureSlab(vtkImageReslice* reslice, const Slab& slab, double smallestSpacingMm, bool negativeSlope);
+
 // The image of a plane, rows top first (row 0 = pixel row 0 of the SlicePlane), in the
 // volume's rescaled values (HU for CT) as float.
 struct SliceImage {

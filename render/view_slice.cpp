@@ -7,10 +7,10 @@ namespace render {
 ViewSlice::ViewSlice()
     : slice_(vtkSmartPointer<vtkImageSlice>::New()),
       mapper_(vtkSmartPointer<vtkImageResliceMapper>::New()),
-      plane_(vtkSmartPointer<vtkPlane>::New()) {
+      vtkPlane_(vtkSmartPointer<vtkPlane>::New()) {
   // The slice plane is given in world (LPS) coordinates; the mapper maps it through the
   // prop's user matrix into the image.
-  mapper_->SetSlicePlane(plane_);
+  mapper_->SetSlicePlane(vtkPlane_);
   mapper_->SliceFacesCameraOff();
   mapper_->SliceAtFocalPointOff();
   mapper_->AutoAdjustImageQualityOff();  // keep linear interpolation while rotating
@@ -28,16 +28,24 @@ void ViewSlice::setVolume(const VtkVolume& data) {
   slice_->VisibilityOff();
 }
 
-void ViewSlice::setPlane(const core::Vec3& pointLps, const core::Vec3& normalLps) {
-  pointLps_ = pointLps;
-  normalLps_ = core::normalized(normalLps);
-  plane_->SetOrigin(pointLps_.x, pointLps_.y, pointLps_.z);
-  plane_->SetNormal(normalLps_.x, normalLps_.y, normalLps_.z);
+void ViewSlice::setPlane(const SlicePlane& plane) {
+  plane_ = plane;
+  const core::Vec3 &p = plane_.centreLps, &n = plane_.normalLps;
+  vtkPlane_->SetOrigin(p.x, p.y, p.z);
+  vtkPlane_->SetNormal(n.x, n.y, n.z);
 }
 
-void ViewSlice::moveAlongNormal(double distanceMm) {
-  setPlane(pointLps_ + distanceMm * normalLps_, normalLps_);
+void ViewSlice::setPlane(const core::Vec3& pointLps, const core::Vec3& normalLps) {
+  setPlane(makeSlicePlane(pointLps, normalLps, std::nullopt, plane_.width, plane_.height, plane_.pixelMm));
 }
+
+void ViewSlice::moveTo(const core::Vec3& pointLps) {
+  SlicePlane p = plane_;
+  p.centreLps = pointLps;
+  setPlane(p);
+}
+
+void ViewSlice::moveAlongNormal(double distanceMm) { setPlane(movedAlongNormal(plane_, distanceMm)); }
 
 void ViewSlice::setShown(bool shown) { slice_->SetVisibility(shown ? 1 : 0); }
 

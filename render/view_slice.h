@@ -1,6 +1,8 @@
 // The view-aligned slice in the 3D view: an oblique reslice of the volume through a point,
 // perpendicular to a normal (the viewing direction at the time of the pick). It shares the
-// volume's model->LPS matrix, so it lies exactly where the DVR draws the anatomy.
+// volume's model->LPS matrix, so it lies exactly where the DVR draws the anatomy. Its
+// render::SlicePlane is the one geometry of the picked plane: the picked-plane pane reads it
+// from here (ui/picked_plane.h) instead of computing its own.
 #pragma once
 #include <vtkImageResliceMapper.h>
 #include <vtkImageSlice.h>
@@ -8,6 +10,7 @@
 #include <vtkSmartPointer.h>
 
 #include "core/vec3.h"
+#include "render/slice_plane.h"
 #include "render/vtk_volume.h"
 #include "render/window_level.h"
 
@@ -19,10 +22,14 @@ class ViewSlice {
   vtkImageSlice* prop() const { return slice_; }
 
   void setVolume(const render::VtkVolume& data);  // hides the slice
+  void setPlane(const SlicePlane& plane);
+  // Through the point, perpendicular to the normal, with the default up (render::defaultUp).
   void setPlane(const core::Vec3& pointLps, const core::Vec3& normalLps);
+  void moveTo(const core::Vec3& pointLps);  // keeps the orientation
   void moveAlongNormal(double distanceMm);
-  core::Vec3 pointLps() const { return pointLps_; }
-  core::Vec3 normalLps() const { return normalLps_; }  // unit length
+  const SlicePlane& plane() const { return plane_; }
+  core::Vec3 pointLps() const { return plane_.centreLps; }
+  core::Vec3 normalLps() const { return plane_.normalLps; }  // unit length
 
   void setShown(bool shown);
   bool shown() const;
@@ -31,8 +38,8 @@ class ViewSlice {
  private:
   vtkSmartPointer<vtkImageSlice> slice_;
   vtkSmartPointer<vtkImageResliceMapper> mapper_;
-  vtkSmartPointer<vtkPlane> plane_;
-  core::Vec3 pointLps_, normalLps_{0, 0, 1};
+  vtkSmartPointer<vtkPlane> vtkPlane_;
+  SlicePlane plane_;
   WindowLevel windowLevel_;   // in values
   picking::Rescale rescale_;  // the shown volume's voxels -> values
 };

@@ -19,6 +19,9 @@ sightline_library(NAME ui SOURCES
   tf_editor.cpp
   load_worker.cpp
   mpr_view.cpp
+  oblique_mpr.cpp    # double-oblique MPR: rotation handles, the planes in the 3D view
+  picked_plane.cpp   # the picked plane as a 2D pane, slab from pick
+  slab_panel.cpp     # the Slab dock
   open_series.cpp
   dvr_view.cpp
   pick_report.cpp

@@ -1,8 +1,13 @@
 #include "ui/click_to_slice.h"
 
+#include <stdexcept>
 #include <string>
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include "render/pick_camera.h"
+#include "render/pick_slab.h"
 #include "ui/dvr_view.h"
 #include "ui/mpr_view.h"
 #include "ui/open_series.h"
@@ -43,7 +48,18 @@ void ClickToSlice::click(const QPointF& logicalPos) {
     return;
   }
   const core::Vec3 point = lastPick_->result.positionLps;
-  dvr_->showSlice(point, dvr_->viewDirection());
+  // The picked plane, once: the 3D view shows it and the picked-plane pane reads it from there.
+  // What is up on screen stays up (the camera's view-up).
+  double up[3];
+  dvr_->renderer()->GetActiveCamera()->GetViewUp(up);
+  const double pixelMm = series_->minSpacingMm;
+  try {
+    dvr_->showSlice(render::pickedPlane(lastPick_->result, dvr_->viewDirection(), core::Vec3{up[0], up[1], up[2]}, 512,
+                                        512, pixelMm));
+  } catch (const std::invalid_argument&) {  // a view-up along the view direction: the default up
+    dvr_->showSlice(render::pickedPlane(lastPick_->result, dvr_->viewDirection(), std::nullopt, 512, 512, pixelMm));
+  }
+  emit slicePlaneShown();
   for (MprView* m : mpr_) m->setCrosshair(point);
   picks_.push_back({"P-" + std::to_string(picks_.size() + 1), point, summary.toStdString()});
 }

@@ -44,6 +44,7 @@ class ClickToSlice : public QObject {
   void volumeShownRequested(bool shown);  // the same spot again, or a click on the hidden volume
   void picked(const QString& summary);    // every pick, hit or not (pickSummary)
   void message(const QString& text, int timeoutMs);
+  void slicePlaneShown();  // a hit: the 3D view shows the picked plane (DvrView::slice().plane())
 
  private:
   DvrView* dvr_;

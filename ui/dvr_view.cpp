@@ -138,9 +138,16 @@ void DvrView::showSlice(const core::Vec3& pointLps, const core::Vec3& normalLps)
   render();
 }
 
+void DvrView::showSlice(const render::SlicePlane& plane) {
+  if (!series_) return;
+  vtk_->slice.setPlane(plane);
+  vtk_->slice.setShown(true);
+  render();
+}
+
 void DvrView::moveSliceTo(const core::Vec3& pointLps) {
   if (!vtk_->slice.shown()) return;
-  vtk_->slice.setPlane(pointLps, vtk_->slice.normalLps());
+  vtk_->slice.moveTo(pointLps);
   render();
 }
 

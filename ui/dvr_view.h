@@ -19,6 +19,7 @@ class vtkRenderer;
 
 namespace render {
 class ViewSlice;
+struct SlicePlane;
 }
 
 namespace ui {
@@ -39,6 +40,7 @@ class DvrView : public QWidget {
   bool volumeShown() const;
 
   void showSlice(const core::Vec3& pointLps, const core::Vec3& normalLps);
+  void showSlice(const render::SlicePlane& plane);  // the picked plane (render/pick_slab.h)
   void moveSliceTo(const core::Vec3& pointLps);  // keeps the normal
   void hideSlice();
   const render::ViewSlice& slice() const;

@@ -39,6 +39,9 @@
 #include "ui/measure_tool.h"
 #include "ui/measurements_dock.h"
 #include "ui/mpr_view.h"
+#include "ui/oblique_mpr.h"
+#include "ui/picked_plane.h"
+#include "ui/slab_panel.h"
 #include "ui/profile_plot.h"
 #include "ui/recent_folders.h"
 #include "ui/rendering_panel.h"
@@ -81,6 +84,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   trace_ = new TraceTool(dvr_, this);
   curve_ = new CurveEditor(dvr_, mpr_, this);
   cpr_ = new CprView;
+  oblique_ = new ObliqueMpr(mpr_, dvr_, this);
+  pickedPlane_ = new PickedPlane(picked_, dvr_, mpr_, this);
   buildActions();
   buildMenus();
   buildToolBar();
@@ -107,7 +112,35 @@ void MainWindow::buildPanes() {
   // 3D top-left, axial top-right, coronal bottom-left, sagittal bottom-right.
   panes_ = {framed(dvr_), framed(mpr_[0]), framed(mpr_[1]), framed(mpr_[2])};
   for (int i = 0; i < 4; ++i) layout->addWidget(panes_[i], i / 2, i % 2);
+  // The picked-plane layout: the 3D view and the picked plane side by side, full height.
+  picked_ = new MprView("Picked plane");
+  pickedFrame_ = framed(picked_);
+  layout->addWidget(pickedFrame_, 0, 1, 2, 1);
+  pickedFrame_->hide();
+  paneGrid_ = layout;
   setCentralWidget(grid);
+}
+
+void MainWindow::setPickedPlaneLayout(bool on) {
+  if (maximised_) toggleMaximise(maximised_);
+  pickedLayout_ = on;
+  paneGrid_->addWidget(panes_[0], 0, 0, on ? 2 : 1, 1);
+  for (int i = 1; i < 4; ++i) panes_[i]->setVisible(!on);
+  pickedFrame_->setVisible(on);
+  const QSignalBlocker b(pickedLayoutAction_);
+  pickedLayoutAction_->setChecked(on);
+  renderAll();
+}
+
+bool MainWindow::slabFromPick(QString* why) {
+  const auto& pick = clickToSlice_->lastPick();
+  if (!pick) {
+    if (why) *why = "slab from pick needs a pick: click the 3D view first";
+    return false;
+  }
+  if (!pickedPlane_->slabFromPick(pick->wysiwyp, why)) return false;
+  if (!pickedLayout_) setPickedPlaneLayout(true);
+  return true;
 }
 
 void MainWindow::toggleMaximise(QWidget* pane) {
@@ -118,7 +151,7 @@ void MainWindow::toggleMaximise(QWidget* pane) {
   }
   QWidget* frame = *it;
   maximised_ = maximised_ == frame ? nullptr : frame;
-  for (QWidget* f : panes_) f->setVisible(!maximised_ || f == maximised_);
+  for (QWidget* f : panes_) f->setVisible(maximised_ ? f == maximised_ : (!pickedLayout_ || f == panes_[0]));
   renderAll();
 }
 
@@ -134,6 +167,20 @@ void MainWindow::buildActions() {
   hideDvrAction_->setShortcut(Qt::Key_H);
   hideDvrAction_->setToolTip("Hide the volume rendering to see the slice unobstructed (H)");
   connect(hideDvrAction_, &QAction::toggled, this, [this](bool hidden) { setDvrShown(!hidden); });
+  pickedLayoutAction_ = new QAction("Show &Picked Plane", this);
+  pickedLayoutAction_->setCheckable(true);
+  pickedLayoutAction_->setShortcut(Qt::Key_P);
+  pickedLayoutAction_->setToolTip("Read the plane through the last pick in 2D, beside the 3D view (P)");
+  pickedLayoutAction_->setEnabled(false);  // until a pick
+  connect(pickedLayoutAction_, &QAction::toggled, this, &MainWindow::setPickedPlaneLayout);
+  slabFromPickAction_ = new QAction("Slab from Pic&k", this);
+  slabFromPickAction_->setShortcut(Qt::Key_B);
+  slabFromPickAction_->setToolTip("Widen the picked plane into a slab over all of what the last pick saw, front to back (B)");
+  slabFromPickAction_->setEnabled(false);
+  connect(slabFromPickAction_, &QAction::triggered, this, [this] {
+    QString why;
+    if (!slabFromPick(&why)) statusBar()->showMessage(why, 6000);
+  });
 }
 
 void MainWindow::buildMenus() {
@@ -184,7 +231,12 @@ void MainWindow::buildMenus() {
   }, QKeySequence("Ctrl+R"));
   view->addAction("Restore 2x2 &Layout", this, [this] {
     if (maximised_) toggleMaximise(maximised_);
+    if (pickedLayout_) setPickedPlaneLayout(false);
   });
+  view->addAction(pickedLayoutAction_);
+  view->addAction(slabFromPickAction_);
+  view->addAction(oblique_->resetAction());
+  view->addAction(oblique_->outlinesAction());
   QMenu* wl = view->addMenu("&Window/Level");
   for (const render::WindowLevelPreset& p : render::ctWindowLevelPresets()) {
     const render::WindowLevel v = p.windowLevel;
@@ -231,6 +283,9 @@ void MainWindow::buildToolBar() {
   bar->addAction(measure_->rulerAction());
   bar->addAction(measure_->angleAction());
   bar->addAction(trace_->toolAction());
+  bar->addSeparator();
+  bar->addAction(pickedLayoutAction_);
+  bar->addAction(slabFromPickAction_);
 }
 
 void MainWindow::buildDocks() {
@@ -243,6 +298,16 @@ void MainWindow::buildDocks() {
   profileDock->setObjectName("profileDock");
   profileDock->setWidget(profile_);
   addDockWidget(Qt::RightDockWidgetArea, profileDock);
+  slabPanel_ = new SlabPanel;
+  slabPanel_->addPane("Axial", mpr_[0]);
+  slabPanel_->addPane("Coronal", mpr_[1]);
+  slabPanel_->addPane("Sagittal", mpr_[2]);
+  slabPanel_->addPane("Picked", picked_);
+  auto* slabDock = new QDockWidget("Slab", this);
+  slabDock->setObjectName("slabDock");
+  slabDock->setWidget(slabPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, slabDock);
+  viewMenu_->addAction(slabDock->toggleViewAction());
   resizeDocks({renderingDock, profileDock}, {320, 520}, Qt::Vertical);
   resizeDocks({renderingDock}, {400}, Qt::Horizontal);
 
@@ -405,6 +470,10 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
     hideDvrAction_->setChecked(false);
   }
   for (MprView* m : mpr_) m->setVolume(series_->data.image, series_->data.modelToLps, volume);
+  picked_->setVolume(series_->data.image, series_->data.modelToLps, volume);
+  pickedLayoutAction_->setEnabled(false);  // until a pick in this series
+  slabFromPickAction_->setEnabled(false);
+  if (pickedLayout_) setPickedPlaneLayout(false);
   dvr_->setSeries(series_);
   const render::WindowLevel wl = mpr_[0]->windowLevel();
   dvr_->setSliceWindowLevel(wl.window, wl.level);
@@ -469,11 +538,13 @@ const std::optional<PickReport>& MainWindow::lastPick() const { return clickToSl
 void MainWindow::moveCrosshairs(const core::Vec3& lps, MprView* except) {
   for (MprView* m : mpr_)
     if (m != except) m->setCrosshair(lps);
+  if (picked_ != except) picked_->setCrosshair(lps);
 }
 
 void MainWindow::applyWindowLevel(double window, double level, MprView* except) {
   for (MprView* m : mpr_)
     if (m != except) m->setWindowLevel(window, level);
+  if (picked_ != except) picked_->setWindowLevel(window, level);
   dvr_->setSliceWindowLevel(window, level);
   cpr_->setWindowLevel(window, level);
 }
@@ -499,6 +570,14 @@ void MainWindow::connectPanes() {
   connect(rendering_, &RenderingPanel::message, statusBar(), &QStatusBar::showMessage);
   connect(dvr_, &DvrView::sliceMoved, this, [this](const core::Vec3& p) { moveCrosshairs(p, nullptr); });
   connect(dvr_, &DvrView::maximiseToggled, this, [this] { toggleMaximise(dvr_); });
+  connect(clickToSlice_, &ClickToSlice::slicePlaneShown, this, [this] {
+    pickedPlane_->follow();
+    pickedLayoutAction_->setEnabled(true);
+    slabFromPickAction_->setEnabled(clickToSlice_->lastPick() && clickToSlice_->lastPick()->wysiwyp.hit);
+  });
+  connect(pickedPlane_, &PickedPlane::crosshairMoved, this, [this](const core::Vec3& p) { moveCrosshairs(p, picked_); });
+  connect(picked_, &MprView::cursorMoved, this, &MainWindow::onCursorMoved);
+  connect(picked_, &MprView::windowLevelChanged, this, [this](double w, double l) { applyWindowLevel(w, l, picked_); });
   for (MprView* m : mpr_) {
     const auto follow = [this, m](const core::Vec3& p) {
       moveCrosshairs(p, m);
@@ -531,6 +610,7 @@ QString MainWindow::cursorStatusText() const { return cursorLabel_->text(); }
 void MainWindow::renderAll() {
   dvr_->render();
   for (MprView* m : mpr_) m->vtkWidget()->renderWindow()->Render();
+  if (picked_->isVisible()) picked_->vtkWidget()->renderWindow()->Render();
 }
 
 // ---- export and help ------------------------------------------------------------------

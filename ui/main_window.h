@@ -18,6 +18,7 @@
 #include "ui/pick_report.h"
 
 class QAction;
+class QGridLayout;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -34,7 +35,10 @@ class DvrView;
 class LoadWorker;
 class MeasureTool;
 class MprView;
+class ObliqueMpr;
+class PickedPlane;
 class PickMethodChoice;
+class SlabPanel;
 class ProfilePlot;
 class RecentFolders;
 class RenderingPanel;
@@ -98,6 +102,14 @@ class MainWindow : public QMainWindow {
   const OpenSeries* series() const { return series_.get(); }
   DvrView* dvrView() const { return dvr_; }
   MprView* mprView(render::PatientPlane plane) const { return mpr_[static_cast<int>(plane)]; }
+  // The picked plane as a 2D pane (P): it and the 3D view side by side, or the 2x2 grid.
+  MprView* pickedView() const { return picked_; }
+  void setPickedPlaneLayout(bool on);
+  bool pickedPlaneLayout() const { return pickedLayout_; }
+  // Slab from pick (B): the picked plane's slab spans the last pick's WYSIWYP interval.
+  bool slabFromPick(QString* why);
+  ObliqueMpr* obliqueMpr() const { return oblique_; }
+  SlabPanel* slabPanel() const { return slabPanel_; }
   ProfilePlot* profilePlot() const { return profile_; }
   QString pickStatusText() const;
   QString cursorStatusText() const;
@@ -139,6 +151,15 @@ class MainWindow : public QMainWindow {
   DvrView* dvr_ = nullptr;
   std::array<MprView*, 3> mpr_{};
   std::array<QWidget*, 4> panes_{};
+  MprView* picked_ = nullptr;
+  QWidget* pickedFrame_ = nullptr;
+  QGridLayout* paneGrid_ = nullptr;
+  bool pickedLayout_ = false;
+  ObliqueMpr* oblique_ = nullptr;
+  PickedPlane* pickedPlane_ = nullptr;
+  SlabPanel* slabPanel_ = nullptr;
+  QAction* pickedLayoutAction_ = nullptr;
+  QAction* slabFromPickAction_ = nullptr;
   QWidget* maximised_ = nullptr;
   ProfilePlot* profile_ = nullptr;
   RenderingPanel* rendering_ = nullptr;

@@ -35,7 +35,22 @@ double voxelValue(const io::Volume& volume, const std::array<int, 3>& ijk) {
 }  // namespace
 
 MprView::MprView(render::PatientPlane plane, QWidget* parent)
-    : QWidget(parent), plane_(plane), scene_(std::make_unique<render::MprScene>(plane)) {
+    : QWidget(parent),
+      plane_(plane),
+      scrollSign_(dot(render::sliceScrollDirection(plane), -1.0 * render::planeAxes(plane).towardsViewerLps)),
+      scene_(std::make_unique<render::MprScene>(plane)) {
+  buildWidget();
+}
+
+MprView::MprView(const std::string& name, QWidget* parent)
+    : QWidget(parent),
+      plane_(render::PatientPlane::Axial),
+      scene_(std::make_unique<render::MprScene>(name, render::kPickedPlaneColour,
+                                                render::planeAxes(render::PatientPlane::Axial))) {
+  buildWidget();
+}
+
+void MprView::buildWidget() {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
@@ -110,6 +125,52 @@ void MprView::setWindowLevel(double window, double level) {
 
 render::WindowLevel MprView::windowLevel() const { return windowLevel_; }
 
+void MprView::setFrame(const render::PlaneAxes& axes) {
+  scene_->setAxes(axes);
+  setSlab(requestedSlab_);  // the extent along the new normal may clamp differently
+  if (!hasVolume()) return;
+  updateTexts();
+  render();
+  emit planeChanged();
+}
+
+render::PlaneAxes MprView::frame() const { return scene_->axes(); }
+
+Vec3 MprView::scrollDirection() const { return -scrollSign_ * scene_->axes().towardsViewerLps; }
+
+void MprView::setCrossLines(const std::array<render::CrossLine, 2>& lines) {
+  scene_->setCrossLines(lines);
+  render();
+}
+
+std::array<render::CrossLine, 2> MprView::crossLines() const { return scene_->crossLines(); }
+
+void MprView::setRotationHandlesShown(bool shown) {
+  scene_->setRotationHandlesShown(shown);
+  render();
+}
+
+void MprView::setSlab(const render::Slab& slab) {
+  requestedSlab_ = slab;
+  render::Slab s = slab;
+  if (!std::isfinite(s.thicknessMm) || s.thicknessMm < 0) s.thicknessMm = 0;
+  const double extent = scene_->depthExtentMm();
+  slabClamped_ = hasVolume() && s.thicknessMm > extent;
+  if (slabClamped_) s.thicknessMm = extent;
+  scene_->setSlab(s);
+  if (!hasVolume()) return;
+  updateTexts();
+  render();
+}
+
+render::Slab MprView::slab() const { return scene_->slab(); }
+
+void MprView::changeSlabByUser(const render::Slab& slab) {
+  if (!hasVolume()) return;
+  setSlab(slab);
+  emit slabChanged();
+}
+
 void MprView::resetView() {
   scene_->resetView();
   render();
@@ -119,7 +180,7 @@ render::PatientPlane MprView::plane() const { return plane_; }
 QVTKOpenGLNativeWidget* MprView::vtkWidget() const { return vtkWidget_; }
 
 double MprView::sliceStepMm() const {
-  return hasVolume() ? render::sliceStepMm(grid_, render::sliceScrollDirection(plane_)) : 1.0;
+  return hasVolume() ? render::sliceStepMm(grid_, scrollDirection()) : 1.0;
 }
 
 vtkImageData* MprView::sliceImage() const { return scene_->sliceImage(); }
@@ -129,7 +190,7 @@ std::array<std::string, 4> MprView::orientationLabels() const { return scene_->o
 
 std::string MprView::sliceText() const {
   if (!hasVolume()) return "";
-  const Vec3 normal = render::sliceScrollDirection(plane_);
+  const Vec3 normal = scrollDirection();
   const int axis = render::sliceAxis(grid_, normal);
   const double index = grid_.lpsToIndex(crosshairLps_)[axis];
   const int count = grid_.dims[static_cast<size_t>(axis)];
@@ -137,12 +198,18 @@ std::string MprView::sliceText() const {
   // The position along the scroll axis, named by the side it lies on: "S 45.0 mm", "I 12.5 mm".
   const double positionMm = dot(crosshairLps_, normal);
   const std::string side = render::orientationLetters(positionMm >= 0 ? normal : -1.0 * normal);
-  char text[96];
+  char text[160];
   if (slice >= 1 && slice <= count)
     std::snprintf(text, sizeof text, "Slice %d/%d\n%s %.1f mm", slice, count, side.c_str(), std::abs(positionMm));
   else
     std::snprintf(text, sizeof text, "Outside (%d slices)\n%s %.1f mm", count, side.c_str(), std::abs(positionMm));
-  return text;
+  const render::Slab s = scene_->slab();
+  if (s.thicknessMm <= 0) return text;
+  static const char* kModes[] = {"MIP", "MinIP", "Mean"};
+  char slabText[96];
+  std::snprintf(slabText, sizeof slabText, "\n%s slab %.1f mm%s", kModes[static_cast<int>(s.mode)], s.thicknessMm,
+                slabClamped_ ? " (clamped to the volume)" : "");
+  return std::string(text) + slabText;
 }
 
 Vec3 MprView::widgetToLps(const QPoint& widgetPos) const {
@@ -151,6 +218,15 @@ Vec3 MprView::widgetToLps(const QPoint& widgetPos) const {
   const double x = (widgetPos.x() + 0.5) * ratio;
   const double y = (vtkWidget_->height() - (widgetPos.y() + 0.5)) * ratio;
   return scene_->displayToLps(x, y);
+}
+
+QPointF MprView::lpsToWidget(const Vec3& lps) const {
+  vtkRenderer* r = scene_->renderer();
+  r->SetWorldPoint(lps.x, lps.y, lps.z, 1);
+  r->WorldToDisplay();
+  const double* d = r->GetDisplayPoint();
+  const double ratio = vtkWidget_->devicePixelRatioF();
+  return {d[0] / ratio - 0.5, vtkWidget_->height() - d[1] / ratio - 0.5};  // inverse of widgetToLps
 }
 
 void MprView::updateTexts() {
@@ -175,7 +251,7 @@ void MprView::render() {
 
 void MprView::stepSlices(int slices) {
   if (!hasVolume() || slices == 0) return;
-  const Vec3 normal = render::sliceScrollDirection(plane_);
+  const Vec3 normal = scrollDirection();
   // Keep the slice within the volume's extent along the normal.
   double lowMm = 1e300, highMm = -1e300;
   for (const Vec3& c : grid_.cornersLps()) {
@@ -344,6 +420,19 @@ bool MprView::handleKey(QEvent* event) {
     case Qt::Key_R:
       resetView();
       return true;
+    case Qt::Key_S: {  // slab mode: MIP -> MinIP -> mean -> MIP (M is the ruler tool)
+      render::Slab s = slab();
+      s.mode = static_cast<render::SlabMode>((static_cast<int>(s.mode) + 1) % 3);
+      changeSlabByUser(s);
+      return true;
+    }
+    case Qt::Key_BracketRight:
+    case Qt::Key_BracketLeft: {  // 2 mm thicker / thinner (0 = thin)
+      render::Slab s = slab();
+      s.thicknessMm = std::max(0.0, s.thicknessMm + (key->key() == Qt::Key_BracketRight ? 2.0 : -2.0));
+      changeSlabByUser(s);
+      return true;
+    }
     default:
       return false;  // e.g. shortcuts of the main window
   }

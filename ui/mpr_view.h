@@ -1,12 +1,16 @@
-// One MPR pane: a patient plane (axial, coronal or sagittal) through the crosshair, resliced
-// from the volume with linear interpolation and shown in radiological convention, with
-// orientation letters, a scale bar, slice number/position, W/L text and the linked crosshair.
+// One MPR pane: a plane through the crosshair, resliced from the volume with linear
+// interpolation, thin or as a MIP/MinIP/mean slab, with orientation letters, a scale bar,
+// slice number/position, W/L text and the linked crosshair. The plane is any frame (right,
+// up, towards the viewer): a patient plane in radiological convention (axial, coronal,
+// sagittal), a rotated double-oblique plane (ui/oblique_mpr.h turns it) or the picked plane.
 // VTK world coordinates are LPS millimetres. Interaction (see docs/mpr.md): wheel, PageUp/
 // PageDown and Up/Down step one slice; left-drag window/level; left click or Shift+move set
 // the crosshair; right-drag or Ctrl+wheel zoom; middle-drag pan; double-click maximises; keys 1..4 pick the
-// CT presets brain, bone, lung, abdomen, 0 the data's default; R resets the view.
+// CT presets brain, bone, lung, abdomen, 0 the data's default; R resets the view; S cycles
+// the slab mode, ] and [ thicken and thin the slab.
 #pragma once
 #include <QPoint>
+#include <QPointF>
 #include <QWidget>
 #include <array>
 #include <memory>
@@ -16,6 +20,7 @@
 #include "core/grid.h"
 #include "core/vec3.h"
 #include "render/mpr_geometry.h"
+#include "render/plane_reslice.h"
 #include "render/window_level.h"
 
 class QVTKOpenGLNativeWidget;
@@ -33,6 +38,9 @@ class MprView : public QWidget {
   Q_OBJECT
  public:
   explicit MprView(render::PatientPlane plane, QWidget* parent = nullptr);
+  // A pane that is no patient plane (the picked plane): it starts axial, "next slice" moves
+  // away from the viewer (as in the 3D view), and setFrame gives it its plane.
+  explicit MprView(const std::string& name, QWidget* parent = nullptr);
   ~MprView() override;
 
   // image: the volume's voxels wrapped without copy (spacing set, origin 0); modelToLps maps
@@ -42,6 +50,7 @@ class MprView : public QWidget {
   void setVolume(vtkImageData* image, vtkMatrix4x4* modelToLps, std::shared_ptr<const io::Volume> volume);
   void clearVolume();
   bool hasVolume() const;
+  const core::Grid& grid() const { return grid_; }  // the volume's, while hasVolume()
 
   // Moves this pane's slice to contain the point and draws the cross there. Emits nothing.
   void setCrosshair(const core::Vec3& lps);
@@ -50,8 +59,25 @@ class MprView : public QWidget {
   void setWindowLevel(double window, double level);
   render::WindowLevel windowLevel() const;
 
+  // The plane's frame through the crosshair: right, up and towards the viewer (right x up),
+  // unit and orthogonal. Emits planeChanged.
+  void setFrame(const render::PlaneAxes& axes);
+  render::PlaneAxes frame() const;
+  // The unit direction "next slice" moves along: the frame's normal (superior, anterior,
+  // left for the patient planes at rest; away from the viewer for the picked plane).
+  core::Vec3 scrollDirection() const;
+  void setCrossLines(const std::array<render::CrossLine, 2>& lines);
+  std::array<render::CrossLine, 2> crossLines() const;
+  void setRotationHandlesShown(bool shown);
+
+  // Slab about the plane; a thickness beyond the volume's extent along the normal is
+  // clamped to it (slabClamped(), and the slice text says so). Emits nothing.
+  void setSlab(const render::Slab& slab);
+  render::Slab slab() const;
+  bool slabClamped() const { return slabClamped_; }
+
   void resetView();  // fit the whole volume, zoom 1, no pan
-  render::PatientPlane plane() const;
+  render::PatientPlane plane() const;  // the patient plane the pane was made for (rest frame)
   QVTKOpenGLNativeWidget* vtkWidget() const;
 
   // Inspection, for the status bar, the main window and tests.
@@ -62,6 +88,7 @@ class MprView : public QWidget {
   std::array<std::string, 4> orientationLabels() const;  // left, right, top, bottom edge
   std::string sliceText() const;                // e.g. "Slice 12/40\nS 5.0 mm"
   core::Vec3 widgetToLps(const QPoint& widgetPos) const;  // on the slice plane
+  QPointF lpsToWidget(const core::Vec3& lps) const;        // logical pixels, continuous
 
  signals:
   void crosshairMoved(const core::Vec3& lps);  // the user moved the crosshair (others follow)
@@ -69,6 +96,7 @@ class MprView : public QWidget {
   void cursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void windowLevelChanged(double window, double level);
   void maximiseToggled();  // double-click
+  void slabChanged();      // the user changed the slab (keys)
   // The slice plane moved or turned, by the user or by a call (setVolume, setCrosshair, ...):
   // overlays drawn in the pane (rulers, curves) redraw their cut with the new plane.
   void planeChanged();
@@ -77,7 +105,9 @@ class MprView : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  void buildWidget();
   void stepSlices(int slices);
+  void changeSlabByUser(const render::Slab& slab);
   void render();
   void updateTexts();
   bool handleMouse(QEvent* event);
@@ -87,6 +117,9 @@ class MprView : public QWidget {
   void reportCursor(const QPoint& widgetPos);
 
   render::PatientPlane plane_;
+  double scrollSign_ = 1;  // scrollDirection() = scrollSign_ * (away from the viewer)
+  bool slabClamped_ = false;
+  render::Slab requestedSlab_;  // as asked for: a turn may allow more of it than the last clamp
   QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
   std::unique_ptr<render::MprScene> scene_;
   std::shared_ptr<const io::Volume> volume_;

@@ -1,5 +1,6 @@
 // sightline: the workstation. Without a folder it opens the built-in demo series.
-//   sightline [DIR] [--preset NAME | --tf FILE.json] [--screenshot FILE.png [--pick X Y]]
+//   sightline [DIR] [--preset NAME | --tf FILE.json]
+//             [--screenshot FILE.png [--pick X Y [--layout picked-plane] [--slab-from-pick]]]
 // --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
 // view's top-left, like a mouse click), writes the whole window and exits.
 #include <QApplication>
@@ -20,12 +21,15 @@ struct Options {
   QString folder;
   QString screenshot;
   std::optional<QPointF> pick;
+  bool pickedLayout = false;  // --layout picked-plane
+  bool slabFromPick = false;
   std::string preset;
   std::optional<picking::TransferFunction> tf;  // --tf, read before any window opens
 };
 
 const char* kUsage =
-    "usage: sightline [DIR] [--preset NAME | --tf FILE.json] [--screenshot FILE.png [--pick X Y]]\n"
+    "usage: sightline [DIR] [--preset NAME | --tf FILE.json]\n"
+    "                 [--screenshot FILE.png [--pick X Y [--layout picked-plane] [--slab-from-pick]]]\n"
     "\n"
     "  DIR                 a DICOM folder (or one volume file) to open; without it the demo study\n"
     "  --preset NAME       the 3D view's transfer function (ct-bone, ct-soft-tissue, ct-angio,\n"
@@ -35,6 +39,9 @@ const char* kUsage =
     "  --screenshot FILE   render, write the whole window to FILE (PNG) and exit\n"
     "  --pick X Y          before the screenshot, click-to-slice at pixel (X, Y) of the 3D view\n"
     "                      (logical pixels from its top-left corner, like a mouse click)\n"
+    "  --layout NAME       grid (the default: 3D view and three MPR panes) or picked-plane\n"
+    "                      (after --pick: the 3D view beside the picked plane in 2D)\n"
+    "  --slab-from-pick    after --pick: the picked plane as a MIP slab over the pick's interval\n"
     "  --help, --version\n";
 
 int fail(const std::string& message, int code = 2) {
@@ -79,6 +86,13 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
       if (!okX || !okY || x < 0 || y < 0) return fail("--pick needs two non-negative numbers: X Y");
       options.pick = QPointF(x, y);
       i += 2;
+    } else if (arg == "--layout") {
+      if (i + 1 >= argc) return fail("--layout needs a name: grid or picked-plane");
+      const std::string name = argv[++i];
+      if (name != "grid" && name != "picked-plane") return fail("unknown layout " + name + ": grid or picked-plane");
+      options.pickedLayout = name == "picked-plane";
+    } else if (arg == "--slab-from-pick") {
+      options.slabFromPick = true;
     } else if (!arg.empty() && arg[0] == '-') {
       return fail("unknown option " + arg + " (see --help)");
     } else if (options.folder.isEmpty()) {
@@ -88,6 +102,8 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
     }
   }
   if (options.pick && options.screenshot.isEmpty()) return fail("--pick only works with --screenshot");
+  if ((options.pickedLayout || options.slabFromPick) && !options.pick)
+    return fail("--layout picked-plane and --slab-from-pick need --pick");
   if (options.tf && !options.preset.empty()) return fail("give --preset or --tf, not both");
   return std::nullopt;
 }
@@ -103,6 +119,12 @@ void runScripted(QApplication& app, ui::MainWindow& window, const Options& optio
       const auto& pick = window.lastPick();
       std::printf("pick: %s\n", window.pickStatusText().toLocal8Bit().constData());
       if (!pick || !pick->result.hit) std::fprintf(stderr, "warning: the pick found nothing\n");
+      if (pick && pick->result.hit && options.pickedLayout) window.setPickedPlaneLayout(true);
+      QString why;
+      if (options.slabFromPick && !window.slabFromPick(&why))
+        std::fprintf(stderr, "warning: %s\n", why.toLocal8Bit().constData());
+      QApplication::processEvents();
+      window.renderAll();
     }
     QString error;
     if (!window.saveScreenshot(options.screenshot, &error)) {

@@ -7,6 +7,13 @@ sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
   LIBS Sightline::ui Sightline::phantom_model sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(mpr_view_test)
 
+# Double-oblique MPR and slabs in the panes (issue 14): rotation handles, orthogonality,
+# scrolling along each pane's normal, slabs against PlaneReslice and the analytic field.
+sightline_add_test(NAME oblique_mpr_test LABELS gui TIMEOUT 300
+  SOURCES oblique_mpr_test.cpp mpr_test_support.cpp
+  LIBS Sightline::ui sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(oblique_mpr_test)
+
 # The workstation (issue 5): click-to-slice and the window's wiring on a generated DICOM
 # series; the same tests again at device pixel ratio 2 (HiDPI).
 sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
