@@ -14,6 +14,12 @@ sightline_add_test(NAME oblique_mpr_test LABELS gui TIMEOUT 300
   LIBS Sightline::ui sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(oblique_mpr_test)
 
+# The picked plane as a 2D pane and slab from pick (issue 14), in the workstation.
+sightline_add_test(NAME picked_plane_test LABELS gui TIMEOUT 300
+  SOURCES picked_plane_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(picked_plane_test)
+
 # The workstation (issue 5): click-to-slice and the window's wiring on a generated DICOM
 # series; the same tests again at device pixel ratio 2 (HiDPI).
 sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
