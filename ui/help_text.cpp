@@ -56,6 +56,20 @@ Wheel (no slice shown): zoom. <b>R</b>: reset the camera (patient seen from the 
 lung, abdomen; 0: the data's default. View &gt; Window/Level applies a preset to every pane.</li>
 <li>Left click or Shift+move: set the crosshair (all panes follow).</li>
 <li>Right-drag: zoom. Middle-drag: pan. R: reset the pane.</li>
+<li><b>Double-oblique</b>: drag a small square handle on a crosshair line to rotate the other two
+planes about the crosshair; each pane then scrolls along its own normal. <b>Ctrl+Shift+R</b> returns
+to axial, coronal and sagittal; <b>O</b> outlines the three planes in the 3D view.</li>
+<li><b>Slabs</b>: S cycles MIP, MinIP and mean; ] and [ make the slab 2 mm thicker or thinner
+(0 = a thin plane); or use the Slab dock. A slab thicker than the volume is clamped (the pane says so).</li>
+</ul>
+
+<h3>The picked plane</h3>
+<ul>
+<li>After a pick, <b>P</b> (or the toolbar's Show Picked Plane) shows the plane through the pick,
+facing you, as a 2D pane beside the 3D view: window/level, zoom, scrolling along its normal (the
+3D slice and the crosshairs follow), oblique orientation letters. P again returns to the 2x2 grid.</li>
+<li><b>B</b> (Slab from Pick) widens the picked plane into a slab over everything the pick saw, from
+the front to the back of the WYSIWYP interval.</li>
 </ul>
 
 <h3>Measurements</h3>

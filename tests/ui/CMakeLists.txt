@@ -38,6 +38,9 @@ sightline_vtk_autoinit(mpr_bench)
 add_test(NAME mpr_bench_smoke COMMAND mpr_bench
   --benchmark_filter=BM_StepFrame/256/0 --benchmark_min_time=0.01)
 set_tests_properties(mpr_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+add_test(NAME mpr_bench_oblique_smoke COMMAND mpr_bench
+  --benchmark_filter=BM_RotateFrame/256|BM_SlabStepFrame/256/10 --benchmark_min_time=0.01)
+set_tests_properties(mpr_bench_oblique_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
 
 # HiDPI: clicks and the cursor report must land where the user pointed at device pixel ratio 2.
 sightline_discover_tests(mpr_view_test LABELS gui TIMEOUT 120 SUFFIX .hidpi FILTER *Click*:*Cursor*

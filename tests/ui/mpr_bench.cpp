@@ -1,6 +1,8 @@
 // MPR scrolling speed under Xvfb (llvmpipe on the CI VM): one slice step on a 256^3 and a
 // 512^3 int16 volume, per plane, as reslice alone and as a whole frame, against a frame
-// that repaints without changing the slice (the baseline). Figures: docs/performance.md.
+// that repaints without changing the slice (the baseline); a crosshair rotation step
+// (a handle dragged by 1 degree, three panes redrawn) and a slice step of a slab pane.
+// Figures: docs/performance.md.
 #include <QApplication>
 #include <QKeyEvent>
 #include <QSurfaceFormat>
@@ -12,7 +14,13 @@
 #include <cstdlib>
 #include <map>
 
+#include <QMouseEvent>
+#include <cmath>
+#include <memory>
+
+#include "ui/dvr_view.h"
 #include "ui/mpr_view.h"
+#include "ui/oblique_mpr.h"
 #include "render/vtk_volume.h"
 
 namespace {
@@ -96,12 +104,55 @@ void BM_StepFrame(benchmark::State& state) {
   }
 }
 
+// A crosshair rotation: the axial pane's handle dragged 1 degree further per iteration (a
+// real mouse move through the event filter), then the three panes' frames (the coronal and
+// sagittal planes turned and resliced, the axial pane's lines redrawn). Per iteration: one
+// drag event's wait; divide by 3 for a pane's frame.
+void BM_RotateFrame(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::array<std::unique_ptr<Pane>, 3> panes;
+  for (int p = 0; p < 3; ++p) panes[static_cast<size_t>(p)] = std::make_unique<Pane>(n, static_cast<PatientPlane>(p));
+  ui::DvrView dvr;
+  ui::ObliqueMpr oblique({&panes[0]->view, &panes[1]->view, &panes[2]->view}, &dvr, nullptr);
+  MprView& axial = panes[0]->view;
+  for (auto& pane : panes) pane->frame();
+  const QPointF centre = axial.lpsToWidget(axial.crosshair());
+  const QPointF handle = oblique.handlePosition(render::MprPane::Axial, 0);
+  const double radius = 120, start = std::atan2(-(handle.y() - centre.y()), handle.x() - centre.x());
+  auto send = [&](QEvent::Type type, const QPointF& p, Qt::MouseButton button, Qt::MouseButtons buttons) {
+    QMouseEvent event(type, p, axial.vtkWidget()->mapToGlobal(p.toPoint()), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(axial.vtkWidget(), &event);
+  };
+  send(QEvent::MouseButtonPress, handle, Qt::LeftButton, Qt::LeftButton);
+  int step = 0;
+  for (auto _ : state) {
+    const double a = start + (++step % 60) * M_PI / 180;
+    send(QEvent::MouseMove, centre + QPointF(radius * std::cos(a), -radius * std::sin(a)), Qt::NoButton, Qt::LeftButton);
+    for (auto& pane : panes) pane->frame();
+  }
+  send(QEvent::MouseButtonRelease, handle, Qt::LeftButton, Qt::NoButton);
+}
+
+// One slice step of a coronal pane showing a MIP slab (args: size, thickness mm), whole frame.
+void BM_SlabStepFrame(benchmark::State& state) {
+  Pane pane(static_cast<int>(state.range(0)), PatientPlane::Coronal);
+  pane.view.setSlab({static_cast<double>(state.range(1)), render::SlabMode::Mip});
+  pane.frame();
+  bool up = true;
+  for (auto _ : state) {
+    pane.step(up = !up);
+    pane.frame();
+  }
+}
+
 // args: volume size, plane (0 axial, 1 coronal, 2 sagittal)
 #define MPR_BENCH_ARGS \
   ArgsProduct({{256, 512}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()
 BENCHMARK(BM_FrameUnchanged)->MPR_BENCH_ARGS;
 BENCHMARK(BM_StepReslice)->MPR_BENCH_ARGS;
 BENCHMARK(BM_StepFrame)->MPR_BENCH_ARGS;
+BENCHMARK(BM_RotateFrame)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SlabStepFrame)->ArgsProduct({{256, 512}, {10, 20}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
