@@ -289,7 +289,7 @@ void MprScene::updateExtent() {
   }
   const double widthMm = extentMm_[1] - extentMm_[0], heightMm = extentMm_[3] - extentMm_[2];
   // Pixels as fine as the finest voxel spacing, at most 1024 a side (keeps 512^3 scrolling light).
-  const double pixelMm = std::max(smallestSpacingMm_, std::max(widthMm, heightMm) / 1023.0);
+  const double pixelMm = (draft_ ? 2 : 1) * std::max(smallestSpacingMm_, std::max(widthMm, heightMm) / 1023.0);
   const int nx = static_cast<int>(std::floor(widthMm / pixelMm)) + 1;
   const int ny = static_cast<int>(std::floor(heightMm / pixelMm)) + 1;
   const double* spacing = reslice_->GetOutputSpacing();
@@ -326,6 +326,12 @@ void MprScene::setCrossLines(const std::array<CrossLine, 2>& lines) {
 void MprScene::setRotationHandlesShown(bool shown) {
   handlesShown_ = shown;
   handleActor_->SetVisibility(shown && hasVolume_);
+}
+
+void MprScene::setDraft(bool draft) {
+  if (draft == draft_) return;
+  draft_ = draft;
+  if (hasVolume_) updateExtent();
 }
 
 void MprScene::setSlab(const Slab& slab) {

@@ -52,6 +52,8 @@ class MprScene {
   void setCrossLines(const std::array<CrossLine, 2>& lines);
   const std::array<CrossLine, 2>& crossLines() const { return crossLineSpecs_; }
   void setRotationHandlesShown(bool shown);
+  // Draft: pixels twice as coarse (a quarter of the reslicing), while a rotation handle is held.
+  void setDraft(bool draft);
   // A slab about the plane (thickness 0: thin), kept while the plane moves.
   void setSlab(const Slab& slab);
   const Slab& slab() const { return slab_; }
@@ -89,6 +91,7 @@ class MprScene {
   PlaneAxes axes_;
   std::array<CrossLine, 2> crossLineSpecs_;
   bool handlesShown_ = false;
+  bool draft_ = false;
   Slab slab_;
   core::Grid grid_;
   double smallestSpacingMm_ = 1;

@@ -150,6 +150,11 @@ void MprView::setRotationHandlesShown(bool shown) {
   render();
 }
 
+void MprView::setDraft(bool draft) {
+  scene_->setDraft(draft);
+  render();
+}
+
 void MprView::setSlab(const render::Slab& slab) {
   requestedSlab_ = slab;
   render::Slab s = slab;

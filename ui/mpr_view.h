@@ -69,6 +69,8 @@ class MprView : public QWidget {
   void setCrossLines(const std::array<render::CrossLine, 2>& lines);
   std::array<render::CrossLine, 2> crossLines() const;
   void setRotationHandlesShown(bool shown);
+  // Half-resolution image while a handle drag turns the plane (render::MprScene::setDraft).
+  void setDraft(bool draft);
 
   // Slab about the plane; a thickness beyond the volume's extent along the normal is
   // clamped to it (slabClamped(), and the slice text says so). Emits nothing.

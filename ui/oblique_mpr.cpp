@@ -131,6 +131,9 @@ bool ObliqueMpr::eventFilter(QObject* watched, QEvent* event) {
     if (mouse->button() != Qt::LeftButton || mouse->modifiers() != Qt::NoModifier || handleAt(pane, pos) < 0) return false;
     dragPane_ = static_cast<int>(p);
     dragAngle_ = angleAt(pane, pos);
+    // The two turning panes reslice at half resolution while the handle is held.
+    for (size_t q = 0; q < 3; ++q)
+      if (q != p) panes_[q]->setDraft(true);
     return true;  // the pane must not start window/level
   }
   if (dragPane_ != static_cast<int>(p)) {
@@ -143,6 +146,7 @@ bool ObliqueMpr::eventFilter(QObject* watched, QEvent* event) {
   }
   if (type == QEvent::MouseButtonRelease) {
     dragPane_ = -1;
+    for (MprView* view : panes_) view->setDraft(false);
     return true;
   }
   const double angle = angleAt(pane, pos);

@@ -32,6 +32,7 @@ using render::PatientPlane;
 using ui::MprView;
 
 constexpr int kSize = 360;
+constexpr double kFinestMm = 1.0;  // the test volume's smallest voxel spacing
 
 // A smooth blob: trilinear interpolation of its voxels is within a fraction of a percent of
 // the function, so the function itself is the slab's truth.
@@ -67,7 +68,7 @@ class ObliqueMprTest : public ::testing::Test {
   void SetUp() override {
     SIGHTLINE_REQUIRE_DISPLAY();
     const core::Mat3 d = mprtest::multiply(mprtest::rotation({0, 0, 1}, 15), mprtest::rotation({1, 0, 0}, 10));
-    grid = mprtest::geometry({64, 60, 56}, {1.0, 1.0, 1.2}, d, blob.centre);
+    grid = mprtest::geometry({64, 60, 56}, {kFinestMm, kFinestMm, 1.2}, d, blob.centre);
     volume = blobVolume(grid, blob);
     dvr = std::make_unique<ui::DvrView>();
     for (PatientPlane p : {PatientPlane::Axial, PatientPlane::Coronal, PatientPlane::Sagittal}) {
@@ -110,8 +111,15 @@ class ObliqueMprTest : public ::testing::Test {
       at = QPoint(static_cast<int>(std::lround(c.x() + r * std::cos(a))), static_cast<int>(std::lround(c.y() - r * std::sin(a))));
       mprtest::sendMouse(view, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
     }
+    // While the handle is held the turning panes reslice at half resolution (a draft) ...
+    for (auto& other : panes)
+      if (other.get() != &view) {
+        EXPECT_DOUBLE_EQ(other->sliceImage()->GetSpacing()[0], 2 * kFinestMm);
+      }
     mprtest::sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
     QApplication::processEvents();
+    // ... and at the finest voxel spacing again once it is let go.
+    for (auto& other : panes) EXPECT_DOUBLE_EQ(other->sliceImage()->GetSpacing()[0], kFinestMm);
     const double end = std::atan2(-(at.y() - c.y()), at.x() - c.x());
     double swept = (end - start) * 180 / M_PI;
     if (swept > 180) swept -= 360;
