@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cmath>
 
@@ -48,7 +49,7 @@ ObliqueMpr::ObliqueMpr(std::array<MprView*, 3> panes, DvrView* dvr, QObject* par
   for (size_t p = 0; p < 3; ++p) {
     panes_[p]->setRotationHandlesShown(true);
     panes_[p]->vtkWidget()->installEventFilter(this);
-    connect(panes_[p], &MprView::planeChanged, this, &ObliqueMpr::updateOutlines);
+    connect(panes_[p], &MprView::planeChanged, this, &ObliqueMpr::scheduleOutlines);
   }
   apply();
 }
@@ -78,6 +79,17 @@ void ObliqueMpr::apply() {
       lines[k] = {frame_.lineDirection(pane, static_cast<MprPane>(o[k])), render::planeColour(patientPlane(o[k]))};
     panes_[p]->setCrossLines(lines);
   }
+}
+
+// The 3D view renders synchronously (a full DVR frame): one outline update per event-loop
+// turn, however many planes moved in it (a drag turns two, a click moves three).
+void ObliqueMpr::scheduleOutlines() {
+  if (!outlines_->shown() || outlinesPending_) return;
+  outlinesPending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    outlinesPending_ = false;
+    updateOutlines();
+  });
 }
 
 void ObliqueMpr::updateOutlines() {

@@ -51,6 +51,7 @@ class ObliqueMpr : public QObject {
 
  private:
   void apply();  // frame -> panes' planes and crosshair lines
+  void scheduleOutlines();
   void updateOutlines();
   double angleAt(render::MprPane pane, const QPointF& widgetPos) const;  // degrees, counter-clockwise
 
@@ -60,6 +61,7 @@ class ObliqueMpr : public QObject {
   std::unique_ptr<render::MprOutlines> outlines_;
   QAction* resetAction_ = nullptr;
   QAction* outlinesAction_ = nullptr;
+  bool outlinesPending_ = false;
   int dragPane_ = -1;
   double dragAngle_ = 0;
 };

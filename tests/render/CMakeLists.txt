@@ -55,3 +55,7 @@ sightline_add_test(NAME render_pick_slab LABELS unit TIMEOUT 60
 sightline_add_test(NAME render_oblique_frame LABELS unit TIMEOUT 60
   SOURCES oblique_frame_test.cpp
   LIBS Sightline::render)
+
+sightline_add_test(NAME render_plane_outline LABELS unit TIMEOUT 60
+  SOURCES plane_outline_test.cpp
+  LIBS Sightline::render)

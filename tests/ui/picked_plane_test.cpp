@@ -4,6 +4,7 @@
 // (semi-axes r and r / cos(angle), measured from the pane's resliced image); the pane and the
 // 3D view's slice are one plane and stay linked; slab from pick spans the pick's interval
 // (and the cylinder's analytic chord).
+#include <QAction>
 #include <QApplication>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,6 +21,7 @@
 #include "render/view_slice.h"
 #include "tests/ui/workstation_fixture.h"
 #include "ui/mpr_view.h"
+#include "ui/oblique_mpr.h"
 
 namespace {
 
@@ -170,6 +172,30 @@ TEST_F(PickedPlaneTest, SlabFromPickSpansThePicksInterval) {
   EXPECT_LT(norm(window->dvrView()->slice().plane().centreLps - pane->crosshair()), 1e-9);
   EXPECT_NE(pane->sliceText().find("MIP slab"), std::string::npos);
   saveArtifact("picked_plane_slab_from_pick");
+}
+
+TEST_F(PickedPlaneTest, DoubleObliqueLayoutWithThePlanesIn3D) {
+  openCylinder();
+  click(dvrCentre());
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
+  ui::ObliqueMpr* oblique = window->obliqueMpr();
+  oblique->rotate(render::MprPane::Axial, 30);
+  oblique->rotate(render::MprPane::Coronal, -20);
+  oblique->outlinesAction()->setChecked(true);
+  EXPECT_EQ(oblique->outlineCount(), 3);
+  // The picked pane's crosshair lines are its cuts with the turned planes: in its plane and
+  // in theirs.
+  ui::MprView* picked = window->pickedView();
+  for (const render::CrossLine& line : picked->crossLines()) {
+    EXPECT_NEAR(dot(line.directionLps, picked->frame().towardsViewerLps), 0, 1e-12);
+    double best = 1;
+    for (auto p : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal})
+      best = std::min(best, std::abs(dot(line.directionLps, window->mprView(p)->frame().towardsViewerLps)));
+    EXPECT_NEAR(best, 0, 1e-12);
+  }
+  saveArtifact("double_oblique_layout");
+  oblique->resetAction()->trigger();
+  EXPECT_FALSE(oblique->frame().oblique());
 }
 
 }  // namespace
