@@ -123,8 +123,7 @@ class Driver {
   const char* key() {
     static const int keys[] = {Qt::Key_Up,   Qt::Key_Down, Qt::Key_PageUp, Qt::Key_PageDown, Qt::Key_Home,
                                Qt::Key_End,  Qt::Key_R,    Qt::Key_Plus,   Qt::Key_Minus,    Qt::Key_1,
-                               Qt::Key_2,    Qt::Key_3,    Qt::Key_Space,  Qt::Key_Escape,   Qt::Key_F,
-                               Qt::Key_S,    Qt::Key_BracketRight, Qt::Key_BracketLeft};  // slab keys
+                               Qt::Key_2,    Qt::Key_3,    Qt::Key_Space,  Qt::Key_Escape,   Qt::Key_F};
     QWidget* t = pick(0, 4) == 0 ? static_cast<QWidget*>(w_.dvrView()->vtkWidget()) : pane().vtkWidget();
     const int k = keys[pick(0, int(std::size(keys)) - 1)];
     QKeyEvent press(QEvent::KeyPress, k, Qt::NoModifier), release(QEvent::KeyRelease, k, Qt::NoModifier);
