@@ -7,6 +7,19 @@ sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
   LIBS Sightline::ui Sightline::phantom_model sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(mpr_view_test)
 
+# Double-oblique MPR and slabs in the panes (issue 14): rotation handles, orthogonality,
+# scrolling along each pane's normal, slabs against PlaneReslice and the analytic field.
+sightline_add_test(NAME oblique_mpr_test LABELS gui TIMEOUT 300
+  SOURCES oblique_mpr_test.cpp mpr_test_support.cpp
+  LIBS Sightline::ui sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(oblique_mpr_test)
+
+# The picked plane as a 2D pane and slab from pick (issue 14), in the workstation.
+sightline_add_test(NAME picked_plane_test LABELS gui TIMEOUT 300
+  SOURCES picked_plane_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(picked_plane_test)
+
 # The workstation (issue 5): click-to-slice and the window's wiring on a generated DICOM
 # series; the same tests again at device pixel ratio 2 (HiDPI).
 sightline_add_test(NAME workstation_pick_test LABELS gui TIMEOUT 300
@@ -25,6 +38,9 @@ sightline_vtk_autoinit(mpr_bench)
 add_test(NAME mpr_bench_smoke COMMAND mpr_bench
   --benchmark_filter=BM_StepFrame/256/0 --benchmark_min_time=0.01)
 set_tests_properties(mpr_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+add_test(NAME mpr_bench_oblique_smoke COMMAND mpr_bench
+  --benchmark_filter=BM_RotateFrame/256|BM_SlabStepFrame/256/10 --benchmark_min_time=0.01)
+set_tests_properties(mpr_bench_oblique_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
 
 # HiDPI: clicks and the cursor report must land where the user pointed at device pixel ratio 2.
 sightline_discover_tests(mpr_view_test LABELS gui TIMEOUT 120 SUFFIX .hidpi FILTER *Click*:*Cursor*
