@@ -3,6 +3,7 @@
 #include <string>
 
 #include <vtkColorTransferFunction.h>
+#include <vtkOpenGLGPUVolumeRayCastMapper.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
@@ -52,6 +53,18 @@ constexpr const char* kClippingInit = R"glsl(
   g_terminatePos = g_rayTermination;
   g_terminatePointMax = length(g_terminatePos.xyz - g_dataPos.xyz) / length(g_dirStep);
 )glsl";
+
+// Blocks only when the volume exceeds the texture limit, and SetPartitions only on a change:
+// it makes the mapper reload the texture.
+void applyPartitions(DvrPipeline& dvr, const render::VtkVolume& data) {
+  const std::array<int, 3> parts = texturePartitions(data.volume->grid.dims, dvr.max3dTextureSize);
+  if (parts == dvr.partitions) return;
+  if (auto* gl = vtkOpenGLGPUVolumeRayCastMapper::SafeDownCast(dvr.mapper)) {
+    gl->SetPartitions(static_cast<unsigned short>(parts[0]), static_cast<unsigned short>(parts[1]),
+                      static_cast<unsigned short>(parts[2]));
+    dvr.partitions = parts;
+  }
+}
 
 }  // namespace
 
@@ -107,6 +120,7 @@ void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking
   mapper.SetSampleDistance(static_cast<float>(scene.sampleDistanceMm));
   mapper.SetImageSampleDistance(1.0f);
   mapper.SetUseJittering(false);
+  applyPartitions(dvr, data);
 
   if (scene.croppingIndex) {
     // Cropping planes are in model coordinates: spacing .* continuous voxel index.
@@ -142,8 +156,9 @@ void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking
   fixVtkPlaneConversion(dvr.volume, scene.croppingIndex.has_value(), !scene.clipPlanes.empty());
 }
 
-DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene) {
+DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene, int max3dTextureSize) {
   DvrPipeline dvr;
+  dvr.max3dTextureSize = max3dTextureSize;
   dvr.mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
   dvr.volume = vtkSmartPointer<vtkVolume>::New();
   configureDvr(dvr, data, scene);

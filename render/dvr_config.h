@@ -11,7 +11,10 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include <array>
+
 #include "picking/scene.h"
+#include "render/texture_partitions.h"
 #include "render/vtk_volume.h"
 
 namespace render {
@@ -20,10 +23,15 @@ struct DvrPipeline {
   vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper;
   vtkSmartPointer<vtkVolumeProperty> property;
   vtkSmartPointer<vtkVolume> volume;  // UserMatrix = M (model -> LPS)
+  // The largest 3D texture the drawing context takes; a volume beyond it is drawn in blocks
+  // at full resolution (render/texture_partitions.h), which the picker need not know about.
+  int max3dTextureSize = kGuaranteed3dTextureSize;
+  std::array<int, 3> partitions{1, 1, 1};  // what the mapper was last given
 };
 
 // Builds mapper + property + prop for `data` and applies `scene` (see configureDvr).
-DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene);
+DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene,
+                    int max3dTextureSize = kGuaranteed3dTextureSize);
 
 // Re-applies a changed scene to an existing pipeline (TF edits, cropping, clip planes...).
 void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene);

@@ -94,7 +94,7 @@ void DvrView::setSeries(std::shared_ptr<const OpenSeries> series) {
   vtk_->dvr.reset();
   series_ = std::move(series);
   if (!series_) return;
-  vtk_->dvr = render::makeDvr(series_->data, series_->scene);
+  vtk_->dvr = render::makeDvr(series_->data, series_->scene, render::max3dTextureSize(vtk_->window));
   vtk_->renderer->AddViewProp(vtk_->dvr->volume);
   vtk_->slice.setVolume(series_->data);
   resetCamera();

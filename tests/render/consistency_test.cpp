@@ -279,6 +279,21 @@ std::vector<Case> cases() {
   slopeGradient.rescale = {0.37, 13.5};
   slopeGradient.gradientOpacity = true;
   out.push_back(slopeGradient);
+
+  // Beyond GL_MAX_3D_TEXTURE_SIZE (2048 under llvmpipe): VTK draws the volume in blocks
+  // (render/texture_partitions.h), the picker samples the whole volume; the seams cross the view.
+  Case longZ = base;
+  longZ.name = "beyond_texture_limit_slices";
+  longZ.grid.dims = {32, 32, 2100};
+  longZ.grid.spacingMm = {1.5, 1.5, 0.025};
+  longZ.rescale = {1, -1024};
+  out.push_back(longZ);
+
+  Case longX = oblique;
+  longX.name = "beyond_texture_limit_columns_oblique";
+  longX.grid.dims = {2100, 24, 20};
+  longX.grid.spacingMm = {0.025, 2.0, 2.4};
+  out.push_back(longX);
   return out;
 }
 

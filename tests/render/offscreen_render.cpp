@@ -22,7 +22,7 @@ OffscreenView::OffscreenView(int widthPx, int heightPx)
 Frame OffscreenView::render(const render::VtkVolume& data, const picking::Scene& scene,
                             const picking::Camera& camera) {
   renderer_->RemoveAllViewProps();
-  render::DvrPipeline dvr = render::makeDvr(data, scene);
+  render::DvrPipeline dvr = render::makeDvr(data, scene, render::max3dTextureSize(window_));
   renderer_->AddVolume(dvr.volume);
   vtkCamera* c = renderer_->GetActiveCamera();
   c->SetPosition(camera.positionLps.x, camera.positionLps.y, camera.positionLps.z);

@@ -11,8 +11,10 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include "render/dvr_config.h"
+#include "render/texture_partitions.h"
 #include "ui/volume_scene.h"
 #include "render/vtk_volume.h"
 
@@ -43,9 +45,9 @@ std::vector<Texture3d> textures3d() {
   return found;
 }
 
-std::shared_ptr<io::Volume> rampVolume(io::VoxelType type) {
+std::shared_ptr<io::Volume> rampVolume(io::VoxelType type, std::array<int64_t, 3> dims = {48, 40, 36}) {
   auto v = std::make_shared<io::Volume>();
-  v->grid.dims = {48, 40, 36};
+  v->grid.dims = dims;
   v->type = type;
   const size_t n = size_t(v->voxelCount());
   if (type == io::VoxelType::Int16) {
@@ -66,21 +68,43 @@ picking::Scene sceneFor(const io::Volume& v) {
   return s;
 }
 
-// The 3D texture holding the volume while the workstation's DVR pipeline draws it.
-Texture3d volumeTextureAfterRender(io::VoxelType type, int& max3dSize) {
+struct Drawn {
+  std::vector<Texture3d> textures;  // every 3D texture of the context after one frame
+  int max3dSize = 0;                // GL_MAX_3D_TEXTURE_SIZE, asked of OpenGL directly
+  int limitTold = 0;                // what the pipeline was given as the limit
+  int brightPixels = 0;             // pixels the volume lit (the background is black)
+};
+
+// One frame of the workstation's DVR pipeline; the texture limit it is told is the one
+// render::max3dTextureSize reads from the context, unless `claimedLimit` overrides it.
+Drawn drawVolume(const std::shared_ptr<io::Volume>& volume, int claimedLimit = 0) {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   window->SetOffScreenRendering(1);
   window->SetSize(64, 64);
   window->AddRenderer(renderer);
-  const auto volume = rampVolume(type);
-  const render::DvrPipeline dvr = render::makeDvr(render::wrapVolume(volume), sceneFor(*volume));
+  window->Render();  // a context, so that the limit can be read
+  const int limit = claimedLimit > 0 ? claimedLimit : render::max3dTextureSize(window);
+  const render::DvrPipeline dvr = render::makeDvr(render::wrapVolume(volume), sceneFor(*volume), limit);
   renderer->AddVolume(dvr.volume);
   renderer->ResetCamera();
   window->Render();
+  Drawn d;
+  d.limitTold = limit;
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  window->GetPixelData(0, 0, 63, 63, 1, rgb);
+  for (vtkIdType i = 0; i < rgb->GetNumberOfValues(); i += 3) d.brightPixels += rgb->GetValue(i) > 10;
   vtkOpenGLRenderWindow::SafeDownCast(window)->MakeCurrent();
-  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3dSize);
-  for (const Texture3d& t : textures3d())
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &d.max3dSize);
+  d.textures = textures3d();
+  return d;
+}
+
+// The 3D texture holding the volume while the workstation's DVR pipeline draws it.
+Texture3d volumeTextureAfterRender(io::VoxelType type, int& max3dSize) {
+  const Drawn d = drawVolume(rampVolume(type));
+  max3dSize = d.max3dSize;
+  for (const Texture3d& t : d.textures)
     if (t.width == 48 && t.height == 40 && t.depth == 36) return t;
   return {};
 }
@@ -97,6 +121,36 @@ TEST(TextureMemory, SixteenBitVoxelsAreSixteenBitTexelsAndFloatThirtyTwo) {
   EXPECT_EQ(int16.redBits, 16);
   EXPECT_EQ(float32.redBits, 32) << "the control: a float volume takes 4 bytes a voxel";
   EXPECT_GE(max3d, 256);
+}
+
+// A volume longer than the limit along one axis: drawn at full resolution in blocks that each
+// fit, one block's texture at a time (VTK streams them), still 16 bits a texel. The control:
+// told the limit is not there, VTK refuses the texture and draws nothing.
+TEST(TextureMemory, VolumeBeyondTheLimitIsDrawnInBlocksThatFit) {
+  int max3d = 0;
+  volumeTextureAfterRender(io::VoxelType::Int16, max3d);
+  const int64_t length = max3d + 52;  // 2100 under llvmpipe
+  const auto volume = rampVolume(io::VoxelType::Int16, {24, 20, length});
+  volume->grid.spacingMm = {1, 1, 24.0 / double(length)};  // a cube on screen, not a needle
+  const Drawn blocks = drawVolume(volume);
+  std::vector<Texture3d> volumeTextures;
+  for (const Texture3d& t : blocks.textures)
+    if (t.width == 24 && t.height == 20) volumeTextures.push_back(t);
+  EXPECT_EQ(blocks.limitTold, blocks.max3dSize) << "render::max3dTextureSize reads the context's limit";
+  ASSERT_FALSE(volumeTextures.empty()) << "no 3D texture of the volume's cross-section";
+  const std::array<int, 3> parts = render::texturePartitions(volume->grid.dims, max3d);
+  EXPECT_EQ(parts[2], 2);
+  for (const Texture3d& t : volumeTextures) {
+    std::printf("beyond the limit (%lld slices): block texture %dx%dx%d, %d red bits\n",
+                static_cast<long long>(length), t.width, t.height, t.depth, t.redBits);
+    EXPECT_LE(t.depth, max3d);
+    EXPECT_GE(t.depth, (length + 1) / 2) << "a block holds half the slices at full resolution";
+    EXPECT_EQ(t.redBits, 16);
+  }
+  EXPECT_GT(blocks.brightPixels, 100) << "the blocks drew nothing";
+
+  const Drawn whole = drawVolume(volume, 1 << 20);
+  EXPECT_EQ(whole.brightPixels, 0) << "the control: one texture beyond the limit must not draw";
 }
 
 }  // namespace
