@@ -60,3 +60,14 @@ if(SIGHTLINE_RENDER)
   add_test(NAME bench_reslice_smoke COMMAND bench_reslice --smoke)
   set_tests_properties(bench_reslice_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 endif()
+
+# The 512 x 512 x 2000 CT (and beyond the 3D texture limit) loaded, drawn, picked and resliced
+# (docs/performance.md, "Loading"); offscreen, needs an X display.
+if(SIGHTLINE_RENDER)
+  add_executable(bench_big_volume big_volume.cpp)
+  target_link_libraries(bench_big_volume PRIVATE Sightline::render Sightline::phantom)
+  sightline_vtk_autoinit(bench_big_volume)
+  sightline_warnings(bench_big_volume)
+  add_test(NAME bench_big_volume_smoke COMMAND bench_big_volume --smoke WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(bench_big_volume_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+endif()
