@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/grid.h"
+#include "core/rescale.h"
 #include "core/voxel_type.h"
 #include "io/voxel_allocator.h"
 
@@ -14,13 +15,8 @@ namespace io {
 
 using core::VoxelType;
 
-// value = voxel * slope + intercept: the one linear map from what the voxels hold to the
-// physical values (HU for CT), for the whole volume. Identity for float voxels.
-struct Rescale {
-  double slope = 1, intercept = 0;
-  double value(double voxel) const { return voxel * slope + intercept; }
-  bool operator==(const Rescale& o) const { return slope == o.slope && intercept == o.intercept; }
-};
+// value = voxel * slope + intercept for the whole volume (core/rescale.h).
+using core::Rescale;
 
 // Voxels x fastest, then y, then z. Int16 voxels hold the stored integers (unsigned 16-bit
 // ones offset by -32768, which the intercept takes back) and `rescale` maps them to values;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "picking/voxel_sampler.h"
+#include "picking/value_sampler.h"
 
 namespace picking {
 namespace {
@@ -13,14 +13,13 @@ template <class T>
 struct OpacityProbe {
   const Scene& scene;
   const IndexFrame& frame;
-  VoxelSampler<T> grid;
+  ValueSampler<T> values;
   double operator()(Vec3 pLps) const {
     const Vec3 x = worldToIndex(frame, pLps);
     for (int a = 0; a < 3; ++a)
-      if (!(x[a] >= -0.5 && x[a] <= grid.dims[a] - 0.5)) return 0.0;  // outside the volume
-    const double v = scene.interpolation == Interpolation::Linear ? grid.linear(x.x, x.y, x.z)
-                                                                   : grid.nearest(x.x, x.y, x.z);
-    return std::isfinite(v) ? scene.tf.scalarOpacity(scene.volume.rescale.value(v)) : 0.0;  // TF in values
+      if (!(x[a] >= -0.5 && x[a] <= values.dims()[a] - 0.5)) return 0.0;  // outside the volume
+    const double v = values.at(scene.interpolation, x.x, x.y, x.z);
+    return std::isfinite(v) ? scene.tf.scalarOpacity(v) : 0.0;  // TF in values
   }
 };
 
@@ -77,9 +76,9 @@ Vec3 recentre(const Scene& scene, const IndexFrame& frame, Vec3 pointLps, Vec3 t
   const Vec3& sp = scene.volume.grid.spacingMm;
   const double stepMm = 0.25 * std::min({sp.x, sp.y, sp.z});
   if (scene.volume.type == VoxelType::Int16)
-    return recentreWith(OpacityProbe<int16_t>{scene, frame, VoxelSampler<int16_t>(scene.volume)}, stepMm, pointLps,
+    return recentreWith(OpacityProbe<int16_t>{scene, frame, ValueSampler<int16_t>(scene.volume)}, stepMm, pointLps,
                         tangent, o);
-  return recentreWith(OpacityProbe<float>{scene, frame, VoxelSampler<float>(scene.volume)}, stepMm, pointLps, tangent,
+  return recentreWith(OpacityProbe<float>{scene, frame, ValueSampler<float>(scene.volume)}, stepMm, pointLps, tangent,
                       o);
 }
 

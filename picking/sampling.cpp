@@ -88,10 +88,7 @@ void readValues(const VoxelSampler<T>& grid, bool linear, const IndexLine& line,
 }
 
 // Samples are classified in voxel units; what the picker reports is in data values.
-void toValues(const Rescale& r, std::vector<double>& value) {
-  if (r.identity()) return;
-  for (double& v : value) v = r.value(v);  // NaN stays NaN
-}
+void toValues(const Rescale& r, std::vector<double>& value) { r.toValues(value.begin(), value.end()); }
 
 template <class T>
 void classifyTyped(const Scene& scene, const SampleClassifier& c, const IndexLine& line, int n, RaySamples& out) {

@@ -6,20 +6,19 @@
 #include <limits>
 #include <stdexcept>
 
-#include "picking/voxel_sampler.h"
+#include "picking/value_sampler.h"
 
 namespace reformat {
 namespace {
 
 template <class T>
 std::function<double(picking::Vec3)> reader(const picking::VolumeView& v) {
-  const picking::VoxelSampler<T> grid(v);
-  const picking::Rescale rescale = v.rescale;  // stored voxels -> values (HU for CT)
+  const picking::ValueSampler<T> values(v);  // stored voxels -> values (HU for CT)
   const double tol = 1e-6;
-  return [grid, rescale, tol](picking::Vec3 x) {
+  return [values, tol](picking::Vec3 x) {
     for (int a = 0; a < 3; ++a)
-      if (!(x[a] >= -tol && x[a] <= grid.dims[a] - 1 + tol)) return std::numeric_limits<double>::quiet_NaN();
-    return rescale.value(grid.linear(x.x, x.y, x.z));
+      if (!(x[a] >= -tol && x[a] <= values.dims()[a] - 1 + tol)) return std::numeric_limits<double>::quiet_NaN();
+    return values.linear(x.x, x.y, x.z);
   };
 }
 

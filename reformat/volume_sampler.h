@@ -1,5 +1,6 @@
-// Reading the volume at LPS points with picking's trilinear sampler, so reformatted values
-// equal what the picker and the renderer read there. NaN outside the voxel-centre box.
+// Reading the volume at LPS points through picking's value sampler (trilinear, the one
+// rescale), so reformatted values equal what the picker and the renderer read there. NaN
+// outside the voxel-centre box.
 #pragma once
 #include <functional>
 

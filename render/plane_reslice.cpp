@@ -93,9 +93,7 @@ SliceImage PlaneReslice::image() {
   // VTK reslices the stored voxels; the image holds values (HU for CT). The rescale is
   // linear, so a mean or a max of stored voxels maps to the mean or max of values (setPlane
   // swaps max and min for a negative slope).
-  const io::Rescale rescale = volume_.volume->rescale;
-  if (!(rescale == io::Rescale{}))
-    for (float& v : image.values) v = static_cast<float>(rescale.value(v));
+  volume_.volume->rescale.toValues(image.values.begin(), image.values.end());
   return image;
 }
 

@@ -10,7 +10,7 @@ inline picking::VolumeView volumeView(const io::Volume& v) {
   picking::VolumeView view;
   view.voxels = v.data();
   view.type = v.type;
-  view.rescale = {v.rescale.slope, v.rescale.intercept};
+  view.rescale = v.rescale;
   view.grid = v.grid;
   return view;
 }
