@@ -1,5 +1,6 @@
 #include "io/nrrd_writer.h"
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -28,41 +29,69 @@ bool littleEndianHost() {
   return first == 1;
 }
 
+std::string header(const std::string& path, const NrrdImage& image) {
+  const int n = image.dimension;
+  auto perAxis = [n](auto text) {
+    std::string line;
+    for (int a = 0; a < n; ++a) line += (a ? " " : "") + text(a);
+    return line + "\n";
+  };
+  std::string h = "NRRD0004\n";
+  for (const std::string& c : image.comments) {
+    if (c.find('\n') != std::string::npos) throw std::runtime_error(path + ": a NRRD comment may not hold a newline");
+    h += "# " + c + "\n";
+  }
+  h += "type: float\ndimension: " + std::to_string(n) + "\n";
+  if (image.lps) h += "space: left-posterior-superior\n";
+  h += "sizes: " + perAxis([&](int a) { return std::to_string(image.sizes[a]); });
+  if (image.lps) {
+    h += "space directions: " + perAxis([&](int a) { return vector(image.axesLps[a]); });
+    h += "kinds: " + perAxis([](int) { return std::string("domain"); });
+  } else {
+    h += "spacings: " + perAxis([&](int a) { return number(image.spacingsMm[a]); });
+    h += "units: " + perAxis([](int) { return std::string("\"mm\""); });
+    h += "kinds: " + perAxis([](int) { return std::string("space"); });
+  }
+  h += std::string("endian: ") + (littleEndianHost() ? "little" : "big") + "\nencoding: raw\n";
+  if (image.lps) h += "space origin: " + vector(image.originLps) + "\n";
+  for (const auto& [key, value] : image.keyValues) {
+    if (key.find_first_of(":\n") != std::string::npos || value.find('\n') != std::string::npos)
+      throw std::runtime_error(path + ": a NRRD key/value may not hold a newline or a colon in its key");
+    h += key + ":=" + value + "\n";
+  }
+  return h + "\n";
+}
+
 }  // namespace
 
 void writeNrrd(const std::string& path, const NrrdImage& image) {
+  if (image.dimension != 2 && image.dimension != 3) throw std::runtime_error(path + ": NRRD of 2 or 3 axes only");
+  if (image.dimension == 2 && image.sizes[2] != 1) throw std::runtime_error(path + ": a plane image of several slices");
   const size_t count = static_cast<size_t>(image.sizes[0]) * image.sizes[1] * image.sizes[2];
-  if (image.values.size() != count) throw std::runtime_error("NRRD image of the wrong size for " + path);
-  std::string header = "NRRD0004\n";
-  for (const std::string& c : image.comments) header += "# " + c + "\n";
-  header += "type: float\ndimension: 3\nspace: left-posterior-superior\n";
-  header += "sizes: " + std::to_string(image.sizes[0]) + " " + std::to_string(image.sizes[1]) + " " +
-            std::to_string(image.sizes[2]) + "\n";
-  header += "space directions: " + vector(image.axesLps[0]) + " " + vector(image.axesLps[1]) + " " +
-            vector(image.axesLps[2]) + "\n";
-  header += "kinds: domain domain domain\n";
-  header += std::string("endian: ") + (littleEndianHost() ? "little" : "big") + "\n";
-  header += "encoding: raw\nspace origin: " + vector(image.originLps) + "\n\n";
+  if (image.sizes[0] < 1 || image.sizes[1] < 1 || image.sizes[2] < 1 || image.values.size() != count)
+    throw std::runtime_error(path + ": the image is empty or of the wrong size");
+  const std::string text = header(path, image);
 
   const std::filesystem::path target(path);
   const std::filesystem::path partial = target.string() + ".part";
   {
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + path);
-    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    if (!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.write(reinterpret_cast<const char*>(image.values.data()), static_cast<std::streamsize>(count * sizeof(float)));
     out.close();
     if (!out) {
       std::error_code ignored;
       std::filesystem::remove(partial, ignored);
-      throw std::runtime_error("cannot write " + path);
+      throw std::runtime_error(path + ": writing failed");
     }
   }
   std::error_code ec;
   std::filesystem::rename(partial, target, ec);
   if (ec) {
+    const std::string why = ec.message();
     std::filesystem::remove(partial, ec);
-    throw std::runtime_error("cannot write " + path);
+    throw std::runtime_error(path + ": cannot write (" + why + ")");
   }
 }
 

@@ -10,8 +10,8 @@
 #include "cli/number_args.h"
 #include "cli/volume_loading.h"
 #include "markups/curve_markup.h"
+#include "io/nrrd_writer.h"
 #include "reformat/curved_reformat.h"
-#include "reformat/nrrd_file.h"
 #include "ui/volume_scene.h"
 
 namespace {
@@ -80,11 +80,18 @@ int cli::runCpr(const Args& args) {
   bool inside = false;
   for (int y = 0; y < img.height && !inside; ++y) inside = std::isfinite(img.at(img.width / 2, y));
   if (!inside) throw std::runtime_error("the curve in " + a.curveFile + " lies outside the volume");
-  reformat::writeNrrd(a.outFile, img,
-                      {{"sightline_mode", reformat::cprModeName(a.options.mode)},
-                       {"sightline_rotation_deg", number(a.options.rotationDeg)},
-                       {"sightline_curve_length_mm", number(picking::arcLength(curve.pointsLps))},
-                       {"sightline_series_uid", volume->seriesUid}});
+  io::NrrdImage nrrd;  // straightened: pixel spacings, no place in the patient
+  nrrd.dimension = 2;
+  nrrd.sizes = {img.width, img.height, 1};
+  nrrd.lps = false;
+  nrrd.spacingsMm = {img.pixelXMm, img.pixelYMm, 1};
+  nrrd.values = img.values;
+  nrrd.comments = {"Sightline curved reformation"};
+  nrrd.keyValues = {{"sightline_mode", reformat::cprModeName(a.options.mode)},
+                    {"sightline_rotation_deg", number(a.options.rotationDeg)},
+                    {"sightline_curve_length_mm", number(picking::arcLength(curve.pointsLps))},
+                    {"sightline_series_uid", volume->seriesUid}};
+  io::writeNrrd(a.outFile, nrrd);
   std::printf("cpr: %s, %d x %d pixels of %.3f mm (%.1f mm across, %.1f mm along the curve) -> %s\n",
               reformat::cprModeName(a.options.mode), img.width, img.height, img.pixelXMm, img.width * img.pixelXMm,
               (img.height - 1) * img.pixelYMm, a.outFile.c_str());

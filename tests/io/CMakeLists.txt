@@ -25,6 +25,11 @@ sightline_add_test(NAME io_cli_info LABELS unit TIMEOUT 120
   SOURCES cli_info_test.cpp
   LIBS Sightline::phantom sightline_test_support Qt5::Core)
 
+# The one NRRD writer (reslice and CPR output) against ITK's NRRD reader.
+sightline_add_test(NAME io_nrrd_writer LABELS unit TIMEOUT 60
+  SOURCES nrrd_writer_test.cpp
+  LIBS Sightline::io ${ITK_LIBRARIES})
+
 sightline_add_test(NAME io_classic_multiframe LABELS unit TIMEOUT 60
   SOURCES classic_multiframe_test.cpp
   LIBS sightline_io_testing gdcmMSFF)
