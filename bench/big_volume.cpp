@@ -136,7 +136,7 @@ void writeSeriesIfMissing(const Options& o, const std::string& dir) {
 picking::TransferFunction whiteTf() {
   picking::TransferFunction tf;
   tf.name = "big-volume";
-  tf.scalarOpacity.points = {{-1000, 0}, {-300, 0}, {60, 0.02}, {300, 0.25}, {700, 0.6}};
+  tf.scalarOpacity.points = {{-1000, 0}, {-300, 0}, {60, 0.0005}, {300, 0.03}, {700, 0.2}};
   tf.color = {{-1000, 1, 1, 1}, {3000, 1, 1, 1}};  // grey level = accumulated opacity
   tf.shade = false;
   return tf;

@@ -294,6 +294,16 @@ std::vector<Case> cases() {
   longX.grid.dims = {2100, 24, 20};
   longX.grid.spacingMm = {0.025, 2.0, 2.4};
   out.push_back(longX);
+
+  Case longCrop = longZ;  // the cropping planes VTK converts per block
+  longCrop.name = "beyond_texture_limit_cropping";
+  longCrop.croppingIndex = std::array<double, 6>{0, 22.5, 8.5, 31, 300, 1800};
+  out.push_back(longCrop);
+
+  Case longGradient = longZ;  // gradients at the seam come from one block's texture only
+  longGradient.name = "beyond_texture_limit_gradient_opacity";
+  longGradient.gradientOpacity = true;
+  out.push_back(longGradient);
   return out;
 }
 
