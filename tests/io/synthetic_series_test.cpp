@@ -10,6 +10,7 @@
 #include "tests/io/nifti_reference.h"
 #include "tests/io/phantom_series.h"
 #include "phantom/dicom_writer.h"
+#include "tests/support/syntax_names.h"
 
 namespace {
 
@@ -240,7 +241,8 @@ INSTANTIATE_TEST_SUITE_P(AllSyntaxes, SyntheticSyntax,
                                          phantom::TransferSyntax::RleLossless,
                                          phantom::TransferSyntax::JpegLossless,
                                          phantom::TransferSyntax::JpegLsLossless,
-                                         phantom::TransferSyntax::Jpeg2000Lossless));
+                                         phantom::TransferSyntax::Jpeg2000Lossless),
+                         phantom::syntaxTestName);
 
 TEST(SyntheticSeries, TwoSeriesInOneFolderAreListedApart) {
   const std::string dir = iotest::scratchFolder("two-series");

@@ -13,6 +13,7 @@
 #include <gdcmReader.h>
 
 #include "core/dicom_tags.h"
+#include "tests/support/syntax_names.h"
 #include "phantom/anatomy.h"
 #include "phantom/decimal_string.h"
 #include "phantom/dicom_writer.h"
@@ -172,7 +173,8 @@ INSTANTIATE_TEST_SUITE_P(AllSyntaxes, TransferSyntaxTest,
                                            TransferSyntax::ExplicitBigEndian,
                                            TransferSyntax::RleLossless, TransferSyntax::JpegLossless,
                                            TransferSyntax::JpegLsLossless,
-                                           TransferSyntax::Jpeg2000Lossless));
+                                           TransferSyntax::Jpeg2000Lossless),
+                         phantom::syntaxTestName);
 
 struct PixelCase {
   bool signedPixels;
