@@ -183,6 +183,11 @@ struct PixelCase {
   TransferSyntax syntax;
 };
 
+void PrintTo(const PixelCase& c, std::ostream* os) {
+  *os << (c.signedPixels ? "signed " : "unsigned ") << c.bitsStored << " bits, slope " << c.slope << ", intercept "
+      << c.intercept << ", " << phantom::syntaxName(c.syntax);
+}
+
 class PixelEncodingTest : public DicomWriterTest, public ::testing::WithParamInterface<PixelCase> {};
 
 TEST_P(PixelEncodingTest, StoredValuesAndRescaleRoundTrip) {
@@ -211,7 +216,12 @@ INSTANTIATE_TEST_SUITE_P(
                       PixelCase{false, 12, 1, -1024, TransferSyntax::JpegLossless},
                       PixelCase{true, 12, 1, 0, TransferSyntax::RleLossless},
                       PixelCase{false, 12, 1, -1024, TransferSyntax::JpegLsLossless},
-                      PixelCase{true, 16, 2.5, 0, TransferSyntax::Jpeg2000Lossless}));
+                      PixelCase{true, 16, 2.5, 0, TransferSyntax::Jpeg2000Lossless}),
+    [](const ::testing::TestParamInfo<PixelCase>& info) {  // e.g. Signed12BitRleLossless
+      const PixelCase& c = info.param;
+      return std::string(c.signedPixels ? "Signed" : "Unsigned") + std::to_string(c.bitsStored) + "Bit" +
+             phantom::syntaxName(c.syntax);
+    });
 
 TEST_F(DicomWriterTest, ObliqueOrientationIsEncodedAndSampledThere) {
   // Rotation with exactly encodable cosines (3-4-5 triangles), so truth == grid.
@@ -384,7 +394,8 @@ TEST_P(EnhancedTest, OneMultiFrameFileWithFunctionalGroups) {
 
 INSTANTIATE_TEST_SUITE_P(Syntaxes, EnhancedTest,
                          ::testing::Values(TransferSyntax::ExplicitLittleEndian,
-                                           TransferSyntax::JpegLsLossless, TransferSyntax::RleLossless));
+                                           TransferSyntax::JpegLsLossless, TransferSyntax::RleLossless),
+                         phantom::syntaxTestName);
 
 TEST_F(DicomWriterTest, MissingSliceLeavesAGap) {
   SeriesOptions o;
