@@ -264,6 +264,7 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
   volume->description = series.description;
   volume->modality = series.modality;
   volume->warnings = series.warnings;
+  if (!plan->files.empty()) volume->sourceFile = plan->files.front().path;
   const detail::VoxelEncoding encoding = detail::chooseEncoding(plan->files, !plan->resample.empty());
   volume->type = encoding.type;
   volume->rescale = encoding.rescale;

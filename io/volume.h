@@ -29,6 +29,9 @@ struct Volume {
   VoxelVector<float> floatVoxels;    // used when type == Float32
   std::string seriesUid, description, modality;
   std::vector<std::string> warnings;
+  // One DICOM file of the series (empty for NRRD and other volume files): where a DICOM SR
+  // about this volume takes its patient, study and Frame of Reference.
+  std::string sourceFile;
 
   const void* data() const {
     return type == VoxelType::Int16 ? static_cast<const void*>(int16Voxels.data())

@@ -237,7 +237,7 @@ void MainWindow::buildMenus() {
     }
     pacsStore_->chooseServerAndStore([this](const QString& path) {
       if (!series_) throw std::runtime_error("no series open");
-      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(),
+      writePicksSr(*series_->data.volume, clickToSlice_->picks(), clickToSlice_->picksHow(),
                    measure_->measurements().lines, path);
     });
   })->setObjectName("storePicksToPacsAction");
@@ -668,7 +668,7 @@ bool MainWindow::exportPicks(const QString& path, QString* error) const {
   if (path.endsWith(".dcm", Qt::CaseInsensitive)) {  // DICOM SR (ui/sr_export.h)
     try {
       if (!series_) throw std::runtime_error("no series open");
-      writePicksSr(series_->label, series_->data.volume->seriesUid, clickToSlice_->picks(), clickToSlice_->picksHow(),
+      writePicksSr(*series_->data.volume, clickToSlice_->picks(), clickToSlice_->picksHow(),
                    measure_->measurements().lines, path);
       return true;
     } catch (const std::exception& e) {

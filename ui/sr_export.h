@@ -1,18 +1,18 @@
 // The session's picks and rulers as a DICOM SR (pacs/sr_writer.h, TID 1500): patient, study
-// and Frame of Reference from an image of the open series, found again in the folder it was
-// loaded from; each pick with its method and position (front/centre), each ruler with its
+// and Frame of Reference from the image the loader recorded (io::Volume::sourceFile); each pick with its method and position (front/centre), each ruler with its
 // ends and length. Angles have no place in the writer's report yet and are left out.
 #pragma once
 #include <QString>
 #include <vector>
 
+#include "io/volume.h"
 #include "ui/click_to_slice.h"
 
 namespace ui {
 
-// Throws std::runtime_error (one line) when the folder holds no image of the series, there
-// are neither picks nor rulers, or writing fails; never overwrites `outPath`.
-void writePicksSr(const QString& seriesFolder, const std::string& seriesUid, const std::vector<markups::Point>& picks,
+// Throws std::runtime_error (one line) when the volume is not a DICOM series, there are
+// neither picks nor rulers, or writing fails; never overwrites `outPath`.
+void writePicksSr(const io::Volume& volume, const std::vector<markups::Point>& picks,
                   const std::vector<ClickToSlice::PickHow>& how, const std::vector<markups::Line>& rulers,
                   const QString& outPath);
 

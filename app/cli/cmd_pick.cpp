@@ -13,7 +13,7 @@
 #include "cli/number_args.h"
 #include "cli/pick_scene.h"
 #include "cli/volume_loading.h"
-#include "io/series.h"
+#include "io/volume.h"
 #include "pacs/sr_writer.h"
 #include "picking/pick.h"
 
@@ -123,18 +123,14 @@ void printText(const PickArgs& a, const picking::PickResult& r) {
 }
 
 // The pick as a TID 1500 report; patient, study and frame of reference from the series.
-void writeSr(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid) {
+void writeSr(const PickArgs& a, const picking::PickResult& r, const io::Volume& volume) {
   if (!r.hit) throw std::runtime_error("nothing was picked, so no SR was written");
-  std::string source;
-  for (const io::SeriesInfo& s : io::scanFolder(a.dir)) {
-    if (s.uid == seriesUid && !s.files.empty()) source = s.files.front();
-  }
-  if (source.empty()) throw std::runtime_error("the series is not a DICOM series; an SR needs one");
+  if (volume.sourceFile.empty()) throw std::runtime_error("the series is not a DICOM series; an SR needs one");
   pacs::SrPick pick;
   pick.lps = {r.positionLps.x, r.positionLps.y, r.positionLps.z};
   pick.method = picking::methodName(a.options.method);
   pick.position = a.options.position == picking::Position::Front ? "front" : "centre";
-  pacs::writeMeasurementReport(source, {{pick}, {}}, a.srFile);
+  pacs::writeMeasurementReport(volume.sourceFile, {{pick}, {}}, a.srFile);
 }
 
 }  // namespace
@@ -150,6 +146,6 @@ int cli::runPick(const Args& args) {
     std::printf("%s\n", QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).constData());
   else
     printText(a, r);
-  if (!a.srFile.empty()) writeSr(a, r, volume->seriesUid);
+  if (!a.srFile.empty()) writeSr(a, r, *volume);
   return 0;
 }
