@@ -30,10 +30,9 @@ class MprOrientationTest : public ::testing::Test {
     SIGHTLINE_REQUIRE_DISPLAY();
   }
   std::unique_ptr<MprView> shownView(PatientPlane plane) {
-    auto view = std::make_unique<MprView>(plane);
-    view->resize(kWidth, kHeight);
-    view->show();
-    EXPECT_TRUE(QTest::qWaitForWindowExposed(view.get()));
+    bool exposed = false;
+    auto view = mprtest::shownPane(plane, kWidth, kHeight, &exposed);
+    EXPECT_TRUE(exposed);
     return view;
   }
 };

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <algorithm>
@@ -102,6 +103,14 @@ QPointF lpsToPixel(vtkCamera* camera, int widthPx, int heightPx, const Vec3& lps
 double expectedGrey(double value, double window, double level) {
   const double t = (value - (level - 0.5 * window)) / window;
   return 255.0 * std::clamp(t, 0.0, 1.0);
+}
+
+std::unique_ptr<ui::MprView> shownPane(render::PatientPlane plane, int widthPx, int heightPx, bool* exposed) {
+  auto view = std::make_unique<ui::MprView>(plane);
+  view->resize(widthPx, heightPx);
+  view->show();
+  *exposed = QTest::qWaitForWindowExposed(view.get());
+  return view;
 }
 
 QImage grabPane(ui::MprView& view) {

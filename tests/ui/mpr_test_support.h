@@ -12,6 +12,7 @@
 
 #include "io/volume.h"
 #include "core/vec3.h"
+#include "render/mpr_geometry.h"
 #include "render/vtk_volume.h"
 #include "tests/support/gui_app.h"
 
@@ -40,6 +41,10 @@ core::Grid geometry(std::array<int64_t, 3> dims, core::Vec3 spacingMm,
 
 core::Mat3 rotation(const core::Vec3& axis, double degrees);
 core::Mat3 multiply(const core::Mat3& a, const core::Mat3& b);
+
+// A pane of the given plane, resized to widthPx x heightPx and shown; false in exposed when
+// the window system never showed it (the caller asserts).
+std::unique_ptr<ui::MprView> shownPane(render::PatientPlane plane, int widthPx, int heightPx, bool* exposed);
 
 // Gives the pane a volume through the workstation's own zero-copy wrapper.
 render::VtkVolume showVolume(ui::MprView& view, std::shared_ptr<const io::Volume> volume);

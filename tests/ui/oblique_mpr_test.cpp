@@ -72,10 +72,9 @@ class ObliqueMprTest : public ::testing::Test {
     volume = blobVolume(grid, blob);
     dvr = std::make_unique<ui::DvrView>();
     for (PatientPlane p : {PatientPlane::Axial, PatientPlane::Coronal, PatientPlane::Sagittal}) {
-      auto view = std::make_unique<MprView>(p);
-      view->resize(kSize, kSize);
-      view->show();
-      ASSERT_TRUE(QTest::qWaitForWindowExposed(view.get()));
+      bool exposed = false;
+      auto view = mprtest::shownPane(p, kSize, kSize, &exposed);
+      ASSERT_TRUE(exposed);
       data = mprtest::showVolume(*view, volume);
       panes.push_back(std::move(view));
     }
