@@ -28,6 +28,15 @@ std::string hex(Uint16 status) {
   return s;
 }
 
+// A failure once the TCP connection stood: the TLS handshake, or the peer closing or resetting
+// the connection right after it (not a rejection, a timeout or an unreachable host).
+bool failedInsideTls(const OFCondition& c) {
+  if (c.module() == OFM_dcmtls) return true;
+  if (c.module() != OFM_dcmnet) return false;
+  return c.code() == DULC_TLSERROR || c.code() == DULC_PEERABORTEDASSOCIATION || c.code() == DULC_NETWORKCLOSED ||
+         c.code() == DULC_TCPIOERROR;
+}
+
 // A DcmSCU whose C-STORE sub-operations (during a C-GET) go into a RetrieveFolder.
 class Scu : public DcmSCU {
  public:
@@ -147,14 +156,17 @@ class Association {
                                "', calling AE '" + endpoint_.callingAet + "')");
     }
     const std::string where = endpoint_.host + ":" + std::to_string(endpoint_.port);
-    if (c.module() == OFM_dcmtls || (c.module() == OFM_dcmnet && c.code() == DULC_TLSERROR)) {
-      throw std::runtime_error("TLS handshake with server '" + name_ + "' at " + where + " failed (" + c.text() +
-                               "): is \"ca\" the certificate that signed the server's, does the server accept \"cert\", "
-                               "and does it speak TLS on this port?");
-    }
-    if (c == DUL_PEERABORTEDASSOCIATION && endpoint_.tls) {
-      throw std::runtime_error("server '" + name_ + "' at " + where + " closed the TLS connection at once (does it trust " +
-                               (endpoint_.tls->cert.empty() ? std::string("clients without a certificate") : "\"cert\" '" + endpoint_.tls->cert + "'") + "?)");
+    if (endpoint_.tls && failedInsideTls(c)) {
+      // Which side refused is a matter of timing: a server that rejects our certificate does so
+      // after our half of the handshake (TLS 1.3), so its refusal reaches us as a TLS error, a
+      // closed connection or a reset, whichever comes first. One message names both checks.
+      const DimseTls& t = *endpoint_.tls;
+      throw std::runtime_error(
+          "TLS connection with server '" + name_ + "' at " + where + " failed (" + c.text() + "): " +
+          (t.verify ? "is \"ca\" '" + t.ca + "' the certificate that signed the server's, " : std::string()) +
+          (t.cert.empty() ? std::string("does the server accept clients without a certificate")
+                          : "does the server trust \"cert\" '" + t.cert + "'") +
+          ", and does it speak TLS on this port?");
     }
     if (c.bad()) {
       // A TLS server answers plain DIMSE by closing the connection (or not at all: the timeout).

@@ -129,7 +129,7 @@ TEST_F(PacsDimseTls, EchoQueryStoreAndRetrieveOverTls) {
 
 TEST_F(PacsDimseTls, ServerCertificateFromAnotherCaIsRefused) {
   expectOneError(testsupport::runCli({"pacs", "echo", "--servers", trusting("other-ca", "client"), "--server", "tls"}),
-                 "TLS handshake");
+                 "TLS connection with server 'tls'");
   // "verify": false is what lets the same server through (testing only, docs/pacs.md).
   const ProcessResult r = testsupport::runCli({"pacs", "echo", "--servers",
                                                serversFile("unverified", "{\"ca\": \"other-ca.pem\", \"cert\": \"client.pem\", "
@@ -141,7 +141,7 @@ TEST_F(PacsDimseTls, ServerCertificateFromAnotherCaIsRefused) {
 
 TEST_F(PacsDimseTls, ClientCertificateTheServerDoesNotTrustIsRefused) {
   expectOneError(testsupport::runCli({"pacs", "echo", "--servers", trusting("ca", "stranger"), "--server", "tls"}),
-                 "closed the TLS connection");
+                 "does the server trust \"cert\" '" + dir_ + "/stranger.pem'");
 }
 
 TEST_F(PacsDimseTls, PlainDimseToTheTlsPortFailsWithinTheTimeout) {

@@ -251,7 +251,10 @@ TEST_P(PacsGui, CancelLeavesAConsistentCacheAndNothingOpenedThenRetrieveComplete
   ASSERT_TRUE(dialog);
   search(dialog);
   selectSeries(dialog, large_);
-  // The GUI thread keeps processing events while the worker retrieves: a timer ticks.
+  // The GUI thread keeps processing events while the worker retrieves: a timer ticks. Cancel
+  // waits for a tick, so a loaded machine that queues all early progress events behind one
+  // wake-up cannot cancel before the timer had its turn; a blocked GUI thread never ticks,
+  // never cancels, and the wait below fails.
   int ticksWhileBusy = 0, maxProgress = 0;
   QTimer ticker;
   QObject::connect(&ticker, &QTimer::timeout, [&] { ticksWhileBusy += dialog->worker()->busy(); });
@@ -259,7 +262,7 @@ TEST_P(PacsGui, CancelLeavesAConsistentCacheAndNothingOpenedThenRetrieveComplete
   auto* cancel = child<QPushButton>(dialog, "cancelRetrieveButton");
   QObject::connect(dialog->worker(), &ui::PacsWorker::progress, cancel, [&](int received, int) {
     maxProgress = std::max(maxProgress, received);
-    if (received >= kCancelAt && cancel->isEnabled()) cancel->click();
+    if (received >= kCancelAt && ticksWhileBusy > 0 && cancel->isEnabled()) cancel->click();
   });
   QSignalSpy cancelled(dialog->worker(), &ui::PacsWorker::cancelled);
   QSignalSpy ready(dialog, &ui::PacsDialog::folderReady);

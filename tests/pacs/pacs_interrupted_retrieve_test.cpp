@@ -23,6 +23,7 @@ namespace {
 // image 3 interrupts the transfer.
 const std::array<int, 3> kDims{256, 256, 160};
 const int kStopAt = 3;
+const int kStallTimeoutS = 5;
 
 pacstest::WrittenSeries* source = nullptr;
 std::string* seed = nullptr;                // a stopped Orthanc's storage holding `source`
@@ -123,14 +124,17 @@ TEST_P(InterruptedRetrieve, ServerThatStopsAnsweringTimesOut) {
   pacs::RetrieveFolder folder(pacstest::scratchFolder("stopped-" + GetParam()));
   int received = 0;
   try {
-    client(2)->retrieve(study(), series(), folder, [&](int n) {
+    // The timeout covers the whole association, so it must also outlast setting it up and the
+    // first images on a loaded CI machine (2 s did not, once): the stall is what it catches.
+    client(kStallTimeoutS)->retrieve(study(), series(), folder, [&](int n) {
       received = n;
       if (n == kStopAt) ::kill(server_->pid(), SIGSTOP);
       return true;
     });
     ADD_FAILURE() << "a retrieve from a stopped server succeeded";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("did not answer within 2 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did not answer within " + std::to_string(kStallTimeoutS) + " s"), std::string::npos)
+        << e.what();
   }
   server_->stop();
   expectConsistentAndCompletable(folder, received);
