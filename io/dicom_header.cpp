@@ -5,11 +5,10 @@
 #include <gdcmTrace.h>
 #include <gdcmTransferSyntax.h>
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "io/dicom_preflight.h"
@@ -24,14 +23,20 @@ namespace {
 enum class PixelData { Absent, Native, Encapsulated };
 
 // GDCM stops right after the PixelData element header (its value skipped). Reads that header
-// back to find where the pixel bytes start and how many there are.
-PixelData locatePixels(const std::string& path, uint64_t valueOffset, bool explicitVr, PixelFormat& px) {
+// back (from the bytes the preflight read, else from the file) to find where the pixel bytes
+// start and how many there are.
+PixelData locatePixels(const std::string& path, const FileHead& head, uint64_t valueOffset, bool explicitVr,
+                       PixelFormat& px) {
   const uint64_t headerBytes = explicitVr ? 12 : 8;
   if (valueOffset < headerBytes) return PixelData::Absent;
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(std::streamoff(valueOffset - headerBytes));
   unsigned char h[12] = {};
-  if (!in.read(reinterpret_cast<char*>(h), std::streamsize(headerBytes))) return PixelData::Absent;
+  if (valueOffset <= head.bytes.size()) {
+    std::memcpy(h, head.bytes.data() + (valueOffset - headerBytes), headerBytes);
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(valueOffset - headerBytes));
+    if (!in.read(reinterpret_cast<char*>(h), std::streamsize(headerBytes))) return PixelData::Absent;
+  }
   const bool isPixelData = h[0] == 0xe0 && h[1] == 0x7f && h[2] == 0x10 && h[3] == 0x00;
   if (!isPixelData) return PixelData::Absent;
   const unsigned char* len = h + headerBytes - 4;
@@ -41,6 +46,27 @@ PixelData locatePixels(const std::string& path, uint64_t valueOffset, bool expli
   px.pixelDataBytes = n;
   return PixelData::Native;
 }
+
+// A read-only stream over bytes in memory, for GDCM's parser (which seeks and tells).
+class MemoryBuffer : public std::streambuf {
+ public:
+  explicit MemoryBuffer(const std::string& bytes) {
+    char* begin = const_cast<char*>(bytes.data());  // never written: the stream is input only
+    setg(begin, begin, begin + bytes.size());
+  }
+
+ protected:
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
+    const off_type base = dir == std::ios_base::beg ? 0 : dir == std::ios_base::cur ? gptr() - eback() : egptr() - eback();
+    const off_type to = base + off;
+    if (to < 0 || to > egptr() - eback()) return pos_type(off_type(-1));
+    setg(eback(), eback() + to, egptr());
+    return pos_type(to);
+  }
+  pos_type seekpos(pos_type pos, std::ios_base::openmode which) override {
+    return seekoff(off_type(pos), std::ios_base::beg, which);
+  }
+};
 
 FrameHeader classicFrame(const gdcm::DataSet& ds) {
   FrameHeader f;
@@ -87,11 +113,6 @@ void dropUnusableGeometry(FrameHeader& f) {
   }
 }
 
-uint64_t fileSize(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 ? uint64_t(st.st_size) : 0;
-}
-
 core::Vec3 sliceNormal(const std::array<double, 6>& o) { return core::cross({o[0], o[1], o[2]}, {o[3], o[4], o[5]}); }
 
 // Where the frames of a classic (non-enhanced) multi-frame image lie along the slice normal,
@@ -120,10 +141,20 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   // matters itself.
   static const bool quiet = (gdcm::Trace::WarningOff(), gdcm::Trace::ErrorOff(), gdcm::Trace::DebugOff(), true);
   (void)quiet;
-  if (!passesPreflight(path, why)) return HeaderStatus::NotDicom;
+  FileHead head;
+  if (!passesPreflight(path, why, false, &head)) return HeaderStatus::NotDicom;
   gdcm::Reader reader;
-  reader.SetFileName(path.c_str());
-  if (!reader.ReadUpToTag(gdcmTag(core::tag::PixelData), {gdcmTag(core::tag::PixelData)})) {
+  const gdcm::Tag pixelData = gdcmTag(core::tag::PixelData);
+  // The header from the preflight's bytes when they hold it all (the common case: one or two
+  // reads per file instead of GDCM's own), else from the file.
+  MemoryBuffer memory(head.bytes);
+  std::istream memoryStream(&memory);
+  if (head.holdsHeader()) {
+    reader.SetStream(memoryStream);
+  } else {
+    reader.SetFileName(path.c_str());
+  }
+  if (!reader.ReadUpToTag(pixelData, {pixelData})) {
     why = "not a DICOM file";
     return HeaderStatus::NotDicom;
   }
@@ -161,7 +192,7 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   const bool littleEndianNative = !ts.IsEncapsulated() && !bigEndian &&
                                   ts != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
   if (littleEndianNative || ts.IsEncapsulated()) {
-    const PixelData found = locatePixels(path, reader.GetStreamCurrentPosition(), ts.IsExplicit(), px);
+    const PixelData found = locatePixels(path, head, reader.GetStreamCurrentPosition(), ts.IsExplicit(), px);
     if (found == PixelData::Absent) {
       why = "no pixel data in DICOM file";
       return HeaderStatus::NotImage;
@@ -172,7 +203,7 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   // Frames are listed one by one below: an absurd NumberOfFrames must not turn into billions
   // of entries. Each frame takes at least one byte of the file (a native frame its full size).
   const uint64_t maxFrames = px.nativeLittleEndian ? px.pixelDataBytes / std::max<uint64_t>(1, px.frameBytes())
-                                                   : fileSize(path);
+                                                   : head.fileSize;
   if (uint64_t(px.numberOfFrames) > std::max<uint64_t>(1, maxFrames)) {
     why = "NumberOfFrames " + std::to_string(px.numberOfFrames) + " is more than the file holds";
     return HeaderStatus::NotImage;

@@ -1,10 +1,12 @@
 #include "io/dicom_preflight.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 
 namespace io::detail {
 namespace {
@@ -30,12 +32,72 @@ bool hasLongLength(const unsigned char* v) {
 
 bool is(const unsigned char* v, const char* vr) { return v[0] == vr[0] && v[1] == vr[1]; }
 
+// A file read in blocks with pread: the walk asks for a few bytes per element, and one
+// system call per element (two with the seek) cost more than parsing the header. From offset
+// 0 the bytes stay in one growing prefix (handed to GDCM afterwards) up to kPrefixLimit; past
+// it, or once a walk skips far, a sliding window serves the rest and the prefix is dropped.
+class FileBytes {
+ public:
+  static constexpr uint64_t kBlock = 64 << 10;
+  static constexpr uint64_t kPrefixLimit = 8 << 20;
+
+  FileBytes(int fd, uint64_t size) : fd_(fd), size_(size) {}
+
+  bool fetch(uint64_t at, uint64_t n, unsigned char* out) {
+    if (at + n > size_) return false;
+    if (prefix_ && at + n > bytes_.size()) growPrefix(at + n);
+    if (!prefix_ && (at < windowAt_ || at + n > windowAt_ + bytes_.size())) readWindow(at, n);
+    const uint64_t from = at - windowAt_;
+    if (from + n > bytes_.size()) return false;  // the file shrank under us
+    std::memcpy(out, bytes_.data() + from, n);
+    return true;
+  }
+
+  // The prefix read so far, if the bytes from 0 are still whole.
+  bool takePrefix(std::string* out) {
+    if (!prefix_) return false;
+    *out = std::move(bytes_);
+    return true;
+  }
+
+ private:
+  void growPrefix(uint64_t needed) {
+    if (needed > kPrefixLimit) {
+      prefix_ = false;
+      return;
+    }
+    const uint64_t target = std::min(size_, std::max({needed, 2 * uint64_t(bytes_.size()), kBlock}));
+    const size_t had = bytes_.size();
+    bytes_.resize(target);
+    bytes_.resize(had + readAt(had, target - had, &bytes_[had]));
+  }
+  void readWindow(uint64_t at, uint64_t n) {
+    windowAt_ = at;
+    bytes_.resize(std::min(size_ - at, std::max(n, kBlock)));
+    bytes_.resize(readAt(at, bytes_.size(), &bytes_[0]));
+  }
+  uint64_t readAt(uint64_t at, uint64_t n, char* out) const {
+    uint64_t done = 0;
+    while (done < n) {
+      const ssize_t got = ::pread(fd_, out + done, n - done, off_t(at + done));
+      if (got <= 0) break;
+      done += uint64_t(got);
+    }
+    return done;
+  }
+
+  int fd_;
+  uint64_t size_;
+  bool prefix_ = true;
+  uint64_t windowAt_ = 0;  // where bytes_ starts in the file (0 while it is the prefix)
+  std::string bytes_;
+};
+
 // Walks element headers (values are skipped, never read): every length must fit in its
 // enclosing item or the file, undefined lengths only where DICOM allows them.
 class Walker {
  public:
-  Walker(std::ifstream& in, uint64_t size, bool stopAtPixelData)
-      : in_(in), size_(size), stopAtPixelData_(stopAtPixelData) {}
+  Walker(FileBytes& in, uint64_t size, bool stopAtPixelData) : in_(in), size_(size), stopAtPixelData_(stopAtPixelData) {}
 
   void setEncoding(bool explicitVr, bool bigEndian) {
     explicit_ = explicitVr;
@@ -58,8 +120,7 @@ class Walker {
       if (length == kUndefined || at + header + length > size_) return fail("truncated file meta information");
       if (le16(h + 2) == 0x0010 && length < 128) {
         char uid[128] = {};
-        in_.seekg(std::streamoff(at + header));
-        in_.read(uid, std::streamsize(length));
+        if (!in_.fetch(at + header, length, reinterpret_cast<unsigned char*>(uid))) return fail("truncated file meta information");
         *syntax = std::string(uid, strnlen(uid, length));
         while (!syntax->empty() && syntax->back() == ' ') syntax->pop_back();
       }
@@ -104,6 +165,7 @@ class Walker {
       at += header;
       if (stopAtPixelData_ && depth == 0 && group == 0x7fe0 && element == 0x0010) {
         *stop = at;  // the header ends here; the loader checks the pixel data and names the file
+        stoppedAtPixelData_ = true;
         return true;
       }
       if (length == kUndefined) {
@@ -122,6 +184,7 @@ class Walker {
   }
 
   const char* why() const { return why_; }
+  bool stoppedAtPixelData() const { return stoppedAtPixelData_; }
 
  private:
   // Items of a sequence (or fragments of encapsulated pixel data), to `end` or, when
@@ -150,12 +213,7 @@ class Walker {
     return !undefinedLength || fail("missing sequence delimiter");
   }
 
-  bool fetch(uint64_t at, uint64_t n, unsigned char* out) {
-    if (at + n > size_) return false;
-    in_.clear();
-    in_.seekg(std::streamoff(at));
-    return bool(in_.read(reinterpret_cast<char*>(out), std::streamsize(n)));
-  }
+  bool fetch(uint64_t at, uint64_t n, unsigned char* out) { return in_.fetch(at, n, out); }
   static uint32_t le16(const unsigned char* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8; }
   static uint32_t le32(const unsigned char* p) { return le16(p) | le16(p + 2) << 16; }
   uint32_t u16(const unsigned char* p) const { return big_ ? uint32_t(p[0]) << 8 | p[1] : le16(p); }
@@ -165,33 +223,42 @@ class Walker {
     return false;
   }
 
-  std::ifstream& in_;
+  FileBytes& in_;
   uint64_t size_;
   bool stopAtPixelData_;
-  bool explicit_ = true, big_ = false;
+  bool explicit_ = true, big_ = false, stoppedAtPixelData_ = false;
   const char* why_ = "";
+};
+
+// Closes the descriptor on every return path.
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
 };
 
 }  // namespace
 
-bool passesPreflight(const std::string& path, std::string& why, bool wholeFile) {
+bool passesPreflight(const std::string& path, std::string& why, bool wholeFile, FileHead* head) {
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   struct stat st {};
-  std::ifstream in(path, std::ios::binary);
-  if (::stat(path.c_str(), &st) != 0 || !in) {
+  if (file.fd < 0 || ::fstat(file.fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     why = "cannot read file";
     return false;
   }
   const uint64_t size = uint64_t(st.st_size);
-  unsigned char head[132] = {};
-  in.read(reinterpret_cast<char*>(head), sizeof head);
   if (size < 8) {
     why = "too short for DICOM";
     return false;
   }
+  FileBytes in(file.fd, size);
+  unsigned char head132[132] = {};
+  in.fetch(0, std::min<uint64_t>(size, sizeof head132), head132);
   Walker walker(in, size, !wholeFile);
   uint64_t dataSetStart = 0;
   std::string syntax;
-  if (size >= 132 && std::memcmp(head + 128, "DICM", 4) == 0) {
+  if (size >= 132 && std::memcmp(head132 + 128, "DICM", 4) == 0) {
     if (!walker.metaGroup(132, &dataSetStart, &syntax)) {
       why = walker.why();
       return false;
@@ -200,13 +267,14 @@ bool passesPreflight(const std::string& path, std::string& why, bool wholeFile) 
       why = "file meta information without a transfer syntax";
       return false;
     }
-  } else if ((head[0] | head[1] << 8) == 0x0008) {
+  } else if ((head132[0] | head132[1] << 8) == 0x0008) {
     // A bare data set (no Part 10 header), explicit or implicit VR little endian.
-    syntax = isVr(head + 4) ? "1.2.840.10008.1.2.1" : "1.2.840.10008.1.2";
+    syntax = isVr(head132 + 4) ? "1.2.840.10008.1.2.1" : "1.2.840.10008.1.2";
   } else {
     why = "no DICM prefix and no data set at the start";
     return false;
   }
+  if (head) head->fileSize = size;
   if (syntax == "1.2.840.10008.1.2.1.99") return true;  // deflated: structure known only once inflated
   walker.setEncoding(syntax != "1.2.840.10008.1.2", syntax == "1.2.840.10008.1.2.2");
   uint64_t stop = 0;
@@ -214,6 +282,7 @@ bool passesPreflight(const std::string& path, std::string& why, bool wholeFile) 
     why = std::string("damaged DICOM data set: ") + walker.why();
     return false;
   }
+  if (head && walker.stoppedAtPixelData() && in.takePrefix(&head->bytes)) head->pixelData = stop;
   return true;
 }
 

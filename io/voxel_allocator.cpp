@@ -73,7 +73,7 @@ void prefault(char* buffer, std::size_t length) {
 }  // namespace
 
 void* allocateVoxelBytes(std::size_t bytes) {
-  if (!mapped(bytes)) return ::operator new(bytes);
+  if (!mapped(bytes)) return std::memset(::operator new(bytes), 0, bytes);
   if (bytes > SIZE_MAX - 2 * kHugePage) throw std::bad_alloc();
   // Over-map by one huge page, then trim both ends so the buffer starts on a 2 MiB boundary
   // (a huge page can only back an aligned 2 MiB range).
