@@ -11,6 +11,11 @@ set_tests_properties(bench_pick_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 add_executable(bench_load bench_load.cpp)
 target_link_libraries(bench_load PRIVATE Sightline::io Sightline::phantom ${ITK_LIBRARIES})
 sightline_warnings(bench_load)
+# Sightline's reader in a process linking io only (its start-up is the product's).
+add_executable(bench_load_child load_child.cpp)
+target_link_libraries(bench_load_child PRIVATE Sightline::io)
+sightline_warnings(bench_load_child)
+add_dependencies(bench_load bench_load_child)
 add_test(NAME bench_load_smoke COMMAND bench_load --smoke --root ${CMAKE_BINARY_DIR}/bench-load-smoke)
 set_tests_properties(bench_load_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 

@@ -34,7 +34,6 @@
 #include <string>
 #include <vector>
 
-#include "io/isolated_decode.h"
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
 
@@ -50,44 +49,9 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-// Child modes: load the series and print the in-process seconds on stdout.
-int loadWithSightline(const std::string& dir) {
-  const auto t0 = Clock::now();
-  const auto series = io::scanFolder(dir);
-  const auto volume = io::loadSeries(series.at(0));
-  const double s = secondsSince(t0);
-  std::printf("%.6f %lld\n", s, static_cast<long long>(volume->voxelCount()));
-  return 0;
-}
-
-// What isolating the codecs costs: starting a decoder child (fork), and one request to a
-// running child (shared memory, socket round trip) that only writes one slice's bytes, timed
-// while this process holds the loaded volume, as the workstation does. Prints both medians
-// in milliseconds.
-int isolationOverhead(const std::string& dir) {
-  const auto series = io::scanFolder(dir);
-  const auto volume = io::loadSeries(series.at(0));
-  const size_t sliceBytes = size_t(volume->grid.dims[0] * volume->grid.dims[1]) * 2;
-  const io::detail::IsolatedDecoder::Work fill = [](const std::string& request, unsigned char* out, size_t bytes) {
-    std::fill(out, out + bytes, static_cast<unsigned char>(request.size()));
-  };
-  std::vector<double> startMs, requestMs;
-  for (int i = 0; i < 20; ++i) {
-    io::detail::IsolatedDecoder decoder(fill);
-    const auto t0 = Clock::now();
-    decoder.decode("x", sliceBytes, dir, "fill", 30);
-    startMs.push_back(secondsSince(t0) * 1e3);
-    for (int r = 0; r < 10; ++r) {
-      const auto t1 = Clock::now();
-      const unsigned char* out = decoder.decode(std::string(size_t(r + 1), 'x'), sliceBytes, dir, "fill", 30);
-      requestMs.push_back(secondsSince(t1) * 1e3);
-      if (out[sliceBytes - 1] != static_cast<unsigned char>(r + 1)) return 1;
-    }
-  }
-  std::printf("%.4f %.4f\n", median(startMs), median(requestMs));
-  return 0;
-}
-
+// Child mode (ITK's reader, linked only here): load the series and print the in-process
+// seconds on stdout. Sightline's reader runs in bench_load_child (load_child.cpp), which links
+// only io, as `sightline-cli info` does, so its start-up is the product's, not this program's.
 int loadWithItk(const std::string& dir) {
   const auto t0 = Clock::now();
   using Image = itk::Image<int16_t, 3>;
@@ -230,9 +194,7 @@ void report(const Layout& l, const std::vector<Reader>& readers) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.size() == 2 && args[0] == "--child-sightline") return loadWithSightline(args[1]);
   if (args.size() == 2 && args[0] == "--child-itk") return loadWithItk(args[1]);
-  if (args.size() == 2 && args[0] == "--child-isolation") return isolationOverhead(args[1]);
   int runs = 5;
   bool withItk = false, isolation = false;
   std::string root = (fs::temp_directory_path() / "sightline-bench-load").string(), syntaxName = "explicit-le";
@@ -287,6 +249,7 @@ int main(int argc, char** argv) {
     chosen.push_back(*it);
   }
   const std::string self = fs::canonical("/proc/self/exe").string();
+  const std::string child = (fs::path(self).parent_path() / "bench_load_child").string();
   const bool haveDcm2niix = std::system("command -v dcm2niix > /dev/null 2>&1") == 0;
   const std::string suffix = syntaxName == "explicit-le" ? "" : "-" + syntaxName;
   std::printf("transfer syntax %s, series under %s\n", syntaxName.c_str(), root.c_str());
@@ -295,7 +258,7 @@ int main(int argc, char** argv) {
     const std::string dir = root + "/" + l.name + suffix, niftiOut = dir + "-dcm2niix";
     writeSeriesIfMissing(l, dir, syntax);
     fs::create_directories(niftiOut);
-    std::vector<Reader> readers = {{"sightline", {self, "--child-sightline", dir}, {}, {}, {}, {}},
+    std::vector<Reader> readers = {{"sightline", {child, "--load", dir}, {}, {}, {}, {}},
                                    {"cat", {"sh", "-c", "cat '" + dir + "'/* > /dev/null"}, {}, {}, {}, {}}};
     if (haveDcm2niix) readers.push_back({"dcm2niix", {"dcm2niix", "-o", niftiOut, "-f", "bench", "-w", "1", dir}, {}, {}, {}, {}});
     if (withItk) readers.push_back({"itk-series-reader", {self, "--child-itk", dir}, {}, {}, {}, {}});
@@ -315,7 +278,7 @@ int main(int argc, char** argv) {
     }
     report(l, readers);
     if (isolation) {
-      const Run cost = runChild({self, "--child-isolation", dir});
+      const Run cost = runChild({child, "--isolation", dir});
       if (!cost.ok) std::fprintf(stderr, "error: the decoder child measurement failed\n");
       allOk &= cost.ok;
       std::printf("decoder child, volume loaded: start (fork) %.3f ms, then %.3f ms per file (medians)\n",

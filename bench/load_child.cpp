@@ -1,0 +1,75 @@
+// bench_load's Sightline reader, in a process that links only io (as `sightline-cli info`
+// does), so the measured start-up is the product's:
+//   bench_load_child --load DIR       scan and load the first series; prints "SECONDS VOXELS"
+//   bench_load_child --isolation DIR  what isolating the codecs costs (see isolationOverhead)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "io/isolated_decode.h"
+#include "io/series.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+int load(const std::string& dir) {
+  const auto t0 = Clock::now();
+  const auto series = io::scanFolder(dir);
+  const auto volume = io::loadSeries(series.at(0));
+  const double s = secondsSince(t0);
+  std::printf("%.6f %lld\n", s, static_cast<long long>(volume->voxelCount()));
+  return 0;
+}
+
+// What isolating the codecs costs: starting a decoder child (fork), and one request to a
+// running child (shared memory, socket round trip) that only writes one slice's bytes, timed
+// while this process holds the loaded volume, as the workstation does. Prints both medians
+// in milliseconds.
+int isolationOverhead(const std::string& dir) {
+  const auto series = io::scanFolder(dir);
+  const auto volume = io::loadSeries(series.at(0));
+  const size_t sliceBytes = size_t(volume->grid.dims[0] * volume->grid.dims[1]) * 2;
+  const io::detail::IsolatedDecoder::Work fill = [](const std::string& request, unsigned char* out, size_t bytes) {
+    std::fill(out, out + bytes, static_cast<unsigned char>(request.size()));
+  };
+  std::vector<double> startMs, requestMs;
+  for (int i = 0; i < 20; ++i) {
+    io::detail::IsolatedDecoder decoder(fill);
+    const auto t0 = Clock::now();
+    decoder.decode("x", sliceBytes, dir, "fill", 30);
+    startMs.push_back(secondsSince(t0) * 1e3);
+    for (int r = 0; r < 10; ++r) {
+      const auto t1 = Clock::now();
+      const unsigned char* out = decoder.decode(std::string(size_t(r + 1), 'x'), sliceBytes, dir, "fill", 30);
+      requestMs.push_back(secondsSince(t1) * 1e3);
+      if (out[sliceBytes - 1] != static_cast<unsigned char>(r + 1)) return 1;
+    }
+  }
+  std::printf("%.4f %.4f\n", median(startMs), median(requestMs));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.size() == 2 && args[0] == "--load") return load(args[1]);
+    if (args.size() == 2 && args[0] == "--isolation") return isolationOverhead(args[1]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "usage: bench_load_child --load DIR | --isolation DIR\n");
+  return 2;
+}
