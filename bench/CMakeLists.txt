@@ -44,7 +44,8 @@ endif()
 # a local Orthanc the benchmark starts (docs/performance.md, "PACS retrieve").
 add_executable(bench_pacs_retrieve bench_pacs_retrieve.cpp)
 target_link_libraries(bench_pacs_retrieve PRIVATE sightline_pacs_testing Sightline::phantom Qt5::Core)
-target_compile_definitions(bench_pacs_retrieve PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
+target_compile_definitions(bench_pacs_retrieve PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>"
+  SIGHTLINE_PACS_PROGRAM="$<TARGET_FILE:sightline-pacs>")
 add_dependencies(bench_pacs_retrieve sightline-cli)
 sightline_warnings(bench_pacs_retrieve)
 add_test(NAME bench_pacs_retrieve_smoke COMMAND bench_pacs_retrieve --smoke)

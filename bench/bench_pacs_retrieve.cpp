@@ -3,8 +3,8 @@
 // DICOMweb (WADO-RS) and DIMSE (C-GET) by `sightline-cli pacs get`, beside DCMTK's getscu
 // and curl (WADO-RS, the multipart body saved as one file), each a fresh process into an
 // empty folder; median wall time of several runs, in the same invocation, as images per
-// second. sightline-cli's figures include its start (loading its ~86 shared libraries: VTK,
-// ITK, GDCM, DCMTK, Qt; timed alone as `--version` beside `getscu --version`), so
+// second. sightline-cli's figures include its start (the dispatcher, then the sightline-pacs
+// it execs: DCMTK and Qt; each timed alone as `--version` beside `getscu --version`), so
 // pacs::Client's retrieve is also timed inside this process, from connecting to the last
 // file renamed into place.
 // Figures go to docs/performance.md ("PACS retrieve").
@@ -184,10 +184,16 @@ int main(int argc, char** argv) {
       }
     }
     // Start-up alone (no network): what the CLI rows carry beyond the transfer.
-    std::vector<double> cliStart, getscuStart;
+    // Wall and CPU seconds of the dispatcher, the pacs program it execs, and getscu.
+    const std::vector<std::string> startNames{"sightline-cli", "sightline-pacs", "getscu"};
+    const std::vector<std::string> startPrograms{cli, SIGHTLINE_PACS_PROGRAM, "getscu"};
+    std::vector<std::vector<double>> startWall(3), startCpu(3);
     for (int run = 0; run < runs; ++run) {
-      cliStart.push_back(timed({cli, "--version"}, {}));
-      getscuStart.push_back(timed({"getscu", "--version"}, {}));
+      for (size_t p = 0; p < startPrograms.size(); ++p) {
+        double c = 0;
+        startWall[p].push_back(timed({startPrograms[p], "--version"}, {}, &c));
+        startCpu[p].push_back(c);
+      }
     }
     const double mib = double(v.int16Voxels.size()) * 2 / (1 << 20);
     std::printf("series: %dx%dx%d int16, %.1f MiB of voxels, %d runs (medians)\n\n", size, size, slices, mib, runs);
@@ -208,8 +214,10 @@ int main(int argc, char** argv) {
                   p == 0 ? "DICOMweb" : "DIMSE", s, *std::min_element(w.begin(), w.end()), *std::max_element(w.begin(), w.end()),
                   slices / s, median(seconds[peer]) / s, p == 0 ? "curl" : "getscu", c, median(cpuSecondsOf[peer]) / c);
     }
-    std::printf("\nstart-up alone (--version, no network): sightline-cli %.3f s, getscu %.3f s\n", median(cliStart),
-                median(getscuStart));
+    std::printf("\nstart-up alone (--version, no network), wall s / CPU ms:");
+    for (size_t p = 0; p < startNames.size(); ++p)
+      std::printf(" %s %.3f / %.1f%s", startNames[p].c_str(), median(startWall[p]), 1e3 * median(startCpu[p]),
+                  p + 1 < startNames.size() ? "," : "\n");
     server.stop();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

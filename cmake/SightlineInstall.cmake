@@ -1,7 +1,10 @@
 # `cmake --install build --prefix P` and `cpack -G DEB` (run in the build folder): the two
-# programs, their docs, a desktop entry and an icon. The programs hold no source-tree path:
+# programs, their docs, a desktop entry and an icon. sightline-cli's lean programs go under
+# libexec/sightline/, off PATH, where the dispatcher looks for them (app/CMakeLists.txt). The programs hold no source-tree path:
 # sightline-cli study finds real volumes through --data or SIGHTLINE_DATA at run time.
 install(TARGETS sightline-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS sightline-pacs sightline-info sightline-imaging
+  RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/sightline)
 if(SIGHTLINE_GUI)
   install(TARGETS sightline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${PROJECT_SOURCE_DIR}/packaging/sightline.desktop

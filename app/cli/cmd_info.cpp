@@ -1,14 +1,12 @@
 // sightline-cli info DIR [--json] [--stats]: the image series found under DIR.
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "cli/commands.h"
+#include "cli/json_text.h"
 #include "cli/terminal_text.h"
 #include "io/series.h"
 
@@ -34,29 +32,62 @@ Stats statsOf(const io::VoxelVector<T>& v, const io::Rescale& r) {
 
 
 template <class T, size_t N>
-QJsonArray jsonArray(const std::array<T, N>& a) {
-  QJsonArray out;
-  for (T x : a) out.append(double(x));
-  return out;
+void writeArray(cli::JsonWriter& w, const std::array<T, N>& a) {
+  w.beginArray();
+  for (T x : a) w.value(double(x));
+  w.endArray();
 }
 
-QJsonObject seriesJson(const io::SeriesInfo& s, const Stats* stats) {
-  QJsonObject o;
-  o["uid"] = QString::fromStdString(s.uid);
-  o["description"] = QString::fromStdString(s.description);
-  o["modality"] = QString::fromStdString(s.modality);
-  o["dimensions"] = jsonArray(s.grid.dims);
-  o["spacing"] = QJsonArray{s.grid.spacingMm.x, s.grid.spacingMm.y, s.grid.spacingMm.z};
-  o["origin"] = QJsonArray{s.grid.originLps.x, s.grid.originLps.y, s.grid.originLps.z};
-  o["direction"] = jsonArray(s.grid.direction);
-  o["images"] = s.images;
-  o["voxel_type"] = core::voxelTypeName(s.voxelType);
-  o["rescale"] = QJsonObject{{"slope", s.rescale.slope}, {"intercept", s.rescale.intercept}};
-  QJsonArray warnings;
-  for (const auto& w : s.warnings) warnings.append(QString::fromStdString(w));
-  o["warnings"] = warnings;
-  if (stats) o["stats"] = QJsonObject{{"min", stats->min}, {"max", stats->max}, {"mean", stats->mean}};
-  return o;
+void writeVec(cli::JsonWriter& w, const core::Vec3& v) {
+  w.beginArray();
+  for (int i = 0; i < 3; ++i) w.value(v[i]);
+  w.endArray();
+}
+
+// Members in key order, as the Qt JSON this replaced wrote them.
+void writeSeries(cli::JsonWriter& w, const io::SeriesInfo& s, const Stats* stats) {
+  w.beginObject();
+  w.key("description");
+  w.value(s.description);
+  w.key("dimensions");
+  writeArray(w, s.grid.dims);
+  w.key("direction");
+  writeArray(w, s.grid.direction);
+  w.key("images");
+  w.value(double(s.images));
+  w.key("modality");
+  w.value(s.modality);
+  w.key("origin");
+  writeVec(w, s.grid.originLps);
+  w.key("rescale");
+  w.beginObject();
+  w.key("intercept");
+  w.value(s.rescale.intercept);
+  w.key("slope");
+  w.value(s.rescale.slope);
+  w.endObject();
+  w.key("spacing");
+  writeVec(w, s.grid.spacingMm);
+  if (stats) {
+    w.key("stats");
+    w.beginObject();
+    w.key("max");
+    w.value(stats->max);
+    w.key("mean");
+    w.value(stats->mean);
+    w.key("min");
+    w.value(stats->min);
+    w.endObject();
+  }
+  w.key("uid");
+  w.value(s.uid);
+  w.key("voxel_type");
+  w.value(core::voxelTypeName(s.voxelType));
+  w.key("warnings");
+  w.beginArray();
+  for (const auto& warning : s.warnings) w.value(warning);
+  w.endArray();
+  w.endObject();
 }
 
 void printText(const io::SeriesInfo& s, const Stats* stats) {
@@ -103,7 +134,14 @@ int cli::runInfo(const Args& args) {
     return 2;
   }
   const std::vector<io::SeriesInfo> series = io::scanFolder(dir);
-  QJsonArray list;
+  cli::JsonWriter w;
+  if (json) {
+    w.beginObject();
+    w.key("path");
+    w.value(dir);
+    w.key("series");
+    w.beginArray();
+  }
   for (const io::SeriesInfo& s : series) {
     Stats st;
     if (stats) {
@@ -111,14 +149,15 @@ int cli::runInfo(const Args& args) {
       st = v->type == core::VoxelType::Int16 ? statsOf(v->int16Voxels, v->rescale) : statsOf(v->floatVoxels, v->rescale);
     }
     if (json) {
-      list.append(seriesJson(s, stats ? &st : nullptr));
+      writeSeries(w, s, stats ? &st : nullptr);
     } else {
       printText(s, stats ? &st : nullptr);
     }
   }
   if (json) {
-    const QJsonObject root{{"path", QString::fromStdString(dir)}, {"series", list}};
-    std::fputs(QJsonDocument(root).toJson(QJsonDocument::Indented).constData(), stdout);
+    w.endArray();
+    w.endObject();
+    std::fputs(w.text().c_str(), stdout);
   }
   return 0;
 }

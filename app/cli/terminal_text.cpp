@@ -11,7 +11,8 @@ std::string byteEscape(unsigned char c) {
   return s;
 }
 
-// Length of the valid UTF-8 sequence at s[i] (0 when invalid) and its code point.
+}  // namespace
+
 size_t utf8At(const std::string& s, size_t i, unsigned& cp) {
   const unsigned char c = static_cast<unsigned char>(s[i]);
   size_t n;
@@ -34,7 +35,6 @@ size_t utf8At(const std::string& s, size_t i, unsigned& cp) {
   if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
   return n;
 }
-}  // namespace
 
 std::string terminalSafe(const std::string& s) {
   std::string out;

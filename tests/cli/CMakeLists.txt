@@ -10,3 +10,19 @@ set_tests_properties(cli_help cli_version PROPERTIES LABELS unit)
 sightline_add_test(NAME tf_file_test LABELS unit TIMEOUT 60
   SOURCES tf_file_test.cpp
   LIBS Sightline::tf_file)
+
+# The dispatcher and its lean programs (app/CMakeLists.txt): layouts, pass-through, links.
+set(SIGHTLINE_CLI_PROGRAM_PATHS
+  SIGHTLINE_CLI_PROGRAM="$<TARGET_FILE:sightline-cli>"
+  SIGHTLINE_PACS_PROGRAM="$<TARGET_FILE:sightline-pacs>"
+  SIGHTLINE_INFO_PROGRAM="$<TARGET_FILE:sightline-info>"
+  SIGHTLINE_IMAGING_PROGRAM="$<TARGET_FILE:sightline-imaging>")
+sightline_add_test(NAME dispatcher_test LABELS unit TIMEOUT 60
+  SOURCES dispatcher_test.cpp
+  LIBS sightline_test_support Sightline::phantom Qt5::Core)
+target_compile_definitions(dispatcher_test PRIVATE ${SIGHTLINE_CLI_PROGRAM_PATHS}
+  SIGHTLINE_PROGRAMS_FROM_BIN="${SIGHTLINE_PROGRAMS_FROM_BIN}" SIGHTLINE_RENDER=$<BOOL:${SIGHTLINE_RENDER}>)
+sightline_add_test(NAME program_links_test LABELS unit TIMEOUT 60
+  SOURCES program_links_test.cpp
+  LIBS sightline_test_support)
+target_compile_definitions(program_links_test PRIVATE ${SIGHTLINE_CLI_PROGRAM_PATHS})
