@@ -6,8 +6,12 @@
 file(RELATIVE_PATH SIGHTLINE_PROGRAMS_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
   ${CMAKE_INSTALL_FULL_LIBEXECDIR}/sightline)
 set(SIGHTLINE_PROGRAMS_FROM_BIN ${SIGHTLINE_PROGRAMS_FROM_BIN} PARENT_SCOPE)  # tests/cli
-add_executable(sightline-cli cli/main.cpp cli/terminal_text.cpp)
-target_include_directories(sightline-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Text for terminals and JSON, standard library only: the dispatcher and every program.
+add_library(sightline_cli_text STATIC cli/terminal_text.cpp cli/json_text.cpp)
+target_include_directories(sightline_cli_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+sightline_warnings(sightline_cli_text)
+add_executable(sightline-cli cli/main.cpp)
+target_link_libraries(sightline-cli PRIVATE sightline_cli_text)
 target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}"
   SIGHTLINE_PROGRAMS_FROM_BIN="${SIGHTLINE_PROGRAMS_FROM_BIN}"
   SIGHTLINE_RENDER=$<BOOL:${SIGHTLINE_RENDER}>)
@@ -15,10 +19,9 @@ target_compile_definitions(sightline-cli PRIVATE SIGHTLINE_VERSION="${PROJECT_VE
 # sightline_cli_program(NAME SOURCES ... LIBS ...): one lean program behind the dispatcher.
 function(sightline_cli_program name)
   cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${P_SOURCES} cli/program_main.cpp cli/terminal_text.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(${name} ${P_SOURCES} cli/program_main.cpp)
   target_compile_definitions(${name} PRIVATE SIGHTLINE_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(${name} PRIVATE ${P_LIBS})
+  target_link_libraries(${name} PRIVATE sightline_cli_text ${P_LIBS})
   sightline_warnings(${name})
   add_dependencies(sightline-cli ${name})  # building sightline-cli builds what it runs
 endfunction()
@@ -30,7 +33,7 @@ sightline_cli_program(sightline-pacs
   LIBS Sightline::pacs Qt5::Core)
 # info: io alone (ITK, GDCM); its JSON is written by cli/json_text, not Qt.
 sightline_cli_program(sightline-info
-  SOURCES cli/info_main.cpp cli/cmd_info.cpp cli/json_text.cpp
+  SOURCES cli/info_main.cpp cli/cmd_info.cpp
   LIBS Sightline::io)
 # The imaging commands: everything that loads a volume, and the phantom and accuracy tools.
 sightline_cli_program(sightline-imaging

@@ -87,9 +87,8 @@ void JsonWriter::beginArray() {
 }
 
 void JsonWriter::close(char bracket) {
-  const bool empty = members_.back() == 0;
   members_.pop_back();
-  if (!empty) newline();
+  newline();  // also when empty, as Qt writes "[\n    ]"
   out_ += bracket;
   if (members_.empty()) out_ += '\n';
 }

@@ -26,3 +26,6 @@ sightline_add_test(NAME program_links_test LABELS unit TIMEOUT 60
   SOURCES program_links_test.cpp
   LIBS sightline_test_support)
 target_compile_definitions(program_links_test PRIVATE ${SIGHTLINE_CLI_PROGRAM_PATHS})
+sightline_add_test(NAME json_text_test LABELS unit TIMEOUT 60
+  SOURCES json_text_test.cpp
+  LIBS sightline_cli_text Qt5::Core)
