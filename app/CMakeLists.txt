@@ -1,8 +1,9 @@
 # sightline (the GUI) and sightline-cli: thin layers of options over the modules.
 # sightline-cli is a dispatcher on the C++ standard library alone; it execs one of the lean
 # programs below, each linking only what its commands need, so a command pays the start-up
-# of only those libraries (docs/architecture.md, "app/"). The programs sit beside it in the
-# build tree and under libexec/sightline/ when installed (cmake/SightlineInstall.cmake).
+# of only those libraries (docs/architecture.md, "sightline-cli: a dispatcher and lean
+# programs"). The programs sit beside it in the build tree and under libexec/sightline/
+# when installed (cmake/SightlineInstall.cmake).
 file(RELATIVE_PATH SIGHTLINE_PROGRAMS_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
   ${CMAKE_INSTALL_FULL_LIBEXECDIR}/sightline)
 set(SIGHTLINE_PROGRAMS_FROM_BIN ${SIGHTLINE_PROGRAMS_FROM_BIN} PARENT_SCOPE)  # tests/cli
