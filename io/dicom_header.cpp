@@ -41,7 +41,10 @@ PixelData locatePixels(const std::string& path, const FileHead& head, uint64_t v
   if (!isPixelData) return PixelData::Absent;
   const unsigned char* len = h + headerBytes - 4;
   const uint32_t n = uint32_t(len[0]) | uint32_t(len[1]) << 8 | uint32_t(len[2]) << 16 | uint32_t(len[3]) << 24;
-  if (n == 0xffffffffu) return PixelData::Encapsulated;
+  if (n == 0xffffffffu) {
+    px.encapsulatedOffset = valueOffset;
+    return PixelData::Encapsulated;
+  }
   px.pixelDataOffset = valueOffset;
   px.pixelDataBytes = n;
   return PixelData::Native;

@@ -31,6 +31,7 @@ struct PixelFormat {
   bool nativeLittleEndian = false;  // uncompressed little endian: frames can be read in place
   uint64_t pixelDataOffset = 0;     // file offset of the first pixel byte (native only)
   uint64_t pixelDataBytes = 0;      // value length of PixelData (native only)
+  uint64_t encapsulatedOffset = 0;  // file offset of the first item of encapsulated PixelData
   int64_t numberOfFrames = 1;
   uint64_t frameBytes() const {
     return uint64_t(rows) * uint64_t(columns) * uint64_t(samplesPerPixel) * uint64_t(bitsAllocated / 8);

@@ -17,6 +17,7 @@
 #include "io/dicom_preflight.h"
 #include "io/dicom_values.h"
 #include "io/isolated_decode.h"
+#include "io/rle_decode.h"
 #include "io/series.h"
 
 namespace io::detail {
@@ -235,11 +236,59 @@ void decodeWithGdcm(const DicomFileHeader& file, const std::vector<SliceTarget>&
     store(decoded + uint64_t(t.frame) * frameBytes, t.slice, count, layout, file.frames[size_t(t.frame)], e);
 }
 
+const char kRleLossless[] = "1.2.840.10008.1.2.5";
+
+// RLE in process (io/rle_decode.h). The file's encapsulated value and the decoded frame go
+// through buffers each loading thread keeps, so a series costs no allocation per file.
+void decodeRle(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, const VoxelEncoding& e) {
+  const PixelFormat& px = file.pixels;
+  const int fd = ::open(file.path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error("cannot open '" + file.path + "': " + std::strerror(errno));
+  std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f); delete f; });
+  const off_t end = ::lseek(fd, 0, SEEK_END);
+  if (end < 0 || uint64_t(end) < px.encapsulatedOffset) throw Error("truncated pixel data in '" + file.path + "'");
+  thread_local std::vector<unsigned char> value, frame;
+  value.resize(size_t(uint64_t(end) - px.encapsulatedOffset));
+  size_t done = 0;
+  while (done < value.size()) {
+    const ssize_t got = ::pread(fd, value.data() + done, value.size() - done, off_t(px.encapsulatedOffset + done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) throw Error("truncated pixel data in '" + file.path + "'");
+    done += size_t(got);
+  }
+  const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
+  const size_t count = size_t(px.rows) * size_t(px.columns);
+  const int bytesPerSample = px.bitsAllocated / 8;
+  try {
+    auto fragments = rleFragments(value.data(), value.size());
+    // One fragment per frame is the rule; a single frame split over several is read joined.
+    std::vector<unsigned char> joined;
+    if (px.numberOfFrames == 1 && fragments.size() > 1) {
+      for (const auto& f : fragments) joined.insert(joined.end(), f.first, f.first + f.second);
+      fragments = {{joined.data(), joined.size()}};
+    }
+    if (fragments.size() != size_t(px.numberOfFrames)) {
+      throw std::runtime_error(std::to_string(fragments.size()) + " fragments for " + std::to_string(px.numberOfFrames) +
+                               " frames (RLE needs one per frame)");
+    }
+    frame.resize(count * size_t(bytesPerSample));
+    for (const SliceTarget& t : targets) {
+      const auto& fragment = fragments[size_t(t.frame)];
+      decodeRleFrame(fragment.first, fragment.second, count, bytesPerSample, frame.data());
+      store(frame.data(), t.slice, int64_t(count), layout, file.frames[size_t(t.frame)], e);
+    }
+  } catch (const std::runtime_error& damage) {
+    throw Error("damaged pixel data in '" + file.path + "': " + damage.what());
+  }
+}
+
+bool decodedInProcess(const PixelFormat& px) { return px.nativeLittleEndian || px.transferSyntaxUid == kRleLossless; }
+
 }  // namespace
 
 void prepareDecoding(const std::vector<DicomFileHeader>& files, size_t threads) {
   const bool compressed = std::any_of(files.begin(), files.end(), [](const DicomFileHeader& f) {
-    return !f.pixels.nativeLittleEndian && f.pixels.samplesPerPixel == 1;
+    return !decodedInProcess(f.pixels) && f.pixels.samplesPerPixel == 1;
   });
   if (compressed) decoders().prepare(threads);
 }
@@ -299,6 +348,8 @@ void decodeFrames(const DicomFileHeader& file, const std::vector<SliceTarget>& t
   }
   if (file.pixels.nativeLittleEndian) {
     decodeNative(file, targets, e);
+  } else if (px.transferSyntaxUid == kRleLossless) {
+    decodeRle(file, targets, e);
   } else {
     decodeWithGdcm(file, targets, e);
   }

@@ -89,6 +89,10 @@ void* allocateVoxelBytes(std::size_t bytes) {
   // memory on the spot (THP defrag "madvise"); the rest stays in 4 KiB pages.
   const std::size_t huge = std::min(length / kHugePage, freeHugeBlocks() * 3 / 4) * kHugePage;
   if (huge > 0) ::madvise(buffer, huge, MADV_HUGEPAGE);  // advice only: 4 KiB pages still work without it
+  // The decoder children (io/isolated_decode.h) are forked while a volume is being filled and
+  // never touch it; inherited, every page the loader then writes would be copied once (seen:
+  // copy-on-write faults over the whole buffer on every compressed load).
+  ::madvise(buffer, length, MADV_DONTFORK);
   prefault(buffer, length);
   return buffer;
 }

@@ -37,3 +37,8 @@ sightline_add_test(NAME io_classic_multiframe LABELS unit TIMEOUT 60
 sightline_add_test(NAME io_codec_isolation LABELS unit TIMEOUT 120
   SOURCES codec_isolation_test.cpp ${PROJECT_SOURCE_DIR}/tests/reliability/dicom_edit.cpp
   LIBS Sightline::io Sightline::phantom gdcmMSFF)
+
+# The in-process RLE decoder against the PackBits definition and hand-built frames.
+sightline_add_test(NAME io_rle_decode LABELS unit TIMEOUT 60
+  SOURCES rle_decode_test.cpp
+  LIBS Sightline::io)
