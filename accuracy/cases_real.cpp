@@ -9,7 +9,6 @@
 #include "accuracy/case_builder.h"
 #include "accuracy/cases.h"
 #include "accuracy/truth.h"
-#include "ui/volume_scene.h"
 
 namespace accuracy {
 namespace {
@@ -30,7 +29,7 @@ StudyCase fieldCase(std::string name, std::string description, const std::shared
   c.category = "real-volumes";
   c.description = std::move(description);
   c.voxelOwner = volume;
-  c.scene = defaultScene(ui::volumeView(*volume), std::move(tf));
+  c.scene = defaultScene(volume->view(), std::move(tf));
   const picking::VolumeView& v = c.scene.volume;
   auto world = [&](core::Vec3 idx) { return v.grid.indexToLps(idx); };
   const core::Vec3 through = world(throughIndex);

@@ -40,7 +40,6 @@
 #include "render/plane_reslice.h"
 #include "render/texture_partitions.h"
 #include "render/vtk_volume.h"
-#include "ui/volume_scene.h"
 
 namespace {
 
@@ -157,7 +156,7 @@ int run(const Options& o) {
 
   const render::VtkVolume data = render::wrapVolume(volume);
   picking::Scene scene;
-  scene.volume = ui::volumeView(*volume);
+  scene.volume = volume->view();
   scene.tf = whiteTf();
   scene.sampleDistanceMm = 0.5;
 

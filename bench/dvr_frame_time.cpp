@@ -24,7 +24,6 @@
 #include "phantom/voxelize.h"
 #include "ui/demo_volume.h"
 #include "render/dvr_config.h"
-#include "ui/volume_scene.h"
 #include "render/vtk_volume.h"
 
 namespace {
@@ -115,7 +114,7 @@ int main(int argc, char** argv) {
     for (double f : o.factors) {
       picking::Scene scene;
       scene.tf = picking::preset("ct-bone");
-      scene.volume = ui::volumeView(*volume);
+      scene.volume = volume->view();
       scene.sampleDistanceMm = f * voxelMm;
       renderer->RemoveAllViewProps();
       render::DvrPipeline dvr = render::makeDvr(data, scene);

@@ -8,6 +8,7 @@
 
 #include "core/grid.h"
 #include "core/rescale.h"
+#include "core/volume_view.h"
 #include "core/voxel_type.h"
 #include "io/voxel_allocator.h"
 
@@ -37,6 +38,8 @@ struct Volume {
     return type == VoxelType::Int16 ? static_cast<const void*>(int16Voxels.data())
                                     : static_cast<const void*>(floatVoxels.data());
   }
+  // The voxels as picking and reformat read them (no copy; valid while this volume lives).
+  core::VolumeView view() const { return {data(), type, rescale, grid}; }
   double valueAt(int64_t index) const {
     return type == VoxelType::Int16 ? rescale.value(int16Voxels[size_t(index)]) : floatVoxels[size_t(index)];
   }

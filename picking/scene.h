@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/grid.h"
+#include "core/volume_view.h"
 #include "core/voxel_type.h"
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
@@ -16,14 +17,8 @@ namespace picking {
 
 using core::VoxelType;
 
-// A non-owning view of voxels, x fastest, then y, then z, on grid (core::Grid: index <-> LPS,
-// the direction may be non-orthogonal: gantry tilt carried as a shear).
-struct VolumeView {
-  const void* voxels = nullptr;
-  VoxelType type = VoxelType::Int16;
-  Rescale rescale;
-  core::Grid grid;
-};
+// A non-owning view of voxels (core/volume_view.h).
+using VolumeView = core::VolumeView;
 
 enum class Interpolation { Nearest, Linear };
 enum class BlendMode { Composite, MaximumIntensity };

@@ -14,7 +14,6 @@
 
 #include "render/reformat_image_scene.h"
 #include "ui/open_series.h"
-#include "ui/volume_scene.h"
 
 namespace ui {
 
@@ -151,7 +150,7 @@ void CprView::updatePositionSlider() {
 void CprView::updateCpr() {
   options_.widthMm = kCprWidthMm;
   options_.pixelMm = pixelMm_;
-  cpr_ = reformat::curvedReformat(volumeView(*series_->data.volume), curve_, options_);
+  cpr_ = reformat::curvedReformat(series_->data.volume->view(), curve_, options_);
   cprScene_->setImage(cpr_);
   cprScene_->setWindowLevel(windowLevel_);
   cprScene_->setMarkerRowMm(positionMm_);
@@ -163,7 +162,7 @@ void CprView::updateCrossSection() {
   o.widthMm = kCrossWidthMm;
   o.pixelMm = 0.5 * pixelMm_;
   o.rotationDeg = options_.rotationDeg;
-  cross_ = reformat::crossSection(volumeView(*series_->data.volume), curve_, positionMm_, o);
+  cross_ = reformat::crossSection(series_->data.volume->view(), curve_, positionMm_, o);
   crossScene_->setImage(cross_.image);
   crossScene_->setWindowLevel(windowLevel_);
   cprScene_->setMarkerRowMm(positionMm_);

@@ -4,7 +4,6 @@
 
 #include "picking/transfer_function.h"
 #include "render/sample_quality.h"
-#include "ui/volume_scene.h"
 
 namespace ui {
 
@@ -23,7 +22,7 @@ std::shared_ptr<OpenSeries> makeOpenSeries(std::shared_ptr<const io::Volume> vol
   series->histogram = computeHistogram(*volume);
   const auto& s = volume->grid.spacingMm;
   series->minSpacingMm = std::max(1e-3, std::min({s[0], s[1], s[2]}));
-  series->scene.volume = volumeView(*volume);
+  series->scene.volume = volume->view();
   applyPreset(series->scene, defaultPresetName(*volume));
   series->scene.sampleDistanceMm = render::sampleDistanceMm(render::Quality::Normal, series->minSpacingMm);
   return series;

@@ -21,7 +21,6 @@
 #include "picking/pick.h"
 #include "picking/ray_clip.h"
 #include "picking/sampling.h"
-#include "ui/volume_scene.h"
 
 namespace {
 
@@ -104,7 +103,7 @@ int cli::runBenchPick(const Args& args) {
   picking::Scene scene;
   scene.tf = picking::preset(presetName);
   const auto volume = loadPickVolume(dir, seriesUid);
-  scene.volume = ui::volumeView(*volume);
+  scene.volume = volume->view();
   scene.sampleDistanceMm = sampleDistanceMm > 0 ? sampleDistanceMm : defaultSampleDistanceMm(*volume);
   if (sweep.requested()) {
     const QJsonObject s = runPickSweep(scene, sweep, static_cast<int>(std::min(rays, 200L)));

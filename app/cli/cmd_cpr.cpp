@@ -12,7 +12,6 @@
 #include "markups/curve_markup.h"
 #include "io/nrrd_writer.h"
 #include "reformat/curved_reformat.h"
-#include "ui/volume_scene.h"
 
 namespace {
 
@@ -75,7 +74,7 @@ int cli::runCpr(const Args& args) {
   const markups::CurveMarkup curve = markups::readCurveMarkup(a.curveFile);  // before the load
   const auto volume = loadPickVolume(a.dir, a.seriesUid);
   if (a.options.pixelMm == 0) a.options.pixelMm = defaultSampleDistanceMm(*volume);
-  const reformat::Image img = reformat::curvedReformat(ui::volumeView(*volume), curve.pointsLps, a.options);
+  const reformat::Image img = reformat::curvedReformat(volume->view(), curve.pointsLps, a.options);
   // A curve that never enters the volume would give an image of nothing.
   bool inside = false;
   for (int y = 0; y < img.height && !inside; ++y) inside = std::isfinite(img.at(img.width / 2, y));

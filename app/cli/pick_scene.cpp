@@ -2,7 +2,6 @@
 
 #include "cli/volume_loading.h"
 #include "ui/tf_file.h"
-#include "ui/volume_scene.h"
 
 namespace cli {
 
@@ -17,7 +16,7 @@ picking::Scene pickScene(const io::Volume& volume, std::optional<picking::Transf
                          double sampleDistanceMm) {
   if (!tf) tf = picking::preset(volume.modality == "MR" ? "mr-default" : "ct-soft-tissue");
   picking::Scene scene;
-  scene.volume = ui::volumeView(volume);
+  scene.volume = volume.view();
   scene.sampleDistanceMm = sampleDistanceMm > 0    ? sampleDistanceMm
                            : tf->sampleDistanceMm > 0 ? tf->sampleDistanceMm
                                                       : defaultSampleDistanceMm(volume);

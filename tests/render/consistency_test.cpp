@@ -25,7 +25,6 @@
 #include "tests/render/smooth_phantom.h"
 #include "tests/render/vtk_ray_reference.h"
 #include "render/pick_camera.h"
-#include "ui/volume_scene.h"
 
 namespace {
 
@@ -106,7 +105,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   const render::VtkVolume data = render::wrapVolume(volume);
 
   picking::Scene scene;
-  scene.volume = ui::volumeView(*volume);
+  scene.volume = volume->view();
   scene.tf = whiteTf(c.blend);
   scene.sampleDistanceMm = c.sampleDistanceMm;
   scene.blend = c.blend;

@@ -15,7 +15,6 @@
 
 #include "render/dvr_config.h"
 #include "render/texture_partitions.h"
-#include "ui/volume_scene.h"
 #include "render/vtk_volume.h"
 
 namespace {
@@ -62,7 +61,7 @@ std::shared_ptr<io::Volume> rampVolume(io::VoxelType type, std::array<int64_t, 3
 
 picking::Scene sceneFor(const io::Volume& v) {
   picking::Scene s;
-  s.volume = ui::volumeView(v);
+  s.volume = v.view();
   s.tf.scalarOpacity.points = {{-1000, 0}, {1000, 0.5}};
   s.tf.color = {{-1000, 1, 1, 1}, {1000, 1, 1, 1}};
   return s;

@@ -23,7 +23,6 @@
 #include "tests/support/cli_run.h"
 #include "ui/tf_editor.h"
 #include "ui/tf_file.h"
-#include "ui/volume_scene.h"
 
 namespace wstest {
 namespace {
@@ -133,7 +132,7 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
 
   // picking::pick on a scene built here from the volume and the TF spelled out above.
   picking::Scene direct;
-  direct.volume = ui::volumeView(*window->series()->data.volume);
+  direct.volume = window->series()->data.volume->view();
   direct.tf = shellTf();
   direct.sampleDistanceMm = 0.6;
   direct.gradientOpacity = true;
