@@ -1,13 +1,13 @@
 #include "markups/markups_file.h"
 
-#include <QFile>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
 
 #include <cmath>
+
+#include "markups/json_file.h"
 
 namespace markups {
 namespace {
@@ -19,9 +19,7 @@ const char* kSchema =
 constexpr qint64 kMaxFileBytes = 64 << 20;
 
 // A problem with the content; the public functions add the file's name.
-struct Invalid : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using Invalid = JsonFileError;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw MarkupsError("markups file " + path + ": " + what);
@@ -128,10 +126,7 @@ std::vector<ReadPoint> readPoints(const QJsonObject& n, const std::string& where
   return out;
 }
 
-Document parse(const QByteArray& bytes, OtherNodes other) {
-  QJsonParseError err{};
-  const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
-  if (doc.isNull()) throw Invalid("invalid JSON: " + err.errorString().toStdString());
+Document parse(const QJsonDocument& doc, OtherNodes other) {
   const QJsonObject root = doc.object();
   if (!doc.isObject() || !root.value("markups").isArray())
     throw Invalid("not a Slicer markups file (no \"markups\" array)");
@@ -219,15 +214,12 @@ void writeMarkupsFile(const std::string& path, const Document& document) {
 }
 
 Document readMarkupsFile(const std::string& path, OtherNodes other) {
-  const QString qpath = QString::fromStdString(path);
-  const QFileInfo info(qpath);
-  if (!info.exists()) fail(path, "does not exist");
-  if (!info.isFile()) fail(path, "is not a regular file");
-  if (info.size() > kMaxFileBytes) fail(path, "is too large (" + std::to_string(info.size()) + " bytes, at most 64 MiB)");
-  QFile file(qpath);
-  if (!file.open(QIODevice::ReadOnly)) fail(path, "cannot be read: " + file.errorString().toStdString());
   try {
-    return parse(file.read(kMaxFileBytes), other);
+    return parse(readJsonFile(path, kMaxFileBytes,
+                              [](qint64 bytes) {
+                                return "is too large (" + std::to_string(bytes) + " bytes, at most 64 MiB)";
+                              }),
+                 other);
   } catch (const Invalid& e) {
     fail(path, e.what());
   }

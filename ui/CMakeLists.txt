@@ -1,6 +1,7 @@
-# The transfer-function file: Qt Core only, so sightline-cli links it in a build without the GUI.
+# The transfer-function file: Qt Core only (its guarded read is markups/json_file), so
+# sightline-cli links it in a build without the GUI.
 sightline_library(NAME tf_file SOURCES tf_file.cpp)
-target_link_libraries(sightline_tf_file PUBLIC Sightline::picking Qt5::Core)
+target_link_libraries(sightline_tf_file PUBLIC Sightline::picking Qt5::Core PRIVATE Sightline::markups)
 if(NOT SIGHTLINE_GUI)
   return()
 endif()

@@ -1,8 +1,6 @@
 #include "ui/tf_file.h"
 
 #include <QByteArray>
-#include <QFile>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -13,6 +11,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "markups/json_file.h"
+
 namespace ui {
 namespace {
 
@@ -22,9 +22,7 @@ const char* const kKeys[] = {"name",  "scalar_opacity",  "color", "gradient_opac
                              "shade", "sample_distance"};
 
 // The problem alone; the caller prefixes the file.
-struct Invalid : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using Invalid = markups::JsonFileError;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error("transfer function " + path + ": " + what);
@@ -63,10 +61,7 @@ double positiveNumber(const QJsonObject& o, const char* key) {
   return v.toDouble();
 }
 
-picking::TransferFunction parse(const QByteArray& bytes, const std::string& defaultName) {
-  QJsonParseError err{};
-  const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
-  if (doc.isNull()) throw Invalid("invalid JSON: " + err.errorString().toStdString());
+picking::TransferFunction parse(const QJsonDocument& doc, const std::string& defaultName) {
   if (!doc.isObject()) throw Invalid("must hold a JSON object");
   const QJsonObject o = doc.object();
   for (auto it = o.begin(); it != o.end(); ++it)
@@ -126,16 +121,13 @@ QByteArray toJson(const picking::TransferFunction& tf) {
 }  // namespace
 
 picking::TransferFunction readTransferFunctionFile(const std::string& path) {
-  const QString qpath = QString::fromStdString(path);
-  const QFileInfo info(qpath);
-  if (!info.exists()) fail(path, "does not exist");
-  if (!info.isFile()) fail(path, "is not a regular file");
-  if (info.size() > kMaxFileBytes)
-    fail(path, "is too large for a transfer function (" + std::to_string(info.size()) + " bytes)");
-  QFile file(qpath);
-  if (!file.open(QIODevice::ReadOnly)) fail(path, "cannot be read: " + file.errorString().toStdString());
   try {
-    return parse(file.read(kMaxFileBytes), path);
+    return parse(markups::readJsonFile(path, kMaxFileBytes,
+                                       [](qint64 bytes) {
+                                         return "is too large for a transfer function (" + std::to_string(bytes) +
+                                                " bytes)";
+                                       }),
+                 path);
   } catch (const Invalid& e) {
     fail(path, e.what());
   }
@@ -146,7 +138,8 @@ void writeTransferFunctionFile(const std::string& path, const picking::TransferF
   // Read it back before writing: what the reader refuses, or would read differently, is
   // never written.
   try {
-    if (!sameTransferFunction(parse(json, tf.name), tf)) fail(path, "not written: it would not read back the same");
+    if (!sameTransferFunction(parse(markups::parseJson(json), tf.name), tf))
+      fail(path, "not written: it would not read back the same");
   } catch (const Invalid& e) {
     fail(path, std::string("not written: ") + e.what());
   }

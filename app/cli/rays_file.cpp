@@ -1,12 +1,12 @@
 #include "cli/rays_file.h"
 
-#include <QFile>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
 #include <stdexcept>
+
+#include "markups/json_file.h"
 
 namespace cli {
 namespace {
@@ -30,16 +30,13 @@ bool readVec3(const QJsonValue& v, picking::Vec3& out) {
 }  // namespace
 
 std::vector<picking::Ray> readRaysFile(const std::string& path) {
-  const QString qpath = QString::fromStdString(path);
-  const QFileInfo info(qpath);
-  if (!info.exists()) fail(path, "does not exist");
-  if (!info.isFile()) fail(path, "is not a regular file");
-  if (info.size() > kMaxFileBytes) fail(path, "is too large (" + std::to_string(info.size()) + " bytes)");
-  QFile file(qpath);
-  if (!file.open(QIODevice::ReadOnly)) fail(path, "cannot be read: " + file.errorString().toStdString());
-  QJsonParseError err;
-  const QJsonDocument doc = QJsonDocument::fromJson(file.read(kMaxFileBytes), &err);
-  if (doc.isNull()) fail(path, "invalid JSON: " + err.errorString().toStdString());
+  QJsonDocument doc;
+  try {
+    doc = markups::readJsonFile(path, kMaxFileBytes,
+                                [](qint64 bytes) { return "is too large (" + std::to_string(bytes) + " bytes)"; });
+  } catch (const markups::JsonFileError& e) {
+    fail(path, e.what());
+  }
   if (!doc.isObject() || !doc.object().value("rays").isArray()) fail(path, "needs a \"rays\" array");
   const QJsonArray rays = doc.object().value("rays").toArray();
   if (rays.isEmpty()) fail(path, "holds no rays");

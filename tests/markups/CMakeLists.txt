@@ -6,3 +6,6 @@ sightline_add_test(NAME curve_markup_test LABELS unit TIMEOUT 60
 sightline_add_test(NAME markups_file_test LABELS unit TIMEOUT 60
   SOURCES markups_file_test.cpp
   LIBS Sightline::markups)
+sightline_add_test(NAME json_file_test LABELS unit TIMEOUT 60
+  SOURCES json_file_test.cpp
+  LIBS Sightline::markups)
