@@ -18,6 +18,7 @@ sightline_library(NAME ui SOURCES
   recent_folders.cpp
   profile_plot.cpp
   tf_editor.cpp
+  job_runner.cpp     # one job at a time on a QThread (load_worker, pacs_worker)
   load_worker.cpp
   mpr_view.cpp
   oblique_mpr.cpp    # double-oblique MPR: rotation handles, the planes in the 3D view

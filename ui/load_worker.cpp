@@ -1,8 +1,8 @@
 #include "ui/load_worker.h"
 
 #include <QMetaType>
-#include <QThread>
 #include <exception>
+#include <utility>
 
 Q_DECLARE_METATYPE(std::vector<io::SeriesInfo>)
 Q_DECLARE_METATYPE(std::shared_ptr<const io::Volume>)
@@ -14,12 +14,7 @@ LoadWorker::LoadWorker(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::shared_ptr<const io::Volume>>();
 }
 
-LoadWorker::~LoadWorker() {
-  if (!thread_) return;
-  cancel_ = true;
-  thread_->wait();
-  delete thread_;
-}
+LoadWorker::~LoadWorker() { runner_.stop(); }
 
 io::Progress LoadWorker::progressReporter(const QString& stage) {
   // Throttled to whole percents: a scan reports per file, the GUI needs far fewer updates.
@@ -30,37 +25,25 @@ io::Progress LoadWorker::progressReporter(const QString& stage) {
       *lastPercent = percent;
       emit progress(fraction, stage);
     }
-    return !cancel_.load();
+    return !runner_.cancelRequested();
   };
 }
 
-bool LoadWorker::start(const QString& what, std::function<Deliver()> job) {
-  if (busy()) return false;
-  if (thread_) {  // the previous job delivered its result; its thread is ending
-    thread_->wait();
-    delete thread_;
-  }
-  cancel_ = false;
-  jobDone_ = false;
-  thread_ = QThread::create([this, what, job] {
-    Deliver deliver;
+bool LoadWorker::start(const QString& what, JobRunner::Job job) {
+  return runner_.start(std::move(job), [this, what](std::exception_ptr error) -> JobRunner::Deliver {
     try {
-      deliver = job();
+      std::rethrow_exception(error);
     } catch (const io::Cancelled&) {
-      deliver = [this] { emit cancelled(); };
+      return [this] { emit cancelled(); };
     } catch (const std::exception& e) {
       const QString message = QString::fromStdString(e.what());
-      deliver = [this, what, message] { emit failed(message, QString("%1\n\n%2").arg(what, message)); };
+      return [this, what, message] { emit failed(message, QString("%1\n\n%2").arg(what, message)); };
     }
-    jobDone_ = true;
-    deliver();
   });
-  thread_->start();
-  return true;
 }
 
 bool LoadWorker::scan(const QString& path) {
-  return start(QString("While scanning the folder:\n%1").arg(path), [this, path]() -> Deliver {
+  return start(QString("While scanning the folder:\n%1").arg(path), [this, path]() -> JobRunner::Deliver {
     const auto series = io::scanFolder(path.toStdString(), progressReporter("Scanning"));
     return [this, path, series] { emit scanned(path, series); };
   });
@@ -71,7 +54,7 @@ bool LoadWorker::load(const io::SeriesInfo& series, const QString& label) {
                            .arg(QString::fromStdString(series.uid))
                            .arg(series.images)
                            .arg(label);
-  return start(what, [this, series, label]() -> Deliver {
+  return start(what, [this, series, label]() -> JobRunner::Deliver {
     std::shared_ptr<const io::Volume> volume = io::loadSeries(series, progressReporter("Loading"));
     return [this, volume, label] { emit loaded(volume, label); };
   });

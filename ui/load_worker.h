@@ -4,14 +4,11 @@
 #pragma once
 #include <QObject>
 #include <QString>
-#include <atomic>
-#include <functional>
 #include <memory>
 #include <vector>
 
 #include "io/series.h"
-
-class QThread;
+#include "ui/job_runner.h"
 
 namespace ui {
 
@@ -21,11 +18,11 @@ class LoadWorker : public QObject {
   explicit LoadWorker(QObject* parent = nullptr);
   ~LoadWorker() override;  // cancels and waits for a running job
 
-  bool busy() const { return thread_ != nullptr && !jobDone_; }
+  bool busy() const { return runner_.busy(); }
   // Both return false (and do nothing) while a job runs.
   bool scan(const QString& path);
   bool load(const io::SeriesInfo& series, const QString& label);
-  void cancel() { cancel_ = true; }
+  void cancel() { runner_.cancel(); }
 
  signals:
   void progress(double fraction, const QString& stage);
@@ -36,15 +33,10 @@ class LoadWorker : public QObject {
   void cancelled();
 
  private:
-  // job() runs on the worker thread and returns what to emit; it is emitted after the job
-  // counts as done, so a slot may start the next job right away.
-  using Deliver = std::function<void()>;
-  bool start(const QString& what, std::function<Deliver()> job);
+  bool start(const QString& what, JobRunner::Job job);
   io::Progress progressReporter(const QString& stage);
 
-  QThread* thread_ = nullptr;
-  std::atomic<bool> cancel_{false};
-  std::atomic<bool> jobDone_{false};
+  JobRunner runner_;
 };
 
 }  // namespace ui

@@ -1,9 +1,9 @@
 #include "ui/pacs_worker.h"
 
 #include <QMetaType>
-#include <QThread>
 #include <exception>
 #include <memory>
+#include <utility>
 
 #include "pacs/client.h"
 #include "pacs/retrieve_folder.h"
@@ -27,39 +27,22 @@ PacsWorker::PacsWorker(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::vector<pacs::SeriesRecord>>();
 }
 
-PacsWorker::~PacsWorker() {
-  if (!thread_) return;
-  cancel_ = true;
-  thread_->wait();
-  delete thread_;
-}
+PacsWorker::~PacsWorker() { runner_.stop(); }
 
-bool PacsWorker::start(std::function<Deliver()> job) {
-  if (busy()) return false;
-  if (thread_) {  // the previous job delivered its result; its thread is ending
-    thread_->wait();
-    delete thread_;
-  }
-  cancel_ = false;
-  jobDone_ = false;
-  thread_ = QThread::create([this, job] {
-    Deliver deliver;
+bool PacsWorker::start(JobRunner::Job job) {
+  return runner_.start(std::move(job), [this](std::exception_ptr error) -> JobRunner::Deliver {
     try {
-      deliver = job();
+      std::rethrow_exception(error);
     } catch (const Cancelled& c) {
-      deliver = [this, n = c.received] { emit cancelled(n); };
+      return [this, n = c.received] { emit cancelled(n); };
     } catch (const std::exception& e) {
-      deliver = [this, message = QString::fromStdString(e.what())] { emit failed(message); };
+      return [this, message = QString::fromStdString(e.what())] { emit failed(message); };
     }
-    jobDone_ = true;
-    deliver();
   });
-  thread_->start();
-  return true;
 }
 
 bool PacsWorker::findStudies(const pacs::Server& server, const QString& password, const pacs::StudyQuery& query) {
-  return start([this, server, password, query, timeout = timeoutS_]() -> Deliver {
+  return start([this, server, password, query, timeout = timeoutS_]() -> JobRunner::Deliver {
     pacs::checkStudyQuery(query);
     auto client = pacs::makeClient(server, password.toStdString(), {timeout});
     auto studies = client->findStudies(query);
@@ -68,7 +51,7 @@ bool PacsWorker::findStudies(const pacs::Server& server, const QString& password
 }
 
 bool PacsWorker::findSeries(const pacs::Server& server, const QString& password, const QString& studyUid) {
-  return start([this, server, password, studyUid, timeout = timeoutS_]() -> Deliver {
+  return start([this, server, password, studyUid, timeout = timeoutS_]() -> JobRunner::Deliver {
     auto client = pacs::makeClient(server, password.toStdString(), {timeout});
     auto series = client->findSeries(studyUid.toStdString());
     return [this, studyUid, series] { emit seriesFound(studyUid, series); };
@@ -77,7 +60,7 @@ bool PacsWorker::findSeries(const pacs::Server& server, const QString& password,
 
 bool PacsWorker::retrieve(const pacs::Server& server, const QString& password, const QString& cacheRoot,
                           const std::vector<Item>& items) {
-  return start([this, server, password, cacheRoot, items, timeout = timeoutS_]() -> Deliver {
+  return start([this, server, password, cacheRoot, items, timeout = timeoutS_]() -> JobRunner::Deliver {
     const PacsCache cache(cacheRoot);
     auto client = pacs::makeClient(server, password.toStdString(), {timeout});
     // How many images each series has, asked first so progress and completeness have a total.
@@ -100,11 +83,11 @@ bool PacsWorker::retrieve(const pacs::Server& server, const QString& password, c
       const pacs::RetrieveOutcome outcome = client->retrieve(
           item.studyUid.toStdString(), item.seriesUid.toStdString(), folder, [&](int n) {
             emit progress(before + n, total);
-            return !cancel_.load();
+            return !runner_.cancelRequested();
           });
       received += outcome.received;
       written += outcome.written;
-      if (outcome.cancelled || cancel_) throw Cancelled{received};
+      if (outcome.cancelled || runner_.cancelRequested()) throw Cancelled{received};
       if (expected[i] >= 0 && folder.count() < expected[i]) {
         throw std::runtime_error("only " + std::to_string(folder.count()) + " of the series' " +
                                  std::to_string(expected[i]) + " images arrived");
@@ -119,7 +102,7 @@ bool PacsWorker::retrieve(const pacs::Server& server, const QString& password, c
 bool PacsWorker::store(const pacs::Server& server, const QString& password, const QStringList& files) {
   std::vector<std::string> paths;
   for (const QString& f : files) paths.push_back(f.toStdString());
-  return start([this, server, password, paths, timeout = timeoutS_]() -> Deliver {
+  return start([this, server, password, paths, timeout = timeoutS_]() -> JobRunner::Deliver {
     auto client = pacs::makeClient(server, password.toStdString(), {timeout});
     const int accepted = client->store(paths);
     return [this, accepted] { emit stored(accepted); };

@@ -7,14 +7,11 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
-#include <atomic>
-#include <functional>
 #include <vector>
 
 #include "pacs/query.h"
 #include "pacs/servers_file.h"
-
-class QThread;
+#include "ui/job_runner.h"
 
 namespace ui {
 
@@ -29,7 +26,7 @@ class PacsWorker : public QObject {
   explicit PacsWorker(QObject* parent = nullptr);
   ~PacsWorker() override;  // cancels and waits for a running job
 
-  bool busy() const { return thread_ != nullptr && !jobDone_; }
+  bool busy() const { return runner_.busy(); }
   void setTimeout(double seconds) { timeoutS_ = seconds; }
 
   // Each returns false (and does nothing) while a job runs. The password is only handed to
@@ -41,7 +38,7 @@ class PacsWorker : public QObject {
   bool retrieve(const pacs::Server& server, const QString& password, const QString& cacheRoot,
                 const std::vector<Item>& items);
   bool store(const pacs::Server& server, const QString& password, const QStringList& files);
-  void cancel() { cancel_ = true; }
+  void cancel() { runner_.cancel(); }
 
  signals:
   void studiesFound(const std::vector<pacs::StudyRecord>& studies);
@@ -53,12 +50,9 @@ class PacsWorker : public QObject {
   void cancelled(int received);
 
  private:
-  using Deliver = std::function<void()>;
-  bool start(std::function<Deliver()> job);
+  bool start(JobRunner::Job job);
 
-  QThread* thread_ = nullptr;
-  std::atomic<bool> cancel_{false};
-  std::atomic<bool> jobDone_{false};
+  JobRunner runner_;
   double timeoutS_ = 30;
 };
 

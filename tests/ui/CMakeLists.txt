@@ -1,6 +1,11 @@
 # The Qt widgets (ui/) under Xvfb (label gui); each binary's QApplication comes from
 # tests/support/gui_app (sightline_test_gui), and without a display its tests skip.
 
+# The load and PACS workers' job runner alone (no window).
+sightline_add_test(NAME job_runner_test LABELS unit TIMEOUT 60
+  SOURCES job_runner_test.cpp
+  LIBS Sightline::ui)
+
 # MPR panes (issue 5): the real widget driven by synthetic events.
 sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
   SOURCES mpr_view_test.cpp mpr_orientation_test.cpp mpr_test_support.cpp
