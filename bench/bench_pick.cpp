@@ -1,18 +1,15 @@
 // Picking benchmark: time per pick for every method over random rays through a 512^3
 // int16 CT-like volume (0.5 mm voxels, sample distance 0.5 mm, ct-bone), beside a
 // touch-only loop that reads the same voxels without classifying or compositing.
-//   bench_pick [--volume-size=N] [--smoke] [Google Benchmark flags]
-// --smoke: a 64^3 volume and one iteration per benchmark (the bench-smoke ctest).
-#include <benchmark/benchmark.h>
-
+//   bench_pick [--volume-size=N] [--smoke] [Google Benchmark flags]   (bench/gbench_main.h)
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench/gbench_main.h"
 #include "picking/benchmark_rays.h"
 #include "picking/pick.h"
 #include "picking/ray_clip.h"
@@ -98,31 +95,20 @@ void BM_TouchOnly(benchmark::State& state, int directions) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool smoke = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--smoke") == 0) smoke = true;
-    else if (std::strncmp(argv[i], "--volume-size=", 14) == 0) fixture().size = std::stoi(argv[i] + 14);
-    else args.push_back(argv[i]);
-  }
-  if (smoke) fixture().size = 64;
-  build(fixture());
-
-  const char* dirNames[] = {"axis", "oblique"};
-  for (int d = 0; d < 2; ++d) {
-    auto* t = benchmark::RegisterBenchmark((std::string("touch_only/") + dirNames[d]).c_str(), BM_TouchOnly, d);
-    if (smoke) t->Iterations(1);
-    for (picking::Method m : {picking::Method::Wysiwyp, picking::Method::FirstHit, picking::Method::Threshold,
-                              picking::Method::Isovalue, picking::Method::MaxValue,
-                              picking::Method::MaxContribution}) {
-      auto* b = benchmark::RegisterBenchmark((std::string(picking::methodName(m)) + "/" + dirNames[d]).c_str(),
-                                             BM_Pick, m, d);
-      if (smoke) b->Iterations(1);
+  return bench::gbenchMain(argc, argv, fixture().size, [](int size) {
+    fixture().size = size;
+    build(fixture());
+    std::vector<benchmark::internal::Benchmark*> registered;
+    const char* dirNames[] = {"axis", "oblique"};
+    for (int d = 0; d < 2; ++d) {
+      registered.push_back(
+          benchmark::RegisterBenchmark((std::string("touch_only/") + dirNames[d]).c_str(), BM_TouchOnly, d));
+      for (picking::Method m : {picking::Method::Wysiwyp, picking::Method::FirstHit, picking::Method::Threshold,
+                                picking::Method::Isovalue, picking::Method::MaxValue,
+                                picking::Method::MaxContribution})
+        registered.push_back(benchmark::RegisterBenchmark(
+            (std::string(picking::methodName(m)) + "/" + dirNames[d]).c_str(), BM_Pick, m, d));
     }
-  }
-  int count = static_cast<int>(args.size());
-  benchmark::Initialize(&count, args.data());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+    return registered;
+  });
 }

@@ -5,18 +5,15 @@
 // the same ray (the baseline), the curve of a 300-move stroke (thinning, smoothing,
 // recentring), and the curved-MPR pane's numerics: a straightened CPR (60 mm wide, 0.5 mm
 // pixels) and one cross-section with its measurement.
-//   bench_trace [--volume-size=N] [--smoke] [Google Benchmark flags]
-// --smoke: a 64^3 volume and one iteration per benchmark (the bench-smoke ctest).
-#include <benchmark/benchmark.h>
-
+//   bench_trace [--volume-size=N] [--smoke] [Google Benchmark flags]   (bench/gbench_main.h)
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench/gbench_main.h"
 #include "picking/trace.h"
 #include "reformat/cross_section.h"
 #include "reformat/curved_reformat.h"
@@ -136,23 +133,13 @@ void BM_CrossSection(benchmark::State& state) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool smoke = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--smoke") == 0) smoke = true;
-    else if (std::strncmp(argv[i], "--volume-size=", 14) == 0) fixture().size = std::stoi(argv[i] + 14);
-    else args.push_back(argv[i]);
-  }
-  if (smoke) fixture().size = 64;
-  build(fixture());
-  for (auto [name, fn] : {std::pair{"trace_move", BM_TraceMove}, {"plain_pick", BM_PlainPick},
-                          {"stroke_curve", BM_StrokeCurve}, {"cpr", BM_Cpr}, {"cross_section", BM_CrossSection}}) {
-    auto* b = benchmark::RegisterBenchmark(name, fn);
-    if (smoke) b->Iterations(1);
-  }
-  int count = static_cast<int>(args.size());
-  benchmark::Initialize(&count, args.data());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return bench::gbenchMain(argc, argv, fixture().size, [](int size) {
+    fixture().size = size;
+    build(fixture());
+    std::vector<benchmark::internal::Benchmark*> registered;
+    for (auto [name, fn] : {std::pair{"trace_move", BM_TraceMove}, {"plain_pick", BM_PlainPick},
+                            {"stroke_curve", BM_StrokeCurve}, {"cpr", BM_Cpr}, {"cross_section", BM_CrossSection}})
+      registered.push_back(benchmark::RegisterBenchmark(name, fn));
+    return registered;
+  });
 }

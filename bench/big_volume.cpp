@@ -37,6 +37,7 @@
 #include "picking/pick.h"
 #include "render/dvr_config.h"
 #include "render/pick_camera.h"
+#include "bench/bench_args.h"
 #include "render/plane_reslice.h"
 #include "render/texture_partitions.h"
 #include "render/vtk_volume.h"
@@ -62,28 +63,23 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--smoke") {
+  for (bench::Args args(argc, argv); args.next();) {
+    if (args.is("--smoke")) {
       o.dims = {48, 48, 2100};
       o.root = "bench-big-smoke";
       o.sizePx = 96;
-    } else if (a == "--dims") {
-      const std::string v = value();
+    } else if (args.is("--dims")) {
+      const std::string v = args.value();
       if (std::sscanf(v.c_str(), "%ld,%ld,%ld", &o.dims[0], &o.dims[1], &o.dims[2]) != 3)
         throw std::runtime_error("--dims needs X,Y,Z");
-    } else if (a == "--root") {
-      o.root = value();
-    } else if (a == "--png") {
-      o.png = value();
-    } else if (a == "--size") {
-      o.sizePx = std::stoi(value());
+    } else if (args.is("--root")) {
+      o.root = args.value();
+    } else if (args.is("--png")) {
+      o.png = args.value();
+    } else if (args.is("--size")) {
+      o.sizePx = std::stoi(args.value());
     } else {
-      throw std::runtime_error("unknown argument '" + a + "'");
+      args.unknown();
     }
   }
   if (o.dims[0] < 8 || o.dims[1] < 8 || o.dims[2] < 8 || o.sizePx < 16) throw std::runtime_error("bad --dims/--size");

@@ -15,11 +15,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bench/bench_args.h"
 #include "picking/transfer_function.h"
 #include "phantom/voxelize.h"
 #include "ui/demo_volume.h"
@@ -38,21 +38,13 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--factors") {
-      o.factors.clear();
-      std::stringstream in(value());
-      for (std::string p; std::getline(in, p, ',');) o.factors.push_back(std::stod(p));
-    } else if (a == "--frames") o.frames = std::stoi(value());
-    else if (a == "--size") o.sizePx = std::stoi(value());
-    else if (a == "--json") o.json = true;
-    else if (a == "--smoke") o.smoke = true;
-    else throw std::runtime_error("unknown argument '" + a + "'");
+  for (bench::Args args(argc, argv); args.next();) {
+    if (args.is("--factors")) o.factors = bench::numberList(args.value());
+    else if (args.is("--frames")) o.frames = std::stoi(args.value());
+    else if (args.is("--size")) o.sizePx = std::stoi(args.value());
+    else if (args.is("--json")) o.json = true;
+    else if (args.is("--smoke")) o.smoke = true;
+    else args.unknown();
   }
   if (o.factors.empty() || o.frames < 1 || o.sizePx < 16) throw std::runtime_error("bad --factors/--frames/--size");
   return o;

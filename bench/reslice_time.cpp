@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_args.h"
 #include "render/oblique_frame.h"
 #include "render/plane_reslice.h"
 
@@ -75,23 +76,25 @@ Timing timeReslice(render::PlaneReslice& reslice, const render::SlicePlane& plan
 
 int main(int argc, char** argv) {
   int n = 512, slices = 300, runs = 15;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&] { return i + 1 < argc ? std::atoi(argv[++i]) : 0; };
-    if (a == "--smoke") {
-      n = 64;
-      slices = 40;
-      runs = 2;
-    } else if (a == "--size") {
-      n = next();
-    } else if (a == "--slices") {
-      slices = next();
-    } else if (a == "--runs") {
-      runs = next();
-    } else {
-      std::fprintf(stderr, "error: unknown option '%s'\n", a.c_str());
-      return 2;
+  try {
+    for (bench::Args args(argc, argv); args.next();) {
+      if (args.is("--smoke")) {
+        n = 64;
+        slices = 40;
+        runs = 2;
+      } else if (args.is("--size")) {
+        n = std::stoi(args.value());
+      } else if (args.is("--slices")) {
+        slices = std::stoi(args.value());
+      } else if (args.is("--runs")) {
+        runs = std::stoi(args.value());
+      } else {
+        args.unknown();
+      }
     }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
   }
   if (n < 8 || slices < 8 || runs < 1) {
     std::fprintf(stderr, "error: --size and --slices must be at least 8, --runs at least 1\n");

@@ -14,12 +14,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <vtkOpenGLRenderWindow.h>
 
+#include "bench/bench_args.h"
 #include "io/volume.h"
 #include "ui/dvr_view.h"
 #include "ui/main_window.h"
@@ -70,21 +70,23 @@ void finish(QVTKOpenGLNativeWidget* w) {
 int main(int argc, char** argv) {
   std::vector<int> sizes{256, 512};
   int clicks = 7;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--smoke") {
-      sizes = {48};
-      clicks = 2;
-    } else if (a == "--sizes" && i + 1 < argc) {
-      sizes.clear();
-      std::stringstream list(argv[++i]);
-      for (std::string item; std::getline(list, item, ',');) sizes.push_back(std::stoi(item));
-    } else if (a == "--clicks" && i + 1 < argc) {
-      clicks = std::max(1, std::atoi(argv[++i]));
-    } else {
-      std::fprintf(stderr, "error: unknown argument %s\nusage: bench_workstation [--sizes 256,512] [--clicks N] [--smoke]\n", argv[i]);
-      return 2;
+  try {
+    for (bench::Args args(argc, argv); args.next();) {
+      if (args.is("--smoke")) {
+        sizes = {48};
+        clicks = 2;
+      } else if (args.is("--sizes")) {
+        sizes.clear();
+        for (double size : bench::numberList(args.value())) sizes.push_back(static_cast<int>(size));
+      } else if (args.is("--clicks")) {
+        clicks = std::max(1, std::stoi(args.value()));
+      } else {
+        args.unknown();
+      }
     }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\nusage: bench_workstation [--sizes 256,512] [--clicks N] [--smoke]\n", e.what());
+    return 2;
   }
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) {
