@@ -34,21 +34,17 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
 
 namespace {
 
+using bench::Clock;
+using bench::secondsSince;
+using bench::median;
+
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 // Child mode (ITK's reader, linked only here): load the series and print the in-process
 // seconds on stdout. Sightline's reader runs in bench_load_child (load_child.cpp), which links
 // only io, as `sightline-cli info` does, so its start-up is the product's, not this program's.

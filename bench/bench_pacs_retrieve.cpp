@@ -27,20 +27,18 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "pacs/client.h"
 #include "phantom/dicom_writer.h"
 #include "tests/pacs/orthanc_server.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-using pacstest::OrthancServer;
+using bench::Clock;
+using bench::median;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+namespace fs = std::filesystem;
+using pacstest::OrthancServer;
 
 // CPU seconds (user + system) a child used, from wait4, or this process so far.
 double cpuSeconds(const rusage& u) {

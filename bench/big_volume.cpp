@@ -38,16 +38,17 @@
 #include "render/dvr_config.h"
 #include "render/pick_camera.h"
 #include "bench/bench_args.h"
+#include "bench/bench_timing.h"
 #include "render/plane_reslice.h"
 #include "render/texture_partitions.h"
 #include "render/vtk_volume.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::secondsSince;
 
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+namespace fs = std::filesystem;
 double peakMiB() {
   rusage u{};
   ::getrusage(RUSAGE_SELF, &u);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bench/bench_args.h"
+#include "bench/bench_timing.h"
 #include "picking/transfer_function.h"
 #include "phantom/voxelize.h"
 #include "ui/demo_volume.h"
@@ -27,6 +28,8 @@
 #include "render/vtk_volume.h"
 
 namespace {
+
+using bench::median;
 
 struct Options {
   std::vector<double> factors{2, 1, 0.5, 0.25, 0.125};
@@ -66,11 +69,6 @@ QString openGlRenderer(vtkRenderWindow& window) {
   for (const QString& line : QString::fromStdString(window.ReportCapabilities()).split('\n'))
     if (line.contains("renderer string")) return line.section(':', 1).trimmed();
   return "unknown";
-}
-
-double medianOf(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -128,9 +126,9 @@ int main(int argc, char** argv) {
       }
       results.append(QJsonObject{{"sample_distance_voxels", f},
                                  {"sample_distance_mm", scene.sampleDistanceMm},
-                                 {"median_frame_ms", medianOf(ms)}});
+                                 {"median_frame_ms", median(ms)}});
       if (!o.json) std::printf("sample distance %.3f voxel (%.3f mm): median frame %.1f ms over %d frames\n", f,
-                               scene.sampleDistanceMm, medianOf(ms), o.frames);
+                               scene.sampleDistanceMm, median(ms), o.frames);
     }
     const QJsonObject out{{"volume", QString::fromStdString(volume->description)},
                           {"dimensions", QJsonArray{int(g.dims[0]), int(g.dims[1]), int(g.dims[2])}},

@@ -8,19 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "io/isolated_decode.h"
 #include "io/series.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::Clock;
+using bench::secondsSince;
+using bench::median;
 
 int load(const std::string& dir) {
   const auto t0 = Clock::now();

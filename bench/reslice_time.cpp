@@ -18,24 +18,22 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "bench/bench_args.h"
 #include "render/oblique_frame.h"
 #include "render/plane_reslice.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::median;
+
 using render::Vec3;
 
 double cpuSeconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
 }
 
 // Smooth structure at every scale (so interpolation is not trivially constant), in HU.

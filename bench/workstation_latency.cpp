@@ -19,6 +19,7 @@
 
 #include <vtkOpenGLRenderWindow.h>
 
+#include "bench/bench_timing.h"
 #include "bench/bench_args.h"
 #include "io/volume.h"
 #include "ui/dvr_view.h"
@@ -29,12 +30,8 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::Clock;
+using bench::median;
 
 // Air, an elliptic soft-tissue body (40 HU) with a spine-like bone column (700 HU) and a
 // contrast vessel (300 HU), 0.8 mm voxels: what ct-bone and ct-angio were made for.
