@@ -12,6 +12,7 @@ add_library(sightline_io_objects OBJECT
   nrrd_writer.cpp           # float images with LPS geometry as NRRD
   parallel_for.cpp          # all-core work with progress and cancellation
   pixel_decode.cpp          # stored pixels -> rescaled int16/float, in place
+  read_only_file.cpp        # an open file read with pread, closed on every path
   rle_decode.cpp            # RLE Lossless in process (GDCM's codec is slow)
   raw_volume_header.cpp     # Inviwo .dat and Voreen .vvd headers
   series.cpp                # scanFolder, loadSeries

@@ -1,12 +1,10 @@
 #include "io/dicom_preflight.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+
+#include "io/read_only_file.h"
 
 namespace io::detail {
 namespace {
@@ -41,7 +39,7 @@ class FileBytes {
   static constexpr uint64_t kBlock = 64 << 10;
   static constexpr uint64_t kPrefixLimit = 8 << 20;
 
-  FileBytes(int fd, uint64_t size) : fd_(fd), size_(size) {}
+  FileBytes(const ReadOnlyFile& file, uint64_t size) : file_(file), size_(size) {}
 
   bool fetch(uint64_t at, uint64_t n, unsigned char* out) {
     if (at + n > size_) return false;
@@ -69,24 +67,15 @@ class FileBytes {
     const uint64_t target = std::min(size_, std::max({needed, 2 * uint64_t(bytes_.size()), kBlock}));
     const size_t had = bytes_.size();
     bytes_.resize(target);
-    bytes_.resize(had + readAt(had, target - had, &bytes_[had]));
+    bytes_.resize(had + file_.readAt(had, target - had, &bytes_[had]));
   }
   void readWindow(uint64_t at, uint64_t n) {
     windowAt_ = at;
     bytes_.resize(std::min(size_ - at, std::max(n, kBlock)));
-    bytes_.resize(readAt(at, bytes_.size(), &bytes_[0]));
-  }
-  uint64_t readAt(uint64_t at, uint64_t n, char* out) const {
-    uint64_t done = 0;
-    while (done < n) {
-      const ssize_t got = ::pread(fd_, out + done, n - done, off_t(at + done));
-      if (got <= 0) break;
-      done += uint64_t(got);
-    }
-    return done;
+    bytes_.resize(file_.readAt(at, bytes_.size(), &bytes_[0]));
   }
 
-  int fd_;
+  const ReadOnlyFile& file_;
   uint64_t size_;
   bool prefix_ = true;
   uint64_t windowAt_ = 0;  // where bytes_ starts in the file (0 while it is the prefix)
@@ -230,29 +219,20 @@ class Walker {
   const char* why_ = "";
 };
 
-// Closes the descriptor on every return path.
-struct Descriptor {
-  int fd;
-  ~Descriptor() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
 }  // namespace
 
 bool passesPreflight(const std::string& path, std::string& why, bool wholeFile, FileHead* head) {
-  const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
-  struct stat st {};
-  if (file.fd < 0 || ::fstat(file.fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+  const ReadOnlyFile file(path);
+  uint64_t size = 0;
+  if (!file.regularSize(&size)) {
     why = "cannot read file";
     return false;
   }
-  const uint64_t size = uint64_t(st.st_size);
   if (size < 8) {
     why = "too short for DICOM";
     return false;
   }
-  FileBytes in(file.fd, size);
+  FileBytes in(file, size);
   unsigned char head132[132] = {};
   in.fetch(0, std::min<uint64_t>(size, sizeof head132), head132);
   Walker walker(in, size, !wholeFile);

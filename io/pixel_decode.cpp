@@ -1,8 +1,5 @@
 #include "io/pixel_decode.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <gdcmImage.h>
 #include <gdcmReader.h>
 #include <gdcmUIDs.h>
@@ -10,13 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <memory>
 #include <sstream>
 #include <string>
 
 #include "io/dicom_preflight.h"
 #include "io/dicom_values.h"
 #include "io/isolated_decode.h"
+#include "io/read_only_file.h"
 #include "io/rle_decode.h"
 #include "io/series.h"
 
@@ -121,6 +118,10 @@ void store(const unsigned char* src, void* dst, int64_t count, const StoredLayou
   }
 }
 
+void requireOpen(const ReadOnlyFile& in, const std::string& path) {
+  if (!in.isOpen()) throw Error("cannot open '" + path + "': " + std::strerror(in.openError()));
+}
+
 void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, const VoxelEncoding& e) {
   const PixelFormat& px = file.pixels;
   const uint64_t frameBytes = px.frameBytes();
@@ -128,25 +129,18 @@ void decodeNative(const DicomFileHeader& file, const std::vector<SliceTarget>& t
     throw Error("inconsistent pixel data in '" + file.path + "': " + std::to_string(px.pixelDataBytes) +
                 " bytes for " + std::to_string(px.numberOfFrames) + " frame(s) of " + std::to_string(frameBytes));
   }
-  const int fd = ::open(file.path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw Error("cannot open '" + file.path + "': " + std::strerror(errno));
-  std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f); delete f; });
+  const ReadOnlyFile in(file.path);
+  requireOpen(in, file.path);
   const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   const int64_t count = int64_t(px.rows) * px.columns;
   const bool inPlace = uint64_t(px.bitsAllocated / 8) <= core::voxelSize(e.type);
   std::vector<unsigned char> scratch(inPlace ? 0 : frameBytes);
   for (const SliceTarget& t : targets) {
     auto* buffer = inPlace ? static_cast<unsigned char*>(t.slice) : scratch.data();
-    uint64_t done = 0;
-    const uint64_t offset = px.pixelDataOffset + uint64_t(t.frame) * frameBytes;
-    while (done < frameBytes) {
-      const ssize_t got = ::pread(fd, buffer + done, frameBytes - done, off_t(offset + done));
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) {
-        throw Error("truncated pixel data in '" + file.path + "': frame " + std::to_string(t.frame) + " has " +
-                    std::to_string(done) + " of " + std::to_string(frameBytes) + " bytes");
-      }
-      done += uint64_t(got);
+    const size_t done = in.readAt(px.pixelDataOffset + uint64_t(t.frame) * frameBytes, frameBytes, buffer);
+    if (done < frameBytes) {
+      throw Error("truncated pixel data in '" + file.path + "': frame " + std::to_string(t.frame) + " has " +
+                  std::to_string(done) + " of " + std::to_string(frameBytes) + " bytes");
     }
     store(buffer, t.slice, count, layout, file.frames[size_t(t.frame)], e);
   }
@@ -242,19 +236,14 @@ const char kRleLossless[] = "1.2.840.10008.1.2.5";
 // through buffers each loading thread keeps, so a series costs no allocation per file.
 void decodeRle(const DicomFileHeader& file, const std::vector<SliceTarget>& targets, const VoxelEncoding& e) {
   const PixelFormat& px = file.pixels;
-  const int fd = ::open(file.path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw Error("cannot open '" + file.path + "': " + std::strerror(errno));
-  std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f); delete f; });
-  const off_t end = ::lseek(fd, 0, SEEK_END);
-  if (end < 0 || uint64_t(end) < px.encapsulatedOffset) throw Error("truncated pixel data in '" + file.path + "'");
+  const ReadOnlyFile in(file.path);
+  requireOpen(in, file.path);
+  uint64_t end = 0;
+  if (!in.regularSize(&end) || end < px.encapsulatedOffset) throw Error("truncated pixel data in '" + file.path + "'");
   thread_local std::vector<unsigned char> value, frame;
-  value.resize(size_t(uint64_t(end) - px.encapsulatedOffset));
-  size_t done = 0;
-  while (done < value.size()) {
-    const ssize_t got = ::pread(fd, value.data() + done, value.size() - done, off_t(px.encapsulatedOffset + done));
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) throw Error("truncated pixel data in '" + file.path + "'");
-    done += size_t(got);
+  value.resize(size_t(end - px.encapsulatedOffset));
+  if (in.readAt(px.encapsulatedOffset, value.size(), value.data()) < value.size()) {
+    throw Error("truncated pixel data in '" + file.path + "'");
   }
   const StoredLayout layout{px.bitsAllocated, px.bitsStored, px.isSigned};
   const size_t count = size_t(px.rows) * size_t(px.columns);
