@@ -69,6 +69,18 @@ std::array<CrossLine, 2> defaultCrossLines(const PlaneAxes& axes) {
 
 constexpr double kHandleHalfSizePx = 5;
 
+// An overlay actor for `data`, coloured by its cell scalars, unlit, hidden until shown.
+vtkSmartPointer<vtkActor> hiddenCellColouredActor(vtkPolyData* data) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  mapper->SetScalarModeToUseCellData();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  actor->VisibilityOff();
+  return actor;
+}
+
 }  // namespace
 
 MprScene::MprScene(PatientPlane plane) : MprScene(planeName(plane), planeColour(plane), planeAxes(plane)) {}
@@ -124,14 +136,8 @@ void MprScene::buildOverlays() {
   crossLines_->SetPoints(crossPoints_);
   crossLines_->SetLines(lines);
   crossLines_->GetCellData()->SetScalars(colours);
-  auto crossMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  crossMapper->SetInputData(crossLines_);
-  crossMapper->SetScalarModeToUseCellData();
-  crossActor_ = vtkSmartPointer<vtkActor>::New();
-  crossActor_->SetMapper(crossMapper);
+  crossActor_ = hiddenCellColouredActor(crossLines_);
   crossActor_->GetProperty()->SetLineWidth(1.5f);
-  crossActor_->GetProperty()->LightingOff();
-  crossActor_->VisibilityOff();
   overlay_->AddViewProp(crossActor_);
 
   // Rotation handles: a small filled square on each side of each line (Slicer, OHIF).
@@ -149,13 +155,7 @@ void MprScene::buildOverlays() {
   handles_->SetPoints(handlePoints_);
   handles_->SetPolys(quads);
   handles_->GetCellData()->SetScalars(handleColours);
-  auto handleMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  handleMapper->SetInputData(handles_);
-  handleMapper->SetScalarModeToUseCellData();
-  handleActor_ = vtkSmartPointer<vtkActor>::New();
-  handleActor_->SetMapper(handleMapper);
-  handleActor_->GetProperty()->LightingOff();
-  handleActor_->VisibilityOff();
+  handleActor_ = hiddenCellColouredActor(handles_);
   overlay_->AddViewProp(handleActor_);
 
   // Orientation letters at the middle of the left, right, top and bottom edges.
