@@ -616,6 +616,7 @@ void MainWindow::connectPanes() {
   });
   connect(pickedPlane_, &PickedPlane::crosshairMoved, this, [this](const core::Vec3& p) { moveCrosshairs(p, picked_); });
   connect(picked_, &MprView::cursorMoved, this, &MainWindow::onCursorMoved);
+  connect(picked_, &MprView::cursorLeft, cursorLabel_, &QLabel::clear);
   connect(picked_, &MprView::windowLevelChanged, this, [this](double w, double l) { applyWindowLevel(w, l, picked_); });
   for (MprView* m : mpr_) {
     const auto follow = [this, m](const core::Vec3& p) {
@@ -625,6 +626,7 @@ void MainWindow::connectPanes() {
     connect(m, &MprView::crosshairMoved, this, follow);
     connect(m, &MprView::sliceChanged, this, follow);
     connect(m, &MprView::cursorMoved, this, &MainWindow::onCursorMoved);
+    connect(m, &MprView::cursorLeft, cursorLabel_, &QLabel::clear);
     connect(m, &MprView::windowLevelChanged, this, [this, m](double w, double l) { applyWindowLevel(w, l, m); });
     connect(m, &MprView::maximiseToggled, this, [this, m] { toggleMaximise(m); });
   }

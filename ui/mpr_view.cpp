@@ -292,7 +292,7 @@ bool MprView::eventFilter(QObject* watched, QEvent* event) {
 
 bool MprView::handleMouse(QEvent* event) {
   if (event->type() == QEvent::Leave) {
-    emit cursorMoved(crosshairLps_, false, {-1, -1, -1}, 0.0);
+    emit cursorLeft();
     return true;
   }
   if (event->type() == QEvent::Wheel) {

@@ -96,6 +96,7 @@ class MprView : public QWidget {
   void crosshairMoved(const core::Vec3& lps);  // the user moved the crosshair (others follow)
   void sliceChanged(const core::Vec3& lps);    // the user scrolled: crosshair moved along the normal
   void cursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
+  void cursorLeft();  // the mouse left the pane: no position to show
   void windowLevelChanged(double window, double level);
   void maximiseToggled();  // double-click
   void slabChanged();      // the user changed the slab (keys)

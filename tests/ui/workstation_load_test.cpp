@@ -83,6 +83,10 @@ TEST_F(LoadTest, StatusBarShowsPositionIndexAndValueUnderTheCursor) {
   EXPECT_TRUE(text.contains("LPS")) << text.toStdString();
   EXPECT_TRUE(text.contains("ijk")) << text.toStdString();
   EXPECT_TRUE(text.contains("500 HU")) << text.toStdString();  // inside the 500 HU sphere
+  // Leaving the pane leaves no stale position: the crosshair is not the cursor.
+  QEvent leave(QEvent::Leave);
+  QApplication::sendEvent(w, &leave);
+  EXPECT_TRUE(window->cursorStatusText().isEmpty()) << window->cursorStatusText().toStdString();
 }
 
 TEST_F(LoadTest, BrokenFolderShowsTheErrorDialogAndKeepsTheOpenStudy) {
