@@ -1,6 +1,7 @@
 // Loading benchmark: generated DICOM series in the layouts scanners write, warm cache, read
 // by Sightline's loader, `cat`, dcm2niix and (--with-itk) a plain ITK ImageSeriesReader +
-// GDCMImageIO. Runs are interleaved: each round runs every reader once, in turn, so the page
+// GDCMImageIO, beside a "memory floor": a process that only obtains and writes a buffer of the
+// stored size, which every reader that holds the volume pays and `cat` does not. Runs are interleaved: each round runs every reader once, in turn, so the page
 // cache and free memory are churned between two loads of one reader (dcm2niix writes its NIfTI),
 // as on a workstation that opens a study after other work. Each reader runs in its own process
 // so its peak RSS is its own (wait4); medians of the rounds are reported, with the CPU time
@@ -184,6 +185,10 @@ void report(const Layout& l, const std::vector<Reader>& readers) {
   std::printf("sightline wall vs cat %.2fx (target <= 1.0)", cat > 0 ? ours / cat : 0);
   if (dcm2niix > 0) std::printf(", vs dcm2niix %.2fx (target <= 0.6)", ours / dcm2niix);
   std::printf("; memory target %.1f MiB (1.1 x stored + 40)\n", 1.1 * storedMiB(l) + 40);
+  const double floor = wallOf("memory floor");
+  if (floor > 0 && cat > 0)
+    std::printf("memory floor (fresh buffer of the stored size written once, no file read) %.2fx cat; sightline - floor %.3f s\n",
+                floor / cat, ours - floor);
 }
 
 }  // namespace
@@ -256,6 +261,8 @@ int main(int argc, char** argv) {
     fs::create_directories(niftiOut);
     std::vector<Reader> readers = {{"sightline", {child, "--load", dir}, {}, {}, {}, {}},
                                    {"cat", {"sh", "-c", "cat '" + dir + "'/* > /dev/null"}, {}, {}, {}, {}}};
+    const size_t storedBytes = size_t(l.columns) * size_t(l.rows) * size_t(l.slices) * 2;
+    readers.push_back({"memory floor", {child, "--fill", std::to_string(storedBytes)}, {}, {}, {}, {}});
     if (haveDcm2niix) readers.push_back({"dcm2niix", {"dcm2niix", "-o", niftiOut, "-f", "bench", "-w", "1", dir}, {}, {}, {}, {}});
     if (withItk) readers.push_back({"itk-series-reader", {self, "--child-itk", dir}, {}, {}, {}, {}});
     runChild({"sh", "-c", "cat '" + dir + "'/* > /dev/null"});  // warm the page cache

@@ -2,6 +2,7 @@
 // does), so the measured start-up is the product's:
 //   bench_load_child --load DIR       scan and load the first series; prints "SECONDS VOXELS"
 //   bench_load_child --isolation DIR  what isolating the codecs costs (see isolationOverhead)
+//   bench_load_child --fill BYTES     the fresh-memory floor (see fill); prints "SECONDS"
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,7 +11,9 @@
 
 #include "bench/bench_timing.h"
 #include "io/isolated_decode.h"
+#include "io/parallel_for.h"
 #include "io/series.h"
+#include "io/voxel_allocator.h"
 
 namespace {
 
@@ -24,6 +27,25 @@ int load(const std::string& dir) {
   const auto volume = io::loadSeries(series.at(0));
   const double s = secondsSince(t0);
   std::printf("%.6f %lld\n", s, static_cast<long long>(volume->voxelCount()));
+  return 0;
+}
+
+// What any reader that holds the volume must pay and `cat` never does: the loader's own
+// voxel buffer (io::VoxelVector: huge pages, faulted in on every core) of the stored size,
+// each slice-sized block then written once on the loader's threads, as pread does, with no
+// file read. On a VM whose freed memory goes back to the host, this is where fresh memory
+// costs (docs/performance.md, "Loading").
+int fill(const std::string& bytesText) {
+  const size_t bytes = std::stoull(bytesText), block = size_t(512) * 512 * 2;
+  const auto t0 = Clock::now();
+  io::VoxelVector<unsigned char> voxels(bytes);
+  const size_t blocks = (bytes + block - 1) / block;
+  io::detail::parallelFor(blocks, [&](size_t b) {
+    const size_t from = b * block;
+    std::fill(voxels.data() + from, voxels.data() + std::min(bytes, from + block), static_cast<unsigned char>(b));
+  }, [](double) { return true; });
+  const double s = secondsSince(t0);
+  std::printf("%.6f %d\n", s, int(voxels[bytes / 2]));
   return 0;
 }
 
@@ -62,10 +84,11 @@ int main(int argc, char** argv) {
   try {
     if (args.size() == 2 && args[0] == "--load") return load(args[1]);
     if (args.size() == 2 && args[0] == "--isolation") return isolationOverhead(args[1]);
+    if (args.size() == 2 && args[0] == "--fill") return fill(args[1]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "usage: bench_load_child --load DIR | --isolation DIR\n");
+  std::fprintf(stderr, "usage: bench_load_child --load DIR | --isolation DIR | --fill BYTES\n");
   return 2;
 }
