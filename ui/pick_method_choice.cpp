@@ -27,11 +27,30 @@ const char* pickMethodLabel(picking::Method m) {
   return "";
 }
 
+namespace {
+
+// The toolbar box's text: short, so the toolbar fits a 1100 px window; the full label is the
+// item's tooltip and the Pick menu's text.
+const char* pickMethodShortLabel(picking::Method m) {
+  switch (m) {
+    case picking::Method::Wysiwyp: return "WYSIWYP";
+    case picking::Method::FirstHit: return "First hit";
+    case picking::Method::Threshold: return "Threshold";
+    case picking::Method::Isovalue: return "Isovalue";
+    case picking::Method::MaxValue: return "Max value";
+    case picking::Method::MaxContribution: return "Max contribution";
+  }
+  return "";
+}
+
+}  // namespace
+
 PickMethodChoice::PickMethodChoice(QWidget* parent)
     : QObject(parent), box_(new QComboBox), actions_(new QActionGroup(this)), frontAction_(new QAction("Pick &Front Surface", parent)) {
   box_->setToolTip("Which picking method a click in the 3D view uses");
   for (picking::Method m : pickMethods()) {
-    box_->addItem(pickMethodLabel(m));
+    box_->addItem(pickMethodShortLabel(m));
+    box_->setItemData(box_->count() - 1, pickMethodLabel(m), Qt::ToolTipRole);
     QAction* a = actions_->addAction(pickMethodLabel(m));
     a->setCheckable(true);
     a->setChecked(m == method_);

@@ -21,6 +21,8 @@
 
 #include <QLabel>
 #include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
 #include <filesystem>
 
 #include "io/series.h"
@@ -215,6 +217,25 @@ TEST_F(LoadTest, ScreenshotIsTheWholeWindow) {
   const int centreGrey = qGray(image.pixel(qRound(centre.x() * dpr), qRound(centre.y() * dpr)));
   const int cornerGrey = qGray(image.pixel(qRound((origin.x() + 3) * dpr), qRound((origin.y() + 3) * dpr)));
   EXPECT_GT(centreGrey, cornerGrey + 20);
+}
+
+// Every toolbar action stays on the bar in a 1100 px wide window: none hides behind the
+// toolbar's overflow (») button, which Qt shows only when the bar does not fit.
+TEST_F(LoadTest, ToolbarFitsA1100PixelWindow) {
+  openSphereSeries();
+  window->resize(1100, 800);
+  QApplication::processEvents();
+  auto* bar = window->findChild<QToolBar*>("mainToolBar");
+  ASSERT_NE(bar, nullptr);
+  auto* overflow = bar->findChild<QToolButton*>("qt_toolbar_ext_button");
+  ASSERT_NE(overflow, nullptr);
+  EXPECT_FALSE(overflow->isVisible()) << "toolbar needs " << bar->sizeHint().width() << " px";
+  window->resize(700, 800);  // the control: a narrow window does overflow
+  QApplication::processEvents();
+  EXPECT_TRUE(overflow->isVisible());
+  window->resize(1100, 800);
+  QApplication::processEvents();
+  window->saveScreenshot(QString(SIGHTLINE_BINARY_DIR) + "/tests/ui/artifacts/toolbar_1100.png", nullptr);
 }
 
 }  // namespace
