@@ -23,6 +23,7 @@ ViewSlice::ViewSlice()
 void ViewSlice::setVolume(const VtkVolume& data) {
   rescale_ = {data.volume->rescale.slope, data.volume->rescale.intercept};
   setWindowLevel(windowLevel_.window, windowLevel_.level);
+  setSlab(slab_);  // the min/max swap follows the new rescale
   mapper_->SetInputData(data.image);
   slice_->SetUserMatrix(data.modelToLps);
   slice_->VisibilityOff();
@@ -46,6 +47,17 @@ void ViewSlice::moveTo(const core::Vec3& pointLps) {
 }
 
 void ViewSlice::moveAlongNormal(double distanceMm) { setPlane(movedAlongNormal(plane_, distanceMm)); }
+
+void ViewSlice::setSlab(const Slab& slab) {
+  slab_ = slab;
+  mapper_->SetSlabThickness(slab.thicknessMm > 0 ? slab.thicknessMm : 0.0);
+  // The mapper composites stored voxels: with a negative slope their maximum is the values'
+  // minimum (as configureSlab swaps for the panes).
+  const bool max = (slab.mode == SlabMode::Mip) != (rescale_.slope < 0);
+  if (slab.mode == SlabMode::Mean) mapper_->SetSlabTypeToMean();
+  else if (max) mapper_->SetSlabTypeToMax();
+  else mapper_->SetSlabTypeToMin();
+}
 
 void ViewSlice::setShown(bool shown) { slice_->SetVisibility(shown ? 1 : 0); }
 

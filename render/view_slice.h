@@ -10,6 +10,7 @@
 #include <vtkSmartPointer.h>
 
 #include "core/vec3.h"
+#include "render/plane_reslice.h"
 #include "render/slice_plane.h"
 #include "render/vtk_volume.h"
 #include "render/window_level.h"
@@ -31,6 +32,11 @@ class ViewSlice {
   core::Vec3 pointLps() const { return plane_.centreLps; }
   core::Vec3 normalLps() const { return plane_.normalLps; }  // unit length
 
+  // Thick like the picked pane (render/plane_reslice.h's Slab, centred on the plane): the
+  // mapper composites it, so the 3D view shows the slab the pane reads. Thin by default.
+  void setSlab(const Slab& slab);
+  const Slab& slab() const { return slab_; }
+
   void setShown(bool shown);
   bool shown() const;
   void setWindowLevel(double window, double level);
@@ -40,6 +46,7 @@ class ViewSlice {
   vtkSmartPointer<vtkImageResliceMapper> mapper_;
   vtkSmartPointer<vtkPlane> vtkPlane_;
   SlicePlane plane_;
+  Slab slab_;
   WindowLevel windowLevel_;   // in values
   picking::Rescale rescale_;  // the shown volume's voxels -> values
 };

@@ -161,6 +161,11 @@ void DvrView::setSliceWindowLevel(double window, double level) {
   if (vtk_->slice.shown()) render();
 }
 
+void DvrView::setSliceSlab(const render::Slab& slab) {
+  vtk_->slice.setSlab(slab);
+  if (vtk_->slice.shown()) render();
+}
+
 core::Vec3 DvrView::viewDirection() const {
   double d[3];
   vtk_->renderer->GetActiveCamera()->GetDirectionOfProjection(d);

@@ -19,6 +19,7 @@ class vtkRenderer;
 
 namespace render {
 class ViewSlice;
+struct Slab;
 struct SlicePlane;
 }
 
@@ -45,6 +46,7 @@ class DvrView : public QWidget {
   void hideSlice();
   const render::ViewSlice& slice() const;
   void setSliceWindowLevel(double window, double level);
+  void setSliceSlab(const render::Slab& slab);  // the picked pane's slab, drawn in 3D too
 
   // The viewing direction (unit, from the camera towards the focal point).
   core::Vec3 viewDirection() const;

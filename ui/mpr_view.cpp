@@ -166,6 +166,7 @@ void MprView::setSlab(const render::Slab& slab) {
   if (!hasVolume()) return;
   updateTexts();
   render();
+  emit slabChanged();
 }
 
 render::Slab MprView::slab() const { return scene_->slab(); }
@@ -173,7 +174,6 @@ render::Slab MprView::slab() const { return scene_->slab(); }
 void MprView::changeSlabByUser(const render::Slab& slab) {
   if (!hasVolume()) return;
   setSlab(slab);
-  emit slabChanged();
 }
 
 void MprView::resetView() {

@@ -99,7 +99,7 @@ class MprView : public QWidget {
   void cursorLeft();  // the mouse left the pane: no position to show
   void windowLevelChanged(double window, double level);
   void maximiseToggled();  // double-click
-  void slabChanged();      // the user changed the slab (keys)
+  void slabChanged();      // setSlab: the keys, the Slab dock or slab from pick
   // The slice plane moved or turned, by the user or by a call (setVolume, setCrosshair, ...):
   // overlays drawn in the pane (rulers, curves) redraw their cut with the new plane.
   void planeChanged();

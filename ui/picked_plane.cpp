@@ -18,6 +18,8 @@ PickedPlane::PickedPlane(MprView* pane, DvrView* dvr, std::array<MprView*, 3> pa
     emit crosshairMoved(p);
   };
   connect(pane_, &MprView::crosshairMoved, this, moved);
+  // One plane, one slab: the 3D view's slice is as thick as the pane.
+  connect(pane_, &MprView::slabChanged, this, [this] { dvr_->setSliceSlab(pane_->slab()); });
   connect(pane_, &MprView::sliceChanged, this, moved);
 }
 

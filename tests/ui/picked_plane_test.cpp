@@ -3,7 +3,7 @@
 // known angle to its axis and clicking it, the picked pane shows the ellipse the plane cuts
 // (semi-axes r and r / cos(angle), measured from the pane's resliced image); the pane and the
 // 3D view's slice are one plane and stay linked; slab from pick spans the pick's interval
-// (and the cylinder's analytic chord).
+// (and the cylinder's analytic chord), and the 3D view's slice thickens with the pane.
 #include <QAction>
 #include <QApplication>
 #include <QTemporaryDir>
@@ -172,6 +172,60 @@ TEST_F(PickedPlaneTest, SlabFromPickSpansThePicksInterval) {
   EXPECT_LT(norm(window->dvrView()->slice().plane().centreLps - pane->crosshair()), 1e-9);
   EXPECT_NE(pane->sliceText().find("MIP slab"), std::string::npos);
   saveArtifact("picked_plane_slab_from_pick");
+}
+
+// The fraction of a pane's slice image brighter than halfway between its darkest and
+// brightest value, and of the 3D view's pixels brighter than mid-grey: the cylinder's share.
+double brightShare(vtkImageData* image) {
+  int e[6];
+  double range[2];
+  image->GetExtent(e);
+  image->GetScalarRange(range);
+  const double half = 0.5 * (range[0] + range[1]);
+  size_t bright = 0, all = 0;
+  for (int j = e[2]; j <= e[3]; ++j)
+    for (int i = e[0]; i <= e[1]; ++i, ++all) bright += image->GetScalarComponentAsDouble(i, j, 0, 0) > half;
+  return double(bright) / double(all);
+}
+
+double brightShare(const QImage& image) {
+  size_t bright = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) bright += qGray(image.pixel(x, y)) > 128;
+  return double(bright) / (double(image.width()) * image.height());
+}
+
+// One plane, one slab: with the volume hidden, the 3D view's slice thickens as the picked pane
+// does. Seen along a cylinder tilted 50 degrees, a slab over the pick's interval covers about
+// twice the thin cut's area (the cut's ellipse smeared along the axis' projection); both views
+// must grow by the same factor, and the pane's MIP is checked against analytic sampling in
+// oblique_mpr_test.
+TEST_F(PickedPlaneTest, TheSlabIsDrawnInThe3DViewToo) {
+  openCylinder();
+  click(dvrCentre());
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->wysiwyp.hit);
+  window->setPickedPlaneLayout(true);
+  window->dvrView()->setVolumeShown(false);
+  ui::MprView* pane = window->pickedView();
+  QVTKOpenGLNativeWidget* dvr = window->dvrView()->vtkWidget();
+  window->renderAll();
+  const double thinPane = brightShare(pane->sliceImage()), thin3d = brightShare(dvr->grabFramebuffer());
+  ASSERT_TRUE(window->slabFromPick(nullptr));
+  const render::Slab slab = window->dvrView()->slice().slab();
+  EXPECT_EQ(slab.mode, pane->slab().mode);
+  EXPECT_DOUBLE_EQ(slab.thicknessMm, pane->slab().thicknessMm);
+  window->renderAll();
+  const double slabPane = brightShare(pane->sliceImage()), slab3d = brightShare(dvr->grabFramebuffer());
+  saveArtifact("picked_plane_slab_in_3d");
+  ASSERT_GT(thinPane, 0);
+  ASSERT_GT(thin3d, 0);
+  const double paneGrowth = slabPane / thinPane, viewGrowth = slab3d / thin3d;
+  RecordProperty("growth", std::to_string(paneGrowth) + " pane, " + std::to_string(viewGrowth) + " 3D");
+  EXPECT_GT(paneGrowth, 1.5);
+  EXPECT_NEAR(viewGrowth, paneGrowth, 0.1 * paneGrowth);
+  // Back to thin in the pane: thin in 3D.
+  pane->setSlab({0, render::SlabMode::Mip});
+  EXPECT_EQ(window->dvrView()->slice().slab().thicknessMm, 0);
 }
 
 TEST_F(PickedPlaneTest, DoubleObliqueLayoutWithThePlanesIn3D) {
