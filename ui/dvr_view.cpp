@@ -162,6 +162,9 @@ void DvrView::setSliceWindowLevel(double window, double level) {
 }
 
 void DvrView::setSliceSlab(const render::Slab& slab) {
+  // The pane re-sends its slab whenever its frame changes: a DVR frame only when it differs.
+  const render::Slab& now = vtk_->slice.slab();
+  if (now.thicknessMm == slab.thicknessMm && now.mode == slab.mode) return;
   vtk_->slice.setSlab(slab);
   if (vtk_->slice.shown()) render();
 }
