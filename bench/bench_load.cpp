@@ -1,14 +1,18 @@
 // Loading benchmark: generated DICOM series in the layouts scanners write, warm cache, read
 // by Sightline's loader, `cat`, dcm2niix and (--with-itk) a plain ITK ImageSeriesReader +
 // GDCMImageIO, beside a "memory floor": a process that only obtains and writes a buffer of the
-// stored size, which every reader that holds the volume pays and `cat` does not. Runs are interleaved: each round runs every reader once, in turn, so the page
-// cache and free memory are churned between two loads of one reader (dcm2niix writes its NIfTI),
-// as on a workstation that opens a study after other work. Each reader runs in its own process
+// stored size, which every reader that holds the volume pays and `cat` does not. Runs are
+// interleaved: each round runs every reader once, so the page cache and free memory are
+// churned between two loads of one reader (dcm2niix writes its NIfTI), as on a workstation
+// that opens a study after other work. The rounds' orders are balanced (roundOrders): over
+// a full set of rounds every reader runs right after every other one equally often, so no
+// reader always follows the one that churns memory most. Each reader runs in its own process
 // so its peak RSS is its own (wait4); medians of the rounds are reported, with the CPU time
 // (user + system, all threads) and for the in-process readers the time in the load call itself.
 // Figures go to docs/performance.md ("Loading").
 //
 //   bench_load [--series NAME,...] [--runs N] [--root DIR] [--syntax S] [--with-itk]
+//              (--runs: rounds; default one balanced set, 4 rounds for the four readers)
 //   bench_load --smoke                 (ctest: the small layouts, 1 round)
 // Series (written once under --root, default $TMPDIR/sightline-bench-load, never committed):
 //   ct300   512x512x300  signed 16-bit, RescaleIntercept -1024 (GE-style CT)
@@ -107,6 +111,24 @@ Run runChild(const std::vector<std::string>& argv) {
 }
 
 
+// Reader orders for the rounds, a Williams design: the first order is 0, 1, n-1, 2, n-2, ...,
+// the others add 1, 2, ... (mod n), and for odd n their reverses follow. Within these orders
+// every reader comes right after every other one equally often (once for even n, twice for
+// odd n), so a full set is n orders for even n and 2n for odd n.
+std::vector<std::vector<size_t>> roundOrders(size_t n) {
+  std::vector<size_t> first{0};
+  for (size_t lo = 1, hi = n - 1; first.size() < n;) first.push_back(first.size() % 2 ? lo++ : hi--);
+  std::vector<std::vector<size_t>> orders;
+  for (size_t shift = 0; shift < n; ++shift) {
+    std::vector<size_t> order;
+    for (size_t k : first) order.push_back((k + shift) % n);
+    orders.push_back(order);
+  }
+  if (n % 2 == 1)
+    for (size_t i = 0; i < n; ++i) orders.emplace_back(orders[i].rbegin(), orders[i].rend());
+  return orders;
+}
+
 // One series layout as a scanner writes it.
 struct Layout {
   std::string name;
@@ -196,7 +218,7 @@ void report(const Layout& l, const std::vector<Reader>& readers) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 2 && args[0] == "--child-itk") return loadWithItk(args[1]);
-  int runs = 5;
+  int runs = 0;  // 0: one balanced set of rounds (roundOrders)
   bool withItk = false, isolation = false;
   std::string root = (fs::temp_directory_path() / "sightline-bench-load").string(), syntaxName = "explicit-le";
   std::vector<std::string> names = {"ct300", "ct1200", "mr200", "ct2000"};
@@ -266,10 +288,13 @@ int main(int argc, char** argv) {
     if (haveDcm2niix) readers.push_back({"dcm2niix", {"dcm2niix", "-o", niftiOut, "-f", "bench", "-w", "1", dir}, {}, {}, {}, {}});
     if (withItk) readers.push_back({"itk-series-reader", {self, "--child-itk", dir}, {}, {}, {}, {}});
     runChild({"sh", "-c", "cat '" + dir + "'/* > /dev/null"});  // warm the page cache
-    for (int round = 0; round < runs; ++round) {
-      // Each round starts one reader later, so no reader always follows the same one.
-      for (size_t step = 0; step < readers.size(); ++step) {
-        Reader& r = readers[(size_t(round) + step) % readers.size()];
+    const auto orders = roundOrders(readers.size());
+    const int rounds = runs > 0 ? runs : int(orders.size());
+    if (rounds > 1 && size_t(rounds) % orders.size() != 0)
+      std::fprintf(stderr, "note: %d rounds are not a whole number of balanced sets (%zu rounds each)\n", rounds, orders.size());
+    for (int round = 0; round < rounds; ++round) {
+      for (size_t step : orders[size_t(round) % orders.size()]) {
+        Reader& r = readers[step];
         const Run run = runChild(r.argv);
         if (!run.ok) std::fprintf(stderr, "error: %s failed on %s (round %d)\n", r.name.c_str(), l.name.c_str(), round + 1);
         allOk &= run.ok;
