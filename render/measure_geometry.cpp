@@ -13,17 +13,19 @@ core::Vec3 labelPoint(const std::vector<core::Vec3>& p) {
 
 }  // namespace
 
-MeasureGeometry wholeMeasure(const std::vector<core::Vec3>& points, const std::string& label) {
+MeasureGeometry wholeMeasure(const std::vector<core::Vec3>& points, const std::string& label, int grabbed) {
   MeasureGeometry g;
   g.label = label;
   g.points = points;
   for (size_t i = 1; i < points.size(); ++i) g.segments.push_back({points[i - 1], points[i]});
   if (!points.empty()) g.labelAt = labelPoint(points);
+  if (grabbed >= 0 && size_t(grabbed) < points.size()) g.grabbed = points[size_t(grabbed)];
   return g;
 }
 
 MeasureGeometry measureOnPlane(const std::vector<core::Vec3>& points, const std::string& label,
-                               const core::Vec3& planePoint, const core::Vec3& planeNormal, double toleranceMm) {
+                               const core::Vec3& planePoint, const core::Vec3& planeNormal, double toleranceMm,
+                               int grabbed) {
   MeasureGeometry g;
   g.label = label;
   const core::Vec3 n = normalized(planeNormal);
@@ -54,6 +56,8 @@ MeasureGeometry measureOnPlane(const std::vector<core::Vec3>& points, const std:
   } else if (!g.points.empty()) {
     g.labelAt = g.points.front();  // only crossings: label the first
   }
+  if (grabbed >= 0 && size_t(grabbed) < points.size() && near(points[size_t(grabbed)]))
+    g.grabbed = project(points[size_t(grabbed)]);
   return g;
 }
 

@@ -15,9 +15,11 @@
 namespace render {
 namespace {
 
-// Measurement yellow (as Slicer's rulers), the selected one in cyan.
+// Measurement yellow (as Slicer's rulers), the selected one in cyan, the grabbed point magenta
+// (no pane colour, and unlike white it shows on bone).
 constexpr double kColour[3] = {1.0, 0.85, 0.2};
 constexpr double kSelectedColour[3] = {0.3, 0.95, 1.0};
+constexpr double kGrabbedColour[3] = {1.0, 0.3, 1.0};
 
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, const double colour[3]) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -44,8 +46,9 @@ MeasureOverlay::MeasureOverlay(vtkRenderer* pane)
     : renderer_(vtkSmartPointer<vtkRenderer>::New()),
       lines_(vtkSmartPointer<vtkPolyData>::New()),
       selectedLines_(vtkSmartPointer<vtkPolyData>::New()),
-      points_(vtkSmartPointer<vtkPolyData>::New()) {
-  for (vtkPolyData* d : {lines_.Get(), selectedLines_.Get(), points_.Get()}) clear(d);
+      points_(vtkSmartPointer<vtkPolyData>::New()),
+      grabbed_(vtkSmartPointer<vtkPolyData>::New()) {
+  for (vtkPolyData* d : {lines_.Get(), selectedLines_.Get(), points_.Get(), grabbed_.Get()}) clear(d);
   lineActor_ = actorFor(lines_, kColour);
   lineActor_->GetProperty()->SetLineWidth(2);
   selectedActor_ = actorFor(selectedLines_, kSelectedColour);
@@ -53,7 +56,11 @@ MeasureOverlay::MeasureOverlay(vtkRenderer* pane)
   pointActor_ = actorFor(points_, kColour);
   pointActor_->GetProperty()->SetPointSize(9);
   pointActor_->GetProperty()->RenderPointsAsSpheresOn();
-  for (vtkActor* a : {lineActor_.Get(), selectedActor_.Get(), pointActor_.Get()}) renderer_->AddActor(a);
+  grabbedActor_ = actorFor(grabbed_, kGrabbedColour);
+  grabbedActor_->GetProperty()->SetPointSize(15);
+  grabbedActor_->GetProperty()->RenderPointsAsSpheresOn();
+  for (vtkActor* a : {lineActor_.Get(), selectedActor_.Get(), pointActor_.Get(), grabbedActor_.Get()})
+    renderer_->AddActor(a);
 
   renderer_->InteractiveOff();
   renderer_->SetActiveCamera(pane->GetActiveCamera());
@@ -71,7 +78,7 @@ MeasureOverlay::~MeasureOverlay() {
 }
 
 void MeasureOverlay::show(const std::vector<MeasureGeometry>& measures) {
-  for (vtkPolyData* d : {lines_.Get(), selectedLines_.Get(), points_.Get()}) clear(d);
+  for (vtkPolyData* d : {lines_.Get(), selectedLines_.Get(), points_.Get(), grabbed_.Get()}) clear(d);
   for (const vtkSmartPointer<vtkTextActor>& label : labels_) renderer_->RemoveActor2D(label);
   labels_.clear();
   for (const MeasureGeometry& m : measures) {
@@ -83,6 +90,10 @@ void MeasureOverlay::show(const std::vector<MeasureGeometry>& measures) {
     for (const core::Vec3& p : m.points) {
       const vtkIdType id = add(points_, p);
       points_->GetVerts()->InsertNextCell(1, &id);
+    }
+    if (m.grabbed) {
+      const vtkIdType id = add(grabbed_, *m.grabbed);
+      grabbed_->GetVerts()->InsertNextCell(1, &id);
     }
     if (!m.labelAt || m.label.empty()) continue;
     auto label = vtkSmartPointer<vtkTextActor>::New();
@@ -100,7 +111,7 @@ void MeasureOverlay::show(const std::vector<MeasureGeometry>& measures) {
     renderer_->AddActor2D(label);
     labels_.push_back(label);
   }
-  for (vtkPolyData* d : {lines_.Get(), selectedLines_.Get(), points_.Get()}) d->Modified();
+  for (vtkPolyData* d : {lines_.Get(), selectedLines_.Get(), points_.Get(), grabbed_.Get()}) d->Modified();
 }
 
 vtkRenderer* MeasureOverlay::renderer() const { return renderer_; }

@@ -1,5 +1,6 @@
 // Rulers and angles drawn over a pane (render/measure_geometry.h says what): lines, point
-// markers of a fixed size on screen and a text label with the value, in LPS mm. The overlay
+// markers of a fixed size on screen (the point being dragged larger, in magenta) and a text
+// label with the value, in LPS mm. The overlay
 // is its own renderer on a new top layer of the pane's window that shares the pane's camera
 // and viewport, so measurements stay visible in front of the volume rendering and of the
 // MPR slice and never fight them for depth. VTK only.
@@ -31,8 +32,8 @@ class MeasureOverlay {
 
  private:
   vtkSmartPointer<vtkRenderer> renderer_;
-  vtkSmartPointer<vtkPolyData> lines_, selectedLines_, points_;
-  vtkSmartPointer<vtkActor> lineActor_, selectedActor_, pointActor_;
+  vtkSmartPointer<vtkPolyData> lines_, selectedLines_, points_, grabbed_;
+  vtkSmartPointer<vtkActor> lineActor_, selectedActor_, pointActor_, grabbedActor_;
   std::vector<vtkSmartPointer<vtkTextActor>> labels_;
 };
 

@@ -1,7 +1,7 @@
 // What a view draws of a ruler or an angle (render/measure_geometry): against hand-computed
 // geometry on an oblique plane — in-plane measurements projected whole, crossings where the
 // segment meets the plane (the point's distance to the plane 0, on the segment), nothing for
-// measurements away from the slice, labels where a reader looks.
+// measurements away from the slice, labels where a reader looks, the grabbed point where the view shows it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,6 +78,23 @@ TEST(MeasureGeometry, AnAngleOnASliceIsLabelledAtItsVertex) {
   ASSERT_EQ(up.points.size(), 1u);
   EXPECT_NEAR(up.points[0].y, 4, 1e-12);
   EXPECT_NEAR(up.points[0].z, 20, 1e-12);
+}
+
+TEST(MeasureGeometry, TheGrabbedPointIsMarkedWhereTheViewShowsIt) {
+  const Vec3 end1{10, 0, 10}, vertex{0, 0, 10}, end2{0, 8, 30};
+  // In 3D, wherever it is; none when nothing is grabbed.
+  const render::MeasureGeometry whole = render::wholeMeasure({end1, vertex, end2}, "A", 2);
+  ASSERT_TRUE(whole.grabbed);
+  EXPECT_EQ(norm(*whole.grabbed - end2), 0);
+  EXPECT_FALSE(render::wholeMeasure({end1, vertex, end2}, "A").grabbed);
+  // On a slice 0.3 mm off the vertex (within tolerance): projected onto the plane.
+  const render::MeasureGeometry onSlice = render::measureOnPlane({end1, vertex, end2}, "A", {0, 0, 10.3}, {0, 0, 1}, 0.5, 1);
+  ASSERT_TRUE(onSlice.grabbed);
+  EXPECT_NEAR(norm(*onSlice.grabbed - Vec3{0, 0, 10.3}), 0, 1e-12);
+  // The grabbed end 20 mm off the slice is not shown there, though its arm crosses it.
+  const render::MeasureGeometry away = render::measureOnPlane({end1, vertex, end2}, "A", {0, 0, 20}, {0, 0, 1}, 0.5, 2);
+  EXPECT_FALSE(away.grabbed);
+  EXPECT_EQ(away.points.size(), 1u);
 }
 
 }  // namespace
