@@ -12,6 +12,8 @@ sightline_library(NAME ui SOURCES
   main_window.cpp
   click_to_slice.cpp
   measure_tool.cpp
+  measure_editing.cpp  # dragging and re-picking placed rulers' and angles' points
+  pane_grab.cpp        # the point an MPR pane shows under the cursor (measure_editing, curve_editor)
   measurements_dock.cpp
   rendering_panel.cpp
   pick_method_choice.cpp

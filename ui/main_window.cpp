@@ -581,8 +581,7 @@ void MainWindow::applyWindowLevel(double window, double level, MprView* except) 
 
 void MainWindow::connectPanes() {
   connect(dvr_, &DvrView::clicked, this, [this](const QPointF& p) {
-    if (measure_->active()) measure_->placeAtDvr(p);  // a ruler's or angle's point, not a slice
-    else clickToSlice_->click(p);
+    if (!measure_->takeDvrClick(p)) clickToSlice_->click(p);  // a ruler's or angle's point is not a slice
   });
   connect(measure_, &MeasureTool::message, statusBar(), &QStatusBar::showMessage);
   connect(measure_, &MeasureTool::focusRequested, this, [this](const core::Vec3& p) {

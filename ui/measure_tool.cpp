@@ -10,9 +10,11 @@
 #include <vtkRenderWindow.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/measure_overlay.h"
 #include "ui/dvr_view.h"
+#include "ui/measure_editing.h"
 #include "ui/mpr_view.h"
 #include "ui/open_series.h"
 #include "ui/pick_method_choice.h"
@@ -21,6 +23,7 @@ namespace ui {
 namespace {
 
 constexpr int kClickSlopPx = 4;  // as the panes' own click detection
+constexpr double kLiveDvrSeconds = 0.05;  // a 3D frame this fast keeps up with a drag
 
 std::string labelOf(const std::string& name, const QString& value) { return name + "  " + value.toStdString(); }
 
@@ -62,6 +65,7 @@ MeasureTool::MeasureTool(DvrView* dvr, std::array<MprView*, 3> mpr, const PickMe
     connect(mpr_[size_t(i)], &MprView::planeChanged, this, [this, i] { updatePane(i); });
   }
   dvr_->vtkWidget()->installEventFilter(this);
+  editing_ = new MeasureEditing(this, dvr_, mpr_);  // its filters after ours: a grab comes before a placement
 }
 
 MeasureTool::~MeasureTool() = default;
@@ -87,19 +91,31 @@ picking::Position MeasureTool::pickPosition() const {
   return centreAction_->isChecked() ? picking::Position::Centre : picking::Position::Front;
 }
 
-bool MeasureTool::placeAtDvr(const QPointF& logicalPos) {
+bool MeasureTool::takeDvrClick(const QPointF& logicalPos) {
+  if (editing_->repickAt(logicalPos)) return true;
+  if (!active()) return false;
+  placeAtDvr(logicalPos);
+  return true;
+}
+
+std::optional<core::Vec3> MeasureTool::pickAtDvr(const QPointF& logicalPos) {
   picking::Ray ray;
-  if (!series_ || !dvr_->rayAt(logicalPos, ray)) return false;
+  if (!series_ || !dvr_->rayAt(logicalPos, ray)) return std::nullopt;
   picking::PickOptions options;
   options.method = choice_->method();
   options.position = pickPosition();
   const picking::PickResult r = picking::pick(series_->scene, ray, options);
   if (!r.hit) {
-    emit message(QString("Measure: %1 - no point placed").arg(picking::missReasonText(r.reason)), 5000);
-    return false;
+    emit message(QString("Measure: %1 - no point placed or moved").arg(picking::missReasonText(r.reason)), 5000);
+    return std::nullopt;
   }
-  placePoint(r.positionLps);
-  return true;
+  return r.positionLps;
+}
+
+bool MeasureTool::placeAtDvr(const QPointF& logicalPos) {
+  const std::optional<core::Vec3> p = pickAtDvr(logicalPos);
+  if (p) placePoint(*p);
+  return p.has_value();
 }
 
 void MeasureTool::placeAtMpr(MprView* pane, const QPoint& widgetPos) {
@@ -196,6 +212,37 @@ void MeasureTool::select(int row) {
   if (selected_ >= 0) emit focusRequested(focusPointAt(selected_));
 }
 
+// ---- editing (ui/measure_editing drives these) -------------------------------------------
+
+std::vector<core::Vec3> MeasureTool::pointsAt(int row) const {
+  if (row < 0 || row >= count()) return {};
+  const size_t lines = measurements_.lines.size();
+  if (size_t(row) < lines) {
+    const auto& p = measurements_.lines[size_t(row)].pointsLps;
+    return {p.begin(), p.end()};
+  }
+  const auto& p = measurements_.angles[size_t(row) - lines].pointsLps;
+  return {p.begin(), p.end()};
+}
+
+core::Vec3& MeasureTool::pointRef(int row, int index) {
+  const size_t lines = measurements_.lines.size();
+  return size_t(row) < lines ? measurements_.lines[size_t(row)].pointsLps[size_t(index)]
+                             : measurements_.angles[size_t(row) - lines].pointsLps[size_t(index)];
+}
+
+void MeasureTool::movePoint(int row, int index, const core::Vec3& lps) {
+  if (index < 0 || size_t(index) >= pointsAt(row).size()) return;
+  pointRef(row, index) = lps;
+  redraw();
+  emit measurementsChanged();
+}
+
+void MeasureTool::setGrabbed(int row, int index) {
+  grabbed_ = {row, index};
+  redraw();
+}
+
 // ---- drawing ----------------------------------------------------------------------------
 
 namespace {
@@ -204,21 +251,29 @@ struct Shape {
   std::vector<core::Vec3> points;
   std::string label;
   bool selected;
+  int grabbed;  // the index of the point being dragged, or -1
 };
 
-std::vector<Shape> shapesOf(const MeasureTool& tool) {
+// What an MPR pane's slice shows: its plane, and the half slice step a point may lie off it.
+struct SliceShown {
+  core::Vec3 origin, normal;
+  double toleranceMm;
+  bool shows(const core::Vec3& p) const { return std::abs(dot(p - origin, normal)) <= toleranceMm; }
+};
+
+SliceShown sliceShownBy(const MprView& view) {
+  vtkMatrix4x4* m = view.sliceToLps();
+  return {{m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3)},
+          {m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)},
+          0.5 * view.sliceStepMm()};  // what this slice stands for
+}
+
+std::vector<Shape> shapesOf(const MeasureTool& tool, std::array<int, 2> grabbed) {
   std::vector<Shape> shapes;
-  const markups::Document& m = tool.measurements();
-  int row = 0;
-  for (const markups::Line& l : m.lines) {
-    shapes.push_back({{l.pointsLps[0], l.pointsLps[1]}, labelOf(l.name, tool.valueTextAt(row)), row == tool.selected()});
-    ++row;
-  }
-  for (const markups::Angle& a : m.angles) {
-    shapes.push_back({{a.pointsLps.begin(), a.pointsLps.end()}, labelOf(a.name, tool.valueTextAt(row)), row == tool.selected()});
-    ++row;
-  }
-  if (!tool.pendingPoints().empty()) shapes.push_back({tool.pendingPoints(), "", true});
+  for (int row = 0; row < tool.count(); ++row)
+    shapes.push_back({tool.pointsAt(row), labelOf(tool.nameAt(row).toStdString(), tool.valueTextAt(row)),
+                      row == tool.selected(), row == grabbed[0] ? grabbed[1] : -1});
+  if (!tool.pendingPoints().empty()) shapes.push_back({tool.pendingPoints(), "", true, -1});
   return shapes;
 }
 
@@ -228,12 +283,9 @@ void MeasureTool::updatePane(int pane) {
   MprView* view = mpr_[size_t(pane)];
   std::vector<render::MeasureGeometry> drawn;
   if (view->hasVolume()) {
-    vtkMatrix4x4* m = view->sliceToLps();
-    const core::Vec3 origin{m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3)};
-    const core::Vec3 normal{m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)};
-    const double tolerance = 0.5 * view->sliceStepMm();  // what this slice stands for
-    for (const Shape& s : shapesOf(*this)) {
-      render::MeasureGeometry g = render::measureOnPlane(s.points, s.label, origin, normal, tolerance);
+    const SliceShown slice = sliceShownBy(*view);
+    for (const Shape& s : shapesOf(*this, grabbed_)) {
+      render::MeasureGeometry g = render::measureOnPlane(s.points, s.label, slice.origin, slice.normal, slice.toleranceMm, s.grabbed);
       g.selected = s.selected;
       if (!g.points.empty()) drawn.push_back(std::move(g));
     }
@@ -241,11 +293,23 @@ void MeasureTool::updatePane(int pane) {
   mprOverlays_[size_t(pane)]->show(drawn);
 }
 
+std::vector<std::array<int, 2>> MeasureTool::pointsShownIn(const MprView& pane) const {
+  std::vector<std::array<int, 2>> shown;
+  if (!pane.hasVolume()) return shown;
+  const SliceShown slice = sliceShownBy(pane);
+  for (int row = 0; row < count(); ++row) {
+    const std::vector<core::Vec3> points = pointsAt(row);
+    for (size_t i = 0; i < points.size(); ++i)
+      if (slice.shows(points[i])) shown.push_back({row, int(i)});
+  }
+  return shown;
+}
+
 void MeasureTool::redraw() {
   std::vector<render::MeasureGeometry> whole;
   if (series_)
-    for (const Shape& s : shapesOf(*this)) {
-      whole.push_back(render::wholeMeasure(s.points, s.label));
+    for (const Shape& s : shapesOf(*this, grabbed_)) {
+      whole.push_back(render::wholeMeasure(s.points, s.label, s.grabbed));
       whole.back().selected = s.selected;
     }
   dvrOverlay_->show(whole);
@@ -259,7 +323,9 @@ void MeasureTool::scheduleRender() {
   renderPending_ = true;
   QTimer::singleShot(0, this, [this] {
     renderPending_ = false;
-    dvr_->render();
+    // While a point is dragged the 3D view follows only if it renders at drag speed (a GPU);
+    // on llvmpipe a full DVR frame per mouse move would make the drag lag, so it follows on release.
+    if (grabbed_[0] < 0 || dvr_->lastRenderSeconds() < kLiveDvrSeconds) dvr_->render();
     for (MprView* m : mpr_) m->vtkWidget()->renderWindow()->Render();
   });
 }

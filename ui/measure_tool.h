@@ -8,7 +8,8 @@
 // with render::MeasureOverlay: whole in the 3D view, what lies on or crosses the slice in an
 // MPR pane (redrawn on MprView::planeChanged). It installs its own event filter on each MPR
 // pane's vtkWidget(), so the panes' code is unchanged; the 3D view's clicks come from
-// DvrView::clicked, so dragging there still rotates.
+// DvrView::clicked, so dragging there still rotates. Placed points are edited (dragged in an
+// MPR pane, re-picked in the 3D view) by ui/measure_editing through movePoint().
 #pragma once
 #include <QObject>
 #include <QPoint>
@@ -16,6 +17,7 @@
 #include <QString>
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "markups/markups.h"
@@ -31,6 +33,7 @@ class MeasureOverlay;
 namespace ui {
 
 class DvrView;
+class MeasureEditing;
 class MprView;
 class PickMethodChoice;
 struct OpenSeries;
@@ -54,8 +57,15 @@ class MeasureTool : public QObject {
   bool active() const { return kind_ != Kind::None; }
   picking::Position pickPosition() const;
 
-  // The next point of the measurement being placed. placeAtDvr picks along the click's ray
-  // and returns false (saying why in message()) when nothing is visible there.
+  // A click in the 3D view (DvrView::clicked) that is the tool's: a Shift+click re-picking
+  // the selected measurement's point (ui/measure_editing), or the next point while placing.
+  // false: the click is not the tool's (click-to-slice).
+  bool takeDvrClick(const QPointF& logicalPos);
+  // The pick along a 3D-view click's ray with the tool's options (the Pick menu's method, the
+  // front unless Measure at Pick Centre); none, saying why in message(), when nothing is visible.
+  std::optional<core::Vec3> pickAtDvr(const QPointF& logicalPos);
+  // The next point of the measurement being placed. placeAtDvr returns false when nothing
+  // is visible at the click.
   bool placeAtDvr(const QPointF& logicalPos);
   void placeAtMpr(MprView* pane, const QPoint& widgetPos);
   void placePoint(const core::Vec3& lps);
@@ -74,6 +84,13 @@ class MeasureTool : public QObject {
   void select(int row);  // -1: none; else highlights it and emits focusRequested
   int selected() const { return selected_; }
 
+  // Editing placed points (ui/measure_editing). A point is {row, index}: index 0..1 on a
+  // ruler, 0..2 on an angle (1 the vertex).
+  std::vector<core::Vec3> pointsAt(int row) const;
+  std::vector<std::array<int, 2>> pointsShownIn(const MprView& pane) const;  // as the pane draws them
+  void movePoint(int row, int index, const core::Vec3& lps);  // redraws; the dock's value follows
+  void setGrabbed(int row, int index);  // drawn larger while dragged; -1: none
+
  signals:
   void measurementsChanged();
   void focusRequested(const core::Vec3& lps);
@@ -86,6 +103,7 @@ class MeasureTool : public QObject {
   void finishMeasurement();
   void redraw();             // every pane's overlay, then one render of each
   void updatePane(int pane);  // an MPR pane's overlay for its current plane, no render
+  core::Vec3& pointRef(int row, int index);
   void scheduleRender();
   QString nextName(char prefix) const;
 
@@ -100,6 +118,8 @@ class MeasureTool : public QObject {
   std::vector<core::Vec3> pending_;
   markups::Document measurements_;
   int selected_ = -1;
+  std::array<int, 2> grabbed_{-1, -1};
+  MeasureEditing* editing_;
 
   std::unique_ptr<render::MeasureOverlay> dvrOverlay_;
   std::array<std::unique_ptr<render::MeasureOverlay>, 3> mprOverlays_;

@@ -62,6 +62,14 @@ sightline_add_test(NAME measure_tool_test LABELS gui TIMEOUT 300
 sightline_vtk_autoinit(measure_tool_test)
 sightline_discover_tests(measure_tool_test LABELS gui TIMEOUT 300 SUFFIX .hidpi FILTER *AxialSlice*
   ENVIRONMENT QT_SCALE_FACTOR=2)
+# Editing placed rulers and angles: drags in an MPR pane against the pane's own widgetToLps and
+# slice plane, 3D re-picks against the analytic sphere, export/import of the edited points.
+sightline_add_test(NAME measure_edit_test LABELS gui TIMEOUT 300
+  SOURCES measure_edit_test.cpp workstation_fixture.cpp mpr_test_support.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(measure_edit_test)
+sightline_discover_tests(measure_edit_test LABELS gui TIMEOUT 300 SUFFIX .hidpi FILTER *RulerEnd*
+  ENVIRONMENT QT_SCALE_FACTOR=2)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600
