@@ -82,6 +82,8 @@ ray with the Pick menu's method, at the <b>front surface</b> of what is seen (Me
 Centre for its centre). Dragging still rotates, zooms and pans.</li>
 <li>Every view shows the rulers and angles it contains or crosses, with the length (mm) or angle (degrees).
 The <b>Measurements</b> dock lists them: select one to move the crosshairs to it, <b>Delete</b> removes it.</li>
+<li>To correct a point: <b>left-drag</b> it in an MPR pane (tool on or off; it moves in that slice).
+In the 3D view, <b>Shift+click</b> moves the selected measurement's point nearest to the click to the pick there.</li>
 </ul>
 
 <h3>Rendering dock</h3>
