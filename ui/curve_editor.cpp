@@ -12,6 +12,7 @@
 #include "ui/dvr_view.h"
 #include "ui/mpr_view.h"
 #include "ui/open_series.h"
+#include "ui/pane_grab.h"
 
 namespace ui {
 
@@ -101,20 +102,11 @@ void CurveEditor::redrawPane(int i) {
 int CurveEditor::controlPointAt(MprView* pane, const QPoint& widgetPos) const {
   const int i = static_cast<int>(std::find(mpr_.begin(), mpr_.end(), pane) - mpr_.begin());
   if (i >= 3 || !hasCurve() || !pane->hasVolume()) return -1;
-  const Vec3 at = pane->widgetToLps(widgetPos);
-  const double mmPerPx = core::norm(pane->widgetToLps(widgetPos + QPoint(10, 0)) - at) / 10.0;
-  const Vec3 n = towardsViewer(*pane);
-  int best = -1;
-  double bestMm = kGrabPx * mmPerPx;
-  for (int k : mprOverlays_[i]->shownControlPoints()) {
-    const Vec3 p = points_[k] - dot(points_[k] - at, n) * n;  // onto the plane
-    const double d = core::norm(p - at);
-    if (d <= bestMm) {
-      bestMm = d;
-      best = k;
-    }
-  }
-  return best;
+  const std::vector<int>& shown = mprOverlays_[i]->shownControlPoints();
+  std::vector<Vec3> points;
+  for (int k : shown) points.push_back(points_[k]);
+  const int j = pointNear(*pane, widgetPos, points, kGrabPx);
+  return j < 0 ? -1 : shown[j];
 }
 
 void CurveEditor::moveControlPoint(int index, const Vec3& lps) {
