@@ -14,11 +14,25 @@
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
+#include <algorithm>
 #include <cmath>
 
 namespace render {
 
 using core::Vec3;
+
+bool segmentInSlab(const Vec3& a, const Vec3& b, const Vec3& planePoint, const Vec3& n, double h, double* t0,
+                   double* t1) {
+  const double da = dot(a - planePoint, n), db = dot(b - planePoint, n);
+  *t0 = 0;
+  *t1 = 1;
+  if (da == db) return std::abs(da) <= h;
+  double ta = (-h - da) / (db - da), tb = (h - da) / (db - da);  // where |d| = h
+  if (ta > tb) std::swap(ta, tb);
+  *t0 = std::max(0.0, ta);
+  *t1 = std::min(1.0, tb);
+  return *t0 <= *t1;
+}
 
 std::vector<picking::Polyline> curveNearPlane(const picking::Polyline& curve, const Vec3& planePoint,
                                               const Vec3& n, double h) {
@@ -31,17 +45,10 @@ std::vector<picking::Polyline> curveNearPlane(const picking::Polyline& curve, co
   const auto project = [&](const Vec3& p) { return p - dot(p - planePoint, n) * n; };
   for (size_t i = 0; i + 1 < curve.size(); ++i) {
     const Vec3 a = curve[i], b = curve[i + 1];
-    const double da = dot(a - planePoint, n), db = dot(b - planePoint, n);
-    // The part of segment ab with |d| <= h: parameters t0..t1 along it.
     double t0 = 0, t1 = 1;
-    if (da == db) {
-      if (std::abs(da) > h) { flush(); continue; }
-    } else {
-      double ta = (-h - da) / (db - da), tb = (h - da) / (db - da);
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(0.0, ta);
-      t1 = std::min(1.0, tb);
-      if (t0 > t1) { flush(); continue; }
+    if (!segmentInSlab(a, b, planePoint, n, h, &t0, &t1)) {
+      flush();
+      continue;
     }
     const Vec3 p0 = project(a + t0 * (b - a)), p1 = project(a + t1 * (b - a));
     if (t0 > 0) flush();  // entered the slab inside the segment: a new piece

@@ -19,6 +19,10 @@ class vtkTubeFilter;
 
 namespace render {
 
+// The part of segment ab within halfThicknessMm of the plane (point, unit normal), as the
+// parameters t0 <= t1 along it (in [0, 1]); false when no part is.
+bool segmentInSlab(const core::Vec3& a, const core::Vec3& b, const core::Vec3& planePoint, const core::Vec3& unitNormal,
+                   double halfThicknessMm, double* t0, double* t1);
 // The curve's pieces within halfThicknessMm of the plane (point, unit normal), clipped at
 // the slab's faces and projected onto the plane; one polyline per piece.
 std::vector<picking::Polyline> curveNearPlane(const picking::Polyline& curve, const core::Vec3& planePoint,

@@ -5,6 +5,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkRenderWindow.h>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "markups/curve_markup.h"
@@ -19,6 +20,8 @@ namespace ui {
 using core::Vec3;
 
 namespace {
+constexpr int kClickSlopPx = 3;  // as the panes' own clicks (ui/mpr_view.cpp)
+
 Vec3 towardsViewer(const MprView& pane) {
   vtkMatrix4x4* m = pane.sliceToLps();  // its third column is the plane's normal, towards the viewer
   return {m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)};
@@ -54,6 +57,7 @@ void CurveEditor::setControlPoints(const picking::Polyline& points) {
   points_ = points.size() >= 2 ? points : picking::Polyline{};
   dragPane_ = nullptr;
   dragIndex_ = -1;
+  removeIndex_ = -1;
   redraw();
   emit curveChanged();
 }
@@ -99,14 +103,73 @@ void CurveEditor::redrawPane(int i) {
   pane->vtkWidget()->renderWindow()->Render();
 }
 
-int CurveEditor::controlPointAt(MprView* pane, const QPoint& widgetPos) const {
+int CurveEditor::paneIndex(const MprView* pane) const {
   const int i = static_cast<int>(std::find(mpr_.begin(), mpr_.end(), pane) - mpr_.begin());
-  if (i >= 3 || !hasCurve() || !pane->hasVolume()) return -1;
+  return i < 3 && hasCurve() && pane->hasVolume() ? i : -1;
+}
+
+int CurveEditor::controlPointAt(MprView* pane, const QPoint& widgetPos) const {
+  const int i = paneIndex(pane);
+  if (i < 0) return -1;
   const std::vector<int>& shown = mprOverlays_[i]->shownControlPoints();
   std::vector<Vec3> points;
   for (int k : shown) points.push_back(points_[k]);
   const int j = pointNear(*pane, widgetPos, points, kGrabPx);
   return j < 0 ? -1 : shown[j];
+}
+
+CurveEditor::SegmentHit CurveEditor::nearestShownSegment(const MprView& pane, const QPoint& widgetPos) const {
+  SegmentHit best;
+  const Vec3 planePoint = pane.crosshair(), n = towardsViewer(pane);
+  const QPointF at(widgetPos);
+  for (size_t i = 0; i + 1 < points_.size(); ++i) {
+    double t0 = 0, t1 = 1;
+    if (!render::segmentInSlab(points_[i], points_[i + 1], planePoint, n, kSlabHalfMm, &t0, &t1)) continue;
+    // On screen, as ui/pane_grab measures; the pane's parallel camera keeps the parameter along the segment.
+    const QPointF a = pane.lpsToWidget(points_[i]), ab = pane.lpsToWidget(points_[i + 1]) - a;
+    const double len2 = QPointF::dotProduct(ab, ab);
+    const double t = std::clamp(len2 > 0 ? QPointF::dotProduct(at - a, ab) / len2 : t0, t0, t1);
+    const QPointF d = a + t * ab - at;
+    const double px = std::hypot(d.x(), d.y());
+    if (best.segment < 0 || px < best.px) best = {static_cast<int>(i), t, px};
+  }
+  return best;
+}
+
+int CurveEditor::addPointAt(MprView* pane, const QPoint& widgetPos) {
+  if (paneIndex(pane) < 0) return -1;
+  const SegmentHit hit = nearestShownSegment(*pane, widgetPos);
+  if (hit.segment < 0) return -1;
+  const int last = static_cast<int>(points_.size()) - 1;
+  const bool atFirst = hit.segment == 0 && hit.t == 0, atLast = hit.segment == last - 1 && hit.t == 1;
+  if (!atFirst && !atLast) {
+    if (hit.px > kGrabPx) return -1;
+    const Vec3 a = points_[hit.segment], b = points_[hit.segment + 1];
+    return insertPoint(hit.segment + 1, a + hit.t * (b - a));  // on the segment itself, in LPS
+  }
+  if (hit.px <= kGrabPx || hit.px > kExtendPx) return -1;  // on the end point itself: a grab
+  return insertPoint(atFirst ? 0 : last + 1, pane->widgetToLps(widgetPos));  // on the slice plane
+}
+
+int CurveEditor::insertPoint(int index, const Vec3& lps) {
+  points_.insert(points_.begin() + index, lps);
+  redraw();
+  emit curveChanged();
+  emit message(QString("Curve point %1 added: %2 points").arg(index + 1).arg(points_.size()), 3000);
+  return index;
+}
+
+bool CurveEditor::removeControlPoint(int index) {
+  if (index < 0 || index >= static_cast<int>(points_.size())) return false;
+  if (points_.size() <= 2) {
+    emit message("A curve keeps at least two points: Trace > Clear Curve removes it", 5000);
+    return false;
+  }
+  points_.erase(points_.begin() + index);
+  redraw();
+  emit curveChanged();
+  emit message(QString("Curve point %1 removed: %2 points").arg(index + 1).arg(points_.size()), 3000);
+  return true;
 }
 
 void CurveEditor::moveControlPoint(int index, const Vec3& lps) {
@@ -128,25 +191,49 @@ MprView* CurveEditor::paneOf(QObject* widget) const {
   return nullptr;
 }
 
+bool CurveEditor::pressLeft(MprView* pane, const QMouseEvent& e) {
+  const bool shift = e.modifiers() == Qt::ShiftModifier;
+  if (e.modifiers() != Qt::NoModifier && !shift) return false;
+  int k = controlPointAt(pane, e.pos());
+  const bool grabbed = k >= 0;
+  if (!grabbed && shift) k = addPointAt(pane, e.pos());  // drawn in 3D already
+  if (k < 0) return false;  // the pane's own left-drag (window/level) or (Shift+)click
+  dragPane_ = pane;
+  dragIndex_ = k;
+  // Highlights the grabbed point; it moves with the first mouse move.
+  if (grabbed) redraw();
+  else
+    for (int i = 0; i < 3; ++i) redrawPane(i);
+  return true;
+}
+
 bool CurveEditor::eventFilter(QObject* watched, QEvent* event) {
   MprView* pane = paneOf(watched);
   if (!pane) return false;
+  const auto* e = static_cast<QMouseEvent*>(event);
   switch (event->type()) {
-    case QEvent::MouseButtonPress: {
-      auto* e = static_cast<QMouseEvent*>(event);
-      if (e->button() != Qt::LeftButton || e->modifiers() != Qt::NoModifier) return false;
-      const int k = controlPointAt(pane, e->pos());
-      if (k < 0) return false;  // the pane's own left-drag (window/level) or click
-      dragPane_ = pane;
-      dragIndex_ = k;
-      redraw();  // highlights the grabbed point; it moves with the first mouse move
-      return true;
-    }
+    case QEvent::MouseButtonPress:
+      if (e->button() == Qt::RightButton) {
+        // Not taken: a right-drag stays the pane's zoom; a click on a point removes it.
+        removePane_ = pane;
+        removeIndex_ = e->modifiers() == Qt::NoModifier ? controlPointAt(pane, e->pos()) : -1;
+        removePressPos_ = e->pos();
+        return false;
+      }
+      return e->button() == Qt::LeftButton && pressLeft(pane, *e);
     case QEvent::MouseMove:
+      if (removePane_ == pane && (e->pos() - removePressPos_).manhattanLength() > kClickSlopPx) removeIndex_ = -1;
       if (dragPane_ != pane) return false;
-      moveControlPoint(dragIndex_, pane->widgetToLps(static_cast<QMouseEvent*>(event)->pos()));
+      moveControlPoint(dragIndex_, pane->widgetToLps(e->pos()));
       return true;
     case QEvent::MouseButtonRelease:
+      if (e->button() == Qt::RightButton && removePane_ == pane) {
+        if (removeIndex_ >= 0 && (e->pos() - removePressPos_).manhattanLength() <= kClickSlopPx)
+          removeControlPoint(removeIndex_);
+        removePane_ = nullptr;
+        removeIndex_ = -1;
+        return false;  // the pane ends its right-drag
+      }
       if (dragPane_ != pane) return false;
       dragPane_ = nullptr;
       dragIndex_ = -1;

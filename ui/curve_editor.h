@@ -1,13 +1,16 @@
 // The curve being read (docs/trace.md): a polyline through control points in LPS mm, drawn
 // in the 3D view (render::CurveOverlay, a tube and spheres) and in each MPR pane where it
-// passes near the slice (redrawn on MprView::planeChanged). A left-drag on a control point
-// shown in an MPR pane moves it in that slice plane; every move emits curveChanged(), so the
-// CPR follows live. A traced curve becomes control points every kControlSpacingMm along it.
-// Saved and opened as a Slicer Curve markup (markups/curve_markup.h). Event filters on the
-// panes' vtkWidget()s, installed after the panes' own, take only drags that start on a point.
+// passes near the slice (redrawn on MprView::planeChanged). In an MPR pane: a left-drag on a
+// shown control point moves it in that slice plane; Shift+left on a shown segment inserts a
+// point there, and beyond an end appends one (both dragged on at once); a right-click on a
+// point removes it (a curve keeps two). Every change emits curveChanged(), so the CPR follows
+// live. A traced curve becomes control points every kControlSpacingMm along it. Saved and
+// opened as a Slicer Curve markup (markups/curve_markup.h). Event filters on the panes'
+// vtkWidget()s, installed after the panes' own, take only the presses meant for the curve.
 #pragma once
 #include <QObject>
 #include <QPoint>
+#include <QString>
 #include <array>
 #include <memory>
 #include <vector>
@@ -17,6 +20,8 @@
 namespace render {
 class CurveOverlay;
 }
+
+class QMouseEvent;
 
 namespace ui {
 
@@ -30,6 +35,7 @@ class CurveEditor : public QObject {
   static constexpr double kControlSpacingMm = 5.0;  // sagitta 0.2 mm on a 15 mm radius bend
   static constexpr double kSlabHalfMm = 5.0;        // the MPR panes show the curve within this
   static constexpr double kGrabPx = 8.0;            // a press this close to a point grabs it
+  static constexpr double kExtendPx = 80.0;         // Shift+press beyond an end, up to this far
 
   CurveEditor(DvrView* dvr, std::array<MprView*, 3> mpr, QObject* parent);
   ~CurveEditor() override;
@@ -48,14 +54,31 @@ class CurveEditor : public QObject {
   // The control point of this pane within kGrabPx of a widget position, or -1.
   int controlPointAt(MprView* pane, const QPoint& widgetPos) const;
   void moveControlPoint(int index, const picking::Vec3& lps);  // as a drag does
+  // Shift+press at a widget position: a point inserted on the nearest shown segment within
+  // kGrabPx, or appended at the slice point when the nearest shown part of the curve is an
+  // end within kExtendPx. The new point's index, or -1 (the press is then the pane's).
+  int addPointAt(MprView* pane, const QPoint& widgetPos);
+  // Removes a control point unless the curve would go below two (a message says why).
+  bool removeControlPoint(int index);
 
  signals:
-  void curveChanged();  // a new curve, a drag step, or cleared
+  void curveChanged();  // a new curve, a point added, moved or removed, or cleared
+  void message(const QString& text, int timeoutMs);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  // The nearest point to a widget position, on screen, of the curve's segments as the pane
+  // shows them (their parts within the slab): segment i runs from point i to i+1, t along it.
+  struct SegmentHit {
+    int segment = -1;
+    double t = 0, px = 0;
+  };
+  int paneIndex(const MprView* pane) const;  // 0-2 when the curve can be edited there, else -1
+  SegmentHit nearestShownSegment(const MprView& pane, const QPoint& widgetPos) const;
+  int insertPoint(int index, const picking::Vec3& lps);
+  bool pressLeft(MprView* pane, const QMouseEvent& e);
   void redraw();
   void redrawPane(int pane);
   MprView* paneOf(QObject* widget) const;
@@ -68,6 +91,9 @@ class CurveEditor : public QObject {
   std::array<std::unique_ptr<render::CurveOverlay>, 3> mprOverlays_;
   MprView* dragPane_ = nullptr;
   int dragIndex_ = -1;
+  MprView* removePane_ = nullptr;  // a right press on a point: removed if released as a click
+  int removeIndex_ = -1;
+  QPoint removePressPos_;
 };
 
 }  // namespace ui
