@@ -604,6 +604,7 @@ void MainWindow::connectPanes() {
   connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
   connect(trace_, &TraceTool::message, statusBar(), &QStatusBar::showMessage);
   connect(trace_, &TraceTool::traced, curve_, &CurveEditor::setTracedCurve);
+  connect(curve_, &CurveEditor::message, statusBar(), &QStatusBar::showMessage);
   connect(curve_, &CurveEditor::curveChanged, this, [this] { cpr_->setCurve(curve_->controlPoints()); });
   connect(rendering_, &RenderingPanel::message, statusBar(), &QStatusBar::showMessage);
   connect(dvr_, &DvrView::sliceMoved, this, [this](const core::Vec3& p) { moveCrosshairs(p, nullptr); });
