@@ -3,7 +3,9 @@
 // the analytic centreline and exactly what sightline-cli trace gives for the same rays; a
 // control-point drag in an MPR pane moves the curve and the CPR follows; the CPR of a straight
 // tube is centred on its middle column and the cross-section measures the tube's diameter;
-// curve files round-trip and a bad one changes nothing; a stroke over nothing makes no curve.
+// curve files round-trip and a bad one changes nothing; a stroke over nothing makes no curve;
+// Shift+left inserts a point on a segment or extends an end, a right-click removes a point
+// (never below two), each checked against the analytic length of the edited polyline.
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -20,6 +22,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -29,6 +32,7 @@
 #include <vtkRenderer.h>
 
 #include "markups/curve_markup.h"
+#include "markups/markups_file.h"
 #include "phantom/centreline.h"
 #include "phantom/dicom_writer.h"
 #include "phantom/voxelize.h"
@@ -130,6 +134,33 @@ class TraceGuiTest : public ::testing::Test {
   void send(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons, Qt::KeyboardModifiers mods) {
     QMouseEvent e(type, pos, type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, mods);
     QApplication::sendEvent(w, &e);
+  }
+  // A press (the button held), moves and release of one button, as a hand does it.
+  void sendButton(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButton button, Qt::KeyboardModifiers mods) {
+    const Qt::MouseButtons held = type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::MouseButtons(button);
+    QMouseEvent e(type, pos, type == QEvent::MouseMove ? Qt::NoButton : button, held, mods);
+    QApplication::sendEvent(w, &e);
+  }
+  void clickAt(QWidget* w, const QPointF& pos, Qt::MouseButton button, Qt::KeyboardModifiers mods) {
+    sendButton(w, QEvent::MouseButtonPress, pos, button, mods);
+    sendButton(w, QEvent::MouseButtonRelease, pos, button, mods);
+    QApplication::processEvents();
+  }
+  // The coronal pane at y = 0, the plane the tube's axis lies in, unzoomed.
+  ui::MprView& coronalThroughTube() {
+    ui::MprView& coronal = *window->mprView(render::PatientPlane::Coronal);
+    coronal.resetView();
+    coronal.setCrosshair({20, 0, 0});
+    QApplication::processEvents();
+    return coronal;
+  }
+  static double mmPerPixel(const ui::MprView& pane) {
+    return core::norm(pane.widgetToLps({101, 100}) - pane.widgetToLps({100, 100}));
+  }
+  // Distance of p from segment ab and the parameter of its foot along it.
+  static double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b, double* t) {
+    *t = dot(p - a, b - a) / dot(b - a, b - a);
+    return core::norm(a + std::clamp(*t, 0.0, 1.0) * (b - a) - p);
   }
   // A Ctrl+left-drag through the DVR along these LPS points.
   void strokeThrough(const std::vector<Vec3>& points) {
@@ -405,6 +436,181 @@ TEST_F(TraceGuiTest, CurveFilesRoundTripAndABadFileChangesNothing) {
   dialog->close();
   EXPECT_TRUE(same(editor.controlPoints(), before)) << "the bad file changed the curve";
   EXPECT_TRUE(window->cprView()->hasCurve());
+}
+
+// Across the tube's axis in the coronal plane (y = 0).
+Vec3 acrossTube() {
+  const Vec3 d = core::normalized(kTubeEnd - kTubeStart);
+  return {d.z, 0, -d.x};
+}
+
+TEST_F(TraceGuiTest, ShiftPressOnASegmentInsertsAPointOnItThatDragsOnAtOnce) {
+  setStraightTubeCurve();
+  ui::CurveEditor& editor = *window->curveEditor();
+  const picking::Polyline two = editor.controlPoints();
+  editor.setControlPoints({two[0], 0.5 * (two[0] + two[1]), two[1]});
+  const picking::Polyline before = editor.controlPoints();
+  ui::MprView& coronal = coronalThroughTube();
+  QVTKOpenGLNativeWidget* w = coronal.vtkWidget();
+  const double straight = window->cprView()->curveLengthMm();
+  const double px = mmPerPixel(coronal);
+  // Shift+press on the second segment, 40% along it, between its control points.
+  const Vec3 onSegment = before[1] + 0.4 * (before[2] - before[1]);
+  const QPointF a = toWidget(w, coronal.renderer(), onSegment);
+  QSignalSpy changes(&editor, &ui::CurveEditor::curveChanged);
+  sendButton(w, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::ShiftModifier);
+  ASSERT_EQ(editor.controlPoints().size(), 4u);
+  EXPECT_EQ(changes.count(), 1);
+  const Vec3 inserted = editor.controlPoints()[2];
+  EXPECT_TRUE(same({editor.controlPoints()[0], editor.controlPoints()[1], editor.controlPoints()[3]}, before));
+  double t = NAN;
+  EXPECT_LT(segmentDistance(inserted, before[1], before[2], &t), 1e-6) << "not on the segment";
+  EXPECT_GT(t, 0);
+  EXPECT_LT(t, 1);
+  EXPECT_LT(core::norm(inserted - onSegment), 2 * px) << "not where the press was";
+  // A point on a straight segment does not change the curve: nor its CPR.
+  EXPECT_NEAR(window->cprView()->curveLengthMm(), straight, 1e-6);
+  saveArtifact("curve_point_inserted");
+
+  // The same gesture drags the new point 8 mm across the tube.
+  const double h = 8.0;
+  const QPointF b = toWidget(w, coronal.renderer(), inserted + h * acrossTube());
+  for (int i = 1; i <= 5; ++i) sendButton(w, QEvent::MouseMove, a + (b - a) * (i / 5.0), Qt::LeftButton, Qt::ShiftModifier);
+  sendButton(w, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::ShiftModifier);
+  QApplication::processEvents();
+  ASSERT_EQ(editor.controlPoints().size(), 4u);
+  const Vec3 moved = editor.controlPoints()[2];
+  EXPECT_LT(core::norm(moved - coronal.widgetToLps(b.toPoint())), 1e-9);
+  EXPECT_NEAR(moved.y, 0, 1e-6);
+  // The bent polyline: the segment's two parts become the hypotenuses of right triangles of
+  // height h (to the pixel the mouse could hit), the other segment as it was.
+  const double l = core::norm(before[2] - before[1]), f = t;
+  const double analytic = core::norm(before[1] - before[0]) + std::hypot(f * l, h) + std::hypot((1 - f) * l, h);
+  EXPECT_NEAR(window->cprView()->curveLengthMm(), analytic, 2 * px);
+  EXPECT_NEAR(window->cprView()->curveLengthMm(),
+              core::norm(before[1] - before[0]) + core::norm(moved - before[1]) + core::norm(before[2] - moved), 1e-9);
+  EXPECT_TRUE(same({editor.controlPoints()[0], editor.controlPoints()[1], editor.controlPoints()[3]}, before));
+}
+
+TEST_F(TraceGuiTest, ShiftClickBeyondAnEndExtendsTheCurveThere) {
+  setStraightTubeCurve();
+  ui::CurveEditor& editor = *window->curveEditor();
+  const picking::Polyline before = editor.controlPoints();
+  ui::MprView& coronal = coronalThroughTube();
+  QVTKOpenGLNativeWidget* w = coronal.vtkWidget();
+  const double px = mmPerPixel(coronal);
+  const Vec3 d = core::normalized(before[1] - before[0]);
+  // Past the last point, a little off the axis as a hand clicks; then past the first.
+  const QPointF end = toWidget(w, coronal.renderer(), before[1] + 6.0 * d + 1.0 * acrossTube());
+  ASSERT_TRUE(w->rect().contains(end.toPoint()));
+  clickAt(w, end, Qt::LeftButton, Qt::ShiftModifier);
+  ASSERT_EQ(editor.controlPoints().size(), 3u);
+  const Vec3 added = editor.controlPoints()[2];
+  EXPECT_LT(core::norm(added - coronal.widgetToLps(end.toPoint())), 1e-9) << "not the slice point under the click";
+  EXPECT_NEAR(added.y, 0, 1e-9);
+  EXPECT_TRUE(same({editor.controlPoints()[0], editor.controlPoints()[1]}, before));
+  const double grown = core::norm(added - before[1]);
+  EXPECT_NEAR(grown, std::hypot(6.0, 1.0), 2 * px);
+  EXPECT_NEAR(window->cprView()->curveLengthMm(), core::norm(before[1] - before[0]) + grown, 1e-9);
+
+  const QPointF start = toWidget(w, coronal.renderer(), before[0] - 5.0 * d);
+  clickAt(w, start, Qt::LeftButton, Qt::ShiftModifier);
+  ASSERT_EQ(editor.controlPoints().size(), 4u);
+  const Vec3 first = editor.controlPoints()[0];
+  EXPECT_LT(core::norm(first - coronal.widgetToLps(start.toPoint())), 1e-9);
+  EXPECT_NEAR(core::norm(first - before[0]), 5.0, 2 * px);
+  EXPECT_NEAR(window->cprView()->curveLengthMm(), core::norm(before[0] - first) + core::norm(before[1] - before[0]) + grown,
+              1e-9);
+}
+
+TEST_F(TraceGuiTest, RightClickRemovesAPointAndTheCurveKeepsTwo) {
+  setStraightTubeCurve();
+  ui::CurveEditor& editor = *window->curveEditor();
+  const picking::Polyline two = editor.controlPoints();
+  const Vec3 q1 = two[0] + 0.33 * (two[1] - two[0]) + 6.0 * acrossTube();
+  const Vec3 q2 = two[0] + 0.66 * (two[1] - two[0]) - 4.0 * acrossTube();
+  editor.setControlPoints({two[0], q1, q2, two[1]});
+  ui::MprView& coronal = coronalThroughTube();
+  QVTKOpenGLNativeWidget* w = coronal.vtkWidget();
+  const auto at = [&](const Vec3& p) { return toWidget(w, coronal.renderer(), p); };
+  // A right-drag that starts on a point is the pane's zoom: it removes nothing.
+  const double pxBefore = mmPerPixel(coronal);
+  sendButton(w, QEvent::MouseButtonPress, at(q1), Qt::RightButton, Qt::NoModifier);
+  for (int i = 1; i <= 5; ++i) sendButton(w, QEvent::MouseMove, at(q1) + QPointF(0, 6 * i), Qt::RightButton, Qt::NoModifier);
+  sendButton(w, QEvent::MouseButtonRelease, at(q1) + QPointF(0, 30), Qt::RightButton, Qt::NoModifier);
+  QApplication::processEvents();
+  EXPECT_GT(mmPerPixel(coronal), 1.1 * pxBefore) << "the right-drag did not zoom out";
+  EXPECT_TRUE(same(editor.controlPoints(), {two[0], q1, q2, two[1]}));
+
+  // A right-click on the middle of the bend removes it; the CPR runs along what is left.
+  QSignalSpy changes(&editor, &ui::CurveEditor::curveChanged);
+  clickAt(w, at(q1), Qt::RightButton, Qt::NoModifier);
+  EXPECT_EQ(changes.count(), 1);
+  EXPECT_TRUE(same(editor.controlPoints(), {two[0], q2, two[1]}));
+  EXPECT_NEAR(window->cprView()->curveLengthMm(), core::norm(q2 - two[0]) + core::norm(two[1] - q2), 1e-9);
+  clickAt(w, at(q2), Qt::RightButton, Qt::NoModifier);
+  EXPECT_TRUE(same(editor.controlPoints(), two));
+  EXPECT_NEAR(window->cprView()->curveLengthMm(), core::norm(two[1] - two[0]), 1e-9);
+  saveArtifact("curve_point_removed");
+  // Two points are the least a curve has: the removal is refused and the status says why.
+  clickAt(w, at(two[1]), Qt::RightButton, Qt::NoModifier);
+  EXPECT_TRUE(same(editor.controlPoints(), two));
+  EXPECT_EQ(changes.count(), 2);
+  EXPECT_TRUE(window->cprView()->hasCurve());
+  EXPECT_TRUE(window->statusBar()->currentMessage().contains("at least two points"))
+      << window->statusBar()->currentMessage().toStdString();
+}
+
+TEST_F(TraceGuiTest, ShiftClickAwayFromTheCurveAndItsEndsOnlyMovesTheCrosshair) {
+  setStraightTubeCurve();
+  ui::CurveEditor& editor = *window->curveEditor();
+  const picking::Polyline two = editor.controlPoints();
+  editor.setControlPoints({two[0], 0.5 * (two[0] + two[1]), two[1]});
+  const picking::Polyline before = editor.controlPoints();
+  ui::MprView& coronal = coronalThroughTube();
+  QVTKOpenGLNativeWidget* w = coronal.vtkWidget();
+  QSignalSpy changes(&editor, &ui::CurveEditor::curveChanged);
+  // Over the other vessel, level with the curve's middle; then beside a segment, beyond the
+  // grab distance (kGrabPx) but nearer to it than to either end.
+  const QPointF middle = toWidget(w, coronal.renderer(), before[1]);
+  const QPointF across = toWidget(w, coronal.renderer(), before[1] + acrossTube());
+  const QPointF unit = (across - middle) / std::hypot((across - middle).x(), (across - middle).y());
+  for (const QPointF& p : {toWidget(w, coronal.renderer(), {-20, 0, 0}), middle + (ui::CurveEditor::kGrabPx + 6) * unit,
+                           toWidget(w, coronal.renderer(), 0.5 * (before[0] + before[1])) -
+                               (ui::CurveEditor::kGrabPx + 6) * unit}) {
+    clickAt(w, p, Qt::LeftButton, Qt::ShiftModifier);
+    EXPECT_EQ(changes.count(), 0);
+    EXPECT_TRUE(same(editor.controlPoints(), before));
+    // ... and the click is still the pane's own: it sets the crosshair.
+    EXPECT_LT(core::norm(coronal.crosshair() - coronal.widgetToLps(p.toPoint())), 1e-6);
+  }
+}
+
+TEST_F(TraceGuiTest, AnEditedCurveIsWhatSaveCurveAndExportPicksWrite) {
+  setStraightTubeCurve();
+  ui::CurveEditor& editor = *window->curveEditor();
+  const picking::Polyline two = editor.controlPoints();
+  ui::MprView& coronal = coronalThroughTube();
+  QVTKOpenGLNativeWidget* w = coronal.vtkWidget();
+  const auto at = [&](const Vec3& p) { return toWidget(w, coronal.renderer(), p); };
+  clickAt(w, at(two[0] + 0.37 * (two[1] - two[0])), Qt::LeftButton, Qt::ShiftModifier);  // inserted
+  clickAt(w, at(two[1] + 8.0 * core::normalized(two[1] - two[0])), Qt::LeftButton, Qt::ShiftModifier);  // extended
+  ASSERT_EQ(editor.controlPoints().size(), 4u);
+  clickAt(w, at(two[1]), Qt::RightButton, Qt::NoModifier);  // removed
+  const picking::Polyline edited = editor.controlPoints();
+  ASSERT_EQ(edited.size(), 3u);
+  QTemporaryDir dir;
+  QString error;
+  ASSERT_TRUE(window->saveCurve(dir.path() + "/curve.mrk.json", &error)) << error.toStdString();
+  ASSERT_TRUE(window->exportPicks(dir.path() + "/picks.mrk.json", &error)) << error.toStdString();
+  // Both files as the markups readers (Slicer's format, independently of the editor) see them.
+  EXPECT_TRUE(same(markups::readCurveMarkup((dir.path() + "/curve.mrk.json").toStdString()).pointsLps, edited));
+  const markups::Document exported = markups::readMarkupsFile((dir.path() + "/picks.mrk.json").toStdString());
+  ASSERT_EQ(exported.curves.size(), 1u);
+  EXPECT_TRUE(same(exported.curves[0].pointsLps, edited));
+  editor.clear();
+  ASSERT_TRUE(window->openCurve(dir.path() + "/curve.mrk.json"));
+  EXPECT_TRUE(same(editor.controlPoints(), edited));
 }
 
 }  // namespace
