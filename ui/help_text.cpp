@@ -35,7 +35,10 @@ keeps to the vessel it started on). <b>Ctrl+left-drag</b> traces without the too
 counts the moves on the vessel and the gaps bridged, or says the trace ended. Trace &gt; Recentre
 moves the curve onto the vessel's axis (on by default).</li>
 <li>The curve is drawn in the 3D view and, near the slice, in each MPR pane (a ring where it
-crosses the slice); <b>drag a control point</b> in an MPR pane to move it in that slice.</li>
+crosses the slice); <b>drag a control point</b> in an MPR pane to move it in that slice.
+<b>Shift+click on the curve</b> inserts a point there (keep the button down to drag it on),
+<b>Shift+click beyond an end</b> extends the curve to the click, and <b>right-click a point</b>
+removes it (a curve keeps at least two; Trace &gt; Clear Curve removes the whole curve).</li>
 <li>The <b>Curved MPR</b> dock shows the straightened (or stretched) CPR, rotatable about the
 curve, and the cross-section at the marked position with the lumen's minimum and maximum
 diameter and area; the wheel or a drag on the CPR moves the cross-section.</li>
