@@ -136,19 +136,28 @@ CurveEditor::SegmentHit CurveEditor::nearestShownSegment(const MprView& pane, co
   return best;
 }
 
-int CurveEditor::addPointAt(MprView* pane, const QPoint& widgetPos) {
-  if (paneIndex(pane) < 0) return -1;
+bool CurveEditor::pointToAdd(MprView* pane, const QPoint& widgetPos, int* index, Vec3* lps) const {
+  if (paneIndex(pane) < 0) return false;
   const SegmentHit hit = nearestShownSegment(*pane, widgetPos);
-  if (hit.segment < 0) return -1;
+  if (hit.segment < 0) return false;
   const int last = static_cast<int>(points_.size()) - 1;
   const bool atFirst = hit.segment == 0 && hit.t == 0, atLast = hit.segment == last - 1 && hit.t == 1;
   if (!atFirst && !atLast) {
-    if (hit.px > kGrabPx) return -1;
-    const Vec3 a = points_[hit.segment], b = points_[hit.segment + 1];
-    return insertPoint(hit.segment + 1, a + hit.t * (b - a));  // on the segment itself, in LPS
+    if (hit.px > kGrabPx) return false;
+    *index = hit.segment + 1;
+    *lps = points_[hit.segment] + hit.t * (points_[hit.segment + 1] - points_[hit.segment]);  // on it, in LPS
+    return true;
   }
-  if (hit.px <= kGrabPx || hit.px > kExtendPx) return -1;  // on the end point itself: a grab
-  return insertPoint(atFirst ? 0 : last + 1, pane->widgetToLps(widgetPos));  // on the slice plane
+  if (hit.px <= kGrabPx || hit.px > kExtendPx) return false;  // on the end point itself: a grab
+  *index = atFirst ? 0 : last + 1;
+  *lps = pane->widgetToLps(widgetPos);  // on the slice plane
+  return true;
+}
+
+int CurveEditor::addPointAt(MprView* pane, const QPoint& widgetPos) {
+  int index = -1;
+  Vec3 lps;
+  return pointToAdd(pane, widgetPos, &index, &lps) ? insertPoint(index, lps) : -1;
 }
 
 int CurveEditor::insertPoint(int index, const Vec3& lps) {
@@ -207,6 +216,17 @@ bool CurveEditor::pressLeft(MprView* pane, const QMouseEvent& e) {
   return true;
 }
 
+void CurveEditor::showCursor(MprView* pane, const QMouseEvent& e) const {
+  // What a press would do here; another filter's cursor (the oblique handles') is left alone.
+  QWidget* w = pane->vtkWidget();
+  const bool shift = e.modifiers() == Qt::ShiftModifier;
+  int index = -1;
+  Vec3 lps;
+  if ((shift || e.modifiers() == Qt::NoModifier) && controlPointAt(pane, e.pos()) >= 0) w->setCursor(Qt::SizeAllCursor);
+  else if (shift && pointToAdd(pane, e.pos(), &index, &lps)) w->setCursor(Qt::CrossCursor);
+  else if (w->cursor().shape() == Qt::SizeAllCursor || w->cursor().shape() == Qt::CrossCursor) w->unsetCursor();
+}
+
 bool CurveEditor::eventFilter(QObject* watched, QEvent* event) {
   MprView* pane = paneOf(watched);
   if (!pane) return false;
@@ -223,7 +243,10 @@ bool CurveEditor::eventFilter(QObject* watched, QEvent* event) {
       return e->button() == Qt::LeftButton && pressLeft(pane, *e);
     case QEvent::MouseMove:
       if (removePane_ == pane && (e->pos() - removePressPos_).manhattanLength() > kClickSlopPx) removeIndex_ = -1;
-      if (dragPane_ != pane) return false;
+      if (dragPane_ != pane) {
+        if (e->buttons() == Qt::NoButton) showCursor(pane, *e);
+        return false;
+      }
       moveControlPoint(dragIndex_, pane->widgetToLps(e->pos()));
       return true;
     case QEvent::MouseButtonRelease:

@@ -3,10 +3,11 @@
 // passes near the slice (redrawn on MprView::planeChanged). In an MPR pane: a left-drag on a
 // shown control point moves it in that slice plane; Shift+left on a shown segment inserts a
 // point there, and beyond an end appends one (both dragged on at once); a right-click on a
-// point removes it (a curve keeps two). Every change emits curveChanged(), so the CPR follows
-// live. A traced curve becomes control points every kControlSpacingMm along it. Saved and
-// opened as a Slicer Curve markup (markups/curve_markup.h). Event filters on the panes'
-// vtkWidget()s, installed after the panes' own, take only the presses meant for the curve.
+// point removes it (a curve keeps two); hovering, the cursor shows a point to move or (Shift)
+// where a point would be added. Every change emits curveChanged(), so the CPR follows live. A
+// traced curve becomes control points every kControlSpacingMm along it. Saved and opened as a
+// Slicer Curve markup (markups/curve_markup.h). Event filters on the panes' vtkWidget()s,
+// installed after the panes' own, take only the presses meant for the curve.
 #pragma once
 #include <QObject>
 #include <QPoint>
@@ -77,7 +78,10 @@ class CurveEditor : public QObject {
   };
   int paneIndex(const MprView* pane) const;  // 0-2 when the curve can be edited there, else -1
   SegmentHit nearestShownSegment(const MprView& pane, const QPoint& widgetPos) const;
+  // Where a Shift+press would add a point (addPointAt), without adding it.
+  bool pointToAdd(MprView* pane, const QPoint& widgetPos, int* index, picking::Vec3* lps) const;
   int insertPoint(int index, const picking::Vec3& lps);
+  void showCursor(MprView* pane, const QMouseEvent& e) const;  // move over a point, + where Shift adds
   bool pressLeft(MprView* pane, const QMouseEvent& e);
   void redraw();
   void redrawPane(int pane);

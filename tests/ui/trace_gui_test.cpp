@@ -457,6 +457,11 @@ TEST_F(TraceGuiTest, ShiftPressOnASegmentInsertsAPointOnItThatDragsOnAtOnce) {
   // Shift+press on the second segment, 40% along it, between its control points.
   const Vec3 onSegment = before[1] + 0.4 * (before[2] - before[1]);
   const QPointF a = toWidget(w, coronal.renderer(), onSegment);
+  // Hovering says what a press would do: move a point, or (Shift) add one.
+  sendButton(w, QEvent::MouseMove, toWidget(w, coronal.renderer(), before[1]), Qt::NoButton, Qt::NoModifier);
+  EXPECT_EQ(w->cursor().shape(), Qt::SizeAllCursor);
+  sendButton(w, QEvent::MouseMove, a, Qt::NoButton, Qt::ShiftModifier);
+  EXPECT_EQ(w->cursor().shape(), Qt::CrossCursor);
   QSignalSpy changes(&editor, &ui::CurveEditor::curveChanged);
   sendButton(w, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::ShiftModifier);
   ASSERT_EQ(editor.controlPoints().size(), 4u);
@@ -578,6 +583,8 @@ TEST_F(TraceGuiTest, ShiftClickAwayFromTheCurveAndItsEndsOnlyMovesTheCrosshair) 
   for (const QPointF& p : {toWidget(w, coronal.renderer(), {-20, 0, 0}), middle + (ui::CurveEditor::kGrabPx + 6) * unit,
                            toWidget(w, coronal.renderer(), 0.5 * (before[0] + before[1])) -
                                (ui::CurveEditor::kGrabPx + 6) * unit}) {
+    sendButton(w, QEvent::MouseMove, p, Qt::NoButton, Qt::ShiftModifier);
+    EXPECT_NE(w->cursor().shape(), Qt::CrossCursor) << "the cursor promises a point";
     clickAt(w, p, Qt::LeftButton, Qt::ShiftModifier);
     EXPECT_EQ(changes.count(), 0);
     EXPECT_TRUE(same(editor.controlPoints(), before));
