@@ -54,17 +54,10 @@ class MeasureEditTest : public measuretest::MeasureToolTest {
   }
   // Where a pane's window draws the label that starts with prefix ("L-1 "), in LPS.
   static std::optional<Vec3> labelPosition(QVTKOpenGLNativeWidget* widget, const QString& prefix) {
-    vtkRendererCollection* renderers = widget->renderWindow()->GetRenderers();
-    renderers->InitTraversal();
-    while (vtkRenderer* r = renderers->GetNextItem()) {
-      vtkActor2DCollection* actors = r->GetActors2D();
-      actors->InitTraversal();
-      while (vtkActor2D* a = actors->GetNextActor2D()) {
-        auto* text = vtkTextActor::SafeDownCast(a);
-        if (!text || !text->GetInput() || !QString::fromUtf8(text->GetInput()).startsWith(prefix)) continue;
-        const double* v = text->GetPositionCoordinate()->GetValue();
-        return Vec3{v[0], v[1], v[2]};
-      }
+    for (vtkTextActor* text : measuretest::textActors(widget)) {
+      if (!QString::fromUtf8(text->GetInput()).startsWith(prefix)) continue;
+      const double* v = text->GetPositionCoordinate()->GetValue();
+      return Vec3{v[0], v[1], v[2]};
     }
     return std::nullopt;
   }

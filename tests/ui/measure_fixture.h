@@ -10,6 +10,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <vtkActor2DCollection.h>
 #include <vtkCamera.h>
@@ -87,20 +88,26 @@ inline Vec3 entry(const picking::Ray& ray) {
   return nearest - std::sqrt(std::max(0.0, kRadius * kRadius - off * off)) * d;
 }
 
-// The measurement labels ("L-1  42.3 mm") a pane's window draws, read from its renderers.
-inline QStringList measureLabels(QVTKOpenGLNativeWidget* widget) {
-  QStringList labels;
+// Every text actor a pane's window draws (the labels, the pane's own texts), from its renderers.
+inline std::vector<vtkTextActor*> textActors(QVTKOpenGLNativeWidget* widget) {
+  std::vector<vtkTextActor*> texts;
   vtkRendererCollection* renderers = widget->renderWindow()->GetRenderers();
   renderers->InitTraversal();
   while (vtkRenderer* r = renderers->GetNextItem()) {
     vtkActor2DCollection* actors = r->GetActors2D();
     actors->InitTraversal();
-    while (vtkActor2D* a = actors->GetNextActor2D()) {
-      auto* text = vtkTextActor::SafeDownCast(a);
-      if (!text || !text->GetVisibility() || !text->GetInput()) continue;
-      const QString s = QString::fromUtf8(text->GetInput());
-      if (s.contains(QRegularExpression("^[LA]-\\d+ "))) labels << s;
-    }
+    while (vtkActor2D* a = actors->GetNextActor2D())
+      if (auto* text = vtkTextActor::SafeDownCast(a); text && text->GetInput()) texts.push_back(text);
+  }
+  return texts;
+}
+
+// The measurement labels ("L-1  42.3 mm") a pane's window shows.
+inline QStringList measureLabels(QVTKOpenGLNativeWidget* widget) {
+  QStringList labels;
+  for (vtkTextActor* text : textActors(widget)) {
+    const QString s = QString::fromUtf8(text->GetInput());
+    if (text->GetVisibility() && s.contains(QRegularExpression("^[LA]-\\d+ "))) labels << s;
   }
   return labels;
 }

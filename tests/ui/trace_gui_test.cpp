@@ -186,9 +186,10 @@ class TraceGuiTest : public ::testing::Test {
     QString error;
     EXPECT_TRUE(window->saveScreenshot(dir + "/" + name + ".png", &error)) << error.toStdString();
   }
-  void setStraightTubeCurve() {  // its axis, 4 mm in from the tube's ends
-    const Vec3 d = core::normalized(kTubeEnd - kTubeStart);
-    window->curveEditor()->setControlPoints({kTubeStart + 4.0 * d, kTubeEnd - 4.0 * d});
+  void setStraightTubeCurve(bool withMiddle = false) {  // its axis, 4 mm in from the tube's ends
+    const Vec3 d = core::normalized(kTubeEnd - kTubeStart), a = kTubeStart + 4.0 * d, b = kTubeEnd - 4.0 * d;
+    if (withMiddle) window->curveEditor()->setControlPoints({a, 0.5 * (a + b), b});
+    else window->curveEditor()->setControlPoints({a, b});
     QApplication::processEvents();
   }
   // "min 5.9 mm, max 6.1 mm; area 28.3" from the cross-section text.
@@ -366,11 +367,9 @@ TEST_F(TraceGuiTest, StraightTubeCprIsCentredAndTheCrossSectionMeasuresIt) {
 }
 
 TEST_F(TraceGuiTest, DraggingAControlPointInMprMovesTheCurveAndTheCprFollows) {
-  setStraightTubeCurve();
+  setStraightTubeCurve(true);  // the middle point is dragged in the coronal pane (y = 0)
   ui::CurveEditor& editor = *window->curveEditor();
-  // Three control points: the middle one is dragged in the coronal pane (y = 0).
-  const picking::Polyline two = editor.controlPoints();
-  editor.setControlPoints({two[0], 0.5 * (two[0] + two[1]), two[1]});
+  const picking::Polyline two = {editor.controlPoints().front(), editor.controlPoints().back()};
   ui::MprView& coronal = *window->mprView(render::PatientPlane::Coronal);
   coronal.setCrosshair({20, 0, 0});
   QApplication::processEvents();
@@ -445,10 +444,8 @@ Vec3 acrossTube() {
 }
 
 TEST_F(TraceGuiTest, ShiftPressOnASegmentInsertsAPointOnItThatDragsOnAtOnce) {
-  setStraightTubeCurve();
+  setStraightTubeCurve(true);
   ui::CurveEditor& editor = *window->curveEditor();
-  const picking::Polyline two = editor.controlPoints();
-  editor.setControlPoints({two[0], 0.5 * (two[0] + two[1]), two[1]});
   const picking::Polyline before = editor.controlPoints();
   ui::MprView& coronal = coronalThroughTube();
   QVTKOpenGLNativeWidget* w = coronal.vtkWidget();
@@ -567,10 +564,8 @@ TEST_F(TraceGuiTest, RightClickRemovesAPointAndTheCurveKeepsTwo) {
 }
 
 TEST_F(TraceGuiTest, ShiftClickAwayFromTheCurveAndItsEndsOnlyMovesTheCrosshair) {
-  setStraightTubeCurve();
+  setStraightTubeCurve(true);
   ui::CurveEditor& editor = *window->curveEditor();
-  const picking::Polyline two = editor.controlPoints();
-  editor.setControlPoints({two[0], 0.5 * (two[0] + two[1]), two[1]});
   const picking::Polyline before = editor.controlPoints();
   ui::MprView& coronal = coronalThroughTube();
   QVTKOpenGLNativeWidget* w = coronal.vtkWidget();
