@@ -35,7 +35,6 @@ class CurveEditor : public QObject {
  public:
   static constexpr double kControlSpacingMm = 5.0;  // sagitta 0.2 mm on a 15 mm radius bend
   static constexpr double kSlabHalfMm = 5.0;        // the MPR panes show the curve within this
-  static constexpr double kGrabPx = 8.0;            // a press this close to a point grabs it
   static constexpr double kExtendPx = 80.0;         // Shift+press beyond an end, up to this far
 
   CurveEditor(DvrView* dvr, std::array<MprView*, 3> mpr, QObject* parent);
@@ -52,7 +51,7 @@ class CurveEditor : public QObject {
   bool save(const QString& path, QString* error) const;
   bool open(const QString& path, QString* error);
 
-  // The control point of this pane within kGrabPx of a widget position, or -1.
+  // The control point of this pane within kGrabPx (ui/pane_grab.h) of a widget position, or -1.
   int controlPointAt(MprView* pane, const QPoint& widgetPos) const;
   void moveControlPoint(int index, const picking::Vec3& lps);  // as a drag does
   // Shift+press at a widget position: a point inserted on the nearest shown segment within

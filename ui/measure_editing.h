@@ -22,7 +22,6 @@ class MprView;
 class MeasureEditing : public QObject {
   Q_OBJECT
  public:
-  static constexpr double kGrabPx = 8.0;  // as the curve's control points
 
   MeasureEditing(MeasureTool* tool, DvrView* dvr, std::array<MprView*, 3> mpr);
 

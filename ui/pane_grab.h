@@ -11,6 +11,9 @@ namespace ui {
 
 class MprView;
 
+// A press this close to a shown point grabs it (logical pixels), for every kind of point.
+constexpr double kGrabPx = 8.0;
+
 // Of points (LPS, the ones the pane shows), the index of the one nearest to widgetPos on
 // screen if it lies within grabPx logical pixels, else -1.
 int pointNear(const MprView& pane, const QPoint& widgetPos, const std::vector<core::Vec3>& points, double grabPx);

@@ -41,6 +41,7 @@
 #include "tests/ui/workstation_fixture.h"
 #include "ui/cpr_view.h"
 #include "ui/curve_editor.h"
+#include "ui/pane_grab.h"
 #include "ui/mpr_view.h"
 #include "ui/trace_tool.h"
 
@@ -575,9 +576,9 @@ TEST_F(TraceGuiTest, ShiftClickAwayFromTheCurveAndItsEndsOnlyMovesTheCrosshair) 
   const QPointF middle = toWidget(w, coronal.renderer(), before[1]);
   const QPointF across = toWidget(w, coronal.renderer(), before[1] + acrossTube());
   const QPointF unit = (across - middle) / std::hypot((across - middle).x(), (across - middle).y());
-  for (const QPointF& p : {toWidget(w, coronal.renderer(), {-20, 0, 0}), middle + (ui::CurveEditor::kGrabPx + 6) * unit,
+  for (const QPointF& p : {toWidget(w, coronal.renderer(), {-20, 0, 0}), middle + (ui::kGrabPx + 6) * unit,
                            toWidget(w, coronal.renderer(), 0.5 * (before[0] + before[1])) -
-                               (ui::CurveEditor::kGrabPx + 6) * unit}) {
+                               (ui::kGrabPx + 6) * unit}) {
     sendButton(w, QEvent::MouseMove, p, Qt::NoButton, Qt::ShiftModifier);
     EXPECT_NE(w->cursor().shape(), Qt::CrossCursor) << "the cursor promises a point";
     clickAt(w, p, Qt::LeftButton, Qt::ShiftModifier);
