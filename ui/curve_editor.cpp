@@ -20,8 +20,6 @@ namespace ui {
 using core::Vec3;
 
 namespace {
-constexpr int kClickSlopPx = 3;  // as the panes' own clicks (ui/mpr_view.cpp)
-
 Vec3 towardsViewer(const MprView& pane) {
   vtkMatrix4x4* m = pane.sliceToLps();  // its third column is the plane's normal, towards the viewer
   return {m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)};
@@ -242,7 +240,7 @@ bool CurveEditor::eventFilter(QObject* watched, QEvent* event) {
       }
       return e->button() == Qt::LeftButton && pressLeft(pane, *e);
     case QEvent::MouseMove:
-      if (removePane_ == pane && (e->pos() - removePressPos_).manhattanLength() > kClickSlopPx) removeIndex_ = -1;
+      if (removePane_ == pane && (e->pos() - removePressPos_).manhattanLength() > MprView::kClickSlopPx) removeIndex_ = -1;
       if (dragPane_ != pane) {
         if (e->buttons() == Qt::NoButton) showCursor(pane, *e);
         return false;
@@ -251,7 +249,7 @@ bool CurveEditor::eventFilter(QObject* watched, QEvent* event) {
       return true;
     case QEvent::MouseButtonRelease:
       if (e->button() == Qt::RightButton && removePane_ == pane) {
-        if (removeIndex_ >= 0 && (e->pos() - removePressPos_).manhattanLength() <= kClickSlopPx)
+        if (removeIndex_ >= 0 && (e->pos() - removePressPos_).manhattanLength() <= MprView::kClickSlopPx)
           removeControlPoint(removeIndex_);
         removePane_ = nullptr;
         removeIndex_ = -1;

@@ -24,8 +24,6 @@ namespace {
 
 using core::Vec3;
 
-constexpr int kClickSlopPx = 3;  // a press and release closer than this is a click, not a drag
-
 double voxelValue(const io::Volume& volume, const std::array<int, 3>& ijk) {
   const auto& d = volume.grid.dims;
   const size_t index = static_cast<size_t>(ijk[0] + d[0] * (ijk[1] + d[1] * static_cast<int64_t>(ijk[2])));

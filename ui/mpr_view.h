@@ -37,6 +37,8 @@ namespace ui {
 class MprView : public QWidget {
   Q_OBJECT
  public:
+  static constexpr int kClickSlopPx = 3;  // a press and release closer than this is a click, not a drag
+
   explicit MprView(render::PatientPlane plane, QWidget* parent = nullptr);
   // A pane that is no patient plane (the picked plane): it starts axial, "next slice" moves
   // away from the viewer (as in the 3D view), and setFrame gives it its plane.
