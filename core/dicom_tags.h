@@ -20,12 +20,15 @@ inline constexpr DicomTag ImageType{0x0008, 0x0008, "ImageType"};
 inline constexpr DicomTag SOPClassUID{0x0008, 0x0016, "SOPClassUID"};
 inline constexpr DicomTag SOPInstanceUID{0x0008, 0x0018, "SOPInstanceUID"};
 inline constexpr DicomTag StudyDate{0x0008, 0x0020, "StudyDate"};
+inline constexpr DicomTag SeriesDate{0x0008, 0x0021, "SeriesDate"};
 inline constexpr DicomTag ContentDate{0x0008, 0x0023, "ContentDate"};
 inline constexpr DicomTag StudyTime{0x0008, 0x0030, "StudyTime"};
+inline constexpr DicomTag SeriesTime{0x0008, 0x0031, "SeriesTime"};
 inline constexpr DicomTag ContentTime{0x0008, 0x0033, "ContentTime"};
 inline constexpr DicomTag AccessionNumber{0x0008, 0x0050, "AccessionNumber"};
 inline constexpr DicomTag Modality{0x0008, 0x0060, "Modality"};
 inline constexpr DicomTag Manufacturer{0x0008, 0x0070, "Manufacturer"};
+inline constexpr DicomTag InstitutionName{0x0008, 0x0080, "InstitutionName"};
 inline constexpr DicomTag ReferringPhysicianName{0x0008, 0x0090, "ReferringPhysicianName"};
 inline constexpr DicomTag StudyDescription{0x0008, 0x1030, "StudyDescription"};
 inline constexpr DicomTag SeriesDescription{0x0008, 0x103E, "SeriesDescription"};
@@ -35,6 +38,7 @@ inline constexpr DicomTag PatientName{0x0010, 0x0010, "PatientName"};
 inline constexpr DicomTag PatientID{0x0010, 0x0020, "PatientID"};
 inline constexpr DicomTag PatientBirthDate{0x0010, 0x0030, "PatientBirthDate"};
 inline constexpr DicomTag PatientSex{0x0010, 0x0040, "PatientSex"};
+inline constexpr DicomTag PatientAge{0x0010, 0x1010, "PatientAge"};
 inline constexpr DicomTag ScanningSequence{0x0018, 0x0020, "ScanningSequence"};
 inline constexpr DicomTag SequenceVariant{0x0018, 0x0021, "SequenceVariant"};
 inline constexpr DicomTag ScanOptions{0x0018, 0x0022, "ScanOptions"};
@@ -108,10 +112,10 @@ inline constexpr DicomTag PixelData{0x7FE0, 0x0010, "PixelData"};
 // Every tag above, for look-ups by number (and the table's own tests).
 inline constexpr DicomTag kDicomTags[] = {
     tag::TransferSyntaxUID, tag::ImageType, tag::SOPClassUID, tag::SOPInstanceUID, tag::StudyDate,
-    tag::ContentDate, tag::StudyTime, tag::ContentTime, tag::AccessionNumber, tag::Modality,
-    tag::Manufacturer, tag::ReferringPhysicianName, tag::StudyDescription, tag::SeriesDescription,
+    tag::SeriesDate, tag::ContentDate, tag::StudyTime, tag::SeriesTime, tag::ContentTime,
+    tag::AccessionNumber, tag::Modality, tag::Manufacturer, tag::InstitutionName, tag::ReferringPhysicianName, tag::StudyDescription, tag::SeriesDescription,
     tag::FrameType, tag::ComplexImageComponent, tag::PatientName, tag::PatientID,
-    tag::PatientBirthDate, tag::PatientSex, tag::ScanningSequence, tag::SequenceVariant,
+    tag::PatientBirthDate, tag::PatientSex, tag::PatientAge, tag::ScanningSequence, tag::SequenceVariant,
     tag::ScanOptions, tag::MRAcquisitionType, tag::SliceThickness, tag::KVP, tag::RepetitionTime,
     tag::EchoTime, tag::EchoNumbers, tag::MagneticFieldStrength, tag::SpacingBetweenSlices,
     tag::EchoTrainLength, tag::GantryDetectorTilt, tag::ImagerPixelSpacing, tag::PatientPosition,

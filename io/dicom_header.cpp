@@ -172,6 +172,22 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   out.seriesUid = textOf(ds, gdcmTag(core::tag::SeriesInstanceUID));
   out.description = textOf(ds, gdcmTag(core::tag::SeriesDescription));
   out.modality = textOf(ds, gdcmTag(core::tag::Modality));
+  StudyIdentity& id = out.identity;
+  id.patientName = textOf(ds, gdcmTag(core::tag::PatientName));
+  id.patientId = textOf(ds, gdcmTag(core::tag::PatientID));
+  id.patientBirthDate = textOf(ds, gdcmTag(core::tag::PatientBirthDate));
+  id.patientSex = textOf(ds, gdcmTag(core::tag::PatientSex));
+  id.patientAge = textOf(ds, gdcmTag(core::tag::PatientAge));
+  id.studyUid = textOf(ds, gdcmTag(core::tag::StudyInstanceUID));
+  id.studyDate = textOf(ds, gdcmTag(core::tag::StudyDate));
+  id.studyTime = textOf(ds, gdcmTag(core::tag::StudyTime));
+  id.studyDescription = textOf(ds, gdcmTag(core::tag::StudyDescription));
+  id.accessionNumber = textOf(ds, gdcmTag(core::tag::AccessionNumber));
+  id.institution = textOf(ds, gdcmTag(core::tag::InstitutionName));
+  id.seriesNumber = textOf(ds, gdcmTag(core::tag::SeriesNumber));
+  id.seriesDate = textOf(ds, gdcmTag(core::tag::SeriesDate));
+  id.seriesTime = textOf(ds, gdcmTag(core::tag::SeriesTime));
+  id.frameOfReferenceUid = textOf(ds, gdcmTag(core::tag::FrameOfReferenceUID));
   out.instanceNumber = int(integerOf(ds, gdcmTag(core::tag::InstanceNumber), 0));
   out.acquisitionNumber = int(integerOf(ds, gdcmTag(core::tag::AcquisitionNumber), 0));
 

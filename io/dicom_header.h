@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "io/study_identity.h"
 
 namespace io::detail {
 
@@ -47,6 +48,7 @@ struct MosaicLayout {
 struct DicomFileHeader {
   std::string path;
   std::string seriesUid, description, modality, sopClassUid;
+  StudyIdentity identity = {};
   int instanceNumber = 0, acquisitionNumber = 0;
   bool enhanced = false;
   PixelFormat pixels;

@@ -92,6 +92,7 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   s.uid = group.uid;
   s.description = first.description;
   s.modality = first.modality;
+  s.identity = first.identity;
   s.grid = layout.grid;
   // Stored images: a mosaic file is one, however many slices it holds.
   std::set<int> mosaicFiles;
@@ -263,6 +264,8 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
   volume->seriesUid = series.uid;
   volume->description = series.description;
   volume->modality = series.modality;
+  volume->identity = plan->files.empty() ? series.identity : plan->files.front().identity;
+  volume->interpolatedSlices = !plan->resample.empty();
   volume->warnings = series.warnings;
   if (!plan->files.empty()) volume->sourceFile = plan->files.front().path;
   const detail::VoxelEncoding encoding = detail::chooseEncoding(plan->files, !plan->resample.empty());

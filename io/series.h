@@ -23,6 +23,7 @@ struct Error : std::runtime_error {
 struct SeriesInfo {
   std::string uid;          // SeriesInstanceUID, with a suffix when a UID was split
   std::string description, modality;
+  StudyIdentity identity = {};  // from its first file
   core::Grid grid;          // as it will load
   VoxelType voxelType = VoxelType::Int16;  // as it will load (from the headers)
   Rescale rescale;                         // as it will load: value = voxel * slope + intercept

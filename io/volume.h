@@ -10,6 +10,7 @@
 #include "core/rescale.h"
 #include "core/volume_view.h"
 #include "core/voxel_type.h"
+#include "io/study_identity.h"
 #include "io/voxel_allocator.h"
 
 namespace io {
@@ -33,6 +34,10 @@ struct Volume {
   // One DICOM file of the series (empty for NRRD and other volume files): where a DICOM SR
   // about this volume takes its patient, study and Frame of Reference.
   std::string sourceFile;
+  StudyIdentity identity = {};  // whose images: patient, study, series number, Frame of Reference
+  // Slices were filled in by interpolation (uneven gaps resampled onto a regular grid): the
+  // panes say so, since such a slice is not one the scanner made.
+  bool interpolatedSlices = false;
 
   const void* data() const {
     return type == VoxelType::Int16 ? static_cast<const void*>(int16Voxels.data())
