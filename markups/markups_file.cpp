@@ -133,6 +133,12 @@ Document parse(const QJsonDocument& doc, OtherNodes other) {
   if (root.contains("@schema") && !root.value("@schema").toString().contains("markups-schema"))
     throw Invalid("not a Slicer markups file (its \"@schema\" is not the markups schema)");
   Document out;
+  const QJsonObject provenance = root.value("provenance").toObject();
+  out.provenance = {provenance.value("patient_id").toString().toStdString(),
+                    provenance.value("patient_name").toString().toStdString(),
+                    provenance.value("study_uid").toString().toStdString(),
+                    provenance.value("frame_of_reference_uid").toString().toStdString()};
+  const std::string frame = out.provenance.frameOfReferenceUid;
   int nodeNumber = 0;
   for (const QJsonValue& value : root.value("markups").toArray()) {
     const QJsonObject n = value.toObject();
@@ -148,19 +154,20 @@ Document parse(const QJsonDocument& doc, OtherNodes other) {
         throw Invalid(where + " has " + std::to_string(points.size()) + " points, not " + std::to_string(wanted));
     };
     if (type == "Fiducial") {
-      for (const ReadPoint& p : points) out.points.push_back({p.label, p.positionLps, p.description});
+      for (const ReadPoint& p : points) out.points.push_back({p.label, p.positionLps, p.description, frame});
     } else if (type == "Line") {
       count(2);
       out.lines.push_back({name.empty() ? "L-" + std::to_string(out.lines.size() + 1) : name,
-                           {points[0].positionLps, points[1].positionLps}});
+                           {points[0].positionLps, points[1].positionLps}, frame});
     } else if (type == "Angle") {
       count(3);
       out.angles.push_back({name.empty() ? "A-" + std::to_string(out.angles.size() + 1) : name,
-                            {points[0].positionLps, points[1].positionLps, points[2].positionLps}});
+                            {points[0].positionLps, points[1].positionLps, points[2].positionLps}, frame});
     } else {
       if (points.size() < 2)
         throw Invalid(where + " has " + std::to_string(points.size()) + " points; a curve needs at least two points");
       Curve c;
+      c.frameOfReferenceUid = frame;
       if (!name.empty()) c.name = name;
       for (const ReadPoint& p : points) c.pointsLps.push_back(p.positionLps);
       out.curves.push_back(c);
@@ -197,6 +204,14 @@ std::string markupsJson(const Document& d) {
   QJsonObject root;
   root["@schema"] = kSchema;
   root["markups"] = nodes;
+  if (!d.provenance.empty()) {
+    QJsonObject p;
+    p["patient_id"] = QString::fromStdString(d.provenance.patientId);
+    p["patient_name"] = QString::fromStdString(d.provenance.patientName);
+    p["study_uid"] = QString::fromStdString(d.provenance.studyUid);
+    p["frame_of_reference_uid"] = QString::fromStdString(d.provenance.frameOfReferenceUid);
+    root["provenance"] = p;
+  }
   return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
