@@ -8,6 +8,7 @@
 
 #include "render/pick_camera.h"
 #include "render/pick_slab.h"
+#include "ui/document/study_document.h"
 #include "ui/dvr_view.h"
 #include "ui/mpr_view.h"
 #include "ui/open_series.h"
@@ -24,6 +25,40 @@ void ClickToSlice::setSeries(std::shared_ptr<const OpenSeries> series) {
   series_ = std::move(series);
   lastPick_.reset();
   profile_->clear();
+}
+
+void ClickToSlice::setDocument(StudyDocument* document) { document_ = document; }
+
+namespace {
+bool onFrame(const markups::Point& p, const std::string& frameOfReference) {
+  return p.frameOfReferenceUid.empty() || p.frameOfReferenceUid == frameOfReference;
+}
+}  // namespace
+
+std::vector<markups::Point> ClickToSlice::picks() const {
+  std::vector<markups::Point> out;
+  if (!document_ || !series_) return out;
+  for (const markups::Point& p : document_->state().picks)
+    if (onFrame(p, series_->data.volume->identity.frameOfReferenceUid)) out.push_back(p);
+  return out;
+}
+
+std::vector<PickHow> ClickToSlice::picksHow() const {
+  std::vector<PickHow> out;
+  if (!document_ || !series_) return out;
+  const DocumentState& s = document_->state();
+  for (size_t i = 0; i < s.picks.size(); ++i)
+    if (onFrame(s.picks[i], series_->data.volume->identity.frameOfReferenceUid))
+      out.push_back(i < s.picksHow.size() ? s.picksHow[i] : PickHow{"imported", "file"});
+  return out;
+}
+
+void ClickToSlice::clearPicks() {
+  if (!document_) return;
+  DocumentState next = document_->state();
+  next.picks.clear();
+  next.picksHow.clear();
+  document_->change(next, "Clear Picks");
 }
 
 void ClickToSlice::click(const QPointF& logicalPos) {
@@ -61,9 +96,14 @@ void ClickToSlice::click(const QPointF& logicalPos) {
   }
   emit slicePlaneShown();
   for (MprView* m : mpr_) m->setCrosshair(point);
-  picks_.push_back({"P-" + std::to_string(picks_.size() + 1), point, summary.toStdString()});
-  picksHow_.push_back({picking::methodName(lastPick_->method),
-                       lastPick_->position == picking::Position::Front ? "front" : "centre"});
+  if (!document_) return;
+  DocumentState next = document_->state();
+  next.picks.push_back({"P-" + std::to_string(next.picks.size() + 1), point, summary.toStdString(),
+                        series_->data.volume->identity.frameOfReferenceUid});
+  next.picksHow.resize(next.picks.size() - 1, PickHow{"imported", "file"});
+  next.picksHow.push_back({picking::methodName(lastPick_->method),
+                           lastPick_->position == picking::Position::Front ? "front" : "centre"});
+  document_->change(next, "Pick");
 }
 
 }  // namespace ui

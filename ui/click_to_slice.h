@@ -2,8 +2,8 @@
 // chosen method on the open series' scene, and on a hit shows a view-aligned slice through
 // the point in the 3D view and moves every MPR crosshair there. A second click on the same
 // spot (render/click_spot.h), or any click while the volume is hidden, hides or shows the
-// volume instead. Keeps the last pick (for the same-spot test and tests) and the session's
-// picks (File > Export Picks).
+// volume instead. Keeps the last pick (for the same-spot test and tests); every hit is a pick
+// of the study's document (ui/document: one undoable step), which File > Export Picks writes.
 #pragma once
 #include <QObject>
 #include <QPointF>
@@ -15,6 +15,7 @@
 
 #include "render/click_spot.h"
 #include "markups/markups.h"
+#include "ui/document/document_state.h"
 #include "ui/pick_report.h"
 
 namespace ui {
@@ -23,6 +24,7 @@ class DvrView;
 class MprView;
 class PickMethodChoice;
 class ProfilePlot;
+class StudyDocument;
 struct OpenSeries;
 
 class ClickToSlice : public QObject {
@@ -32,27 +34,17 @@ class ClickToSlice : public QObject {
                QObject* parent);
 
   void setSeries(std::shared_ptr<const OpenSeries> series);  // forgets the last pick
+  void setDocument(StudyDocument* document);                 // where picks go
   void click(const QPointF& logicalPos);
   // After a change of scene or method: the same click may now pick something else.
   void forgetLastPick() { lastPick_.reset(); }
 
   const std::optional<PickReport>& lastPick() const { return lastPick_; }
-  const std::vector<markups::Point>& picks() const { return picks_; }
-  // How each of picks() was made, one per pick, as the DICOM SR records it (method
-  // "wysiwyp", "first-hit", ...; position "front" or "centre"); picks opened from a markups
-  // file are "imported" / "file".
-  struct PickHow {
-    std::string method, position;
-  };
-  const std::vector<PickHow>& picksHow() const { return picksHow_; }
-  void clearPicks() {
-    picks_.clear();
-    picksHow_.clear();
-  }
-  void addPicks(const std::vector<markups::Point>& points) {
-    picks_.insert(picks_.end(), points.begin(), points.end());
-    picksHow_.resize(picks_.size(), PickHow{"imported", "file"});
-  }
+  // The document's picks on this series' Frame of Reference (what an export of this series
+  // holds), and how each was made (ui::PickHow), one per pick.
+  std::vector<markups::Point> picks() const;
+  std::vector<PickHow> picksHow() const;
+  void clearPicks();  // one undoable step
 
  signals:
   void volumeShownRequested(bool shown);  // the same spot again, or a click on the hidden volume
@@ -66,10 +58,9 @@ class ClickToSlice : public QObject {
   ProfilePlot* profile_;
   const PickMethodChoice* choice_;
   std::shared_ptr<const OpenSeries> series_;
+  StudyDocument* document_ = nullptr;
   std::optional<PickReport> lastPick_;
   render::ClickSpot lastClick_;
-  std::vector<markups::Point> picks_;
-  std::vector<PickHow> picksHow_;
 };
 
 }  // namespace ui

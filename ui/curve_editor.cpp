@@ -10,6 +10,7 @@
 
 #include "markups/curve_markup.h"
 #include "render/curve_overlay.h"
+#include "ui/document/study_document.h"
 #include "ui/dvr_view.h"
 #include "ui/mpr_view.h"
 #include "ui/open_series.h"
@@ -44,23 +45,63 @@ void CurveEditor::setSeries(std::shared_ptr<const OpenSeries> series) {
   // Sized to the voxels: thin enough not to hide a small vessel, big enough to grab.
   dvrOverlay_->setSizes(0.4 * s, std::max(1.0, 1.2 * s));
   for (auto& o : mprOverlays_) o->setSizes(0.4 * s, std::max(1.0, 1.0 * s));
-  clear();
+  syncFromDocument();
 }
 
-void CurveEditor::setTracedCurve(const picking::Polyline& curve) {
-  setControlPoints(picking::resample(curve, kControlSpacingMm));
+void CurveEditor::setDocument(StudyDocument* document) {
+  if (document_) disconnect(document_, nullptr, this, nullptr);
+  document_ = document;
+  if (document_) connect(document_, &StudyDocument::changed, this, &CurveEditor::syncFromDocument);
+  syncFromDocument();
 }
 
-void CurveEditor::setControlPoints(const picking::Polyline& points) {
-  points_ = points.size() >= 2 ? points : picking::Polyline{};
-  dragPane_ = nullptr;
-  dragIndex_ = -1;
-  removeIndex_ = -1;
-  redraw();
+std::string CurveEditor::frameOfReference() const {
+  return series_ ? series_->data.volume->identity.frameOfReferenceUid : std::string();
+}
+
+void CurveEditor::syncFromDocument() {
+  picking::Polyline shown;
+  if (document_ && series_) {
+    const DocumentState& s = document_->state();
+    // A curve placed on a series in another Frame of Reference is not drawn on this one.
+    if (s.curve.size() >= 2 && (s.curveFrameOfReference.empty() || s.curveFrameOfReference == frameOfReference()))
+      shown = s.curve;
+  }
+  const bool live = document_ && document_->inGesture() && dragPane_;
+  points_ = std::move(shown);
+  if (!live) {
+    dragPane_ = nullptr;
+    dragIndex_ = -1;
+    removeIndex_ = -1;
+    redraw();
+  } else {
+    // The 3D view is redrawn when the drag ends: a full-quality DVR frame per mouse move would
+    // make the drag lag (seconds on llvmpipe, docs/performance.md); the MPR panes are cheap.
+    dvrOverlay_->setCurve(points_, points_);
+    for (int i = 0; i < 3; ++i) {
+      mprOverlays_[i]->setCurve(points_, points_);
+      redrawPane(i);
+    }
+  }
   emit curveChanged();
 }
 
-void CurveEditor::clear() { setControlPoints({}); }
+void CurveEditor::commit(const picking::Polyline& points, const QString& what) {
+  if (!document_ || !series_) return;
+  DocumentState next = document_->state();
+  next.curve = points.size() >= 2 ? points : picking::Polyline{};
+  next.curveFrameOfReference = next.curve.empty() ? std::string() : frameOfReference();
+  if (document_->inGesture()) document_->updateGesture(next);
+  else document_->change(next, what);
+}
+
+void CurveEditor::setTracedCurve(const picking::Polyline& curve) {
+  commit(picking::resample(curve, kControlSpacingMm), "Trace Curve");
+}
+
+void CurveEditor::setControlPoints(const picking::Polyline& points) { commit(points, "Set Curve"); }
+
+void CurveEditor::clear() { commit({}, "Clear Curve"); }
 
 bool CurveEditor::save(const QString& path, QString* error) const {
   try {
@@ -159,9 +200,9 @@ int CurveEditor::addPointAt(MprView* pane, const QPoint& widgetPos) {
 }
 
 int CurveEditor::insertPoint(int index, const Vec3& lps) {
-  points_.insert(points_.begin() + index, lps);
-  redraw();
-  emit curveChanged();
+  picking::Polyline next = points_;
+  next.insert(next.begin() + index, lps);
+  commit(next, "Add Curve Point");
   emit message(QString("Curve point %1 added: %2 points").arg(index + 1).arg(points_.size()), 3000);
   return index;
 }
@@ -172,24 +213,18 @@ bool CurveEditor::removeControlPoint(int index) {
     emit message("A curve keeps at least two points: Trace > Clear Curve removes it", 5000);
     return false;
   }
-  points_.erase(points_.begin() + index);
-  redraw();
-  emit curveChanged();
+  picking::Polyline next = points_;
+  next.erase(next.begin() + index);
+  commit(next, "Remove Curve Point");
   emit message(QString("Curve point %1 removed: %2 points").arg(index + 1).arg(points_.size()), 3000);
   return true;
 }
 
 void CurveEditor::moveControlPoint(int index, const Vec3& lps) {
   if (index < 0 || index >= static_cast<int>(points_.size())) return;
-  points_[index] = lps;
-  // The 3D view is redrawn when the drag ends: a full-quality DVR frame per mouse move would
-  // make the drag lag (seconds on llvmpipe, docs/performance.md); the MPR panes are cheap.
-  dvrOverlay_->setCurve(points_, points_);
-  for (int i = 0; i < 3; ++i) {
-    mprOverlays_[i]->setCurve(points_, points_);
-    redrawPane(i);
-  }
-  emit curveChanged();
+  picking::Polyline next = points_;
+  next[index] = lps;
+  commit(next, "Move Curve Point");
 }
 
 MprView* CurveEditor::paneOf(QObject* widget) const {
@@ -203,9 +238,13 @@ bool CurveEditor::pressLeft(MprView* pane, const QMouseEvent& e) {
   if (e.modifiers() != Qt::NoModifier && !shift) return false;
   int k = controlPointAt(pane, e.pos());
   const bool grabbed = k >= 0;
-  if (!grabbed && shift) k = addPointAt(pane, e.pos());  // drawn in 3D already
-  if (k < 0) return false;  // the pane's own left-drag (window/level) or (Shift+)click
+  int index = -1;
+  Vec3 lps;
+  if (!grabbed && !(shift && pointToAdd(pane, e.pos(), &index, &lps))) return false;  // the pane's own gesture
+  // Adding a point and dragging it on, or dragging a point, is one step of the document.
+  document_->beginGesture();
   dragPane_ = pane;
+  if (!grabbed) k = insertPoint(index, lps);  // drawn in 3D already
   dragIndex_ = k;
   // Highlights the grabbed point; it moves with the first mouse move.
   if (grabbed) redraw();
@@ -258,6 +297,7 @@ bool CurveEditor::eventFilter(QObject* watched, QEvent* event) {
       if (dragPane_ != pane) return false;
       dragPane_ = nullptr;
       dragIndex_ = -1;
+      if (document_) document_->endGesture("Edit Curve");
       redraw();
       return true;
     default:

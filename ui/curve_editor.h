@@ -7,13 +7,16 @@
 // where a point would be added. Every change emits curveChanged(), so the CPR follows live. A
 // traced curve becomes control points every kControlSpacingMm along it. Saved and opened as a
 // Slicer Curve markup (markups/curve_markup.h). Event filters on the panes' vtkWidget()s,
-// installed after the panes' own, take only the presses meant for the curve.
+// installed after the panes' own, take only the presses meant for the curve. The curve is the
+// study document's (ui/document): every edit is an undoable step of it (a drag one step),
+// and what is drawn is what the document holds, on this series' Frame of Reference.
 #pragma once
 #include <QObject>
 #include <QPoint>
 #include <QString>
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "picking/polyline.h"
@@ -29,6 +32,7 @@ namespace ui {
 class DvrView;
 class MprView;
 struct OpenSeries;
+class StudyDocument;
 
 class CurveEditor : public QObject {
   Q_OBJECT
@@ -40,7 +44,10 @@ class CurveEditor : public QObject {
   CurveEditor(DvrView* dvr, std::array<MprView*, 3> mpr, QObject* parent);
   ~CurveEditor() override;
 
-  void setSeries(std::shared_ptr<const OpenSeries> series);  // forgets the curve
+  void setSeries(std::shared_ptr<const OpenSeries> series);
+  // The open study's document: the curve shown is its curve (none when it lies in another
+  // Frame of Reference), and every edit below is a step of it.
+  void setDocument(StudyDocument* document);
   void setTracedCurve(const picking::Polyline& curve);         // resampled into control points
   void setControlPoints(const picking::Polyline& points);      // at least two, or clears
   void clear();
@@ -82,6 +89,9 @@ class CurveEditor : public QObject {
   int insertPoint(int index, const picking::Vec3& lps);
   void showCursor(MprView* pane, const QMouseEvent& e) const;  // move over a point, + where Shift adds
   bool pressLeft(MprView* pane, const QMouseEvent& e);
+  void syncFromDocument();
+  void commit(const picking::Polyline& points, const QString& what);  // a step, or a gesture's update
+  std::string frameOfReference() const;  // the series'
   void redraw();
   void redrawPane(int pane);
   MprView* paneOf(QObject* widget) const;
@@ -89,7 +99,8 @@ class CurveEditor : public QObject {
   DvrView* dvr_;
   std::array<MprView*, 3> mpr_;
   std::shared_ptr<const OpenSeries> series_;
-  picking::Polyline points_;
+  StudyDocument* document_ = nullptr;
+  picking::Polyline points_;  // the document's curve as shown (empty: none, or not on this series)
   std::unique_ptr<render::CurveOverlay> dvrOverlay_;
   std::array<std::unique_ptr<render::CurveOverlay>, 3> mprOverlays_;
   MprView* dragPane_ = nullptr;

@@ -93,6 +93,7 @@ bool MeasureEditing::eventFilter(QObject* watched, QEvent* event) {
     dragPane_ = pane;
     dragged_ = grabbed;
     moved_ = false;
+    tool_->beginDrag();  // the whole drag is one undoable step
     tool_->setGrabbed(grabbed[0], grabbed[1]);  // shown larger; it moves with the first mouse move
     return true;
   }
@@ -101,6 +102,7 @@ bool MeasureEditing::eventFilter(QObject* watched, QEvent* event) {
   if (type == QEvent::MouseMove) moved_ = true;
   if (moved_) tool_->movePoint(dragged_[0], dragged_[1], pane->widgetToLps(mouse->pos()));
   if (type == QEvent::MouseButtonRelease && mouse->button() == Qt::LeftButton) {
+    tool_->endDrag(dragged_[0]);
     if (moved_) announce(dragged_[0]);
     dragPane_ = nullptr;
     dragged_ = {-1, -1};

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "render/measure_overlay.h"
+#include "ui/document/study_document.h"
 #include "ui/dvr_view.h"
 #include "ui/measure_editing.h"
 #include "ui/mpr_view.h"
@@ -76,6 +77,49 @@ void MeasureTool::setSeries(std::shared_ptr<const OpenSeries> series) {
   redraw();
 }
 
+void MeasureTool::setDocument(StudyDocument* document) {
+  if (document_) disconnect(document_, nullptr, this, nullptr);
+  document_ = document;
+  if (document_) connect(document_, &StudyDocument::changed, this, &MeasureTool::syncFromDocument);
+  selected_ = -1;
+  syncFromDocument();
+}
+
+void MeasureTool::syncFromDocument() {
+  measurements_ = {};
+  if (document_) {
+    const DocumentState& s = document_->state();
+    measurements_.lines = s.lines;
+    measurements_.angles = s.angles;
+    measurements_.curves = s.otherCurves;
+  }
+  if (selected_ >= count()) selected_ = -1;
+  redraw();
+  emit measurementsChanged();
+}
+
+std::string MeasureTool::frameOfReference() const {
+  return series_ ? series_->data.volume->identity.frameOfReferenceUid : std::string();
+}
+
+bool MeasureTool::onSeries(int row) const {
+  if (row < 0 || row >= count()) return false;
+  const size_t lines = measurements_.lines.size();
+  const std::string& placedIn = size_t(row) < lines ? measurements_.lines[size_t(row)].frameOfReferenceUid
+                                                    : measurements_.angles[size_t(row) - lines].frameOfReferenceUid;
+  return placedIn.empty() || placedIn == frameOfReference();
+}
+
+void MeasureTool::commit(const markups::Document& next, const QString& what) {
+  if (!document_) return;
+  DocumentState state = document_->state();
+  state.lines = next.lines;
+  state.angles = next.angles;
+  state.otherCurves = next.curves;
+  if (document_->inGesture()) document_->updateGesture(state);
+  else document_->change(state, what);
+}
+
 void MeasureTool::setKind(Kind kind) {
   kind_ = kind;
   pending_.clear();
@@ -131,16 +175,18 @@ void MeasureTool::placePoint(const core::Vec3& lps) {
 }
 
 void MeasureTool::finishMeasurement() {
+  markups::Document next = measurements_;
+  QString text;
   if (kind_ == Kind::Ruler) {
-    measurements_.lines.push_back({nextName('L').toStdString(), {pending_[0], pending_[1]}});
-    emit message(QString("%1: %2").arg(nameAt(int(measurements_.lines.size()) - 1), mmText(measurements_.lines.back().lengthMm())), 8000);
+    next.lines.push_back({nextName('L').toStdString(), {pending_[0], pending_[1]}, frameOfReference()});
+    text = QString("%1: %2").arg(QString::fromStdString(next.lines.back().name), mmText(next.lines.back().lengthMm()));
   } else {
-    measurements_.angles.push_back({nextName('A').toStdString(), {pending_[0], pending_[1], pending_[2]}});
-    emit message(QString("%1: %2").arg(nameAt(count() - 1), degText(measurements_.angles.back().angleDeg())), 8000);
+    next.angles.push_back({nextName('A').toStdString(), {pending_[0], pending_[1], pending_[2]}, frameOfReference()});
+    text = QString("%1: %2").arg(QString::fromStdString(next.angles.back().name), degText(next.angles.back().angleDeg()));
   }
   pending_.clear();
-  redraw();
-  emit measurementsChanged();
+  commit(next, kind_ == Kind::Ruler ? "Place Ruler" : "Place Angle");
+  emit message(text, 8000);
 }
 
 QString MeasureTool::nextName(char prefix) const {
@@ -179,37 +225,32 @@ core::Vec3 MeasureTool::focusPointAt(int row) const {
   return measurements_.angles[size_t(row) - lines].pointsLps[1];
 }
 
-void MeasureTool::addMeasurements(const markups::Document& d) {
-  measurements_.lines.insert(measurements_.lines.end(), d.lines.begin(), d.lines.end());
-  measurements_.angles.insert(measurements_.angles.end(), d.angles.begin(), d.angles.end());
-  measurements_.curves.insert(measurements_.curves.end(), d.curves.begin(), d.curves.end());
-  selected_ = -1;
-  redraw();
-  emit measurementsChanged();
-}
-
 void MeasureTool::remove(int row) {
   if (row < 0 || row >= count()) return;
-  const size_t lines = measurements_.lines.size();
-  if (size_t(row) < lines) measurements_.lines.erase(measurements_.lines.begin() + row);
-  else measurements_.angles.erase(measurements_.angles.begin() + (row - int(lines)));
+  markups::Document next = measurements_;
+  const size_t lines = next.lines.size();
+  const QString name = nameAt(row);
+  if (size_t(row) < lines) next.lines.erase(next.lines.begin() + row);
+  else next.angles.erase(next.angles.begin() + (row - int(lines)));
   selected_ = -1;
-  redraw();
-  emit measurementsChanged();
+  commit(next, "Delete " + name);
 }
 
 void MeasureTool::clear() {
-  measurements_ = {};
   pending_.clear();
   selected_ = -1;
+  markups::Document next = measurements_;
+  next.lines.clear();
+  next.angles.clear();
+  next.curves.clear();
+  commit(next, "Clear Measurements");
   redraw();
-  emit measurementsChanged();
 }
 
 void MeasureTool::select(int row) {
   selected_ = row >= 0 && row < count() ? row : -1;
   redraw();
-  if (selected_ >= 0) emit focusRequested(focusPointAt(selected_));
+  if (selected_ >= 0 && onSeries(selected_)) emit focusRequested(focusPointAt(selected_));
 }
 
 // ---- editing (ui/measure_editing drives these) -------------------------------------------
@@ -225,17 +266,22 @@ std::vector<core::Vec3> MeasureTool::pointsAt(int row) const {
   return {p.begin(), p.end()};
 }
 
-core::Vec3& MeasureTool::pointRef(int row, int index) {
-  const size_t lines = measurements_.lines.size();
-  return size_t(row) < lines ? measurements_.lines[size_t(row)].pointsLps[size_t(index)]
-                             : measurements_.angles[size_t(row) - lines].pointsLps[size_t(index)];
-}
-
 void MeasureTool::movePoint(int row, int index, const core::Vec3& lps) {
   if (index < 0 || size_t(index) >= pointsAt(row).size()) return;
-  pointRef(row, index) = lps;
-  redraw();
-  emit measurementsChanged();
+  markups::Document next = measurements_;
+  const size_t lines = next.lines.size();
+  core::Vec3& point = size_t(row) < lines ? next.lines[size_t(row)].pointsLps[size_t(index)]
+                                          : next.angles[size_t(row) - lines].pointsLps[size_t(index)];
+  point = lps;
+  commit(next, "Move Point of " + nameAt(row));
+}
+
+void MeasureTool::beginDrag() {
+  if (document_) document_->beginGesture();
+}
+
+void MeasureTool::endDrag(int row) {
+  if (document_) document_->endGesture("Move Point of " + nameAt(row));
 }
 
 void MeasureTool::setGrabbed(int row, int index) {
@@ -271,8 +317,9 @@ SliceShown sliceShownBy(const MprView& view) {
 std::vector<Shape> shapesOf(const MeasureTool& tool, std::array<int, 2> grabbed) {
   std::vector<Shape> shapes;
   for (int row = 0; row < tool.count(); ++row)
-    shapes.push_back({tool.pointsAt(row), labelOf(tool.nameAt(row).toStdString(), tool.valueTextAt(row)),
-                      row == tool.selected(), row == grabbed[0] ? grabbed[1] : -1});
+    if (tool.onSeries(row))
+      shapes.push_back({tool.pointsAt(row), labelOf(tool.nameAt(row).toStdString(), tool.valueTextAt(row)),
+                        row == tool.selected(), row == grabbed[0] ? grabbed[1] : -1});
   if (!tool.pendingPoints().empty()) shapes.push_back({tool.pendingPoints(), "", true, -1});
   return shapes;
 }
@@ -298,6 +345,7 @@ std::vector<std::array<int, 2>> MeasureTool::pointsShownIn(const MprView& pane) 
   if (!pane.hasVolume()) return shown;
   const SliceShown slice = sliceShownBy(pane);
   for (int row = 0; row < count(); ++row) {
+    if (!onSeries(row)) continue;
     const std::vector<core::Vec3> points = pointsAt(row);
     for (size_t i = 0; i < points.size(); ++i)
       if (slice.shows(points[i])) shown.push_back({row, int(i)});

@@ -3,8 +3,10 @@
 // under the cursor, in the 3D view at the WYSIWYP pick of the click's ray (the front of the
 // picked structure by default, since one measures surfaces; the pick method is the Pick
 // menu's). Two points make a ruler, three an angle (the second is the vertex); Escape drops
-// the points placed so far. The tool holds the session's measurements as a plain
-// markups::Document (lines, angles, and curves read from files) and draws them in every pane
+// the points placed so far. The measurements are the study document's (ui/document): every
+// placement, move and deletion is an undoable step of it (a drag one step); the tool keeps
+// them as a plain markups::Document (lines, angles, and curves read from files), as the
+// document holds them, and draws those on this series' Frame of Reference in every pane
 // with render::MeasureOverlay: whole in the 3D view, what lies on or crosses the slice in an
 // MPR pane (redrawn on MprView::planeChanged). It installs its own event filter on each MPR
 // pane's vtkWidget(), so the panes' code is unchanged; the 3D view's clicks come from
@@ -36,6 +38,7 @@ class DvrView;
 class MeasureEditing;
 class MprView;
 class PickMethodChoice;
+class StudyDocument;
 struct OpenSeries;
 
 class MeasureTool : public QObject {
@@ -48,6 +51,7 @@ class MeasureTool : public QObject {
   ~MeasureTool() override;
 
   void setSeries(std::shared_ptr<const OpenSeries> series);  // drops the points being placed
+  void setDocument(StudyDocument* document);  // the measurements shown and edited are its
 
   QAction* rulerAction() const { return rulerAction_; }    // M
   QAction* angleAction() const { return angleAction_; }    // A
@@ -77,8 +81,9 @@ class MeasureTool : public QObject {
   QString nameAt(int row) const;
   QString valueTextAt(int row) const;  // "42.3 mm", "90.0 deg"
   core::Vec3 focusPointAt(int row) const;  // a ruler's middle, an angle's vertex
-  // Appends lines, angles and curves (points stay with the picks).
-  void addMeasurements(const markups::Document& document);
+  // Placed on this series' Frame of Reference (or on an unknown one): drawn and editable
+  // here; the others are listed as "not on this series".
+  bool onSeries(int row) const;
   void remove(int row);
   void clear();
   void select(int row);  // -1: none; else highlights it and emits focusRequested
@@ -89,6 +94,9 @@ class MeasureTool : public QObject {
   std::vector<core::Vec3> pointsAt(int row) const;
   std::vector<std::array<int, 2>> pointsShownIn(const MprView& pane) const;  // as the pane draws them
   void movePoint(int row, int index, const core::Vec3& lps);  // redraws; the dock's value follows
+  // A drag of a point: the moves between them make one undoable step.
+  void beginDrag();
+  void endDrag(int row);
   void setGrabbed(int row, int index);  // drawn larger while dragged; -1: none
 
  signals:
@@ -101,9 +109,11 @@ class MeasureTool : public QObject {
 
  private:
   void finishMeasurement();
+  void syncFromDocument();
+  void commit(const markups::Document& next, const QString& what);  // a step, or a drag's update
+  std::string frameOfReference() const;  // the series'
   void redraw();             // every pane's overlay, then one render of each
   void updatePane(int pane);  // an MPR pane's overlay for its current plane, no render
-  core::Vec3& pointRef(int row, int index);
   void scheduleRender();
   QString nextName(char prefix) const;
 
@@ -111,6 +121,7 @@ class MeasureTool : public QObject {
   std::array<MprView*, 3> mpr_;
   const PickMethodChoice* choice_;
   std::shared_ptr<const OpenSeries> series_;
+  StudyDocument* document_ = nullptr;
   QAction* rulerAction_;
   QAction* angleAction_;
   QAction* centreAction_;

@@ -7,7 +7,7 @@
 namespace ui {
 
 void writePicksSr(const io::Volume& volume, const std::vector<markups::Point>& picks,
-                  const std::vector<ClickToSlice::PickHow>& how, const std::vector<markups::Line>& rulers,
+                  const std::vector<PickHow>& how, const std::vector<markups::Line>& rulers,
                   const QString& outPath) {
   if (picks.empty() && rulers.empty()) throw std::runtime_error("no picks or rulers to report");
   if (how.size() != picks.size()) throw std::logic_error("one method per pick expected");

@@ -13,7 +13,7 @@ namespace ui {
 // Throws std::runtime_error (one line) when the volume is not a DICOM series, there are
 // neither picks nor rulers, or writing fails; never overwrites `outPath`.
 void writePicksSr(const io::Volume& volume, const std::vector<markups::Point>& picks,
-                  const std::vector<ClickToSlice::PickHow>& how, const std::vector<markups::Line>& rulers,
+                  const std::vector<PickHow>& how, const std::vector<markups::Line>& rulers,
                   const QString& outPath);
 
 }  // namespace ui
