@@ -380,8 +380,19 @@ void MprScene::setWindowLevel(const WindowLevel& windowLevel) {
 }
 
 void MprScene::setTexts(const std::string& sliceText, const std::string& windowLevelText) {
-  cornerTexts_[1]->SetInput(windowLevelText.c_str());
+  windowLevelText_ = windowLevelText;
+  sliceText_ = sliceText;
+  const std::string topRight = studyText_.empty() ? windowLevelText : studyText_ + "\n" + windowLevelText;
+  cornerTexts_[1]->SetInput(topRight.c_str());
   cornerTexts_[2]->SetInput(sliceText.c_str());
+}
+
+void MprScene::setAnnotations(const std::string& patientText, const std::string& studyText) {
+  patientText_ = patientText;
+  studyText_ = studyText;
+  const std::string topLeft = patientText_.empty() ? name_ : patientText_ + "\n" + name_;
+  cornerTexts_[0]->SetInput(topLeft.c_str());
+  setTexts(std::string(sliceText_), std::string(windowLevelText_));
 }
 
 void MprScene::resetView() {

@@ -61,6 +61,9 @@ class MprScene {
   double depthExtentMm() const;
   void setWindowLevel(const WindowLevel& windowLevel);
   void setTexts(const std::string& sliceText, const std::string& windowLevelText);
+  // Whose study (top left, above the pane's name) and which study and series (top right,
+  // above the W/L), one line per '\n'; UTF-8, already made safe to show by the caller.
+  void setAnnotations(const std::string& patientText, const std::string& studyText);
 
   void resetView();
   void zoomBy(double factor);
@@ -86,6 +89,7 @@ class MprScene {
   void updateCrossLines(double gapMm);  // half the central gap, in mm
 
   std::string name_;
+  std::string patientText_, studyText_, windowLevelText_, sliceText_;
   Rgb colour_;
   picking::Rescale rescale_;  // the image's voxels -> values (window/level is in values)
   PlaneAxes axes_;

@@ -21,7 +21,19 @@ std::shared_ptr<const io::Volume> volumeFromVoxels(phantom::Voxels voxels, const
 }
 
 std::shared_ptr<const io::Volume> demoVolume() {
-  return volumeFromVoxels(phantom::demoStudy(), "CT", "Sightline demo: abdominal CT phantom");
+  auto volume = std::const_pointer_cast<io::Volume>(
+      volumeFromVoxels(phantom::demoStudy(), "CT", "Sightline demo: abdominal CT phantom"));
+  // A study of its own, bound like any other: the demo's picks never reach a real patient.
+  io::StudyIdentity& id = volume->identity;
+  id.patientName = "DEMO^ABDOMEN";
+  id.patientId = "SIGHTLINE-DEMO";
+  id.patientSex = "O";
+  id.studyDescription = "Sightline demo study (synthetic phantom)";
+  id.studyUid = "2.25.316458071928744529174935162398402016";
+  id.seriesNumber = "1";
+  id.frameOfReferenceUid = "2.25.316458071928744529174935162398402017";
+  id.institution = "Sightline";
+  return volume;
 }
 
 }  // namespace ui

@@ -16,6 +16,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkRenderWindowInteractor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
 #include "render/dvr_config.h"
 #include "render/pick_camera.h"
@@ -62,6 +64,7 @@ struct DvrView::Vtk {
   vtkSmartPointer<vtkOrientationMarkerWidget> cube;
   std::optional<render::DvrPipeline> dvr;
   render::ViewSlice slice;
+  std::array<vtkSmartPointer<vtkTextActor>, 2> corners;  // whose study (top left), which (top right)
 };
 
 DvrView::DvrView(QWidget* parent) : QWidget(parent), vtk_(std::make_unique<Vtk>()) {
@@ -79,6 +82,19 @@ DvrView::DvrView(QWidget* parent) : QWidget(parent), vtk_(std::make_unique<Vtk>(
   style->AddObserver(vtkCommand::EndInteractionEvent, this, &DvrView::onInteraction);
   vtk_->cube = makeOrientationCube(vtk_->window->GetInteractor());
   vtk_->renderer->AddViewProp(vtk_->slice.prop());
+  for (size_t c = 0; c < 2; ++c) {
+    auto text = vtkSmartPointer<vtkTextActor>::New();
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    text->SetPosition(c == 0 ? 0.01 : 0.99, 0.99);
+    vtkTextProperty* p = text->GetTextProperty();
+    p->SetJustification(c == 0 ? VTK_TEXT_LEFT : VTK_TEXT_RIGHT);
+    p->SetVerticalJustification(VTK_TEXT_TOP);
+    p->SetColor(0.85, 0.85, 0.85);
+    p->SetFontSize(13);
+    p->ShadowOn();
+    vtk_->renderer->AddViewProp(text);
+    vtk_->corners[c] = text;
+  }
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(vtkWidget_);
@@ -87,6 +103,18 @@ DvrView::DvrView(QWidget* parent) : QWidget(parent), vtk_(std::make_unique<Vtk>(
 DvrView::~DvrView() = default;
 
 const render::ViewSlice& DvrView::slice() const { return vtk_->slice; }
+
+void DvrView::setAnnotations(const std::string& patientText, const std::string& studyText) {
+  const int fontPx = static_cast<int>(std::lround(13 * vtkWidget_->devicePixelRatioF()));
+  vtk_->corners[0]->SetInput(patientText.c_str());
+  vtk_->corners[1]->SetInput(studyText.c_str());
+  for (auto& c : vtk_->corners) c->GetTextProperty()->SetFontSize(fontPx);
+}
+
+std::array<std::string, 2> DvrView::annotations() const {
+  const auto text = [](vtkTextActor* a) { return std::string(a->GetInput() ? a->GetInput() : ""); };
+  return {text(vtk_->corners[0]), text(vtk_->corners[1])};
+}
 vtkRenderer* DvrView::renderer() const { return vtk_->renderer; }
 
 void DvrView::setSeries(std::shared_ptr<const OpenSeries> series) {

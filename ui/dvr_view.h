@@ -7,8 +7,10 @@
 #include <QPoint>
 #include <QPointF>
 #include <QWidget>
+#include <array>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "picking/ray.h"
 #include "picking/scene.h"
@@ -47,6 +49,10 @@ class DvrView : public QWidget {
   const render::ViewSlice& slice() const;
   void setSliceWindowLevel(double window, double level);
   void setSliceSlab(const render::Slab& slab);  // the picked pane's slab, drawn in 3D too
+  // Corner annotations: whose study (top left) and which study and series (top right), one
+  // line per '\n', UTF-8 already made safe to show. Drawn with the next render.
+  void setAnnotations(const std::string& patientText, const std::string& studyText);
+  std::array<std::string, 2> annotations() const;
 
   // The viewing direction (unit, from the camera towards the focal point).
   core::Vec3 viewDirection() const;

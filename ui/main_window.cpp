@@ -31,6 +31,9 @@
 #include "ui/curve_editor.h"
 #include "ui/trace_tool.h"
 #include "ui/demo_volume.h"
+#include "ui/document/document_library.h"
+#include "ui/document/identity_text.h"
+#include "ui/document/study_document.h"
 #include "ui/dvr_view.h"
 #include "ui/open_series.h"
 #include "pacs/servers_file.h"
@@ -80,6 +83,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle("Sightline");
   setAcceptDrops(true);
   loader_ = new LoadWorker(this);
+  documents_ = new DocumentLibrary(this);
   pickChoice_ = new PickMethodChoice(this);
   buildPanes();
   profile_ = new ProfilePlot;
@@ -179,6 +183,12 @@ void MainWindow::buildActions() {
     dialog->show();
   });
   pacsStore_ = new PacsStore(QString::fromStdString(pacs::defaultServersPath()), this);
+  hidePatientAction_ = new QAction("Hide &Patient Details", this);
+  hidePatientAction_->setObjectName("hidePatientAction");
+  hidePatientAction_->setCheckable(true);
+  hidePatientAction_->setToolTip("Hide name, ID, birth date, dates and institution in the title and every pane "
+                                 "(for screenshots and teaching)");
+  connect(hidePatientAction_, &QAction::toggled, this, [this] { showIdentity(); });
   hideDvrAction_ = new QAction("&Hide 3D Volume", this);
   hideDvrAction_->setCheckable(true);
   hideDvrAction_->setShortcut(Qt::Key_H);
@@ -237,8 +247,8 @@ void MainWindow::buildMenus() {
     }
     pacsStore_->chooseServerAndStore([this](const QString& path) {
       if (!series_) throw std::runtime_error("no series open");
-      writePicksSr(*series_->data.volume, clickToSlice_->picks(), clickToSlice_->picksHow(),
-                   measure_->measurements().lines, path);
+      const markups::Document d = markupsOfSeries();
+      writePicksSr(*series_->data.volume, d.points, clickToSlice_->picksHow(), d.lines, path);
     });
   })->setObjectName("storePicksToPacsAction");
   file->addAction("Open C&urve (Slicer .mrk.json)...", this, [this] {
@@ -253,8 +263,13 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  edit->addAction(documents_->undoAction());
+  edit->addAction(documents_->redoAction());
+
   QMenu* view = viewMenu_ = menuBar()->addMenu("&View");
   view->addAction(hideDvrAction_);
+  view->addAction(hidePatientAction_);
   view->addAction("&Reset Views", this, [this] {
     dvr_->resetCamera();
     for (MprView* m : mpr_) m->resetView();
@@ -490,8 +505,13 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   std::shared_ptr<OpenSeries> series = makeOpenSeries(volume, label);  // throws before anything changes
   if (!presetName.empty()) applyPreset(series->scene, presetName);
   series_ = std::move(series);
+  // The study's document: the same study (another series of it, or opened again) keeps its
+  // picks, measurements and curve; another study has its own, and nothing of this one shows.
+  document_ = documents_->open(volume->identity, label);
   clickToSlice_->setSeries(series_);
+  clickToSlice_->setDocument(document_);
   measure_->setSeries(series_);
+  measure_->setDocument(document_);
   trace_->setSeries(series_);
   cpr_->setSeries(series_);
   rendering_->setSeries(series_);
@@ -509,14 +529,15 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   dvr_->setSliceWindowLevel(wl.window, wl.level);
   cpr_->setWindowLevel(wl.window, wl.level);
   curve_->setSeries(series_);  // after the panes have the volume: it draws in them
+  curve_->setDocument(document_);
+  showIdentity();
   const core::Grid& g = volume->grid;
-  setWindowTitle(QString("Sightline - %1").arg(label));
   pickLabel_->setText(QString("%1: %2 x %3 x %4 voxels of %5 x %6 x %7 mm. Click the 3D view to place a slice.")
-                          .arg(QString::fromStdString(volume->description.empty() ? volume->modality : volume->description))
+                          .arg(untrustedText(volume->description.empty() ? volume->modality : volume->description))
                           .arg(g.dims[0]).arg(g.dims[1]).arg(g.dims[2])
                           .arg(g.spacingMm[0], 0, 'g', 3).arg(g.spacingMm[1], 0, 'g', 3).arg(g.spacingMm[2], 0, 'g', 3));
   QStringList warnings;
-  for (const std::string& w : volume->warnings) warnings << QString::fromStdString(w);
+  for (const std::string& w : volume->warnings) warnings << untrustedText(w);
   warningsLabel_->setText(warnings.size() == 1 ? "1 load warning" : QString("%1 load warnings").arg(warnings.size()));
   warningsLabel_->setToolTip("The loader warned:\n" + warnings.join("\n"));
   warningsLabel_->setVisible(!warnings.isEmpty());
@@ -648,6 +669,25 @@ void MainWindow::onCursorMoved(const core::Vec3& lps, bool inside, std::array<in
 QString MainWindow::pickStatusText() const { return pickLabel_->text(); }
 QString MainWindow::cursorStatusText() const { return cursorLabel_->text(); }
 
+void MainWindow::showIdentity() {
+  if (!series_) {
+    setWindowTitle("Sightline");
+    return;
+  }
+  const bool hide = hidePatientAction_->isChecked();
+  const io::Volume& v = *series_->data.volume;
+  setWindowTitle(ui::windowTitle(v.identity, v.description, hide));
+  const std::string patientText = patientLines(v.identity, hide).join("\n").toStdString();
+  const std::string studyText =
+      (studyLines(v.identity, v.description, v.modality, hide) + geometryNotes(v.grid, v.interpolatedSlices))
+          .join("\n")
+          .toStdString();
+  for (MprView* m : mpr_) m->setAnnotations(patientText, studyText);
+  picked_->setAnnotations(patientText, studyText);
+  dvr_->setAnnotations(patientText, studyText);
+  dvr_->render();
+}
+
 void MainWindow::renderAll() {
   dvr_->render();
   for (MprView* m : mpr_) m->vtkWidget()->renderWindow()->Render();
@@ -666,12 +706,22 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
   return true;
 }
 
+markups::Document MainWindow::markupsOfSeries() const {
+  if (!series_ || !document_) return {};
+  const io::StudyIdentity& id = series_->data.volume->identity;
+  markups::Document d = markupsIn(document_->state(), id.frameOfReferenceUid);
+  d.provenance = {id.patientId, id.patientName, id.studyUid, id.frameOfReferenceUid};
+  return d;
+}
+
 bool MainWindow::exportPicks(const QString& path, QString* error) const {
+  // What is exported is what this series shows: the open study's markups in its Frame of
+  // Reference, bound to its patient and study (markups::Provenance, the SR's own header).
+  const markups::Document d = markupsOfSeries();
   if (path.endsWith(".dcm", Qt::CaseInsensitive)) {  // DICOM SR (ui/sr_export.h)
     try {
       if (!series_) throw std::runtime_error("no series open");
-      writePicksSr(*series_->data.volume, clickToSlice_->picks(), clickToSlice_->picksHow(),
-                   measure_->measurements().lines, path);
+      writePicksSr(*series_->data.volume, d.points, clickToSlice_->picksHow(), d.lines, path);
       return true;
     } catch (const std::exception& e) {
       if (error) *error = QString::fromStdString(e.what());
@@ -679,10 +729,8 @@ bool MainWindow::exportPicks(const QString& path, QString* error) const {
     }
   }
   try {
-    markups::Document document = measure_->measurements();
-    document.points = clickToSlice_->picks();
-    if (curve_->hasCurve()) document.curves.push_back(markups::Curve{"Trace", curve_->controlPoints()});
-    markups::writeMarkupsFile(path.toStdString(), document);
+    if (!series_) throw markups::MarkupsError("no series open");
+    markups::writeMarkupsFile(path.toStdString(), d);
     return true;
   } catch (const markups::MarkupsError& e) {
     if (error) *error = QString::fromStdString(e.what());
@@ -690,29 +738,76 @@ bool MainWindow::exportPicks(const QString& path, QString* error) const {
   }
 }
 
+void MainWindow::refuse(const QString& objectName, const QString& title, const QString& text, const QString& info) {
+  statusBar()->showMessage(text, 10000);
+  auto* box = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, this);
+  box->setObjectName(objectName);
+  box->setInformativeText(info);
+  box->setTextFormat(Qt::PlainText);  // names and UIDs from files are text, never markup
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
 bool MainWindow::openMarkups(const QString& path) {
   markups::Document document;
   try {
+    if (!series_ || !document_) throw markups::MarkupsError("open a study before its markups");
     document = markups::readMarkupsFile(path.toStdString());
   } catch (const markups::MarkupsError& e) {
-    statusBar()->showMessage("Could not open: " + QString::fromStdString(e.what()), 10000);
-    auto* box = new QMessageBox(QMessageBox::Critical, "Could Not Open Markups", QString::fromStdString(e.what()),
-                                QMessageBox::Ok, this);
-    box->setObjectName("markupsErrorDialog");
-    box->setInformativeText("The picks and measurements are unchanged.");
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    box->open();
+    refuse("markupsErrorDialog", "Could Not Open Markups", "Could not open: " + untrustedText(e.what()),
+           "The picks and measurements are unchanged.");
     return false;
   }
-  clickToSlice_->addPicks(document.points);
-  // One curve is shown and edited at a time: the file's first goes to the curve editor (as
-  // Open Curve would), any others are carried with the measurements into the next export.
-  markups::Document measurements = document;
-  if (!measurements.curves.empty() && series_) {
-    curve_->setControlPoints(measurements.curves.front().pointsLps);
-    measurements.curves.erase(measurements.curves.begin());
+  // Markups made on another patient or in another Frame of Reference are refused, never
+  // drawn: their positions mean nothing on these images.
+  const io::StudyIdentity& id = series_->data.volume->identity;
+  const markups::Provenance& p = document.provenance;
+  const bool otherPatient = !p.patientId.empty() && p.patientId != id.patientId;
+  const bool otherFrame = !p.frameOfReferenceUid.empty() && p.frameOfReferenceUid != id.frameOfReferenceUid;
+  if (otherPatient || otherFrame) {
+    const QString why =
+        otherPatient ? QString("These markups were made on %1; the open study is %2.")
+                           .arg(patientNamed(p.patientName, p.patientId), patientNamed(id.patientName, id.patientId))
+                     : QString("These markups are in Frame of Reference %1; the open series is in %2.")
+                           .arg(untrustedText(p.frameOfReferenceUid),
+                                id.frameOfReferenceUid.empty() ? QString("none") : untrustedText(id.frameOfReferenceUid));
+    refuse("markupsMismatchDialog", "Markups Not for This Study", QString("Refused %1. %2").arg(path, why),
+           "Nothing was added. Open the study they were made on first.");
+    return false;
   }
-  measure_->addMeasurements(measurements);
+  // One undoable step. Positions take this series' Frame of Reference when the file names none.
+  DocumentState next = document_->state();
+  const std::string frame = id.frameOfReferenceUid;
+  const auto bind = [&frame](std::string& placedIn) {
+    if (placedIn.empty()) placedIn = frame;
+  };
+  for (markups::Point point : document.points) {
+    bind(point.frameOfReferenceUid);
+    next.picksHow.resize(next.picks.size(), PickHow{"imported", "file"});
+    next.picks.push_back(point);
+    next.picksHow.push_back({"imported", "file"});
+  }
+  for (markups::Line line : document.lines) {
+    bind(line.frameOfReferenceUid);
+    next.lines.push_back(line);
+  }
+  for (markups::Angle angle : document.angles) {
+    bind(angle.frameOfReferenceUid);
+    next.angles.push_back(angle);
+  }
+  // One curve is shown and edited at a time: the file's first becomes it (as Open Curve would),
+  // any others are carried into the next export.
+  for (size_t i = 0; i < document.curves.size(); ++i) {
+    markups::Curve curve = document.curves[i];
+    bind(curve.frameOfReferenceUid);
+    if (i == 0) {
+      next.curve = curve.pointsLps;
+      next.curveFrameOfReference = curve.frameOfReferenceUid;
+    } else {
+      next.otherCurves.push_back(curve);
+    }
+  }
+  document_->change(next, "Open Markups");
   statusBar()->showMessage(QString("Opened %1: %2 points, %3 rulers, %4 angles, %5 curves")
                                .arg(path).arg(document.points.size()).arg(document.lines.size())
                                .arg(document.angles.size()).arg(document.curves.size()), 8000);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/series.h"
+#include "markups/markups.h"
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
 #include "render/mpr_geometry.h"
@@ -28,6 +29,8 @@ namespace ui {
 
 struct OpenSeries;
 class ClickToSlice;
+class DocumentLibrary;
+class StudyDocument;
 class CprView;
 class CurveEditor;
 class TraceTool;
@@ -91,16 +94,25 @@ class MainWindow : public QMainWindow {
   CprView* cprView() const { return cpr_; }
 
   bool saveScreenshot(const QString& path, QString* error);
-  // File > Export Picks: the picks, rulers, angles and curves as one Slicer markups file.
+  // File > Export Picks: the picks, rulers, angles and curves on this series as one Slicer
+  // markups file (with its provenance) or a DICOM SR.
   bool exportPicks(const QString& path, QString* error) const;
   // File > Open Markups: adds the file's points to the picks, its rulers and angles to the
-  // measurements, and shows its first curve in the curve editor (others are kept for export). A file that cannot be read (not Slicer markups, another
-  // coordinate system, ...) opens the error dialog (objectName markupsErrorDialog), changes
-  // nothing and returns false.
+  // measurements, and shows its first curve in the curve editor (others are kept for export),
+  // as one undoable step. A file that cannot be read (not Slicer markups, another coordinate
+  // system, ...) opens the error dialog (objectName markupsErrorDialog); one made on another
+  // patient or in another Frame of Reference the refusal naming both (markupsMismatchDialog);
+  // either changes nothing and returns false.
   bool openMarkups(const QString& path);
+  // What of the open study's document lies on the open series (its Frame of Reference),
+  // bound to its patient and study: what Export Picks and Store Picks write.
+  markups::Document markupsOfSeries() const;
   MeasureTool* measureTool() const { return measure_; }
 
   const OpenSeries* series() const { return series_.get(); }
+  // The open study's document (ui/document): what the reader made in it, and its undo history.
+  StudyDocument* document() const { return document_; }
+  DocumentLibrary* documents() const { return documents_; }
   DvrView* dvrView() const { return dvr_; }
   MprView* mprView(render::PatientPlane plane) const { return mpr_[static_cast<int>(plane)]; }
   // The picked plane as a 2D pane (P): it and the 3D view side by side, or the 2x2 grid.
@@ -145,10 +157,15 @@ class MainWindow : public QMainWindow {
   void moveCrosshairs(const core::Vec3& lps, MprView* except);
   void onCursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void applyWindowLevel(double window, double level, MprView* except);
+  void showIdentity();
+  // A refusal or error as a dialog (objectName for tests) and in the status bar.
+  void refuse(const QString& objectName, const QString& title, const QString& text, const QString& info);  // title bar and every pane's corner annotations for the open study
   void showHelp();
   void showAbout();
 
   std::shared_ptr<OpenSeries> series_;
+  DocumentLibrary* documents_ = nullptr;
+  StudyDocument* document_ = nullptr;
   DvrView* dvr_ = nullptr;
   std::array<MprView*, 3> mpr_{};
   std::array<QWidget*, 4> panes_{};
@@ -176,6 +193,7 @@ class MainWindow : public QMainWindow {
 
   QAction* openAction_ = nullptr;
   QAction* hideDvrAction_ = nullptr;
+  QAction* hidePatientAction_ = nullptr;  // View > Hide Patient Details
   QAction* openPacsAction_ = nullptr;  // File > Open from PACS (ui/pacs_dialog.h)
   PacsStore* pacsStore_ = nullptr;     // File > Store Picks to PACS
   QMenu* viewMenu_ = nullptr;

@@ -191,6 +191,12 @@ vtkMatrix4x4* MprView::sliceToLps() const { return scene_->sliceToLps(); }
 vtkRenderer* MprView::renderer() const { return scene_->renderer(); }
 std::array<std::string, 4> MprView::orientationLabels() const { return scene_->orientationLabels(); }
 
+void MprView::setAnnotations(const std::string& patientText, const std::string& studyText) {
+  annotations_ = {patientText, studyText};
+  scene_->setAnnotations(patientText, studyText);
+  render();
+}
+
 std::string MprView::sliceText() const {
   if (!hasVolume()) return "";
   const Vec3 normal = scrollDirection();
@@ -201,9 +207,12 @@ std::string MprView::sliceText() const {
   // The position along the scroll axis, named by the side it lies on: "S 45.0 mm", "I 12.5 mm".
   const double positionMm = dot(crosshairLps_, normal);
   const std::string side = render::orientationLetters(positionMm >= 0 ? normal : -1.0 * normal);
-  char text[160];
+  // How thick one slice of the pane is: the volume's spacing along its normal.
+  const double thickMm = sliceStepMm();
+  char text[200];
   if (slice >= 1 && slice <= count)
-    std::snprintf(text, sizeof text, "Slice %d/%d\n%s %.1f mm", slice, count, side.c_str(), std::abs(positionMm));
+    std::snprintf(text, sizeof text, "Slice %d/%d, %.1f mm thick\n%s %.1f mm", slice, count, thickMm, side.c_str(),
+                  std::abs(positionMm));
   else
     std::snprintf(text, sizeof text, "Outside (%d slices)\n%s %.1f mm", count, side.c_str(), std::abs(positionMm));
   const render::Slab s = scene_->slab();

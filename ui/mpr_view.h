@@ -91,6 +91,10 @@ class MprView : public QWidget {
   vtkRenderer* renderer() const;                // its camera maps pixels to LPS
   std::array<std::string, 4> orientationLabels() const;  // left, right, top, bottom edge
   std::string sliceText() const;                // e.g. "Slice 12/40\nS 5.0 mm"
+  // Corner annotations above the pane's name (top left) and its W/L (top right): whose
+  // study and which series, one line per '\n', UTF-8 already made safe to show.
+  void setAnnotations(const std::string& patientText, const std::string& studyText);
+  std::array<std::string, 2> annotations() const { return annotations_; }
   core::Vec3 widgetToLps(const QPoint& widgetPos) const;  // on the slice plane
   QPointF lpsToWidget(const core::Vec3& lps) const;        // logical pixels, continuous
 
@@ -122,6 +126,7 @@ class MprView : public QWidget {
   void reportCursor(const QPoint& widgetPos);
 
   render::PatientPlane plane_;
+  std::array<std::string, 2> annotations_;
   double scrollSign_ = 1;  // scrollDirection() = scrollSign_ * (away from the viewer)
   bool slabClamped_ = false;
   render::Slab requestedSlab_;  // as asked for: a turn may allow more of it than the last clamp

@@ -385,11 +385,11 @@ TEST_F(MprViewTest, SliceTextNumbersTheSliceAndNamesThePositionsSide) {
     const char* text;
   };
   const Case cases[] = {
-      {PatientPlane::Axial, {5, -8, -9.0}, "Slice 4/24\nI 9.0 mm"},       // k = 3.1
-      {PatientPlane::Axial, {5, -8, 20.5}, "Slice 16/24\nS 20.5 mm"},     // k = 14.9
-      {PatientPlane::Coronal, {5, -20, 12}, "Slice 5/36\nA 20.0 mm"},     // j = 4.17
-      {PatientPlane::Sagittal, {2.0, -8, 12}, "Slice 17/40\nL 2.0 mm"},   // i = 15.75
-      {PatientPlane::Sagittal, {-3.5, -8, 12}, "Slice 10/40\nR 3.5 mm"},  // i = 8.875
+      {PatientPlane::Axial, {5, -8, -9.0}, "Slice 4/24, 2.5 mm thick\nI 9.0 mm"},       // k = 3.1
+      {PatientPlane::Axial, {5, -8, 20.5}, "Slice 16/24, 2.5 mm thick\nS 20.5 mm"},     // k = 14.9
+      {PatientPlane::Coronal, {5, -20, 12}, "Slice 5/36, 0.9 mm thick\nA 20.0 mm"},     // j = 4.17
+      {PatientPlane::Sagittal, {2.0, -8, 12}, "Slice 17/40, 0.8 mm thick\nL 2.0 mm"},   // i = 15.75
+      {PatientPlane::Sagittal, {-3.5, -8, 12}, "Slice 10/40, 0.8 mm thick\nR 3.5 mm"},  // i = 8.875
       {PatientPlane::Axial, {5, -8, 45}, "Outside (24 slices)\nS 45.0 mm"},  // k = 24.7
   };
   for (const Case& c : cases) {

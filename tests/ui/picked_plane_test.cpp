@@ -188,11 +188,13 @@ double brightShare(vtkImageData* image) {
   return double(bright) / double(all);
 }
 
+// The 3D view's frame without its top fifth, where the corner annotations (whose study) are.
 double brightShare(const QImage& image) {
   size_t bright = 0;
-  for (int y = 0; y < image.height(); ++y)
+  const int top = image.height() / 5;
+  for (int y = top; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) bright += qGray(image.pixel(x, y)) > 128;
-  return double(bright) / (double(image.width()) * image.height());
+  return double(bright) / (double(image.width()) * (image.height() - top));
 }
 
 // One plane, one slab: with the volume hidden, the 3D view's slice thickens as the picked pane

@@ -53,7 +53,8 @@ TEST_F(LoadTest, GeneratedSeriesOpensWithItsGeometryAndBecomesRecent) {
   }
   EXPECT_EQ(window->series()->label, sphereSeriesFolder());
   EXPECT_TRUE(QSettings().value("recentFolders").toStringList().contains(sphereSeriesFolder()));
-  EXPECT_TRUE(window->windowTitle().contains(sphereSeriesFolder()));
+  // The title names whose study it is (the phantom writer's patient), not where it came from.
+  EXPECT_TRUE(window->windowTitle().contains("Phantom, Sightline (ID SIGHTLINE-PHANTOM)")) << window->windowTitle().toStdString();
 }
 
 TEST_F(LoadTest, DroppingAFolderOpensIt) {
