@@ -22,7 +22,8 @@ if(NOT SIGHTLINE_FUZZ)
     dimse_tls.cpp        # DICOM TLS layer from the servers file's "tls"
     dimse_client.cpp     # C-ECHO, C-FIND, C-GET, C-STORE
     client.cpp           # the client for a server's protocol
-    sr_writer.cpp)       # picks and rulers as a TID 1500 Measurement Report
+    sr_writer.cpp        # picks and rulers as a TID 1500 Measurement Report
+    sr_reader.cpp)       # measurement reports (ours, other viewers') read back as LPS measurements
   target_link_libraries(sightline_pacs PUBLIC Sightline::pacs_formats Qt5::Core
     PRIVATE Qt5::Network DCMTK::dcmnet DCMTK::dcmtls DCMTK::dcmsr DCMTK::dcmdata DCMTK::oflog)
 endif()
