@@ -1,5 +1,5 @@
 // sightline-imaging: the commands that load a volume or write phantoms (picking, reformat,
-// render's reslice, phantom, accuracy).
+// render's reslice, phantom, accuracy), and sr (a measurement report read against a series).
 #include "cli/program_main.h"
 
 int main(int argc, char** argv) {
@@ -12,5 +12,6 @@ int main(int argc, char** argv) {
                            {"reslice", cli::runReslice},
 #endif
                            {"demo", cli::runDemo},
-                           {"study", cli::runStudy}});
+                           {"study", cli::runStudy},
+                           {"sr", cli::runSr}});
 }

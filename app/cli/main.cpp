@@ -41,6 +41,7 @@ const Command kCommands[] = {
 #endif
     {"demo", "sightline-imaging", "demo OUTDIR"},
     {"study", "sightline-imaging", "study [--out DIR] [--json] [--data DIR]"},
+    {"sr", "sightline-imaging", "sr FILE.dcm --images DIR [--series UID] [--json] [--mrk OUT.mrk.json]"},
     {"pacs", "sightline-pacs",
      "pacs echo|studies|series|get|store --server NAME [--servers FILE] [--timeout S] ...\n"
      "       studies [--patient-name P] [--patient-id ID] [--date YYYYMMDD[-YYYYMMDD]] [--modality M]\n"
