@@ -41,3 +41,9 @@ if(SIGHTLINE_GUI)
     LIBS sightline_pacs_testing Sightline::ui sightline_test_gui sightline_test_support Qt5::Test)
   sightline_vtk_autoinit(pacs_gui)
 endif()
+
+# Measurement reports read back (pacs/sr_reader, `sightline-cli sr`): phantom series and
+# reports written in the test (DCMTK's SR API, pacs::writeMeasurementReport); no Orthanc.
+sightline_add_test(NAME pacs_sr_reader LABELS unit pacs TIMEOUT 120
+  SOURCES sr_reader_test.cpp
+  LIBS Sightline::pacs Sightline::phantom Sightline::markups sightline_test_support DCMTK::dcmsr DCMTK::dcmdata Qt5::Core)
