@@ -128,6 +128,7 @@ struct Shape {
   std::string imageUid, imageClassUid;       // 2D: SELECTED FROM this image
   int frame = 0;                             // its Referenced Frame Number (0: none)
   std::string frameOfReference;              // 3D
+  bool sameGroup = false;  // in the previous shape's measurement group (a bidirectional)
 };
 
 struct Identity {
@@ -174,15 +175,18 @@ void writeReport(const std::string& path, const Identity& id, const std::vector<
   sibling(T::RT_contains, T::VT_Container, DSRCodedEntryValue("126010", "DCM", "Imaging Measurements"));
   bool first = true;
   for (const Shape& s : shapes) {
-    const DSRCodedEntryValue group("125007", "DCM", "Measurement Group");
-    if (first) child(T::RT_contains, T::VT_Container, group);
-    else sibling(T::RT_contains, T::VT_Container, group);
-    first = false;
-    child(T::RT_hasObsContext, T::VT_Text, DSRCodedEntryValue("112039", "DCM", "Tracking Identifier"))
-        .setStringValue(s.trackingId.c_str(), OFFalse);
-    char uid[100];
-    sibling(T::RT_hasObsContext, T::VT_UIDRef, DSRCodedEntryValue("112040", "DCM", "Tracking Unique Identifier"))
-        .setStringValue(dcmGenerateUniqueIdentifier(uid), OFFalse);
+    if (!s.sameGroup || first) {
+      if (!first) tree.goUp();  // out of the previous group
+      const DSRCodedEntryValue group("125007", "DCM", "Measurement Group");
+      if (first) child(T::RT_contains, T::VT_Container, group);
+      else sibling(T::RT_contains, T::VT_Container, group);
+      first = false;
+      child(T::RT_hasObsContext, T::VT_Text, DSRCodedEntryValue("112039", "DCM", "Tracking Identifier"))
+          .setStringValue(s.trackingId.c_str(), OFFalse);
+      char uid[100];
+      sibling(T::RT_hasObsContext, T::VT_UIDRef, DSRCodedEntryValue("112040", "DCM", "Tracking Unique Identifier"))
+          .setStringValue(dcmGenerateUniqueIdentifier(uid), OFFalse);
+    }
     const T::E_ValueType coordType = s.threeD ? T::VT_SCoord3D : T::VT_SCoord;
     const DSRCodedEntryValue region("111030", "DCM", "Image Region");
     DSRContentItem* coords;
@@ -210,7 +214,6 @@ void writeReport(const std::string& path, const Identity& id, const std::vector<
       tree.goUp();
     }
     if (s.num) tree.goUp();
-    tree.goUp();
   }
   DcmFileFormat out;
   check(doc.write(*out.getDataset()), "writing the data set");
@@ -336,6 +339,33 @@ TEST(SrReader, OhifRulerAngleAndArrowMapThroughTheObliqueImageGeometry) {
   // The corner is half a pixel before the first pixel's centre along both image axes.
   const core::Vec3 corner = t.grid.indexToLps(-0.5, -0.5, 0);
   expectPoints(m2, {lps(corner)});
+}
+
+TEST(SrReader, BidirectionalGroupNamesEachAxis) {
+  const Series s = writeSeries("bidi-series");
+  const phantom::SeriesTruth& t = s.truth;
+  const double sx = t.grid.spacingMm.x, sy = t.grid.spacingMm.y;
+  const std::string image = fileOfSlice(t, 1).sopInstanceUid;
+  // The long axis along the rows (columns 2..18), the short one along the columns (rows 3..11).
+  Shape longAxis{"Bidi 1", Num{"103339001", "SCT", "Long Axis", 16 * sx, "mm"}, false, T::GT_Polyline, T::GT3_Polyline,
+                 {{2, 7, 0}, {18, 7, 0}}, image, t.sopClassUid, 0, ""};
+  Shape shortAxis{"Bidi 1", Num{"103340004", "SCT", "Short Axis", 8 * sy, "mm"}, false, T::GT_Polyline, T::GT3_Polyline,
+                  {{10, 3, 0}, {10, 11, 0}}, image, t.sopClassUid, 0, "", true};
+  const std::string report = scratch("bidi") + "/bidi.dcm";
+  writeReport(report, identityOf(s), {longAxis, shortAxis});
+  const QJsonArray ms = runJson({"sr", report, "--images", s.dir, "--json"}).value("measurements").toArray();
+  ASSERT_EQ(ms.size(), 2);
+  const QJsonObject l = ms.at(0).toObject(), sh = ms.at(1).toObject();
+  EXPECT_EQ(l.value("label").toString(), "Bidi 1 (Long Axis)");
+  EXPECT_EQ(sh.value("label").toString(), "Bidi 1 (Short Axis)");
+  EXPECT_EQ(l.value("type").toString(), "ruler");
+  EXPECT_EQ(sh.value("type").toString(), "ruler");
+  expectPoints(l, {imagePointLps(t, 1, 2, 7), imagePointLps(t, 1, 18, 7)});
+  expectPoints(sh, {imagePointLps(t, 1, 10, 3), imagePointLps(t, 1, 10, 11)});
+  const QJsonArray lp = l.value("points_lps").toArray(), sp = sh.value("points_lps").toArray();
+  EXPECT_NEAR(distance(pointOf(lp.at(0)), pointOf(lp.at(1))), 16 * sx, kTolMm);
+  EXPECT_NEAR(distance(pointOf(sp.at(0)), pointOf(sp.at(1))), 8 * sy, kTolMm);
+  EXPECT_NEAR(l.value("value").toDouble(), 16 * sx, 1e-6);
 }
 
 TEST(SrReader, PixelCentresLandOnTheWritersVoxelCentres) {
