@@ -80,7 +80,7 @@ struct Series {
 };
 
 // A 20 x 14 x 5 series, oblique, 0.7 mm columns, 1.3 mm rows, 2.5 mm slices.
-Series writeSeries(const std::string& name, bool enhanced = false, const std::string& patientId = "SR-READ-1") {
+Series writeSeries(const std::string& name, bool enhanced = false, const std::string& studyUid = "") {
   phantom::Voxels v;
   v.grid.dims = {20, 14, 5};
   v.grid.spacingMm = {0.7, 1.3, 2.5};
@@ -89,8 +89,9 @@ Series writeSeries(const std::string& name, bool enhanced = false, const std::st
   v.int16Voxels.resize(size_t(v.grid.voxelCount()));
   for (size_t n = 0; n < v.int16Voxels.size(); ++n) v.int16Voxels[n] = int16_t(n % 97);
   phantom::SeriesOptions o;
-  o.patientId = patientId;
+  o.patientId = "SR-READ-1";
   o.patientName = "Reader^Sr";
+  o.studyUid = studyUid;  // empty: a new study
   o.enhancedMultiFrame = enhanced;
   o.fileNaming = phantom::FileNaming::Shuffled;
   Series s;
@@ -584,7 +585,8 @@ TEST_F(SrRefusal, AnImageNotInTheSeries) {
   const std::string err = refused(identityOf(series_), {stray});
   EXPECT_NE(err.find(stray.imageUid), std::string::npos) << err;
   // An image of another series of the same patient and study is not this series' either.
-  const Series other = writeSeries("refusal-other-series");
+  const Series other = writeSeries("refusal-other-series", false, series_.truth.studyUid);
+  ASSERT_EQ(other.truth.studyUid, series_.truth.studyUid);
   stray.imageUid = fileOfSlice(other.truth, 1).sopInstanceUid;
   const std::string err2 = refused(identityOf(series_), {stray});
   EXPECT_NE(err2.find(stray.imageUid), std::string::npos) << err2;
