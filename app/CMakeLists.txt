@@ -10,6 +10,7 @@ set(SIGHTLINE_PROGRAMS_FROM_BIN ${SIGHTLINE_PROGRAMS_FROM_BIN} PARENT_SCOPE)  # 
 # Text for terminals and JSON, standard library only: the dispatcher and every program.
 add_library(sightline_cli_text STATIC cli/terminal_text.cpp cli/json_text.cpp)
 target_include_directories(sightline_cli_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sightline_cli_text PRIVATE ${PROJECT_SOURCE_DIR})  # core/dicom_uid.h, header only
 sightline_warnings(sightline_cli_text)
 add_executable(sightline-cli cli/main.cpp)
 target_link_libraries(sightline-cli PRIVATE sightline_cli_text)

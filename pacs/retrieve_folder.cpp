@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/dicom_uid.h"
+
 namespace fs = std::filesystem;
 
 namespace pacs {
@@ -17,18 +19,7 @@ bool endsWith(const std::string& s, const std::string& end) {
 }
 }  // namespace
 
-bool RetrieveFolder::isValidUid(const std::string& uid) {
-  if (uid.empty() || uid.size() > 64 || uid.front() == '.' || uid.back() == '.') return false;
-  for (size_t i = 0; i < uid.size(); ++i) {
-    const char c = uid[i];
-    if (c == '.') {
-      if (uid[i + 1] == '.') return false;
-    } else if (c < '0' || c > '9') {
-      return false;
-    }
-  }
-  return true;
-}
+bool RetrieveFolder::isValidUid(const std::string& uid) { return core::isValidDicomUid(uid); }
 
 RetrieveFolder::RetrieveFolder(const std::string& dir) : dir_(dir) {
   std::error_code ec;

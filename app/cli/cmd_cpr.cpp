@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/number_args.h"
+#include "cli/terminal_text.h"
 #include "cli/volume_loading.h"
 #include "markups/curve_markup.h"
 #include "io/nrrd_writer.h"
@@ -89,10 +90,10 @@ int cli::runCpr(const Args& args) {
   nrrd.keyValues = {{"sightline_mode", reformat::cprModeName(a.options.mode)},
                     {"sightline_rotation_deg", number(a.options.rotationDeg)},
                     {"sightline_curve_length_mm", number(picking::arcLength(curve.pointsLps))},
-                    {"sightline_series_uid", volume->seriesUid}};
+                    {"sightline_series_uid", cli::terminalSafe(volume->seriesUid)}};
   io::writeNrrd(a.outFile, nrrd);
   std::printf("cpr: %s, %d x %d pixels of %.3f mm (%.1f mm across, %.1f mm along the curve) -> %s\n",
               reformat::cprModeName(a.options.mode), img.width, img.height, img.pixelXMm, img.width * img.pixelXMm,
-              (img.height - 1) * img.pixelYMm, a.outFile.c_str());
+              (img.height - 1) * img.pixelYMm, cli::terminalSafe(a.outFile).c_str());
   return 0;
 }

@@ -93,7 +93,7 @@ void writeSeries(cli::JsonWriter& w, const io::SeriesInfo& s, const Stats* stats
 void printText(const io::SeriesInfo& s, const Stats* stats) {
   const auto& g = s.grid;
   // Header strings are untrusted: escaped, so an ESC byte in a header cannot reach the terminal.
-  std::printf("series %s\n", cli::terminalSafe(s.uid).c_str());
+  std::printf("series %s\n", cli::shownUid(s.uid).c_str());
   std::printf("  description: %s\n  modality:    %s\n  images:      %d\n", cli::terminalSafe(s.description).c_str(),
               cli::terminalSafe(s.modality).c_str(), s.images);
   std::printf("  dimensions:  %lld x %lld x %lld\n", static_cast<long long>(g.dims[0]),

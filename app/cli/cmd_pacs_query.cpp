@@ -15,7 +15,9 @@ namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-void printJson(const QJsonObject& o) { std::fputs(QJsonDocument(o).toJson(QJsonDocument::Indented).constData(), stdout); }
+void printJson(const QJsonObject& o) {
+  std::fputs(cli::jsonTerminalSafe(QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString()).c_str(), stdout);
+}
 
 std::string count(int n) { return n < 0 ? "?" : std::to_string(n); }
 
@@ -58,7 +60,7 @@ int cli::runPacsStudies(PacsSession& s) {
     for (const auto& m : st.modalities) modalities += (modalities.empty() ? "" : ",") + m;
     std::printf("study %s\n  patient:     %s (%s)\n  date:        %s\n  description: %s\n  modalities:  %s\n"
                 "  series:      %s\n  images:      %s\n",
-                terminalSafe(st.uid).c_str(), terminalSafe(st.patientName).c_str(), terminalSafe(st.patientId).c_str(),
+                shownUid(st.uid).c_str(), terminalSafe(st.patientName).c_str(), terminalSafe(st.patientId).c_str(),
                 terminalSafe(st.date).c_str(), terminalSafe(st.description).c_str(), terminalSafe(modalities).c_str(),
                 count(st.series).c_str(), count(st.images).c_str());
   }
@@ -91,7 +93,7 @@ int cli::runPacsSeries(PacsSession& s) {
   }
   for (const auto& se : series) {
     std::printf("series %s\n  number:      %s\n  modality:    %s\n  description: %s\n  images:      %s\n",
-                terminalSafe(se.uid).c_str(), count(se.number).c_str(), terminalSafe(se.modality).c_str(),
+                shownUid(se.uid).c_str(), count(se.number).c_str(), terminalSafe(se.modality).c_str(),
                 terminalSafe(se.description).c_str(), count(se.images).c_str());
   }
   return 0;

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/number_args.h"
 #include "cli/pick_scene.h"
+#include "cli/terminal_text.h"
 #include "cli/volume_loading.h"
 #include "io/volume.h"
 #include "pacs/sr_writer.h"
@@ -143,7 +144,9 @@ int cli::runPick(const Args& args) {
   const picking::Scene scene = pickScene(*volume, std::move(tf), a.sampleDistanceMm);
   const picking::PickResult r = picking::Picker(scene).pick(a.ray, a.options);
   if (a.json)
-    std::printf("%s\n", QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).constData());
+    std::printf("%s\n",
+                cli::jsonTerminalSafe(QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).toStdString())
+                    .c_str());
   else
     printText(a, r);
   if (!a.srFile.empty()) writeSr(a, r, *volume);

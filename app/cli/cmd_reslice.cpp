@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/number_args.h"
+#include "cli/terminal_text.h"
 #include "cli/volume_loading.h"
 #include "io/nrrd_writer.h"
 #include "render/plane_reslice.h"
@@ -165,12 +166,12 @@ int cli::runReslice(const Args& args) {
                   {depth * plane.normalLps.x, depth * plane.normalLps.y, depth * plane.normalLps.z}};
   nrrd.values = std::move(image.values);
   static const char* kModes[] = {"mip", "minip", "mean"};
-  nrrd.comments = {"sightline-cli reslice of series " + volume->seriesUid,
+  nrrd.comments = {"sightline-cli reslice of series " + cli::terminalSafe(volume->seriesUid),
                    a.slab.thicknessMm > 0 ? std::string("slab ") + kModes[static_cast<int>(a.slab.mode)] + " " +
                                                 std::to_string(a.slab.thicknessMm) + " mm (third axis: the slab)"
                                           : std::string("thin plane")};
   io::writeNrrd(a.out, nrrd);
-  std::printf("wrote %s: %d x %d pixels of %.4g mm, centre %s, normal %s\n", a.out.c_str(), plane.width, plane.height,
+  std::printf("wrote %s: %d x %d pixels of %.4g mm, centre %s, normal %s\n", cli::terminalSafe(a.out).c_str(), plane.width, plane.height,
               pixel, xyz(plane.centreLps).c_str(), xyz(plane.normalLps).c_str());
   return 0;
 }

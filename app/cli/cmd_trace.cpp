@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/pick_scene.h"
 #include "cli/rays_file.h"
+#include "cli/terminal_text.h"
 #include "cli/volume_loading.h"
 #include "markups/curve_markup.h"
 #include "picking/trace.h"
@@ -75,7 +76,7 @@ int cli::runTrace(const Args& args) {
     o["status"] = picking::traceStatusText(r.status);
     o["length_mm"] = picking::arcLength(r.curve);
     o["series_uid"] = QString::fromStdString(volume->seriesUid);
-    std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
+    std::printf("%s\n", cli::jsonTerminalSafe(QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString()).c_str());
     return 0;
   }
   int traced = 0;

@@ -27,7 +27,7 @@ void appendEscaped(std::string& out, const std::string& s) {
       out += "\\b";
     } else if (c == '\f') {
       out += "\\f";
-    } else if (c < 0x20) {
+    } else if (c < 0x20 || c == 0x7F) {
       char e[8];
       std::snprintf(e, sizeof e, "\\u%04x", c);
       out += e;
@@ -37,6 +37,11 @@ void appendEscaped(std::string& out, const std::string& s) {
       if (n == 0) {
         out += "\xEF\xBF\xBD";  // U+FFFD for the invalid byte
         ++i;
+      } else if (cp < 0xA0) {  // C1 controls: escaped, so a terminal showing the JSON never sees them raw
+        char e[8];
+        std::snprintf(e, sizeof e, "\\u%04x", cp);
+        out += e;
+        i += n;
       } else {
         out.append(s, i, n);
         i += n;

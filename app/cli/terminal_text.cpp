@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "core/dicom_uid.h"
+
 namespace cli {
 
 namespace {
@@ -65,6 +67,34 @@ std::string terminalSafe(const std::string& s) {
         out.append(s, i, n);
         i += n;
       }
+    }
+  }
+  return out;
+}
+
+std::string shownUid(const std::string& s) {
+  if (core::isValidDicomUid(s)) return s;
+  const size_t kShown = 64;
+  std::string out = "'" + terminalSafe(s.substr(0, kShown)) + (s.size() > kShown ? "..." : "") + "' (not a valid UID";
+  if (s.size() > kShown) out += ", " + std::to_string(s.size()) + " bytes";
+  return out + ")";
+}
+
+std::string jsonTerminalSafe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (size_t i = 0; i < json.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(json[i]);
+    const unsigned char next = i + 1 < json.size() ? static_cast<unsigned char>(json[i + 1]) : 0;
+    char e[8];
+    if (c == 0x7F) {
+      out += "\\u007f";
+    } else if (c == 0xC2 && next >= 0x80 && next <= 0x9F) {  // U+0080..U+009F in UTF-8
+      std::snprintf(e, sizeof e, "\\u%04x", unsigned(next));
+      out += e;
+      ++i;
+    } else {
+      out += char(c);
     }
   }
   return out;

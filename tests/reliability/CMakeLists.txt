@@ -18,3 +18,10 @@ if(SIGHTLINE_GUI)
     LIBS Sightline::ui Sightline::phantom gdcmMSFF sightline_test_gui Qt5::Test)
   sightline_vtk_autoinit(reliability_gui_open_test)
 endif()
+
+# Headers with control characters and invalid UTF-8 through every command that reads a series
+# (issue 25): nothing raw on stdout or stderr.
+sightline_add_test(NAME reliability_hostile_text LABELS unit TIMEOUT 300
+  SOURCES cli_hostile_text_test.cpp broken_corpus.cpp dicom_edit.cpp
+  LIBS sightline_test_support Sightline::phantom gdcmMSFF)
+target_compile_definitions(reliability_hostile_text PRIVATE SIGHTLINE_RENDER=$<BOOL:${SIGHTLINE_RENDER}>)
