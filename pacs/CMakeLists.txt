@@ -15,6 +15,7 @@ if(NOT SIGHTLINE_FUZZ)
     servers_file.cpp     # the servers file (XDG config folder)
     password.cpp         # password from the environment or a prompt
     retrieve_folder.cpp  # temporary names, rename when complete
+    transfer_guard.cpp   # a retrieve's deadline and minimum transfer rate
     dcmtk_setup.cpp      # TCP_NODELAY, logger, dictionary
     http_session.cpp     # blocking Qt Network requests with timeout and streaming
     plain_http.cpp       # a streamed GET over a plain socket (WADO-RS over http://)

@@ -11,11 +11,19 @@
 #include "pacs/query.h"
 #include "pacs/retrieve_folder.h"
 #include "pacs/servers_file.h"
+#include "pacs/transfer_guard.h"
 
 namespace pacs {
 
 struct ClientOptions {
   double timeoutS = 30;  // connecting, and any wait for the next bytes of an answer
+  // Beyond each wait (docs/pacs.md, "Deadline and minimum rate"): everything a client does
+  // (queries, retrieves; a CLI command, a GUI job) ends by deadlineS after the client was made,
+  // and a transfer fails when in any timeoutS seconds fewer bytes than minRateKBps x timeoutS
+  // moved (0 turns either off). The defaults let an honest slow link through: 2 h is a 2 GiB
+  // study at 300 KB/s; 1 KB/s is far below any working network.
+  double deadlineS = 7200;
+  double minRateKBps = 1;
 };
 
 // Called after each image that arrived; `received` counts this retrieve's images. Return

@@ -22,4 +22,19 @@ void prepareDcmtk() {
   }
 }
 
+std::string oneLine(const char* text) {
+  std::string out, line;
+  auto flush = [&] {
+    const size_t a = line.find_first_not_of(" \t"), b = line.find_last_not_of(" \t");
+    if (a != std::string::npos) out += (out.empty() ? "" : "; ") + line.substr(a, b - a + 1);
+    line.clear();
+  };
+  for (const char* p = text ? text : ""; *p; ++p) {
+    if (*p == '\n' || *p == '\r') flush();
+    else line += *p;
+  }
+  flush();
+  return out;
+}
+
 }  // namespace pacs

@@ -57,18 +57,30 @@ std::string httpError(const std::string& server, const HttpReply& r) {
 DicomWebClient::DicomWebClient(const Server& server, const std::string& password, const ClientOptions& options)
     : name_(server.name),
       root_(server.dicomweb),
-      http_(server.name, server.user, password, options.timeoutS, server.caCertificates) {
+      http_(server.name, server.user, password, options.timeoutS, server.caCertificates),
+      limits_{options.deadlineS, options.minRateKBps, options.timeoutS, std::chrono::steady_clock::now()} {
   while (!root_.empty() && root_.back() == '/') root_.pop_back();
 }
 
 std::string DicomWebClient::query(const std::string& path, const std::string& parameters) {
-  const HttpReply r = http_.get(root_ + path + (parameters.empty() ? "" : "?" + parameters), kDicomJson);
+  TransferGuard guard(name_, limits_);
+  const HttpReply r = http_.get(root_ + path + (parameters.empty() ? "" : "?" + parameters), kDicomJson, {}, &guard);
   if (r.status == 204) return {};
   if (r.status != 200) throw std::runtime_error(httpError(name_, r) + " to a query");
   return r.body;
 }
 
-void DicomWebClient::echo() { query("/studies", "limit=1"); }
+// Any web server answers HTTP 200 to something; a DICOMweb server answers a study query with
+// QIDO-RS JSON (an array of datasets, or no body when it holds no study). The answer is read
+// as studies, so a body that is not a QIDO-RS answer fails the echo.
+void DicomWebClient::echo() {
+  const std::string body = query("/studies", "limit=1");
+  try {
+    readQidoStudies(body);
+  } catch (const MalformedQidoJson& e) {
+    throw std::runtime_error("server '" + name_ + "' answered HTTP 200, but not as a DICOMweb server: " + e.what());
+  }
+}
 
 std::vector<StudyRecord> DicomWebClient::findStudies(const StudyQuery& q) {
   checkStudyQuery(q);
@@ -115,6 +127,7 @@ RetrieveOutcome DicomWebClient::retrieve(const std::string& studyUid, const std:
     outcome.written += added ? 1 : 0;
     if (progress && !progress(outcome.received)) keepGoing = false;
   };
+  TransferGuard guard(name_, limits_);
   const HttpReply r = http_.get(root_ + path, kMultipartDicom, [&](const HttpReply& head, const char* data, size_t n) {
     if (!parser) {
       const std::string boundary = multipartBoundary(head.contentType);
@@ -125,7 +138,7 @@ RetrieveOutcome DicomWebClient::retrieve(const std::string& studyUid, const std:
     // Past the close delimiter nothing more is needed: stop without waiting for the server
     // (or a TLS proxy) to close the connection.
     return keepGoing && !parser->complete();
-  });
+  }, &guard);
   if (parser && parser->complete()) return outcome;
   if (r.cancelled) {
     outcome.cancelled = true;

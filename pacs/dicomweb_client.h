@@ -22,6 +22,7 @@ class DicomWebClient : public Client {
 
   std::string name_, root_;
   HttpSession http_;
+  TransferLimits limits_;  // a retrieve's deadline and minimum rate
 };
 
 }  // namespace pacs

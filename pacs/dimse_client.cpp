@@ -8,15 +8,24 @@
 #include <dcmtk/dcmnet/scu.h>
 #include <dcmtk/dcmtls/tlslayer.h>
 
+#include <fcntl.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <exception>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "pacs/dcmtk_setup.h"
 #include "pacs/dimse_tls.h"
+#include "pacs/transfer_guard.h"
 
 namespace pacs {
 
@@ -61,7 +70,7 @@ class Scu : public DcmSCU {
         DcmFileFormat file(dataset.get(), OFFalse);  // takes the dataset over
         dataset.release();
         const OFCondition c = file.saveFile(temp.c_str(), xfer);
-        if (c.bad()) throw std::runtime_error("cannot write '" + temp + "': " + c.text());
+        if (c.bad()) throw std::runtime_error("cannot write '" + temp + "': " + oneLine(c.text()));
       });
       status = STATUS_Success;
       ++outcome.received;
@@ -76,6 +85,79 @@ class Scu : public DcmSCU {
     }
     return EC_Normal;
   }
+};
+
+// The transport layer of one association: it hands the connection's socket to a watchdog
+// thread that holds the association to the client's deadline and minimum rate
+// (transfer_guard.h), from connecting to the end. DCMTK blocks in its reads, each bounded only
+// by the timeout, so a server that trickles one byte every 2 s would hold it for ever: when a
+// bound is crossed the watchdog shuts the socket down, which ends the blocked read at once, and
+// the operation reports why (tripped()). The watchdog counts the socket's bytes (TCP_INFO), so
+// TLS and plain TCP are watched alike; for a "tls" server the TLS layer makes the connection.
+class WatchedLayer : public DcmTransportLayer {
+ public:
+  WatchedLayer(const std::string& server, const TransferLimits& limits, DcmTransportLayer* inner)
+      : guard_(server, limits), inner_(inner), thread_([this] { watch(); }) {}
+  ~WatchedLayer() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+  DcmTransportConnection* createConnection(DcmNativeSocketType socket, OFBool secure) override {
+    {
+      // A copy of the descriptor: the watchdog never touches a number DCMTK has closed and the
+      // process has given to another file.
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (fd_ < 0) fd_ = ::fcntl(socket, F_DUPFD_CLOEXEC, 0);
+    }
+    // DcmSCU asks for a "secure" connection from any layer it was given (see open()).
+    return inner_ ? inner_->createConnection(socket, secure) : DcmTransportLayer::createConnection(socket, OFFalse);
+  }
+
+  // Why the watchdog cut the connection; "" when it did not.
+  std::string tripped() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return tripped_;
+  }
+
+ private:
+  void watch() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    uint64_t last = 0;
+    bool counted = false;
+    while (!stop_) {
+      wake_.wait_for(lock, std::chrono::milliseconds(100));
+      if (stop_) return;
+      uint64_t moved = last;
+      if (fd_ >= 0 && !socketBytesMoved(fd_, moved)) {
+        guard_.dropMinRate();  // the kernel does not count: the deadline alone
+        moved = last;
+      }
+      if (!counted && fd_ >= 0) last = 0, counted = true;
+      try {
+        guard_.add(moved - last);
+        last = moved;
+      } catch (const TransferTooSlow& e) {
+        tripped_ = e.what();
+        if (fd_ >= 0) ::shutdown(fd_, SHUT_RDWR);
+        return;
+      }
+    }
+  }
+
+  TransferGuard guard_;
+  DcmTransportLayer* inner_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  int fd_ = -1;
+  std::string tripped_;
+  std::thread thread_;  // last: starts once everything above is made
 };
 
 // A presentation context to offer: an abstract syntax, its transfer syntaxes, our role.
@@ -93,8 +175,9 @@ const std::vector<const char*> kUncompressedSyntaxes = {UID_LittleEndianExplicit
 // when constructed; aborted when destroyed unless released.
 class Association {
  public:
-  Association(const std::string& name, const DimseEndpoint& e, const ClientOptions& o, const std::vector<Offer>& offers)
-      : name_(name), endpoint_(e), timeoutS_(Uint32(o.timeoutS < 1 ? 1 : o.timeoutS)) {
+  Association(const std::string& name, const DimseEndpoint& e, const ClientOptions& o, const TransferLimits& limits,
+              const std::vector<Offer>& offers)
+      : name_(name), endpoint_(e), timeoutS_(Uint32(o.timeoutS < 1 ? 1 : o.timeoutS)), limits_(limits) {
     prepareDcmtk();
     const Uint32 t = timeoutS_;
     scu.setAETitle(e.callingAet.c_str());
@@ -128,7 +211,18 @@ class Association {
     return id;
   }
 
-  [[noreturn]] void lost(const std::string& during, const OFCondition& c) {
+  // A failed operation: the watchdog's reason first (it cut the connection), then what DCMTK
+  // says. `images`: how many had arrived in a retrieve (-1: not a retrieve). Once images
+  // arrived the server knew us: a connection that ends then was lost, not refused.
+  [[noreturn]] void lost(const std::string& during, const OFCondition& c, int images = -1) {
+    const std::string why = watched_ ? watched_->tripped() : std::string();
+    if (!why.empty()) {
+      throw TransferTooSlow(why + (images >= 0 ? " (" + std::to_string(images) + " images had arrived)" : std::string()));
+    }
+    if (images > 0) {
+      throw std::runtime_error("the connection to server '" + name_ + "' was lost after " + std::to_string(images) +
+                               " images (" + oneLine(c.text()) + ")");
+    }
     if (c == DUL_PEERABORTEDASSOCIATION) {
       throw std::runtime_error("server '" + name_ + "' aborted the association during " + during +
                                " (does it know calling AE '" + endpoint_.callingAet + "'?)");
@@ -137,7 +231,7 @@ class Association {
       throw std::runtime_error("server '" + name_ + "' did not answer within " + std::to_string(timeoutS_) +
                                " s (or the connection broke) during " + during);
     }
-    throw std::runtime_error("server '" + name_ + "': " + during + " failed: " + c.text());
+    throw std::runtime_error("server '" + name_ + "': " + during + " failed: " + oneLine(c.text()));
   }
 
   void release() { scu.releaseAssociation(); }
@@ -145,12 +239,16 @@ class Association {
  private:
   void open() {
     OFCondition c = scu.initNetwork();
-    if (c.bad()) throw std::runtime_error("DICOM network setup failed: " + std::string(c.text()));
-    if (tls_) {  // after initNetwork: the layer is set on its network
-      c = scu.useSecureConnection(tls_.get());
-      if (c.bad()) throw std::runtime_error("server '" + name_ + "': TLS set-up failed: " + c.text());
-    }
+    if (c.bad()) throw std::runtime_error("DICOM network setup failed: " + oneLine(c.text()));
+    // After initNetwork: the layer is set on its network. DcmSCU sets a layer only as its
+    // "secure" one, so the watched layer is always set so and asks the TLS layer for a TLS
+    // connection, else makes DCMTK's plain TCP one (whose client handshake does nothing).
+    watched_ = std::make_unique<WatchedLayer>(name_, limits_, tls_.get());
+    c = scu.useSecureConnection(watched_.get());
+    if (c.bad()) throw std::runtime_error("server '" + name_ + "': network layer set-up failed: " + oneLine(c.text()));
     c = scu.negotiateAssociation();
+    const std::string why = watched_->tripped();
+    if (c.bad() && !why.empty()) throw TransferTooSlow(why + " (while opening the association)");
     if (c == DUL_ASSOCIATIONREJECTED) {
       throw std::runtime_error("server '" + name_ + "' rejected the association (called AE '" + endpoint_.calledAet +
                                "', calling AE '" + endpoint_.callingAet + "')");
@@ -162,7 +260,7 @@ class Association {
       // closed connection or a reset, whichever comes first. One message names both checks.
       const DimseTls& t = *endpoint_.tls;
       throw std::runtime_error(
-          "TLS connection with server '" + name_ + "' at " + where + " failed (" + c.text() + "): " +
+          "TLS connection with server '" + name_ + "' at " + where + " failed (" + oneLine(c.text()) + "): " +
           (t.verify ? "is \"ca\" '" + t.ca + "' the certificate that signed the server's, " : std::string()) +
           (t.cert.empty() ? std::string("does the server accept clients without a certificate")
                           : "does the server trust \"cert\" '" + t.cert + "'") +
@@ -170,7 +268,7 @@ class Association {
     }
     if (c.bad()) {
       // A TLS server answers plain DIMSE by closing the connection (or not at all: the timeout).
-      throw std::runtime_error("cannot reach server '" + name_ + "' at " + where + ": " + c.text() +
+      throw std::runtime_error("cannot reach server '" + name_ + "' at " + where + ": " + oneLine(c.text()) +
                                (endpoint_.tls ? "" : " (if the server wants DICOM TLS, add \"tls\" to its \"dimse\" entry)"));
     }
   }
@@ -178,7 +276,9 @@ class Association {
   std::string name_;
   DimseEndpoint endpoint_;
   Uint32 timeoutS_;
+  TransferLimits limits_;
   std::unique_ptr<DcmTLSTransportLayer> tls_;  // outlives scu's connection (declared before scu)
+  std::unique_ptr<WatchedLayer> watched_;      // after tls_ (it uses it), before scu
 
  public:
   Scu scu;
@@ -219,12 +319,22 @@ std::vector<Record> find(Association& a, const std::string& name, DcmDataset& ke
                                               &keys, &responses);
   std::vector<Record> out;
   Uint16 final = 0;
+  std::string invalid;
   for (QRResponse* r : responses) {
-    if (r->m_dataset && DICOM_PENDING_STATUS(r->m_status)) out.push_back(read(r->m_dataset));
+    if (r->m_dataset && DICOM_PENDING_STATUS(r->m_status) && invalid.empty()) {
+      Record record = read(r->m_dataset);
+      try {
+        checkAnswer(record);  // UIDs are UIDs, no oversized text
+        out.push_back(std::move(record));
+      } catch (const InvalidAnswer& e) {
+        invalid = e.what();
+      }
+    }
     final = r->m_status;
     delete r;
   }
   if (c.bad()) a.lost("a query", c);
+  if (!invalid.empty()) throw std::runtime_error("server '" + name + "' answered the query (C-FIND) with a " + invalid);
   if (final != STATUS_Success) {
     throw std::runtime_error("server '" + name + "' refused the query (C-FIND status " + hex(final) + ")");
   }
@@ -235,10 +345,13 @@ std::vector<Record> find(Association& a, const std::string& name, DcmDataset& ke
 }  // namespace
 
 DimseClient::DimseClient(const Server& server, const ClientOptions& options)
-    : name_(server.name), endpoint_(*server.dimse), options_(options) {}
+    : name_(server.name),
+      endpoint_(*server.dimse),
+      options_(options),
+      limits_{options.deadlineS, options.minRateKBps, options.timeoutS, std::chrono::steady_clock::now()} {}
 
 void DimseClient::echo() {
-  Association a(name_, endpoint_, options_, {{UID_VerificationSOPClass, kUncompressedSyntaxes}});
+  Association a(name_, endpoint_, options_, limits_, {{UID_VerificationSOPClass, kUncompressedSyntaxes}});
   const OFCondition c = a.scu.sendECHORequest(0);
   if (c.bad()) a.lost("C-ECHO", c);
   a.release();
@@ -246,7 +359,7 @@ void DimseClient::echo() {
 
 std::vector<StudyRecord> DimseClient::findStudies(const StudyQuery& q) {
   checkStudyQuery(q);
-  Association a(name_, endpoint_, options_, {{UID_FINDStudyRootQueryRetrieveInformationModel, kUncompressedSyntaxes}});
+  Association a(name_, endpoint_, options_, limits_, {{UID_FINDStudyRootQueryRetrieveInformationModel, kUncompressedSyntaxes}});
   DcmDataset keys;
   keys.putAndInsertString(DCM_QueryRetrieveLevel, "STUDY");
   keys.putAndInsertString(DCM_StudyInstanceUID, "");
@@ -274,7 +387,7 @@ std::vector<StudyRecord> DimseClient::findStudies(const StudyQuery& q) {
 }
 
 std::vector<SeriesRecord> DimseClient::findSeries(const std::string& studyUid, const std::string& seriesUid) {
-  Association a(name_, endpoint_, options_, {{UID_FINDStudyRootQueryRetrieveInformationModel, kUncompressedSyntaxes}});
+  Association a(name_, endpoint_, options_, limits_, {{UID_FINDStudyRootQueryRetrieveInformationModel, kUncompressedSyntaxes}});
   DcmDataset keys;
   keys.putAndInsertString(DCM_QueryRetrieveLevel, "SERIES");
   keys.putAndInsertString(DCM_StudyInstanceUID, studyUid.c_str());
@@ -311,7 +424,7 @@ RetrieveOutcome DimseClient::retrieve(const std::string& studyUid, const std::st
   for (int i = 0; i < numberOfDcmLongSCUStorageSOPClassUIDs; ++i) {
     offers.push_back({dcmLongSCUStorageSOPClassUIDs[i], syntaxes, ASC_SC_ROLE_SCP});
   }
-  Association a(name_, endpoint_, options_, offers);
+  Association a(name_, endpoint_, options_, limits_, offers);
   a.scu.folder = &folder;
   a.scu.progress = &progress;
   DcmDataset keys;
@@ -330,7 +443,12 @@ RetrieveOutcome DimseClient::retrieve(const std::string& studyUid, const std::st
   }
   if (a.scu.failure) std::rethrow_exception(a.scu.failure);
   if (a.scu.outcome.cancelled) return a.scu.outcome;  // ~Association aborts it
-  if (c.bad()) a.lost("the retrieve (after " + std::to_string(a.scu.outcome.received) + " images)", c);
+  if (c.bad()) a.lost("the retrieve (after " + std::to_string(a.scu.outcome.received) + " images)", c, a.scu.outcome.received);
+  if (DICOM_PENDING_STATUS(final)) {  // the answers stopped before the final one
+    throw std::runtime_error("server '" + name_ + "' stopped the retrieve without a final C-GET status after " +
+                             std::to_string(a.scu.outcome.received) + " images (the last answer said " + hex(final) +
+                             ", pending)");
+  }
   if (final != STATUS_Success) {
     throw std::runtime_error("server '" + name_ + "' ended the retrieve with C-GET status " + hex(final) + " (" +
                              std::to_string(failedSubOperations) + " images failed)");
@@ -356,7 +474,7 @@ int DimseClient::store(const std::vector<std::string>& files) {
   if (contexts.size() > 127) throw std::runtime_error("more than 127 kinds of DICOM file to store at once");
   std::vector<Offer> offers;
   for (const auto& [sopClass, ts] : contexts) offers.push_back({sopClass.c_str(), {ts.c_str()}});
-  Association a(name_, endpoint_, options_, offers);
+  Association a(name_, endpoint_, options_, limits_, offers);
   int stored = 0;
   for (size_t i = 0; i < files.size(); ++i) {
     const T_ASC_PresentationContextID id = a.scu.findPresentationContextID(classes[i].first.c_str(), classes[i].second.c_str());

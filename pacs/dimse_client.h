@@ -21,6 +21,7 @@ class DimseClient : public Client {
   std::string name_;
   DimseEndpoint endpoint_;
   ClientOptions options_;
+  TransferLimits limits_;  // the deadline counts from this client's creation
 };
 
 }  // namespace pacs

@@ -7,12 +7,14 @@
 
 #include <stdexcept>
 
+#include "pacs/dcmtk_setup.h"
+
 namespace pacs {
 
 namespace {
 
 void check(const OFCondition& c, const std::string& server, const std::string& what) {
-  if (c.bad()) throw std::runtime_error("server '" + server + "': " + what + ": " + c.text());
+  if (c.bad()) throw std::runtime_error("server '" + server + "': " + what + ": " + oneLine(c.text()));
 }
 
 // DCMTK's own message for an unreadable file is generic; say which file.

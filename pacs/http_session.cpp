@@ -6,12 +6,14 @@
 #include <QNetworkRequest>
 #include <QSslCertificate>
 #include <QSslConfiguration>
+#include <QTimer>
 #include <QUrl>
 
 #include <exception>
 #include <stdexcept>
 
 #include "pacs/plain_http.h"
+#include "pacs/transfer_guard.h"
 
 namespace pacs {
 
@@ -28,17 +30,19 @@ HttpSession::HttpSession(std::string serverName, const std::string& user, const 
 
 HttpSession::~HttpSession() = default;
 
-HttpReply HttpSession::get(const std::string& url, const std::string& accept, const DataHandler& onData) {
-  return run("GET", url, accept, {}, nullptr, onData);
+HttpReply HttpSession::get(const std::string& url, const std::string& accept, const DataHandler& onData,
+                           TransferGuard* guard) {
+  return run("GET", url, accept, {}, nullptr, onData, guard);
 }
 
 HttpReply HttpSession::post(const std::string& url, const std::string& contentType, const std::string& body,
                             const std::string& accept) {
-  return run("POST", url, accept, contentType, &body, {});
+  return run("POST", url, accept, contentType, &body, {}, nullptr);
 }
 
 HttpReply HttpSession::run(const std::string& method, const std::string& url, const std::string& accept,
-                           const std::string& contentType, const std::string* body, const DataHandler& onData) {
+                           const std::string& contentType, const std::string* body, const DataHandler& onData,
+                           TransferGuard* guard) {
   const QUrl qurl(QString::fromStdString(url), QUrl::StrictMode);
   if (!qurl.isValid() || (qurl.scheme() != "http" && qurl.scheme() != "https")) {
     throw std::runtime_error("server '" + serverName_ + "': not a valid http(s) URL");
@@ -55,6 +59,7 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
     plain.headers = {{"Accept", accept}, {"Accept-Encoding", "identity"}};
     if (!authorization_.empty()) plain.headers.emplace_back("Authorization", authorization_);
     plain.timeoutMs = timeoutMs_;
+    plain.guard = guard;
     return plainHttpGet(plain, onData);
   }
   QNetworkRequest request(qurl);
@@ -81,7 +86,7 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
   // any series, and a cancel or a failing server is noticed near where the data is.
   if (onData) reply->setReadBufferSize(4 << 20);
   HttpReply out;
-  bool streaming = false;
+  bool streaming = false, tooLarge = false;
   std::exception_ptr failure;
   QEventLoop loop;
   auto readHead = [&] {
@@ -94,8 +99,23 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
   QObject::connect(reply, &QNetworkReply::readyRead, &loop, [&] {
     readHead();
     const QByteArray chunk = reply->readAll();
+    if (guard && !failure) {
+      try {  // exceptions must not cross Qt's event loop: kept, rethrown below
+        guard->add(uint64_t(chunk.size()));
+      } catch (...) {
+        failure = std::current_exception();
+        reply->abort();
+        return;
+      }
+    }
     if (!streaming) {
-      if (out.body.size() < 1 << 26) out.body.append(chunk.constData(), size_t(chunk.size()));
+      if (tooLarge) return;
+      if (out.body.size() + size_t(chunk.size()) > kMaxAnswerBytes) {
+        tooLarge = true;  // a query answer this large is not an honest one: refused, not cut
+        reply->abort();
+        return;
+      }
+      out.body.append(chunk.constData(), size_t(chunk.size()));
       return;
     }
     if (out.cancelled || failure) return;
@@ -107,14 +127,36 @@ HttpReply HttpSession::run(const std::string& method, const std::string& url, co
     if (out.cancelled || failure) reply->abort();
   });
   QObject::connect(reply, &QNetworkReply::finished, &loop, &QEventLoop::quit);
+  // The guard's bounds also while no byte comes (the transfer timeout restarts with each one).
+  QTimer guardTimer;
+  if (guard) {
+    QObject::connect(&guardTimer, &QTimer::timeout, &loop, [&] {
+      if (failure || out.cancelled) return;
+      try {
+        guard->check();
+      } catch (...) {
+        failure = std::current_exception();
+        reply->abort();
+      }
+    });
+    guardTimer.start(200);
+  }
   if (!reply->isFinished()) loop.exec();
+  guardTimer.stop();
   std::unique_ptr<QNetworkReply> owned(reply);
   readHead();
   if (failure) std::rethrow_exception(failure);
+  if (tooLarge) {
+    throw std::runtime_error("server '" + serverName_ + "' sent an answer larger than " +
+                             std::to_string(kMaxAnswerBytes >> 20) + " MiB (refused)");
+  }
   const QByteArray rest = reply->isOpen() ? reply->readAll() : QByteArray();
   if (!out.cancelled && !rest.isEmpty()) {
     if (streaming) {
       if (!onData(out, rest.constData(), size_t(rest.size()))) out.cancelled = true;
+    } else if (out.body.size() + size_t(rest.size()) > kMaxAnswerBytes) {
+      throw std::runtime_error("server '" + serverName_ + "' sent an answer larger than " +
+                               std::to_string(kMaxAnswerBytes >> 20) + " MiB (refused)");
     } else {
       out.body.append(rest.constData(), size_t(rest.size()));
     }

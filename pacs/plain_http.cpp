@@ -8,7 +8,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -42,14 +44,20 @@ class Socket {
   throw std::runtime_error("server '" + r.serverName + "' did not answer within " + std::to_string(r.timeoutMs / 1000) + " s");
 }
 
-// Waits until fd is ready for `events`; throws on the timeout.
+// Waits until fd is ready for `events`; throws on the timeout, and when the request's guard
+// (a retrieve's deadline and minimum rate) says so while waiting.
 void await(const PlainHttpRequest& r, int fd, short events) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point giveUp = Clock::now() + std::chrono::milliseconds(r.timeoutMs);
   pollfd p{fd, events, 0};
   for (;;) {
-    const int n = ::poll(&p, 1, r.timeoutMs);
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(giveUp - Clock::now()).count();
+    if (left <= 0) timedOut(r);
+    const int wait = r.guard ? r.guard->msUntilCheck(int(left)) : int(left);
+    const int n = ::poll(&p, 1, std::min(wait, int(left)));
     if (n > 0) return;
-    if (n == 0) timedOut(r);
-    if (errno != EINTR) fail(r, std::string("poll failed: ") + std::strerror(errno));
+    if (n < 0 && errno != EINTR) fail(r, std::string("poll failed: ") + std::strerror(errno));
+    if (r.guard) r.guard->check();
   }
 }
 
@@ -135,6 +143,7 @@ HttpReply plainHttpGet(const PlainHttpRequest& r, const HttpSession::DataHandler
       }
       fail(r, std::string("the connection broke: ") + std::strerror(errno));
     }
+    if (r.guard) r.guard->add(uint64_t(n));  // throws past the deadline or below the minimum rate
     if (n == 0) {
       if (out.status == 0) fail(r, "the connection closed without an answer");
       parser.finishAtClose();  // throws when the answer was cut off

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pacs/http_session.h"
+#include "pacs/transfer_guard.h"
 
 namespace pacs {
 
@@ -20,6 +21,7 @@ struct PlainHttpRequest {
   std::string target;      // path and query, percent-encoded
   std::vector<std::pair<std::string, std::string>> headers;
   int timeoutMs = 30000;
+  TransferGuard* guard = nullptr;  // a retrieve's deadline and minimum rate (transfer_guard.h)
 };
 
 // A 200 answer's body goes to onData (return false to cancel: the connection is closed);

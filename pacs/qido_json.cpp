@@ -61,6 +61,15 @@ int integer(const QJsonObject& ds, const char* tag) {
   return int(x);
 }
 
+template <class Record>
+void checked(const Record& r) {
+  try {
+    checkAnswer(r);
+  } catch (const InvalidAnswer& e) {
+    throw MalformedQidoJson(std::string("QIDO-RS answer: ") + e.what());
+  }
+}
+
 QJsonObject dataset(const QJsonValue& v) {
   if (!v.isObject()) throw MalformedQidoJson("QIDO-RS answer holds an entry that is not an object");
   return v.toObject();
@@ -83,6 +92,7 @@ std::vector<StudyRecord> readQidoStudies(const std::string& json) {
     for (const QJsonValue& m : values(ds, "00080061")) s.modalities.push_back(stringOf(m, "00080061"));
     s.series = integer(ds, "00201206");
     s.images = integer(ds, "00201208");
+    checked(s);
     out.push_back(std::move(s));
   }
   return out;
@@ -100,6 +110,7 @@ std::vector<SeriesRecord> readQidoSeries(const std::string& json) {
     s.description = text(ds, "0008103E");
     s.number = integer(ds, "00200011");
     s.images = integer(ds, "00201209");
+    checked(s);
     out.push_back(std::move(s));
   }
   return out;

@@ -3,9 +3,21 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "core/dicom_uid.h"
+
 namespace pacs {
 
 namespace {
+void checkUid(const char* what, const std::string& uid) {
+  if (!core::isValidDicomUid(uid)) throw InvalidAnswer(std::string(what) + " " + shortValue(uid) + " is not a valid UID");
+}
+
+void checkText(const char* what, const std::string& value) {
+  if (value.size() > kMaxAnswerText) {
+    throw InvalidAnswer(std::string(what) + " is longer than " + std::to_string(kMaxAnswerText) + " bytes (" + shortValue(value) + ")");
+  }
+}
+
 bool isDate(const std::string& s) {
   if (s.size() != 8) return false;
   for (char c : s) {
@@ -24,6 +36,29 @@ void checkStudyQuery(const StudyQuery& q) {
                       : (dash == 0 || isDate(q.date.substr(0, dash))) &&
                             (dash + 1 == q.date.size() || isDate(q.date.substr(dash + 1))) && q.date.size() > 1;
   if (!ok) throw std::invalid_argument("date '" + q.date + "' is not YYYYMMDD or YYYYMMDD-YYYYMMDD");
+}
+
+std::string shortValue(const std::string& value) {
+  if (value.size() <= 64) return "'" + value + "'";
+  return "'" + value.substr(0, 64) + "...' (" + std::to_string(value.size()) + " bytes)";
+}
+
+void checkAnswer(const StudyRecord& s) {
+  checkUid("Study Instance UID", s.uid);
+  checkText("Patient's Name", s.patientName);
+  checkText("Patient ID", s.patientId);
+  checkText("Study Date", s.date);
+  checkText("Study Description", s.description);
+  checkText("Accession Number", s.accession);
+  if (s.modalities.size() > 64) throw InvalidAnswer("Modalities in Study lists more than 64 values");
+  for (const std::string& m : s.modalities) checkText("Modalities in Study", m);
+}
+
+void checkAnswer(const SeriesRecord& s) {
+  if (!s.studyUid.empty()) checkUid("Study Instance UID", s.studyUid);
+  checkUid("Series Instance UID", s.uid);
+  checkText("Modality", s.modality);
+  checkText("Series Description", s.description);
 }
 
 }  // namespace pacs

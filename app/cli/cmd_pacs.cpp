@@ -4,16 +4,17 @@
 #include <stdexcept>
 
 #include "cli/pacs_session.h"
+#include "cli/terminal_text.h"
 
 namespace {
 
 const char kUsage[] =
-    "pacs echo|studies|series|get|store --server NAME [--servers FILE] [--timeout S] ...";
+    "pacs echo|studies|series|get|store --server NAME [--servers FILE] [--timeout S] [--deadline S] [--min-rate KB/S] ...";
 
 int runEcho(cli::PacsSession& s) {
   if (!s.rest.empty()) throw std::runtime_error("echo takes no arguments besides the server");
   s.client->echo();
-  std::printf("server %s answered (%s)\n", s.server.name.c_str(), s.server.dimse ? "C-ECHO" : "DICOMweb");
+  std::printf("server %s answered (%s)\n", cli::terminalSafe(s.server.name).c_str(), s.server.dimse ? "C-ECHO" : "DICOMweb");
   return 0;
 }
 
@@ -23,7 +24,7 @@ int runStore(cli::PacsSession& s) {
     if (!f.empty() && f[0] == '-') throw std::runtime_error("unknown option '" + f + "' for store");
   }
   const int stored = s.client->store(s.rest);
-  std::printf("stored %d file%s on %s\n", stored, stored == 1 ? "" : "s", s.server.name.c_str());
+  std::printf("stored %d file%s on %s\n", stored, stored == 1 ? "" : "s", cli::terminalSafe(s.server.name).c_str());
   return 0;
 }
 

@@ -43,6 +43,7 @@ const Command kCommands[] = {
     {"study", "sightline-imaging", "study [--out DIR] [--json] [--data DIR]"},
     {"pacs", "sightline-pacs",
      "pacs echo|studies|series|get|store --server NAME [--servers FILE] [--timeout S] ...\n"
+     "       [--deadline S] [--min-rate KB/S]   (defaults 7200 s and 1 KB/s; 0: none)\n"
      "       studies [--patient-name P] [--patient-id ID] [--date YYYYMMDD[-YYYYMMDD]] [--modality M]\n"
      "               [--accession A] [--json]\n"
      "       series --study UID [--json];  get --series UID | --study UID --out DIR;  store FILE..."},

@@ -41,3 +41,8 @@ if(SIGHTLINE_GUI)
     LIBS sightline_pacs_testing Sightline::ui sightline_test_gui sightline_test_support Qt5::Test)
   sightline_vtk_autoinit(pacs_gui)
 endif()
+
+# Servers that trickle or die mid-retrieve, through a proxy in front of Orthanc (issue 25).
+sightline_add_test(NAME pacs_hostile_server LABELS pacs TIMEOUT 120
+  SOURCES pacs_hostile_server_test.cpp
+  LIBS sightline_pacs_testing sightline_test_support)

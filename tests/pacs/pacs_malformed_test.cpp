@@ -2,6 +2,9 @@
 // that answers each request with a canned response: JSON that is not QIDO JSON, a WADO-RS
 // body cut off before its closing boundary, a part that is not DICOM. Each is one error
 // line and a non-zero exit, and a cut-off retrieve leaves no file under a temporary name.
+// Issue 25: an echo answered HTTP 200 with a body that is not QIDO-RS, Study Instance UIDs that
+// are not UIDs (50,000,000 digits: over the answer limit; 100 digits; control bytes), and
+// control bytes and invalid UTF-8 in the attributes a query shows.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -16,6 +19,7 @@
 
 #include "tests/pacs/pacs_fixture.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/terminal_check.h"
 
 using testsupport::ProcessResult;
 
@@ -59,7 +63,7 @@ class CannedServer {
       }
       const std::string answer = respond_(request.substr(0, request.find("\r\n")));
       for (size_t at = 0; at < answer.size();) {
-        const ssize_t n = ::write(c, answer.data() + at, answer.size() - at);
+        const ssize_t n = ::send(c, answer.data() + at, answer.size() - at, MSG_NOSIGNAL);  // a client may hang up
         if (n <= 0) break;
         at += size_t(n);
       }
@@ -115,6 +119,54 @@ TEST(PacsMalformed, CutOffOrNonDicomRetrievesAreErrors) {
                    says);
     EXPECT_EQ(pacstest::filesEndingWith(out, ".partial"), 0);
     EXPECT_EQ(pacstest::filesEndingWith(out, ".dcm"), 0);
+  }
+}
+
+TEST(PacsMalformed, EchoNeedsADicomWebAnswerNotAnyHttp200) {
+  for (const char* body : {"<html>It works!</html>", "{\"studies\": []}"}) {
+    CannedServer server([&](const std::string&) { return http("text/html", body); });
+    expectOneError(testsupport::runCli({"pacs", "echo", "--servers", serversFile(server.port()), "--server", "odd"}),
+                   "not as a DICOMweb server");
+  }
+  CannedServer honest([&](const std::string&) { return http("application/dicom+json", "[]"); });
+  const ProcessResult ok = testsupport::runCli({"pacs", "echo", "--servers", serversFile(honest.port()), "--server", "odd"});
+  EXPECT_EQ(ok.exitCode, 0) << ok.summary();
+}
+
+std::string studyJson(const std::string& uid, const std::string& name = "Doe^Jane") {
+  return "[{\"0020000D\": {\"vr\": \"UI\", \"Value\": [\"" + uid + "\"]}, \"00100010\": {\"vr\": \"PN\", \"Value\": [{\"Alphabetic\": \"" +
+         name + "\"}]}}]";
+}
+
+TEST(PacsMalformed, StudyUidsThatAreNotUidsAreRefused) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {std::string(50000000, '7'), "larger than 32 MiB"},  // 50 MB: refused by size, not printed
+      {std::string(100, '1'), "not a valid UID"},
+      {"1.2..3", "not a valid UID"},
+      {"1.2.\\u001b[2J", "not a valid UID"}};
+  for (const auto& [uid, says] : cases) {
+    const std::string answer = http("application/dicom+json", studyJson(uid));
+    CannedServer server([&](const std::string&) { return answer; });
+    const ProcessResult r = testsupport::runCli({"pacs", "studies", "--servers", serversFile(server.port()), "--server", "odd"});
+    expectOneError(r, says);
+    EXPECT_EQ(r.out, "");
+    EXPECT_LT(r.err.size(), 1000u);  // the value is cut, never echoed whole
+    EXPECT_EQ(testsupport::firstUnsafe(r.err), "");
+  }
+}
+
+TEST(PacsMalformed, QueryAnswersAreEscapedInTextAndJson) {
+  // ESC, BEL, CR, DEL and U+009B as JSON escapes, and a lone surrogate (invalid once decoded).
+  const std::string name = "\\u001b]0;owned\\u0007 \\u001b[31mDoe\\r\\u007f\\u009b^Jane\\ud800";
+  CannedServer server([&](const std::string&) { return http("application/dicom+json", studyJson("1.2.3", name)); });
+  for (const bool json : {false, true}) {
+    std::vector<std::string> args = {"pacs", "studies", "--servers", serversFile(server.port()), "--server", "odd"};
+    if (json) args.push_back("--json");
+    const ProcessResult r = testsupport::runCli(args);
+    EXPECT_EQ(r.exitCode, 0) << r.summary();
+    EXPECT_NE(r.out.find("Doe"), std::string::npos) << r.out;
+    EXPECT_EQ(testsupport::firstUnsafe(r.out), "") << (json ? "--json" : "text");
+    EXPECT_EQ(testsupport::firstUnsafe(r.err), "");
   }
 }
 

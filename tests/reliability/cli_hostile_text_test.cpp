@@ -10,7 +10,6 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +20,7 @@
 #include "tests/reliability/broken_corpus.h"
 #include "tests/reliability/dicom_edit.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/terminal_check.h"
 
 namespace fs = std::filesystem;
 using testsupport::ProcessResult;
@@ -30,39 +30,6 @@ namespace {
 // What a hostile header holds: an OSC retitle, a colour and a screen clear, CR, BEL, DEL,
 // a lone 0x9b, 0xff, a cut two-byte sequence (0xce) and U+009B written as valid UTF-8.
 const std::string kHostile = "x\x1b]0;owned\x07 \x1b[31mred\x1b[2J\r over \x7f \x9b 1\xff \xce \xc2\x9b" "end";
-
-// The first place where `text` is not safe for a terminal, or "" when it is all safe.
-std::string firstUnsafe(const std::string& text) {
-  for (size_t i = 0; i < text.size();) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    auto where = [&](const char* what) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02x", c);
-      const size_t from = i < 40 ? 0 : i - 40;
-      std::string context;
-      for (char k : text.substr(from, 80)) context += (static_cast<unsigned char>(k) < 0x20 || static_cast<unsigned char>(k) >= 0x7f) ? '?' : k;
-      return std::string(what) + " " + hex + " at byte " + std::to_string(i) + " in: " + context;
-    };
-    if (c == '\n' || c == '\t' || (c >= 0x20 && c < 0x7f)) {
-      ++i;
-      continue;
-    }
-    if (c < 0x20 || c == 0x7f) return where("control byte");
-    size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
-    if (n == 0 || i + n > text.size()) return where("invalid UTF-8");
-    unsigned cp = c & (n == 2 ? 0x1f : n == 3 ? 0x0f : 0x07);
-    for (size_t k = 1; k < n; ++k) {
-      const unsigned char t = static_cast<unsigned char>(text[i + k]);
-      if ((t & 0xc0) != 0x80) return where("invalid UTF-8");
-      cp = (cp << 6) | (t & 0x3f);
-    }
-    if ((n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000) || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
-      return where("invalid UTF-8");
-    if (cp < 0xa0) return where("C1 control");
-    i += n;
-  }
-  return "";
-}
 
 class HostileHeaderText : public ::testing::Test {
  protected:
@@ -105,8 +72,8 @@ class HostileHeaderText : public ::testing::Test {
   static ProcessResult safeRun(const std::vector<std::string>& args) {
     const ProcessResult r = testsupport::runCli(args);
     EXPECT_TRUE(testsupport::exitedInTime(r)) << args[0];
-    EXPECT_EQ(firstUnsafe(r.out), "") << args[0] << " stdout";
-    EXPECT_EQ(firstUnsafe(r.err), "") << args[0] << " stderr";
+    EXPECT_EQ(testsupport::firstUnsafe(r.out), "") << args[0] << " stdout";
+    EXPECT_EQ(testsupport::firstUnsafe(r.err), "") << args[0] << " stderr";
     return r;
   }
 
@@ -159,7 +126,7 @@ TEST_F(HostileHeaderText, BenchTraceCprAndResliceShowNothingRaw) {
   std::ifstream nrrd(at("plane.nrrd"), std::ios::binary);
   std::string head, line;
   while (std::getline(nrrd, line) && !line.empty()) head += line + "\n";
-  EXPECT_EQ(firstUnsafe(head), "");
+  EXPECT_EQ(testsupport::firstUnsafe(head), "");
 #endif
 }
 

@@ -1,7 +1,8 @@
 # Shared test helpers: child processes without a shell (process_runner), sightline-cli runs
 # on top of it (cli_run), whole files as strings (file_text). Linking this builds
 # sightline-cli first.
-add_library(sightline_test_support STATIC file_text.cpp process_runner.cpp cli_run.cpp)
+add_library(sightline_test_support STATIC file_text.cpp process_runner.cpp cli_run.cpp
+  terminal_check.cpp)  # what a terminal may be shown (issue 25)
 target_include_directories(sightline_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_test_support PUBLIC GTest::gtest)
 target_compile_definitions(sightline_test_support PRIVATE SIGHTLINE_CLI="$<TARGET_FILE:sightline-cli>")
