@@ -219,6 +219,10 @@ class Association {
     if (!why.empty()) {
       throw TransferTooSlow(why + (images >= 0 ? " (" + std::to_string(images) + " images had arrived)" : std::string()));
     }
+    if (c == DIMSE_NODATAAVAILABLE || c == DIMSE_READPDVFAILED) {
+      throw std::runtime_error("server '" + name_ + "' did not answer within " + std::to_string(timeoutS_) +
+                               " s (or the connection broke) during " + during);
+    }
     if (images > 0) {
       throw std::runtime_error("the connection to server '" + name_ + "' was lost after " + std::to_string(images) +
                                " images (" + oneLine(c.text()) + ")");
@@ -226,10 +230,6 @@ class Association {
     if (c == DUL_PEERABORTEDASSOCIATION) {
       throw std::runtime_error("server '" + name_ + "' aborted the association during " + during +
                                " (does it know calling AE '" + endpoint_.callingAet + "'?)");
-    }
-    if (c == DIMSE_NODATAAVAILABLE || c == DIMSE_READPDVFAILED) {
-      throw std::runtime_error("server '" + name_ + "' did not answer within " + std::to_string(timeoutS_) +
-                               " s (or the connection broke) during " + during);
     }
     throw std::runtime_error("server '" + name_ + "': " + during + " failed: " + oneLine(c.text()));
   }

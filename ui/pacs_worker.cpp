@@ -29,6 +29,14 @@ PacsWorker::PacsWorker(QObject* parent) : QObject(parent) {
 
 PacsWorker::~PacsWorker() { runner_.stop(); }
 
+pacs::ClientOptions PacsWorker::options() const {
+  pacs::ClientOptions o;
+  o.timeoutS = timeoutS_;
+  o.deadlineS = deadlineS_;
+  o.minRateKBps = minRateKBps_;
+  return o;
+}
+
 bool PacsWorker::start(JobRunner::Job job) {
   return runner_.start(std::move(job), [this](std::exception_ptr error) -> JobRunner::Deliver {
     try {
@@ -42,17 +50,17 @@ bool PacsWorker::start(JobRunner::Job job) {
 }
 
 bool PacsWorker::findStudies(const pacs::Server& server, const QString& password, const pacs::StudyQuery& query) {
-  return start([this, server, password, query, timeout = timeoutS_]() -> JobRunner::Deliver {
+  return start([this, server, password, query, options = options()]() -> JobRunner::Deliver {
     pacs::checkStudyQuery(query);
-    auto client = pacs::makeClient(server, password.toStdString(), {timeout});
+    auto client = pacs::makeClient(server, password.toStdString(), options);
     auto studies = client->findStudies(query);
     return [this, studies] { emit studiesFound(studies); };
   });
 }
 
 bool PacsWorker::findSeries(const pacs::Server& server, const QString& password, const QString& studyUid) {
-  return start([this, server, password, studyUid, timeout = timeoutS_]() -> JobRunner::Deliver {
-    auto client = pacs::makeClient(server, password.toStdString(), {timeout});
+  return start([this, server, password, studyUid, options = options()]() -> JobRunner::Deliver {
+    auto client = pacs::makeClient(server, password.toStdString(), options);
     auto series = client->findSeries(studyUid.toStdString());
     return [this, studyUid, series] { emit seriesFound(studyUid, series); };
   });
@@ -60,9 +68,9 @@ bool PacsWorker::findSeries(const pacs::Server& server, const QString& password,
 
 bool PacsWorker::retrieve(const pacs::Server& server, const QString& password, const QString& cacheRoot,
                           const std::vector<Item>& items) {
-  return start([this, server, password, cacheRoot, items, timeout = timeoutS_]() -> JobRunner::Deliver {
+  return start([this, server, password, cacheRoot, items, options = options()]() -> JobRunner::Deliver {
     const PacsCache cache(cacheRoot);
-    auto client = pacs::makeClient(server, password.toStdString(), {timeout});
+    auto client = pacs::makeClient(server, password.toStdString(), options);
     // How many images each series has, asked first so progress and completeness have a total.
     std::vector<int> expected;
     int total = 0;
@@ -102,8 +110,8 @@ bool PacsWorker::retrieve(const pacs::Server& server, const QString& password, c
 bool PacsWorker::store(const pacs::Server& server, const QString& password, const QStringList& files) {
   std::vector<std::string> paths;
   for (const QString& f : files) paths.push_back(f.toStdString());
-  return start([this, server, password, paths, timeout = timeoutS_]() -> JobRunner::Deliver {
-    auto client = pacs::makeClient(server, password.toStdString(), {timeout});
+  return start([this, server, password, paths, options = options()]() -> JobRunner::Deliver {
+    auto client = pacs::makeClient(server, password.toStdString(), options);
     const int accepted = client->store(paths);
     return [this, accepted] { emit stored(accepted); };
   });

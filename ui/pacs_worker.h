@@ -9,6 +9,7 @@
 #include <QStringList>
 #include <vector>
 
+#include "pacs/client.h"
 #include "pacs/query.h"
 #include "pacs/servers_file.h"
 #include "ui/job_runner.h"
@@ -28,6 +29,12 @@ class PacsWorker : public QObject {
 
   bool busy() const { return runner_.busy(); }
   void setTimeout(double seconds) { timeoutS_ = seconds; }
+  // A job's deadline (from its start) and the minimum transfer rate, as `pacs --deadline`
+  // and `--min-rate` (pacs::ClientOptions' defaults unless set; 0 turns one off).
+  void setTransferLimits(double deadlineS, double minRateKBps) {
+    deadlineS_ = deadlineS;
+    minRateKBps_ = minRateKBps;
+  }
 
   // Each returns false (and does nothing) while a job runs. The password is only handed to
   // the client (pacs::makeClient); it is never kept beyond the job.
@@ -51,9 +58,11 @@ class PacsWorker : public QObject {
 
  private:
   bool start(JobRunner::Job job);
+  pacs::ClientOptions options() const;  // for a job's client, made on its thread
 
   JobRunner runner_;
   double timeoutS_ = 30;
+  double deadlineS_ = pacs::ClientOptions{}.deadlineS, minRateKBps_ = pacs::ClientOptions{}.minRateKBps;
 };
 
 }  // namespace ui

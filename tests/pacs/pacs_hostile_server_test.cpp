@@ -14,6 +14,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <chrono>
@@ -172,7 +173,14 @@ class HostileServer : public ::testing::TestWithParam<std::string> {
     EXPECT_LT(r.seconds, withinS) << r.err;
     const auto errors = testsupport::linesStartingWith(r.err, "error: ");
     ASSERT_EQ(errors.size(), 1u) << r.err;
-    EXPECT_NE(errors[0].find(says), std::string::npos) << errors[0];
+    // `says`, or one of its '|'-separated alternatives.
+    bool said = false;
+    for (size_t from = 0; from <= says.size();) {
+      const size_t bar = std::min(says.find('|', from), says.size());
+      said = said || errors[0].find(says.substr(from, bar - from)) != std::string::npos;
+      from = bar + 1;
+    }
+    EXPECT_TRUE(said) << errors[0];
     std::printf("%s: %s\n", GetParam().c_str(), errors[0].c_str());  // the message, for the record
     EXPECT_EQ(errors[0].find("\\x0a"), std::string::npos) << errors[0];
     EXPECT_EQ(errors[0].find("calling AE"), std::string::npos) << errors[0];
@@ -204,7 +212,8 @@ TEST_P(HostileServer, AConnectionCutMidRetrieveIsLostNotRefused) {
   TroubleProxy proxy(web() ? orthanc->httpPort() : orthanc->dicomPort(), kPassBytes, TroubleProxy::After::Cut);
   const std::string out = pacstest::scratchFolder("hostile-cut-" + GetParam());
   const ProcessResult r = getThrough(proxy, {"--timeout", "5"}, out);
-  expectEndedCleanly(r, web() ? "ended early" : "was lost after", 10, out);
+  // DCMTK sees the cut while sending or while reading, by timing.
+  expectEndedCleanly(r, web() ? "ended early" : "was lost after|or the connection broke) during the retrieve (after", 10, out);
 }
 
 TEST(HostileServerMessages, DcmtkLineBreaksDoNotReachTheTerminal) {
