@@ -47,3 +47,8 @@ endif()
 sightline_add_test(NAME pacs_sr_reader LABELS unit pacs TIMEOUT 120
   SOURCES sr_reader_test.cpp
   LIBS Sightline::pacs Sightline::phantom Sightline::markups sightline_test_support DCMTK::dcmsr DCMTK::dcmdata Qt5::Core)
+
+# Servers that trickle or die mid-retrieve, through a proxy in front of Orthanc (issue 25).
+sightline_add_test(NAME pacs_hostile_server LABELS pacs TIMEOUT 120
+  SOURCES pacs_hostile_server_test.cpp
+  LIBS sightline_pacs_testing sightline_test_support)
