@@ -1,5 +1,6 @@
 #include "ui/measurements_dock.h"
 
+#include <QColor>
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QPushButton>
@@ -47,9 +48,18 @@ void MeasurementsDock::refresh() {
   const QSignalBlocker block(table_);
   table_->setRowCount(tool_->count());
   for (int row = 0; row < tool_->count(); ++row) {
-    table_->setItem(row, 0, new QTableWidgetItem(tool_->nameAt(row)));
-    auto* value = new QTableWidgetItem(tool_->valueTextAt(row));
+    auto* name = new QTableWidgetItem(tool_->nameAt(row));
+    // Placed on a series in another Frame of Reference of this study: listed, not drawn here.
+    const bool here = tool_->onSeries(row);
+    auto* value = new QTableWidgetItem(here ? tool_->valueTextAt(row) : QString("not on this series"));
     value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    if (!here) {
+      name->setForeground(QColor(128, 128, 128));
+      value->setForeground(QColor(128, 128, 128));
+      value->setToolTip(QString("%1 (%2) was placed on another series of this study, in another Frame of Reference")
+                            .arg(tool_->nameAt(row), tool_->valueTextAt(row)));
+    }
+    table_->setItem(row, 0, name);
     table_->setItem(row, 1, value);
   }
   table_->clearSelection();

@@ -1,7 +1,8 @@
 // The Measurements dock: every ruler and angle of the session with its value (mm, degrees),
 // a Delete button (and the Delete key on the list), and selection, which highlights the
 // measurement in every pane and moves the crosshairs to it (a ruler's middle, an angle's
-// vertex). It only shows and edits MeasureTool's model.
+// vertex). It only shows and edits MeasureTool's model; measurements placed on another series
+// of the study (another Frame of Reference) are listed greyed as "not on this series".
 #pragma once
 #include <QDockWidget>
 

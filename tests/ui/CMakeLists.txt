@@ -70,6 +70,12 @@ sightline_add_test(NAME measure_edit_test LABELS gui TIMEOUT 300
 sightline_vtk_autoinit(measure_edit_test)
 sightline_discover_tests(measure_edit_test LABELS gui TIMEOUT 300 SUFFIX .hidpi FILTER *RulerEnd*
   ENVIRONMENT QT_SCALE_FACTOR=2)
+# The study is the document: nothing of one patient on another, undo/redo of every edit
+# (bit-equal states, identical exports), refusals naming both patients, corner annotations.
+sightline_add_test(NAME document_test LABELS gui TIMEOUT 300
+  SOURCES document_test.cpp workstation_fixture.cpp mpr_test_support.cpp
+  LIBS Sightline::ui Sightline::phantom Sightline::markups sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(document_test)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600

@@ -1,0 +1,335 @@
+// The study is the document (ui/document), in the real window: three real DICOM series
+// written here (study A, a second series of A in another Frame of Reference, and study B of
+// another patient), opened through the loader, edited with the tools' own code paths and
+// synthetic mouse events. Truths: what was there before (undo must give it back bit-equal,
+// exports byte-identical), the patients written into the files, and what the panes draw.
+#include <QAbstractButton>
+#include <QAction>
+#include <QFile>
+#include <QMessageBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <vector>
+
+#include <vtkCamera.h>
+
+#include "markups/markups_file.h"
+#include "phantom/dicom_writer.h"
+#include "tests/ui/measure_fixture.h"
+#include "tests/ui/mpr_test_support.h"
+#include "ui/curve_editor.h"
+#include "ui/document/document_library.h"
+#include "ui/document/study_document.h"
+
+namespace {
+
+using core::Vec3;
+using ui::DocumentState;
+using ui::MeasureTool;
+using ui::MprView;
+
+struct StudyFiles {
+  const char* name;
+  phantom::SeriesOptions options;
+};
+
+phantom::SeriesOptions seriesOf(const std::string& patientName, const std::string& patientId, const std::string& study,
+                                const std::string& frame, const std::string& description) {
+  phantom::SeriesOptions o;
+  o.patientName = patientName;
+  o.patientId = patientId;
+  o.studyUid = study;
+  o.frameOfReferenceUid = frame;
+  o.seriesDescription = description;
+  return o;
+}
+
+// A: ALPHA^ANNA; A2: a second series of A's study in another Frame of Reference; B: BRAVO^BEN.
+QString seriesFolder(const std::string& which) {
+  static QTemporaryDir dir;
+  static const bool written = [] {
+    const phantom::Voxels v = wstest::sphereVoxels();
+    phantom::writeSeries(v, seriesOf("ALPHA^ANNA", "A-001", "1.2.826.0.1.3680043.9.7781.1", "1.2.826.0.1.3680043.9.7781.1.1", "A sphere"),
+                         (dir.path() + "/A").toStdString());
+    phantom::SeriesOptions a2 = seriesOf("ALPHA^ANNA", "A-001", "1.2.826.0.1.3680043.9.7781.1",
+                                         "1.2.826.0.1.3680043.9.7781.1.2", "A second series");
+    a2.seriesNumber = 2;
+    phantom::writeSeries(v, a2, (dir.path() + "/A2").toStdString());
+    phantom::writeSeries(v, seriesOf("BRAVO^BEN", "B-002", "1.2.826.0.1.3680043.9.7781.2", "1.2.826.0.1.3680043.9.7781.2.1", "B sphere"),
+                         (dir.path() + "/B").toStdString());
+    return true;
+  }();
+  (void)written;
+  return dir.path() + "/" + QString::fromStdString(which);
+}
+
+class DocumentTest : public wstest::WorkstationTest {
+ protected:
+  void open(const std::string& which) {
+    bool opened = false;
+    QObject scope;
+    QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
+    window->openFolder(seriesFolder(which));
+    ASSERT_TRUE(wstest::waitFor([&] { return opened; }, 60000)) << "loading " << which << " timed out";
+    window->setTransferFunction(wstest::faintTf());
+    window->renderAll();
+    QApplication::processEvents();
+  }
+  MeasureTool& tool() { return *window->measureTool(); }
+  MprView& axial() { return *window->mprView(render::PatientPlane::Axial); }
+  ui::StudyDocument& document() { return *window->document(); }
+  QUndoStack& history() { return *document().undoStack(); }
+  // Points on the axial slice through the sphere's centre, at pixel centres of the pane.
+  Vec3 onAxial(int dx, int dy) {
+    const QPoint c(axial().vtkWidget()->width() / 2, axial().vtkWidget()->height() / 2);
+    return axial().widgetToLps(c + QPoint(dx, dy));
+  }
+  void showCentralAxialSlice() {
+    window->setDvrShown(false);  // the tests that edit in the panes need no 3D frames
+    axial().setCrosshair(wstest::kSphere.centreLps);
+    QApplication::processEvents();
+  }
+  void placeRuler(const Vec3& a, const Vec3& b) {
+    tool().setKind(MeasureTool::Kind::Ruler);
+    tool().placePoint(a);
+    tool().placePoint(b);
+    tool().setKind(MeasureTool::Kind::None);
+  }
+  void placeAngle(const Vec3& a, const Vec3& v, const Vec3& b) {
+    tool().setKind(MeasureTool::Kind::Angle);
+    tool().placePoint(a);
+    tool().placePoint(v);
+    tool().placePoint(b);
+    tool().setKind(MeasureTool::Kind::None);
+  }
+  void dragInAxial(const QPoint& from, const QPoint& to) {
+    mprtest::sendMouse(axial(), QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    mprtest::sendMouse(axial(), QEvent::MouseMove, (from + to) / 2, Qt::NoButton, Qt::LeftButton);
+    QApplication::processEvents();
+    mprtest::sendMouse(axial(), QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+    mprtest::sendMouse(axial(), QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+    QApplication::processEvents();
+  }
+  QByteArray exported(const QString& name) {
+    const QString path = tmp_.path() + "/" + name + ".mrk.json";
+    QString error;
+    EXPECT_TRUE(window->exportPicks(path, &error)) << error.toStdString();
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+    return f.readAll();
+  }
+  // Every ruler or angle label any view of the window draws.
+  QStringList labelsDrawn() {
+    QStringList all = measuretest::measureLabels(window->dvrView()->vtkWidget());
+    for (auto plane : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal})
+      all += measuretest::measureLabels(window->mprView(plane)->vtkWidget());
+    return all;
+  }
+  // Every text every view of the window draws (labels, corner annotations).
+  QString textsDrawn() {
+    QStringList all;
+    std::vector<QVTKOpenGLNativeWidget*> widgets{window->dvrView()->vtkWidget(), window->pickedView()->vtkWidget()};
+    for (auto plane : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal})
+      widgets.push_back(window->mprView(plane)->vtkWidget());
+    for (QVTKOpenGLNativeWidget* w : widgets)
+      for (vtkTextActor* t : measuretest::textActors(w)) all << QString::fromUtf8(t->GetInput());
+    return all.join("\n");
+  }
+  QMessageBox* visibleBox(const QString& objectName) {
+    for (QMessageBox* box : window->findChildren<QMessageBox*>())
+      if (box->objectName() == objectName && box->isVisible()) return box;
+    return nullptr;
+  }
+
+  QTemporaryDir tmp_;
+};
+
+TEST_F(DocumentTest, NothingOfOneStudyReachesAnotherAndReopeningGivesItBackExactly) {
+  open("A");
+  ui::StudyDocument* a = window->document();
+  click(dvrCentre());
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit);
+  showCentralAxialSlice();
+  placeRuler(onAxial(-40, 0), onAxial(30, 10));
+  placeAngle(onAxial(-20, -30), onAxial(0, 0), onAxial(25, -28));
+  window->curveEditor()->setControlPoints({onAxial(-30, 30), onAxial(0, 35), onAxial(30, 30)});
+  QApplication::processEvents();
+  const DocumentState madeOnA = a->state();
+  ASSERT_EQ(madeOnA.picks.size(), 1u);
+  ASSERT_EQ(madeOnA.lines.size(), 1u);
+  ASSERT_EQ(madeOnA.angles.size(), 1u);
+  ASSERT_EQ(madeOnA.curve.size(), 3u);
+  ASSERT_EQ(labelsDrawn().size(), 2 * 4) << "A's ruler and angle in the 3D view and the three panes";
+  const QByteArray exportOfA = exported("a");
+  EXPECT_TRUE(exportOfA.contains("A-001"));
+
+  open("B");
+  EXPECT_NE(window->document(), a);
+  EXPECT_TRUE(window->document()->state().empty());
+  EXPECT_EQ(tool().count(), 0);
+  EXPECT_FALSE(window->curveEditor()->hasCurve());
+  EXPECT_TRUE(window->markupsOfSeries().empty());
+  EXPECT_TRUE(labelsDrawn().isEmpty()) << labelsDrawn().join(", ").toStdString();
+  EXPECT_EQ(window->findChild<QTableWidget*>("measurementsTable")->rowCount(), 0);
+  EXPECT_FALSE(window->documents()->undoAction()->isEnabled()) << "B's history holds none of A's steps";
+  const QByteArray exportOfB = exported("b");
+  EXPECT_FALSE(exportOfB.contains("A-001"));
+  EXPECT_TRUE(markups::readMarkupsFile((tmp_.path() + "/b.mrk.json").toStdString()).empty());
+  EXPECT_TRUE(window->windowTitle().contains("BRAVO, BEN")) << window->windowTitle().toStdString();
+  EXPECT_FALSE(window->windowTitle().contains("ALPHA"));
+  EXPECT_FALSE(textsDrawn().contains("ALPHA"));
+
+  open("A");
+  EXPECT_EQ(window->document(), a);
+  EXPECT_TRUE(a->state() == madeOnA) << "reopening A gives its document back as it was";
+  EXPECT_EQ(exported("a-again"), exportOfA);
+  EXPECT_EQ(tool().count(), 2);
+  EXPECT_TRUE(window->curveEditor()->hasCurve());
+  EXPECT_TRUE(window->documents()->undoAction()->isEnabled());
+  window->setDvrShown(false);
+  window->renderAll();
+  QApplication::processEvents();
+  EXPECT_EQ(labelsDrawn().size(), 2 * 4);
+}
+
+TEST_F(DocumentTest, EveryEditIsOneStepThatUndoesAndRedoesExactly) {
+  open("A");
+  std::vector<DocumentState> states{document().state()};
+  std::vector<QByteArray> exports{exported("0")};
+  const auto step = [&](const char* what) {
+    QApplication::processEvents();
+    states.push_back(document().state());
+    exports.push_back(exported(QString::number(states.size() - 1)));
+    EXPECT_EQ(history().count(), int(states.size()) - 1) << what << " is one step";
+    EXPECT_TRUE(states.back() != states[states.size() - 2]) << what << " changed nothing";
+  };
+  click(dvrCentre());
+  step("a pick");
+  showCentralAxialSlice();
+  const Vec3 end = onAxial(-40, 0);
+  placeRuler(end, onAxial(30, 10));
+  step("a ruler");
+  placeAngle(onAxial(-20, -30), onAxial(0, 0), onAxial(25, -28));
+  step("an angle");
+  // A drag of the ruler's end with the mouse, many moves: one step.
+  dragInAxial(axial().lpsToWidget(end).toPoint(), axial().lpsToWidget(end).toPoint() + QPoint(-17, 21));
+  step("dragging a ruler's end");
+  EXPECT_TRUE(document().state().lines[0].pointsLps[0].x != end.x || document().state().lines[0].pointsLps[0].y != end.y);
+  tool().remove(1);
+  step("deleting the angle");
+  const Vec3 c0 = onAxial(-30, 45), c1 = onAxial(0, 60), c2 = onAxial(30, 45);
+  window->curveEditor()->setControlPoints({c0, c1, c2});
+  step("a curve");
+  dragInAxial(axial().lpsToWidget(c1).toPoint(), axial().lpsToWidget(c1).toPoint() + QPoint(6, 14));
+  step("dragging a curve point");
+  window->curveEditor()->removeControlPoint(0);
+  step("removing a curve point");
+  window->measureTool()->clear();
+  step("clearing the measurements");
+
+  // Views are not steps: the camera, zoom and scrolling change nothing in the document.
+  const int steps = history().count();
+  vtkCamera* camera = window->dvrView()->renderer()->GetActiveCamera();
+  camera->Azimuth(30);
+  window->dvrView()->render();
+  mprtest::sendWheel(axial(), QPoint(axial().vtkWidget()->width() / 2, 40), 120);
+  QApplication::processEvents();
+  EXPECT_EQ(history().count(), steps);
+  EXPECT_TRUE(document().state() == states.back());
+
+  QAction* undo = window->documents()->undoAction();
+  QAction* redo = window->documents()->redoAction();
+  for (size_t i = states.size() - 1; i > 0; --i) {
+    ASSERT_TRUE(undo->isEnabled());
+    undo->trigger();
+    QApplication::processEvents();
+    EXPECT_TRUE(document().state() == states[i - 1]) << "undo to step " << i - 1;
+    EXPECT_EQ(exported("u"), exports[i - 1]) << "undo to step " << i - 1;
+  }
+  EXPECT_FALSE(undo->isEnabled());
+  for (size_t i = 1; i < states.size(); ++i) {
+    ASSERT_TRUE(redo->isEnabled());
+    redo->trigger();
+    QApplication::processEvents();
+    EXPECT_TRUE(document().state() == states[i]) << "redo to step " << i;
+    EXPECT_EQ(exported("r"), exports[i]) << "redo to step " << i;
+  }
+  EXPECT_FALSE(redo->isEnabled());
+  // The keys: Ctrl+Z takes one step back, Ctrl+Y and Ctrl+Shift+Z forward again.
+  EXPECT_TRUE(undo->shortcuts().contains(QKeySequence("Ctrl+Z")));
+  EXPECT_TRUE(redo->shortcuts().contains(QKeySequence("Ctrl+Y")));
+  EXPECT_TRUE(redo->shortcuts().contains(QKeySequence("Ctrl+Shift+Z")));
+}
+
+TEST_F(DocumentTest, MarkupsOfAnotherPatientAreRefusedNamingBoth) {
+  open("A");
+  showCentralAxialSlice();
+  placeRuler(onAxial(-40, 0), onAxial(30, 10));
+  exported("a");
+  open("B");
+  EXPECT_FALSE(window->openMarkups(tmp_.path() + "/a.mrk.json"));
+  QMessageBox* box = visibleBox("markupsMismatchDialog");
+  ASSERT_NE(box, nullptr) << "the refusal is a dialog";
+  EXPECT_TRUE(box->text().contains("ALPHA, ANNA (ID A-001)")) << box->text().toStdString();
+  EXPECT_TRUE(box->text().contains("BRAVO, BEN (ID B-002)")) << box->text().toStdString();
+  box->close();
+  EXPECT_TRUE(window->document()->state().empty());
+  EXPECT_EQ(history().count(), 0);
+  EXPECT_TRUE(labelsDrawn().isEmpty());
+}
+
+TEST_F(DocumentTest, AnotherSeriesOfTheStudyKeepsTheDocumentAndListsWhatIsNotOnIt) {
+  open("A");
+  ui::StudyDocument* a = window->document();
+  showCentralAxialSlice();
+  placeRuler(onAxial(-40, 0), onAxial(30, 10));
+  open("A2");  // the same patient and study, another Frame of Reference
+  EXPECT_EQ(window->document(), a);
+  ASSERT_EQ(tool().count(), 1);
+  EXPECT_FALSE(tool().onSeries(0));
+  QTableWidget* table = window->findChild<QTableWidget*>("measurementsTable");
+  ASSERT_EQ(table->rowCount(), 1);
+  EXPECT_EQ(table->item(0, 1)->text(), "not on this series");
+  window->setDvrShown(false);
+  window->renderAll();
+  QApplication::processEvents();
+  EXPECT_TRUE(labelsDrawn().isEmpty()) << "positions in another Frame of Reference are not drawn";
+  EXPECT_TRUE(window->markupsOfSeries().lines.empty()) << "nor exported with this series";
+  open("A");
+  EXPECT_TRUE(tool().onSeries(0));
+  EXPECT_EQ(window->markupsOfSeries().lines.size(), 1u);
+}
+
+TEST_F(DocumentTest, EveryPaneSaysWhoseStudyItIsUnlessPatientDetailsAreHidden) {
+  open("A");
+  const QString title = window->windowTitle();
+  EXPECT_TRUE(title.contains("ALPHA, ANNA (ID A-001)")) << title.toStdString();
+  EXPECT_TRUE(title.contains("A sphere"));
+  for (auto plane : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal}) {
+    const auto texts = window->mprView(plane)->annotations();
+    EXPECT_NE(texts[0].find("ALPHA, ANNA"), std::string::npos);
+    EXPECT_NE(texts[0].find("ID A-001"), std::string::npos);
+    EXPECT_NE(texts[1].find("A sphere"), std::string::npos);
+  }
+  EXPECT_NE(window->dvrView()->annotations()[0].find("ALPHA, ANNA"), std::string::npos);
+  EXPECT_TRUE(textsDrawn().contains("ID A-001"));
+
+  QAction* hide = window->findChild<QAction*>("hidePatientAction");
+  ASSERT_NE(hide, nullptr);
+  hide->setChecked(true);
+  window->renderAll();
+  QApplication::processEvents();
+  EXPECT_FALSE(window->windowTitle().contains("ALPHA"));
+  EXPECT_FALSE(window->windowTitle().contains("A-001"));
+  const QString drawn = textsDrawn();
+  EXPECT_FALSE(drawn.contains("ALPHA")) << drawn.toStdString();
+  EXPECT_FALSE(drawn.contains("A-001")) << drawn.toStdString();
+  EXPECT_TRUE(drawn.contains("A sphere")) << "the series stays named";
+  saveArtifact("document_patient_hidden");
+  hide->setChecked(false);
+  EXPECT_TRUE(window->windowTitle().contains("ALPHA, ANNA"));
+  saveArtifact("document_patient_shown");
+}
+
+}  // namespace
