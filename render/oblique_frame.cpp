@@ -22,6 +22,13 @@ void ObliqueFrame::reset() {
   ups_ = kUps;
 }
 
+bool ObliqueFrame::operator==(const ObliqueFrame& o) const {
+  const auto same = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  for (size_t i = 0; i < 3; ++i)
+    if (!same(normals_[i], o.normals_[i]) || !same(ups_[i], o.ups_[i])) return false;
+  return true;
+}
+
 bool ObliqueFrame::oblique() const {
   for (size_t p = 0; p < 3; ++p)
     if (norm(normals_[p] - kNormals[p]) > 1e-12 || norm(ups_[p] - kUps[p]) > 1e-12) return true;

@@ -26,6 +26,8 @@ class ObliqueFrame {
   void rotate(MprPane pane, double angleDeg);
   void reset();
   bool oblique() const;  // not the patient axes
+  bool operator==(const ObliqueFrame& o) const;  // exactly the same axes
+  bool operator!=(const ObliqueFrame& o) const { return !(*this == o); }
 
   // The pane's plane through the crosshair centre.
   SlicePlane plane(MprPane pane, const Vec3& centreLps, int width, int height, double pixelMm) const;

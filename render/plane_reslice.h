@@ -22,6 +22,8 @@ enum class SlabMode { Mip, MinIp, Mean };
 struct Slab {
   double thicknessMm = 0;
   SlabMode mode = SlabMode::Mip;
+  bool operator==(const Slab& o) const { return thicknessMm == o.thicknessMm && mode == o.mode; }
+  bool operator!=(const Slab& o) const { return !(*this == o); }
 };
 
 // Slab samples for a thickness: 1 for a thin plane, else enough that neighbours are at most

@@ -525,6 +525,7 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   slabFromPickAction_->setEnabled(false);
   if (pickedLayout_) setPickedPlaneLayout(false);
   dvr_->setSeries(series_);
+  openDocumentViews();
   const render::WindowLevel wl = mpr_[0]->windowLevel();
   dvr_->setSliceWindowLevel(wl.window, wl.level);
   cpr_->setWindowLevel(wl.window, wl.level);
@@ -564,6 +565,47 @@ picking::TransferFunction MainWindow::transferFunctionInUse() const { return ren
 bool MainWindow::openTransferFunction(const QString& path) { return rendering_->openTransferFunction(path); }
 bool MainWindow::saveTransferFunction(const QString& path, QString* error) {
   return rendering_->saveTransferFunction(path, error);
+}
+
+// ---- the document's rendering, slabs and oblique planes ---------------------------------
+
+std::array<MprView*, 4> MainWindow::slabPanes() const { return {mpr_[0], mpr_[1], mpr_[2], picked_}; }
+
+void MainWindow::openDocumentViews() {
+  disconnect(documentConnection_);
+  if (!document_->state().rendering) {
+    // The study's first series: what it opens with is the document's start (no step).
+    DocumentState start = document_->state();
+    start.rendering = rendering_->choice();
+    start.slabs = {};
+    start.oblique = render::ObliqueFrame();
+    document_->initialise(start);
+  }
+  documentConnection_ = connect(document_, &StudyDocument::changed, this, &MainWindow::applyDocumentViews);
+  applyDocumentViews();
+}
+
+void MainWindow::applyDocumentViews() {
+  if (!document_ || !series_) return;
+  const DocumentState& s = document_->state();
+  applyingDocument_ = true;
+  if (s.rendering && *s.rendering != rendering_->choice()) rendering_->apply(*s.rendering);
+  const std::array<MprView*, 4> panes = slabPanes();
+  for (size_t i = 0; i < panes.size(); ++i)
+    if (panes[i]->slab() != s.slabs[i]) panes[i]->setSlab(s.slabs[i]);
+  if (oblique_->frame() != s.oblique) oblique_->setFrame(s.oblique);
+  applyingDocument_ = false;
+}
+
+void MainWindow::recordViews(const QString& what) {
+  if (applyingDocument_ || !document_ || !series_) return;
+  DocumentState next = document_->state();
+  next.rendering = rendering_->choice();
+  const std::array<MprView*, 4> panes = slabPanes();
+  for (size_t i = 0; i < panes.size(); ++i) next.slabs[i] = panes[i]->slab();
+  next.oblique = oblique_->frame();
+  if (document_->inGesture()) document_->updateGesture(next);
+  else document_->change(next, what);
 }
 
 void MainWindow::sceneChanged() {
@@ -623,6 +665,24 @@ void MainWindow::connectPanes() {
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
   connect(pickChoice_, &PickMethodChoice::methodChanged, clickToSlice_, &ClickToSlice::forgetLastPick);
   connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
+  // Rendering, slab and oblique changes are steps of the study's document; a drag is one.
+  connect(rendering_, &RenderingPanel::edited, this, &MainWindow::recordViews);
+  connect(rendering_, &RenderingPanel::editStarted, this, [this] {
+    if (document_) document_->beginGesture();
+  });
+  connect(rendering_, &RenderingPanel::editFinished, this, [this] {
+    if (document_) document_->endGesture("Edit Opacity");
+  });
+  for (MprView* pane : slabPanes())
+    connect(pane, &MprView::slabChanged, this, [this] { recordViews("Slab"); });
+  connect(oblique_, &ObliqueMpr::rotated, this,
+          [this] { recordViews(oblique_->frame().oblique() ? "Rotate Planes" : "Reset Planes"); });
+  connect(oblique_, &ObliqueMpr::dragStarted, this, [this] {
+    if (document_) document_->beginGesture();
+  });
+  connect(oblique_, &ObliqueMpr::dragFinished, this, [this] {
+    if (document_) document_->endGesture("Rotate Planes");
+  });
   connect(trace_, &TraceTool::message, statusBar(), &QStatusBar::showMessage);
   connect(trace_, &TraceTool::traced, curve_, &CurveEditor::setTracedCurve);
   connect(curve_, &CurveEditor::message, statusBar(), &QStatusBar::showMessage);

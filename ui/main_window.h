@@ -154,6 +154,13 @@ class MainWindow : public QMainWindow {
   void setLoadingUi(bool loading);
 
   void sceneChanged();  // re-applies series_->scene to the renderer
+  // The document's rendering, slabs and oblique planes: set up when a series opens (a new
+  // study's document starts from what it opens with), applied after every undo or redo, and
+  // each change by the reader recorded as one step.
+  void openDocumentViews();
+  void applyDocumentViews();
+  void recordViews(const QString& what);
+  std::array<MprView*, 4> slabPanes() const;  // ui::SlabPane order
   void moveCrosshairs(const core::Vec3& lps, MprView* except);
   void onCursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void applyWindowLevel(double window, double level, MprView* except);
@@ -166,6 +173,8 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<OpenSeries> series_;
   DocumentLibrary* documents_ = nullptr;
   StudyDocument* document_ = nullptr;
+  QMetaObject::Connection documentConnection_;
+  bool applyingDocument_ = false;
   DvrView* dvr_ = nullptr;
   std::array<MprView*, 3> mpr_{};
   std::array<QWidget*, 4> panes_{};

@@ -68,6 +68,13 @@ void ObliqueMpr::reset() {
   emit rotated();
 }
 
+void ObliqueMpr::setFrame(const render::ObliqueFrame& frame) {
+  if (frame == frame_) return;
+  frame_ = frame;
+  apply();
+  scheduleOutlines();
+}
+
 void ObliqueMpr::apply() {
   for (size_t p = 0; p < 3; ++p) {
     const auto pane = static_cast<MprPane>(p);
@@ -146,6 +153,7 @@ bool ObliqueMpr::eventFilter(QObject* watched, QEvent* event) {
     // The two turning panes reslice at half resolution while the handle is held.
     for (size_t q = 0; q < 3; ++q)
       if (q != p) panes_[q]->setDraft(true);
+    emit dragStarted();
     return true;  // the pane must not start window/level
   }
   if (dragPane_ != static_cast<int>(p)) {
@@ -159,6 +167,7 @@ bool ObliqueMpr::eventFilter(QObject* watched, QEvent* event) {
   if (type == QEvent::MouseButtonRelease) {
     dragPane_ = -1;
     for (MprView* view : panes_) view->setDraft(false);
+    emit dragFinished();
     return true;
   }
   const double angle = angleAt(pane, pos);

@@ -32,6 +32,7 @@ class ObliqueMpr : public QObject {
 
   void rotate(render::MprPane pane, double degrees);  // what a handle drag does
   void reset();                                       // back to the patient planes
+  void setFrame(const render::ObliqueFrame& frame);   // undo, a session: no rotated()
   const render::ObliqueFrame& frame() const { return frame_; }
 
   QAction* resetAction() const { return resetAction_; }
@@ -45,6 +46,9 @@ class ObliqueMpr : public QObject {
 
  signals:
   void rotated();  // the frame turned (a drag step or reset)
+  // A handle drag: the turns between them make one change of the document.
+  void dragStarted();
+  void dragFinished();
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

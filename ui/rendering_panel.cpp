@@ -50,13 +50,17 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     preset_.reset();
     showPreset();
     emit sceneChanged();
+    emit edited("Edit Opacity");
   });
+  connect(tfEditor_, &TfEditor::dragStarted, this, &RenderingPanel::editStarted);
+  connect(tfEditor_, &TfEditor::dragFinished, this, &RenderingPanel::editFinished);
   form->addRow(tfEditor_);
   shadeBox_ = new QCheckBox("Shading");
   connect(shadeBox_, &QCheckBox::toggled, this, [this](bool on) {
     if (!series_) return;
     series_->scene.tf.shade = on;
     emit sceneChanged();
+    emit edited(on ? "Shading On" : "Shading Off");
   });
   form->addRow(shadeBox_);
   qualityBox_ = new QComboBox;
@@ -70,6 +74,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     series_->scene.sampleDistanceMm = render::sampleDistanceMm(*quality_, series_->minSpacingMm);
     showQuality();  // drops the TF's own entry
     emit sceneChanged();
+    emit edited("Quality");
   });
   form->addRow("Quality", qualityBox_);
   blendBox_ = new QComboBox;
@@ -78,6 +83,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     if (!series_) return;
     series_->scene.blend = i == 1 ? picking::BlendMode::MaximumIntensity : picking::BlendMode::Composite;
     emit sceneChanged();
+    emit edited("Blend Mode");
   });
   form->addRow("Blend", blendBox_);
   setSeries(nullptr);
@@ -111,16 +117,40 @@ void RenderingPanel::setSeries(std::shared_ptr<OpenSeries> series) {
   series_ = std::move(series);
   for (QAction* a : {openAction_, saveAction_}) a->setEnabled(series_ != nullptr);
   if (!series_) return;
-  const std::string& name = series_->scene.tf.name;
-  preset_ = sameTransferFunction(series_->scene.tf, picking::preset(name)) ? std::optional(name) : std::nullopt;
+  tfEditor_->setHistogram(series_->histogram);
+  showChoice();
+}
+
+void RenderingPanel::showChoice() {
+  const picking::TransferFunction& tf = series_->scene.tf;
+  const auto& names = picking::presetNames();
+  const bool isPreset = std::find(names.begin(), names.end(), tf.name) != names.end() &&
+                        sameTransferFunction(tf, picking::preset(tf.name));
+  preset_ = isPreset ? std::optional(tf.name) : std::nullopt;
   quality_ = render::qualityOf(series_->scene.sampleDistanceMm, series_->minSpacingMm);
   showPreset();
   showQuality();
-  tfEditor_->setHistogram(series_->histogram);
-  tfEditor_->setTransferFunction(series_->scene.tf);
+  tfEditor_->setTransferFunction(tf);
   const QSignalBlocker b1(shadeBox_), b2(blendBox_);
-  shadeBox_->setChecked(series_->scene.tf.shade);
+  shadeBox_->setChecked(tf.shade);
   blendBox_->setCurrentIndex(series_->scene.blend == picking::BlendMode::MaximumIntensity ? 1 : 0);
+}
+
+RenderingChoice RenderingPanel::choice() const {
+  if (!series_) return {};
+  const picking::Scene& s = series_->scene;
+  return {s.tf, s.gradientOpacity, s.sampleDistanceMm, s.blend};
+}
+
+void RenderingPanel::apply(const RenderingChoice& choice) {
+  if (!series_) return;
+  picking::Scene& s = series_->scene;
+  s.tf = choice.tf;
+  s.gradientOpacity = choice.gradientOpacity;
+  s.sampleDistanceMm = choice.sampleDistanceMm;
+  s.blend = choice.blend;
+  showChoice();
+  emit sceneChanged();
 }
 
 void RenderingPanel::setPreset(const std::string& name) { setTransferFunction(picking::preset(name)); }
@@ -146,6 +176,7 @@ void RenderingPanel::setTransferFunction(const picking::TransferFunction& tf) {
     shadeBox_->setChecked(series_->scene.tf.shade);
   }
   emit sceneChanged();
+  emit edited(preset_ ? QString("Preset %1").arg(QString::fromStdString(*preset_)) : QString("Transfer Function"));
 }
 
 picking::TransferFunction RenderingPanel::transferFunctionInUse() const {

@@ -3,7 +3,9 @@
 // change updates the scene and emits sceneChanged, after which the window re-applies it to
 // the DVR, so the renderer and the picker never drift apart. What the boxes show is held
 // explicitly (the preset in use or none, the quality or none) rather than recovered by
-// comparing sample distances or transfer functions.
+// comparing sample distances or transfer functions. Each change by the reader is also reported
+// as edited() (the study's document records it as an undoable step, an opacity drag as one);
+// apply() sets a choice back without reporting it.
 #pragma once
 #include <QWidget>
 #include <memory>
@@ -12,6 +14,7 @@
 
 #include "picking/transfer_function.h"
 #include "render/sample_quality.h"
+#include "ui/document/document_state.h"
 
 class QAction;
 class QCheckBox;
@@ -39,6 +42,11 @@ class RenderingPanel : public QWidget {
   // only when on.
   picking::TransferFunction transferFunctionInUse() const;
 
+  // The scene's rendering as the dock sets it, and setting it back (undo, another series of
+  // the study, a session): the boxes follow, sceneChanged but no edited.
+  RenderingChoice choice() const;
+  void apply(const RenderingChoice& choice);
+
   // A bad file opens the error dialog (objectName tfErrorDialog) and keeps the TF in use.
   bool openTransferFunction(const QString& path);
   bool saveTransferFunction(const QString& path, QString* error);
@@ -49,6 +57,9 @@ class RenderingPanel : public QWidget {
 
  signals:
   void sceneChanged();
+  void edited(const QString& what);  // the reader changed the scene (after sceneChanged)
+  void editStarted();                // an opacity point drag begins: its edits make one change
+  void editFinished();
   void message(const QString& text, int timeoutMs);
 
  private:
@@ -56,6 +67,7 @@ class RenderingPanel : public QWidget {
   void showPreset();   // the preset in use, or "Custom: NAME"
   void showQuality();  // the quality in use, or the TF's own sample distance
   void showError(const QString& message);
+  void showChoice();  // the boxes and the editor for the scene as it is
 
   std::shared_ptr<OpenSeries> series_;
   std::optional<std::string> preset_;       // the preset in use, unedited; none = custom

@@ -158,6 +158,7 @@ void TfEditor::mousePressEvent(QMouseEvent* e) {
     return;
   }
   dragged_ = e->button() == Qt::LeftButton ? i : -1;
+  if (dragged_ >= 0) emit dragStarted();
 }
 
 void TfEditor::mouseMoveEvent(QMouseEvent* e) {
@@ -174,7 +175,10 @@ void TfEditor::mouseMoveEvent(QMouseEvent* e) {
     if (pts[k][0] == value) dragged_ = static_cast<int>(k);
 }
 
-void TfEditor::mouseReleaseEvent(QMouseEvent*) { dragged_ = -1; }
+void TfEditor::mouseReleaseEvent(QMouseEvent*) {
+  if (dragged_ >= 0) emit dragFinished();
+  dragged_ = -1;
+}
 
 void TfEditor::mouseDoubleClickEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton || pointNear(e->localPos()) >= 0) return;

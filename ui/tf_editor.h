@@ -29,6 +29,9 @@ class TfEditor : public QWidget {
 
  signals:
   void opacityEdited(const picking::PiecewiseLinear& opacity);
+  // A drag of a point: the edits between them are one change of the document.
+  void dragStarted();
+  void dragFinished();
 
  protected:
   void paintEvent(QPaintEvent*) override;

@@ -21,6 +21,9 @@
 #include "ui/curve_editor.h"
 #include "ui/document/document_library.h"
 #include "ui/document/study_document.h"
+#include "ui/oblique_mpr.h"
+#include "ui/tf_editor.h"
+#include "ui/tf_file.h"
 
 namespace {
 
@@ -172,7 +175,7 @@ TEST_F(DocumentTest, NothingOfOneStudyReachesAnotherAndReopeningGivesItBackExact
   EXPECT_TRUE(window->markupsOfSeries().empty());
   EXPECT_TRUE(labelsDrawn().isEmpty()) << labelsDrawn().join(", ").toStdString();
   EXPECT_EQ(window->findChild<QTableWidget*>("measurementsTable")->rowCount(), 0);
-  EXPECT_FALSE(window->documents()->undoAction()->isEnabled()) << "B's history holds none of A's steps";
+  EXPECT_EQ(history().count(), 1) << "B's history holds its own transfer function and none of A's steps";
   const QByteArray exportOfB = exported("b");
   EXPECT_FALSE(exportOfB.contains("A-001"));
   EXPECT_TRUE(markups::readMarkupsFile((tmp_.path() + "/b.mrk.json").toStdString()).empty());
@@ -195,14 +198,28 @@ TEST_F(DocumentTest, NothingOfOneStudyReachesAnotherAndReopeningGivesItBackExact
 
 TEST_F(DocumentTest, EveryEditIsOneStepThatUndoesAndRedoesExactly) {
   open("A");
+  const int start = history().count();  // opening set its transfer function: one step
   std::vector<DocumentState> states{document().state()};
   std::vector<QByteArray> exports{exported("0")};
   const auto step = [&](const char* what) {
     QApplication::processEvents();
     states.push_back(document().state());
     exports.push_back(exported(QString::number(states.size() - 1)));
-    EXPECT_EQ(history().count(), int(states.size()) - 1) << what << " is one step";
+    EXPECT_EQ(history().count() - start, int(states.size()) - 1) << what << " is one step";
     EXPECT_TRUE(states.back() != states[states.size() - 2]) << what << " changed nothing";
+  };
+  // What the window shows must be what the document holds: the scene's transfer function,
+  // every pane's slab, the oblique planes.
+  const auto shows = [&](const DocumentState& s) {
+    const picking::Scene& scene = window->series()->scene;
+    if (!s.rendering || !ui::sameTransferFunction(scene.tf, s.rendering->tf) ||
+        scene.sampleDistanceMm != s.rendering->sampleDistanceMm || scene.blend != s.rendering->blend)
+      return false;
+    const std::array<ui::MprView*, 4> panes{&axial(), window->mprView(render::PatientPlane::Coronal),
+                                            window->mprView(render::PatientPlane::Sagittal), window->pickedView()};
+    for (size_t i = 0; i < 4; ++i)
+      if (panes[i]->slab() != s.slabs[i]) return false;
+    return window->obliqueMpr()->frame() == s.oblique;
   };
   click(dvrCentre());
   step("a pick");
@@ -227,6 +244,28 @@ TEST_F(DocumentTest, EveryEditIsOneStepThatUndoesAndRedoesExactly) {
   step("removing a curve point");
   window->measureTool()->clear();
   step("clearing the measurements");
+  window->setPreset("ct-bone");
+  step("a preset");
+  // An opacity point dragged with the mouse, many moves: one step.
+  auto* editor = window->findChild<ui::TfEditor*>();
+  ASSERT_NE(editor, nullptr);
+  const auto& first = editor->opacity().points;
+  ASSERT_GE(first.size(), 3u);
+  QTest::mouseDClick(editor, Qt::LeftButton, Qt::NoModifier, QPoint(editor->width() / 2, editor->height() / 3));
+  step("adding an opacity point");
+  const QPoint grab(editor->width() / 2, editor->height() / 3);
+  QTest::mousePress(editor, Qt::LeftButton, Qt::NoModifier, grab);
+  for (int k = 1; k <= 4; ++k) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(grab + QPoint(3 * k, 4 * k)), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(editor, &move);
+  }
+  QTest::mouseRelease(editor, Qt::LeftButton, Qt::NoModifier, grab + QPoint(12, 16));
+  step("dragging an opacity point");
+  mprtest::sendKey(axial(), Qt::Key_BracketRight);  // 2 mm thicker: a MIP slab
+  step("a slab");
+  window->obliqueMpr()->rotate(render::MprPane::Axial, 25);  // what a handle drag does
+  step("turning the planes");
+  ASSERT_TRUE(shows(states.back()));
 
   // Views are not steps: the camera, zoom and scrolling change nothing in the document.
   const int steps = history().count();
@@ -245,14 +284,16 @@ TEST_F(DocumentTest, EveryEditIsOneStepThatUndoesAndRedoesExactly) {
     undo->trigger();
     QApplication::processEvents();
     EXPECT_TRUE(document().state() == states[i - 1]) << "undo to step " << i - 1;
+    EXPECT_TRUE(shows(states[i - 1])) << "undo to step " << i - 1;
     EXPECT_EQ(exported("u"), exports[i - 1]) << "undo to step " << i - 1;
   }
-  EXPECT_FALSE(undo->isEnabled());
+  EXPECT_EQ(history().index(), start) << "back where the test began, the opening's own step left";
   for (size_t i = 1; i < states.size(); ++i) {
     ASSERT_TRUE(redo->isEnabled());
     redo->trigger();
     QApplication::processEvents();
     EXPECT_TRUE(document().state() == states[i]) << "redo to step " << i;
+    EXPECT_TRUE(shows(states[i])) << "redo to step " << i;
     EXPECT_EQ(exported("r"), exports[i]) << "redo to step " << i;
   }
   EXPECT_FALSE(redo->isEnabled());
@@ -268,14 +309,17 @@ TEST_F(DocumentTest, MarkupsOfAnotherPatientAreRefusedNamingBoth) {
   placeRuler(onAxial(-40, 0), onAxial(30, 10));
   exported("a");
   open("B");
+  const DocumentState before = window->document()->state();
+  const int steps = history().count();
   EXPECT_FALSE(window->openMarkups(tmp_.path() + "/a.mrk.json"));
   QMessageBox* box = visibleBox("markupsMismatchDialog");
   ASSERT_NE(box, nullptr) << "the refusal is a dialog";
   EXPECT_TRUE(box->text().contains("ALPHA, ANNA (ID A-001)")) << box->text().toStdString();
   EXPECT_TRUE(box->text().contains("BRAVO, BEN (ID B-002)")) << box->text().toStdString();
   box->close();
+  EXPECT_TRUE(window->document()->state() == before);
   EXPECT_TRUE(window->document()->state().empty());
-  EXPECT_EQ(history().count(), 0);
+  EXPECT_EQ(history().count(), steps);
   EXPECT_TRUE(labelsDrawn().isEmpty());
 }
 

@@ -1,5 +1,7 @@
 #include "ui/document/document_state.h"
 
+#include "ui/tf_file.h"
+
 namespace ui {
 namespace {
 
@@ -61,10 +63,15 @@ markups::Document markupsIn(const DocumentState& state, const std::string& frame
   return d;
 }
 
+bool RenderingChoice::operator==(const RenderingChoice& o) const {
+  return sameTransferFunction(tf, o.tf) && gradientOpacity == o.gradientOpacity &&
+         sampleDistanceMm == o.sampleDistanceMm && blend == o.blend;
+}
+
 bool DocumentState::operator==(const DocumentState& o) const {
   return sameList(picks, o.picks) && picksHow == o.picksHow && sameList(lines, o.lines) && sameList(angles, o.angles) &&
          same(curve, o.curve) && curveFrameOfReference == o.curveFrameOfReference &&
-         sameList(otherCurves, o.otherCurves);
+         sameList(otherCurves, o.otherCurves) && rendering == o.rendering && slabs == o.slabs && oblique == o.oblique;
 }
 
 }  // namespace ui

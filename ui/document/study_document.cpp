@@ -34,6 +34,10 @@ void StudyDocument::setState(const DocumentState& state) {
   emit changed();
 }
 
+void StudyDocument::initialise(const DocumentState& state) {
+  if (stack_.count() == 0 && !inGesture()) setState(state);
+}
+
 void StudyDocument::change(const DocumentState& next, const QString& text) {
   if (inGesture()) endGesture(text);
   if (next == state_) return;

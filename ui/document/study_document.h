@@ -26,6 +26,10 @@ class StudyDocument : public QObject {
   QUndoStack* undoStack() { return &stack_; }
   const QUndoStack* undoStack() const { return &stack_; }
 
+  // The state a study opens with (its rendering, say), before any step: no step, and only
+  // while the history is empty (so every step's snapshots hold it).
+  void initialise(const DocumentState& state);
+
   // One undoable step from state() to `next`; nothing when they are equal. Ends a gesture
   // left open (as if its last update had been committed).
   void change(const DocumentState& next, const QString& text);
