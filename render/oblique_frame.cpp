@@ -1,6 +1,7 @@
 #include "render/oblique_frame.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace render {
 namespace {
@@ -20,6 +21,18 @@ ObliqueFrame::ObliqueFrame() { reset(); }
 void ObliqueFrame::reset() {
   normals_ = kNormals;
   ups_ = kUps;
+}
+
+ObliqueFrame::ObliqueFrame(const std::array<Vec3, 3>& normals, const std::array<Vec3, 3>& ups)
+    : normals_(normals), ups_(ups) {
+  for (size_t i = 0; i < 3; ++i) {
+    if (std::abs(norm(normals[i]) - 1) > 1e-6 || std::abs(norm(ups[i]) - 1) > 1e-6 ||
+        std::abs(dot(normals[i], ups[i])) > 1e-6)
+      throw std::invalid_argument("oblique planes: each normal and up must be unit and perpendicular");
+    for (size_t j = i + 1; j < 3; ++j)
+      if (std::abs(dot(normals[i], normals[j])) > 1e-6)
+        throw std::invalid_argument("oblique planes: the three normals must be perpendicular");
+  }
 }
 
 bool ObliqueFrame::operator==(const ObliqueFrame& o) const {

@@ -14,6 +14,9 @@ enum class MprPane { Axial = 0, Coronal = 1, Sagittal = 2 };
 class ObliqueFrame {
  public:
   ObliqueFrame();  // the patient axes
+  // Given axes, as a session file holds them (per pane, render::MprPane order); throws
+  // std::invalid_argument unless they are orthonormal (to 1e-6) and each up lies in its plane.
+  ObliqueFrame(const std::array<Vec3, 3>& normals, const std::array<Vec3, 3>& ups);
 
   // A pane's normal (away from the viewer, as SlicePlane) and up. At reset: the radiological
   // patient planes (axial (0,0,1) with anterior up, coronal (0,1,0) and sagittal (-1,0,0)

@@ -10,10 +10,13 @@ endif()
 set(CMAKE_AUTOMOC ON)
 sightline_library(NAME ui SOURCES
   main_window.cpp
+  main_window_session.cpp       # sessions and crash recovery: the views into a session and back
   document/study_document.cpp   # the open study as the reader's document: state, undoable steps
   document/document_state.cpp
   document/document_library.cpp # one document per study, the Edit menu's undo and redo
   document/identity_text.cpp    # whose study: title bar and corner annotations
+  document/session_file.cpp     # sessions and autosaves as JSON
+  document/autosave.cpp         # crash recovery: every change written per study
   click_to_slice.cpp
   measure_tool.cpp
   measure_editing.cpp  # dragging and re-picking placed rulers' and angles' points

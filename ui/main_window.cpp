@@ -31,7 +31,9 @@
 #include "ui/curve_editor.h"
 #include "ui/trace_tool.h"
 #include "ui/demo_volume.h"
+#include "ui/document/autosave.h"
 #include "ui/document/document_library.h"
+#include "ui/document/session_file.h"
 #include "ui/document/identity_text.h"
 #include "ui/document/study_document.h"
 #include "ui/dvr_view.h"
@@ -84,6 +86,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setAcceptDrops(true);
   loader_ = new LoadWorker(this);
   documents_ = new DocumentLibrary(this);
+  autosave_ = new Autosave(
+      [this]() -> std::optional<std::pair<std::string, Session>> {
+        std::optional<Session> s = currentSession();
+        if (!s) return std::nullopt;
+        return std::make_pair(document_->key(), std::move(*s));
+      },
+      this);
   pickChoice_ = new PickMethodChoice(this);
   buildPanes();
   profile_ = new ProfilePlot;
@@ -261,6 +270,19 @@ void MainWindow::buildMenus() {
     if (!path.isEmpty() && !saveCurve(path, &error)) QMessageBox::warning(this, "Save Curve", error);
   });
   file->addSeparator();
+  file->addAction("Save Sessio&n...", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save Session", "session.sightline.json",
+                                                      "Sightline sessions (*.json)");
+    QString error;
+    if (path.isEmpty()) return;
+    if (!saveSession(path, &error)) QMessageBox::warning(this, "Save Session", error);
+    else QMessageBox::information(this, "Save Session", QString("Session saved to %1").arg(path));
+  })->setObjectName("saveSessionAction");
+  file->addAction("Open Sess&ion...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open Session", QString(), "Sightline sessions (*.json)");
+    if (!path.isEmpty()) openSession(path);
+  })->setObjectName("openSessionAction");
+  file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
   QMenu* edit = menuBar()->addMenu("&Edit");
@@ -426,6 +448,8 @@ void MainWindow::connectLoader() {
   });
   connect(loader_, &LoadWorker::cancelled, this, [this] {
     setLoadingUi(false);
+    pendingSession_.reset();
+    pendingSeriesUid_.clear();
     statusBar()->showMessage("Loading cancelled; the open study is unchanged", 5000);
     emit loadCancelled();
   });
@@ -455,6 +479,20 @@ void MainWindow::chooseAndLoad(const QString& path, const std::vector<io::Series
   size_t chosen = 0;
   for (size_t i = 1; i < series.size(); ++i)
     if (series[i].images > series[chosen].images) chosen = i;
+  if (!pendingSeriesUid_.isEmpty()) {  // a session names its series
+    const QString uid = pendingSeriesUid_;
+    pendingSeriesUid_.clear();
+    const auto it = std::find_if(series.begin(), series.end(),
+                                 [&uid](const io::SeriesInfo& s) { return QString::fromStdString(s.uid) == uid; });
+    if (it == series.end()) {
+      setLoadingUi(false);
+      pendingSession_.reset();
+      showLoadError(QString("the session's series %1 is not in %2").arg(untrustedText(uid.toStdString()), path), path);
+      return;
+    }
+    loader_->load(*it, path);
+    return;
+  }
   if (series.size() > 1 && !chooseSeriesAutomatically_) {
     QStringList items;
     for (const io::SeriesInfo& s : series) {
@@ -480,6 +518,8 @@ void MainWindow::chooseAndLoad(const QString& path, const std::vector<io::Series
 }
 
 void MainWindow::showLoadError(const QString& message, const QString& details) {
+  pendingSession_.reset();
+  pendingSeriesUid_.clear();
   statusBar()->showMessage("Could not open: " + message, 10000);
   auto* box = new QMessageBox(QMessageBox::Critical, "Could Not Open", message, QMessageBox::Ok, this);
   box->setObjectName("loadErrorDialog");
@@ -526,6 +566,7 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   if (pickedLayout_) setPickedPlaneLayout(false);
   dvr_->setSeries(series_);
   openDocumentViews();
+  connect(document_, &StudyDocument::changed, autosave_, &Autosave::schedule, Qt::UniqueConnection);
   const render::WindowLevel wl = mpr_[0]->windowLevel();
   dvr_->setSliceWindowLevel(wl.window, wl.level);
   cpr_->setWindowLevel(wl.window, wl.level);
@@ -544,6 +585,28 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   warningsLabel_->setVisible(!warnings.isEmpty());
   if (!warnings.isEmpty()) statusBar()->showMessage("warning: " + warnings.front(), 10000);
   renderAll();
+  if (pendingSession_) {
+    const std::unique_ptr<Session> session = std::move(pendingSession_);
+    restoreOffered_.insert(document_->key());  // the session is what the reader asked for
+    const io::StudyIdentity& id = volume->identity;
+    const bool otherPatient = session->identity.patientId != id.patientId;
+    const bool otherFrame = session->identity.frameOfReferenceUid != id.frameOfReferenceUid;
+    if (otherPatient || otherFrame) {
+      refuse("sessionMismatchDialog", "Session Not for This Study",
+             otherPatient ? QString("The session was saved on %1; the series opened is %2.")
+                                .arg(patientNamed(session->identity.patientName, session->identity.patientId),
+                                     patientNamed(id.patientName, id.patientId))
+                          : QString("The session is in Frame of Reference %1; the series opened is in %2.")
+                                .arg(untrustedText(session->identity.frameOfReferenceUid),
+                                     untrustedText(id.frameOfReferenceUid)),
+             "The session was not applied.");
+    } else {
+      applySession(*session, "Open Session");
+      statusBar()->showMessage("Session opened", 6000);
+    }
+  } else {
+    offerRestore();
+  }
   emit seriesOpened();
 }
 
@@ -635,6 +698,7 @@ void MainWindow::moveCrosshairs(const core::Vec3& lps, MprView* except) {
 }
 
 void MainWindow::applyWindowLevel(double window, double level, MprView* except) {
+  autosave_->schedule();
   for (MprView* m : mpr_)
     if (m != except) m->setWindowLevel(window, level);
   if (picked_ != except) picked_->setWindowLevel(window, level);
@@ -806,6 +870,7 @@ void MainWindow::refuse(const QString& objectName, const QString& title, const Q
   box->setTextFormat(Qt::PlainText);  // names and UIDs from files are text, never markup
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
+  emit refused(text);
 }
 
 bool MainWindow::openMarkups(const QString& path) {

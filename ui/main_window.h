@@ -9,6 +9,8 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "io/series.h"
@@ -29,8 +31,10 @@ namespace ui {
 
 struct OpenSeries;
 class ClickToSlice;
+class Autosave;
 class DocumentLibrary;
 class StudyDocument;
+struct Session;
 class CprView;
 class CurveEditor;
 class TraceTool;
@@ -104,6 +108,16 @@ class MainWindow : public QMainWindow {
   // patient or in another Frame of Reference the refusal naming both (markupsMismatchDialog);
   // either changes nothing and returns false.
   bool openMarkups(const QString& path);
+  // Sessions (docs/ui.md, "Sessions and crash recovery"; ui/main_window_session.cpp). Save
+  // writes the series' UIDs and source, the document and the views. Open reads the file (a
+  // bad one: sessionErrorDialog), opens its series (from `folder` when given, else from where
+  // it came) unless it is open, and applies it when the series has opened; a series of
+  // another patient or Frame of Reference is refused (sessionMismatchDialog). false: nothing
+  // changed.
+  bool saveSession(const QString& path, QString* error);
+  bool openSession(const QString& path, const QString& folder = QString());
+  Autosave* autosave() const { return autosave_; }
+
   // What of the open study's document lies on the open series (its Frame of Reference),
   // bound to its patient and study: what Export Picks and Store Picks write.
   markups::Document markupsOfSeries() const;
@@ -134,6 +148,7 @@ class MainWindow : public QMainWindow {
   void seriesOpened();
   void loadFailed(const QString& message, const QString& details);
   void loadCancelled();
+  void refused(const QString& message);  // a refusal or error dialog was shown (refuse())
 
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -165,6 +180,9 @@ class MainWindow : public QMainWindow {
   void onCursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
   void applyWindowLevel(double window, double level, MprView* except);
   void showIdentity();
+  std::optional<Session> currentSession() const;
+  void applySession(const Session& session, const QString& stepText);
+  void offerRestore();  // a crash's autosave of the study just opened: restore or discard
   // A refusal or error as a dialog (objectName for tests) and in the status bar.
   void refuse(const QString& objectName, const QString& title, const QString& text, const QString& info);  // title bar and every pane's corner annotations for the open study
   void showHelp();
@@ -175,6 +193,10 @@ class MainWindow : public QMainWindow {
   StudyDocument* document_ = nullptr;
   QMetaObject::Connection documentConnection_;
   bool applyingDocument_ = false;
+  Autosave* autosave_ = nullptr;
+  std::unique_ptr<Session> pendingSession_;  // applied when its series has opened
+  QString pendingSeriesUid_;                 // the series a session opens from its folder
+  std::set<std::string> restoreOffered_;     // study keys whose autosave was offered this run
   DvrView* dvr_ = nullptr;
   std::array<MprView*, 3> mpr_{};
   std::array<QWidget*, 4> panes_{};

@@ -148,6 +148,18 @@ void writeTransferFunctionFile(const std::string& path, const picking::TransferF
     fail(path, "cannot be written: " + file.errorString().toStdString());
 }
 
+QJsonObject transferFunctionJson(const picking::TransferFunction& tf) {
+  return QJsonDocument::fromJson(toJson(tf)).object();
+}
+
+picking::TransferFunction transferFunctionFromJson(const QJsonObject& object) {
+  try {
+    return parse(QJsonDocument(object), "");
+  } catch (const Invalid& e) {
+    throw std::runtime_error(std::string("transfer function: ") + e.what());
+  }
+}
+
 bool sameTransferFunction(const picking::TransferFunction& a, const picking::TransferFunction& b) {
   return a.name == b.name && a.scalarOpacity.points == b.scalarOpacity.points && a.color == b.color &&
          a.gradientOpacity.points == b.gradientOpacity.points && a.opacityUnitDistanceMm == b.opacityUnitDistanceMm &&

@@ -1,5 +1,5 @@
 // sightline: the workstation. Without a folder it opens the built-in demo series.
-//   sightline [DIR] [--preset NAME | --tf FILE.json]
+//   sightline [DIR] [--preset NAME | --tf FILE.json] [--session FILE]
 //             [--screenshot FILE.png [--pick X Y [--layout picked-plane] [--slab-from-pick]]]
 // --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
 // view's top-left, like a mouse click), writes the whole window and exits.
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "picking/transfer_function.h"
+#include "ui/document/session_file.h"
 #include "ui/main_window.h"
 #include "ui/tf_file.h"
 
@@ -25,10 +26,11 @@ struct Options {
   bool slabFromPick = false;
   std::string preset;
   std::optional<picking::TransferFunction> tf;  // --tf, read before any window opens
+  QString session;                               // --session, checked before any window opens
 };
 
 const char* kUsage =
-    "usage: sightline [DIR] [--preset NAME | --tf FILE.json]\n"
+    "usage: sightline [DIR] [--preset NAME | --tf FILE.json] [--session FILE]\n"
     "                 [--screenshot FILE.png [--pick X Y [--layout picked-plane] [--slab-from-pick]]]\n"
     "\n"
     "  DIR                 a DICOM folder (or one volume file) to open; without it the demo study\n"
@@ -36,6 +38,8 @@ const char* kUsage =
     "                      ct-foggy, mr-default, ...)\n"
     "  --tf FILE.json      the 3D view's transfer function from a file (as File > Save Transfer\n"
     "                      Function writes it and sightline-cli pick --tf reads it)\n"
+    "  --session FILE      open a saved session (File > Save Session): its series (from DIR when\n"
+    "                      given, else from where it was opened), what was made, the views\n"
     "  --screenshot FILE   render, write the whole window to FILE (PNG) and exit\n"
     "  --pick X Y          before the screenshot, click-to-slice at pixel (X, Y) of the 3D view\n"
     "                      (logical pixels from its top-left corner, like a mouse click)\n"
@@ -79,6 +83,14 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
       } catch (const std::exception& e) {
         return fail(e.what(), 1);  // like a failed load
       }
+    } else if (arg == "--session") {
+      if (i + 1 >= argc) return fail("--session needs a file name");
+      options.session = QString::fromLocal8Bit(argv[++i]);
+      try {
+        ui::readSessionFile(options.session.toStdString());
+      } catch (const std::exception& e) {
+        return fail(e.what(), 1);  // like a failed load
+      }
     } else if (arg == "--pick") {
       if (i + 2 >= argc) return fail("--pick needs two numbers: X Y");
       bool okX = false, okY = false;
@@ -105,6 +117,8 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
   if ((options.pickedLayout || options.slabFromPick) && !options.pick)
     return fail("--layout picked-plane and --slab-from-pick need --pick");
   if (options.tf && !options.preset.empty()) return fail("give --preset or --tf, not both");
+  if (!options.session.isEmpty() && (options.tf || !options.preset.empty()))
+    return fail("--session holds its transfer function: give no --preset or --tf with it");
   return std::nullopt;
 }
 
@@ -142,6 +156,10 @@ void runScripted(QApplication& app, ui::MainWindow& window, const Options& optio
     app.exit(1);
   });
   QObject::connect(&window, &ui::MainWindow::loadCancelled, &app, [&app] { app.exit(1); });
+  QObject::connect(&window, &ui::MainWindow::refused, &app, [&app](const QString& message) {
+    std::fprintf(stderr, "error: %s\n", message.toLocal8Bit().constData());
+    app.exit(1);
+  });
 }
 
 }  // namespace
@@ -174,7 +192,8 @@ int main(int argc, char** argv) {
   window.show();
   // Open after the event loop starts, so a scripted run sees seriesOpened/loadFailed.
   QTimer::singleShot(0, &window, [&window, options] {
-    if (options.folder.isEmpty()) window.openDemo();
+    if (!options.session.isEmpty()) window.openSession(options.session, options.folder);
+    else if (options.folder.isEmpty()) window.openDemo();
     else window.openFolder(options.folder);
   });
   return app.exec();

@@ -23,6 +23,8 @@ class GuiEnvironment : public ::testing::Environment {
     settingsDir_ = std::make_unique<QTemporaryDir>();
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_->path());
+    // Autosaves (ui/document/autosave.h) go under XDG_STATE_HOME: a test's, never the user's.
+    qputenv("XDG_STATE_HOME", (settingsDir_->path() + "/state").toLocal8Bit());
   }
   void TearDown() override {
     settingsDir_.reset();

@@ -76,6 +76,13 @@ sightline_add_test(NAME document_test LABELS gui TIMEOUT 300
   SOURCES document_test.cpp workstation_fixture.cpp mpr_test_support.cpp
   LIBS Sightline::ui Sightline::phantom Sightline::markups sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(document_test)
+# Sessions and crash recovery: a session reopened in a new window (same pixels, same
+# document), the real sightline killed with SIGKILL and its autosave offered back, refusals.
+sightline_add_test(NAME session_test LABELS gui TIMEOUT 400
+  SOURCES session_test.cpp workstation_fixture.cpp mpr_test_support.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(session_test)
+add_dependencies(session_test sightline)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600

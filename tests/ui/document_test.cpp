@@ -18,6 +18,7 @@
 #include "phantom/dicom_writer.h"
 #include "tests/ui/measure_fixture.h"
 #include "tests/ui/mpr_test_support.h"
+#include "tests/ui/study_series.h"
 #include "ui/curve_editor.h"
 #include "ui/document/document_library.h"
 #include "ui/document/study_document.h"
@@ -32,48 +33,13 @@ using ui::DocumentState;
 using ui::MeasureTool;
 using ui::MprView;
 
-struct StudyFiles {
-  const char* name;
-  phantom::SeriesOptions options;
-};
-
-phantom::SeriesOptions seriesOf(const std::string& patientName, const std::string& patientId, const std::string& study,
-                                const std::string& frame, const std::string& description) {
-  phantom::SeriesOptions o;
-  o.patientName = patientName;
-  o.patientId = patientId;
-  o.studyUid = study;
-  o.frameOfReferenceUid = frame;
-  o.seriesDescription = description;
-  return o;
-}
-
-// A: ALPHA^ANNA; A2: a second series of A's study in another Frame of Reference; B: BRAVO^BEN.
-QString seriesFolder(const std::string& which) {
-  static QTemporaryDir dir;
-  static const bool written = [] {
-    const phantom::Voxels v = wstest::sphereVoxels();
-    phantom::writeSeries(v, seriesOf("ALPHA^ANNA", "A-001", "1.2.826.0.1.3680043.9.7781.1", "1.2.826.0.1.3680043.9.7781.1.1", "A sphere"),
-                         (dir.path() + "/A").toStdString());
-    phantom::SeriesOptions a2 = seriesOf("ALPHA^ANNA", "A-001", "1.2.826.0.1.3680043.9.7781.1",
-                                         "1.2.826.0.1.3680043.9.7781.1.2", "A second series");
-    a2.seriesNumber = 2;
-    phantom::writeSeries(v, a2, (dir.path() + "/A2").toStdString());
-    phantom::writeSeries(v, seriesOf("BRAVO^BEN", "B-002", "1.2.826.0.1.3680043.9.7781.2", "1.2.826.0.1.3680043.9.7781.2.1", "B sphere"),
-                         (dir.path() + "/B").toStdString());
-    return true;
-  }();
-  (void)written;
-  return dir.path() + "/" + QString::fromStdString(which);
-}
-
 class DocumentTest : public wstest::WorkstationTest {
  protected:
   void open(const std::string& which) {
     bool opened = false;
     QObject scope;
     QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
-    window->openFolder(seriesFolder(which));
+    window->openFolder(studytest::seriesFolder(which));
     ASSERT_TRUE(wstest::waitFor([&] { return opened; }, 60000)) << "loading " << which << " timed out";
     window->setTransferFunction(wstest::faintTf());
     window->renderAll();
