@@ -97,6 +97,7 @@ endfunction()
 # ---- Product modules ---------------------------------------------------------------------
 add_subdirectory(core)
 add_subdirectory(picking)
+add_subdirectory(segment)
 add_subdirectory(reformat)
 add_subdirectory(io)
 add_subdirectory(phantom)
