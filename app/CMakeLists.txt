@@ -43,7 +43,8 @@ sightline_cli_program(sightline-imaging
     cli/rays_file.cpp cli/cmd_cpr.cpp cli/cmd_bench_pick.cpp cli/volume_loading.cpp
     cli/cmd_demo.cpp cli/cmd_study.cpp cli/study_output.cpp cli/bench_sweep.cpp
     cli/cmd_sr.cpp  # sr: io's folder scan picks the series, pacs/ reads the report
-  LIBS Sightline::io Sightline::picking Sightline::phantom Sightline::accuracy
+    cli/cmd_segment.cpp  # segment: grow from a pick or seed; label NRRD, STL, DICOM SEG
+  LIBS Sightline::segment_dicom Sightline::io Sightline::picking Sightline::phantom Sightline::accuracy
     Sightline::tf_file Sightline::pacs Sightline::markups Sightline::reformat Qt5::Core)
 # reslice runs the workstation's own VTK reslice (render/, no Qt widgets).
 if(SIGHTLINE_RENDER)

@@ -41,7 +41,7 @@ std::string header(const std::string& path, const NrrdImage& image) {
     if (c.find('\n') != std::string::npos) throw std::runtime_error(path + ": a NRRD comment may not hold a newline");
     h += "# " + c + "\n";
   }
-  h += "type: float\ndimension: " + std::to_string(n) + "\n";
+  h += std::string("type: ") + (image.labels.empty() ? "float" : "uchar") + "\ndimension: " + std::to_string(n) + "\n";
   if (image.lps) h += "space: left-posterior-superior\n";
   h += "sizes: " + perAxis([&](int a) { return std::to_string(image.sizes[a]); });
   if (image.lps) {
@@ -68,7 +68,9 @@ void writeNrrd(const std::string& path, const NrrdImage& image) {
   if (image.dimension != 2 && image.dimension != 3) throw std::runtime_error(path + ": NRRD of 2 or 3 axes only");
   if (image.dimension == 2 && image.sizes[2] != 1) throw std::runtime_error(path + ": a plane image of several slices");
   const size_t count = static_cast<size_t>(image.sizes[0]) * image.sizes[1] * image.sizes[2];
-  if (image.sizes[0] < 1 || image.sizes[1] < 1 || image.sizes[2] < 1 || image.values.size() != count)
+  const bool labels = !image.labels.empty();
+  if (image.sizes[0] < 1 || image.sizes[1] < 1 || image.sizes[2] < 1 ||
+      (labels ? image.labels.size() != count || !image.values.empty() : image.values.size() != count))
     throw std::runtime_error(path + ": the image is empty or of the wrong size");
   const std::string text = header(path, image);
 
@@ -78,7 +80,10 @@ void writeNrrd(const std::string& path, const NrrdImage& image) {
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.write(reinterpret_cast<const char*>(image.values.data()), static_cast<std::streamsize>(count * sizeof(float)));
+    if (labels)
+      out.write(reinterpret_cast<const char*>(image.labels.data()), static_cast<std::streamsize>(count));
+    else
+      out.write(reinterpret_cast<const char*>(image.values.data()), static_cast<std::streamsize>(count * sizeof(float)));
     out.close();
     if (!out) {
       std::error_code ignored;

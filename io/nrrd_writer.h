@@ -4,6 +4,7 @@
 // 3D Slicer, ITK and teem read what it writes.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,9 @@ struct NrrdImage {
   // Without (lps false): `spacings` in mm per axis.
   std::array<double, 3> spacingsMm{1, 1, 1};
   std::vector<float> values;                                   // sizes[0] * sizes[1] * sizes[2]
+  // A label map instead (`type: uchar`, what 3D Slicer opens as a segmentation): used when
+  // not empty, and then `values` stays empty.
+  std::vector<uint8_t> labels;
   std::vector<std::string> comments;                           // "# ..." lines (no newlines)
   std::vector<std::pair<std::string, std::string>> keyValues;  // "key:=value" lines
 };

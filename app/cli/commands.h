@@ -17,6 +17,7 @@ int runPacs(const Args& args);       // cmd_pacs*.cpp    (PACS: DICOMweb and DIM
 int runTrace(const Args& args);      // cmd_trace.cpp    (picking's trace)
 int runCpr(const Args& args);        // cmd_cpr.cpp      (reformat)
 int runReslice(const Args& args);    // cmd_reslice.cpp  (render: oblique planes and slabs)
+int runSegment(const Args& args);  // cmd_segment.cpp  (segment: grow, measure, label/mesh/SEG)
 int runSr(const Args& args);         // cmd_sr.cpp       (pacs: measurement reports read back)
 
 }  // namespace cli

@@ -13,5 +13,6 @@ int main(int argc, char** argv) {
 #endif
                            {"demo", cli::runDemo},
                            {"study", cli::runStudy},
-                           {"sr", cli::runSr}});
+                           {"sr", cli::runSr},
+                           {"segment", cli::runSegment}});
 }

@@ -41,6 +41,9 @@ const Command kCommands[] = {
 #endif
     {"demo", "sightline-imaging", "demo OUTDIR"},
     {"study", "sightline-imaging", "study [--out DIR] [--json] [--data DIR]"},
+    {"segment", "sightline-imaging",
+     "segment DIR (--ray OX OY OZ DX DY DZ | --seed X Y Z) [--preset NAME | --tf FILE] [--series UID]\n"
+     "       [--out LABEL.nrrd] [--mesh OUT.stl] [--seg OUT.dcm] [--json]"},
     {"sr", "sightline-imaging", "sr FILE.dcm --images DIR [--series UID] [--json] [--mrk OUT.mrk.json]"},
     {"pacs", "sightline-pacs",
      "pacs echo|studies|series|get|store --server NAME [--servers FILE] [--timeout S] ...\n"

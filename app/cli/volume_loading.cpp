@@ -9,7 +9,8 @@
 
 namespace cli {
 
-std::shared_ptr<io::Volume> loadPickVolume(const std::string& dir, const std::string& seriesUid) {
+std::shared_ptr<io::Volume> loadPickVolume(const std::string& dir, const std::string& seriesUid,
+                                           std::vector<std::string>* files) {
   const std::vector<io::SeriesInfo> series = io::scanFolder(dir);
   if (series.empty()) throw std::runtime_error("no image series found in " + terminalSafe(dir));
   const io::SeriesInfo* chosen = &series.front();
@@ -22,6 +23,7 @@ std::shared_ptr<io::Volume> loadPickVolume(const std::string& dir, const std::st
     std::fprintf(stderr, "warning: %zu series in %s; using %s (choose one with --series UID)\n", series.size(),
                  terminalSafe(dir).c_str(), shownUid(chosen->uid).c_str());
   }
+  if (files) *files = chosen->files;
   std::shared_ptr<io::Volume> volume = io::loadSeries(*chosen);
   if (!volume || volume->voxelCount() == 0) throw std::runtime_error("series " + shownUid(chosen->uid) + " holds no voxels");
   // What the loader had to assume (tilt, gaps, 4D, ...) bears on the pick: say it, on stderr
