@@ -77,3 +77,10 @@ if(SIGHTLINE_RENDER)
   add_test(NAME bench_big_volume_smoke COMMAND bench_big_volume --smoke WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(bench_big_volume_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 endif()
+
+# Segmentation: a ~30 ml structure grown, surfaced and measured in a 512^3 CT (docs/performance.md, "Segmentation").
+add_executable(bench_segment bench_segment.cpp)
+target_link_libraries(bench_segment PRIVATE Sightline::segment Sightline::phantom_model)
+sightline_warnings(bench_segment)
+add_test(NAME bench_segment_smoke COMMAND bench_segment --smoke)
+set_tests_properties(bench_segment_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)

@@ -3,6 +3,9 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "core/grid.h"
@@ -10,12 +13,39 @@
 
 namespace segment {
 
+// Zeroed storage from calloc, whose large blocks are fresh pages the kernel zeroes on first
+// touch: a 512^3 map costs nothing until a segment is written into it (a value-initialised
+// std::vector would write all 134 MB first).
+template <class T>
+struct ZeroedAllocator {
+  using value_type = T;
+  ZeroedAllocator() = default;
+  template <class U>
+  ZeroedAllocator(const ZeroedAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    if (void* p = std::calloc(n, sizeof(T))) return static_cast<T*>(p);
+    throw std::bad_alloc();
+  }
+  void deallocate(T* p, std::size_t) { std::free(p); }
+  template <class U>
+  void construct(U*) {}  // value-initialisation: calloc zeroed it already
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+  template <class U>
+  bool operator==(const ZeroedAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const ZeroedAllocator<U>&) const { return false; }
+};
+using LabelVoxels = std::vector<uint8_t, ZeroedAllocator<uint8_t>>;
+
 struct LabelMap {
   core::Grid grid;
-  std::vector<uint8_t> voxels;  // grid.voxelCount() bytes
+  LabelVoxels voxels;  // grid.voxelCount() bytes
 
   LabelMap() = default;
-  explicit LabelMap(const core::Grid& g) : grid(g), voxels(size_t(g.voxelCount()), 0) {}
+  explicit LabelMap(const core::Grid& g) : grid(g), voxels(static_cast<size_t>(g.voxelCount())) {}
   int64_t index(int64_t i, int64_t j, int64_t k) const { return i + grid.dims[0] * (j + grid.dims[1] * k); }
 };
 

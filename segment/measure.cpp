@@ -6,9 +6,10 @@
 
 namespace segment {
 
-Quantities measure(const LabelMap& map, uint8_t label, const core::VolumeView& values, const Mesh* mesh) {
+Quantities measure(const LabelMap& map, uint8_t label, const core::VolumeView& values, const Mesh* mesh,
+                   const Box* within) {
   Quantities q;
-  const Box b = boundingBox(map, label);
+  const Box b = within ? *within : boundingBox(map, label);
   if (b.empty()) return q;
   double sum = 0, sum2 = 0;
   q.min = std::numeric_limits<double>::infinity();
@@ -37,7 +38,7 @@ Quantities measure(const LabelMap& map, uint8_t label, const core::VolumeView& v
   }
   Mesh own;
   if (!mesh) {
-    own = labelSurface(map, label);
+    own = labelSurface(map, label, 0.5, &b);
     mesh = &own;
   }
   q.surfaceMm2 = surfaceAreaMm2(*mesh);

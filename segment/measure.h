@@ -19,7 +19,9 @@ struct Quantities {
 };
 
 // values: the series the label lies on (same grid); mesh: labelSurface(map, label), or null
-// to build it here.
-Quantities measure(const LabelMap& map, uint8_t label, const core::VolumeView& values, const Mesh* mesh = nullptr);
+// to build it here; within: a box known to hold the whole label (GrowResult::box), else the
+// map is scanned for it.
+Quantities measure(const LabelMap& map, uint8_t label, const core::VolumeView& values, const Mesh* mesh = nullptr,
+                   const Box* within = nullptr);
 
 }  // namespace segment

@@ -17,9 +17,9 @@ constexpr int kTets[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6,
 
 }  // namespace
 
-Mesh labelSurface(const LabelMap& map, uint8_t label, double blurVoxels) {
+Mesh labelSurface(const LabelMap& map, uint8_t label, double blurVoxels, const Box* within) {
   Mesh mesh;
-  const Box b = boundingBox(map, label);
+  const Box b = within ? *within : boundingBox(map, label);
   if (b.empty()) return mesh;
   const auto& d = map.grid.dims;
   // Lattice of voxel centres two beyond the box on each side: background all round, and room

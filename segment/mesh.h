@@ -25,7 +25,9 @@ struct Mesh {
 // voxels, per axis) and cut at 0.5 with linear interpolation, which takes the voxel steps out
 // of the surface (area within a few % of the smooth shape's) while flat faces stay at the
 // voxel faces; 0: the binary indicator, vertices at edge midpoints.
-Mesh labelSurface(const LabelMap& map, uint8_t label, double blurVoxels = 0.5);
+// within: a box known to hold every voxel of the label (GrowResult::box) spares the scan of
+// the whole map.
+Mesh labelSurface(const LabelMap& map, uint8_t label, double blurVoxels = 0.5, const Box* within = nullptr);
 
 double surfaceAreaMm2(const Mesh& mesh);
 // Signed enclosed volume (divergence theorem), mm^3: positive for an outward-facing closed mesh.

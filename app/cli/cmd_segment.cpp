@@ -123,7 +123,7 @@ io::NrrdImage labelImage(const segment::LabelMap& map, const std::string& series
     const core::Vec3 axis = g.spacingMm[a] * core::column(g.direction, a);
     image.axesLps[size_t(a)] = {axis.x, axis.y, axis.z};
   }
-  image.labels = map.voxels;
+  image.labels.assign(map.voxels.begin(), map.voxels.end());
   image.comments.push_back("Sightline segment label map on series " + cli::terminalSafe(seriesUid));
   // 3D Slicer reads these as the segment's name and colour (Segmentation NRRD convention).
   image.keyValues = {{"Segment0_ID", "Segment_1"}, {"Segment0_Name", "Segment 1"}, {"Segment0_LabelValue", "1"},
@@ -164,8 +164,8 @@ int cli::runSegment(const Args& args) {
   const double growSeconds = seconds(t0);
 
   t0 = std::chrono::steady_clock::now();
-  const segment::Mesh mesh = segment::labelSurface(grown.labels, 1);
-  const segment::Quantities q = segment::measure(grown.labels, 1, scene.volume, &mesh);
+  const segment::Mesh mesh = segment::labelSurface(grown.labels, 1, 0.5, &grown.box);
+  const segment::Quantities q = segment::measure(grown.labels, 1, scene.volume, &mesh, &grown.box);
   const double measureSeconds = seconds(t0);
 
   // Temporaries beside each output, renamed together once all are complete.

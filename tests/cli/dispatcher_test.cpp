@@ -28,7 +28,7 @@ using testsupport::runProcess;
 
 // The commands README's "Command line" documents.
 std::vector<std::string> documentedCommands() {
-  std::vector<std::string> c{"info", "pick", "bench-pick", "trace", "cpr", "demo", "study", "pacs", "sr"};
+  std::vector<std::string> c{"info", "pick", "bench-pick", "trace", "cpr", "demo", "study", "pacs", "sr", "segment"};
   if (SIGHTLINE_RENDER) c.push_back("reslice");
   return c;
 }

@@ -97,7 +97,7 @@ TEST_F(SegmentCli, SeedToLabelMeshAndSeg) {
   EXPECT_NE(header.find("type: uchar"), std::string::npos);
   EXPECT_NE(header.find("space: left-posterior-superior"), std::string::npos);
   segment::LabelMap label(g);
-  label.voxels = voxels;
+  label.voxels.assign(voxels.begin(), voxels.end());
   const Agreement a = agreement(label, *phantom_, "vessel");
   const double truthMm3 = sphereVolumeMm3(kSphereRadius);
   const double volumeMl = jsonNumber(r.out, "volume_ml");
@@ -122,7 +122,7 @@ TEST_F(SegmentCli, SeedToLabelMeshAndSeg) {
     std::printf("dciodvfy not installed: SEG validation skipped\n");
   }
   const segment::LabelMap back = segment::readSegmentation((out / "seg.dcm").string(), g);
-  EXPECT_EQ(back.voxels, voxels);
+  EXPECT_TRUE(std::equal(back.voxels.begin(), back.voxels.end(), voxels.begin(), voxels.end()));
   // Nothing left beside the outputs.
   for (const auto& e : fs::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
