@@ -174,6 +174,24 @@ class Grower {
         }
       }
     }
+    // One 6-neighbour step within the range: the opening also trims the noisy edge's
+    // one-voxel bumps, which belong to the structure (one voxel cannot cross a neck or shell
+    // the core stopped at).
+    if (!offsets_.empty()) {
+      const size_t grown = labelled.size();
+      for (size_t q = 0; q < grown; ++q) {
+        const int64_t n = labelled[q];
+        const int64_t k = n / plane, j = (n % plane) / d_[0], i = n % d_[0];
+        const int64_t nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+        for (const auto& p : nb) {
+          if (!inside(p[0], p[1], p[2])) continue;
+          const int64_t m = p[0] + d_[0] * (p[1] + d_[1] * p[2]);
+          if ((st[m] & kLabel) || !inRange(m)) continue;
+          st[m] |= kLabel;
+          labelled.push_back(m);
+        }
+      }
+    }
     box = Box{{d_[0], d_[1], d_[2]}, {0, 0, 0}};
     for (const int64_t n : labelled) {
       const int64_t c[3] = {n % d_[0], (n % plane) / d_[0], n / plane};

@@ -17,6 +17,9 @@ using namespace segtest;
 
 namespace {
 
+// The point-spread of the simulated scanner: edges ramp over about 2 mm.
+constexpr double kPsfMm = 0.7;
+
 struct Case {
   const char* name;
   core::Vec3 spacing;
@@ -26,11 +29,7 @@ struct Case {
 class GrowOnPhantoms : public ::testing::TestWithParam<Case> {
  protected:
   phantom::Voxels voxels(const phantom::Phantom& p) {
-    phantom::VoxelizeOptions o;
-    o.supersample = 3;
-    o.noiseSigma = 20;
-    o.seed = 7;
-    return phantom::voxelize(p, obliqueGrid({8, 0, 0}, 26, GetParam().spacing, GetParam().rotationDeg), o);
+    return scannerLike(p, obliqueGrid({8, 0, 0}, 26, GetParam().spacing, GetParam().rotationDeg), kPsfMm, 20);
   }
 };
 
@@ -164,4 +163,22 @@ TEST(Measure, QuantitiesOfAUniformSphere) {
   EXPECT_NEAR(q.maxDiameterMm, 20, 1.0);
 }
 
+}  // namespace
+
+namespace {
+// Without the opening, the same range leaks: along the bone's partial-volume shell and
+// through the neck. This is what the opening buys.
+TEST(Grow, WithoutTheOpeningTheRangeAloneLeaks) {
+  for (const auto& [phantomCase, target] :
+       {std::pair{sphereTouchingBone(), "vessel"}, std::pair{sphereWithNeck(), "vessel"}}) {
+    const phantom::Voxels v = scannerLike(phantomCase, obliqueGrid({8, 0, 0}, 26, {0.6, 0.6, 1.5}, 23), kPsfMm, 20);
+    segment::GrowOptions options;
+    options.openingRadiusMm = 0;
+    const segment::GrowResult r = segment::grow(view(v), {-2, 1, 0.5}, options);
+    const Agreement a = agreement(r.labels, phantomCase, target);
+    std::printf("no opening: voxels %lld, taken from others %lld (%.1f %% of the target)\n", (long long)r.voxels,
+                (long long)a.takenFromOthers, 100.0 * double(a.takenFromOthers) / double(a.truthVoxels));
+    EXPECT_GT(double(a.takenFromOthers), 0.005 * double(a.truthVoxels));
+  }
+}
 }  // namespace

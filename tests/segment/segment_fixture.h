@@ -3,7 +3,10 @@
 // neighbour by a thin neck; smooth (supersampled partial-volume) edges and noise, on oblique
 // anisotropic grids. The truth is the analytic solid at each voxel centre.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 #include <string>
 
 #include "core/grid.h"
@@ -46,14 +49,62 @@ inline phantom::Phantom sphereTouchingBone() {
   return p;
 }
 
-// Sphere joined by a 1 mm radius neck across 6 mm of soft tissue to a same-valued neighbour.
+// Sphere joined by a 1.4 mm radius neck across 6 mm of soft tissue to a same-valued neighbour.
 inline phantom::Phantom sphereWithNeck() {
   phantom::Phantom p;
   p.backgroundValue = 40;
   p.add(phantom::Sphere{kSphereCentre, kSphereRadius}, 300, "vessel");
   p.add(phantom::Sphere{{24, 0, 0}, 8}, 300, "neighbour");
-  p.add(phantom::Capsule{{8, 0, 0}, {18, 0, 0}, 1.0}, 300, "neck");
+  p.add(phantom::Capsule{{8, 0, 0}, {18, 0, 0}, 1.4}, 300, "neck");
   return p;
+}
+
+// A scanner's smooth edges: the supersampled (partial-volume) phantom blurred by a Gaussian
+// point-spread of psfMm (per axis, in mm on the grid), then Gaussian noise of noiseSigma HU
+// (deterministic). Int16 voxels.
+inline phantom::Voxels scannerLike(const phantom::Phantom& p, const core::Grid& g, double psfMm, double noiseSigma,
+                                   uint64_t seed = 7) {
+  phantom::VoxelizeOptions o;
+  o.supersample = 3;
+  o.type = core::VoxelType::Float32;
+  phantom::Voxels v = phantom::voxelize(p, g, o);
+  std::vector<float>& f = v.floatVoxels;
+  const int64_t n[3] = {g.dims[0], g.dims[1], g.dims[2]};
+  const int64_t stride[3] = {1, n[0], n[0] * n[1]};
+  for (int a = 0; a < 3; ++a) {
+    const double sv = psfMm / g.spacingMm[a];
+    if (sv < 0.1) continue;
+    const int64_t half = int64_t(std::ceil(3 * sv));
+    std::vector<double> w(size_t(2 * half + 1));
+    double sum = 0;
+    for (int64_t t = -half; t <= half; ++t) sum += w[size_t(t + half)] = std::exp(-0.5 * double(t * t) / (sv * sv));
+    for (double& x : w) x /= sum;
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    std::vector<float> line(size_t(n[a]));
+    for (int64_t y = 0; y < n[c]; ++y)
+      for (int64_t x = 0; x < n[b]; ++x) {
+        const int64_t base = x * stride[b] + y * stride[c];
+        for (int64_t t = 0; t < n[a]; ++t) line[size_t(t)] = f[size_t(base + t * stride[a])];
+        for (int64_t t = 0; t < n[a]; ++t) {
+          double acc = 0;
+          for (int64_t u = -half; u <= half; ++u) acc += w[size_t(u + half)] * line[size_t(std::clamp<int64_t>(t + u, 0, n[a] - 1))];
+          f[size_t(base + t * stride[a])] = float(acc);
+        }
+      }
+  }
+  uint64_t state = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto uniform = [&] {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return (double(state >> 11) + 0.5) / 9007199254740992.0;
+  };
+  v.int16Voxels.resize(f.size());
+  for (size_t i = 0; i < f.size(); ++i) {
+    const double noise = noiseSigma * std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
+    v.int16Voxels[i] = int16_t(std::lround(std::clamp(double(f[i]) + noise, -32768.0, 32767.0)));
+  }
+  v.floatVoxels.clear();
+  v.type = core::VoxelType::Int16;
+  return v;
 }
 
 inline core::VolumeView view(const phantom::Voxels& v) {
