@@ -100,3 +100,27 @@ TEST(NrrdWriter, AnUnwritablePathOrABadImageThrowsAndLeavesNothing) {
 }
 
 }  // namespace
+
+// A label map (segment --out): uchar voxels with the LPS geometry, read by ITK as unsigned char.
+TEST(NrrdWriter, ItkReadsBackALabelMapAsUnsignedChar) {
+  io::NrrdImage img;
+  img.sizes = {4, 3, 2};
+  img.originLps = {1, 2, 3};
+  img.axesLps = {{{0.7, 0, 0}, {0, 0.6, 0}, {0, 0, 1.5}}};
+  for (int i = 0; i < 24; ++i) img.labels.push_back(uint8_t(i % 3));
+  img.keyValues = {{"Segment0_LabelValue", "1"}};
+  const fs::path file = scratch() / "label.nrrd";
+  io::writeNrrd(file.string(), img);
+  auto reader = itk::ImageFileReader<itk::Image<unsigned char, 3>>::New();
+  reader->SetImageIO(itk::NrrdImageIO::New());
+  reader->SetFileName(file.string());
+  reader->Update();
+  const auto out = reader->GetOutput();
+  EXPECT_EQ(reader->GetImageIO()->GetComponentType(), itk::IOComponentEnum::UCHAR);
+  EXPECT_NEAR(out->GetSpacing()[2], 1.5, 1e-12);
+  EXPECT_EQ(out->GetPixel({{3, 2, 1}}), img.labels[23]);
+  EXPECT_EQ(out->GetPixel({{1, 0, 1}}), img.labels[13]);
+  img.values.push_back(1);  // both kinds of voxels: refused
+  EXPECT_THROW(io::writeNrrd((scratch() / "both.nrrd").string(), img), std::runtime_error);
+  fs::remove_all(file.parent_path());
+}
