@@ -24,6 +24,7 @@ option(SIGHTLINE_WERROR "Treat warnings in the project's own code as errors (on 
 option(SIGHTLINE_RENDER "Build the VTK rendering layer (render/), without Qt widgets" ON)
 option(SIGHTLINE_GUI "Build the Qt workstation (ui/, sightline, GUI tests); needs SIGHTLINE_RENDER" ON)
 option(SIGHTLINE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SIGHTLINE_TSAN "Build with ThreadSanitizer (scripts/test's TSan stage; docs/reliability.md)" OFF)
 option(SIGHTLINE_FUZZ "Build libFuzzer targets (needs clang; leaves out ITK, render and GUI)" OFF)
 # Where ctest points the tests at the real scanner data (../shared/data/README.md). Only
 # the tests get it, through the SIGHTLINE_DATA environment variable; no program holds it.
@@ -44,6 +45,15 @@ include(cmake/SightlineWarnings.cmake)
 if(SIGHTLINE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# ThreadSanitizer build: our code instrumented, the system libraries not (their reports are
+# suppressed by tests/tsan.supp, which names each and why). It excludes ASan and fuzzing.
+if(SIGHTLINE_TSAN)
+  if(SIGHTLINE_SANITIZE OR SIGHTLINE_FUZZ)
+    message(FATAL_ERROR "SIGHTLINE_TSAN cannot be combined with SIGHTLINE_SANITIZE or SIGHTLINE_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 # Fuzzing build (clang): every target gets libFuzzer coverage and ASan + UBSan; the
 # harnesses in fuzz/ link libFuzzer's main.

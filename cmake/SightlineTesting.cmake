@@ -45,4 +45,20 @@ function(sightline_add_test)
   sightline_warnings(${T_NAME})
   sightline_discover_tests(${T_NAME} LABELS ${T_LABELS} TIMEOUT ${T_TIMEOUT} ARGS ${T_ARGS}
     ENVIRONMENT ${T_ENVIRONMENT})
+  foreach(label IN LISTS T_LABELS)
+    set_property(GLOBAL APPEND PROPERTY SIGHTLINE_TESTS_LABELLED_${label} ${T_NAME})
+  endforeach()
+endfunction()
+
+# One target per label, tests-<label>, that builds that label's test executables and the
+# programs they run (sightline-cli and its lean programs), nothing else: a stage that runs one
+# label builds only it (scripts/test's ThreadSanitizer stage). Called once, after every test.
+function(sightline_label_targets)
+  foreach(label IN LISTS ARGN)
+    get_property(targets GLOBAL PROPERTY SIGHTLINE_TESTS_LABELLED_${label})
+    add_custom_target(tests-${label})
+    if(targets)
+      add_dependencies(tests-${label} ${targets} sightline-cli)
+    endif()
+  endforeach()
 endfunction()

@@ -24,3 +24,6 @@ if(SIGHTLINE_GUI)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} --deb)
   set_tests_properties(install_and_deb PROPERTIES LABELS package TIMEOUT 300)
 endif()
+
+# tests-unit, tests-data, tests-pacs, tests-gui: build one label's tests only (SightlineTesting.cmake).
+sightline_label_targets(unit data pacs gui)
