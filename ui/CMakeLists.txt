@@ -2,6 +2,15 @@
 # sightline-cli links it in a build without the GUI.
 sightline_library(NAME tf_file SOURCES tf_file.cpp)
 target_link_libraries(sightline_tf_file PUBLIC Sightline::picking Qt5::Core PRIVATE Sightline::markups)
+# The workers' job runner and the PACS worker with its cache: Qt Core only, so the GUI's
+# retrieve and cancel path is built (and stress-tested, tests/pacs/pacs_cancel_stress_test)
+# without widgets, in the ThreadSanitizer build too.
+sightline_library(NAME workers SOURCES
+  job_runner.cpp       # one job at a time on a QThread (load_worker, pacs_worker)
+  pacs_worker.cpp      # PACS jobs on a worker thread
+  pacs_cache.cpp)      # the local cache of retrieved series
+set_target_properties(sightline_workers PROPERTIES AUTOMOC ON)
+target_link_libraries(sightline_workers PUBLIC Sightline::pacs Qt5::Core)
 if(NOT SIGHTLINE_GUI)
   return()
 endif()
@@ -20,7 +29,6 @@ sightline_library(NAME ui SOURCES
   recent_folders.cpp
   profile_plot.cpp
   tf_editor.cpp
-  job_runner.cpp     # one job at a time on a QThread (load_worker, pacs_worker)
   load_worker.cpp
   mpr_view.cpp
   oblique_mpr.cpp    # double-oblique MPR: rotation handles, the planes in the 3D view
@@ -35,11 +43,9 @@ sightline_library(NAME ui SOURCES
   curve_editor.cpp   # the curve in 3D and MPR, control-point drags, curve files
   cpr_view.cpp       # the curved-MPR and cross-section dock
   pacs_dialog.cpp      # File > Open from PACS: query, study/series tables, retrieve
-  pacs_worker.cpp      # PACS jobs on a worker thread
-  pacs_cache.cpp       # the local cache of retrieved series
   pacs_store.cpp       # File > Store Picks to PACS
   servers_editor.cpp   # the servers file in the GUI
   sr_export.cpp)       # picks as a DICOM SR
 target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
-  Sightline::pacs Qt5::Widgets VTK::GUISupportQt)
+  Sightline::pacs Sightline::workers Qt5::Widgets VTK::GUISupportQt)
 sightline_vtk_autoinit(sightline_ui)
