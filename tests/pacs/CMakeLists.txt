@@ -46,3 +46,9 @@ endif()
 sightline_add_test(NAME pacs_hostile_server LABELS pacs TIMEOUT 120
   SOURCES pacs_hostile_server_test.cpp
   LIBS sightline_pacs_testing sightline_test_support)
+
+# The GUI's retrieve-and-cancel path (ui::PacsWorker on its JobRunner thread, Qt Core only) over
+# and over, both protocols (issue 25); `--runs N` by hand for more rounds (docs/reliability.md).
+sightline_add_test(NAME pacs_cancel_stress LABELS pacs TIMEOUT 300
+  SOURCES pacs_cancel_stress_test.cpp
+  LIBS sightline_pacs_testing Sightline::workers Qt5::Core)
