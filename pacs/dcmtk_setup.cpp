@@ -3,7 +3,6 @@
 #include <dcmtk/dcmdata/dcdict.h>
 #include <dcmtk/oflog/oflog.h>
 
-#include <cstdlib>
 #include <mutex>
 #include <stdexcept>
 
@@ -12,7 +11,10 @@ namespace pacs {
 void prepareDcmtk() {
   static std::once_flag once;
   std::call_once(once, [] {
-    ::setenv("TCP_NODELAY", "1", 0);  // a value the user set wins
+    // Nagle's algorithm is turned off on each association's socket (dimse_client.cpp,
+    // noDelay), never by setting TCP_NODELAY here: this runs on a worker thread (the GUI's
+    // PACS jobs) while other threads read the environment, and glibc's setenv may free the
+    // array a concurrent getenv is walking.
     // Every failure reaches the caller as an exception with DCMTK's condition text, so its
     // own error lines would only repeat it: the CLI prints one error line.
     OFLog::configure(OFLogger::FATAL_LOG_LEVEL);

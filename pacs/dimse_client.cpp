@@ -9,12 +9,15 @@
 #include <dcmtk/dcmtls/tlslayer.h>
 
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <map>
 #include <memory>
@@ -87,6 +90,19 @@ class Scu : public DcmSCU {
   }
 };
 
+// Nagle's algorithm off on an association's socket, as DCMTK does when TCP_NODELAY=1 is in the
+// environment (Debian's DCMTK leaves it on otherwise: C-GET 4-5x slower, docs/pacs.md); a
+// TCP_NODELAY the user set wins, DCMTK applies it itself. On the socket, not through
+// setenv: that ran on a worker thread while other threads read the environment, which glibc
+// does not make safe (docs/reliability.md, "The cancel path").
+void noDelay(int socket) {
+  int on = 1;
+  if (const char* v = std::getenv("TCP_NODELAY")) {
+    if (std::sscanf(v, "%d", &on) != 1) on = 1;
+  }
+  if (on) ::setsockopt(socket, IPPROTO_TCP, TCP_NODELAY, &on, sizeof on);
+}
+
 // The transport layer of one association: it hands the connection's socket to a watchdog
 // thread that holds the association to the client's deadline and minimum rate
 // (transfer_guard.h), from connecting to the end. DCMTK blocks in its reads, each bounded only
@@ -115,6 +131,7 @@ class WatchedLayer : public DcmTransportLayer {
       std::lock_guard<std::mutex> lock(mutex_);
       if (fd_ < 0) fd_ = ::fcntl(socket, F_DUPFD_CLOEXEC, 0);
     }
+    noDelay(socket);  // before the association request goes out
     // DcmSCU asks for a "secure" connection from any layer it was given (see open()).
     return inner_ ? inner_->createConnection(socket, secure) : DcmTransportLayer::createConnection(socket, OFFalse);
   }
