@@ -39,7 +39,7 @@ TEST(ProgramLinks, DispatcherLoadsTheCxxRuntimeOnly) {
   EXPECT_TRUE(libs.count("libc.so.6")) << "ldd listed nothing useful";
   for (const std::string& lib : libs) {
     EXPECT_TRUE(startsWithAny(lib, {"linux-vdso", "ld-linux", "libc.so", "libm.so", "libstdc++", "libgcc_s",
-                                    "libasan", "libubsan"}))
+                                    "libasan", "libubsan", "libtsan"}))
         << "sightline-cli loads " << lib;
   }
 }
