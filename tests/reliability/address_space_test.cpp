@@ -17,6 +17,9 @@
 #define SIGHTLINE_ASAN 1
 #endif
 #endif
+#if defined(__SANITIZE_THREAD__)
+#define SIGHTLINE_TSAN 1
+#endif
 
 namespace reliability {
 namespace {
@@ -33,6 +36,9 @@ class RestrictedAddressSpace : public ::testing::Test {
   void SetUp() override {
 #ifdef SIGHTLINE_ASAN
     GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space; RLIMIT_AS runs in the plain build";
+#endif
+#ifdef SIGHTLINE_TSAN
+    GTEST_SKIP() << "ThreadSanitizer maps its shadow and allocator at fixed terabyte ranges; RLIMIT_AS runs in the plain build";
 #endif
   }
 };
