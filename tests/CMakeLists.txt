@@ -27,4 +27,4 @@ if(SIGHTLINE_GUI)
 endif()
 
 # tests-unit, tests-data, tests-pacs, tests-gui: build one label's tests only (SightlineTesting.cmake).
-sightline_label_targets(unit data pacs gui)
+sightline_label_targets(unit data pacs gui threads)
