@@ -15,5 +15,7 @@ sightline_library(NAME picking SOURCES
   polyline.cpp
   recentre.cpp
   trace.cpp
-  pick.cpp)
+  pick.cpp
+  surface_bvh.cpp    # meshes in the scene: exact crossings, a BVH per mesh
+  surface_pick.cpp)  # volume samples and surface crossings in one compositing
 target_link_libraries(sightline_picking PUBLIC Sightline::core)

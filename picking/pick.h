@@ -41,6 +41,7 @@ struct PickOptions {
 struct Interval {
   double s0 = 0, s1 = 0;  // ray parameters (mm from the ray origin)
   double jump = 0;
+  int surface = -1;  // a surface crossing (s0 == s1): its index in Scene::surfaces; -1: volume
 };
 
 // WYSIWYP's accumulated-opacity curve (wysiwyp_intervals.h): point 0 is A = 0 half a step
@@ -70,6 +71,12 @@ struct PickResult {
   int neighbourhoodRays = 0, neighbourhoodInliers = 0;  // pickAtPixel with a neighbourhood
   std::optional<Profile> profile;
   std::vector<Interval> intervals;  // with wantIntervals: all of WYSIWYP's, front to back
+  // What was picked: the volume, or a surface crossing (Scene::surfaces[surface], its
+  // triangle; positionLps on the triangle, front = centre = back). docs/picking.md, "Surfaces".
+  enum class Kind { Volume, Surface };
+  Kind kind = Kind::Volume;
+  int surface = -1, triangle = -1;
+  int surfaceCrossings = 0;  // crossings of the ray with the scene's surfaces
 };
 
 // Prepares a scene once (geometry, opacity table) for many picks; the voxels are not

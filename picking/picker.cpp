@@ -7,6 +7,7 @@
 #include "picking/pick.h"
 #include "picking/ray_clip.h"
 #include "picking/sampling.h"
+#include "picking/surface_pick.h"
 #include "picking/wysiwyp_intervals.h"
 
 namespace picking {
@@ -14,6 +15,7 @@ namespace picking {
 struct Picker::Prepared {
   IndexFrame frame;
   SampleClassifier classifier;
+  std::vector<SurfaceBvh> surfaces;  // one per Scene::surfaces entry
 };
 
 namespace {
@@ -118,10 +120,17 @@ Picker::Picker(const Scene& scene) : scene_(scene) {
   prepared->frame = indexFrame(v);
   if (!prepared->frame.valid) throw std::invalid_argument("the volume's direction matrix is singular");
   prepared->classifier = SampleClassifier(scene);
+  prepared->surfaces = prepareSurfaces(scene.surfaces);
   prepared_ = std::move(prepared);
 }
 
 PickResult Picker::pick(const Ray& ray, const PickOptions& options) const {
+  if (!prepared_->surfaces.empty() && !prepared_->classifier.maximumIntensity) {  // surface_pick.h
+    thread_local std::vector<SurfaceCrossing> crossings;
+    crossSurfaces(scene_.surfaces, prepared_->surfaces, ray.originLps, core::normalized(ray.direction), crossings);
+    if (!crossings.empty())
+      return pickWithSurfaces(scene_, prepared_->frame, prepared_->classifier, ray, options, crossings);
+  }
   PickResult r;
   r.maxValue = NAN;
   const std::optional<RaySegment> seg = clipRay(scene_, prepared_->frame, ray);

@@ -11,6 +11,7 @@
 #include "core/volume_view.h"
 #include "core/voxel_type.h"
 #include "picking/ray.h"
+#include "picking/surface.h"
 #include "picking/transfer_function.h"
 
 namespace picking {
@@ -36,6 +37,9 @@ struct Scene {
   Interpolation interpolation = Interpolation::Linear;
   BlendMode blend = BlendMode::Composite;
   bool gradientOpacity = false;   // apply tf.gradientOpacity (only if the TF has one)
+  // Translucent meshes drawn with the volume and crossed by the same ray (surface.h); the
+  // cropping box and clip planes below cut the volume only.
+  std::vector<Surface> surfaces;
   // Cropping box in continuous voxel indices {imin, imax, jmin, jmax, kmin, kmax}.
   std::optional<std::array<double, 6>> croppingIndex;
   std::vector<ClipPlane> clipPlanes;

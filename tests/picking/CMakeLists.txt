@@ -22,3 +22,8 @@ sightline_add_test(NAME trace_tests LABELS unit TIMEOUT 120
 sightline_add_test(NAME picking_cli_tests LABELS unit TIMEOUT 120
   SOURCES cli_pick_test.cpp
   LIBS Sightline::phantom_model sightline_test_support)
+
+# Surfaces in the pick (the paper's 4.4): exact crossings, BVH, shells with the volume.
+sightline_add_test(NAME picking_surface_tests LABELS unit TIMEOUT 120
+  SOURCES surface_test.cpp
+  LIBS Sightline::picking Sightline::phantom_model)
