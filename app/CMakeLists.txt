@@ -49,6 +49,7 @@ sightline_cli_program(sightline-imaging
 if(SIGHTLINE_RENDER)
   target_sources(sightline-imaging PRIVATE cli/cmd_reslice.cpp)
   target_link_libraries(sightline-imaging PRIVATE Sightline::render)
+  target_link_libraries(sightline-imaging PRIVATE Sightline::meshio)  # pick --mesh
   target_compile_definitions(sightline-imaging PRIVATE SIGHTLINE_RENDER=1)
 endif()
 sightline_warnings(sightline-cli)

@@ -14,6 +14,7 @@ add_subdirectory(accuracy)
 add_subdirectory(io)
 if(SIGHTLINE_RENDER)
   add_subdirectory(render)  # after io: it uses io's NIfTI reader
+  add_subdirectory(meshio)
 endif()
 add_subdirectory(reliability)
 add_subdirectory(pacs)

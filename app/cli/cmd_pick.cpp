@@ -1,5 +1,6 @@
 // sightline-cli pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]
 //   [--position front|centre] [--sample-distance MM] [--series UID] [--json] [--sr FILE.dcm]
+//   [--mesh FILE --mesh-opacity A]...
 // Casts one ray (LPS mm) through the series and prints what the chosen method picks;
 // --sr also writes the pick as a DICOM SR Measurement Report (pacs/sr_writer.h).
 #include <QJsonArray>
@@ -7,6 +8,7 @@
 #include <QJsonObject>
 
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 #include "cli/commands.h"
@@ -17,6 +19,9 @@
 #include "io/volume.h"
 #include "pacs/sr_writer.h"
 #include "picking/pick.h"
+#ifdef SIGHTLINE_RENDER
+#include "meshio/mesh_file.h"
+#endif
 
 namespace {
 
@@ -26,6 +31,8 @@ struct PickArgs {
   bool haveRay = false, json = false;
   picking::PickOptions options;
   double sampleDistanceMm = 0;  // 0: the TF file's, else the GUI's default
+  std::vector<std::string> meshFiles;  // --mesh, in order
+  std::vector<double> meshOpacities;   // --mesh-opacity, the i-th for the i-th --mesh
 };
 
 PickArgs parse(const cli::Args& args) {
@@ -67,6 +74,12 @@ PickArgs parse(const cli::Args& args) {
       p.json = true;
     } else if (a == "--sr") {
       p.srFile = value(i);
+    } else if (a == "--mesh") {
+      p.meshFiles.push_back(value(i));
+    } else if (a == "--mesh-opacity") {
+      const double alpha = cli::parseNumber(a, value(i));
+      if (!(alpha >= 0 && alpha <= 1)) throw std::runtime_error("--mesh-opacity must be within [0, 1]");
+      p.meshOpacities.push_back(alpha);
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option '" + a + "' for pick");
     } else if (p.dir.empty()) {
@@ -78,6 +91,9 @@ PickArgs parse(const cli::Args& args) {
   if (p.dir.empty()) throw std::runtime_error("pick needs a DIR");
   if (!p.haveRay) throw std::runtime_error("pick needs --ray OX OY OZ DX DY DZ");
   if (!p.presetName.empty() && !p.tfFile.empty()) throw std::runtime_error("give --preset or --tf, not both");
+  if (p.meshFiles.size() != p.meshOpacities.size())
+    throw std::runtime_error("each --mesh needs its --mesh-opacity (got " + std::to_string(p.meshFiles.size()) +
+                             " --mesh and " + std::to_string(p.meshOpacities.size()) + " --mesh-opacity)");
   return p;
 }
 
@@ -92,6 +108,8 @@ QJsonObject toJson(const PickArgs& a, const picking::PickResult& r, const std::s
   if (r.hit) {
     o["position"] = xyz(r.positionLps);
     o["s"] = r.s;
+    o["kind"] = r.kind == picking::PickResult::Kind::Surface ? "surface" : "volume";
+    o["mesh"] = r.kind == picking::PickResult::Kind::Surface ? QJsonValue(r.surface) : QJsonValue();
   }
   if (r.reason != picking::MissReason::MissesVolume) o["segment"] = QJsonArray{r.sEnter, r.sExit};
   o["final_opacity"] = r.finalOpacity;
@@ -115,6 +133,8 @@ void printText(const PickArgs& a, const picking::PickResult& r) {
   }
   const core::Vec3& p = r.positionLps;
   std::printf("%s: (%.2f, %.2f, %.2f) mm LPS at %.2f mm along the ray\n", method, p.x, p.y, p.z, r.s);
+  if (r.kind == picking::PickResult::Kind::Surface) std::printf("  on mesh %d (--mesh %s)\n", r.surface,
+                                                               cli::terminalSafe(a.meshFiles.at(r.surface)).c_str());
   if (a.options.method == picking::Method::Wysiwyp) {
     for (auto [name, v] : {std::pair{"front", r.frontLps}, {"centre", r.centreLps}, {"back", r.backLps}})
       std::printf("  %-7s (%.2f, %.2f, %.2f)\n", name, v.x, v.y, v.z);
@@ -140,8 +160,19 @@ int cli::runPick(const Args& args) {
   const PickArgs a = parse(args);
   // Bad TF input fails before the (slower) load; without one, the GUI's default preset.
   std::optional<picking::TransferFunction> tf = cli::chosenTransferFunction(a.presetName, a.tfFile);
+  std::vector<picking::Surface> surfaces;  // read before the load too
+  for (std::size_t i = 0; i < a.meshFiles.size(); ++i) {
+#ifdef SIGHTLINE_RENDER
+    meshio::MeshFile m = meshio::readMesh(a.meshFiles[i]);
+    surfaces.push_back({std::make_shared<const picking::TriangleMesh>(std::move(m.mesh)), a.meshOpacities[i],
+                        {1, 1, 1}, a.meshFiles[i]});
+#else
+    throw std::runtime_error("--mesh needs a build with VTK (SIGHTLINE_RENDER)");
+#endif
+  }
   const auto volume = loadPickVolume(a.dir, a.seriesUid);
-  const picking::Scene scene = pickScene(*volume, std::move(tf), a.sampleDistanceMm);
+  picking::Scene scene = pickScene(*volume, std::move(tf), a.sampleDistanceMm);
+  scene.surfaces = std::move(surfaces);
   const picking::PickResult r = picking::Picker(scene).pick(a.ray, a.options);
   if (a.json)
     std::printf("%s\n",
