@@ -8,6 +8,7 @@ sightline_library(NAME render SOURCES
   pick_camera.cpp
   mpr_geometry.cpp
   mpr_scene.cpp
+  surface_actor.cpp  # meshes (picking::Surface) drawn translucent inside the DVR
   view_slice.cpp
   window_level.cpp
   sample_quality.cpp

@@ -17,6 +17,11 @@ if(SIGHTLINE_GUI)
     SOURCES consistency_test.cpp smooth_phantom.cpp vtk_ray_reference.cpp offscreen_render.cpp
     LIBS Sightline::render)
   sightline_vtk_autoinit(consistency_test)
+  # Translucent surfaces inside the DVR against the picker's compositing (issue 23).
+  sightline_add_test(NAME surface_consistency_test LABELS gui TIMEOUT 300
+    SOURCES surface_consistency_test.cpp smooth_phantom.cpp
+    LIBS Sightline::render)
+  sightline_vtk_autoinit(surface_consistency_test)
   # The DVR's 3D texture read back from OpenGL: 2 bytes per voxel for int16 volumes.
   sightline_add_test(NAME texture_memory_test LABELS gui
     SOURCES texture_memory_test.cpp

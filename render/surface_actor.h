@@ -1,0 +1,30 @@
+// Surfaces (picking::Surface: triangles in LPS mm, opacity, colour) as VTK actors drawn with
+// the DVR, and the renderer set-up that composites translucent geometry inside the ray-cast
+// volume in depth order, as the picker does (docs/wysiwyp-consistency.md, "Surfaces").
+#pragma once
+#include <vtkActor.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include "picking/surface.h"
+
+namespace render {
+
+// The mesh as polydata in LPS (world coordinates: the actor needs no user matrix).
+vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh);
+
+struct SurfaceLook {
+  bool lit = true;  // false: flat, unlit colour (ambient 1, diffuse 0): the consistency tests
+};
+// An actor for the surface: its opacity and colour, both faces drawn (no culling), as the
+// picker counts both.
+vtkSmartPointer<vtkActor> makeSurfaceActor(const picking::Surface& surface, const SurfaceLook& look = {});
+
+// Dual depth peeling with volumes (vtkRenderer::UseDepthPeelingForVolumes): translucent
+// surfaces and the ray-cast volume composited in depth order. Without it VTK 9.1 draws
+// translucent geometry first and the volume over it, cutting the rays at the surface's
+// depth (measured: docs/wysiwyp-consistency.md). maxPeels: layers of surface per pixel.
+void enableTranslucentSurfacesInVolume(vtkRenderer* renderer, int maxPeels = 16);
+
+}  // namespace render
