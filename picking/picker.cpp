@@ -118,9 +118,9 @@ Picker::Picker(const Scene& scene) : scene_(scene) {
       throw std::invalid_argument("the voxel spacing must be positive");
   auto prepared = std::make_shared<Prepared>();
   prepared->frame = indexFrame(v);
+  prepared->surfaces = prepareSurfaces(scene.surfaces);  // surface.h: a BVH per mesh
   if (!prepared->frame.valid) throw std::invalid_argument("the volume's direction matrix is singular");
   prepared->classifier = SampleClassifier(scene);
-  prepared->surfaces = prepareSurfaces(scene.surfaces);
   prepared_ = std::move(prepared);
 }
 
