@@ -268,6 +268,7 @@ std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& pro
   volume->interpolatedSlices = !plan->resample.empty();
   volume->warnings = series.warnings;
   if (!plan->files.empty()) volume->sourceFile = plan->files.front().path;
+  for (const DicomFileHeader& f : plan->files) volume->sourceFiles.push_back(f.path);
   const detail::VoxelEncoding encoding = detail::chooseEncoding(plan->files, !plan->resample.empty());
   volume->type = encoding.type;
   volume->rescale = encoding.rescale;

@@ -34,6 +34,9 @@ struct Volume {
   // One DICOM file of the series (empty for NRRD and other volume files): where a DICOM SR
   // about this volume takes its patient, study and Frame of Reference.
   std::string sourceFile;
+  // Every DICOM file of the series, in slice order (empty for volume files): what a
+  // measurement report's image references are looked up in (pacs/sr_reader.h).
+  std::vector<std::string> sourceFiles = {};
   StudyIdentity identity = {};  // whose images: patient, study, series number, Frame of Reference
   // Slices were filled in by interpolation (uneven gaps resampled onto a regular grid): the
   // panes say so, since such a slice is not one the scanner made.

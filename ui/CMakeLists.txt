@@ -26,6 +26,7 @@ sightline_library(NAME ui SOURCES
   document/identity_text.cpp    # whose study: title bar and corner annotations
   document/session_file.cpp     # sessions and autosaves as JSON
   document/autosave.cpp         # crash recovery: every change written per study
+  document/report_import.cpp    # measurement reports (SR) into the document
   click_to_slice.cpp
   measure_tool.cpp
   measure_editing.cpp  # dragging and re-picking placed rulers' and angles' points

@@ -35,6 +35,7 @@
 #include "ui/document/document_library.h"
 #include "ui/document/session_file.h"
 #include "ui/document/identity_text.h"
+#include "ui/document/report_import.h"
 #include "ui/document/study_document.h"
 #include "ui/dvr_view.h"
 #include "ui/open_series.h"
@@ -249,6 +250,11 @@ void MainWindow::buildMenus() {
     QString error;
     if (!path.isEmpty() && !exportPicks(path, &error)) QMessageBox::warning(this, "Export Picks", error);
   }, QKeySequence("Ctrl+E"));
+  file->addAction("Open Measurement &Report (DICOM SR)...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open Measurement Report", QString(),
+                                                      "DICOM structured reports (*.dcm *);;All files (*)");
+    if (!path.isEmpty()) openMeasurementReport(path);
+  })->setObjectName("openReportAction");
   file->addAction("S&tore Picks to PACS...", this, [this] {
     if (clickToSlice_->picks().empty() && measure_->measurements().lines.empty()) {
       statusBar()->showMessage("No picks or rulers to store yet: click the 3D view first", 5000);
@@ -936,6 +942,33 @@ bool MainWindow::openMarkups(const QString& path) {
   statusBar()->showMessage(QString("Opened %1: %2 points, %3 rulers, %4 angles, %5 curves")
                                .arg(path).arg(document.points.size()).arg(document.lines.size())
                                .arg(document.angles.size()).arg(document.curves.size()), 8000);
+  return true;
+}
+
+bool MainWindow::openMeasurementReport(const QString& path) {
+  if (!series_ || !document_ || series_->data.volume->sourceFiles.empty()) {
+    refuse("reportRefusedDialog", "Could Not Open Measurement Report",
+           series_ ? "The open series is not a DICOM series: a measurement report needs its images."
+                   : "Open the study the report belongs to first.",
+           "Nothing was added.");
+    return false;
+  }
+  const io::Volume& volume = *series_->data.volume;
+  pacs::MeasurementReport report;
+  try {
+    report = pacs::readMeasurementReport(path.toStdString(), volume.sourceFiles);
+  } catch (const std::exception& e) {
+    // Another patient, study or Frame of Reference, an image not in the series, not an SR.
+    refuse("reportRefusedDialog", "Measurement Report Refused", untrustedText(e.what()),
+           "Nothing was added to the open study.");
+    return false;
+  }
+  const ReportImport added = withReport(document_->state(), report, volume.identity.frameOfReferenceUid);
+  document_->change(added.state, "Open Measurement Report");
+  QString text = QString("Opened %1: %2 points, %3 rulers, %4 angles, %5 curves")
+                     .arg(path).arg(added.points).arg(added.rulers).arg(added.angles).arg(added.curves);
+  if (added.skipped) text += QString("; %1 shapes with no markup here (polygons, circles, ellipses) not shown").arg(added.skipped);
+  statusBar()->showMessage(text, 10000);
   return true;
 }
 

@@ -118,6 +118,12 @@ class MainWindow : public QMainWindow {
   bool openSession(const QString& path, const QString& folder = QString());
   Autosave* autosave() const { return autosave_; }
 
+  // File > Open Measurement Report: a DICOM SR (ours or another viewer's: SCOORD3D, or 2D
+  // SCOORD on this series' images) added to the document as one step. A report of another
+  // patient, study or Frame of Reference, or naming images not in the series, is refused
+  // (reportRefusedDialog, naming both values); false: nothing changed.
+  bool openMeasurementReport(const QString& path);
+
   // What of the open study's document lies on the open series (its Frame of Reference),
   // bound to its patient and study: what Export Picks and Store Picks write.
   markups::Document markupsOfSeries() const;

@@ -15,6 +15,7 @@
 #include <vtkCamera.h>
 
 #include "markups/markups_file.h"
+#include "pacs/sr_writer.h"
 #include "phantom/dicom_writer.h"
 #include "tests/ui/measure_fixture.h"
 #include "tests/ui/mpr_test_support.h"
@@ -340,6 +341,37 @@ TEST_F(DocumentTest, EveryPaneSaysWhoseStudyItIsUnlessPatientDetailsAreHidden) {
   hide->setChecked(false);
   EXPECT_TRUE(window->windowTitle().contains("ALPHA, ANNA"));
   saveArtifact("document_patient_shown");
+}
+
+TEST_F(DocumentTest, AMeasurementReportBecomesMeasurementsAndOneOfAnotherPatientIsRefused) {
+  open("A");
+  const Vec3 c = wstest::kSphere.centreLps;
+  const std::array<double, 3> pick{c.x + 1.25, c.y - 3.5, c.z + 7.75}, a{c.x - 10, c.y, c.z}, b{c.x + 12.5, c.y + 4, c.z - 2};
+  const QString report = tmp_.path() + "/report.dcm";
+  pacs::writeMeasurementReport(window->series()->data.volume->sourceFile, {{{pick, "wysiwyp", "centre"}}, {{a, b}}},
+                               report.toStdString());
+  const int steps = history().count();
+  ASSERT_TRUE(window->openMeasurementReport(report));
+  EXPECT_EQ(history().count(), steps + 1) << "one step";
+  const DocumentState& s = document().state();
+  ASSERT_EQ(s.picks.size(), 1u);
+  ASSERT_EQ(s.lines.size(), 1u);
+  // The report's coordinates, exactly (SCOORD3D holds them as 32-bit floats).
+  EXPECT_EQ(s.picks[0].positionLps.x, double(float(pick[0])));
+  EXPECT_EQ(s.picks[0].positionLps.z, double(float(pick[2])));
+  EXPECT_EQ(s.lines[0].pointsLps[1].y, double(float(b[1])));
+  EXPECT_EQ(s.lines[0].frameOfReferenceUid, studytest::kFrameA);
+  window->setDvrShown(false);
+  window->renderAll();
+  QApplication::processEvents();
+  EXPECT_EQ(tool().count(), 1);
+
+  open("B");
+  EXPECT_FALSE(window->openMeasurementReport(report));
+  QMessageBox* box = visibleBox("reportRefusedDialog");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->text().contains("A-001") && box->text().contains("B-002")) << box->text().toStdString();
+  EXPECT_TRUE(document().state().lines.empty());
 }
 
 }  // namespace
