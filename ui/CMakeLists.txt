@@ -33,6 +33,7 @@ sightline_library(NAME ui SOURCES
   pane_grab.cpp        # the point an MPR pane shows under the cursor (measure_editing, curve_editor)
   measurements_dock.cpp
   rendering_panel.cpp
+  window_level_dialog.cpp  # typing exact W/L values
   pick_method_choice.cpp
   recent_folders.cpp
   profile_plot.cpp

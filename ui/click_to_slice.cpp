@@ -76,8 +76,8 @@ void ClickToSlice::click(const QPointF& logicalPos) {
   if (report.wysiwyp.profile) profile_->setProfile(*report.wysiwyp.profile, report.markers, report.wysiwyp.sEnter);
   else profile_->clear();
   const QString summary = pickSummary(report);
-  emit picked(summary);
   lastPick_ = std::move(report);
+  emit picked(summary);
   if (!lastPick_->result.hit) {
     emit message(summary + " - nothing moved", 6000);
     return;
@@ -98,7 +98,7 @@ void ClickToSlice::click(const QPointF& logicalPos) {
   for (MprView* m : mpr_) m->setCrosshair(point);
   if (!document_) return;
   DocumentState next = document_->state();
-  next.picks.push_back({"P-" + std::to_string(next.picks.size() + 1), point, summary.toStdString(),
+  next.picks.push_back({"P-" + std::to_string(next.picks.size() + 1), point, pickDetails(*lastPick_).toStdString(),
                         series_->data.volume->identity.frameOfReferenceUid});
   next.picksHow.resize(next.picks.size() - 1, PickHow{"imported", "file"});
   next.picksHow.push_back({picking::methodName(lastPick_->method),

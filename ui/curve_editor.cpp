@@ -45,6 +45,7 @@ void CurveEditor::setSeries(std::shared_ptr<const OpenSeries> series) {
   // Sized to the voxels: thin enough not to hide a small vessel, big enough to grab.
   dvrOverlay_->setSizes(0.4 * s, std::max(1.0, 1.2 * s));
   for (auto& o : mprOverlays_) o->setSizes(0.4 * s, std::max(1.0, 1.0 * s));
+  forceRedraw_ = true;  // the overlays belong to the new series' panes
   syncFromDocument();
 }
 
@@ -52,6 +53,7 @@ void CurveEditor::setDocument(StudyDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
   if (document_) connect(document_, &StudyDocument::changed, this, &CurveEditor::syncFromDocument);
+  forceRedraw_ = true;
   syncFromDocument();
 }
 
@@ -68,6 +70,13 @@ void CurveEditor::syncFromDocument() {
       shown = s.curve;
   }
   const bool live = document_ && document_->inGesture() && dragPane_;
+  // Most steps of the document are not the curve's: they must not cost a 3D frame here.
+  const bool same = shown.size() == points_.size() &&
+                    std::equal(shown.begin(), shown.end(), points_.begin(), [](const Vec3& a, const Vec3& b) {
+                      return a.x == b.x && a.y == b.y && a.z == b.z;
+                    });
+  if (same && !forceRedraw_) return;
+  forceRedraw_ = false;
   points_ = std::move(shown);
   if (!live) {
     dragPane_ = nullptr;

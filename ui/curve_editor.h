@@ -101,6 +101,7 @@ class CurveEditor : public QObject {
   std::shared_ptr<const OpenSeries> series_;
   StudyDocument* document_ = nullptr;
   picking::Polyline points_;  // the document's curve as shown (empty: none, or not on this series)
+  bool forceRedraw_ = false;  // the next sync redraws even an unchanged curve (a new series)
   std::unique_ptr<render::CurveOverlay> dvrOverlay_;
   std::array<std::unique_ptr<render::CurveOverlay>, 3> mprOverlays_;
   MprView* dragPane_ = nullptr;

@@ -242,6 +242,9 @@ void DvrView::stepSlice(double slices) {
 bool DvrView::eventFilter(QObject* watched, QEvent* event) {
   if (watched != vtkWidget_) return QWidget::eventFilter(watched, event);
   switch (event->type()) {
+    case QEvent::Enter:  // keys act on the view under the pointer
+      if (window() && window()->isActiveWindow()) vtkWidget_->setFocus(Qt::MouseFocusReason);
+      return false;
     case QEvent::MouseButtonPress:
     case QEvent::MouseButtonRelease:
     case QEvent::MouseButtonDblClick:

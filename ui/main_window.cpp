@@ -2,6 +2,8 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
@@ -57,6 +59,7 @@
 #include "ui/recent_folders.h"
 #include "ui/rendering_panel.h"
 #include "render/window_level.h"
+#include "ui/window_level_dialog.h"
 
 namespace ui {
 
@@ -170,7 +173,15 @@ void MainWindow::toggleMaximise(QWidget* pane) {
   }
   QWidget* frame = *it;
   maximised_ = maximised_ == frame ? nullptr : frame;
-  for (QWidget* f : panes_) f->setVisible(maximised_ ? f == maximised_ : (!pickedLayout_ || f == panes_[0]));
+  // A maximised pane spans the whole grid (rows and columns), not just its own cell.
+  for (int i = 0; i < 4; ++i) {
+    QWidget* f = panes_[size_t(i)];
+    if (f == maximised_) paneGrid_->addWidget(f, 0, 0, 2, 2);
+    else if (i == 0 && pickedLayout_) paneGrid_->addWidget(f, 0, 0, 2, 1);
+    else paneGrid_->addWidget(f, i / 2, i % 2);
+    f->setVisible(maximised_ ? f == maximised_ : (!pickedLayout_ || f == panes_[0]));
+  }
+  pickedFrame_->setVisible(!maximised_ && pickedLayout_);
   renderAll();
 }
 
@@ -234,7 +245,9 @@ void MainWindow::buildMenus() {
   file->addAction("Save &Screenshot...", this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Save Screenshot", "sightline.png", "PNG images (*.png)");
     QString error;
-    if (!path.isEmpty() && !saveScreenshot(path, &error)) QMessageBox::warning(this, "Save Screenshot", error);
+    if (path.isEmpty()) return;
+    if (!saveScreenshot(path, &error)) QMessageBox::warning(this, "Save Screenshot", error);
+    else statusBar()->showMessage(QString("Screenshot saved to %1").arg(path), 8000);
   }, QKeySequence("Ctrl+Shift+S"));
   file->addAction("Open &Markups (Slicer .mrk.json)...", this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open Markups", QString(), "Slicer markups (*.mrk.json *.json)");
@@ -248,7 +261,15 @@ void MainWindow::buildMenus() {
     const QString path = QFileDialog::getSaveFileName(this, "Export Picks", "picks.mrk.json",
                                                       "Slicer markups (*.mrk.json);;DICOM SR (*.dcm)");
     QString error;
-    if (!path.isEmpty() && !exportPicks(path, &error)) QMessageBox::warning(this, "Export Picks", error);
+    if (path.isEmpty()) return;
+    if (!exportPicks(path, &error)) {
+      QMessageBox::warning(this, "Export Picks", error);
+      return;
+    }
+    const markups::Document d = markupsOfSeries();
+    statusBar()->showMessage(QString("Exported %1 picks, %2 rulers, %3 angles and %4 curves to %5")
+                                 .arg(d.points.size()).arg(d.lines.size()).arg(d.angles.size()).arg(d.curves.size()).arg(path),
+                             8000);
   }, QKeySequence("Ctrl+E"));
   file->addAction("Open Measurement &Report (DICOM SR)...", this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open Measurement Report", QString(),
@@ -316,6 +337,17 @@ void MainWindow::buildMenus() {
     wl->addAction(QString("%1 (W %2, L %3)").arg(QString::fromStdString(p.name)).arg(v.window).arg(v.level), this,
                   [this, v] { applyWindowLevel(v.window, v.level, nullptr); });
   }
+  wl->addSeparator();
+  wl->addAction("&Set Window/Level...", this, [this] {
+    if (!series_) return;
+    auto* dialog = new WindowLevelDialog(mpr_[0]->windowLevel(), series_->data.volume->modality == "CT" ? "HU" : "", this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+      const render::WindowLevel v = dialog->windowLevel();
+      applyWindowLevel(v.window, v.level, nullptr);
+    });
+    dialog->open();
+  }, QKeySequence("Ctrl+L"))->setObjectName("setWindowLevelAction");
 
   QMenu* pickMenu = menuBar()->addMenu("&Pick");
   pickMenu->addActions(pickChoice_->methodActions());
@@ -348,7 +380,7 @@ void MainWindow::buildToolBar() {
   bar->setMovable(false);
   bar->addAction(openAction_);
   bar->addSeparator();
-  bar->addWidget(new QLabel(" Pick: "));
+  bar->addWidget(new QLabel(" Pick: "));  // "Pick: visible structure"
   bar->addWidget(pickChoice_->methodBox());
   bar->addAction(pickChoice_->frontAction());
   bar->addAction(hideDvrAction_);
@@ -423,6 +455,16 @@ void MainWindow::buildStatusBar() {
   warningsLabel_ = new QLabel(this);
   warningsLabel_->setObjectName("loadWarnings");
   warningsLabel_->setStyleSheet("color: #e0a030;");
+  warningsLabel_->setTextFormat(Qt::RichText);  // the warnings themselves are escaped
+  warningsLabel_->setMaximumWidth(640);
+  connect(warningsLabel_, &QLabel::linkActivated, this, [this] {
+    auto* box = new QMessageBox(QMessageBox::Warning, "Load Warnings", "What the loader had to assume for this series:",
+                                QMessageBox::Close, this);
+    box->setObjectName("loadWarningsDialog");
+    box->setInformativeText(warningsLabel_->toolTip());
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+  });
   warningsLabel_->hide();
   statusBar()->addPermanentWidget(warningsLabel_);
   statusBar()->addPermanentWidget(progress_);
@@ -586,7 +628,12 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
                           .arg(g.spacingMm[0], 0, 'g', 3).arg(g.spacingMm[1], 0, 'g', 3).arg(g.spacingMm[2], 0, 'g', 3));
   QStringList warnings;
   for (const std::string& w : volume->warnings) warnings << untrustedText(w);
-  warningsLabel_->setText(warnings.size() == 1 ? "1 load warning" : QString("%1 load warnings").arg(warnings.size()));
+  // The first warning in view without hovering; all of them in the tooltip and behind "all".
+  if (!warnings.isEmpty()) {
+    const QString first = warnings.front().size() > 90 ? warnings.front().left(87) + "..." : warnings.front();
+    warningsLabel_->setText((warnings.size() == 1 ? QString("1 load warning: ") : QString("%1 load warnings: ").arg(warnings.size())) +
+                            first.toHtmlEscaped() + " <a href=\"all\" style=\"color: #f0c060;\">all</a>");
+  }
   warningsLabel_->setToolTip("The loader warned:\n" + warnings.join("\n"));
   warningsLabel_->setVisible(!warnings.isEmpty());
   if (!warnings.isEmpty()) statusBar()->showMessage("warning: " + warnings.front(), 10000);
@@ -731,7 +778,10 @@ void MainWindow::connectPanes() {
     if (on) measure_->setKind(MeasureTool::Kind::None);
   });
   connect(clickToSlice_, &ClickToSlice::volumeShownRequested, this, &MainWindow::setDvrShown);
-  connect(clickToSlice_, &ClickToSlice::picked, this, [this](const QString& summary) { pickLabel_->setText("Last pick: " + summary); });
+  connect(clickToSlice_, &ClickToSlice::picked, this, [this](const QString& summary) {
+    pickLabel_->setText("Last pick: " + summary);
+    pickLabel_->setToolTip(clickToSlice_->lastPick() ? pickDetails(*clickToSlice_->lastPick()) : QString());
+  });
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
   connect(pickChoice_, &PickMethodChoice::methodChanged, clickToSlice_, &ClickToSlice::forgetLastPick);
   connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
@@ -990,12 +1040,23 @@ bool MainWindow::openCurve(const QString& path) {
 bool MainWindow::saveCurve(const QString& path, QString* error) const { return curve_->save(path, error); }
 
 void MainWindow::showHelp() {
-  auto* browser = new QTextBrowser;
-  browser->setAttribute(Qt::WA_DeleteOnClose);
-  browser->setWindowTitle("Sightline - Mouse, Keys and Conventions");
-  browser->setHtml(helpHtml());
-  browser->resize(720, 760);
-  browser->show();
+  // One help window, raised again by F1; Close and Escape close it.
+  if (!help_) {
+    help_ = new QDialog(this);
+    help_->setObjectName("helpDialog");
+    help_->setWindowTitle("Sightline - Mouse, Keys and Conventions");
+    auto* layout = new QVBoxLayout(help_);
+    auto* browser = new QTextBrowser;
+    browser->setHtml(helpHtml());
+    layout->addWidget(browser);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    connect(buttons, &QDialogButtonBox::rejected, help_, &QDialog::close);
+    layout->addWidget(buttons);
+    help_->resize(720, 760);
+  }
+  help_->show();
+  help_->raise();
+  help_->activateWindow();
 }
 
 void MainWindow::showAbout() {

@@ -21,6 +21,7 @@
 #include "ui/pick_report.h"
 
 class QAction;
+class QDialog;
 class QGridLayout;
 class QLabel;
 class QMenu;
@@ -231,6 +232,7 @@ class MainWindow : public QMainWindow {
   QAction* openAction_ = nullptr;
   QAction* hideDvrAction_ = nullptr;
   QAction* hidePatientAction_ = nullptr;  // View > Hide Patient Details
+  QDialog* help_ = nullptr;               // F1, one window
   QAction* openPacsAction_ = nullptr;  // File > Open from PACS (ui/pacs_dialog.h)
   PacsStore* pacsStore_ = nullptr;     // File > Store Picks to PACS
   QMenu* viewMenu_ = nullptr;

@@ -82,17 +82,29 @@ void MeasureTool::setDocument(StudyDocument* document) {
   document_ = document;
   if (document_) connect(document_, &StudyDocument::changed, this, &MeasureTool::syncFromDocument);
   selected_ = -1;
+  forceRedraw_ = true;  // another document: its dock and overlays, even if they look alike
   syncFromDocument();
 }
 
 void MeasureTool::syncFromDocument() {
-  measurements_ = {};
+  DocumentState now;
   if (document_) {
     const DocumentState& s = document_->state();
-    measurements_.lines = s.lines;
-    measurements_.angles = s.angles;
-    measurements_.curves = s.otherCurves;
+    now.lines = s.lines;
+    now.angles = s.angles;
+    now.otherCurves = s.otherCurves;
   }
+  DocumentState shown;
+  shown.lines = measurements_.lines;
+  shown.angles = measurements_.angles;
+  shown.otherCurves = measurements_.curves;
+  // Most steps of the document are not the measurements': no redraw for them.
+  if (now == shown && !forceRedraw_) return;
+  forceRedraw_ = false;
+  measurements_ = {};
+  measurements_.lines = std::move(now.lines);
+  measurements_.angles = std::move(now.angles);
+  measurements_.curves = std::move(now.otherCurves);
   if (selected_ >= count()) selected_ = -1;
   redraw();
   emit measurementsChanged();

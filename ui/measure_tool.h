@@ -122,6 +122,7 @@ class MeasureTool : public QObject {
   const PickMethodChoice* choice_;
   std::shared_ptr<const OpenSeries> series_;
   StudyDocument* document_ = nullptr;
+  bool forceRedraw_ = false;  // the next sync redraws even unchanged measurements
   QAction* rulerAction_;
   QAction* angleAction_;
   QAction* centreAction_;

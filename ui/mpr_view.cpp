@@ -283,6 +283,10 @@ void MprView::stepSlices(int slices) {
 bool MprView::eventFilter(QObject* watched, QEvent* event) {
   if (watched != vtkWidget_) return QWidget::eventFilter(watched, event);
   switch (event->type()) {
+    case QEvent::Enter:
+      // The keys (W/L presets, slab, slices) act on the pane under the pointer, as the wheel does.
+      if (window() && window()->isActiveWindow()) vtkWidget_->setFocus(Qt::MouseFocusReason);
+      return false;
     case QEvent::MouseButtonPress:
     case QEvent::MouseButtonRelease:
     case QEvent::MouseButtonDblClick:

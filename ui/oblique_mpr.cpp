@@ -100,7 +100,11 @@ void ObliqueMpr::scheduleOutlines() {
 }
 
 void ObliqueMpr::updateOutlines() {
-  if (!outlines_->shown() || !panes_[0]->hasVolume()) return;
+  if (!outlines_->shown()) {
+    dvr_->render();  // hidden: gone from the 3D view at once, not at its next camera change
+    return;
+  }
+  if (!panes_[0]->hasVolume()) return;
   std::vector<render::OutlinedPlane> planes;
   for (size_t p = 0; p < 3; ++p)
     planes.push_back({panes_[p]->crosshair(), panes_[p]->frame().towardsViewerLps, render::planeColour(patientPlane(p))});

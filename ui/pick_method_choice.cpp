@@ -17,28 +17,29 @@ const QList<picking::Method>& pickMethods() {
 
 const char* pickMethodLabel(picking::Method m) {
   switch (m) {
-    case picking::Method::Wysiwyp: return "WYSIWYP (largest opacity jump)";
-    case picking::Method::FirstHit: return "First hit";
-    case picking::Method::Threshold: return "Accumulated opacity threshold";
-    case picking::Method::Isovalue: return "Per-sample isovalue (VTK)";
-    case picking::Method::MaxValue: return "Maximum value";
-    case picking::Method::MaxContribution: return "Maximum contribution";
+    case picking::Method::Wysiwyp: return "Visible structure (WYSIWYP: the largest opacity jump)";
+    case picking::Method::FirstHit: return "First visible sample (first hit)";
+    case picking::Method::Threshold: return "Half opacity reached (accumulated opacity threshold)";
+    case picking::Method::Isovalue: return "Value above a threshold (per-sample isovalue, as VTK picks)";
+    case picking::Method::MaxValue: return "Brightest value along the ray (maximum value)";
+    case picking::Method::MaxContribution: return "Largest contribution (maximum contribution)";
   }
   return "";
 }
 
 namespace {
 
-// The toolbar box's text: short, so the toolbar fits a 1100 px window; the full label is the
-// item's tooltip and the Pick menu's text.
+// The toolbar box's text: what a click does, in a clinician's words, short so the toolbar fits
+// a 1100 px window; the full label (with the method's technical name) is the item's tooltip
+// and the Pick menu's text.
 const char* pickMethodShortLabel(picking::Method m) {
   switch (m) {
-    case picking::Method::Wysiwyp: return "WYSIWYP";
-    case picking::Method::FirstHit: return "First hit";
-    case picking::Method::Threshold: return "Threshold";
-    case picking::Method::Isovalue: return "Isovalue";
-    case picking::Method::MaxValue: return "Max value";
-    case picking::Method::MaxContribution: return "Max contribution";
+    case picking::Method::Wysiwyp: return "visible structure";
+    case picking::Method::FirstHit: return "first hit";
+    case picking::Method::Threshold: return "half opacity";
+    case picking::Method::Isovalue: return "value threshold";
+    case picking::Method::MaxValue: return "brightest value";
+    case picking::Method::MaxContribution: return "max contribution";
   }
   return "";
 }

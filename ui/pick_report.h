@@ -21,9 +21,12 @@ struct PickReport {
 PickReport pickAllMethods(const picking::Scene& scene, const picking::Ray& ray, picking::Method method,
                           picking::Position position);
 
-// E.g. "wysiwyp centre at (12.0, -3.5, 40.2) mm, depth 35.1 mm, jump 0.82, confidence 0.91"
-// or "wysiwyp: nothing visible along this ray". Depth is measured from where the ray enters
-// the volume.
+// In a clinician's words, e.g. "Centre of the visible structure at (12.0, -3.5, 40.2) mm LPS,
+// 35.1 mm deep, confidence 0.91" or "Nothing picked: nothing visible along this ray". Depth
+// is measured from where the ray enters the volume.
 QString pickSummary(const PickReport& report);
+// The same pick in the method's own terms (its name, the opacity jump and runner-up): the
+// status bar's tooltip and each pick's description in exports.
+QString pickDetails(const PickReport& report);
 
 }  // namespace ui

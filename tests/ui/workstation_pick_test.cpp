@@ -62,7 +62,7 @@ TEST_F(PickTest, ClickPlacesViewAlignedSliceThroughSphereCentre) {
   ASSERT_TRUE(dvr.slice().shown());
   expectNear(dvr.slice().pointLps(), r.positionLps, 1e-9, "slice point");
   EXPECT_GT(dot(dvr.slice().normalLps(), dvr.viewDirection()), 1 - 1e-9) << "the slice does not face the viewer";
-  EXPECT_TRUE(window->pickStatusText().contains("wysiwyp")) << window->pickStatusText().toStdString();
+  EXPECT_TRUE(window->pickStatusText().contains("visible structure")) << window->pickStatusText().toStdString();
   EXPECT_TRUE(window->profilePlot()->hasProfile());
   saveArtifact(QString("pick_centre_dpr%1").arg(dvr.vtkWidget()->devicePixelRatioF()));
 }
