@@ -16,6 +16,7 @@ add_library(sightline_io_objects OBJECT
   rle_decode.cpp            # RLE Lossless in process (GDCM's codec is slow)
   raw_volume_header.cpp     # Inviwo .dat and Voreen .vvd headers
   series.cpp                # scanFolder, loadSeries
+  thumbnail.cpp             # a series browser's preview of the middle slice
   series_grouping.cpp       # SeriesInstanceUID grouping and splitting
   slice_geometry.cpp        # sorting, spacing, tilt, 4D, uneven gaps
   voxel_allocator.cpp)      # huge-page-backed voxel buffers

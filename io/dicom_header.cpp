@@ -172,6 +172,7 @@ HeaderStatus readDicomHeader(const std::string& path, DicomFileHeader& out, std:
   out.seriesUid = textOf(ds, gdcmTag(core::tag::SeriesInstanceUID));
   out.description = textOf(ds, gdcmTag(core::tag::SeriesDescription));
   out.modality = textOf(ds, gdcmTag(core::tag::Modality));
+  out.localizer = textOf(ds, gdcmTag(core::tag::ImageType)).find("LOCALIZER") != std::string::npos;
   StudyIdentity& id = out.identity;
   id.patientName = textOf(ds, gdcmTag(core::tag::PatientName));
   id.patientId = textOf(ds, gdcmTag(core::tag::PatientID));

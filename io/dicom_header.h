@@ -49,6 +49,7 @@ struct DicomFileHeader {
   std::string path;
   std::string seriesUid, description, modality, sopClassUid;
   StudyIdentity identity = {};
+  bool localizer = false;  // ImageType says LOCALIZER: a scout, not a diagnostic volume
   int instanceNumber = 0, acquisitionNumber = 0;
   bool enhanced = false;
   PixelFormat pixels;

@@ -29,6 +29,7 @@ using detail::HeaderStatus;
 
 struct HeaderScan {
   std::vector<DicomFileHeader> images;
+  std::vector<DicomFileHeader> objects;  // DICOM objects without pixels that name a series
   std::vector<std::string> volumeFiles;
   std::vector<std::string> warnings;
   size_t dicomObjects = 0;
@@ -67,6 +68,7 @@ HeaderScan readHeaders(const std::vector<std::string>& files, const Progress& pr
     } else if (r.status != HeaderStatus::NotDicom) {
       ++scan.dicomObjects;
       if (r.status == HeaderStatus::Image) scan.images.push_back(std::move(r.header));
+      else if (!r.header.seriesUid.empty()) scan.objects.push_back(std::move(r.header));
     }
   }
   return scan;
@@ -93,6 +95,8 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   s.description = first.description;
   s.modality = first.modality;
   s.identity = first.identity;
+  s.localizer = first.localizer;
+  s.colour = first.pixels.samplesPerPixel != 1;
   s.grid = layout.grid;
   // Stored images: a mosaic file is one, however many slices it holds.
   std::set<int> mosaicFiles;
@@ -120,9 +124,24 @@ SeriesInfo describe(const detail::FrameGroup& group, const std::vector<DicomFile
   return s;
 }
 
+std::vector<ObjectSeries> objectSeries(const std::vector<DicomFileHeader>& objects) {
+  std::vector<ObjectSeries> out;
+  for (const DicomFileHeader& h : objects) {
+    auto it = std::find_if(out.begin(), out.end(), [&h](const ObjectSeries& s) { return s.uid == h.seriesUid; });
+    if (it == out.end()) {
+      out.push_back({h.seriesUid, h.description, h.modality, h.sopClassUid, h.identity, {}});
+      it = out.end() - 1;
+    }
+    it->files.push_back(h.path);
+  }
+  return out;
+}
+
 std::vector<SeriesInfo> scanHeaders(const std::vector<std::string>& files, const std::string& where,
-                                    const std::vector<std::string>& listWarnings, const Progress& progress) {
+                                    const std::vector<std::string>& listWarnings, const Progress& progress,
+                                    std::vector<ObjectSeries>* objects = nullptr) {
   HeaderScan scan = readHeaders(files, progress);
+  if (objects) *objects = objectSeries(scan.objects);
   std::vector<SeriesInfo> series;
   for (const detail::FrameGroup& g : detail::groupIntoSeries(scan.images)) series.push_back(describe(g, scan.images));
   for (const std::string& v : scan.volumeFiles) {
@@ -239,20 +258,21 @@ void refuseShortPixelData(const DicomFileHeader& f) {
 
 }  // namespace
 
-std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress& progress) {
+std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress& progress,
+                                   std::vector<ObjectSeries>* objects) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw Error("no such file or folder: '" + path + "'");
   if (fs::is_regular_file(st)) {
     if (::access(path.c_str(), R_OK) != 0) throw Error("cannot read '" + path + "'");
     if (detail::isVolumeFile(path)) return {detail::scanVolumeFile(path)};
-    return scanHeaders({path}, path, {}, progress);
+    return scanHeaders({path}, path, {}, progress, objects);
   }
   if (!fs::is_directory(st)) throw Error("'" + path + "' is neither a file nor a folder");
   if (::access(path.c_str(), R_OK | X_OK) != 0) throw Error("cannot read folder '" + path + "'");
   const detail::FileList list = detail::listFiles(path);
   if (list.files.empty()) throw Error("no files in '" + path + "'");
-  return scanHeaders(list.files, path, list.warnings, progress);
+  return scanHeaders(list.files, path, list.warnings, progress, objects);
 }
 
 std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& progress) {

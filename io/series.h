@@ -24,6 +24,8 @@ struct SeriesInfo {
   std::string uid;          // SeriesInstanceUID, with a suffix when a UID was split
   std::string description, modality;
   StudyIdentity identity = {};  // from its first file
+  bool localizer = false;       // scout images (ImageType LOCALIZER): listed, not a volume to read
+  bool colour = false;          // colour images: listed, cannot be loaded as a volume
   core::Grid grid;          // as it will load
   VoxelType voxelType = VoxelType::Int16;  // as it will load (from the headers)
   Rescale rescale;                         // as it will load: value = voxel * slope + intercept
@@ -41,8 +43,27 @@ struct Cancelled : Error {
   Cancelled() : Error("cancelled") {}
 };
 
+// A series of DICOM objects without pixels (structured reports, segmentations, presentation
+// states, key objects), as a study browser lists them beside the image series.
+struct ObjectSeries {
+  std::string uid, description, modality, sopClassUid;
+  StudyIdentity identity = {};
+  std::vector<std::string> files;
+};
+
 // Recursively scans a folder (or one file). Throws io::Error when nothing loadable is found.
-std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress& progress = {});
+// `objects`, when given, receives the series of objects without pixels found beside them.
+std::vector<SeriesInfo> scanFolder(const std::string& path, const Progress& progress = {},
+                                   std::vector<ObjectSeries>* objects = nullptr);
+
+// A small greyscale picture of the series' middle slice (8 bits, row by row, at most
+// maxSize pixels on its longer side; window: the slice's 1st to 99th percentile), for a
+// series browser. Throws io::Error when it cannot be decoded.
+struct Thumbnail {
+  int width = 0, height = 0;
+  std::vector<uint8_t> pixels;
+};
+Thumbnail thumbnail(const SeriesInfo& series, int maxSize = 64);
 
 // Loads one series (DICOM, or a single NRRD/MetaImage/NIfTI/raw volume file).
 std::shared_ptr<Volume> loadSeries(const SeriesInfo& series, const Progress& progress = {});

@@ -379,20 +379,47 @@ void MprScene::setWindowLevel(const WindowLevel& windowLevel) {
   imageActor_->GetProperty()->SetColorLevel(voxels.level);
 }
 
+namespace {
+size_t longestLine(const std::string& text) {
+  size_t longest = 0, start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find('\n', start), text.size());
+    longest = std::max(longest, end - start);
+    start = end + 1;
+  }
+  return longest;
+}
+std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+}  // namespace
+
 void MprScene::setTexts(const std::string& sliceText, const std::string& windowLevelText) {
   windowLevelText_ = windowLevelText;
   sliceText_ = sliceText;
-  const std::string topRight = studyText_.empty() ? windowLevelText : studyText_ + "\n" + windowLevelText;
-  cornerTexts_[1]->SetInput(topRight.c_str());
-  cornerTexts_[2]->SetInput(sliceText.c_str());
+  updateCornerTexts();
 }
 
 void MprScene::setAnnotations(const std::string& patientText, const std::string& studyText) {
   patientText_ = patientText;
   studyText_ = studyText;
-  const std::string topLeft = patientText_.empty() ? name_ : patientText_ + "\n" + name_;
+  updateCornerTexts();
+}
+
+void MprScene::updateCornerTexts() {
+  // Side by side at the top, the two blocks must not run into each other: a pane too narrow
+  // for both keeps the first line of each (the patient's name, the study's date), its plane
+  // and its W/L. About 0.6 em per character of the sans font.
+  const int* size = renderer_->GetSize();
+  const double charPx = 0.6 * 13 * devicePixelRatio_;
+  const size_t left = std::max(longestLine(patientText_), name_.size());
+  const size_t right = std::max(longestLine(studyText_), windowLevelText_.size());
+  compactTexts_ = size[0] > 0 && double(left + right + 3) * charPx > 0.98 * size[0];
+  const std::string patient = compactTexts_ ? firstLine(patientText_) : patientText_;
+  const std::string study = compactTexts_ ? std::string() : studyText_;
+  const std::string topLeft = patient.empty() ? name_ : patient + "\n" + name_;
+  const std::string topRight = study.empty() ? windowLevelText_ : study + "\n" + windowLevelText_;
   cornerTexts_[0]->SetInput(topLeft.c_str());
-  setTexts(std::string(sliceText_), std::string(windowLevelText_));
+  cornerTexts_[1]->SetInput(topRight.c_str());
+  cornerTexts_[2]->SetInput(sliceText_.c_str());
 }
 
 void MprScene::resetView() {
@@ -438,6 +465,7 @@ void MprScene::updateForViewport() {
   scaleLabel_->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(13 * devicePixelRatio)));
   // A fixed size: the corner texts must not grow into the orientation letters.
   for (auto& text : cornerTexts_) text->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(13 * devicePixelRatio)));
+  updateCornerTexts();  // the pane's width decides how much of them fits
   updateScaleBar(width, height, devicePixelRatio);
 }
 

@@ -90,6 +90,8 @@ class MprScene {
 
   std::string name_;
   std::string patientText_, studyText_, windowLevelText_, sliceText_;
+  bool compactTexts_ = false;
+  void updateCornerTexts();
   Rgb colour_;
   picking::Rescale rescale_;  // the image's voxels -> values (window/level is in values)
   PlaneAxes axes_;

@@ -27,6 +27,7 @@ sightline_library(NAME ui SOURCES
   document/session_file.cpp     # sessions and autosaves as JSON
   document/autosave.cpp         # crash recovery: every change written per study
   document/report_import.cpp    # measurement reports (SR) into the document
+  series/series_browser.cpp     # the Series dock: every series of the folder, one click to switch
   click_to_slice.cpp
   measure_tool.cpp
   measure_editing.cpp  # dragging and re-picking placed rulers' and angles' points

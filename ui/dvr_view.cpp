@@ -5,6 +5,7 @@
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 #include <vtkAnnotatedCubeActor.h>
@@ -65,6 +66,7 @@ struct DvrView::Vtk {
   std::optional<render::DvrPipeline> dvr;
   render::ViewSlice slice;
   std::array<vtkSmartPointer<vtkTextActor>, 2> corners;  // whose study (top left), which (top right)
+  std::array<std::string, 2> cornerTexts;                // all their lines, before fitting the view
 };
 
 DvrView::DvrView(QWidget* parent) : QWidget(parent), vtk_(std::make_unique<Vtk>()) {
@@ -105,16 +107,32 @@ DvrView::~DvrView() = default;
 const render::ViewSlice& DvrView::slice() const { return vtk_->slice; }
 
 void DvrView::setAnnotations(const std::string& patientText, const std::string& studyText) {
-  const int fontPx = static_cast<int>(std::lround(13 * vtkWidget_->devicePixelRatioF()));
-  vtk_->corners[0]->SetInput(patientText.c_str());
-  vtk_->corners[1]->SetInput(studyText.c_str());
+  vtk_->cornerTexts = {patientText, studyText};
+  fitAnnotations();
+}
+
+void DvrView::fitAnnotations() {
+  // As the MPR panes do (render/mpr_scene): a view too narrow for both blocks side by side
+  // keeps the first line of each.
+  const double ratio = vtkWidget_->devicePixelRatioF();
+  const int fontPx = static_cast<int>(std::lround(13 * ratio));
+  const auto longest = [](const std::string& t) {
+    size_t best = 0, start = 0;
+    while (start <= t.size()) {
+      const size_t end = std::min(t.find('\n', start), t.size());
+      best = std::max(best, end - start);
+      start = end + 1;
+    }
+    return best;
+  };
+  const auto& [patient, study] = vtk_->cornerTexts;
+  const bool compact = double(longest(patient) + longest(study) + 3) * 0.6 * fontPx > 0.98 * vtkWidget_->width() * ratio;
+  vtk_->corners[0]->SetInput((compact ? patient.substr(0, patient.find('\n')) : patient).c_str());
+  vtk_->corners[1]->SetInput((compact ? study.substr(0, study.find('\n')) : study).c_str());
   for (auto& c : vtk_->corners) c->GetTextProperty()->SetFontSize(fontPx);
 }
 
-std::array<std::string, 2> DvrView::annotations() const {
-  const auto text = [](vtkTextActor* a) { return std::string(a->GetInput() ? a->GetInput() : ""); };
-  return {text(vtk_->corners[0]), text(vtk_->corners[1])};
-}
+std::array<std::string, 2> DvrView::annotations() const { return vtk_->cornerTexts; }
 vtkRenderer* DvrView::renderer() const { return vtk_->renderer; }
 
 void DvrView::setSeries(std::shared_ptr<const OpenSeries> series) {
@@ -208,6 +226,7 @@ bool DvrView::rayAt(const QPointF& logicalPos, picking::Ray& ray) const {
 }
 
 void DvrView::render() {
+  fitAnnotations();
   if (series_) {
     const std::array<double, 6> b = series_->data.volume->grid.boundsLps();
     vtk_->renderer->ResetCameraClippingRange(b.data());

@@ -52,7 +52,7 @@ class DvrView : public QWidget {
   // Corner annotations: whose study (top left) and which study and series (top right), one
   // line per '\n', UTF-8 already made safe to show. Drawn with the next render.
   void setAnnotations(const std::string& patientText, const std::string& studyText);
-  std::array<std::string, 2> annotations() const;
+  std::array<std::string, 2> annotations() const;  // all their lines (a narrow view draws fewer)
 
   // The viewing direction (unit, from the camera towards the focal point).
   core::Vec3 viewDirection() const;
@@ -79,6 +79,7 @@ class DvrView : public QWidget {
   void stepSlice(double slices);
   void onInteraction(vtkObject* caller, unsigned long event, void* data);  // drag LOD on/off
   double mmPerLogicalPixel() const;
+  void fitAnnotations();
 
   QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
   struct Vtk;  // render window, renderer, orientation cube, DVR pipeline, slice

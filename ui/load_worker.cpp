@@ -6,12 +6,14 @@
 
 Q_DECLARE_METATYPE(std::vector<io::SeriesInfo>)
 Q_DECLARE_METATYPE(std::shared_ptr<const io::Volume>)
+Q_DECLARE_METATYPE(ui::StudyListing)
 
 namespace ui {
 
 LoadWorker::LoadWorker(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::vector<io::SeriesInfo>>();
   qRegisterMetaType<std::shared_ptr<const io::Volume>>();
+  qRegisterMetaType<ui::StudyListing>();
 }
 
 LoadWorker::~LoadWorker() { runner_.stop(); }
@@ -44,8 +46,20 @@ bool LoadWorker::start(const QString& what, JobRunner::Job job) {
 
 bool LoadWorker::scan(const QString& path) {
   return start(QString("While scanning the folder:\n%1").arg(path), [this, path]() -> JobRunner::Deliver {
-    const auto series = io::scanFolder(path.toStdString(), progressReporter("Scanning"));
-    return [this, path, series] { emit scanned(path, series); };
+    StudyListing listing;
+    listing.series = io::scanFolder(path.toStdString(), progressReporter("Scanning"), &listing.objects);
+    for (const io::SeriesInfo& s : listing.series) {
+      io::Thumbnail t;
+      try {
+        if (!s.colour && !runner_.cancelRequested()) t = io::thumbnail(s);
+      } catch (const std::exception&) {  // no preview; the series itself may still load
+      }
+      listing.thumbnails.push_back(std::move(t));
+    }
+    return [this, path, listing] {
+      emit listed(path, listing);
+      emit scanned(path, listing.series);
+    };
   });
 }
 

@@ -9,6 +9,7 @@
 
 #include "io/series.h"
 #include "ui/job_runner.h"
+#include "ui/series/study_listing.h"
 
 namespace ui {
 
@@ -27,6 +28,7 @@ class LoadWorker : public QObject {
  signals:
   void progress(double fraction, const QString& stage);
   void scanned(const QString& path, const std::vector<io::SeriesInfo>& series);
+  void listed(const QString& path, const ui::StudyListing& listing);  // just before scanned
   void loaded(const std::shared_ptr<const io::Volume>& volume, const QString& label);
   // message: one line for the dialog; details: what was being done, for "Show Details".
   void failed(const QString& message, const QString& details);

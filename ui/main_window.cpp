@@ -45,6 +45,7 @@
 #include "ui/pacs_cache.h"
 #include "ui/pacs_dialog.h"
 #include "ui/pacs_store.h"
+#include "ui/series/series_browser.h"
 #include "ui/sr_export.h"
 #include "ui/pick_method_choice.h"
 #include "ui/help_text.h"
@@ -433,6 +434,21 @@ void MainWindow::buildDocks() {
   viewMenu_->addAction(renderingDock->toggleViewAction());
   viewMenu_->addAction(profileDock->toggleViewAction());
 
+  seriesBrowser_ = new SeriesBrowser(this);
+  addDockWidget(Qt::LeftDockWidgetArea, seriesBrowser_);
+  resizeDocks({seriesBrowser_}, {360}, Qt::Horizontal);
+  seriesBrowser_->hide();  // shown once a folder with a study is open
+  viewMenu_->addAction(seriesBrowser_->toggleViewAction());
+  connect(seriesBrowser_, &SeriesBrowser::seriesChosen, this, [this](const io::SeriesInfo& s, const QString& folder) {
+    if (loader_->busy()) {
+      statusBar()->showMessage("Still loading; cancel first to open another series", 5000);
+      return;
+    }
+    setLoadingUi(true);
+    loader_->load(s, folder);  // the folder was scanned already
+  });
+  connect(seriesBrowser_, &SeriesBrowser::reportChosen, this, &MainWindow::openMeasurementReport);
+
   auto* measurementsDock = new MeasurementsDock(measure_, this);
   tabifyDockWidget(profileDock, measurementsDock);
   profileDock->raise();
@@ -480,6 +496,10 @@ void MainWindow::connectLoader() {
     progress_->setFormat(stage + " %p%");
   });
   connect(loader_, &LoadWorker::scanned, this, &MainWindow::chooseAndLoad);
+  connect(loader_, &LoadWorker::listed, this, [this](const QString& folder, const StudyListing& listing) {
+    seriesBrowser_->setStudy(folder, listing);
+    if (listing.series.size() + listing.objects.size() > 1) seriesBrowser_->show();
+  });
   connect(loader_, &LoadWorker::loaded, this,
           [this](const std::shared_ptr<const io::Volume>& volume, const QString& label) {
             setLoadingUi(false);
@@ -592,6 +612,9 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
                            const std::string& presetName) {
   std::shared_ptr<OpenSeries> series = makeOpenSeries(volume, label);  // throws before anything changes
   if (!presetName.empty()) applyPreset(series->scene, presetName);
+  // Another series of the open study keeps the window/level chosen for the study.
+  const bool sameStudy = series_ && document_ && documentKey(volume->identity, label) == document_->key();
+  const render::WindowLevel studyWindowLevel = mpr_[0]->windowLevel();
   series_ = std::move(series);
   // The study's document: the same study (another series of it, or opened again) keeps its
   // picks, measurements and curve; another study has its own, and nothing of this one shows.
@@ -609,6 +632,9 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   }
   for (MprView* m : mpr_) m->setVolume(series_->data.image, series_->data.modelToLps, volume);
   picked_->setVolume(series_->data.image, series_->data.modelToLps, volume);
+  if (sameStudy) applyWindowLevel(studyWindowLevel.window, studyWindowLevel.level, nullptr);
+  if (label == "Demo study") seriesBrowser_->clearStudy();
+  seriesBrowser_->setCurrent(volume->seriesUid);
   pickedLayoutAction_->setEnabled(false);  // until a pick in this series
   slabFromPickAction_->setEnabled(false);
   if (pickedLayout_) setPickedPlaneLayout(false);

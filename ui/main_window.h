@@ -47,6 +47,7 @@ class PacsStore;
 class ObliqueMpr;
 class PickedPlane;
 class PickMethodChoice;
+class SeriesBrowser;
 class SlabPanel;
 class ProfilePlot;
 class RecentFolders;
@@ -144,6 +145,7 @@ class MainWindow : public QMainWindow {
   bool slabFromPick(QString* why);
   ObliqueMpr* obliqueMpr() const { return oblique_; }
   SlabPanel* slabPanel() const { return slabPanel_; }
+  SeriesBrowser* seriesBrowser() const { return seriesBrowser_; }
   ProfilePlot* profilePlot() const { return profile_; }
   QString pickStatusText() const;
   QString cursorStatusText() const;
@@ -214,6 +216,7 @@ class MainWindow : public QMainWindow {
   ObliqueMpr* oblique_ = nullptr;
   PickedPlane* pickedPlane_ = nullptr;
   SlabPanel* slabPanel_ = nullptr;
+  SeriesBrowser* seriesBrowser_ = nullptr;  // the Series dock
   QAction* pickedLayoutAction_ = nullptr;
   QAction* slabFromPickAction_ = nullptr;
   QWidget* maximised_ = nullptr;

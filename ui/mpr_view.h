@@ -94,7 +94,7 @@ class MprView : public QWidget {
   // Corner annotations above the pane's name (top left) and its W/L (top right): whose
   // study and which series, one line per '\n', UTF-8 already made safe to show.
   void setAnnotations(const std::string& patientText, const std::string& studyText);
-  std::array<std::string, 2> annotations() const { return annotations_; }
+  std::array<std::string, 2> annotations() const { return annotations_; }  // all their lines
   core::Vec3 widgetToLps(const QPoint& widgetPos) const;  // on the slice plane
   QPointF lpsToWidget(const core::Vec3& lps) const;        // logical pixels, continuous
 

@@ -83,6 +83,12 @@ sightline_add_test(NAME session_test LABELS gui TIMEOUT 400
   LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(session_test)
 add_dependencies(session_test sightline)
+# The Series dock: every series of a folder once with a preview, a report marked, a click
+# switching series without a rescan (document, preset, W/L kept), a double-click opening the report.
+sightline_add_test(NAME series_browser_test LABELS gui TIMEOUT 300
+  SOURCES series_browser_test.cpp workstation_fixture.cpp mpr_test_support.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(series_browser_test)
 # Transfer-function files in the window (menu/dock code path) and sightline --tf; compares
 # picks with picking::pick and sightline-cli pick --tf.
 sightline_add_test(NAME workstation_tf_file_test LABELS gui TIMEOUT 600
