@@ -52,7 +52,14 @@ sightline_library(NAME ui SOURCES
   pacs_dialog.cpp      # File > Open from PACS: query, study/series tables, retrieve
   pacs_store.cpp       # File > Store Picks to PACS
   servers_editor.cpp   # the servers file in the GUI
-  sr_export.cpp)       # picks as a DICOM SR
+  sr_export.cpp        # picks as a DICOM SR
+  segment/segment_state.cpp    # segments in the document: shared, cropped masks
+  segment/segment_json.cpp     # segments in sessions and autosave (run-length coded)
+  segment/segment_overlay.cpp  # their cut in the MPR panes, their surface in 3D
+  segment/segment_tool.cpp     # segment mode: grow from the pick, brush, edits, files
+  segment/segments_dock.cpp    # the Segments dock
+  segment/seg_identity.cpp)    # whose a DICOM SEG is, before it is opened
 target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
-  Sightline::pacs Sightline::workers Qt5::Widgets VTK::GUISupportQt)
+  Sightline::pacs Sightline::workers Sightline::segment Sightline::segment_dicom Qt5::Widgets VTK::GUISupportQt
+  PRIVATE DCMTK::dcmdata)
 sightline_vtk_autoinit(sightline_ui)

@@ -55,6 +55,8 @@
 #include "ui/profile_plot.h"
 #include "ui/recent_folders.h"
 #include "ui/rendering_panel.h"
+#include "ui/segment/segment_tool.h"
+#include "ui/segment/segments_dock.h"
 #include "render/window_level.h"
 
 namespace ui {
@@ -99,6 +101,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   rendering_ = new RenderingPanel;
   clickToSlice_ = new ClickToSlice(dvr_, mpr_, profile_, pickChoice_, this);
   measure_ = new MeasureTool(dvr_, mpr_, pickChoice_, this);
+  segment_ = new SegmentTool(dvr_, {mpr_[0], mpr_[1], mpr_[2], picked_}, this);
   trace_ = new TraceTool(dvr_, this);
   curve_ = new CurveEditor(dvr_, mpr_, this);
   cpr_ = new CprView;
@@ -260,6 +263,21 @@ void MainWindow::buildMenus() {
       writePicksSr(*series_->data.volume, d.points, clickToSlice_->picksHow(), d.lines, path);
     });
   })->setObjectName("storePicksToPacsAction");
+  file->addAction("Export Se&gment (label NRRD, STL or DICOM SEG)...", this, [this] {
+    const int row = segment_->selected() >= 0 ? segment_->selected() : segment_->count() - 1;
+    if (row < 0) {
+      statusBar()->showMessage("No segment to export yet: grow one first (G)", 5000);
+      return;
+    }
+    const QString path = QFileDialog::getSaveFileName(this, "Export Segment", "segment.nrrd",
+                                                      "Label map (*.nrrd);;Surface in LPS (*.stl);;DICOM SEG (*.dcm)");
+    QString error;
+    if (!path.isEmpty() && !segment_->exportSegment(row, path, &error)) QMessageBox::warning(this, "Export Segment", error);
+  })->setObjectName("exportSegmentAction");
+  file->addAction("Open Segmen&tation (DICOM SEG)...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open Segmentation", QString(), "DICOM SEG (*.dcm);;All files (*)");
+    if (!path.isEmpty()) openSegmentation(path);
+  })->setObjectName("openSegmentationAction");
   file->addAction("Open C&urve (Slicer .mrk.json)...", this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open Curve", QString(), "Slicer markups (*.mrk.json *.json)");
     if (!path.isEmpty()) openCurve(path);
@@ -330,6 +348,10 @@ void MainWindow::buildMenus() {
   traceMenu->addAction(trace_->toolAction());
   traceMenu->addAction(trace_->recentreAction());
   traceMenu->addAction("&Clear Curve", curve_, &CurveEditor::clear);
+  QMenu* segmentMenu = menuBar()->addMenu("&Segment");
+  segmentMenu->addAction(segment_->growAction());
+  segmentMenu->addAction(segment_->paintAction());
+  segmentMenu->addAction(segment_->eraseAction());
 
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Mouse, Keys and Conventions", this, &MainWindow::showHelp, QKeySequence::HelpContents);
@@ -350,6 +372,9 @@ void MainWindow::buildToolBar() {
   bar->addAction(measure_->rulerAction());
   bar->addAction(measure_->angleAction());
   bar->addAction(trace_->toolAction());
+  bar->addAction(segment_->growAction());
+  bar->addAction(segment_->paintAction());
+  bar->addAction(segment_->eraseAction());
   bar->addSeparator();
   bar->addAction(pickedLayoutAction_);
   bar->addAction(slabFromPickAction_);
@@ -399,6 +424,13 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(profileDock, measurementsDock);
   profileDock->raise();
   viewMenu_->addAction(measurementsDock->toggleViewAction());
+  auto* segmentsDock = new SegmentsDock(segment_, this);
+  tabifyDockWidget(measurementsDock, segmentsDock);
+  profileDock->raise();
+  viewMenu_->addAction(segmentsDock->toggleViewAction());
+  connect(segment_, &SegmentTool::segmentsChanged, segmentsDock, [this, segmentsDock] {
+    if (segment_->count() > 0 && segment_->mode() != SegmentTool::Mode::None) segmentsDock->raise();
+  });
 }
 
 void MainWindow::buildStatusBar() {
@@ -552,6 +584,8 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   clickToSlice_->setDocument(document_);
   measure_->setSeries(series_);
   measure_->setDocument(document_);
+  segment_->setSeries(series_);
+  segment_->setDocument(document_);
   trace_->setSeries(series_);
   cpr_->setSeries(series_);
   rendering_->setSeries(series_);
@@ -708,8 +742,10 @@ void MainWindow::applyWindowLevel(double window, double level, MprView* except) 
 
 void MainWindow::connectPanes() {
   connect(dvr_, &DvrView::clicked, this, [this](const QPointF& p) {
-    if (!measure_->takeDvrClick(p)) clickToSlice_->click(p);  // a ruler's or angle's point is not a slice
+    // a segment's grow, a ruler's or angle's point is not a slice
+    if (!segment_->takeDvrClick(p) && !measure_->takeDvrClick(p)) clickToSlice_->click(p);
   });
+  connect(segment_, &SegmentTool::message, statusBar(), &QStatusBar::showMessage);
   connect(measure_, &MeasureTool::message, statusBar(), &QStatusBar::showMessage);
   connect(measure_, &MeasureTool::focusRequested, this, [this](const core::Vec3& p) {
     moveCrosshairs(p, nullptr);
@@ -723,7 +759,19 @@ void MainWindow::connectPanes() {
     });
   connect(trace_->toolAction(), &QAction::toggled, this, [this](bool on) {
     if (on) measure_->setKind(MeasureTool::Kind::None);
+    if (on) segment_->setMode(SegmentTool::Mode::None);
   });
+  // Segment mode takes left clicks and drags too: one of the three tools at a time.
+  for (QAction* a : {segment_->growAction(), segment_->paintAction(), segment_->eraseAction()})
+    connect(a, &QAction::toggled, this, [this](bool on) {
+      if (!on) return;
+      measure_->setKind(MeasureTool::Kind::None);
+      trace_->toolAction()->setChecked(false);
+    });
+  for (QAction* a : {measure_->rulerAction(), measure_->angleAction()})
+    connect(a, &QAction::toggled, this, [this](bool on) {
+      if (on) segment_->setMode(SegmentTool::Mode::None);
+    });
   connect(clickToSlice_, &ClickToSlice::volumeShownRequested, this, &MainWindow::setDvrShown);
   connect(clickToSlice_, &ClickToSlice::picked, this, [this](const QString& summary) { pickLabel_->setText("Last pick: " + summary); });
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
@@ -937,6 +985,18 @@ bool MainWindow::openMarkups(const QString& path) {
                                .arg(path).arg(document.points.size()).arg(document.lines.size())
                                .arg(document.angles.size()).arg(document.curves.size()), 8000);
   return true;
+}
+
+bool MainWindow::openSegmentation(const QString& path) {
+  QString error, mismatch;
+  if (segment_->openSegmentation(path, &error, &mismatch)) return true;
+  if (!mismatch.isEmpty())
+    refuse("segmentationMismatchDialog", "Segmentation Not for This Study", QString("Refused %1. %2").arg(path, mismatch),
+           "Nothing was added. Open the study it was made on first.");
+  else
+    refuse("segmentationErrorDialog", "Could Not Open Segmentation", "Could not open: " + error,
+           "The segments are unchanged.");
+  return false;
 }
 
 bool MainWindow::openCurve(const QString& path) {

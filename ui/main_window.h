@@ -50,6 +50,7 @@ class SlabPanel;
 class ProfilePlot;
 class RecentFolders;
 class RenderingPanel;
+class SegmentTool;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -122,6 +123,12 @@ class MainWindow : public QMainWindow {
   // bound to its patient and study: what Export Picks and Store Picks write.
   markups::Document markupsOfSeries() const;
   MeasureTool* measureTool() const { return measure_; }
+  // Segment mode, the Segments dock and File > Export Segment / Open Segmentation
+  // (ui/segment, docs/segment.md). openSegmentation refuses a SEG of another patient, study
+  // or Frame of Reference (segmentationMismatchDialog, naming both) and an unreadable one
+  // (segmentationErrorDialog); false: nothing changed.
+  SegmentTool* segmentTool() const { return segment_; }
+  bool openSegmentation(const QString& path);
 
   const OpenSeries* series() const { return series_.get(); }
   // The open study's document (ui/document): what the reader made in it, and its undo history.
@@ -215,6 +222,7 @@ class MainWindow : public QMainWindow {
   PickMethodChoice* pickChoice_ = nullptr;
   ClickToSlice* clickToSlice_ = nullptr;
   MeasureTool* measure_ = nullptr;
+  SegmentTool* segment_ = nullptr;
   TraceTool* trace_ = nullptr;
   CurveEditor* curve_ = nullptr;
   CprView* cpr_ = nullptr;

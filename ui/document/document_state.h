@@ -15,6 +15,7 @@
 #include "picking/scene.h"
 #include "render/oblique_frame.h"
 #include "render/plane_reslice.h"
+#include "ui/segment/segment_state.h"
 
 namespace ui {
 
@@ -49,11 +50,13 @@ struct DocumentState {
   std::optional<RenderingChoice> rendering;  // set when the study's first series opens
   std::array<render::Slab, 4> slabs{};       // per SlabPane
   render::ObliqueFrame oblique;              // the double-oblique planes
+  std::vector<Segment> segments;             // ui/segment: masks shared between snapshots
 
   bool operator==(const DocumentState& o) const;
   bool operator!=(const DocumentState& o) const { return !(*this == o); }
   bool empty() const {
-    return picks.empty() && lines.empty() && angles.empty() && curve.size() < 2 && otherCurves.empty();
+    return picks.empty() && lines.empty() && angles.empty() && curve.size() < 2 && otherCurves.empty() &&
+           segments.empty();
   }
 };
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "markups/json_file.h"
+#include "ui/segment/segment_json.h"
 #include "ui/tf_file.h"
 
 namespace ui {
@@ -85,6 +86,7 @@ QJsonObject documentJson(const DocumentState& d) {
     ups.append(vec(d.oblique.up(static_cast<render::MprPane>(p))));
   }
   o["oblique"] = QJsonObject{{"normals", normals}, {"ups", ups}};
+  if (!d.segments.empty()) o["segments"] = segmentsJson(d.segments);  // ui/segment/segment_json.h
   return o;
 }
 
@@ -249,6 +251,11 @@ DocumentState parseDocument(const QJsonObject& o) {
     } catch (const std::invalid_argument& e) {
       invalid(e.what());
     }
+  }
+  try {
+    d.segments = segmentsFromJson(array(o, "segments"));
+  } catch (const std::runtime_error& e) {
+    invalid(e.what());
   }
   return d;
 }

@@ -1,0 +1,160 @@
+// Segment mode (docs/segment.md, "In the workstation"; docs/ui.md, "Segments"). Grow (G): a
+// left click in the 3D view grows the structure the WYSIWYP pick at the click landed on
+// (segment::growFromPick: seeded at the picked interval's centre, in the range of its
+// plateau), a click in an MPR pane grows from that point of the slice (segment::grow); each
+// grow makes a new segment. Paint (D) / Erase (E): a left drag in an MPR pane paints or
+// erases a ball of the brush radius (LPS mm) along the stroke into the selected segment (one
+// drag, one step). Grow/shrink by mm, smoothing, keep the largest island, rename, recolour
+// and delete act on the selected segment. Every edit is one undoable step of the study's
+// document (ui/document): each segment's mask is immutable and shared between the steps'
+// snapshots, an edit makes a new one (copy-on-write). Segments are drawn on a series in
+// their Frame of Reference only: their cut in every MPR pane (the picked plane's too) and
+// their surface in the 3D view; their quantities (segment::measure) follow each edit.
+#pragma once
+#include <QObject>
+#include <QPoint>
+#include <QPointF>
+#include <QString>
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "segment/label_map.h"
+#include "segment/grow.h"
+#include "segment/measure.h"
+#include "ui/segment/segment_state.h"
+
+class QAction;
+class QWidget;
+class vtkActor;
+class vtkPolyData;
+
+namespace ui {
+
+class DvrView;
+class MprView;
+class SegmentSliceOverlay;
+class StudyDocument;
+struct OpenSeries;
+
+class SegmentTool : public QObject {
+  Q_OBJECT
+ public:
+  enum class Mode { None, Grow, Paint, Erase };
+
+  // panes: the axial, coronal, sagittal and picked-plane panes. window: the actions' shortcuts.
+  SegmentTool(DvrView* dvr, std::array<MprView*, 4> panes, QWidget* window);
+  ~SegmentTool() override;
+
+  void setSeries(std::shared_ptr<const OpenSeries> series);
+  void setDocument(StudyDocument* document);
+
+  QAction* growAction() const { return growAction_; }    // G
+  QAction* paintAction() const { return paintAction_; }  // D
+  QAction* eraseAction() const { return eraseAction_; }  // E
+  Mode mode() const { return mode_; }
+  void setMode(Mode mode);
+  double brushRadiusMm() const { return brushRadiusMm_; }
+  void setBrushRadiusMm(double mm) { brushRadiusMm_ = mm; }
+
+  // Grow: a new segment from the pick at a 3D-view click (WYSIWYP centre) or from a seed
+  // (LPS mm). false, saying why in message(): nothing visible, a seed outside the volume, ...
+  bool takeDvrClick(const QPointF& logicalPos);  // false: not in grow mode (click-to-slice)
+  bool growAtDvr(const QPointF& logicalPos);
+  bool growAtSeed(const core::Vec3& seedLps);
+
+  // The brush along a stroke: begin, each point, end (one step). Paints into the selected
+  // segment (a new one when none is selected), erases from it.
+  void beginStroke(bool erase);
+  void strokeTo(const core::Vec3& lps);
+  void endStroke();
+
+  // Edits of the selected segment; false when none is selected (or it is not on this series).
+  bool growBy(double mm);  // < 0: shrink
+  bool smooth(double sigmaMm);
+  bool keepLargestIsland();
+  void rename(int row, const QString& name);
+  void recolour(int row, const std::array<uint8_t, 3>& colour);
+  void remove(int row);
+
+  // Rows of the dock: the document's segments in order.
+  int count() const { return int(segments_.size()); }
+  const Segment& segmentAt(int row) const { return segments_[size_t(row)]; }
+  bool onSeries(int row) const;  // its Frame of Reference is the series' (drawn, editable)
+  // Its quantities (volume, surface, values, diameter), as of its current mask; null while a
+  // stroke is being drawn or when it is not on this series.
+  const segment::Quantities* quantitiesAt(int row) const;
+  int selected() const { return selected_; }
+  void select(int row);
+  // The segment's voxels on the series' grid (label 1), for exports and tests.
+  segment::LabelMap labelMap(int row) const;
+
+  // File > Export Segment: by extension, .nrrd (label map on the series' grid), .stl (the
+  // closed surface in LPS), .dcm (DICOM SEG referencing the series' files).
+  bool exportSegment(int row, const QString& path, QString* error) const;
+  // File > Open Segmentation: each segment of a DICOM SEG becomes a segment, one step.
+  // mismatch: set (and nothing added) when the SEG is of another patient, study or Frame of
+  // Reference, naming both; error: a file that cannot be read.
+  bool openSegmentation(const QString& path, QString* error, QString* mismatch);
+
+  // Pixels the pane's overlay fills (tests), and the surface actors in the 3D view.
+  int64_t overlayPixels(int pane) const;
+  int surfacesShown() const;
+
+ signals:
+  void segmentsChanged();
+  void message(const QString& text, int timeoutMs);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  struct Derived {
+    std::shared_ptr<const SegmentMask> mask;  // what it was computed for
+    segment::Quantities quantities;
+    vtkSmartPointer<vtkPolyData> surface;
+    vtkSmartPointer<vtkActor> actor;
+    std::array<uint8_t, 3> colour{};
+  };
+  void syncFromDocument();
+  void redrawPanes();
+  void updateSurfaces();
+  void scheduleRender();
+  bool addGrown(segment::GrowResult grown, const QString& how);
+  // Replaces the selected segment's mask (a step, or the stroke's live update).
+  void commitMask(int row, std::shared_ptr<const SegmentMask> mask, const QString& what);
+  void commit(const std::vector<Segment>& next, const QString& what);
+  bool editSelected(const QString& what, const std::function<int64_t(segment::LabelMap&, segment::Box&)>& edit);
+  std::string frameOfReference() const;
+  bool editable(int row) const;  // on the series and on its grid
+
+  DvrView* dvr_;
+  std::array<MprView*, 4> panes_;
+  std::shared_ptr<const OpenSeries> series_;
+  StudyDocument* document_ = nullptr;
+  QAction* growAction_;
+  QAction* paintAction_;
+  QAction* eraseAction_;
+  Mode mode_ = Mode::None;
+  double brushRadiusMm_ = 5;
+  std::vector<Segment> segments_;
+  int selected_ = -1;
+  std::map<int, Derived> derived_;  // by segment id
+  std::array<std::unique_ptr<SegmentSliceOverlay>, 4> overlays_;
+  // The stroke being drawn.
+  std::optional<segment::LabelMap> strokeMap_;
+  segment::Box strokeBox_;
+  int strokeRow_ = -1;
+  bool strokeErase_ = false;
+  std::optional<core::Vec3> strokeLast_;
+  std::array<bool, 4> pressed_{};
+  std::array<QPoint, 4> pressPos_{};
+  bool renderPending_ = false;
+};
+
+}  // namespace ui

@@ -1,0 +1,154 @@
+#include "ui/segment/segments_dock.h"
+
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPixmap>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "ui/segment/segment_tool.h"
+
+namespace ui {
+namespace {
+QDoubleSpinBox* spin(double value, double lo, double hi, double step, const QString& suffix, const char* name) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setDecimals(1);
+  s->setSingleStep(step);
+  s->setValue(value);
+  s->setSuffix(suffix);
+  s->setObjectName(name);
+  return s;
+}
+QToolButton* toolButton(QAction* action) {
+  auto* b = new QToolButton;
+  b->setDefaultAction(action);
+  return b;
+}
+}  // namespace
+
+SegmentsDock::SegmentsDock(SegmentTool* tool, QWidget* parent) : QDockWidget("Segments", parent), tool_(tool) {
+  setObjectName("segmentsDock");
+  auto* body = new QWidget;
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* tools = new QHBoxLayout;
+  tools->addWidget(toolButton(tool_->growAction()));
+  tools->addWidget(toolButton(tool_->paintAction()));
+  tools->addWidget(toolButton(tool_->eraseAction()));
+  brush_ = spin(tool_->brushRadiusMm(), 0.5, 50, 0.5, " mm", "brushRadius");
+  brush_->setToolTip("Brush radius (a ball in LPS mm)");
+  tools->addWidget(new QLabel("Brush"));
+  tools->addWidget(brush_);
+  tools->addStretch();
+  layout->addLayout(tools);
+
+  table_ = new QTableWidget(0, Columns);
+  table_->setObjectName("segmentsTable");
+  table_->setHorizontalHeaderLabels({"Name", "Volume (ml)", "Surface (mm\u00b2)", "Mean", "SD", "Min", "Max", "Diameter (mm)"});
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->verticalHeader()->hide();
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  layout->addWidget(table_);
+
+  auto* edits = new QFormLayout;
+  distance_ = spin(1, 0.1, 30, 0.5, " mm", "growDistance");
+  auto* growRow = new QHBoxLayout;
+  auto* grow = new QPushButton("Grow");
+  grow->setObjectName("segmentGrowByButton");
+  auto* shrink = new QPushButton("Shrink");
+  shrink->setObjectName("segmentShrinkButton");
+  growRow->addWidget(distance_);
+  growRow->addWidget(grow);
+  growRow->addWidget(shrink);
+  edits->addRow("Grow / shrink", growRow);
+  sigma_ = spin(1, 0.2, 10, 0.2, " mm", "smoothSigma");
+  auto* smoothRow = new QHBoxLayout;
+  auto* smooth = new QPushButton("Smooth");
+  smooth->setObjectName("segmentSmoothButton");
+  smoothRow->addWidget(sigma_);
+  smoothRow->addWidget(smooth);
+  edits->addRow("Smoothing (sigma)", smoothRow);
+  layout->addLayout(edits);
+  auto* buttons = new QHBoxLayout;
+  auto* largest = new QPushButton("Keep Largest Island");
+  largest->setObjectName("segmentKeepLargestButton");
+  colourButton_ = new QPushButton("Colour...");
+  colourButton_->setObjectName("segmentColourButton");
+  deleteButton_ = new QPushButton("Delete");
+  deleteButton_->setObjectName("deleteSegmentButton");
+  buttons->addWidget(largest);
+  buttons->addWidget(colourButton_);
+  buttons->addWidget(deleteButton_);
+  layout->addLayout(buttons);
+  setWidget(body);
+
+  connect(brush_, qOverload<double>(&QDoubleSpinBox::valueChanged), tool_, &SegmentTool::setBrushRadiusMm);
+  connect(grow, &QPushButton::clicked, tool_, [this] { tool_->growBy(distance_->value()); });
+  connect(shrink, &QPushButton::clicked, tool_, [this] { tool_->growBy(-distance_->value()); });
+  connect(smooth, &QPushButton::clicked, tool_, [this] { tool_->smooth(sigma_->value()); });
+  connect(largest, &QPushButton::clicked, tool_, [this] { tool_->keepLargestIsland(); });
+  connect(deleteButton_, &QPushButton::clicked, tool_, [this] { tool_->remove(tool_->selected()); });
+  connect(colourButton_, &QPushButton::clicked, this, [this] {
+    const int row = tool_->selected();
+    if (row < 0) return;
+    const auto c = tool_->segmentAt(row).colour;
+    const QColor chosen = QColorDialog::getColor(QColor(c[0], c[1], c[2]), this, "Segment Colour");
+    if (chosen.isValid())
+      tool_->recolour(row, {uint8_t(chosen.red()), uint8_t(chosen.green()), uint8_t(chosen.blue())});
+  });
+  connect(tool_, &SegmentTool::segmentsChanged, this, &SegmentsDock::refresh);
+  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
+    if (refreshing_) return;
+    const QList<QTableWidgetSelectionRange> ranges = table_->selectedRanges();
+    const int row = ranges.isEmpty() ? -1 : ranges.first().topRow();
+    if (row != tool_->selected()) tool_->select(row);
+  });
+  connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+    if (refreshing_ || item->column() != Name) return;
+    if (item->text().toStdString() != tool_->segmentAt(item->row()).name) tool_->rename(item->row(), item->text());
+  });
+  refresh();
+}
+
+void SegmentsDock::refresh() {
+  refreshing_ = true;
+  table_->setRowCount(tool_->count());
+  for (int row = 0; row < tool_->count(); ++row) {
+    const Segment& s = tool_->segmentAt(row);
+    auto* name = new QTableWidgetItem(QString::fromStdString(s.name));
+    QPixmap swatch(12, 12);
+    swatch.fill(QColor(s.colour[0], s.colour[1], s.colour[2]));
+    name->setIcon(QIcon(swatch));
+    table_->setItem(row, Name, name);
+    const segment::Quantities* q = tool_->quantitiesAt(row);
+    const bool here = tool_->onSeries(row);
+    const double values[] = {q ? q->volumeMl : 0, q ? q->surfaceMm2 : 0, q ? q->mean : 0, q ? q->sd : 0,
+                             q ? q->min : 0,      q ? q->max : 0,        q ? q->maxDiameterMm : 0};
+    const int decimals[] = {2, 0, 1, 1, 0, 0, 1};
+    for (int c = Volume; c < Columns; ++c) {
+      auto* item = new QTableWidgetItem(!here ? (c == Volume ? QString("not on this series") : QString())
+                                              : (q ? QString::number(values[c - 1], 'f', decimals[c - 1]) : QString("...")));
+      item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      if (!here) item->setForeground(QColor(128, 128, 128));
+      table_->setItem(row, c, item);
+    }
+  }
+  table_->clearSelection();
+  if (tool_->selected() >= 0) table_->selectRow(tool_->selected());
+  colourButton_->setEnabled(tool_->selected() >= 0);
+  deleteButton_->setEnabled(tool_->selected() >= 0);
+  table_->resizeColumnsToContents();
+  refreshing_ = false;
+}
+
+}  // namespace ui
