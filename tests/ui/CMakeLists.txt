@@ -123,3 +123,10 @@ sightline_vtk_autoinit(trace_bench)
 add_test(NAME trace_bench_smoke COMMAND trace_bench
   --benchmark_filter=BM_TraceStroke|BM_CrossSectionStep --benchmark_min_time=0.01)
 set_tests_properties(trace_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+# Segment mode (ui/segment): grown from a 3D click within 3 % of the analytic sphere, brush
+# paint/erase by the ball's volume, every edit one exact undo step, NRRD/STL/SEG read back,
+# another patient's SEG refused, segments in autosave and sessions.
+sightline_add_test(NAME segment_gui_test LABELS gui TIMEOUT 300
+  SOURCES segment_gui_test.cpp workstation_fixture.cpp mpr_test_support.cpp
+  LIBS Sightline::ui Sightline::phantom Sightline::segment_dicom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(segment_gui_test)

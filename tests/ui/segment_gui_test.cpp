@@ -1,0 +1,396 @@
+// Segment mode in the real window (ui/segment, docs/segment.md "In the workstation"): the
+// sphere phantom of tests/ui/study_series.h (500 HU, radius 30 mm, in -1000 HU air on a
+// 1.5 x 1.5 x 2 mm grid) written as real DICOM series of two patients, opened through the
+// loader; grown by a synthetic click in the 3D view, painted and erased by synthetic drags
+// in the axial pane. Truths: the analytic sphere and ball volumes, the voxels before each
+// edit (undo and redo must give them back bit-equal), and the files read back by
+// independent readers (io's NRRD loader, segment::readStl, DCMTK's dcmseg).
+#include <QAction>
+#include <QApplication>
+#include <QFileInfo>
+#include <QStatusBar>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QElapsedTimer>
+#include <QMessageBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <cmath>
+#include <cstdio>
+
+#include <vtkRenderer.h>
+
+#include "io/series.h"
+#include "segment/mesh.h"
+#include "segment/seg_dicom.h"
+#include "tests/ui/mpr_test_support.h"
+#include "tests/ui/study_series.h"
+#include "ui/document/autosave.h"
+#include "ui/document/session_file.h"
+#include "ui/document/study_document.h"
+#include "ui/mpr_view.h"
+#include "ui/segment/segment_tool.h"
+#include "ui/segment/segments_dock.h"
+
+namespace {
+
+using core::Vec3;
+using ui::SegmentTool;
+
+constexpr double kPi = 3.14159265358979323846;
+double ballMm3(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+constexpr double kVoxelMm3 = 1.5 * 1.5 * 2.0;
+
+// A snapshot of one segment's voxels, compared bit for bit.
+struct Voxels {
+  std::array<int64_t, 3> lo{}, hi{};
+  std::vector<uint8_t> inside;
+  bool operator==(const Voxels& o) const { return lo == o.lo && hi == o.hi && inside == o.inside; }
+};
+
+class SegmentGuiTest : public wstest::WorkstationTest {
+ protected:
+  void open(const std::string& which) {
+    bool opened = false;
+    QObject scope;
+    QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
+    window->openFolder(studytest::seriesFolder(which));
+    ASSERT_TRUE(wstest::waitFor([&] { return opened; }, 60000)) << "loading " << which << " timed out";
+    window->setTransferFunction(segmentTf());
+    window->renderAll();
+    QApplication::processEvents();
+  }
+  // Faint (the pick's centre is the chord's middle) and visible from -600 HU, so the TF does
+  // not narrow the grow's range below the 50 % edge at -250 HU.
+  static picking::TransferFunction segmentTf() {
+    picking::TransferFunction tf = wstest::faintTf();
+    tf.scalarOpacity.points = {{-1000, 0.0}, {-600, 0.0}, {-400, 0.01}, {3000, 0.01}};
+    return tf;
+  }
+  SegmentTool& tool() { return *window->segmentTool(); }
+  ui::MprView& axial() { return *window->mprView(render::PatientPlane::Axial); }
+  ui::StudyDocument& document() { return *window->document(); }
+  QUndoStack& history() { return *document().undoStack(); }
+  QTableWidget& table() { return *window->findChild<QTableWidget*>("segmentsTable"); }
+  double dockVolumeMl(int row) {
+    QApplication::processEvents();
+    return table().item(row, ui::SegmentsDock::Volume)->text().toDouble();
+  }
+  Voxels voxels(int row) {
+    const ui::SegmentMask& m = *tool().segmentAt(row).mask;
+    return {m.box.lo, m.box.hi, m.inside};
+  }
+  int64_t count(int row) { return tool().segmentAt(row).mask->voxelCount(); }
+  void showCentralAxialSlice() {
+    window->setDvrShown(false);
+    axial().setCrosshair(wstest::kSphere.centreLps);
+    QApplication::processEvents();
+  }
+  QPoint axialPixel(const Vec3& lps) {
+    vtkRenderer* r = axial().renderer();
+    r->SetWorldPoint(lps.x, lps.y, lps.z, 1);
+    r->WorldToDisplay();
+    double d[3];
+    r->GetDisplayPoint(d);
+    const double dpr = axial().vtkWidget()->devicePixelRatioF();
+    return {int(std::lround(d[0] / dpr)), int(std::lround(axial().vtkWidget()->height() - d[1] / dpr))};
+  }
+  // A brush stroke in the axial pane through the given points (press, moves, release).
+  void stroke(const std::vector<Vec3>& points) {
+    std::vector<QPoint> px;
+    for (const Vec3& p : points) px.push_back(axialPixel(p));
+    mprtest::sendMouse(axial(), QEvent::MouseButtonPress, px.front(), Qt::LeftButton, Qt::LeftButton);
+    for (size_t i = 1; i < px.size(); ++i)
+      mprtest::sendMouse(axial(), QEvent::MouseMove, px[i], Qt::NoButton, Qt::LeftButton);
+    mprtest::sendMouse(axial(), QEvent::MouseButtonRelease, px.back(), Qt::LeftButton, Qt::NoButton);
+    QApplication::processEvents();
+  }
+  QMessageBox* visibleBox(const QString& objectName) {
+    for (QMessageBox* box : window->findChildren<QMessageBox*>())
+      if (box->objectName() == objectName && box->isVisible()) return box;
+    return nullptr;
+  }
+  // The edit must be one step; undo gives `before` back bit-equal, redo `after`.
+  void expectOneStepExact(int stepsBefore, int row, const Voxels& before) {
+    ASSERT_EQ(history().index(), stepsBefore + 1);
+    const Voxels after = voxels(row);
+    EXPECT_FALSE(after == before);
+    history().undo();
+    QApplication::processEvents();
+    EXPECT_TRUE(voxels(row) == before) << "undo did not give the voxels back";
+    history().redo();
+    QApplication::processEvents();
+    EXPECT_TRUE(voxels(row) == after) << "redo did not give the edit back";
+  }
+
+  QTemporaryDir tmp_;
+};
+
+TEST_F(SegmentGuiTest, AClickOnTheSphereIn3DGrowsItWithinThreePercentAndUndoesExactly) {
+  open("A");
+  const int steps = history().index();
+  tool().growAction()->trigger();  // as G does
+  ASSERT_EQ(tool().mode(), SegmentTool::Mode::Grow);
+  click(dvrCentre());
+  QApplication::processEvents();
+  ASSERT_EQ(tool().count(), 1) << window->statusBar()->currentMessage().toStdString();
+  EXPECT_EQ(history().index(), steps + 1);
+  const double truthMl = ballMm3(wstest::kSphere.radiusMm) / 1000;
+  const double ml = dockVolumeMl(0);
+  std::printf("grown from the 3D click: %.3f ml (dock), analytic %.3f ml (%+.2f %%), %lld voxels\n", ml, truthMl,
+              100 * (ml / truthMl - 1), static_cast<long long>(count(0)));
+  EXPECT_NEAR(ml, truthMl, 0.03 * truthMl);
+  const segment::Quantities* q = tool().quantitiesAt(0);
+  ASSERT_NE(q, nullptr);
+  EXPECT_NEAR(q->mean, 500, 60);
+  EXPECT_NEAR(q->maxDiameterMm, 60, 4);
+  std::printf("surface %.0f mm^2 (sphere %.0f), diameter %.1f mm, mean %.1f SD %.1f min %.0f max %.0f\n",
+              q->surfaceMm2, 4 * kPi * 900, q->maxDiameterMm, q->mean, q->sd, q->min, q->max);
+  // Drawn: its cut in the MPR panes, its surface in 3D; the click made no pick or slice.
+  EXPECT_GT(tool().overlayPixels(0), 0);
+  EXPECT_GT(tool().overlayPixels(1), 0);
+  EXPECT_GT(tool().overlayPixels(2), 0);
+  EXPECT_EQ(tool().surfacesShown(), 1);
+  EXPECT_TRUE(document().state().picks.empty());
+  // A step holds pointers: the mask is the only copy of the voxels, cropped to its box.
+  const ui::SegmentMask& mask = *tool().segmentAt(0).mask;
+  std::printf("mask %zu bytes for %lld voxels (box %lld x %lld x %lld); the series' grid is %lld voxels\n", mask.bytes(),
+              static_cast<long long>(count(0)), static_cast<long long>(mask.size()[0]),
+              static_cast<long long>(mask.size()[1]), static_cast<long long>(mask.size()[2]),
+              static_cast<long long>(mask.grid.voxelCount()));
+  EXPECT_LT(mask.bytes(), size_t(mask.grid.voxelCount()) / 2);
+  window->renderAll();
+  saveArtifact("segment_grown_from_3d");
+  const Voxels grown = voxels(0);
+  history().undo();
+  QApplication::processEvents();
+  EXPECT_EQ(tool().count(), 0);
+  EXPECT_EQ(tool().surfacesShown(), 0);
+  EXPECT_EQ(tool().overlayPixels(0), 0);
+  history().redo();
+  QApplication::processEvents();
+  ASSERT_EQ(tool().count(), 1);
+  EXPECT_TRUE(voxels(0) == grown);
+  EXPECT_NEAR(dockVolumeMl(0), ml, 1e-9);
+}
+
+TEST_F(SegmentGuiTest, BrushPaintAndEraseChangeTheVoxelsByTheBallAndEachDragIsOneExactStep) {
+  open("A");
+  showCentralAxialSlice();
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  const int64_t sphere = count(0);
+  const double radius = 8;
+  tool().setBrushRadiusMm(radius);
+  const double ball = ballMm3(radius) / kVoxelMm3;
+
+  // Paint in air beside the sphere: the whole ball is added (a drag with moves: one step).
+  const Vec3 air{-20, -45, 35};
+  tool().paintAction()->trigger();
+  int steps = history().index();
+  Voxels before = voxels(0);
+  stroke({air, air, air});
+  const int64_t painted = count(0) - sphere;
+  std::printf("paint: +%lld voxels, ball %.1f (%+.2f %%)\n", static_cast<long long>(painted), ball,
+              100 * (painted / ball - 1));
+  EXPECT_NEAR(double(painted), ball, 0.05 * ball);
+  expectOneStepExact(steps, 0, before);
+  window->renderAll();
+  saveArtifact("segment_painted");
+
+  // Erase the same ball: exactly the sphere again.
+  tool().eraseAction()->trigger();
+  steps = history().index();
+  before = voxels(0);
+  stroke({air});
+  EXPECT_EQ(count(0), sphere);
+  expectOneStepExact(steps, 0, before);
+
+  // Erase a ball inside the sphere.
+  steps = history().index();
+  before = voxels(0);
+  stroke({wstest::kSphere.centreLps});
+  const int64_t erased = sphere - count(0);
+  std::printf("erase: -%lld voxels, ball %.1f (%+.2f %%)\n", static_cast<long long>(erased), ball,
+              100 * (erased / ball - 1));
+  EXPECT_NEAR(double(erased), ball, 0.05 * ball);
+  expectOneStepExact(steps, 0, before);
+  window->renderAll();
+  saveArtifact("segment_erased");
+
+  // A long drag is still one step.
+  tool().paintAction()->trigger();
+  steps = history().index();
+  before = voxels(0);
+  stroke({Vec3{-25, -45, 35}, Vec3{-20, -48, 35}, Vec3{-15, -50, 35}, Vec3{-10, -52, 35}});
+  expectOneStepExact(steps, 0, before);
+}
+
+TEST_F(SegmentGuiTest, GrowShrinkSmoothIslandRenameRecolourDeleteAreExactSteps) {
+  open("A");
+  showCentralAxialSlice();
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  // The grown sphere's equivalent radius: d mm moves its surface to r + d, within 5 % in volume
+  // (segment::dilate/erode measure between voxel centres: measured -3 % / +4 % at 3 mm).
+  const double rGrown = std::cbrt(3 * count(0) * kVoxelMm3 / (4 * kPi));
+
+  int steps = history().index();
+  Voxels before = voxels(0);
+  ASSERT_TRUE(tool().growBy(3));
+  std::printf("grow 3 mm: %.1f ml, sphere of %.1f mm %.1f ml\n", dockVolumeMl(0), rGrown + 3, ballMm3(rGrown + 3) / 1000);
+  EXPECT_NEAR(count(0) * kVoxelMm3, ballMm3(rGrown + 3), 0.05 * ballMm3(rGrown + 3));
+  expectOneStepExact(steps, 0, before);
+  history().undo();
+  QApplication::processEvents();
+
+  steps = history().index();
+  before = voxels(0);
+  ASSERT_TRUE(tool().growBy(-3));
+  std::printf("shrink 3 mm: %.1f ml, sphere of %.1f mm %.1f ml\n", dockVolumeMl(0), rGrown - 3, ballMm3(rGrown - 3) / 1000);
+  EXPECT_NEAR(count(0) * kVoxelMm3, ballMm3(rGrown - 3), 0.05 * ballMm3(rGrown - 3));
+  expectOneStepExact(steps, 0, before);
+
+  // An island (a painted ball apart from the sphere), then keep the largest.
+  tool().setBrushRadiusMm(5);
+  tool().paintAction()->trigger();
+  stroke({Vec3{-25, -50, 35}});
+  tool().setMode(SegmentTool::Mode::None);
+  const int64_t withIsland = count(0);
+  steps = history().index();
+  before = voxels(0);
+  ASSERT_TRUE(tool().keepLargestIsland());
+  EXPECT_LT(count(0), withIsland);
+  expectOneStepExact(steps, 0, before);
+
+  steps = history().index();
+  before = voxels(0);
+  ASSERT_TRUE(tool().smooth(2));
+  expectOneStepExact(steps, 0, before);
+
+  // Rename (through the dock's cell), recolour, delete: steps of the document too.
+  const ui::DocumentState named = document().state();
+  table().item(0, ui::SegmentsDock::Name)->setText("Sphere");
+  QApplication::processEvents();
+  EXPECT_EQ(tool().segmentAt(0).name, "Sphere");
+  tool().recolour(0, {10, 200, 30});
+  tool().remove(0);
+  EXPECT_EQ(tool().count(), 0);
+  const std::array<uint8_t, 3> green{10, 200, 30};
+  history().undo();  // the delete
+  ASSERT_EQ(tool().count(), 1);
+  EXPECT_EQ(tool().segmentAt(0).colour, green);
+  history().undo();  // the colour
+  EXPECT_NE(tool().segmentAt(0).colour, green);
+  EXPECT_EQ(tool().segmentAt(0).name, "Sphere");
+  history().undo();  // the name
+  QApplication::processEvents();
+  EXPECT_TRUE(document().state() == named);
+  EXPECT_EQ(tool().segmentAt(0).mask, named.segments[0].mask);  // the same voxels, not a copy
+}
+
+TEST_F(SegmentGuiTest, ExportedAsNrrdStlAndSegReadsBackAndASegOfAnotherPatientIsRefused) {
+  open("A");
+  showCentralAxialSlice();
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  const segment::LabelMap label = tool().labelMap(0);
+  const int64_t labelled = count(0);
+  QString error;
+  const QString nrrd = tmp_.path() + "/sphere.nrrd", stl = tmp_.path() + "/sphere.stl", seg = tmp_.path() + "/sphere.dcm";
+  ASSERT_TRUE(tool().exportSegment(0, nrrd, &error)) << error.toStdString();
+  ASSERT_TRUE(tool().exportSegment(0, stl, &error)) << error.toStdString();
+  ASSERT_TRUE(tool().exportSegment(0, seg, &error)) << error.toStdString();
+
+  // NRRD through io's own loader: on the series' grid, the same voxels.
+  const std::vector<io::SeriesInfo> found = io::scanFolder(nrrd.toStdString());
+  ASSERT_EQ(found.size(), 1u);
+  const auto back = io::loadSeries(found[0]);
+  ASSERT_EQ(back->grid.dims, label.grid.dims);
+  EXPECT_NEAR(back->grid.originLps.x, label.grid.originLps.x, 1e-6);
+  int64_t differ = 0;
+  for (int64_t n = 0; n < back->voxelCount(); ++n) differ += (back->valueAt(n) != 0) != (label.voxels[size_t(n)] != 0);
+  EXPECT_EQ(differ, 0);
+  // STL: closed, enclosing the label's volume within 3 %.
+  const segment::Mesh mesh = segment::readStl(stl.toStdString());
+  EXPECT_EQ(segment::openOrInconsistentEdges(mesh), 0);
+  EXPECT_NEAR(segment::enclosedVolumeMm3(mesh), labelled * kVoxelMm3, 0.03 * labelled * kVoxelMm3);
+  // SEG read back by dcmseg onto the grid: the same voxels.
+  const segment::LabelMap fromSeg = segment::readSegmentation(seg.toStdString(), label.grid);
+  differ = 0;
+  for (size_t n = 0; n < label.voxels.size(); ++n) differ += (fromSeg.voxels[n] != 0) != (label.voxels[n] != 0);
+  EXPECT_EQ(differ, 0);
+
+  // File > Open Segmentation on the same study: a new segment, the same voxels, one step.
+  const int steps = history().index();
+  ASSERT_TRUE(window->openSegmentation(seg));
+  ASSERT_EQ(tool().count(), 2);
+  EXPECT_EQ(history().index(), steps + 1);
+  EXPECT_TRUE(voxels(1) == voxels(0));
+
+  // Another patient's study: refused, naming both patients, nothing added.
+  open("B");
+  const int before = tool().count();
+  EXPECT_FALSE(window->openSegmentation(seg));
+  QApplication::processEvents();
+  QMessageBox* box = visibleBox("segmentationMismatchDialog");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->text().contains("ALPHA")) << box->text().toStdString();
+  EXPECT_TRUE(box->text().contains("BRAVO")) << box->text().toStdString();
+  EXPECT_EQ(tool().count(), before);
+  box->close();
+}
+
+TEST_F(SegmentGuiTest, SegmentsAreBoundToTheirFrameOfReferenceAndASessionReopensThemEqual) {
+  open("A");
+  showCentralAxialSlice();
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  tool().setBrushRadiusMm(6);
+  tool().paintAction()->trigger();
+  stroke({Vec3{-20, -45, 35}, Vec3{-15, -48, 35}});
+  tool().setMode(SegmentTool::Mode::None);
+  const ui::DocumentState made = document().state();
+
+  // Autosave: written fast (it runs within 250 ms of every change) and read back equal.
+  QElapsedTimer timer;
+  timer.start();
+  window->autosave()->writeNow();
+  const double ms = timer.nsecsElapsed() / 1e6;
+  std::printf("autosave with a segment of %lld voxels: %.1f ms\n", static_cast<long long>(count(0)), ms);
+  EXPECT_LT(ms, 100);
+  const std::optional<ui::Session> saved = window->autosave()->leftBehind(document().key());
+  ASSERT_TRUE(saved);
+  EXPECT_TRUE(saved->document.segments == made.segments);
+
+  // A session file, opened in a new window: the same segments, voxel for voxel.
+  const QString path = tmp_.path() + "/with-segment.sightline.json";
+  QString error;
+  ASSERT_TRUE(window->saveSession(path, &error)) << error.toStdString();
+  std::printf("session with the segment: %lld bytes\n", static_cast<long long>(QFileInfo(path).size()));
+  // Another series of the study in another Frame of Reference: listed, not drawn.
+  open("A2");
+  ASSERT_EQ(tool().count(), 1);
+  EXPECT_FALSE(tool().onSeries(0));
+  EXPECT_EQ(tool().overlayPixels(0), 0);
+  EXPECT_EQ(tool().surfacesShown(), 0);
+  window->renderAll();
+  saveArtifact("segment_other_frame_of_reference");
+
+  window = std::make_unique<ui::MainWindow>();
+  window->resize(1100, 760);
+  window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  bool opened = false;
+  QObject scope;
+  QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
+  ASSERT_TRUE(window->openSession(path));
+  ASSERT_TRUE(wstest::waitFor([&] { return opened; }, 60000));
+  QApplication::processEvents();
+  ASSERT_EQ(tool().count(), 1);
+  EXPECT_TRUE(document().state().segments == made.segments);
+  EXPECT_TRUE(tool().onSeries(0));
+  EXPECT_GT(tool().overlayPixels(0), 0);
+  EXPECT_NE(tool().quantitiesAt(0), nullptr);
+  window->renderAll();
+  saveArtifact("segment_session_reopened");
+}
+
+}  // namespace
