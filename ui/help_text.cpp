@@ -77,6 +77,9 @@ the front to the back of the WYSIWYP interval.</li>
 
 <h3>Measurements</h3>
 <ul>
+<li><b>G</b> (Segment &gt; Grow): a click in the 3D view grows what the pick saw, a click in an MPR pane grows
+from that point; <b>D</b> / <b>E</b>: drag in an MPR pane to paint / erase a ball of the brush radius. The Segments
+dock lists volume, surface, values and diameter, and grows, shrinks, smooths, keeps the largest island.</li>
 <li><b>M</b> (Measure &gt; Ruler, toolbar): each left click places a ruler's end, two make a ruler.
 <b>A</b> (Angle): three clicks, the second is the vertex. Press the key again to stop; <b>Escape</b> drops
 the points placed so far.</li>
@@ -103,6 +106,8 @@ bar); if it fails the study already open stays open.</li>
 <li>File &gt; Export Picks (Ctrl+E) writes every pick, ruler and angle as a 3D Slicer markups file (.mrk.json, LPS)
 or its picks and rulers as a DICOM SR (.dcm); File &gt; Store Picks to PACS sends that SR to a server;
 File &gt; Open Markups (Ctrl+Shift+O) reads one back (points, rulers, angles, curves; LPS or RAS).</li>
+<li>File &gt; Export Segment writes the selected segment as a label NRRD, an STL (LPS) or a DICOM SEG;
+File &gt; Open Segmentation reads a DICOM SEG of this study (another patient's is refused).</li>
 <li>File &gt; Open from PACS queries a PACS and retrieves a series into the local cache (progress and
 Cancel); a series already complete there opens without the network.</li>
 </ul>
