@@ -2,14 +2,12 @@
 
 #include <QColorDialog>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPixmap>
 #include <QPushButton>
 #include <QTableWidget>
-#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "ui/segment/segment_tool.h"
@@ -26,11 +24,6 @@ QDoubleSpinBox* spin(double value, double lo, double hi, double step, const QStr
   s->setObjectName(name);
   return s;
 }
-QToolButton* toolButton(QAction* action) {
-  auto* b = new QToolButton;
-  b->setDefaultAction(action);
-  return b;
-}
 }  // namespace
 
 SegmentsDock::SegmentsDock(SegmentTool* tool, QWidget* parent) : QDockWidget("Segments", parent), tool_(tool) {
@@ -38,17 +31,14 @@ SegmentsDock::SegmentsDock(SegmentTool* tool, QWidget* parent) : QDockWidget("Se
   auto* body = new QWidget;
   auto* layout = new QVBoxLayout(body);
   layout->setContentsMargins(4, 4, 4, 4);
-  auto* tools = new QHBoxLayout;
-  tools->addWidget(toolButton(tool_->growAction()));
-  tools->addWidget(toolButton(tool_->paintAction()));
-  tools->addWidget(toolButton(tool_->eraseAction()));
+  // Compact (a grid of short buttons), so the dock does not widen the right-hand dock area
+  // and shrink the panes; the grow, paint and erase tools are in the toolbar and Segment menu.
   brush_ = spin(tool_->brushRadiusMm(), 0.5, 50, 0.5, " mm", "brushRadius");
-  brush_->setToolTip("Brush radius (a ball in LPS mm)");
-  tools->addWidget(new QLabel("Brush"));
-  tools->addWidget(brush_);
-  tools->addStretch();
-  layout->addLayout(tools);
-
+  brush_->setToolTip("Brush radius (a ball in LPS mm) for Paint (D) and Erase (E)");
+  distance_ = spin(1, 0.1, 30, 0.5, " mm", "growDistance");
+  distance_->setToolTip("Grow / Shrink distance (mm)");
+  sigma_ = spin(1, 0.2, 10, 0.2, " mm", "smoothSigma");
+  sigma_->setToolTip("Smoothing sigma (mm)");
   table_ = new QTableWidget(0, Columns);
   table_->setObjectName("segmentsTable");
   table_->setHorizontalHeaderLabels({"Name", "Volume (ml)", "Surface (mm\u00b2)", "Mean", "SD", "Min", "Max", "Diameter (mm)"});
@@ -57,38 +47,34 @@ SegmentsDock::SegmentsDock(SegmentTool* tool, QWidget* parent) : QDockWidget("Se
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  table_->setMinimumWidth(120);
   layout->addWidget(table_);
-
-  auto* edits = new QFormLayout;
-  distance_ = spin(1, 0.1, 30, 0.5, " mm", "growDistance");
-  auto* growRow = new QHBoxLayout;
-  auto* grow = new QPushButton("Grow");
-  grow->setObjectName("segmentGrowByButton");
-  auto* shrink = new QPushButton("Shrink");
-  shrink->setObjectName("segmentShrinkButton");
-  growRow->addWidget(distance_);
-  growRow->addWidget(grow);
-  growRow->addWidget(shrink);
-  edits->addRow("Grow / shrink", growRow);
-  sigma_ = spin(1, 0.2, 10, 0.2, " mm", "smoothSigma");
-  auto* smoothRow = new QHBoxLayout;
-  auto* smooth = new QPushButton("Smooth");
-  smooth->setObjectName("segmentSmoothButton");
-  smoothRow->addWidget(sigma_);
-  smoothRow->addWidget(smooth);
-  edits->addRow("Smoothing (sigma)", smoothRow);
-  layout->addLayout(edits);
-  auto* buttons = new QHBoxLayout;
-  auto* largest = new QPushButton("Keep Largest Island");
-  largest->setObjectName("segmentKeepLargestButton");
-  colourButton_ = new QPushButton("Colour...");
-  colourButton_->setObjectName("segmentColourButton");
-  deleteButton_ = new QPushButton("Delete");
-  deleteButton_->setObjectName("deleteSegmentButton");
-  buttons->addWidget(largest);
-  buttons->addWidget(colourButton_);
-  buttons->addWidget(deleteButton_);
-  layout->addLayout(buttons);
+  const auto button = [](const QString& text, const char* name, const QString& tip) {
+    auto* b = new QPushButton(text);
+    b->setObjectName(name);
+    b->setToolTip(tip);
+    return b;
+  };
+  auto* grow = button("Grow", "segmentGrowByButton", "Grow the selected segment by the distance");
+  auto* shrink = button("Shrink", "segmentShrinkButton", "Shrink the selected segment by the distance");
+  auto* smooth = button("Smooth", "segmentSmoothButton", "Smooth the selected segment (Gaussian of sigma)");
+  auto* largest = button("Largest", "segmentKeepLargestButton", "Keep only the largest island of the selected segment");
+  colourButton_ = button("Colour", "segmentColourButton", "Colour of the selected segment");
+  deleteButton_ = button("Delete", "deleteSegmentButton", "Delete the selected segment");
+  auto* grid = new QGridLayout;
+  grid->addWidget(new QLabel("Brush"), 0, 0);
+  grid->addWidget(brush_, 0, 1);
+  grid->addWidget(new QLabel("Distance"), 0, 2);
+  grid->addWidget(distance_, 0, 3);
+  grid->addWidget(new QLabel("Sigma"), 1, 0);
+  grid->addWidget(sigma_, 1, 1);
+  grid->addWidget(grow, 1, 2);
+  grid->addWidget(shrink, 1, 3);
+  grid->addWidget(smooth, 2, 0);
+  grid->addWidget(largest, 2, 1);
+  grid->addWidget(colourButton_, 2, 2);
+  grid->addWidget(deleteButton_, 2, 3);
+  layout->addLayout(grid);
   setWidget(body);
 
   connect(brush_, qOverload<double>(&QDoubleSpinBox::valueChanged), tool_, &SegmentTool::setBrushRadiusMm);
