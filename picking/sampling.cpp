@@ -145,6 +145,15 @@ void sampleRay(const Scene& scene, const IndexFrame& frame, const SampleClassifi
     sampleTyped<int16_t>(scene, classifier, line, n, out);
   else
     sampleTyped<float>(scene, classifier, line, n, out);
+  if (scene.scissors.empty()) return;
+  // Scissors skip a sample as the renderer does (no contribution, the grid goes on): it is
+  // not finite to every method, and transparent.
+  const double s0 = firstSampleS(segment, classifier.stepMm), ds = classifier.stepMm * segment.stepScale;
+  for (int k = 0; k < n; ++k) {
+    if (!cutAway(scene.scissors, segment.at(s0 + k * ds))) continue;
+    out.value[k] = std::numeric_limits<double>::quiet_NaN();
+    if (!out.opacity.empty()) out.opacity[k] = 0;
+  }
 }
 
 double touchRay(const Scene& scene, const IndexFrame& frame, const RaySegment& segment) {

@@ -11,6 +11,7 @@
 #include "core/volume_view.h"
 #include "core/voxel_type.h"
 #include "picking/ray.h"
+#include "picking/scissors.h"
 #include "picking/surface.h"
 #include "picking/transfer_function.h"
 
@@ -38,11 +39,13 @@ struct Scene {
   BlendMode blend = BlendMode::Composite;
   bool gradientOpacity = false;   // apply tf.gradientOpacity (only if the TF has one)
   // Translucent meshes drawn with the volume and crossed by the same ray (surface.h); the
-  // cropping box and clip planes below cut the volume only.
+  // cropping box, clip planes and scissors below cut the volume only.
   std::vector<Surface> surfaces;
   // Cropping box in continuous voxel indices {imin, imax, jmin, jmax, kmin, kmax}.
   std::optional<std::array<double, 6>> croppingIndex;
   std::vector<ClipPlane> clipPlanes;
+  // View-extruded polygons cutting the volume away per sample (scissors.h).
+  std::vector<ScissorsCut> scissors;
 };
 
 }  // namespace picking

@@ -4,6 +4,7 @@
 sightline_library(NAME render SOURCES
   vtk_volume.cpp
   dvr_config.cpp
+  scissors_shader.cpp  # the scissors cut as a per-sample test in the ray caster
   texture_partitions.cpp  # volumes beyond GL_MAX_3D_TEXTURE_SIZE drawn in blocks
   pick_camera.cpp
   mpr_geometry.cpp

@@ -9,6 +9,8 @@
 #include <vtkPlaneCollection.h>
 #include <vtkShaderProperty.h>
 
+#include "render/scissors_shader.h"
+
 namespace render {
 namespace {
 
@@ -68,22 +70,24 @@ void applyPartitions(DvrPipeline& dvr, const render::VtkVolume& data) {
 
 }  // namespace
 
-void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping) {
+void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping, bool scissors) {
   vtkShaderProperty* shaders = volume->GetShaderProperty();
   // Unchanged replacements keep the compiled shader (a TF edit must not recompile it).
-  bool hasCropping = false, hasClipping = false;
+  bool hasCropping = false, hasClipping = false, hasScissors = false;
   for (int i = 0; i < shaders->GetNumberOfShaderReplacements(); ++i) {
     std::string name, value;
     bool first = false, all = false;
     shaders->GetNthShaderReplacement(i, name, first, value, all);
     hasCropping |= name == "//VTK::Cropping::Init";
     hasClipping |= name == "//VTK::Clipping::Init";
+    hasScissors |= name == "//VTK::BinaryMask::Impl";
   }
-  if (hasCropping == cropping && hasClipping == clipping) return;
+  if (hasCropping == cropping && hasClipping == clipping && hasScissors == scissors) return;
   shaders->ClearAllFragmentShaderReplacements();
   // Only while the feature is on: the replaced code uses its declarations.
   if (cropping) shaders->AddFragmentShaderReplacement("//VTK::Cropping::Init", true, kCroppingInit, false);
   if (clipping) shaders->AddFragmentShaderReplacement("//VTK::Clipping::Init", true, kClippingInit, false);
+  if (scissors) addScissorsReplacements(shaders);  // render/scissors_shader.h
 }
 
 vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene) {
@@ -153,7 +157,9 @@ void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking
   dvr.volume->SetMapper(dvr.mapper);
   dvr.volume->SetProperty(dvr.property);
   dvr.volume->SetUserMatrix(data.modelToLps);
-  fixVtkPlaneConversion(dvr.volume, scene.croppingIndex.has_value(), !scene.clipPlanes.empty());
+  if (!scene.scissors.empty()) setScissorsUniforms(dvr.volume, scene.scissors);
+  fixVtkPlaneConversion(dvr.volume, scene.croppingIndex.has_value(), !scene.clipPlanes.empty(),
+                        !scene.scissors.empty());
 }
 
 DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene, int max3dTextureSize) {

@@ -44,6 +44,8 @@ vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene
 // planes act ~(n-1)/n scaled about the volume's centre (up to half a voxel off near the
 // faces) and a clip plane moves the ray start slightly off the ray. This replaces the two
 // init blocks with ones that use the voxel-centred matrix (docs/wysiwyp-consistency.md).
-void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping);
+// scissors: also the per-sample scissors test (render/scissors_shader.h), which shares the
+// shader property's replacements.
+void fixVtkPlaneConversion(vtkVolume* volume, bool cropping, bool clipping, bool scissors = false);
 
 }  // namespace render

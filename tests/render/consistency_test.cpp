@@ -45,7 +45,28 @@ struct Case {
   bool gradientOpacity = false;
   picking::Interpolation interpolation = picking::Interpolation::Linear;
   Vec3 viewFrom{1.0, -0.6, 0.45};  // camera direction from the focal point
+  // Scissors (issue 23): a non-convex star drawn on the view, 0 none, 1 cutting away inside,
+  // 2 cutting away outside.
+  int scissors = 0;
 };
+
+// A five-pointed star (outer radius 15 mm, inner 6 mm) a little off the view's centre, on
+// the focal plane, extruded along the view: through the eye for a perspective camera.
+picking::ScissorsCut starCut(const picking::Camera& camera, bool cutInside) {
+  const Vec3 w = core::normalized(camera.focalPointLps - camera.positionLps);
+  const Vec3 v = core::normalized(camera.viewUp - dot(camera.viewUp, w) * w);
+  picking::ScissorsCut cut;
+  cut.originLps = camera.focalPointLps;
+  cut.uAxis = core::cross(v, w);
+  cut.vAxis = v;
+  if (!camera.parallel) cut.eyeLps = camera.positionLps;
+  for (int k = 0; k < 10; ++k) {
+    const double r = k % 2 == 0 ? 15.0 : 6.0, a = M_PI / 2 + k * M_PI / 5;
+    cut.polygonMm.push_back({3.0 + r * std::cos(a), -2.0 + r * std::sin(a)});
+  }
+  cut.cutInside = cutInside;
+  return cut;
+}
 // gtest prints a parameter into the test's name as ctest lists it: the name, not its bytes.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
@@ -122,6 +143,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   camera.viewAngleDeg = 30;
   camera.parallel = c.parallel;
   camera.parallelScaleMm = 30;
+  if (c.scissors) scene.scissors = {starCut(camera, c.scissors == 1)};
 
   static consistency::OffscreenView view(kWidthPx, kHeightPx);
   const consistency::Frame frame = view.render(data, scene, camera);
@@ -234,6 +256,23 @@ std::vector<Case> cases() {
   frontClip.name = "clip_plane_front";
   frontClip.clipPlanes = {{{3, -2, 1}, core::normalized({-0.8, 0.5, -0.2})}};
   out.push_back(frontClip);
+
+  Case scissors = base;  // issue 23: the view-extruded polygon, per sample in both
+  scissors.name = "scissors_inside";
+  scissors.scissors = 1;
+  out.push_back(scissors);
+
+  Case scissorsOut = parallel;
+  scissorsOut.name = "scissors_outside_parallel";
+  scissorsOut.scissors = 2;
+  out.push_back(scissorsOut);
+
+  Case allCuts = oblique;  // the crop box, a clip plane and scissors at once, oblique voxels
+  allCuts.name = "crop_clip_scissors";
+  allCuts.croppingIndex = std::array<double, 6>{2.5, 50, 0, 44.5, 1, 22};
+  allCuts.clipPlanes = {{{0, 0, -4}, core::normalized({0.1, -0.2, 1.0})}};
+  allCuts.scissors = 1;
+  out.push_back(allCuts);
 
   Case coarse = base;
   coarse.name = "sample_distance_1mm";

@@ -204,9 +204,11 @@ ReferenceRay simulateVtkRay(const picking::Scene& scene, const picking::Ray& ray
     if (options.croppingPlanesModel)
       for (int a = 0; a < 3; ++a)
         if (!(pos[a] >= cropMin[a] && pos[a] < cropMax[a])) skip = true;
+    const Vec3 index{pos.x * v.grid.dims[0] - 0.5, pos.y * v.grid.dims[1] - 0.5, pos.z * v.grid.dims[2] - 0.5};
+    // Scissors: the shader's per-sample test (render/scissors_shader) at the sample's LPS point.
+    if (!skip && !scene.scissors.empty() && picking::cutAway(scene.scissors, v.grid.indexToLps(index))) skip = true;
     if (!skip) {
-      const double value = sampleIndex(scene, {pos.x * v.grid.dims[0] - 0.5, pos.y * v.grid.dims[1] - 0.5,
-                                               pos.z * v.grid.dims[2] - 0.5});
+      const double value = sampleIndex(scene, index);
       ++out.samples;
       if (mip) {
         if (first || value > out.maxValue) out.maxValue = value;
