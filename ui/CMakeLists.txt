@@ -52,7 +52,10 @@ sightline_library(NAME ui SOURCES
   pacs_dialog.cpp      # File > Open from PACS: query, study/series tables, retrieve
   pacs_store.cpp       # File > Store Picks to PACS
   servers_editor.cpp   # the servers file in the GUI
-  sr_export.cpp)       # picks as a DICOM SR
-target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
+  sr_export.cpp        # picks as a DICOM SR
+  cuts/cuts_state.cpp  # crop box, clip plane, scissors and surfaces in the document
+  cuts/cuts_json.cpp   # ... in sessions
+  cuts/cut_tools.cpp)  # ... in the 3D view and the Cuts dock
+target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::meshio Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
   Sightline::pacs Sightline::workers Qt5::Widgets VTK::GUISupportQt)
 sightline_vtk_autoinit(sightline_ui)

@@ -29,6 +29,7 @@
 #include "ui/click_to_slice.h"
 #include "ui/cpr_view.h"
 #include "ui/curve_editor.h"
+#include "ui/cuts/cut_tools.h"
 #include "ui/trace_tool.h"
 #include "ui/demo_volume.h"
 #include "ui/document/autosave.h"
@@ -101,6 +102,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   measure_ = new MeasureTool(dvr_, mpr_, pickChoice_, this);
   trace_ = new TraceTool(dvr_, this);
   curve_ = new CurveEditor(dvr_, mpr_, this);
+  cuts_ = new CutTools(dvr_, this);
   cpr_ = new CprView;
   oblique_ = new ObliqueMpr(mpr_, dvr_, this);
   pickedPlane_ = new PickedPlane(picked_, dvr_, mpr_, this);
@@ -239,6 +241,7 @@ void MainWindow::buildMenus() {
     const QString path = QFileDialog::getOpenFileName(this, "Open Markups", QString(), "Slicer markups (*.mrk.json *.json)");
     if (!path.isEmpty()) openMarkups(path);
   }, QKeySequence("Ctrl+Shift+O"));
+  file->addAction(cuts_->openSurfaceAction());
   file->addAction("&Export Picks (Slicer .mrk.json or DICOM SR)...", this, [this] {
     if (clickToSlice_->picks().empty() && measure_->measurements().empty()) {
       statusBar()->showMessage("No picks or measurements to export yet: click the 3D view first", 5000);
@@ -331,6 +334,10 @@ void MainWindow::buildMenus() {
   traceMenu->addAction(trace_->recentreAction());
   traceMenu->addAction("&Clear Curve", curve_, &CurveEditor::clear);
 
+  QMenu* cutMenu = menuBar()->addMenu("&Cut");
+  for (QAction* a : {cuts_->cropBoxAction(), cuts_->clipFrontAction(), cuts_->scissorsAction(), cuts_->clearCutsAction()})
+    cutMenu->addAction(a);
+
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Mouse, Keys and Conventions", this, &MainWindow::showHelp, QKeySequence::HelpContents);
   help->addAction("&About Sightline", this, &MainWindow::showAbout);
@@ -375,6 +382,13 @@ void MainWindow::buildDocks() {
   slabDock->setWidget(slabPanel_);
   addDockWidget(Qt::RightDockWidgetArea, slabDock);
   viewMenu_->addAction(slabDock->toggleViewAction());
+  auto* cutsDock = new QDockWidget("Cuts and Surfaces", this);
+  cutsDock->setObjectName("cutsDock");
+  cutsDock->setWidget(cuts_->panel());
+  addDockWidget(Qt::RightDockWidgetArea, cutsDock);
+  tabifyDockWidget(slabDock, cutsDock);
+  slabDock->raise();
+  viewMenu_->addAction(cutsDock->toggleViewAction());
   resizeDocks({renderingDock, profileDock}, {320, 520}, Qt::Vertical);
   resizeDocks({renderingDock}, {400}, Qt::Horizontal);
 
@@ -572,6 +586,8 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   cpr_->setWindowLevel(wl.window, wl.level);
   curve_->setSeries(series_);  // after the panes have the volume: it draws in them
   curve_->setDocument(document_);
+  cuts_->setSeries(series_);
+  cuts_->setDocument(document_);
   showIdentity();
   const core::Grid& g = volume->grid;
   pickLabel_->setText(QString("%1: %2 x %3 x %4 voxels of %5 x %6 x %7 mm. Click the 3D view to place a slice.")
@@ -729,6 +745,8 @@ void MainWindow::connectPanes() {
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
   connect(pickChoice_, &PickMethodChoice::methodChanged, clickToSlice_, &ClickToSlice::forgetLastPick);
   connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
+  connect(cuts_, &CutTools::sceneChanged, this, &MainWindow::sceneChanged);
+  connect(cuts_, &CutTools::message, statusBar(), &QStatusBar::showMessage);
   // Rendering, slab and oblique changes are steps of the study's document; a drag is one.
   connect(rendering_, &RenderingPanel::edited, this, &MainWindow::recordViews);
   connect(rendering_, &RenderingPanel::editStarted, this, [this] {

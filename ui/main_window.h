@@ -37,6 +37,7 @@ class StudyDocument;
 struct Session;
 class CprView;
 class CurveEditor;
+class CutTools;
 class TraceTool;
 class DvrView;
 class LoadWorker;
@@ -96,6 +97,8 @@ class MainWindow : public QMainWindow {
   TraceTool* traceTool() const { return trace_; }
   CurveEditor* curveEditor() const { return curve_; }
   CprView* cprView() const { return cpr_; }
+  // Crop box, clip in front of the slice, scissors and surfaces (ui/cuts/cut_tools.h).
+  CutTools* cutTools() const { return cuts_; }
 
   bool saveScreenshot(const QString& path, QString* error);
   // File > Export Picks: the picks, rulers, angles and curves on this series as one Slicer
@@ -218,6 +221,7 @@ class MainWindow : public QMainWindow {
   TraceTool* trace_ = nullptr;
   CurveEditor* curve_ = nullptr;
   CprView* cpr_ = nullptr;
+  CutTools* cuts_ = nullptr;
   RecentFolders* recent_ = nullptr;
   LoadWorker* loader_ = nullptr;
   bool chooseSeriesAutomatically_ = false;

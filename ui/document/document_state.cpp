@@ -71,7 +71,8 @@ bool RenderingChoice::operator==(const RenderingChoice& o) const {
 bool DocumentState::operator==(const DocumentState& o) const {
   return sameList(picks, o.picks) && picksHow == o.picksHow && sameList(lines, o.lines) && sameList(angles, o.angles) &&
          same(curve, o.curve) && curveFrameOfReference == o.curveFrameOfReference &&
-         sameList(otherCurves, o.otherCurves) && rendering == o.rendering && slabs == o.slabs && oblique == o.oblique;
+         sameList(otherCurves, o.otherCurves) && rendering == o.rendering && slabs == o.slabs && oblique == o.oblique &&
+         cuts == o.cuts;
 }
 
 }  // namespace ui

@@ -15,6 +15,7 @@
 #include "picking/scene.h"
 #include "render/oblique_frame.h"
 #include "render/plane_reslice.h"
+#include "ui/cuts/cuts_state.h"
 
 namespace ui {
 
@@ -49,6 +50,7 @@ struct DocumentState {
   std::optional<RenderingChoice> rendering;  // set when the study's first series opens
   std::array<render::Slab, 4> slabs{};       // per SlabPane
   render::ObliqueFrame oblique;              // the double-oblique planes
+  CutsState cuts;                            // crop box, clip plane, scissors, surfaces (ui/cuts)
 
   bool operator==(const DocumentState& o) const;
   bool operator!=(const DocumentState& o) const { return !(*this == o); }

@@ -8,6 +8,7 @@
 
 #include "markups/json_file.h"
 #include "ui/tf_file.h"
+#include "ui/cuts/cuts_json.h"
 
 namespace ui {
 namespace {
@@ -85,6 +86,7 @@ QJsonObject documentJson(const DocumentState& d) {
     ups.append(vec(d.oblique.up(static_cast<render::MprPane>(p))));
   }
   o["oblique"] = QJsonObject{{"normals", normals}, {"ups", ups}};
+  o["cuts"] = cutsJson(d.cuts);  // ui/cuts/cuts_json.h
   return o;
 }
 
@@ -247,6 +249,13 @@ DocumentState parseDocument(const QJsonObject& o) {
     try {
       d.oblique = render::ObliqueFrame(normals, ups);
     } catch (const std::invalid_argument& e) {
+      invalid(e.what());
+    }
+  }
+  if (o.contains("cuts")) {
+    try {
+      d.cuts = cutsFromJson(object(o, "cuts"));
+    } catch (const std::runtime_error& e) {
       invalid(e.what());
     }
   }
