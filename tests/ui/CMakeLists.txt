@@ -123,3 +123,9 @@ sightline_vtk_autoinit(trace_bench)
 add_test(NAME trace_bench_smoke COMMAND trace_bench
   --benchmark_filter=BM_TraceStroke|BM_CrossSectionStep --benchmark_min_time=0.01)
 set_tests_properties(trace_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+# Cuts and surfaces (ui/cuts, issue 23): scissors and the crop box's handle driven by mouse
+# events, Clip in Front of the Slice, meshes picked through (faint) and picked (strong).
+sightline_add_test(NAME cuts_test LABELS gui TIMEOUT 300
+  SOURCES cuts_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(cuts_test)

@@ -1,0 +1,298 @@
+// Cuts and surfaces in the real window (issue 23; ui/cuts): synthetic mouse events on the 3D
+// view drive the scissors and the crop box's handle, Clip in Front of the Slice follows a
+// click, and opened meshes are picked through. Truths: the analytic sphere (the ray's chord
+// through it, where the cut leaves it), an exact ray-triangle intersection written here (not
+// picking's), and the document's history (each cut one step, undone and redone exactly).
+#include <QAction>
+#include <QApplication>
+#include <QFile>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextStream>
+#include <QUndoStack>
+#include <QVTKOpenGLNativeWidget.h>
+#include <cmath>
+
+#include <vtkBoxRepresentation.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include "render/view_slice.h"
+#include "tests/ui/workstation_fixture.h"
+#include "ui/cuts/cut_tools.h"
+#include "ui/cuts/cuts_json.h"
+#include "ui/document/study_document.h"
+
+namespace wstest {
+namespace {
+
+using core::Vec3;
+
+void send(QWidget* w, QEvent::Type type, const QPointF& p, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, p, w->mapToGlobal(p.toPoint()), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
+                buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+  QApplication::processEvents();
+}
+
+// A left-button drag through the points (press at the first, release at the last).
+void drag(QWidget* w, const std::vector<QPointF>& points) {
+  send(w, QEvent::MouseButtonPress, points.front(), Qt::LeftButton);
+  for (size_t i = 1; i < points.size(); ++i) send(w, QEvent::MouseMove, points[i], Qt::LeftButton);
+  send(w, QEvent::MouseButtonRelease, points.back(), Qt::NoButton);
+}
+
+// A UV sphere as an ascii STL (LPS mm, no SPACE header), and its triangles for the truth.
+struct Mesh {
+  std::vector<std::array<Vec3, 3>> triangles;
+};
+Mesh uvSphere(const Vec3& c, double r, int rings = 24, int segments = 48) {
+  Mesh m;
+  const auto at = [&](int i, int j) {
+    const double th = M_PI * i / rings, ph = 2 * M_PI * j / segments;
+    return c + r * Vec3{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+  };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const Vec3 a = at(i, j), b = at(i + 1, j), d = at(i, j + 1), e = at(i + 1, j + 1);
+      if (i > 0) m.triangles.push_back({a, b, d});
+      if (i < rings - 1) m.triangles.push_back({d, b, e});
+    }
+  return m;
+}
+bool writeStl(const Mesh& m, const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Text)) return false;
+  QTextStream out(&f);
+  out.setRealNumberPrecision(17);
+  out << "solid shell\n";
+  for (const auto& t : m.triangles) {
+    out << " facet normal 0 0 0\n  outer loop\n";
+    for (const Vec3& v : t) out << "   vertex " << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    out << "  endloop\n endfacet\n";
+  }
+  out << "endsolid shell\n";
+  return true;
+}
+// The nearest crossing of the ray with the mesh: plain Moller-Trumbore in double.
+std::optional<Vec3> firstCrossing(const Mesh& m, const picking::Ray& ray) {
+  const Vec3 d = core::normalized(ray.direction);
+  double best = 1e300;
+  for (const auto& t : m.triangles) {
+    const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0], p = core::cross(d, e2);
+    const double det = dot(e1, p);
+    if (std::abs(det) < 1e-14) continue;
+    const Vec3 s = ray.originLps - t[0];
+    const double u = dot(s, p) / det;
+    const Vec3 q = core::cross(s, e1);
+    const double v = dot(d, q) / det, dist = dot(e2, q) / det;
+    if (u >= 0 && v >= 0 && u + v <= 1 && dist > 0) best = std::min(best, dist);
+  }
+  if (best == 1e300) return std::nullopt;
+  return ray.originLps + best * d;
+}
+
+// Whether the ray meets the sphere, and the middle of its chord (the faint TF's WYSIWYP centre).
+bool crossesSphere(const picking::Ray& ray) {
+  return core::norm(nearestToCentre(ray) - kSphere.centreLps) < kSphere.radiusMm - 2;
+}
+
+class CutsTest : public WorkstationTest {
+ protected:
+  ui::CutTools& cuts() { return *window->cutTools(); }
+  QUndoStack& history() { return *window->document()->undoStack(); }
+  QWidget* view() { return window->dvrView()->vtkWidget(); }
+  // Undoes the steps after the last one named `text` (picks are steps too), then that one.
+  void undoThrough(const QString& text) {
+    while (history().canUndo() && history().undoText() != text) history().undo();
+    ASSERT_EQ(history().undoText().toStdString(), text.toStdString());
+    history().undo();
+  }
+  const picking::PickResult& pickAt(const QPoint& p) {
+    click(p);
+    EXPECT_TRUE(window->lastPick().has_value());
+    return window->lastPick()->result;
+  }
+};
+
+TEST_F(CutsTest, ScissorsDrawnOnTheViewCutTheSphereAlongTheView) {
+  openSphereSeries();
+  const QPoint c = dvrCentre();
+  ASSERT_TRUE(pickAt(c).hit);
+  window->setDvrShown(true);
+  window->dvrView()->hideSlice();
+  const int before = history().count();
+  // A closed, non-convex outline (a crescent-free "L") around the centre, drawn with the mouse.
+  cuts().scissorsAction()->setChecked(true);
+  std::vector<QPointF> outline;
+  const std::vector<QPointF> corners{{-25, -25}, {25, -25}, {25, 0}, {0, 0}, {0, 25}, {-25, 25}, {-25, -25}};
+  for (size_t k = 0; k + 1 < corners.size(); ++k)
+    for (int s = 0; s < 10; ++s) outline.push_back(QPointF(c) + corners[k] + (corners[k + 1] - corners[k]) * (s / 10.0));
+  drag(view(), outline);
+  EXPECT_FALSE(cuts().scissorsAction()->isChecked()) << "one cut per use of the tool";
+  ASSERT_EQ(history().count(), before + 1);
+  EXPECT_EQ(history().undoText().toStdString(), "Scissors");
+  ASSERT_EQ(window->document()->state().cuts.scissors.size(), 1u);
+  saveArtifact("cuts_scissors");
+
+  // Inside the outline the whole ray is cut away: nothing is picked there.
+  for (const QPoint d : {QPoint(-12, -12), QPoint(12, -12), QPoint(-12, 12)}) {
+    const picking::Ray ray = cameraRay(*window->dvrView(), c + d);
+    ASSERT_TRUE(crossesSphere(ray));
+    EXPECT_FALSE(pickAt(c + d).hit) << "inside the outline at " << d.x() << ", " << d.y();
+  }
+  // In the outline's notch (outside it, the L's missing quarter) and beyond it the sphere stays.
+  for (const QPoint d : {QPoint(12, 12), QPoint(40, 0)}) {
+    const picking::Ray ray = cameraRay(*window->dvrView(), c + d);
+    ASSERT_TRUE(crossesSphere(ray));
+    const picking::PickResult& r = pickAt(c + d);
+    ASSERT_TRUE(r.hit) << "outside the outline at " << d.x() << ", " << d.y();
+    EXPECT_LT(core::norm(r.positionLps - nearestToCentre(ray)), 1.5);
+  }
+  undoThrough("Scissors");
+  EXPECT_TRUE(window->document()->state().cuts.scissors.empty());
+  history().redo();
+  ASSERT_EQ(window->document()->state().cuts.scissors.size(), 1u);
+  EXPECT_FALSE(pickAt(c + QPoint(-12, -12)).hit) << "redo cuts it again";
+  undoThrough("Scissors");
+  EXPECT_TRUE(pickAt(c + QPoint(-12, -12)).hit) << "undo gives the volume back";
+}
+
+TEST_F(CutsTest, CropBoxHandleDragIsOneStepAndCropsWhatIsPicked) {
+  openSphereSeries();
+  const QPoint c = dvrCentre();
+  const int before = history().count();
+  cuts().cropBoxAction()->trigger();
+  ASSERT_EQ(history().count(), before + 1);
+  ASSERT_TRUE(window->document()->state().cuts.cropIndex.has_value());
+  window->renderAll();
+  // The superior face's handle (the box's points 8..13 are the face centres -x +x -y +y -z +z).
+  vtkBoxRepresentation* rep = cuts().cropRepresentation();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  rep->GetPolyData(pd);
+  double top[3];
+  pd->GetPoint(13, top);
+  vtkRenderer* ren = window->dvrView()->renderer();
+  ren->SetWorldPoint(top[0], top[1], top[2], 1);
+  ren->WorldToDisplay();
+  double disp[3];
+  ren->GetDisplayPoint(disp);
+  const double dpr = view()->devicePixelRatioF();
+  const QPointF handle(disp[0] / dpr, view()->height() - disp[1] / dpr);
+  // Drag it down to 20 px below the view's centre, in steps (one gesture).
+  std::vector<QPointF> path;
+  const QPointF to(handle.x(), c.y() + 20);
+  for (int s = 0; s <= 12; ++s) path.push_back(handle + (to - handle) * (s / 12.0));
+  drag(view(), path);
+  ASSERT_EQ(history().count(), before + 2) << "the drag is one step";
+  EXPECT_EQ(history().undoText().toStdString(), "Crop Box");
+  const std::array<double, 6> box = *window->document()->state().cuts.cropIndex;
+  const core::Grid& g = window->series()->data.volume->grid;
+  const double topZ = g.indexToLps(0, 0, box[5]).z;
+  EXPECT_LT(topZ, kSphere.centreLps.z) << "the box's top did not follow the handle below the centre";
+  saveArtifact("cuts_crop_box");
+  // A ray above the box's top misses; one below it picks the middle of the (uncut) chord.
+  const picking::Ray centreRay = cameraRay(*window->dvrView(), c);
+  ASSERT_GT(centreRay.originLps.z, topZ);
+  EXPECT_FALSE(pickAt(c).hit);
+  const QPoint below = c + QPoint(0, 35);
+  const picking::Ray lowRay = cameraRay(*window->dvrView(), below);
+  ASSERT_LT(nearestToCentre(lowRay).z, topZ - 2);
+  ASSERT_TRUE(crossesSphere(lowRay));
+  const picking::PickResult& r = pickAt(below);
+  ASSERT_TRUE(r.hit);
+  EXPECT_LT(core::norm(r.positionLps - nearestToCentre(lowRay)), 1.5);
+  undoThrough("Crop Box");
+  EXPECT_EQ(window->document()->state().cuts.cropIndex->at(5), g.dims[2] - 1.0) << "undo: the whole volume";
+}
+
+TEST_F(CutsTest, ClipInFrontOfTheSliceShowsTheSliceAndMarksThePick) {
+  openSphereSeries();
+  const QPoint c = dvrCentre();
+  EXPECT_FALSE(cuts().clipInFrontOfSlice()) << "no slice yet";
+  const picking::PickResult first = pickAt(c);
+  ASSERT_TRUE(first.hit);
+  window->setDvrShown(true);  // the click shows the slice; keep the volume on
+  cuts().clipFrontAction()->trigger();
+  const ui::CutsState& s = window->document()->state().cuts;
+  ASSERT_TRUE(s.clipPlane && s.markerLps);
+  EXPECT_LT(core::norm(*s.markerLps - first.positionLps), 1e-9);
+  EXPECT_GT(dot(s.clipPlane->normal, window->dvrView()->viewDirection()), 0.999) << "keeps what lies behind";
+  saveArtifact("cuts_clip_front");
+  // The sphere in front of the slice is gone: the front of what is seen is the slice plane.
+  window->dvrView()->hideSlice();
+  click(c + QPoint(10, 0));
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->wysiwyp.hit);
+  const picking::PickResult& w = window->lastPick()->wysiwyp;
+  EXPECT_NEAR(dot(w.frontLps - first.positionLps, s.clipPlane->normal), 0.0, 1.5);
+  undoThrough("Clip in Front of the Slice");
+  EXPECT_FALSE(window->document()->state().cuts.clipPlane.has_value());
+}
+
+TEST_F(CutsTest, SurfacesArePickedThroughWhenFaintAndPickedWhenStrong) {
+  openSphereSeries();
+  QTemporaryDir dir;
+  const Mesh shell = uvSphere(kSphere.centreLps, kSphere.radiusMm + 8);
+  ASSERT_TRUE(writeStl(shell, dir.filePath("shell.stl")));
+  QFile bad(dir.filePath("bad.stl"));
+  ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
+  bad.write("this is not a mesh");
+  bad.close();
+  EXPECT_FALSE(cuts().openSurface(dir.filePath("bad.stl")));
+  EXPECT_TRUE(wstest::waitFor([] { return QApplication::activeModalWidget() || !qApp->topLevelWidgets().isEmpty(); }, 1000));
+  auto* dialog = window->findChild<QMessageBox*>("surfaceErrorDialog");
+  ASSERT_NE(dialog, nullptr) << "a bad file opens a dialog";
+  dialog->close();
+
+  ASSERT_TRUE(cuts().openSurface(dir.filePath("shell.stl")));
+  cuts().setSurfaceLook(0, 0.1, {0.3, 0.8, 1.0}, true);
+  const QPoint at = dvrCentre() + QPoint(8, -5);
+  const picking::Ray ray = cameraRay(*window->dvrView(), at);
+  const std::optional<Vec3> truth = firstCrossing(shell, ray);
+  ASSERT_TRUE(truth.has_value());
+  // Faint: the sphere behind it dominates.
+  picking::PickResult r = pickAt(at);
+  ASSERT_TRUE(r.hit);
+  EXPECT_EQ(r.kind, picking::PickResult::Kind::Volume);
+  EXPECT_GE(r.surfaceCrossings, 2);
+  EXPECT_LT(core::norm(r.positionLps - nearestToCentre(ray)), 1.5);
+  saveArtifact("cuts_surface_faint");
+  // Strong: the shell is what is seen and picked, on the exact crossing.
+  cuts().setSurfaceLook(0, 0.9, {0.3, 0.8, 1.0}, true);
+  window->setDvrShown(true);
+  r = pickAt(at);
+  ASSERT_TRUE(r.hit);
+  EXPECT_EQ(r.kind, picking::PickResult::Kind::Surface);
+  EXPECT_LT(core::norm(r.positionLps - *truth), 0.05);
+  saveArtifact("cuts_surface_strong");
+  // Hidden: not in the pick at all; removed: gone from the document; undo brings it back.
+  cuts().setSurfaceLook(0, 0.9, {0.3, 0.8, 1.0}, false);
+  window->setDvrShown(true);
+  EXPECT_EQ(pickAt(at).surfaceCrossings, 0);
+  cuts().removeSurface(0);
+  EXPECT_TRUE(window->document()->state().cuts.surfaces.empty());
+  undoThrough("Remove Surface");
+  ASSERT_EQ(window->document()->state().cuts.surfaces.size(), 1u);
+}
+
+TEST_F(CutsTest, CutsReadBackBitEqualFromTheirJson) {
+  ui::CutsState s;
+  s.frameOfReferenceUid = "1.2.3";
+  s.cropIndex = std::array<double, 6>{0.1, 40.3333333333333, 2, 50.7, 1.0 / 3, 47};
+  s.clipPlane = picking::ClipPlane{{1.0 / 7, -2.5, 3e-9}, core::normalized({0.3, -0.7, 0.1})};
+  s.markerLps = Vec3{1.0 / 3, 2.0 / 3, -1.0 / 9};
+  picking::ScissorsCut cut;
+  cut.originLps = {0.1, 0.2, 0.3};
+  cut.eyeLps = Vec3{10.0 / 3, -400.1, 7};
+  cut.polygonMm = {{0, 0}, {1.0 / 3, 0}, {0, 2.0 / 7}};
+  cut.cutInside = false;
+  s.scissors = {cut};
+  s.surfaces = {{"/tmp/a.stl", "a.stl", 1.0 / 3, {0.1, 0.2, 0.3}, false}};
+  EXPECT_TRUE(ui::cutsFromJson(ui::cutsJson(s)) == s);
+}
+
+}  // namespace
+}  // namespace wstest
