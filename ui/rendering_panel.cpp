@@ -52,6 +52,14 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     emit sceneChanged();
     emit edited("Edit Opacity");
   });
+  connect(tfEditor_, &TfEditor::colourEdited, this, [this](const std::vector<std::array<double, 4>>& colour) {
+    if (!series_) return;
+    series_->scene.tf.color = colour;
+    preset_.reset();
+    showPreset();
+    emit sceneChanged();
+    emit edited("Edit Colour");
+  });
   connect(tfEditor_, &TfEditor::dragStarted, this, &RenderingPanel::editStarted);
   connect(tfEditor_, &TfEditor::dragFinished, this, &RenderingPanel::editFinished);
   form->addRow(tfEditor_);
@@ -63,6 +71,19 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     emit edited(on ? "Shading On" : "Shading Off");
   });
   form->addRow(shadeBox_);
+  gradientBox_ = new QCheckBox("Gradient opacity");
+  gradientBox_->setObjectName("gradientOpacityBox");
+  gradientBox_->setToolTip("Make uniform regions transparent and keep their boundaries (changes what is seen and picked)");
+  connect(gradientBox_, &QCheckBox::toggled, this, [this](bool on) {
+    if (!series_) return;
+    // A TF without its own gradient function gets a ramp: transparent where the value is
+    // flat, opaque from 100 units per mm (HU/mm for CT).
+    if (on && series_->scene.tf.gradientOpacity.points.empty()) series_->scene.tf.gradientOpacity.points = {{0, 0}, {100, 1}};
+    series_->scene.gradientOpacity = on;
+    emit sceneChanged();
+    emit edited(on ? "Gradient Opacity On" : "Gradient Opacity Off");
+  });
+  form->addRow(gradientBox_);
   qualityBox_ = new QComboBox;
   qualityBox_->setObjectName("qualityBox");
   qualityBox_->addItems({"Fast (2 x voxel)", "Normal (1 x voxel)", "High (0.5 x voxel)"});
@@ -131,8 +152,9 @@ void RenderingPanel::showChoice() {
   showPreset();
   showQuality();
   tfEditor_->setTransferFunction(tf);
-  const QSignalBlocker b1(shadeBox_), b2(blendBox_);
+  const QSignalBlocker b1(shadeBox_), b2(blendBox_), b3(gradientBox_);
   shadeBox_->setChecked(tf.shade);
+  gradientBox_->setChecked(series_->scene.gradientOpacity);
   blendBox_->setCurrentIndex(series_->scene.blend == picking::BlendMode::MaximumIntensity ? 1 : 0);
 }
 
@@ -172,8 +194,9 @@ void RenderingPanel::setTransferFunction(const picking::TransferFunction& tf) {
   showQuality();
   tfEditor_->setTransferFunction(series_->scene.tf);
   {
-    const QSignalBlocker b(shadeBox_);
+    const QSignalBlocker b(shadeBox_), b2(gradientBox_);
     shadeBox_->setChecked(series_->scene.tf.shade);
+    gradientBox_->setChecked(series_->scene.gradientOpacity);
   }
   emit sceneChanged();
   emit edited(preset_ ? QString("Preset %1").arg(QString::fromStdString(*preset_)) : QString("Transfer Function"));

@@ -77,6 +77,7 @@ class RenderingPanel : public QWidget {
   QComboBox* presetBox_ = nullptr;
   TfEditor* tfEditor_ = nullptr;
   QCheckBox* shadeBox_ = nullptr;
+  QCheckBox* gradientBox_ = nullptr;  // the scene's gradientOpacity
   QComboBox* qualityBox_ = nullptr;
   QComboBox* blendBox_ = nullptr;
 };

@@ -1,5 +1,7 @@
 #include "ui/tf_editor.h"
 
+#include <QColorDialog>
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -97,6 +99,40 @@ int TfEditor::pointNear(const QPointF& pos) const {
   return best;
 }
 
+QRectF TfEditor::colourStripRect() const {
+  const QRectF r = plotRect();
+  return QRectF(r.left(), r.bottom() + 4, r.width(), 10);
+}
+
+int TfEditor::colourStopNear(const QPointF& pos) const {
+  const QRectF strip = colourStripRect().adjusted(0, -4, 0, 4);
+  if (!strip.contains(pos)) return -1;
+  int best = -1;
+  double bestD = kGrabRadiusPx;
+  for (size_t i = 0; i < tf_.color.size(); ++i) {
+    const double d = std::abs(xAt(tf_.color[i][0]) - pos.x());
+    if (d <= bestD) { bestD = d; best = static_cast<int>(i); }
+  }
+  return best;
+}
+
+void TfEditor::editColourStop(int index) {
+  const auto& c = tf_.color[static_cast<size_t>(index)];
+  auto* dialog = new QColorDialog(QColor::fromRgbF(std::clamp(c[1], 0.0, 1.0), std::clamp(c[2], 0.0, 1.0),
+                                                   std::clamp(c[3], 0.0, 1.0)), this);
+  dialog->setObjectName("tfColourDialog");
+  dialog->setWindowTitle("Colour at " + QString::number(c[0], 'g', 5));
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QColorDialog::colorSelected, this, [this, index](const QColor& q) {
+    if (index >= static_cast<int>(tf_.color.size())) return;
+    auto& stop = tf_.color[static_cast<size_t>(index)];
+    stop = {stop[0], q.redF(), q.greenF(), q.blueF()};
+    update();
+    emit colourEdited(tf_.color);
+  });
+  dialog->open();
+}
+
 void TfEditor::sortAndEmit() {
   auto& pts = tf_.scalarOpacity.points;
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
@@ -128,7 +164,12 @@ void TfEditor::paintEvent(QPaintEvent*) {
       g.setColorAt(t, QColor::fromRgbF(std::clamp(c[1], 0.0, 1.0), std::clamp(c[2], 0.0, 1.0),
                                        std::clamp(c[3], 0.0, 1.0)));
     }
-    painter.fillRect(QRectF(r.left(), r.bottom() + 4, r.width(), 10), g);
+    painter.fillRect(colourStripRect(), g);
+    painter.setPen(QPen(QColor(255, 255, 255), 1.5));
+    for (const auto& c : colour) {  // the stops
+      const double x = xAt(std::clamp(c[0], minValue_, maxValue_));
+      painter.drawLine(QPointF(x, r.bottom() + 2), QPointF(x, r.bottom() + 16));
+    }
   }
   // Opacity polyline, extended flat to both ends (clamped like vtkPiecewiseFunction).
   const auto& pts = tf_.scalarOpacity.points;
@@ -149,6 +190,17 @@ void TfEditor::paintEvent(QPaintEvent*) {
 }
 
 void TfEditor::mousePressEvent(QMouseEvent* e) {
+  const int stop = colourStopNear(e->localPos());
+  if (stop >= 0) {
+    if (e->button() == Qt::RightButton && tf_.color.size() > 1) {
+      tf_.color.erase(tf_.color.begin() + stop);
+      update();
+      emit colourEdited(tf_.color);
+    } else if (e->button() == Qt::LeftButton) {
+      editColourStop(stop);
+    }
+    return;
+  }
   const int i = pointNear(e->localPos());
   if (e->button() == Qt::RightButton) {
     if (i >= 0 && tf_.scalarOpacity.points.size() > 2) {
@@ -181,6 +233,27 @@ void TfEditor::mouseReleaseEvent(QMouseEvent*) {
 }
 
 void TfEditor::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton && colourStripRect().adjusted(0, -4, 0, 4).contains(e->localPos())) {
+    if (colourStopNear(e->localPos()) >= 0) return;
+    // A new stop with the colour the ramp has there (white where the TF has none).
+    const double value = valueAt(e->localPos().x());
+    std::array<double, 4> stop{value, 1, 1, 1};
+    auto& c = tf_.color;
+    if (!c.empty()) {
+      const auto hi = std::lower_bound(c.begin(), c.end(), value, [](const auto& a, double v) { return a[0] < v; });
+      if (hi == c.begin()) stop = {value, c.front()[1], c.front()[2], c.front()[3]};
+      else if (hi == c.end()) stop = {value, c.back()[1], c.back()[2], c.back()[3]};
+      else {
+        const auto& a = *(hi - 1);
+        const double t = ((*hi)[0] - a[0]) > 0 ? (value - a[0]) / ((*hi)[0] - a[0]) : 0;
+        for (int k = 1; k < 4; ++k) stop[size_t(k)] = a[size_t(k)] + t * ((*hi)[size_t(k)] - a[size_t(k)]);
+      }
+    }
+    c.insert(std::lower_bound(c.begin(), c.end(), value, [](const auto& a, double v) { return a[0] < v; }), stop);
+    update();
+    emit colourEdited(c);
+    return;
+  }
   if (e->button() != Qt::LeftButton || pointNear(e->localPos()) >= 0) return;
   const QRectF r = plotRect();
   const double y = std::clamp((r.bottom() - e->localPos().y()) / r.height(), 0.0, 1.0);

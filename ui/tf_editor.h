@@ -1,6 +1,8 @@
 // Compact scalar-opacity editor drawn over the volume's histogram (log counts).
 // Drag a point to move it, double-click to add one, right-click to remove one (two stay).
-// The colour ramp of the transfer function is shown as a strip under the plot.
+// The colour ramp of the transfer function is shown as a strip under the plot, its stops
+// marked: click a stop to change its colour (tfColourDialog), double-click the strip to add
+// one, right-click a stop to remove it (one stays).
 #pragma once
 #include <QWidget>
 #include <vector>
@@ -29,6 +31,7 @@ class TfEditor : public QWidget {
 
  signals:
   void opacityEdited(const picking::PiecewiseLinear& opacity);
+  void colourEdited(const std::vector<std::array<double, 4>>& colour);
   // A drag of a point: the edits between them are one change of the document.
   void dragStarted();
   void dragFinished();
@@ -46,6 +49,12 @@ class TfEditor : public QWidget {
   double xAt(double value) const;
   QPointF pointPx(const std::array<double, 2>& p) const;
   int pointNear(const QPointF& pos) const;
+ public:
+  QRectF colourStripRect() const;
+  int colourStopNear(const QPointF& pos) const;
+  double xOfValue(double value) const { return xAt(value); }
+ private:
+  void editColourStop(int index);
   void sortAndEmit();
 
   Histogram histogram_;

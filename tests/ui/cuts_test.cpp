@@ -25,6 +25,10 @@
 #include "ui/cuts/cut_tools.h"
 #include "ui/cuts/cuts_json.h"
 #include "ui/document/study_document.h"
+#include "ui/tf_editor.h"
+#include "ui/tf_file.h"
+#include <QCheckBox>
+#include <QColorDialog>
 
 namespace wstest {
 namespace {
@@ -276,6 +280,48 @@ TEST_F(CutsTest, SurfacesArePickedThroughWhenFaintAndPickedWhenStrong) {
   EXPECT_TRUE(window->document()->state().cuts.surfaces.empty());
   undoThrough("Remove Surface");
   ASSERT_EQ(window->document()->state().cuts.surfaces.size(), 1u);
+}
+
+TEST_F(CutsTest, TransferFunctionColoursAndGradientOpacityAreUndoableEdits) {
+  openSphereSeries();
+  auto* editor = window->findChild<ui::TfEditor*>();
+  auto* gradient = window->findChild<QCheckBox*>("gradientOpacityBox");
+  ASSERT_TRUE(editor && gradient);
+  const picking::TransferFunction before = window->series()->scene.tf;
+  const int steps = history().count();
+  // Double-click the colour strip between two stops: a new stop, one step.
+  const QRectF strip = editor->colourStripRect();
+  const QPoint at(int(strip.left() + 0.37 * strip.width()), int(strip.center().y()));
+  ASSERT_LT(editor->colourStopNear(at), 0);
+  QTest::mouseDClick(editor, Qt::LeftButton, Qt::NoModifier, at);
+  ASSERT_EQ(window->series()->scene.tf.color.size(), before.color.size() + 1);
+  EXPECT_EQ(history().count(), steps + 1);
+  EXPECT_EQ(history().undoText().toStdString(), "Edit Colour");
+  // Click it: the colour dialog; choosing red makes that stop red in the scene.
+  const int stop = editor->colourStopNear(at);
+  ASSERT_GE(stop, 0);
+  QTest::mouseClick(editor, Qt::LeftButton, Qt::NoModifier, at);
+  auto* dialog = editor->findChild<QColorDialog*>("tfColourDialog");
+  ASSERT_NE(dialog, nullptr);
+  dialog->setCurrentColor(QColor(255, 0, 0));
+  dialog->accept();
+  QApplication::processEvents();
+  const auto& c = window->series()->scene.tf.color[size_t(stop)];
+  EXPECT_EQ(c[1], 1.0);
+  EXPECT_EQ(c[2], 0.0);
+  EXPECT_EQ(history().count(), steps + 2);
+  saveArtifact("tf_colour_stop");
+  // Gradient opacity on: the scene's switch (with a ramp, the TF had none), one step.
+  gradient->click();
+  EXPECT_TRUE(window->series()->scene.gradientOpacity);
+  EXPECT_FALSE(window->series()->scene.tf.gradientOpacity.points.empty());
+  EXPECT_EQ(history().undoText().toStdString(), "Gradient Opacity On");
+  history().undo();
+  EXPECT_FALSE(window->series()->scene.gradientOpacity);
+  EXPECT_FALSE(gradient->isChecked());
+  history().undo();
+  history().undo();
+  EXPECT_TRUE(ui::sameTransferFunction(window->series()->scene.tf, before)) << "undo gives the TF back exactly";
 }
 
 TEST_F(CutsTest, CutsReadBackBitEqualFromTheirJson) {
