@@ -61,8 +61,11 @@ sightline_library(NAME ui SOURCES
   segment/segment_overlay.cpp  # their cut in the MPR panes, their surface in 3D
   segment/segment_tool.cpp     # segment mode: grow from the pick, brush, edits, files
   segment/segments_dock.cpp    # the Segments dock
-  segment/seg_identity.cpp)    # whose a DICOM SEG is, before it is opened
-target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
+  segment/seg_identity.cpp     # whose a DICOM SEG is, before it is opened
+  cuts/cuts_state.cpp  # crop box, clip plane, scissors and surfaces in the document
+  cuts/cuts_json.cpp   # ... in sessions
+  cuts/cut_tools.cpp)  # ... in the 3D view and the Cuts dock
+target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::meshio Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
   Sightline::pacs Sightline::workers Sightline::segment Sightline::segment_dicom Qt5::Widgets VTK::GUISupportQt
   PRIVATE DCMTK::dcmdata)
 sightline_vtk_autoinit(sightline_ui)

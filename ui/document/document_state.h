@@ -16,6 +16,7 @@
 #include "render/oblique_frame.h"
 #include "render/plane_reslice.h"
 #include "ui/segment/segment_state.h"
+#include "ui/cuts/cuts_state.h"
 
 namespace ui {
 
@@ -51,6 +52,7 @@ struct DocumentState {
   std::array<render::Slab, 4> slabs{};       // per SlabPane
   render::ObliqueFrame oblique;              // the double-oblique planes
   std::vector<Segment> segments;             // ui/segment: masks shared between snapshots
+  CutsState cuts;                            // crop box, clip plane, scissors, surfaces (ui/cuts)
 
   bool operator==(const DocumentState& o) const;
   bool operator!=(const DocumentState& o) const { return !(*this == o); }

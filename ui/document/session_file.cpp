@@ -9,6 +9,7 @@
 #include "markups/json_file.h"
 #include "ui/segment/segment_json.h"
 #include "ui/tf_file.h"
+#include "ui/cuts/cuts_json.h"
 
 namespace ui {
 namespace {
@@ -87,6 +88,7 @@ QJsonObject documentJson(const DocumentState& d) {
   }
   o["oblique"] = QJsonObject{{"normals", normals}, {"ups", ups}};
   if (!d.segments.empty()) o["segments"] = segmentsJson(d.segments);  // ui/segment/segment_json.h
+  o["cuts"] = cutsJson(d.cuts);  // ui/cuts/cuts_json.h
   return o;
 }
 
@@ -256,6 +258,13 @@ DocumentState parseDocument(const QJsonObject& o) {
     d.segments = segmentsFromJson(array(o, "segments"));
   } catch (const std::runtime_error& e) {
     invalid(e.what());
+  }
+  if (o.contains("cuts")) {
+    try {
+      d.cuts = cutsFromJson(object(o, "cuts"));
+    } catch (const std::runtime_error& e) {
+      invalid(e.what());
+    }
   }
   return d;
 }
