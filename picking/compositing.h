@@ -12,4 +12,13 @@ namespace picking {
 double composite(const std::vector<double>& opacity, std::vector<double>& accumulated,
                  std::vector<double>* contribution = nullptr);
 
+// The CPU ray caster's compositing (vtkFixedPointVolumeRayCastMapper, 9.1): the remaining
+// opacity starts at 0x7fff; each sample with a nonzero 15-bit table entry a multiplies it,
+// rem = (rem * (0x7fff - a) + 0x7fff) >> 15, and the ray stops once rem < 0xff (A > ~0.992).
+// What it accumulates and shows is the colour, each product rounded up ((x + 0x7fff) >> 15), so
+// a white pixel ends up to ~2/255 brighter than 1 - rem: accumulated[k] is the colour a white
+// TF has after sample k (held after the stop), in [0, 1], monotone; contribution as above.
+double compositeFixedPoint(const std::vector<unsigned short>& opacity15, std::vector<double>& accumulated,
+                           std::vector<double>* contribution = nullptr);
+
 }  // namespace picking

@@ -1,5 +1,9 @@
 // Picker: clip, sample, composite once per ray, then apply the requested method.
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
 #include <stdexcept>
 
 #include "picking/baselines.h"
@@ -78,9 +82,12 @@ void pickWysiwyp(PickResult& r, const RaySegment& seg, const PickOptions& o, dou
 // (uncorrected, as VTK) opacity of that value. Every method applies its rule to that one
 // sample; WYSIWYP's interval collapses onto it.
 void pickMaximumIntensity(PickResult& r, const Scene& scene, const RaySegment& seg, const PickOptions& o) {
-  const int k = maxValueSample(scratch().samples.value);
+  const RaySamples& samples = scratch().samples;
+  const int k = maxValueSample(samples.value);
   if (k < 0) return miss(r, MissReason::NothingVisible);
-  const double alpha = scene.tf.scalarOpacity(r.maxValue);
+  // The CPU ray caster looks the maximum up in its 15-bit table (uncorrected for MIP).
+  const double alpha = scene.renderer == Renderer::Cpu ? samples.opacity15[k] / 32767.0
+                                                       : scene.tf.scalarOpacity(r.maxValue);
   r.finalOpacity = alpha;
   bool fires = alpha >= o.nothingVisibleFloor;
   MissReason why = MissReason::NothingVisible;
@@ -103,9 +110,33 @@ void pickMaximumIntensity(PickResult& r, const Scene& scene, const RaySegment& s
   }
 }
 
+template <class T>
+std::array<double, 2> rangeOf(const T* v, std::size_t n) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = v[i];
+    if (x < lo) lo = x;
+    if (x > hi) hi = x;
+  }
+  if (!(lo <= hi)) lo = hi = 0;
+  return {lo, hi};
+}
+
 }  // namespace
 
+std::vector<std::string> refusedEffects(const Scene& scene) {
+  std::vector<std::string> out;
+  if (scene.renderer == Renderer::Cpu && scene.gradientOpacity && !scene.tf.gradientOpacity.points.empty())
+    out.push_back(
+        "gradient opacity is not available with the CPU ray caster (vtkFixedPointVolumeRayCastMapper "
+        "quantises gradient magnitudes to 8 bits per voxel, which the picker does not simulate); "
+        "use the GPU renderer for it");
+  return out;
+}
+
 Picker::Picker(const Scene& scene) : scene_(scene) {
+  const std::vector<std::string> refused = refusedEffects(scene);
+  if (!refused.empty()) throw std::invalid_argument(refused.front());
   const VolumeView& v = scene.volume;
   if (v.voxels == nullptr || v.grid.dims[0] < 1 || v.grid.dims[1] < 1 || v.grid.dims[2] < 1)
     throw std::invalid_argument("the scene has no voxels");
@@ -114,10 +145,15 @@ Picker::Picker(const Scene& scene) : scene_(scene) {
   for (int a = 0; a < 3; ++a)
     if (!(v.grid.spacingMm[a] > 0) || !std::isfinite(v.grid.spacingMm[a]))
       throw std::invalid_argument("the voxel spacing must be positive");
+  if (scene_.renderer == Renderer::Cpu && !scene_.voxelRange) {
+    const std::size_t n = std::size_t(v.grid.dims[0]) * v.grid.dims[1] * v.grid.dims[2];
+    scene_.voxelRange = v.type == VoxelType::Int16 ? rangeOf(static_cast<const int16_t*>(v.voxels), n)
+                                                   : rangeOf(static_cast<const float*>(v.voxels), n);
+  }
   auto prepared = std::make_shared<Prepared>();
   prepared->frame = indexFrame(v);
   if (!prepared->frame.valid) throw std::invalid_argument("the volume's direction matrix is singular");
-  prepared->classifier = SampleClassifier(scene);
+  prepared->classifier = SampleClassifier(scene_);
   prepared_ = std::move(prepared);
 }
 
@@ -132,7 +168,14 @@ PickResult Picker::pick(const Ray& ray, const PickOptions& options) const {
   r.sEnter = seg->sEnter;
   r.sExit = seg->sExit;
   const SampleClassifier& classifier = prepared_->classifier;
-  const int n = sampleCount(*seg, classifier.stepMm);
+  int n = sampleCount(*seg, classifier.stepMm);
+  if (classifier.fixedPoint && n > 0) {
+    // vtkFixedPointVolumeRayCastMapper::ComputeRayInfo re-derives the first sample from the
+    // near plane along the dominant axis and casts nothing unless it lies at index > 0 on
+    // every axis: rays entering next to an edge where an index falls towards 0 stay blank.
+    const Vec3 first = worldToIndex(prepared_->frame, seg->at(sampleS(*seg, classifier.stepMm, 0)));
+    if (!(first.x > 0 && first.y > 0 && first.z > 0)) n = 0;
+  }
   if (n > kMaxSamplesPerRay) throw std::invalid_argument("the sample distance is too small for this volume");
   r.samples = n;
   if (n == 0) {  // the segment is shorter than the first sample's offset
@@ -151,7 +194,9 @@ PickResult Picker::pick(const Ray& ray, const PickOptions& options) const {
     return r;
   }
   const bool wantContribution = options.method == Method::MaxContribution;
-  r.finalOpacity = composite(w.samples.opacity, w.accumulated, wantContribution ? &w.contribution : nullptr);
+  r.finalOpacity = classifier.fixedPoint
+                       ? compositeFixedPoint(w.samples.opacity15, w.accumulated, wantContribution ? &w.contribution : nullptr)
+                       : composite(w.samples.opacity, w.accumulated, wantContribution ? &w.contribution : nullptr);
   auto placeSample = [&](int k, MissReason why) {
     if (k < 0) return miss(r, why);
     place(r, *seg, sampleS(*seg, classifier.stepMm, k));

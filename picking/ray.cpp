@@ -18,11 +18,13 @@ Ray rayThroughPixel(const Camera& camera, int widthPx, int heightPx, double xPx,
   const double aspect = w / h;
   if (camera.parallel) {
     const double halfH = camera.parallelScaleMm;
-    return {camera.positionLps + (xNdc * halfH * aspect) * right + (yNdc * halfH) * up, forward};
+    return {camera.positionLps + (xNdc * halfH * aspect) * right + (yNdc * halfH) * up, forward, camera.nearMm};
   }
   const double pi = std::acos(-1.0);
   const double halfH = std::tan(camera.viewAngleDeg * pi / 360.0);
-  return {camera.positionLps, forward + (xNdc * halfH * aspect) * right + (yNdc * halfH) * up};
+  const Vec3 direction = forward + (xNdc * halfH * aspect) * right + (yNdc * halfH) * up;
+  // The near plane is nearMm along forward; direction has a unit forward component.
+  return {camera.positionLps, direction, camera.nearMm * norm(direction)};
 }
 
 }  // namespace picking

@@ -14,6 +14,10 @@ using core::Vec3;
 struct Ray {
   Vec3 originLps;
   Vec3 direction;  // need not be unit length; the picker normalises it
+  // Where the renderer's ray starts, in mm along the normalised direction from originLps:
+  // the near clipping plane (0 when unknown). The CPU ray caster anchors its sample grid
+  // there; the GPU one starts at the volume's (or a clip plane's) entry instead.
+  double gridAnchorS = 0;
 };
 
 // Mirrors vtkCamera: position, focal point, view up, view angle (vertical, degrees)
@@ -25,6 +29,7 @@ struct Camera {
   double viewAngleDeg = 30.0;
   bool parallel = false;
   double parallelScaleMm = 100.0;
+  double nearMm = 0.0;  // the near clipping distance (vtkCamera::GetClippingRange()[0])
 };
 
 // The ray through a pixel centre. Pixel coordinates are device pixels with the origin

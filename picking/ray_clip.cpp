@@ -40,7 +40,11 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   RaySegment seg{ray.originLps, (1.0 / len) * ray.direction, 0, 0};
   const Vec3 o = worldToIndex(frame, seg.originLps);
   const Vec3 d = mul(frame.worldToIndex, seg.unitDirection);  // index units per mm
-  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  const bool cpu = scene.renderer == Renderer::Cpu;
+  // The CPU ray caster starts at the near plane and clips its ray to the box shrunk by 0.01
+  // voxel (vtkFixedPointVolumeRayCastMapper::ClipRayAgainstVolume).
+  const double inset = cpu ? 0.01 : 0.0;
+  double t0 = cpu ? std::max(0.0, ray.gridAnchorS) : 0.0, t1 = std::numeric_limits<double>::infinity();
   double gridStart = 0.0, gridEnd = t1;  // the same without cropping
   for (int a = 0; a < 3; ++a) {
     double lo = 0.0, hi = vol.grid.dims[a] - 1.0;
@@ -48,6 +52,10 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
     if (scene.croppingIndex) {
       lo = std::max(lo, (*scene.croppingIndex)[2 * a]);
       hi = std::min(hi, (*scene.croppingIndex)[2 * a + 1]);
+    }
+    if (cpu && hi - lo > 2 * inset) {
+      lo += inset;
+      hi -= inset;
     }
     if (!(lo <= hi) || !clipSlab(o[a], d[a], lo, hi, t0, t1)) return std::nullopt;
   }
@@ -69,8 +77,9 @@ std::optional<RaySegment> clipRay(const Scene& scene, const IndexFrame& frame, c
   seg.sEnter = t0;
   seg.sExit = t1;
   seg.sBoxExit = tBoxExit;
-  seg.exitOnClipPlane = t1 < tBoxExit;
-  seg.sGridStart = gridStart;
+  seg.exitOnClipPlane = !cpu && t1 < tBoxExit;
+  seg.sGridStart = cpu ? ray.gridAnchorS : gridStart;
+  seg.anchoredGrid = cpu;
   const Vec3 model{d.x * vol.grid.spacingMm.x, d.y * vol.grid.spacingMm.y, d.z * vol.grid.spacingMm.z};
   seg.stepScale = 1.0 / norm(model);
   return seg;

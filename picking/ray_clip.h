@@ -35,6 +35,10 @@ struct RaySegment {
   // sample distance there, so with a non-orthogonal direction matrix (gantry tilt as shear)
   // the samples lie sampleDistance * stepScale apart in LPS. 1 for orthonormal directions.
   double stepScale = 1;
+  // CPU ray caster (Renderer::Cpu): the grid is sGridStart + k * step for integer k, with
+  // sGridStart the near plane (Ray::gridAnchorS), and the first sample is the first grid
+  // point strictly after sEnter; cropping and clip planes clip the segment.
+  bool anchoredGrid = false;
   Vec3 at(double s) const { return originLps + s * unitDirection; }
 };
 

@@ -24,6 +24,9 @@ int sampleCount(const RaySegment& segment, double stepMm);
 // stepMm is the scene's sample distance; along the ray the grid is stepMm * stepScale apart.
 inline double firstSampleS(const RaySegment& segment, double sampleDistanceMm) {
   const double stepMm = sampleDistanceMm * segment.stepScale;
+  if (segment.anchoredGrid)  // CPU ray caster: 1 + int(distance / step) steps from the near plane
+    return segment.sGridStart +
+           (std::floor(std::max(0.0, segment.sEnter - segment.sGridStart) / stepMm) + 1.0) * stepMm;
   const double k0 = std::ceil((segment.sEnter - segment.sGridStart) / stepMm - kFirstSampleOffsetSteps - 1e-9);
   return segment.sGridStart + (kFirstSampleOffsetSteps + std::max(k0, 0.0)) * stepMm;
 }
@@ -41,11 +44,18 @@ struct SampleClassifier {
   PiecewiseLinear gradientOpacity;  // in voxel units
   bool useGradientOpacity = false;
   bool maximumIntensity = false;
+  // CPU ray caster (Renderer::Cpu): the 15-bit opacity table over the voxels' range and how a
+  // voxel becomes an index into it: index = scale * (voxel + shift), as
+  // vtkFixedPointVolumeRayCastMapper::UpdateColorTable builds them.
+  bool fixedPoint = false;
+  float tableShift = 0, tableScale = 1;
+  std::vector<unsigned short> opacity15;  // corrected for the step unless maximumIntensity
 };
 
 struct RaySamples {
   std::vector<double> value;    // interpolated data value (rescaled); NaN where it is not finite
   std::vector<double> opacity;  // corrected per-sample opacity (empty for maximum intensity)
+  std::vector<unsigned short> opacity15;  // CPU ray caster: the 15-bit table entry per sample
 };
 
 // Fills out (resized, not reallocated when capacity suffices) for n = sampleCount() samples.

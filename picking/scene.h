@@ -23,6 +23,12 @@ using VolumeView = core::VolumeView;
 enum class Interpolation { Nearest, Linear };
 enum class BlendMode { Composite, MaximumIntensity };
 
+// Which of VTK's ray casters draws the scene; the picker simulates that one's sampling
+// (docs/picking.md, "Two renderers"): the GPU ray caster (vtkGPUVolumeRayCastMapper) or the
+// CPU one (vtkFixedPointVolumeRayCastMapper: sample grid anchored at the near plane, 15-bit
+// fixed-point positions, interpolation, opacity tables and compositing, early termination).
+enum class Renderer { Gpu, Cpu };
+
 // Keeps the half-space the normal points into: dot(p - pointLps, normal) >= 0.
 struct ClipPlane {
   Vec3 pointLps;
@@ -39,6 +45,17 @@ struct Scene {
   // Cropping box in continuous voxel indices {imin, imax, jmin, jmax, kmin, kmax}.
   std::optional<std::array<double, 6>> croppingIndex;
   std::vector<ClipPlane> clipPlanes;
+  Renderer renderer = Renderer::Gpu;
+  // The stored voxels' {min, max} in voxel units: the CPU ray caster's tables span exactly
+  // this range (vtkDataArray::GetRange). Only the CPU model reads it; the picker computes it
+  // (one pass over the voxels) when it is absent.
+  std::optional<std::array<double, 2>> voxelRange;
 };
+
+// Effects of a scene that a renderer cannot draw in a way the picker can follow, as one
+// clear sentence each (empty: everything is drawn). The CPU ray caster refuses gradient
+// opacity: it quantises gradient magnitudes to 8 bits per voxel over a quarter of the data
+// range, which the picker does not simulate (docs/wysiwyp-consistency.md).
+std::vector<std::string> refusedEffects(const Scene& scene);
 
 }  // namespace picking

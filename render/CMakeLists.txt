@@ -4,6 +4,7 @@
 sightline_library(NAME render SOURCES
   vtk_volume.cpp
   dvr_config.cpp
+  renderer_choice.cpp  # GPU or CPU ray caster: Auto takes the CPU one on software OpenGL
   texture_partitions.cpp  # volumes beyond GL_MAX_3D_TEXTURE_SIZE drawn in blocks
   pick_camera.cpp
   mpr_geometry.cpp

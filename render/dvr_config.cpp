@@ -107,7 +107,9 @@ vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene
   return property;
 }
 
-void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene) {
+namespace {
+
+void configureGpu(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene) {
   vtkGPUVolumeRayCastMapper& mapper = *dvr.mapper;
   mapper.SetInputData(data.image);
   mapper.SetBlendMode(scene.blend == picking::BlendMode::MaximumIntensity
@@ -121,6 +123,59 @@ void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking
   mapper.SetImageSampleDistance(1.0f);
   mapper.SetUseJittering(false);
   applyPartitions(dvr, data);
+}
+
+// vtkFixedPointVolumeRayCastMapper: the same sample distance (in model coordinates, as the
+// GPU one), one ray per pixel, all cores. Its sampling is what picking simulates for
+// Renderer::Cpu (docs/picking.md); it has no 3D texture limit, so no blocks.
+void configureCpu(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene) {
+  vtkFixedPointVolumeRayCastMapper& mapper = *dvr.cpuMapper;
+  mapper.SetInputData(data.image);
+  mapper.SetBlendMode(scene.blend == picking::BlendMode::MaximumIntensity
+                          ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+                          : vtkVolumeMapper::COMPOSITE_BLEND);
+  mapper.SetAutoAdjustSampleDistances(false);
+  mapper.SetLockSampleDistanceToInputSpacing(false);
+  mapper.SetSampleDistance(static_cast<float>(scene.sampleDistanceMm));
+  mapper.SetInteractiveSampleDistance(static_cast<float>(2.0 * scene.sampleDistanceMm));
+  mapper.SetImageSampleDistance(1.0f);
+  mapper.SetMinimumImageSampleDistance(1.0f);
+  mapper.SetMaximumImageSampleDistance(4.0f);
+  mapper.SetIntermixIntersectingGeometry(1);  // the view-aligned slice and overlays end rays
+}
+
+}  // namespace
+
+void setInteractiveLod(DvrPipeline& dvr, bool on) {
+  if (dvr.cpuMapper) {
+    dvr.cpuMapper->SetAutoAdjustSampleDistances(on);
+    if (!on) dvr.cpuMapper->SetImageSampleDistance(1.0f);
+  } else if (dvr.mapper) {
+    dvr.mapper->SetImageSampleDistance(on ? 2.0f : 1.0f);
+  }
+}
+
+void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene) {
+  const bool cpu = scene.renderer == picking::Renderer::Cpu;
+  if (cpu && !dvr.cpuMapper) {
+    dvr.cpuMapper = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+    dvr.mapper = nullptr;  // releases the GPU textures with the mapper
+    dvr.partitions = {1, 1, 1};
+  } else if (!cpu && !dvr.mapper) {
+    dvr.mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    dvr.cpuMapper = nullptr;
+    dvr.partitions = {1, 1, 1};
+  }
+  dvr.renderer = scene.renderer;
+  dvr.refused = picking::refusedEffects(scene);
+  // A refused effect is not drawn (and the picker refuses the scene that asks for it).
+  picking::Scene drawn = scene;
+  if (!dvr.refused.empty()) drawn.gradientOpacity = false;
+  if (cpu)
+    configureCpu(dvr, data, drawn);
+  else
+    configureGpu(dvr, data, drawn);
+  vtkVolumeMapper& mapper = *dvr.active();
 
   if (scene.croppingIndex) {
     // Cropping planes are in model coordinates: spacing .* continuous voxel index.
@@ -149,17 +204,17 @@ void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking
     mapper.SetClippingPlanes(planes);
   }
 
-  dvr.property = volumePropertyFor(scene);
-  dvr.volume->SetMapper(dvr.mapper);
+  dvr.property = volumePropertyFor(drawn);
+  dvr.volume->SetMapper(&mapper);
   dvr.volume->SetProperty(dvr.property);
   dvr.volume->SetUserMatrix(data.modelToLps);
-  fixVtkPlaneConversion(dvr.volume, scene.croppingIndex.has_value(), !scene.clipPlanes.empty());
+  // The shader fix is the GPU ray caster's; the CPU one clips its rays in voxel space.
+  fixVtkPlaneConversion(dvr.volume, !cpu && scene.croppingIndex.has_value(), !cpu && !scene.clipPlanes.empty());
 }
 
 DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene, int max3dTextureSize) {
   DvrPipeline dvr;
   dvr.max3dTextureSize = max3dTextureSize;
-  dvr.mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
   dvr.volume = vtkSmartPointer<vtkVolume>::New();
   configureDvr(dvr, data, scene);
   return dvr;

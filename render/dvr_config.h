@@ -6,12 +6,15 @@
 // distance changes, image sample distance 1 (one ray per pixel). See
 // docs/wysiwyp-consistency.md for the VTK conventions this matches.
 #pragma once
+#include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "picking/scene.h"
 #include "render/texture_partitions.h"
@@ -20,7 +23,18 @@
 namespace render {
 
 struct DvrPipeline {
+  // The scene's renderer (picking::Scene::renderer) draws: `mapper` is the GPU ray caster
+  // (null while the CPU one draws), `cpuMapper` VTK's CPU ray caster (null while the GPU one
+  // draws); active() is the one in use.
   vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper;
+  vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> cpuMapper;
+  picking::Renderer renderer = picking::Renderer::Gpu;
+  // What the scene asks for that this renderer does not draw (picking::refusedEffects), one
+  // sentence each; the picker refuses the same scene, so callers show these instead.
+  std::vector<std::string> refused;
+  vtkVolumeMapper* active() const {
+    return cpuMapper ? static_cast<vtkVolumeMapper*>(cpuMapper) : static_cast<vtkVolumeMapper*>(mapper);
+  }
   vtkSmartPointer<vtkVolumeProperty> property;
   vtkSmartPointer<vtkVolume> volume;  // UserMatrix = M (model -> LPS)
   // The largest 3D texture the drawing context takes; a volume beyond it is drawn in blocks
@@ -29,12 +43,23 @@ struct DvrPipeline {
   std::array<int, 3> partitions{1, 1, 1};  // what the mapper was last given
 };
 
-// Builds mapper + property + prop for `data` and applies `scene` (see configureDvr).
+// Builds mapper + property + prop for `data` and applies `scene` (see configureDvr), with the
+// ray caster scene.renderer names.
 DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene,
                     int max3dTextureSize = kGuaranteed3dTextureSize);
 
-// Re-applies a changed scene to an existing pipeline (TF edits, cropping, clip planes...).
+// Re-applies a changed scene to an existing pipeline (TF edits, cropping, clip planes...);
+// a changed scene.renderer swaps the mapper. CPU ray caster: sample distance, image sample
+// distance 1 and no automatic adjustment (the still, picked frame), cropping and clip planes
+// as for the GPU one; its level of detail while dragging is setInteractiveLod's.
+
 void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene);
+
+// While the camera is dragged (on = true) the CPU ray caster adjusts its image sample distance
+// to the interactor's desired update rate and samples at twice the distance along the ray
+// (VTK's AutoAdjustSampleDistances / InteractiveSampleDistance); off restores the still scene.
+// The GPU ray caster casts one ray per 2x2 pixels instead. Picks follow a still render only.
+void setInteractiveLod(DvrPipeline& dvr, bool on);
 
 // The TF pieces as VTK functions (colour white where the TF has none).
 vtkSmartPointer<vtkVolumeProperty> volumePropertyFor(const picking::Scene& scene);

@@ -7,6 +7,8 @@
 #pragma once
 #include <vtkRenderer.h>
 
+#include <array>
+
 #include "picking/ray.h"
 
 namespace render {
@@ -14,8 +16,15 @@ namespace render {
 // The renderer's active camera as picking's camera (LPS mm, since VTK world = LPS).
 picking::Camera cameraFrom(vtkRenderer* renderer);
 
+// VTK's CPU ray caster draws its image (one ray per pixel of the part in use) as a texture whose
+// first and last texel centres sit on the quad's edges, so viewport pixel m shows, linearly
+// blended, the rays at m' + 0.5 - (m' + 0.5) / N (m' = m - the image's origin, N its width in
+// use): up to half a pixel inwards. This maps a pixel-centre position (viewport px from the
+// top-left) to where the ray it shows is cast; unchanged when no CPU ray caster draws.
+std::array<double, 2> cpuDisplayedPixel(vtkRenderer* renderer, double xPx, double yPx);
+
 // Ray through the centre of device pixel (column i, row j), counted from the top-left of
-// the renderer's viewport.
+// the renderer's viewport: the ray the pixel shows (cpuDisplayedPixel for the CPU ray caster).
 picking::Ray rayThroughViewportPixel(vtkRenderer* renderer, int i, int j);
 
 // Ray for a click at (xLogical, yLogical) in Qt logical pixels relative to the widget's

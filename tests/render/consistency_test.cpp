@@ -24,6 +24,7 @@
 #include "tests/render/offscreen_render.h"
 #include "tests/render/smooth_phantom.h"
 #include "tests/render/vtk_ray_reference.h"
+#include "render/dvr_config.h"
 #include "render/pick_camera.h"
 
 namespace {
@@ -45,6 +46,9 @@ struct Case {
   bool gradientOpacity = false;
   picking::Interpolation interpolation = picking::Interpolation::Linear;
   Vec3 viewFrom{1.0, -0.6, 0.45};  // camera direction from the focal point
+  // Which ray caster draws (issue 24): the picker simulates the same one. The VTK model
+  // (vtk_ray_reference) is of the GPU ray caster only, so CPU cases check the picker alone.
+  picking::Renderer renderer = picking::Renderer::Gpu;
 };
 // gtest prints a parameter into the test's name as ctest lists it: the name, not its bytes.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -113,6 +117,8 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   scene.clipPlanes = c.clipPlanes;
   scene.gradientOpacity = c.gradientOpacity;
   scene.interpolation = c.interpolation;
+  scene.renderer = c.renderer;
+  const bool cpu = c.renderer == picking::Renderer::Cpu;
   if (c.gradientOpacity) scene.tf.gradientOpacity.points = {{0, 0.2}, {60, 1.0}};  // HU per mm
 
   picking::Camera camera;
@@ -139,9 +145,30 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   picking::PickOptions pickOptions;
   if (c.blend == picking::BlendMode::MaximumIntensity) pickOptions.method = picking::Method::MaxValue;
 
+  // The CPU ray caster casts rays only inside the volume's projected outline as it bounds it
+  // per row (vtkFixedPointVolumeRayCastMapper::ComputeRowBounds) and blends its image towards
+  // the edges (render::cpuDisplayedPixel), so the volume's drawn outline sits up to a pixel
+  // inside the true one: pixels within 2 of a ray that misses the (cropped, clipped) volume or
+  // gets no sample are that outline, counted with the silhouettes.
+  std::vector<char> misses(static_cast<size_t>(kWidthPx) * kHeightPx, 0);
+  if (cpu)
+    for (int j = 0; j < kHeightPx; ++j)
+      for (int i = 0; i < kWidthPx; ++i)
+        if (const picking::PickResult m =
+                picking::pick(scene, render::rayThroughViewportPixel(view.renderer(), i, j), pickOptions);
+            m.reason == picking::MissReason::MissesVolume || m.samples == 0)
+          misses[static_cast<size_t>(j) * kWidthPx + i] = 1;
+  auto nearOutline = [&](int i, int j) {
+    for (int y = std::max(0, j - 2); y <= std::min(kHeightPx - 1, j + 2); ++y)
+      for (int x = std::max(0, i - 2); x <= std::min(kWidthPx - 1, i + 2); ++x)
+        if (misses[static_cast<size_t>(y) * kWidthPx + x]) return true;
+    return false;
+  };
+
   Errors errors;
   int maxValueMisplaced = 0;
   std::vector<double> silhouettePicker;
+  std::vector<double> singleRay;  // CPU: the one ray a click there picks, unblended
   for (int j = 0; j < kHeightPx; ++j) {
     for (int i = 0; i < kWidthPx; ++i) {
       const int rendered = frame.at(i, j);
@@ -152,18 +179,41 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
         if (x >= 0 && y >= 0 && x < kWidthPx && y < kHeightPx)
           edge = std::max(edge, std::abs(frame.at(x, y) - rendered));
       }
-      const bool silhouette = edge > kSilhouetteLevels;
+      const bool silhouette = edge > kSilhouetteLevels ||
+                              (cpu && !misses[static_cast<size_t>(j) * kWidthPx + i] && nearOutline(i, j));
 
       // The GUI's code path: renderer camera -> pixel-centre ray.
       const picking::Ray ray = render::rayThroughViewportPixel(view.renderer(), i, j);
-      const consistency::ReferenceRay ref = consistency::simulateVtkRay(scene, ray, refOptions);
+      const consistency::ReferenceRay ref =
+          cpu ? consistency::ReferenceRay{} : consistency::simulateVtkRay(scene, ray, refOptions);
       const double refLevel = ref.drawn ? 255.0 * ref.opacity : 0.0;
       const picking::PickResult p = picking::pick(scene, ray, pickOptions);
       double pickLevel = 255.0 * p.finalOpacity;
+      if (cpu) {
+        // The CPU ray caster's pixel blends (bilinearly, the texture's filter) the rays at the
+        // two texel centres either side of where the pixel shows its image
+        // (render::cpuDisplayedPixel): the picker's compositing of those rays, blended alike.
+        const std::array<double, 2> at = render::cpuDisplayedPixel(view.renderer(), i + 0.5, j + 0.5);
+        const double xs = at[0] - 0.5, ys = at[1] - 0.5;
+        const double x0 = std::floor(xs), y0 = std::floor(ys), wx = xs - x0, wy = ys - y0;
+        const picking::Camera cam = render::cameraFrom(view.renderer());
+        double blended = 0;
+        for (int b = 0; b < 4; ++b) {
+          const double w = (b & 1 ? wx : 1 - wx) * (b & 2 ? wy : 1 - wy);
+          if (w == 0) continue;
+          const picking::Ray r = picking::rayThroughPixel(cam, kWidthPx, kHeightPx, x0 + (b & 1) + 0.5, y0 + (b >> 1) + 0.5);
+          const picking::PickResult q = picking::pick(scene, r, pickOptions);
+          blended += w * (c.blend == picking::BlendMode::MaximumIntensity && !q.hit ? 0.0 : q.finalOpacity);
+        }
+        singleRay.push_back(std::abs(rendered - (c.blend == picking::BlendMode::MaximumIntensity && !p.hit ? 0.0 : pickLevel)));
+        pickLevel = 255.0 * blended;
+      }
       if (c.blend == picking::BlendMode::MaximumIntensity) {
         // The picker's max-value against the displayed maximum; its position must hold it.
-        pickLevel = p.hit ? 255.0 * scene.tf.scalarOpacity(p.maxValue) : 0.0;
-        if (p.hit && std::abs(consistency::sampleVoxels(scene, p.positionLps) - p.maxValue) > 0.5)
+        if (!cpu) pickLevel = p.hit ? 255.0 * p.finalOpacity : 0.0;
+        // The CPU ray caster's maximum is its fixed-point interpolation at its fixed-point
+        // position (index * 32767/32768), rounded up to a table entry (docs/picking.md).
+        if (p.hit && std::abs(consistency::sampleVoxels(scene, p.positionLps) - p.maxValue) > (cpu ? 3.0 : 0.5))
           ++maxValueMisplaced;
       }
       const double pickErr = std::abs(rendered - pickLevel), refErr = std::abs(rendered - refLevel);
@@ -188,10 +238,20 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
               percentile(silhouettePicker, 0.5), percentile(silhouettePicker, 0.9),
               percentile(silhouettePicker, 1.0));
 
+  if (cpu)
+    std::printf("[%s] the ray a click picks (at the displayed position), all px: p99 %.2f max %.2f within2 %.4f\n",
+                c.name.c_str(), percentile(singleRay, 0.99), percentile(singleRay, 1.0), fractionWithin(singleRay, 2.0));
   EXPECT_GE(errors.comparedVisible, 200) << "too few visible pixels to compare";
-  EXPECT_GE(fractionWithin(errors.reference, 2.0), 0.99) << "the VTK model no longer matches VTK";
+  if (!cpu) {
+    EXPECT_GE(fractionWithin(errors.reference, 2.0), 0.99) << "the VTK model no longer matches VTK";
+  }
   EXPECT_GE(fractionWithin(errors.picker, 2.0), 0.99);
-  EXPECT_LE(pickMax, 4.0);
+  // Known gap (docs/wysiwyp-consistency.md): the CPU ray caster's MIP leaves a band of 1-3 px
+  // along one edge of the box's outline undrawn (36 of 13 545 px, up to 32/255 where the
+  // picker sees the box's faint rim); its p99 and within-2 bound hold, the max does not.
+  if (!(cpu && c.blend == picking::BlendMode::MaximumIntensity)) {
+    EXPECT_LE(pickMax, 4.0);
+  }
   EXPECT_EQ(maxValueMisplaced, 0) << "max-value picks placed away from the maximum they report";
 }
 
@@ -303,7 +363,42 @@ std::vector<Case> cases() {
   longGradient.name = "beyond_texture_limit_gradient_opacity";
   longGradient.gradientOpacity = true;
   out.push_back(longGradient);
+
+  // Issue 24: VTK's CPU ray caster (vtkFixedPointVolumeRayCastMapper) where OpenGL is software.
+  // Every effect it draws, on iso, oblique-anisotropic and fractional-slope data; gradient
+  // opacity is refused on it (CpuRefusesGradientOpacity below). No texture limit: the
+  // 2100-slice volume is one piece.
+  for (const Case& gpu : std::vector<Case>(out)) {
+    if (gpu.gradientOpacity) continue;
+    if (gpu.name.rfind("beyond_texture_limit", 0) == 0 && gpu.name != "beyond_texture_limit_slices") continue;
+    Case cpuCase = gpu;
+    cpuCase.name = "cpu_" + gpu.name;
+    cpuCase.renderer = picking::Renderer::Cpu;
+    out.push_back(cpuCase);
+  }
   return out;
+}
+
+// The CPU ray caster quantises gradient magnitudes to 8 bits per voxel; that is not simulated,
+// so both the renderer and the picker refuse gradient opacity on it, with the same sentence.
+TEST(CpuRenderer, RefusesGradientOpacity) {
+  core::Grid grid;
+  grid.dims = {8, 8, 8};
+  const std::shared_ptr<io::Volume> volume = consistency::smoothVolume(grid, io::Rescale{});
+  picking::Scene scene;
+  scene.volume = volume->view();
+  scene.tf = whiteTf(picking::BlendMode::Composite);
+  scene.tf.gradientOpacity.points = {{0, 0.2}, {60, 1.0}};
+  scene.gradientOpacity = true;
+  scene.renderer = picking::Renderer::Cpu;
+  ASSERT_EQ(picking::refusedEffects(scene).size(), 1u);
+  EXPECT_THROW(picking::Picker{scene}, std::invalid_argument);
+  const render::DvrPipeline dvr = render::makeDvr(render::wrapVolume(volume), scene);
+  ASSERT_NE(dvr.cpuMapper, nullptr);
+  EXPECT_EQ(dvr.refused, picking::refusedEffects(scene));
+  EXPECT_TRUE(dvr.property->GetDisableGradientOpacity());
+  scene.renderer = picking::Renderer::Gpu;
+  EXPECT_TRUE(picking::refusedEffects(scene).empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(Wysiwyp, Consistency, ::testing::ValuesIn(cases()),

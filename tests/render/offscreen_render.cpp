@@ -48,19 +48,21 @@ Frame OffscreenView::render(const render::VtkVolume& data, const picking::Scene&
   const double* dop = c->GetDirectionOfProjection();
   f.viewDirection = {dop[0], dop[1], dop[2]};
   f.farPlanePointLps = camera.positionLps + c->GetClippingRange()[1] * f.viewDirection;
-  if (dvr.mapper->GetCropping()) {
+  if (dvr.active()->GetCropping()) {
     std::array<double, 6> planes{};
-    dvr.mapper->GetCroppingRegionPlanes(planes.data());
+    dvr.active()->GetCroppingRegionPlanes(planes.data());
     f.croppingPlanesModel = planes;
   }
-  if (vtkPlaneCollection* planes = dvr.mapper->GetClippingPlanes()) {
+  if (vtkPlaneCollection* planes = dvr.active()->GetClippingPlanes()) {
     for (int n = 0; n < planes->GetNumberOfItems(); ++n) {
       vtkPlane* p = planes->GetItem(n);
       f.clipPlanesLps.push_back({{p->GetOrigin()[0], p->GetOrigin()[1], p->GetOrigin()[2]},
                                  {p->GetNormal()[0], p->GetNormal()[1], p->GetNormal()[2]}});
     }
   }
-  renderer_->RemoveAllViewProps();
+  // The volume stays until the next render: the CPU ray caster's rays are found through it
+  // (render::cpuDisplayedPixel).
+  dvr_ = std::make_shared<render::DvrPipeline>(std::move(dvr));
   return f;
 }
 

@@ -2,6 +2,7 @@
 // reads the pixels back, so the test sees exactly what the GUI would draw.
 #pragma once
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -36,6 +37,7 @@ class OffscreenView {
  private:
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
+  std::shared_ptr<void> dvr_;  // the last frame's pipeline (render::DvrPipeline)
 };
 
 }  // namespace consistency
