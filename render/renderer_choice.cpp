@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cctype>
 
-#include <vtkOpenGLRenderWindow.h>
-#include <vtk_glew.h>
 
 namespace render {
 
@@ -63,15 +61,6 @@ RendererDecision decideRenderer(RendererChoice choice, const std::string& glRend
       break;
   }
   return d;
-}
-
-std::string glRendererName(vtkRenderWindow* window) {
-  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
-  if (gl == nullptr) return {};
-  gl->MakeCurrent();
-  if (!gl->IsCurrent()) return {};
-  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return name ? std::string(name) : std::string();
 }
 
 }  // namespace render

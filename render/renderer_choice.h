@@ -4,14 +4,12 @@
 // the GPU ray caster's shader runs on the CPU at a fraction of the speed of VTK's own
 // multi-threaded CPU ray caster (vtkFixedPointVolumeRayCastMapper, ~17x on 512^3 on the 2-core
 // VMs here), so Auto takes the CPU one there and the GPU one on hardware OpenGL. The picker
-// simulates whichever draws (picking::Scene::renderer). No Qt; the GL query needs a context.
+// simulates whichever draws (picking::Scene::renderer). No Qt, no OpenGL: the caller reads GL_RENDERER (ui/rendering_panel.cpp).
 #pragma once
 #include <optional>
 #include <string>
 
 #include "picking/scene.h"
-
-class vtkRenderWindow;
 
 namespace render {
 
@@ -36,8 +34,5 @@ bool isSoftwareGl(const std::string& glRenderer);
 // Auto: CPU where the GL renderer is software, GPU where it is hardware, GPU when unknown
 // (no context: the default of the CLI, which has none; docs/picking.md). Gpu / Cpu: as asked.
 RendererDecision decideRenderer(RendererChoice choice, const std::string& glRenderer);
-
-// GL_RENDERER of the window's context; empty when it has none yet.
-std::string glRendererName(vtkRenderWindow* window);
 
 }  // namespace render

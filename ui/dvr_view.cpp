@@ -28,10 +28,6 @@ namespace {
 // Mouse travel (logical pixels) below which a press and release count as a click, not a
 // rotation: about what a steady hand moves during a click.
 constexpr int kClickSlopPx = 4;
-// While the camera is being dragged the DVR casts one ray per 2x2 pixels (a quarter of the
-// work; llvmpipe needs it). A pick only follows a click without drag, after the full-quality
-// still render, so what is picked is always what the still image shows.
-constexpr float kInteractiveImageSampleDistance = 2.0f;
 
 vtkSmartPointer<vtkOrientationMarkerWidget> makeOrientationCube(vtkRenderWindowInteractor* interactor) {
   // Faces named by the patient direction they face (LPS: +x left, +y posterior, +z superior).
@@ -190,7 +186,11 @@ void DvrView::render() {
 void DvrView::onInteraction(vtkObject*, unsigned long event, void*) {
   if (!vtk_->dvr) return;
   const bool interacting = event == vtkCommand::StartInteractionEvent;
-  vtk_->dvr->mapper->SetImageSampleDistance(interacting ? kInteractiveImageSampleDistance : 1.0f);
+  // VTK's own level of detail while the camera is dragged (render::setInteractiveLod: the CPU
+  // ray caster meets the interactor's desired update rate, the GPU one casts one ray per 2x2
+  // pixels). A pick only follows a click without drag, after the full-quality still render,
+  // so what is picked is always what the still image shows.
+  render::setInteractiveLod(*vtk_->dvr, interacting);
   if (!interacting) render();
 }
 

@@ -748,8 +748,11 @@ void MainWindow::showHelp() {
 void MainWindow::showAbout() {
   QMessageBox::about(this, "About Sightline",
                      QString("<b>Sightline %1</b><p>MPR workstation with visibility-based picking "
-                             "(WYSIWYP): click what you see in the 3D view to place a slice through it.</p>")
-                         .arg(QApplication::applicationVersion()));
+                             "(WYSIWYP): click what you see in the 3D view to place a slice through it.</p>"
+                             "<p>3D view: %2<br>%3</p>")
+                         .arg(QApplication::applicationVersion(),
+                              QString::fromStdString(render::rendererName(rendererDecision().renderer)),
+                              QString::fromStdString(rendererDecision().reason).toHtmlEscaped()));
 }
 
 }  // namespace ui

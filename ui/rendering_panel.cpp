@@ -8,10 +8,15 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QMessageBox>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QToolButton>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "ui/open_series.h"
 #include "ui/tf_editor.h"
@@ -22,7 +27,57 @@ namespace ui {
 namespace {
 const char* kTfFilter = "Transfer functions (*.json)";
 constexpr int kQualityCount = static_cast<int>(render::kQualities.size());
+
+struct RendererState {
+  render::RendererChoice choice = render::RendererChoice::Auto;
+  std::optional<std::string> glRenderer;  // probed once
+  std::optional<render::RendererDecision> decision;
+};
+RendererState& rendererState() {
+  static RendererState state;
+  return state;
+}
+
+// GL_RENDERER of a throw-away Qt context on the default format: what the 3D view gets.
+std::string probeGlRenderer() {
+  QOffscreenSurface surface;
+  surface.create();
+  QOpenGLContext context;
+  if (!context.create() || !context.makeCurrent(&surface)) return {};
+  const auto* name = reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+  std::string out = name ? name : "";
+  context.doneCurrent();
+  return out;
+}
+
+// The stored voxels' range from the series' histogram (exact: it is binned over the voxels'
+// min and max), so the picker need not scan the volume for the CPU ray caster's tables.
+std::array<double, 2> voxelRangeOf(const OpenSeries& s) {
+  const core::Rescale& r = s.scene.volume.rescale;
+  double a = (s.histogram.minValue - r.intercept) / r.slope, b = (s.histogram.maxValue - r.intercept) / r.slope;
+  if (a > b) std::swap(a, b);
+  if (s.scene.volume.type == core::VoxelType::Int16) a = std::round(a), b = std::round(b);
+  return {a, b};
+}
 }  // namespace
+
+void setRendererChoice(render::RendererChoice choice) {
+  RendererState& st = rendererState();
+  if (st.decision && st.choice == choice) return;
+  st.choice = choice;
+  st.decision.reset();
+}
+
+const render::RendererDecision& rendererDecision() {
+  RendererState& st = rendererState();
+  if (!st.decision) {
+    if (!st.glRenderer && st.choice == render::RendererChoice::Auto) st.glRenderer = probeGlRenderer();
+    st.decision = render::decideRenderer(st.choice, st.glRenderer.value_or(""));
+    std::fprintf(stderr, "sightline: 3D renderer: %s: %s\n", render::rendererName(st.decision->renderer).c_str(),
+                 st.decision->reason.c_str());
+  }
+  return *st.decision;
+}
 
 RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
   buildActions();
@@ -80,6 +135,28 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     emit sceneChanged();
   });
   form->addRow("Blend", blendBox_);
+  rendererBox_ = new QComboBox;
+  rendererBox_->setObjectName("rendererBox");
+  rendererBox_->addItems({"Auto", "GPU ray caster", "CPU ray caster"});
+  rendererBox_->setToolTip(
+      "Auto: VTK's CPU ray caster where OpenGL is software (llvmpipe, softpipe, SwiftShader), the GPU ray "
+      "caster on hardware OpenGL. The picker simulates whichever draws.");
+  rendererBox_->setCurrentIndex(static_cast<int>(rendererState().choice));
+  connect(rendererBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
+    if (i < 0 || i > 2) return;
+    setRendererChoice(static_cast<render::RendererChoice>(i));
+    const render::RendererDecision& d = rendererDecision();
+    emit message(QString("3D view: %1 (%2)")
+                     .arg(QString::fromStdString(render::rendererName(d.renderer)), QString::fromStdString(d.reason)),
+                 8000);
+    if (!series_ || series_->scene.renderer == d.renderer) return;
+    series_->scene.renderer = d.renderer;
+    // Back on the GPU ray caster, the TF's gradient opacity is drawn again.
+    series_->scene.gradientOpacity = !series_->scene.tf.gradientOpacity.points.empty();
+    refuseWhatTheRendererCannotDraw();
+    emit sceneChanged();
+  });
+  form->addRow("Renderer", rendererBox_);
   setSeries(nullptr);
 }
 
@@ -111,6 +188,13 @@ void RenderingPanel::setSeries(std::shared_ptr<OpenSeries> series) {
   series_ = std::move(series);
   for (QAction* a : {openAction_, saveAction_}) a->setEnabled(series_ != nullptr);
   if (!series_) return;
+  series_->scene.renderer = rendererDecision().renderer;
+  series_->scene.voxelRange = voxelRangeOf(*series_);
+  refuseWhatTheRendererCannotDraw();
+  {
+    const QSignalBlocker b(rendererBox_);
+    rendererBox_->setCurrentIndex(static_cast<int>(rendererState().choice));
+  }
   const std::string& name = series_->scene.tf.name;
   preset_ = sameTransferFunction(series_->scene.tf, picking::preset(name)) ? std::optional(name) : std::nullopt;
   quality_ = render::qualityOf(series_->scene.sampleDistanceMm, series_->minSpacingMm);
@@ -123,12 +207,22 @@ void RenderingPanel::setSeries(std::shared_ptr<OpenSeries> series) {
   blendBox_->setCurrentIndex(series_->scene.blend == picking::BlendMode::MaximumIntensity ? 1 : 0);
 }
 
+void RenderingPanel::refuseWhatTheRendererCannotDraw() {
+  const std::vector<std::string> refused = picking::refusedEffects(series_->scene);
+  if (refused.empty()) return;
+  // Only gradient opacity is ever refused (picking::refusedEffects): off for the renderer and
+  // the picker alike, and said so.
+  series_->scene.gradientOpacity = false;
+  emit message(QString::fromStdString("Not drawn: " + refused.front()), 10000);
+}
+
 void RenderingPanel::setPreset(const std::string& name) { setTransferFunction(picking::preset(name)); }
 
 void RenderingPanel::setTransferFunction(const picking::TransferFunction& tf) {
   if (!series_) return;
   series_->scene.tf = tf;
   series_->scene.gradientOpacity = !tf.gradientOpacity.points.empty();
+  refuseWhatTheRendererCannotDraw();
   if (tf.sampleDistanceMm > 0) {
     series_->scene.sampleDistanceMm = tf.sampleDistanceMm;
     quality_ = render::qualityOf(tf.sampleDistanceMm, series_->minSpacingMm);

@@ -1,5 +1,5 @@
 // The Rendering dock: transfer-function preset, TF file Open/Save, the opacity editor,
-// shading, quality and blend mode. It is the one writer of the open series' scene: every
+// shading, quality, blend mode and the renderer (Auto / GPU / CPU ray caster). It is the one writer of the open series' scene: every
 // change updates the scene and emits sceneChanged, after which the window re-applies it to
 // the DVR, so the renderer and the picker never drift apart. What the boxes show is held
 // explicitly (the preset in use or none, the quality or none) rather than recovered by
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "picking/transfer_function.h"
+#include "render/renderer_choice.h"
 #include "render/sample_quality.h"
 
 class QAction;
@@ -21,6 +22,13 @@ namespace ui {
 
 class TfEditor;
 struct OpenSeries;
+
+// The 3D view's ray caster for this process (issue 24): `sightline --renderer` sets the choice
+// before the window opens, the dock's Renderer box changes it. Auto needs the OpenGL renderer
+// string, probed once through a Qt OpenGL context (the kind QVTKOpenGLNativeWidget draws with).
+// Each new decision is logged on stderr ("sightline: 3D renderer: ...").
+void setRendererChoice(render::RendererChoice choice);
+const render::RendererDecision& rendererDecision();
 
 class RenderingPanel : public QWidget {
   Q_OBJECT
@@ -56,6 +64,8 @@ class RenderingPanel : public QWidget {
   void showPreset();   // the preset in use, or "Custom: NAME"
   void showQuality();  // the quality in use, or the TF's own sample distance
   void showError(const QString& message);
+  // Turns off what the scene's renderer cannot draw (picking::refusedEffects) and says so.
+  void refuseWhatTheRendererCannotDraw();
 
   std::shared_ptr<OpenSeries> series_;
   std::optional<std::string> preset_;       // the preset in use, unedited; none = custom
@@ -67,6 +77,7 @@ class RenderingPanel : public QWidget {
   QCheckBox* shadeBox_ = nullptr;
   QComboBox* qualityBox_ = nullptr;
   QComboBox* blendBox_ = nullptr;
+  QComboBox* rendererBox_ = nullptr;  // Auto / GPU / CPU (objectName rendererBox)
 };
 
 }  // namespace ui

@@ -1,5 +1,5 @@
 // sightline: the workstation. Without a folder it opens the built-in demo series.
-//   sightline [DIR] [--preset NAME | --tf FILE.json]
+//   sightline [DIR] [--preset NAME | --tf FILE.json] [--renderer auto|gpu|cpu]
 //             [--screenshot FILE.png [--pick X Y [--layout picked-plane] [--slab-from-pick]]]
 // --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
 // view's top-left, like a mouse click), writes the whole window and exits.
@@ -12,7 +12,9 @@
 #include <string>
 
 #include "picking/transfer_function.h"
+#include "render/renderer_choice.h"
 #include "ui/main_window.h"
+#include "ui/rendering_panel.h"
 #include "ui/tf_file.h"
 
 namespace {
@@ -25,10 +27,11 @@ struct Options {
   bool slabFromPick = false;
   std::string preset;
   std::optional<picking::TransferFunction> tf;  // --tf, read before any window opens
+  render::RendererChoice renderer = render::RendererChoice::Auto;
 };
 
 const char* kUsage =
-    "usage: sightline [DIR] [--preset NAME | --tf FILE.json]\n"
+    "usage: sightline [DIR] [--preset NAME | --tf FILE.json] [--renderer auto|gpu|cpu]\n"
     "                 [--screenshot FILE.png [--pick X Y [--layout picked-plane] [--slab-from-pick]]]\n"
     "\n"
     "  DIR                 a DICOM folder (or one volume file) to open; without it the demo study\n"
@@ -36,6 +39,9 @@ const char* kUsage =
     "                      ct-foggy, mr-default, ...)\n"
     "  --tf FILE.json      the 3D view's transfer function from a file (as File > Save Transfer\n"
     "                      Function writes it and sightline-cli pick --tf reads it)\n"
+    "  --renderer NAME     the 3D view's ray caster: auto (the default: VTK's CPU ray caster where\n"
+    "                      OpenGL is software, llvmpipe / softpipe / SwiftShader, else the GPU one),\n"
+    "                      gpu or cpu; the choice and its reason go to stderr and Help > About\n"
     "  --screenshot FILE   render, write the whole window to FILE (PNG) and exit\n"
     "  --pick X Y          before the screenshot, click-to-slice at pixel (X, Y) of the 3D view\n"
     "                      (logical pixels from its top-left corner, like a mouse click)\n"
@@ -79,6 +85,11 @@ std::optional<int> parse(int argc, char** argv, Options& options) {
       } catch (const std::exception& e) {
         return fail(e.what(), 1);  // like a failed load
       }
+    } else if (arg == "--renderer") {
+      if (i + 1 >= argc) return fail("--renderer needs a name: auto, gpu or cpu");
+      const auto choice = render::parseRendererChoice(argv[++i]);
+      if (!choice) return fail(std::string("unknown renderer ") + argv[i] + ": auto, gpu or cpu");
+      options.renderer = *choice;
     } else if (arg == "--pick") {
       if (i + 2 >= argc) return fail("--pick needs two numbers: X Y");
       bool okX = false, okY = false;
@@ -157,6 +168,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("Sightline");
   QApplication::setApplicationVersion(SIGHTLINE_VERSION);
 
+  ui::setRendererChoice(options.renderer);
+  ui::rendererDecision();  // decided (and logged) before the first series opens
   ui::MainWindow window;
   const bool scripted = !options.screenshot.isEmpty();
   if (scripted) {
