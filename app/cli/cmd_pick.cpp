@@ -1,5 +1,6 @@
 // sightline-cli pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]
-//   [--position front|centre] [--sample-distance MM] [--series UID] [--json] [--sr FILE.dcm]
+//   [--position front|centre] [--sample-distance MM] [--renderer gpu|cpu] [--series UID] [--json]
+//   [--sr FILE.dcm]
 // Casts one ray (LPS mm) through the series and prints what the chosen method picks;
 // --sr also writes the pick as a DICOM SR Measurement Report (pacs/sr_writer.h).
 #include <QJsonArray>
@@ -25,6 +26,7 @@ struct PickArgs {
   bool haveRay = false, json = false;
   picking::PickOptions options;
   double sampleDistanceMm = 0;  // 0: the TF file's, else the GUI's default
+  std::optional<picking::Renderer> renderer;  // none: what the workstation would use here
 };
 
 PickArgs parse(const cli::Args& args) {
@@ -60,6 +62,11 @@ PickArgs parse(const cli::Args& args) {
     } else if (a == "--sample-distance") {
       p.sampleDistanceMm = cli::parseNumber(a, value(i));
       if (!(p.sampleDistanceMm >= 1e-3)) throw std::runtime_error("--sample-distance must be at least 0.001 mm");
+    } else if (a == "--renderer") {
+      const std::string& v = value(i);
+      if (v == "gpu") p.renderer = picking::Renderer::Gpu;
+      else if (v == "cpu") p.renderer = picking::Renderer::Cpu;
+      else throw std::runtime_error("--renderer must be gpu or cpu, got '" + v + "'");
     } else if (a == "--series") {
       p.seriesUid = value(i);
     } else if (a == "--json") {
@@ -82,9 +89,11 @@ PickArgs parse(const cli::Args& args) {
 
 QJsonArray xyz(core::Vec3 v) { return {v.x, v.y, v.z}; }
 
-QJsonObject toJson(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid) {
+QJsonObject toJson(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid,
+                   picking::Renderer renderer) {
   QJsonObject o;
   o["hit"] = r.hit;
+  o["renderer"] = renderer == picking::Renderer::Cpu ? "cpu" : "gpu";
   o["method"] = picking::methodName(a.options.method);
   o["series_uid"] = QString::fromStdString(seriesUid);
   if (!r.hit) o["reason"] = picking::missReasonText(r.reason);
@@ -140,10 +149,13 @@ int cli::runPick(const Args& args) {
   // Bad TF input fails before the (slower) load; without one, the GUI's default preset.
   std::optional<picking::TransferFunction> tf = cli::chosenTransferFunction(a.presetName, a.tfFile);
   const auto volume = loadPickVolume(a.dir, a.seriesUid);
-  const picking::Scene scene = pickScene(*volume, std::move(tf), a.sampleDistanceMm);
+  picking::Scene scene = pickScene(*volume, std::move(tf), a.sampleDistanceMm);
+  scene.renderer = a.renderer ? *a.renderer : cli::workstationRenderer();
+  // A ray's sample grid anchor (the near plane) is unknown here: the CPU ray caster's grid is
+  // taken to start at the ray origin, so give the origin on the near plane (docs/picking.md).
   const picking::PickResult r = picking::Picker(scene).pick(a.ray, a.options);
   if (a.json)
-    std::printf("%s\n", QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).constData());
+    std::printf("%s\n", QJsonDocument(toJson(a, r, volume->seriesUid, scene.renderer)).toJson(QJsonDocument::Compact).constData());
   else
     printText(a, r);
   if (!a.srFile.empty()) writeSr(a, r, *volume);

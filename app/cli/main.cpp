@@ -24,7 +24,8 @@ const Command kCommands[] = {
     {"info", "sightline-info", "info DIR [--json] [--stats]"},
     {"pick", "sightline-imaging",
      "pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]\n"
-     "       [--position front|centre] [--sample-distance MM] [--series UID] [--json] [--sr FILE.dcm]"},
+     "       [--position front|centre] [--sample-distance MM] [--renderer gpu|cpu] [--series UID] [--json]\n"
+     "       [--sr FILE.dcm]"},
     {"bench-pick", "sightline-imaging",
      "bench-pick DIR [--rays N] [--sample-distance MM] [--preset NAME] [--series UID] [--json]\n"
      "       [--sample-distances VOXELS,... [--neighbourhood-sizes K,...]]"},

@@ -3,7 +3,23 @@
 #include "cli/volume_loading.h"
 #include "ui/tf_file.h"
 
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
 namespace cli {
+
+picking::Renderer workstationRenderer() {
+  const char* software = std::getenv("LIBGL_ALWAYS_SOFTWARE");
+  if (software && std::strcmp(software, "0") != 0 && *software) return picking::Renderer::Cpu;
+  if (const char* driver = std::getenv("GALLIUM_DRIVER"))
+    if (!std::strcmp(driver, "llvmpipe") || !std::strcmp(driver, "softpipe")) return picking::Renderer::Cpu;
+  std::error_code ec;
+  if (std::filesystem::exists("/dev/nvidiactl", ec)) return picking::Renderer::Gpu;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/dri", ec))
+    if (entry.path().filename().string().rfind("renderD", 0) == 0) return picking::Renderer::Gpu;
+  return picking::Renderer::Cpu;
+}
 
 std::optional<picking::TransferFunction> chosenTransferFunction(const std::string& presetName,
                                                                 const std::string& tfFile) {

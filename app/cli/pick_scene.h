@@ -18,4 +18,10 @@ std::optional<picking::TransferFunction> chosenTransferFunction(const std::strin
 picking::Scene pickScene(const io::Volume& volume, std::optional<picking::TransferFunction> tf,
                          double sampleDistanceMm = 0);
 
+// The ray caster the workstation's Auto would draw with on this machine, without an OpenGL
+// context (the CLI has none): CPU where OpenGL would be software, i.e. LIBGL_ALWAYS_SOFTWARE=1,
+// GALLIUM_DRIVER=llvmpipe|softpipe, or no GPU device node (/dev/dri/renderD*, /dev/nvidiactl);
+// GPU otherwise. `pick --renderer gpu|cpu` overrides it.
+picking::Renderer workstationRenderer();
+
 }  // namespace cli
