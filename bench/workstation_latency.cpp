@@ -1,10 +1,15 @@
 // Workstation responsiveness: click-to-slice-shown latency and 3D frame time in the real
 // MainWindow (DVR + three MPR panes), for a CT-like cube of N^3 voxels. Runs under an X
 // display (Xvfb + Mesa llvmpipe on the CI VM: software OpenGL, no GPU).
-//   bench_workstation [--sizes 256,512] [--clicks N] [--smoke]
+//   bench_workstation [--sizes 256,512] [--clicks N] [--renderer auto|gpu|cpu] [--json] [--smoke]
 // Click latency = the click handler (every method's pick along the ray, profile, status)
 // plus showing the slice and re-rendering all four panes, until OpenGL has finished.
-// The frame time of the 3D view alone, measured in the same run, is the baseline.
+// The frame time of the 3D view alone, measured in the same run, is the baseline; and VTK's CPU
+// ray caster alone (the same mapper and property in a bare window of the 3D view's size, no
+// panes) is the baseline the issue-24 targets compare with. Drag frames: a left-button drag
+// across the 3D view (VTK's trackball style, the view's level of detail on), per move.
+// --json prints {"sizes": {"N": {frame_ms, drag_frame_ms, click_to_slice_ms, tf_change_ms,
+// renderer, cpu_mapper_frame_ms, cpu_mapper_drag_frame_ms}}} (medians).
 #include <QApplication>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -17,11 +22,19 @@
 #include <string>
 #include <vector>
 
+#include <QMouseEvent>
+#include <vtkCamera.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include "bench/bench_timing.h"
 #include "bench/bench_args.h"
 #include "io/volume.h"
+#include "render/dvr_config.h"
+#include "render/renderer_choice.h"
+#include "render/vtk_volume.h"
+#include "ui/rendering_panel.h"
 #include "ui/dvr_view.h"
 #include "ui/main_window.h"
 #include "ui/open_series.h"
@@ -62,11 +75,74 @@ void finish(QVTKOpenGLNativeWidget* w) {
   if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(w->renderWindow())) gl->WaitForCompletion();
 }
 
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// VTK's CPU ray caster alone: the scene's mapper and property (render::makeDvr, Renderer::Cpu)
+// in a bare window of the 3D view's size with its camera; still frames, then frames while the
+// camera turns with the interactive level of detail VTK's interactor would ask for.
+struct Baseline {
+  double frameMs = 0, dragFrameMs = 0;
+};
+Baseline cpuMapperAlone(const ui::OpenSeries& series, vtkRenderer* viewRenderer, int w, int h, int frames) {
+  picking::Scene scene = series.scene;
+  scene.renderer = picking::Renderer::Cpu;
+  render::DvrPipeline dvr = render::makeDvr(series.data, scene);
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  window->SetSize(w, h);
+  window->AddRenderer(renderer);
+  renderer->AddVolume(dvr.volume);
+  renderer->GetActiveCamera()->DeepCopy(viewRenderer->GetActiveCamera());
+  renderer->ResetCameraClippingRange();
+  window->Render();  // first frame: gradients and tables
+  Baseline b;
+  std::vector<double> still, drag;
+  for (int f = 0; f < frames; ++f) {
+    const auto t0 = Clock::now();
+    window->Render();
+    still.push_back(msSince(t0));
+  }
+  render::setInteractiveLod(dvr, true);
+  window->SetDesiredUpdateRate(15.0);  // vtkRenderWindowInteractor's default while interacting
+  for (int f = 0; f < 3 * frames; ++f) {
+    renderer->GetActiveCamera()->Azimuth(2.0);
+    const auto t0 = Clock::now();
+    window->Render();
+    drag.push_back(msSince(t0));
+  }
+  b.frameMs = median(still);
+  b.dragFrameMs = median(drag);
+  return b;
+}
+
+// A left-button drag across the view in `moves` steps; the time of each move's render.
+std::vector<double> dragFrames(QVTKOpenGLNativeWidget* gl, int moves) {
+  std::vector<double> out;
+  const QPointF start(gl->width() * 0.3, gl->height() * 0.5);
+  auto send = [gl](QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
+    QMouseEvent e(type, at, gl->mapToGlobal(at.toPoint()), Qt::LeftButton, buttons, Qt::NoModifier);
+    QApplication::sendEvent(gl, &e);
+  };
+  send(QEvent::MouseButtonPress, start, Qt::LeftButton);
+  for (int m = 1; m <= moves; ++m) {
+    const QPointF at = start + QPointF(m * gl->width() * 0.4 / moves, m * 2.0);
+    const auto t0 = Clock::now();
+    send(QEvent::MouseMove, at, Qt::LeftButton);
+    finish(gl);
+    out.push_back(msSince(t0));
+  }
+  send(QEvent::MouseButtonRelease, start + QPointF(gl->width() * 0.4, moves * 2.0), Qt::NoButton);
+  finish(gl);
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<int> sizes{256, 512};
   int clicks = 7;
+  bool json = false;
+  render::RendererChoice rendererChoice = render::RendererChoice::Auto;
   try {
     for (bench::Args args(argc, argv); args.next();) {
       if (args.is("--smoke")) {
@@ -75,6 +151,12 @@ int main(int argc, char** argv) {
       } else if (args.is("--sizes")) {
         sizes.clear();
         for (double size : bench::numberList(args.value())) sizes.push_back(static_cast<int>(size));
+      } else if (args.is("--json")) {
+        json = true;
+      } else if (args.is("--renderer")) {
+        const auto choice = render::parseRendererChoice(args.value());
+        if (!choice) throw std::runtime_error("--renderer must be auto, gpu or cpu");
+        rendererChoice = *choice;
       } else if (args.is("--clicks")) {
         clicks = std::max(1, std::stoi(args.value()));
       } else {
@@ -82,7 +164,7 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\nusage: bench_workstation [--sizes 256,512] [--clicks N] [--smoke]\n", e.what());
+    std::fprintf(stderr, "error: %s\nusage: bench_workstation [--sizes 256,512] [--clicks N] [--renderer auto|gpu|cpu] [--json] [--smoke]\n", e.what());
     return 2;
   }
   const char* display = std::getenv("DISPLAY");
@@ -92,6 +174,9 @@ int main(int argc, char** argv) {
   }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
+  ui::setRendererChoice(rendererChoice);
+  const render::RendererDecision decision = ui::rendererDecision();
+  const char* rendererKey = decision.renderer == picking::Renderer::Cpu ? "cpu" : "gpu";
   ui::MainWindow window;
   window.resize(1600, 1000);
   window.show();
@@ -101,21 +186,29 @@ int main(int argc, char** argv) {
   }
   ui::DvrView* dvr = window.dvrView();
   QVTKOpenGLNativeWidget* gl = dvr->vtkWidget();
-  std::printf("| volume | 3D view px | frame (3D view) | pick, all methods | click-to-slice shown | ratio click/frame |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- |\n");
+  if (!json) {
+    std::printf("renderer: %s (%s)\n", render::rendererName(decision.renderer).c_str(), decision.reason.c_str());
+    std::printf("| volume | 3D view px | frame (3D view) | drag frame | pick, all methods | click-to-slice shown | "
+                "TF change | CPU mapper alone: frame | drag frame |\n");
+    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  }
+  std::string jsonSizes;
   for (int n : sizes) {
     window.openSeries(ctCube(n), QString("cube %1").arg(n));
     window.setPreset("ct-bone");
     QApplication::processEvents();
     window.renderAll();
     finish(gl);
-    std::vector<double> frames, clicksMs, picksMs;
+    std::vector<double> frames, clicksMs, picksMs, tfMs;
     for (int f = 0; f < clicks; ++f) {
       const auto t0 = Clock::now();
       dvr->render();
       finish(gl);
-      frames.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      frames.push_back(msSince(t0));
     }
+    const std::vector<double> drags = dragFrames(gl, 3 * clicks);
+    dvr->resetCamera();  // the clicks below aim at the view's centre as before
+    finish(gl);
     const QPointF centre(gl->width() / 2.0, gl->height() / 2.0);
     for (int c = 0; c < clicks; ++c) {
       // Alternate two spots: a click on the same spot would hide the DVR instead.
@@ -125,24 +218,46 @@ int main(int argc, char** argv) {
       const auto p0 = Clock::now();
       const ui::PickReport report = ui::pickAllMethods(window.series()->scene, ray, picking::Method::Wysiwyp,
                                                        picking::Position::Centre);
-      picksMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - p0).count());
+      picksMs.push_back(msSince(p0));
       const auto t0 = Clock::now();
       window.clickDvr(at);
       window.renderAll();
       for (auto plane : {render::PatientPlane::Axial, render::PatientPlane::Coronal, render::PatientPlane::Sagittal})
         finish(window.mprView(plane)->vtkWidget());
       finish(gl);
-      clicksMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      clicksMs.push_back(msSince(t0));
       if (!window.lastPick() || !window.lastPick()->result.hit) {
         std::fprintf(stderr, "error: the benchmark click found nothing (%s)\n", window.pickStatusText().toLocal8Bit().constData());
         return 1;
       }
     }
-    const double frame = median(frames), click = median(clicksMs);
-    std::printf("| %d^3 int16 | %d x %d | %.0f ms | %.2f ms | %.0f ms | %.2f |\n", n,
-                qRound(gl->width() * gl->devicePixelRatioF()), qRound(gl->height() * gl->devicePixelRatioF()), frame,
-                median(picksMs), click, click / frame);
-    std::fflush(stdout);
+    // A preset change: the scene, the DVR's tables and every pane re-rendered.
+    for (int c = 0; c < clicks; ++c) {
+      const auto t0 = Clock::now();
+      window.setPreset(c % 2 ? "ct-bone" : "ct-angio");
+      window.renderAll();
+      finish(gl);
+      tfMs.push_back(msSince(t0));
+    }
+    window.setPreset("ct-bone");
+    const int w = qRound(gl->width() * gl->devicePixelRatioF()), h = qRound(gl->height() * gl->devicePixelRatioF());
+    const Baseline base = cpuMapperAlone(*window.series(), dvr->renderer(), w, h, clicks);
+    const double frame = median(frames), click = median(clicksMs), drag = median(drags), tf = median(tfMs);
+    if (json) {
+      char entry[512];
+      std::snprintf(entry, sizeof entry,
+                    "%s\"%d\": {\"frame_ms\": %.1f, \"drag_frame_ms\": %.1f, \"click_to_slice_ms\": %.1f, "
+                    "\"tf_change_ms\": %.1f, \"renderer\": \"%s\", \"pick_ms\": %.3f, \"view_px\": [%d, %d], "
+                    "\"cpu_mapper_frame_ms\": %.1f, \"cpu_mapper_drag_frame_ms\": %.1f}",
+                    jsonSizes.empty() ? "" : ", ", n, frame, drag, click, tf, rendererKey, median(picksMs), w, h,
+                    base.frameMs, base.dragFrameMs);
+      jsonSizes += entry;
+    } else {
+      std::printf("| %d^3 int16 | %d x %d | %.0f ms | %.0f ms | %.2f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", n, w,
+                  h, frame, drag, median(picksMs), click, tf, base.frameMs, base.dragFrameMs);
+      std::fflush(stdout);
+    }
   }
+  if (json) std::printf("{\"sizes\": {%s}}\n", jsonSizes.c_str());
   return 0;
 }
