@@ -8,6 +8,7 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     paper_cases_test.cpp
     hard_cases_test.cpp
     scene_effects_test.cpp
+    cpu_model_test.cpp  # the CPU ray caster's sampling (issue 24)
     properties_test.cpp
     noise_test.cpp
     rescale_test.cpp

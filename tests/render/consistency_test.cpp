@@ -135,6 +135,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   ASSERT_EQ(frame.heightPx, kHeightPx);
 
   const auto [lo, hi] = std::minmax_element(volume->int16Voxels.begin(), volume->int16Voxels.end());
+  scene.voxelRange = std::array<double, 2>{double(*lo), double(*hi)};  // as the Rendering dock sets it
   consistency::ReferenceOptions refOptions;
   refOptions.scalarMin = volume->rescale.value(*lo);  // the reference works in values
   refOptions.scalarMax = volume->rescale.value(*hi);
@@ -168,7 +169,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   Errors errors;
   int maxValueMisplaced = 0;
   std::vector<double> silhouettePicker;
-  std::vector<double> singleRay;  // CPU: the one ray a click there picks, unblended
+  std::vector<double> singleRay;  // CPU, interior: the one ray a click there picks, unblended
   for (int j = 0; j < kHeightPx; ++j) {
     for (int i = 0; i < kWidthPx; ++i) {
       const int rendered = frame.at(i, j);
@@ -205,7 +206,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
           const picking::PickResult q = picking::pick(scene, r, pickOptions);
           blended += w * (c.blend == picking::BlendMode::MaximumIntensity && !q.hit ? 0.0 : q.finalOpacity);
         }
-        singleRay.push_back(std::abs(rendered - (c.blend == picking::BlendMode::MaximumIntensity && !p.hit ? 0.0 : pickLevel)));
+        if (!silhouette) singleRay.push_back(std::abs(rendered - (c.blend == picking::BlendMode::MaximumIntensity && !p.hit ? 0.0 : pickLevel)));
         pickLevel = 255.0 * blended;
       }
       if (c.blend == picking::BlendMode::MaximumIntensity) {
@@ -239,7 +240,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
               percentile(silhouettePicker, 1.0));
 
   if (cpu)
-    std::printf("[%s] the ray a click picks (at the displayed position), all px: p99 %.2f max %.2f within2 %.4f\n",
+    std::printf("[%s] the ray a click picks (at the displayed position), interior px: p99 %.2f max %.2f within2 %.4f\n",
                 c.name.c_str(), percentile(singleRay, 0.99), percentile(singleRay, 1.0), fractionWithin(singleRay, 2.0));
   EXPECT_GE(errors.comparedVisible, 200) << "too few visible pixels to compare";
   if (!cpu) {

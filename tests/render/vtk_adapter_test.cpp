@@ -17,6 +17,7 @@
 
 #include "picking/ray.h"
 #include "render/dvr_config.h"
+#include "render/renderer_choice.h"
 #include "render/pick_camera.h"
 #include "render/vtk_volume.h"
 
@@ -145,6 +146,60 @@ TEST(DvrConfig, EnablesOnlyWhatTheSceneAsksFor) {
   render::configureDvr(dvr, wrapped, scene);
   EXPECT_EQ(shaders->GetNumberOfShaderReplacements(), 1);
   EXPECT_EQ(dvr.mapper->GetClippingPlanes(), nullptr);
+}
+
+// Issue 24: the scene's renderer picks the mapper; the CPU ray caster gets the scene's
+// sampling for the still frame and VTK's level of detail only while interacting.
+TEST(DvrConfig, CpuRayCasterFromTheScene) {
+  auto volume = smallVolume({1, 0, 0, 0, 1, 0, 0, 0, 1});
+  render::VtkVolume wrapped = render::wrapVolume(volume);
+  picking::Scene scene;
+  scene.tf.scalarOpacity.points = {{0, 0.0}, {100, 0.4}, {200, 0.9}};
+  scene.sampleDistanceMm = 0.3;
+  scene.renderer = picking::Renderer::Cpu;
+  scene.croppingIndex = std::array<double, 6>{1, 2, 0, 2, 0, 1};
+  scene.clipPlanes = {{{0, 0, 0}, {0, 0, 1}}};
+  render::DvrPipeline dvr = render::makeDvr(wrapped, scene);
+  ASSERT_NE(dvr.cpuMapper, nullptr);
+  EXPECT_EQ(dvr.mapper, nullptr);
+  EXPECT_EQ(dvr.active(), dvr.cpuMapper.Get());
+  EXPECT_EQ(dvr.volume->GetMapper(), dvr.cpuMapper.Get());
+  EXPECT_FLOAT_EQ(dvr.cpuMapper->GetSampleDistance(), 0.3f);
+  EXPECT_FLOAT_EQ(dvr.cpuMapper->GetInteractiveSampleDistance(), 0.6f);
+  EXPECT_FLOAT_EQ(dvr.cpuMapper->GetImageSampleDistance(), 1.0f);
+  EXPECT_FALSE(dvr.cpuMapper->GetAutoAdjustSampleDistances());
+  EXPECT_TRUE(dvr.cpuMapper->GetCropping());
+  EXPECT_DOUBLE_EQ(dvr.cpuMapper->GetCroppingRegionPlanes()[0], 0.5);
+  ASSERT_NE(dvr.cpuMapper->GetClippingPlanes(), nullptr);
+  EXPECT_EQ(dvr.volume->GetShaderProperty()->GetNumberOfShaderReplacements(), 0);  // the GPU fix only
+  EXPECT_TRUE(dvr.refused.empty());
+  render::setInteractiveLod(dvr, true);
+  EXPECT_TRUE(dvr.cpuMapper->GetAutoAdjustSampleDistances());
+  render::setInteractiveLod(dvr, false);
+  EXPECT_FALSE(dvr.cpuMapper->GetAutoAdjustSampleDistances());
+  EXPECT_FLOAT_EQ(dvr.cpuMapper->GetImageSampleDistance(), 1.0f);
+
+  scene.renderer = picking::Renderer::Gpu;  // back: the GPU mapper, with its shader fix
+  render::configureDvr(dvr, wrapped, scene);
+  ASSERT_NE(dvr.mapper, nullptr);
+  EXPECT_EQ(dvr.cpuMapper, nullptr);
+  EXPECT_EQ(dvr.volume->GetMapper(), dvr.mapper.Get());
+  EXPECT_EQ(dvr.volume->GetShaderProperty()->GetNumberOfShaderReplacements(), 2);
+}
+
+TEST(RendererChoice, AutoTakesTheCpuRayCasterOnSoftwareOpenGl) {
+  using render::RendererChoice;
+  for (const char* gl : {"llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", "Google SwiftShader",
+                         "Software Rasterizer", "Mesa LLVMPIPE"})
+    EXPECT_EQ(render::decideRenderer(RendererChoice::Auto, gl).renderer, picking::Renderer::Cpu) << gl;
+  for (const char* gl : {"NVIDIA H100 PCIe/PCIe/SSE2", "AMD Radeon RX 6800 (radeonsi, navi21)", ""})
+    EXPECT_EQ(render::decideRenderer(RendererChoice::Auto, gl).renderer, picking::Renderer::Gpu) << gl;
+  EXPECT_EQ(render::decideRenderer(RendererChoice::Gpu, "llvmpipe").renderer, picking::Renderer::Gpu);
+  EXPECT_EQ(render::decideRenderer(RendererChoice::Cpu, "NVIDIA").renderer, picking::Renderer::Cpu);
+  EXPECT_NE(render::decideRenderer(RendererChoice::Auto, "llvmpipe").reason.find("software"), std::string::npos);
+  EXPECT_EQ(render::parseRendererChoice("cpu"), RendererChoice::Cpu);
+  EXPECT_EQ(render::parseRendererChoice("auto"), RendererChoice::Auto);
+  EXPECT_FALSE(render::parseRendererChoice("vulkan"));
 }
 
 class PickCamera : public ::testing::Test {
