@@ -143,6 +143,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
   refOptions.viewDirection = frame.viewDirection;
   refOptions.croppingPlanesModel = frame.croppingPlanesModel;
   refOptions.clipPlanesLps = frame.clipPlanesLps;
+  const picking::Picker picker(scene);  // what picking::pick() does, prepared once per case
   picking::PickOptions pickOptions;
   if (c.blend == picking::BlendMode::MaximumIntensity) pickOptions.method = picking::Method::MaxValue;
 
@@ -156,7 +157,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
     for (int j = 0; j < kHeightPx; ++j)
       for (int i = 0; i < kWidthPx; ++i)
         if (const picking::PickResult m =
-                picking::pick(scene, render::rayThroughViewportPixel(view.renderer(), i, j), pickOptions);
+                picker.pick(render::rayThroughViewportPixel(view.renderer(), i, j), pickOptions);
             m.reason == picking::MissReason::MissesVolume || m.samples == 0)
           misses[static_cast<size_t>(j) * kWidthPx + i] = 1;
   auto nearOutline = [&](int i, int j) {
@@ -188,7 +189,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
       const consistency::ReferenceRay ref =
           cpu ? consistency::ReferenceRay{} : consistency::simulateVtkRay(scene, ray, refOptions);
       const double refLevel = ref.drawn ? 255.0 * ref.opacity : 0.0;
-      const picking::PickResult p = picking::pick(scene, ray, pickOptions);
+      const picking::PickResult p = picker.pick(ray, pickOptions);
       double pickLevel = 255.0 * p.finalOpacity;
       if (cpu) {
         // The CPU ray caster's pixel blends (bilinearly, the texture's filter) the rays at the
@@ -203,7 +204,7 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
           const double w = (b & 1 ? wx : 1 - wx) * (b & 2 ? wy : 1 - wy);
           if (w == 0) continue;
           const picking::Ray r = picking::rayThroughPixel(cam, kWidthPx, kHeightPx, x0 + (b & 1) + 0.5, y0 + (b >> 1) + 0.5);
-          const picking::PickResult q = picking::pick(scene, r, pickOptions);
+          const picking::PickResult q = picker.pick(r, pickOptions);
           blended += w * (c.blend == picking::BlendMode::MaximumIntensity && !q.hit ? 0.0 : q.finalOpacity);
         }
         if (!silhouette) singleRay.push_back(std::abs(rendered - (c.blend == picking::BlendMode::MaximumIntensity && !p.hit ? 0.0 : pickLevel)));

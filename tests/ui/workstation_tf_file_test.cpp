@@ -23,6 +23,7 @@
 #include "tests/support/cli_run.h"
 #include "ui/tf_editor.h"
 #include "ui/tf_file.h"
+#include "ui/rendering_panel.h"
 
 namespace wstest {
 namespace {
@@ -102,6 +103,12 @@ TEST_F(TfFileTest, FileMenuAndRenderingDockOfferOpenAndSaveOnceAStudyIsOpen) {
 }
 
 TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
+  // Gradient opacity is drawn (and picked) by the GPU ray caster only (issue 24): pinned, so
+  // that Auto on software OpenGL does not refuse it; the CPU path's refusal is tested below.
+  ui::setRendererChoice(render::RendererChoice::Gpu);
+  struct Restore {
+    ~Restore() { ui::setRendererChoice(render::RendererChoice::Auto); }
+  } restore;
   openSphereSeries();
   QTemporaryDir dir;
   const QString path = writeFile(dir, "shell.json", kShellJson);
@@ -145,7 +152,7 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
   std::vector<std::string> args{"pick", sphereSeriesFolder().toStdString(), "--ray"};
   for (int c = 0; c < 3; ++c) args.push_back(number(ray.originLps[c]));
   for (int c = 0; c < 3; ++c) args.push_back(number(ray.direction[c]));
-  for (const char* a : {"--tf", "", "--json"}) args.push_back(*a ? a : path.toStdString());
+  for (const char* a : {"--tf", "", "--renderer", "gpu", "--json"}) args.push_back(*a ? a : path.toStdString());
   const testsupport::ProcessResult cli = testsupport::runCli(args);
   ASSERT_TRUE(testsupport::exitedInTime(cli));
   ASSERT_EQ(cli.exitCode, 0) << cli.err;
@@ -153,6 +160,30 @@ TEST_F(TfFileTest, LoadedFilePicksAsPickingAndTheCliComputeWithThatTf) {
   ASSERT_TRUE(o.value("hit").toBool()) << cli.out;
   EXPECT_LT(core::norm(jsonVec(o, "position") - gui.positionLps), 1e-6) << cli.out;
   saveArtifact("tf_file_shell_pick");
+}
+
+// Issue 24: on the CPU ray caster the file's gradient opacity is refused for the renderer and
+// the picker alike (the scene has it off), and the GPU ray caster takes it back.
+TEST_F(TfFileTest, CpuRayCasterRefusesTheFilesGradientOpacity) {
+  ui::setRendererChoice(render::RendererChoice::Cpu);
+  struct Restore {
+    ~Restore() { ui::setRendererChoice(render::RendererChoice::Auto); }
+  } restore;
+  openSphereSeries();
+  QTemporaryDir dir;
+  ASSERT_TRUE(window->openTransferFunction(writeFile(dir, "shell.json", kShellJson)));
+  const picking::Scene& scene = window->series()->scene;
+  EXPECT_EQ(scene.renderer, picking::Renderer::Cpu);
+  EXPECT_FALSE(scene.gradientOpacity);
+  EXPECT_FALSE(scene.tf.gradientOpacity.points.empty());  // kept for the GPU ray caster
+  EXPECT_TRUE(picking::refusedEffects(scene).empty());
+  click(dvrCentre() + QPoint(20, -15));  // the picker takes the scene as drawn
+  ASSERT_TRUE(window->lastPick().has_value());
+  auto* box = window->findChild<QComboBox*>("rendererBox");
+  ASSERT_NE(box, nullptr);
+  box->setCurrentIndex(1);  // GPU ray caster
+  EXPECT_EQ(window->series()->scene.renderer, picking::Renderer::Gpu);
+  EXPECT_TRUE(window->series()->scene.gradientOpacity);
 }
 
 TEST_F(TfFileTest, TfSavedAfterAnEditorChangeReloadsEqual) {
