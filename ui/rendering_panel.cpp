@@ -71,7 +71,7 @@ void setRendererChoice(render::RendererChoice choice) {
 const render::RendererDecision& rendererDecision() {
   RendererState& st = rendererState();
   if (!st.decision) {
-    if (!st.glRenderer && st.choice == render::RendererChoice::Auto) st.glRenderer = probeGlRenderer();
+    if (!st.glRenderer) st.glRenderer = probeGlRenderer();  // named in the reason whatever the choice
     st.decision = render::decideRenderer(st.choice, st.glRenderer.value_or(""));
     std::fprintf(stderr, "sightline: 3D renderer: %s: %s\n", render::rendererName(st.decision->renderer).c_str(),
                  st.decision->reason.c_str());

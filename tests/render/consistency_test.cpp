@@ -248,9 +248,9 @@ TEST_P(Consistency, RenderedPixelsMatchPickerCompositing) {
     EXPECT_GE(fractionWithin(errors.reference, 2.0), 0.99) << "the VTK model no longer matches VTK";
   }
   EXPECT_GE(fractionWithin(errors.picker, 2.0), 0.99);
-  // Known gap (docs/wysiwyp-consistency.md): the CPU ray caster's MIP leaves a band of 1-3 px
-  // along one edge of the box's outline undrawn (36 of 13 545 px, up to 32/255 where the
-  // picker sees the box's faint rim); its p99 and within-2 bound hold, the max does not.
+  // Known gap (docs/wysiwyp-consistency.md): along one edge of the box's outline the CPU ray
+  // caster's MIP leaves 1-3 px undrawn that the four-ray blend takes in (36 of 13 880 px, up
+  // to 32/255 on the box's faint rim); p99 and the within-2 bound hold, the max does not.
   if (!(cpu && c.blend == picking::BlendMode::MaximumIntensity)) {
     EXPECT_LE(pickMax, 4.0);
   }
