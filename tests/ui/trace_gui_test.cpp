@@ -211,6 +211,15 @@ class TraceGuiTest : public ::testing::Test {
 ui::MainWindow* TraceGuiTest::shared = nullptr;
 
 TEST_F(TraceGuiTest, StrokeThroughTheDvrTracesTheVesselAsTheCliDoes) {
+  // sightline-cli trace simulates the GPU ray caster from the ray origin (its rays file has no
+  // near plane for the CPU ray caster's grid; docs/ui.md, "Not done"): the same renderer here.
+  auto* rendererBox = window->findChild<QComboBox*>("rendererBox");
+  ASSERT_NE(rendererBox, nullptr);
+  rendererBox->setCurrentIndex(1);  // GPU ray caster
+  struct Restore {
+    QComboBox* box;
+    ~Restore() { box->setCurrentIndex(0); }  // Auto
+  } restore{rendererBox};
   const std::vector<Vec3> stroke = vesselStroke(160);
   strokeThrough(stroke);
   ui::TraceTool& tool = *window->traceTool();
