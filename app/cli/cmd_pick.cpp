@@ -1,6 +1,6 @@
 // sightline-cli pick DIR --ray OX OY OZ DX DY DZ [--preset NAME | --tf FILE] [--method M]
-//   [--position front|centre] [--sample-distance MM] [--series UID] [--json] [--sr FILE.dcm]
-//   [--mesh FILE --mesh-opacity A]...
+//   [--position front|centre] [--sample-distance MM] [--renderer gpu|cpu] [--series UID] [--json]
+//   [--sr FILE.dcm] [--mesh FILE --mesh-opacity A]...
 // Casts one ray (LPS mm) through the series and prints what the chosen method picks;
 // --sr also writes the pick as a DICOM SR Measurement Report (pacs/sr_writer.h).
 #include <QJsonArray>
@@ -33,6 +33,7 @@ struct PickArgs {
   double sampleDistanceMm = 0;  // 0: the TF file's, else the GUI's default
   std::vector<std::string> meshFiles;  // --mesh, in order
   std::vector<double> meshOpacities;   // --mesh-opacity, the i-th for the i-th --mesh
+  std::optional<picking::Renderer> renderer;  // none: what the workstation would use here
 };
 
 PickArgs parse(const cli::Args& args) {
@@ -68,6 +69,11 @@ PickArgs parse(const cli::Args& args) {
     } else if (a == "--sample-distance") {
       p.sampleDistanceMm = cli::parseNumber(a, value(i));
       if (!(p.sampleDistanceMm >= 1e-3)) throw std::runtime_error("--sample-distance must be at least 0.001 mm");
+    } else if (a == "--renderer") {
+      const std::string& v = value(i);
+      if (v == "gpu") p.renderer = picking::Renderer::Gpu;
+      else if (v == "cpu") p.renderer = picking::Renderer::Cpu;
+      else throw std::runtime_error("--renderer must be gpu or cpu, got '" + v + "'");
     } else if (a == "--series") {
       p.seriesUid = value(i);
     } else if (a == "--json") {
@@ -99,9 +105,11 @@ PickArgs parse(const cli::Args& args) {
 
 QJsonArray xyz(core::Vec3 v) { return {v.x, v.y, v.z}; }
 
-QJsonObject toJson(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid) {
+QJsonObject toJson(const PickArgs& a, const picking::PickResult& r, const std::string& seriesUid,
+                   picking::Renderer renderer) {
   QJsonObject o;
   o["hit"] = r.hit;
+  o["renderer"] = renderer == picking::Renderer::Cpu ? "cpu" : "gpu";
   o["method"] = picking::methodName(a.options.method);
   o["series_uid"] = QString::fromStdString(seriesUid);
   if (!r.hit) o["reason"] = picking::missReasonText(r.reason);
@@ -173,11 +181,15 @@ int cli::runPick(const Args& args) {
   const auto volume = loadPickVolume(a.dir, a.seriesUid);
   picking::Scene scene = pickScene(*volume, std::move(tf), a.sampleDistanceMm);
   scene.surfaces = std::move(surfaces);
+  scene.renderer = a.renderer ? *a.renderer : cli::workstationRenderer();
+  // A ray's sample grid anchor (the near plane) is unknown here: the CPU ray caster's grid is
+  // taken to start at the ray origin, so give the origin on the near plane (docs/picking.md).
   const picking::PickResult r = picking::Picker(scene).pick(a.ray, a.options);
   if (a.json)
-    std::printf("%s\n",
-                cli::jsonTerminalSafe(QJsonDocument(toJson(a, r, volume->seriesUid)).toJson(QJsonDocument::Compact).toStdString())
-                    .c_str());
+    std::printf("%s\n", cli::jsonTerminalSafe(QJsonDocument(toJson(a, r, volume->seriesUid, scene.renderer))
+                                                 .toJson(QJsonDocument::Compact)
+                                                 .toStdString())
+                           .c_str());
   else
     printText(a, r);
   if (!a.srFile.empty()) writeSr(a, r, *volume);

@@ -407,6 +407,13 @@ void CutTools::applyToScene(const CutsState& cuts) {
   scene.clipPlanes.clear();
   if (cuts.clipPlane) scene.clipPlanes.push_back(*cuts.clipPlane);
   scene.scissors = cuts.scissors;
+  if (scene.renderer == picking::Renderer::Cpu && !scene.scissors.empty()) {
+    // The per-sample scissors test is a GPU ray caster shader (render/scissors_shader); the CPU
+    // ray caster cannot draw it, so neither renderer nor picker cuts: see = pick holds.
+    scene.scissors.clear();
+    emit message("Scissors cuts are drawn by the GPU ray caster only: choose Renderer GPU in the Rendering dock "
+                 "to apply them (they are kept in the study)", 10000);
+  }
   scene.surfaces.clear();
   vtkRenderer* renderer = dvr_->renderer();
   for (auto& a : vtk_->surfaces) renderer->RemoveViewProp(a);
