@@ -23,6 +23,8 @@
 #include "render/view_slice.h"
 #include "tests/ui/workstation_fixture.h"
 #include "ui/cuts/cut_tools.h"
+#include "ui/rendering_panel.h"
+#include <QStatusBar>
 #include "ui/cuts/cuts_json.h"
 #include "ui/document/study_document.h"
 #include "ui/tf_editor.h"
@@ -106,6 +108,16 @@ bool crossesSphere(const picking::Ray& ray) {
 
 class CutsTest : public WorkstationTest {
  protected:
+  // The scissors' per-sample test is the GPU ray caster's (the CPU one leaves them out of the
+  // scene, tested below): pinned, so that Auto on software OpenGL keeps them.
+  void SetUp() override {
+    ui::setRendererChoice(render::RendererChoice::Gpu);
+    WorkstationTest::SetUp();
+  }
+  void TearDown() override {
+    WorkstationTest::TearDown();
+    ui::setRendererChoice(render::RendererChoice::Auto);
+  }
   ui::CutTools& cuts() { return *window->cutTools(); }
   QUndoStack& history() { return *window->document()->undoStack(); }
   QWidget* view() { return window->dvrView()->vtkWidget(); }
@@ -163,6 +175,32 @@ TEST_F(CutsTest, ScissorsDrawnOnTheViewCutTheSphereAlongTheView) {
   EXPECT_FALSE(pickAt(c + QPoint(-12, -12)).hit) << "redo cuts it again";
   undoThrough("Scissors");
   EXPECT_TRUE(pickAt(c + QPoint(-12, -12)).hit) << "undo gives the volume back";
+}
+
+// On the CPU ray caster scissors cannot be drawn: they stay in the study but leave the scene
+// (renderer and picker alike), so what is picked is still what is seen.
+TEST_F(CutsTest, TheCpuRayCasterLeavesScissorsOutOfTheSceneAndSaysSo) {
+  ui::setRendererChoice(render::RendererChoice::Cpu);
+  openSphereSeries();
+  ASSERT_EQ(window->series()->scene.renderer, picking::Renderer::Cpu);
+  ASSERT_TRUE(crossesSphere(cameraRay(*window->dvrView(), dvrCentre())));
+  const picking::PickResult before = pickAt(dvrCentre());
+  ASSERT_TRUE(before.hit);
+  // A square drawn around the view's centre, cutting away inside.
+  window->dvrView()->hideSlice();
+  cuts().scissorsAction()->setChecked(true);
+  const QPoint c = dvrCentre();
+  std::vector<QPointF> outline;
+  const std::vector<QPointF> corners{{-40, -40}, {40, -40}, {40, 40}, {-40, 40}, {-40, -40}};
+  for (size_t k = 0; k + 1 < corners.size(); ++k)
+    for (int s = 0; s < 10; ++s) outline.push_back(QPointF(c) + corners[k] + (corners[k + 1] - corners[k]) * (s / 10.0));
+  drag(view(), outline);
+  ASSERT_EQ(window->document()->state().cuts.scissors.size(), 1u) << "the cut is kept in the study";
+  EXPECT_TRUE(window->series()->scene.scissors.empty()) << "but not in the CPU ray caster's scene";
+  EXPECT_TRUE(window->statusBar()->currentMessage().contains("GPU")) << window->statusBar()->currentMessage().toStdString();
+  window->clickDvr(QPointF(c + QPoint(30, 0)));  // a new spot: not the same-spot toggle
+  window->clickDvr(QPointF(c));
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit) << "nothing cut: the pick still hits";
 }
 
 TEST_F(CutsTest, CropBoxHandleDragIsOneStepAndCropsWhatIsPicked) {
