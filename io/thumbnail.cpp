@@ -18,6 +18,12 @@ Thumbnail thumbnail(const SeriesInfo& series, int maxSize) {
   const detail::DicomFileHeader& file = plan.files[size_t(middle.file)];
   const int w = file.sliceColumns(), h = file.sliceRows();
   if (w <= 0 || h <= 0) throw Error("no image in '" + file.path + "'");
+  // A header may claim anything (65535 x 65535): nothing is allocated for a preview that the
+  // file cannot hold or that no scanner makes.
+  constexpr int64_t kMaxPreviewPixels = int64_t(8192) * 8192;
+  if (int64_t(w) * int64_t(h) > kMaxPreviewPixels) throw Error("slice too large to preview in '" + file.path + "'");
+  if (file.pixels.nativeLittleEndian && file.pixels.pixelDataBytes < file.pixels.frameBytes())
+    throw Error("truncated pixel data in '" + file.path + "'");
   const detail::VoxelEncoding encoding = detail::chooseEncoding({file});
   std::vector<float> values(size_t(w) * size_t(h));
   if (encoding.type == VoxelType::Int16) {

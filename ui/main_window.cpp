@@ -408,6 +408,13 @@ void MainWindow::buildToolBar() {
   QToolBar* bar = addToolBar("Main");
   bar->setObjectName("mainToolBar");
   bar->setMovable(false);
+  // Short button texts so that the toolbar fits a 1100 px window; the menus keep the full
+  // names and the tooltips say what each does.
+  openAction_->setIconText("Open");
+  pickChoice_->frontAction()->setIconText("Front");
+  hideDvrAction_->setIconText("Hide 3D");
+  pickedLayoutAction_->setIconText("Picked Plane");
+  slabFromPickAction_->setIconText("Slab");
   bar->addAction(openAction_);
   bar->addSeparator();
   bar->addWidget(new QLabel(" Pick: "));  // "Pick: visible structure"

@@ -54,11 +54,15 @@ QString pickDetails(const PickReport& report) {
   const picking::PickResult& r = report.result;
   const QString method = picking::methodName(report.method);
   if (!r.hit) return QString("%1: %2").arg(method, picking::missReasonText(r.reason));
-  QString text = QString("%1%2, depth %3 mm from where the ray enters the volume")
+  const core::Vec3& p = r.positionLps;
+  QString text = QString("%1%2 at (%3, %4, %5) mm LPS, depth %6 mm")
                      .arg(method,
                           report.method == picking::Method::Wysiwyp
                               ? (report.position == picking::Position::Front ? " front" : " centre")
                               : "")
+                     .arg(p.x, 0, 'f', 1)
+                     .arg(p.y, 0, 'f', 1)
+                     .arg(p.z, 0, 'f', 1)
                      .arg(r.s - r.sEnter, 0, 'f', 1);
   if (report.method == picking::Method::Wysiwyp)
     text += QString("; opacity jump %1 (runner-up %2), confidence %3")

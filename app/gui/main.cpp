@@ -142,7 +142,8 @@ void runScripted(QApplication& app, ui::MainWindow& window, const Options& optio
       QApplication::processEvents();
       window.renderAll();
       const auto& pick = window.lastPick();
-      std::printf("pick: %s\n", window.pickStatusText().toLocal8Bit().constData());
+      // For scripts: the pick in the method's own terms (ui::pickDetails), not the status bar's words.
+      std::printf("pick: %s\n", (pick ? ui::pickDetails(*pick) : window.pickStatusText()).toLocal8Bit().constData());
       if (!pick || !pick->result.hit) std::fprintf(stderr, "warning: the pick found nothing\n");
       if (pick && pick->result.hit && options.pickedLayout) window.setPickedPlaneLayout(true);
       QString why;

@@ -281,13 +281,14 @@ bool hasErrorLine(const std::string& err, const std::string& text) {
 TEST(SightlineTfOption, TheDemoPicksThroughTheFilesTf) {
   SIGHTLINE_REQUIRE_DISPLAY();
   QTemporaryDir dir;
-  // Nothing opaque: the click that hits the demo's anatomy with any preset finds nothing.
+  // (300, 280) lands on a vertebra of the demo in the default window (the 3D view beside the
+  // docks). Nothing opaque: the same click finds nothing.
   const QString clear = writeFile(dir, "clear.json", R"({"name": "clear", "scalar_opacity": [[-1000, 0], [3000, 0]]})");
   const QString bone = writeFile(dir, "bone.json", R"({"name": "bone", "scalar_opacity": [[-1000, 0], [250, 0], [400, 0.8]]})");
   const QString png = dir.path() + "/shot.png";
   const testsupport::ProcessLimits limits{240};
   const auto run = [&](const QString& tf) {
-    return testsupport::runProcess({kSightline, "--tf", tf.toStdString(), "--screenshot", png.toStdString(), "--pick", "300", "220"}, limits);
+    return testsupport::runProcess({kSightline, "--tf", tf.toStdString(), "--screenshot", png.toStdString(), "--pick", "300", "280"}, limits);
   };
   const testsupport::ProcessResult hit = run(bone);
   ASSERT_TRUE(testsupport::exitedInTime(hit));
