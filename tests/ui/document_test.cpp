@@ -73,14 +73,7 @@ class DocumentTest : public wstest::WorkstationTest {
     tool().placePoint(b);
     tool().setKind(MeasureTool::Kind::None);
   }
-  void dragInAxial(const QPoint& from, const QPoint& to) {
-    mprtest::sendMouse(axial(), QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
-    mprtest::sendMouse(axial(), QEvent::MouseMove, (from + to) / 2, Qt::NoButton, Qt::LeftButton);
-    QApplication::processEvents();
-    mprtest::sendMouse(axial(), QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
-    mprtest::sendMouse(axial(), QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
-    QApplication::processEvents();
-  }
+  void dragInAxial(const QPoint& from, const QPoint& to) { mprtest::sendLeftDrag(axial(), from, to); }
   QByteArray exported(const QString& name) {
     const QString path = tmp_.path() + "/" + name + ".mrk.json";
     QString error;

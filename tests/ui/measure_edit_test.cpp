@@ -44,14 +44,7 @@ class MeasureEditTest : public measuretest::MeasureToolTest {
     return dot(p - origin, core::normalized(normal));
   }
   // A left drag in the axial pane: press at from, two moves, release at to.
-  void drag(const QPoint& from, const QPoint& to) {
-    mprtest::sendMouse(axial(), QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
-    mprtest::sendMouse(axial(), QEvent::MouseMove, (from + to) / 2, Qt::NoButton, Qt::LeftButton);
-    QApplication::processEvents();
-    mprtest::sendMouse(axial(), QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
-    mprtest::sendMouse(axial(), QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
-    QApplication::processEvents();
-  }
+  void drag(const QPoint& from, const QPoint& to) { mprtest::sendLeftDrag(axial(), from, to); }
   // Where a pane's window draws the label that starts with prefix ("L-1 "), in LPS.
   static std::optional<Vec3> labelPosition(QVTKOpenGLNativeWidget* widget, const QString& prefix) {
     for (vtkTextActor* text : measuretest::textActors(widget)) {

@@ -131,6 +131,15 @@ void sendMouse(ui::MprView& view, QEvent::Type type, const QPoint& p, Qt::MouseB
   QApplication::sendEvent(target, &event);
 }
 
+void sendLeftDrag(ui::MprView& view, const QPoint& from, const QPoint& to) {
+  sendMouse(view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseMove, (from + to) / 2, Qt::NoButton, Qt::LeftButton);
+  QApplication::processEvents();
+  sendMouse(view, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  QApplication::processEvents();
+}
+
 void sendWheel(ui::MprView& view, const QPoint& p, int angleDeltaY, Qt::KeyboardModifiers modifiers) {
   QWidget* target = view.vtkWidget();
   QWheelEvent event(QPointF(p), QPointF(target->mapToGlobal(p)), QPoint(), QPoint(0, angleDeltaY),

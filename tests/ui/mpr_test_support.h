@@ -70,5 +70,7 @@ void sendMouse(ui::MprView& view, QEvent::Type type, const QPoint& p, Qt::MouseB
                Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
 void sendWheel(ui::MprView& view, const QPoint& p, int angleDeltaY, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
 void sendKey(ui::MprView& view, int key);
+// A left drag: press at from, a move half-way and one at to (events processed between), release.
+void sendLeftDrag(ui::MprView& view, const QPoint& from, const QPoint& to);
 
 }  // namespace mprtest
