@@ -23,5 +23,5 @@ endif()
 # (issue 25): nothing raw on stdout or stderr.
 sightline_add_test(NAME reliability_hostile_text LABELS unit TIMEOUT 300
   SOURCES cli_hostile_text_test.cpp broken_corpus.cpp dicom_edit.cpp
-  LIBS sightline_test_support Sightline::phantom gdcmMSFF)
+  LIBS sightline_test_support Sightline::phantom Sightline::pacs gdcmMSFF)
 target_compile_definitions(reliability_hostile_text PRIVATE SIGHTLINE_RENDER=$<BOOL:${SIGHTLINE_RENDER}>)

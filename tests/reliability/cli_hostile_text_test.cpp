@@ -3,7 +3,8 @@
 // DEL, U+009B as valid UTF-8) in the series description, study description, patient name
 // and the Series Instance UID, run through every sightline-cli command that reads a series
 // (info in text, JSON and --stats, pick in text, JSON and with a wrong --series, bench-pick,
-// trace in text and JSON, cpr, reslice) as child processes. Their stdout and stderr must hold
+// trace in text and JSON, cpr, reslice, segment in text and JSON, sr on a report made from
+// those headers) as child processes. Their stdout and stderr must hold
 // no control byte but \n and \t, no C1 control, and only valid UTF-8; the UIDs, not being
 // valid UIDs, are marked so in the messages that show them. (PACS answers: pacs_malformed.)
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "core/dicom_tags.h"
+#include "pacs/sr_writer.h"
 #include "tests/reliability/broken_corpus.h"
 #include "tests/reliability/dicom_edit.h"
 #include "tests/support/cli_run.h"
@@ -128,6 +130,23 @@ TEST_F(HostileHeaderText, BenchTraceCprAndResliceShowNothingRaw) {
   while (std::getline(nrrd, line) && !line.empty()) head += line + "\n";
   EXPECT_EQ(testsupport::firstUnsafe(head), "");
 #endif
+}
+
+TEST_F(HostileHeaderText, SegmentAndMeasurementReportsShowNothingRaw) {
+  // segment: which series it grew in, and the values; an ambiguous folder's error names the UIDs.
+  EXPECT_EQ(safeRun({"segment", in(), "--seed", "0", "0", "0"}).exitCode, 0);
+  EXPECT_EQ(safeRun({"segment", in(), "--seed", "0", "0", "0", "--json"}).exitCode, 0);
+  safeRun({"segment", in(), "--seed", "0", "0", "0", "--series", "1.2.\x1b[2J"});
+  // sr: a report made from the hostile headers (its patient name is theirs), read back in
+  // text and JSON, and against the other series (refused, naming both values).
+  std::string image;
+  for (const auto& e : fs::directory_iterator(in() + "/a")) image = e.path().string();
+  ASSERT_FALSE(image.empty());
+  pacs::writeMeasurementReport(image, {{{{0, 0, 0}, "wysiwyp", "centre"}}, {{{-2, 0, 0}, {2, 0, 0}}}}, at("report.dcm"));
+  const ProcessResult sr = safeRun({"sr", at("report.dcm"), "--images", in() + "/a"});
+  EXPECT_EQ(sr.exitCode, 0) << sr.summary();
+  EXPECT_EQ(safeRun({"sr", at("report.dcm"), "--images", in() + "/a", "--json"}).exitCode, 0);
+  safeRun({"sr", at("report.dcm"), "--images", in() + "/b"});
 }
 
 }  // namespace
