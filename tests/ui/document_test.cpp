@@ -336,6 +336,30 @@ TEST_F(DocumentTest, EveryPaneSaysWhoseStudyItIsUnlessPatientDetailsAreHidden) {
   saveArtifact("document_patient_shown");
 }
 
+// Names from headers are untrusted: control characters and invalid UTF-8 are shown as visible
+// escapes in the title and every pane, never passed on raw (an ESC could not move anything in a
+// Qt label, but a bidirectional override would reorder what the reader sees).
+TEST_F(DocumentTest, HostileNamesInTheHeadersAreShownEscaped) {
+  phantom::SeriesOptions o = studytest::seriesOf("EVIL\x1b[2J\xff^NAME\xe2\x80\xae", "ID\r\x07", "1.2.826.0.1.3680043.9.7781.9",
+                                                 "1.2.826.0.1.3680043.9.7781.9.1", "desc\x9b");
+  phantom::writeSeries(wstest::sphereVoxels(), o, (tmp_.path() + "/hostile").toStdString());
+  bool opened = false;
+  QObject scope;
+  QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&opened] { opened = true; });
+  window->openFolder(tmp_.path() + "/hostile");
+  ASSERT_TRUE(wstest::waitFor([&] { return opened; }, 60000));
+  window->renderAll();
+  const QString shown = window->windowTitle() + "\n" + textsDrawn();
+  for (const QChar c : shown) {
+    const ushort u = c.unicode();
+    EXPECT_FALSE(u < 0x20 && u != '\n') << "a raw control character " << u;
+    EXPECT_FALSE(u >= 0x7f && u < 0xa0) << "a raw C1 control " << u;
+    EXPECT_FALSE(u >= 0x202a && u <= 0x202e) << "a bidirectional override";
+  }
+  EXPECT_TRUE(window->windowTitle().contains("EVIL\\x1b[2J\\xff, NAME\\u202e")) << window->windowTitle().toStdString();
+  EXPECT_TRUE(window->windowTitle().contains("ID\\x0d\\x07")) << window->windowTitle().toStdString();
+}
+
 TEST_F(DocumentTest, AMeasurementReportBecomesMeasurementsAndOneOfAnotherPatientIsRefused) {
   open("A");
   const Vec3 c = wstest::kSphere.centreLps;
