@@ -84,3 +84,13 @@ target_link_libraries(bench_segment PRIVATE Sightline::segment Sightline::phanto
 sightline_warnings(bench_segment)
 add_test(NAME bench_segment_smoke COMMAND bench_segment --smoke)
 set_tests_properties(bench_segment_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Soak: the real window for a bounded time (studies opened in turn, rulers placed and undone,
+# windows remade, retrieves cancelled against a local Orthanc); RSS growth, descriptors and
+# threads (docs/reliability.md, "Soak"). Hand-run only, needs an X display: no ctest entry.
+if(SIGHTLINE_GUI)
+  add_executable(bench_soak bench_soak.cpp)
+  target_link_libraries(bench_soak PRIVATE Sightline::ui sightline_pacs_testing Sightline::phantom Qt5::Widgets)
+  sightline_vtk_autoinit(bench_soak)
+  sightline_warnings(bench_soak)
+endif()
