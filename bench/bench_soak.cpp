@@ -7,7 +7,7 @@
 // (or let complete) through ui::PacsWorker against a real Orthanc started on loopback
 // (tests/pacs/orthanc_server.h), DICOMweb and DIMSE alternately, as pacs_cancel_stress does.
 //
-//   bench_soak [--studies N] [--retrieves M] [--recreate-every K] [--max-seconds S] [--seed S] [--trim] [--json]
+//   bench_soak [--studies N] [--retrieves M] [--recreate-every K] [--max-seconds S] [--seed S] [--trim] [--no-fork] [--json]
 //   (defaults: 30 studies, 100 retrieves, a new window every 5 studies, 600 s, seed 20261222)
 //
 // The work runs in a child process; the parent reports a crash (signal) as a figure instead
@@ -68,6 +68,7 @@ struct Options {
   unsigned seed = 20261222;
   bool json = false;
   bool trim = false;  // malloc_trim(0) before every RSS sample: freed heap returned, what stays is live
+  bool noFork = false;  // the work in this process (heaptrack, a debugger); a crash is then the bench's
 };
 
 bool gTrim = false;
@@ -179,6 +180,12 @@ class Soak {
       r_.rssPeakMiB = std::max(r_.rssPeakMiB, residentMiB());
       if (i == 4) r_.rssAfter5thMiB = residentMiB();
       r_.rssPerStudyMiB.push_back(residentMiB());
+      // A heap profile's cut (heaptrack --no-fork): what is allocated and not freed after study k.
+      if (const char* exitAfter = std::getenv("BENCH_SOAK_EXIT_AFTER"); exitAfter && std::atoi(exitAfter) == i + 1) ::_exit(0);
+      if (const char* smaps = std::getenv("BENCH_SOAK_SMAPS_DIR")) {  // where the resident memory lies, per study
+        std::ifstream in("/proc/self/smaps");
+        std::ofstream(std::string(smaps) + "/study-" + std::to_string(i + 1) + ".smaps") << in.rdbuf();
+      }
       if (r_.stoppedAtLimit) break;
     }
     worker_.reset();
@@ -419,12 +426,13 @@ int main(int argc, char** argv) {
       else if (args.is("--seed")) o.seed = unsigned(std::stoul(args.value()));
       else if (args.is("--json")) o.json = true;
       else if (args.is("--trim")) o.trim = true;
+      else if (args.is("--no-fork")) o.noFork = true;
       else args.unknown();
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr,
                  "error: %s\nusage: bench_soak [--studies N] [--retrieves M] [--recreate-every K] [--max-seconds S] "
-                 "[--seed S] [--trim] [--json]\n",
+                 "[--seed S] [--trim] [--no-fork] [--json]\n",
                  e.what());
     return 2;
   }
@@ -436,9 +444,13 @@ int main(int argc, char** argv) {
   int pipeFds[2];
   if (::pipe(pipeFds) != 0) return 3;
   std::fflush(nullptr);
-  const pid_t pid = ::fork();
+  const pid_t pid = o.noFork ? 0 : ::fork();
   if (pid < 0) return 3;
-  if (pid == 0) {
+  if (pid == 0 && o.noFork) {
+    if (child(argc, argv, o, pipeFds[1]) != 0) return 3;
+    ::close(pipeFds[1]);
+    // The report through the pipe: fine while it fits the pipe's buffer (a few KiB here).
+  } else if (pid == 0) {
     ::close(pipeFds[0]);
     // A hang past the limit and every per-step timeout (60 s per open, 120 s per retrieve) ends
     // the child by SIGALRM, reported as a hang, not a crash.
@@ -448,13 +460,13 @@ int main(int argc, char** argv) {
     std::fflush(nullptr);
     ::_exit(rc);
   }
-  ::close(pipeFds[1]);
+  if (!o.noFork) ::close(pipeFds[1]);
   std::string text;
   char buffer[4096];
   for (ssize_t n; (n = ::read(pipeFds[0], buffer, sizeof buffer)) > 0;) text.append(buffer, size_t(n));
   ::close(pipeFds[0]);
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  if (!o.noFork) ::waitpid(pid, &status, 0);
   const bool hung = WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM;
   const bool crashed = !hung && (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0) || text.empty());
   std::vector<std::pair<std::string, std::string>> fields;
