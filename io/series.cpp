@@ -67,7 +67,10 @@ HeaderScan readHeaders(const std::vector<std::string>& files, const Progress& pr
       scan.warnings.push_back("skipped damaged DICOM file '" + files[i] + "': " + r.why);
     } else if (r.status != HeaderStatus::NotDicom) {
       ++scan.dicomObjects;
-      if (r.status == HeaderStatus::Image) scan.images.push_back(std::move(r.header));
+      // A DICOM Segmentation has pixels, but they are a label of another series' images, not a
+      // volume of their own: it is listed with the objects (a study browser opens it onto them).
+      const bool segmentation = r.header.sopClassUid == "1.2.840.10008.5.1.4.1.1.66.4" || r.header.modality == "SEG";
+      if (r.status == HeaderStatus::Image && !segmentation) scan.images.push_back(std::move(r.header));
       else if (!r.header.seriesUid.empty()) scan.objects.push_back(std::move(r.header));
     }
   }

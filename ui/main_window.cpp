@@ -309,6 +309,19 @@ void MainWindow::buildMenus() {
     const QString path = QFileDialog::getOpenFileName(this, "Open Segmentation", QString(), "DICOM SEG (*.dcm);;All files (*)");
     if (!path.isEmpty()) openSegmentation(path);
   })->setObjectName("openSegmentationAction");
+  file->addAction("Store Se&gment to PACS...", this, [this] {
+    // The selected segment (or the only one) as a DICOM SEG referencing the series, stored
+    // beside the study's images; it comes back with the study and opens from the Series dock.
+    const int row = segment_->selected() >= 0 ? segment_->selected() : (segment_->count() == 1 ? 0 : -1);
+    if (row < 0) {
+      statusBar()->showMessage("Select the segment to store in the Segments dock first", 5000);
+      return;
+    }
+    pacsStore_->chooseServerAndStore([this, row](const QString& path) {
+      QString error;
+      if (!segment_->exportSegment(row, path, &error)) throw std::runtime_error(error.toStdString());
+    });
+  })->setObjectName("storeSegmentToPacsAction");
   file->addAction("Open C&urve (Slicer .mrk.json)...", this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open Curve", QString(), "Slicer markups (*.mrk.json *.json)");
     if (!path.isEmpty()) openCurve(path);
@@ -494,6 +507,7 @@ void MainWindow::buildDocks() {
     loader_->load(s, folder);  // the folder was scanned already
   });
   connect(seriesBrowser_, &SeriesBrowser::reportChosen, this, &MainWindow::openMeasurementReport);
+  connect(seriesBrowser_, &SeriesBrowser::segmentationChosen, this, &MainWindow::openSegmentation);
 
   auto* measurementsDock = new MeasurementsDock(measure_, this);
   tabifyDockWidget(profileDock, measurementsDock);

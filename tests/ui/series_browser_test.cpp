@@ -18,6 +18,7 @@
 #include "ui/document/study_document.h"
 #include "ui/measure_tool.h"
 #include "ui/mpr_view.h"
+#include "ui/segment/segment_tool.h"
 #include "ui/series/series_browser.h"
 
 namespace {
@@ -118,6 +119,42 @@ TEST_F(SeriesBrowserTest, ListsTheStudySwitchesSeriesWithoutARescanAndOpensItsRe
   EXPECT_EQ(window->document()->state().lines[0].pointsLps[0].x, -10.0);
   EXPECT_EQ(window->document()->state().lines[0].pointsLps[1].x, 14.0);
   saveArtifact("series_browser");
+}
+
+// A segmentation stored beside the images (as a retrieve from the PACS brings it back) is
+// listed, marked, and opened into the study by a double-click.
+TEST_F(SeriesBrowserTest, ASegmentationBesideTheImagesOpensByADoubleClick) {
+  window->setChooseSeriesAutomatically(true);
+  const QString folder = tmp_.path() + "/with-seg";
+  QDir().mkpath(folder);
+  const QDir a(studytest::seriesFolder("A"));
+  for (const QString& name : a.entryList(QDir::Files)) ASSERT_TRUE(QFile::copy(a.filePath(name), folder + "/" + name));
+  ASSERT_TRUE(waitOpened([&] { window->openFolder(folder); }));
+  ui::SegmentTool& tool = *window->segmentTool();
+  ASSERT_TRUE(tool.growAtSeed(wstest::kSphere.centreLps));
+  ASSERT_EQ(tool.count(), 1);
+  QString error;
+  ASSERT_TRUE(tool.exportSegment(0, folder + "/segmentation.dcm", &error)) << error.toStdString();
+  const auto labelled = [](const segment::LabelMap& map) {
+    int64_t n = 0;
+    for (uint8_t v : map.voxels) n += v != 0;
+    return n;
+  };
+  const int64_t voxels = labelled(tool.labelMap(0));
+  ASSERT_GT(voxels, 0);
+  ASSERT_TRUE(waitOpened([&] { window->openFolder(folder); }));  // the folder again: the SEG is beside
+  int seg = -1;
+  for (int r = 0; r < table().rowCount(); ++r)
+    if (window->seriesBrowser()->kindAt(r) == "segmentation") seg = r;
+  ASSERT_GE(seg, 0) << "the SEG is listed";
+  EXPECT_EQ(table().item(seg, 3)->text(), "SEG");
+  const int before = tool.count();
+  const QPoint on = table().visualItemRect(table().item(seg, 2)).center();
+  QTest::mouseClick(table().viewport(), Qt::LeftButton, Qt::NoModifier, on);
+  QTest::mouseDClick(table().viewport(), Qt::LeftButton, Qt::NoModifier, on);
+  QApplication::processEvents();
+  ASSERT_EQ(tool.count(), before + 1) << "the SEG opened as a segment";
+  EXPECT_EQ(labelled(tool.labelMap(before)), voxels) << "voxel for voxel";
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ QString kindText(const QString& kind) {
   if (kind == "scout") return "scout (not a volume)";
   if (kind == "colour") return "colour images (not a volume)";
   if (kind == "report") return "measurement report (double-click opens it)";
-  if (kind == "segmentation") return "segmentation";
+  if (kind == "segmentation") return "segmentation (double-click opens it)";
   if (kind == "objects") return "objects without pixels";
   return "volume";
 }
@@ -57,8 +57,10 @@ SeriesBrowser::SeriesBrowser(QWidget* parent) : QDockWidget("Series", parent), t
   connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
     if (row < 0 || row >= int(rows_.size())) return;
     const Row& r = rows_[size_t(row)];
-    if (r.kind == "report" && r.objects >= 0 && !listing_.objects[size_t(r.objects)].files.empty())
-      emit reportChosen(QString::fromStdString(listing_.objects[size_t(r.objects)].files.front()));
+    if (r.objects < 0 || listing_.objects[size_t(r.objects)].files.empty()) return;
+    const QString file = QString::fromStdString(listing_.objects[size_t(r.objects)].files.front());
+    if (r.kind == "report") emit reportChosen(file);
+    if (r.kind == "segmentation") emit segmentationChosen(file);
   });
 }
 

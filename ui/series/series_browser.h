@@ -3,8 +3,8 @@
 // colour images and objects without pixels (reports, segmentations) are listed and marked,
 // not offered as volumes; identical entries are listed once. A click on another volume
 // switches to it without rescanning the folder (the study's document, preset and window/
-// level stay); a double-click on a report opens it into the study (File > Open Measurement
-// Report).
+// level stay); a double-click on a report or a segmentation opens it into the study (File >
+// Open Measurement Report, File > Open Segmentation).
 #pragma once
 #include <QDockWidget>
 #include <QString>
@@ -31,6 +31,7 @@ class SeriesBrowser : public QDockWidget {
  signals:
   void seriesChosen(const io::SeriesInfo& series, const QString& folder);
   void reportChosen(const QString& file);
+  void segmentationChosen(const QString& file);
 
  private:
   struct Row {
