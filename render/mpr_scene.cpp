@@ -1,5 +1,7 @@
 #include "render/mpr_scene.h"
 
+#include "render/corner_texts.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -379,19 +381,6 @@ void MprScene::setWindowLevel(const WindowLevel& windowLevel) {
   imageActor_->GetProperty()->SetColorLevel(voxels.level);
 }
 
-namespace {
-size_t longestLine(const std::string& text) {
-  size_t longest = 0, start = 0;
-  while (start <= text.size()) {
-    const size_t end = std::min(text.find('\n', start), text.size());
-    longest = std::max(longest, end - start);
-    start = end + 1;
-  }
-  return longest;
-}
-std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
-}  // namespace
-
 void MprScene::setTexts(const std::string& sliceText, const std::string& windowLevelText) {
   windowLevelText_ = windowLevelText;
   sliceText_ = sliceText;
@@ -406,13 +395,11 @@ void MprScene::setAnnotations(const std::string& patientText, const std::string&
 
 void MprScene::updateCornerTexts() {
   // Side by side at the top, the two blocks must not run into each other: a pane too narrow
-  // for both keeps the first line of each (the patient's name, the study's date), its plane
-  // and its W/L. About 0.6 em per character of the sans font.
+  // for both keeps the patient's name, its plane and its W/L.
   const int* size = renderer_->GetSize();
-  const double charPx = 0.6 * 13 * devicePixelRatio_;
   const size_t left = std::max(longestLine(patientText_), name_.size());
   const size_t right = std::max(longestLine(studyText_), windowLevelText_.size());
-  compactTexts_ = size[0] > 0 && double(left + right + 3) * charPx > 0.98 * size[0];
+  compactTexts_ = cornerTextsCollide(left, right, 13 * devicePixelRatio_, size[0]);
   const std::string patient = compactTexts_ ? firstLine(patientText_) : patientText_;
   const std::string study = compactTexts_ ? std::string() : studyText_;
   const std::string topLeft = patient.empty() ? name_ : patient + "\n" + name_;

@@ -20,6 +20,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "render/corner_texts.h"
 #include "render/dvr_config.h"
 #include "render/pick_camera.h"
 #include "render/view_slice.h"
@@ -112,19 +113,11 @@ void DvrView::fitAnnotations() {
   // keeps the first line of each.
   const double ratio = vtkWidget_->devicePixelRatioF();
   const int fontPx = static_cast<int>(std::lround(13 * ratio));
-  const auto longest = [](const std::string& t) {
-    size_t best = 0, start = 0;
-    while (start <= t.size()) {
-      const size_t end = std::min(t.find('\n', start), t.size());
-      best = std::max(best, end - start);
-      start = end + 1;
-    }
-    return best;
-  };
   const auto& [patient, study] = vtk_->cornerTexts;
-  const bool compact = double(longest(patient) + longest(study) + 3) * 0.6 * fontPx > 0.98 * vtkWidget_->width() * ratio;
-  vtk_->corners[0]->SetInput((compact ? patient.substr(0, patient.find('\n')) : patient).c_str());
-  vtk_->corners[1]->SetInput((compact ? study.substr(0, study.find('\n')) : study).c_str());
+  const bool compact =
+      render::cornerTextsCollide(render::longestLine(patient), render::longestLine(study), fontPx, vtkWidget_->width() * ratio);
+  vtk_->corners[0]->SetInput((compact ? render::firstLine(patient) : patient).c_str());
+  vtk_->corners[1]->SetInput((compact ? render::firstLine(study) : study).c_str());
   for (auto& c : vtk_->corners) c->GetTextProperty()->SetFontSize(fontPx);
 }
 

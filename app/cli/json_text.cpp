@@ -1,5 +1,7 @@
 #include "cli/json_text.h"
 
+#include "core/utf8.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +35,7 @@ void appendEscaped(std::string& out, const std::string& s) {
       out += e;
     } else if (c >= 0x80) {
       unsigned cp = 0;
-      const size_t n = utf8At(s, i, cp);
+      const size_t n = core::utf8At(s, i, cp);
       if (n == 0) {
         out += "\xEF\xBF\xBD";  // U+FFFD for the invalid byte
         ++i;

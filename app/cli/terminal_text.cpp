@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/dicom_uid.h"
+#include "core/utf8.h"
 
 namespace cli {
 
@@ -14,29 +15,6 @@ std::string byteEscape(unsigned char c) {
 }
 
 }  // namespace
-
-size_t utf8At(const std::string& s, size_t i, unsigned& cp) {
-  const unsigned char c = static_cast<unsigned char>(s[i]);
-  size_t n;
-  if (c >= 0xC2 && c <= 0xDF) {
-    n = 2, cp = c & 0x1F;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    n = 3, cp = c & 0x0F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    n = 4, cp = c & 0x07;
-  } else {
-    return 0;
-  }
-  if (i + n > s.size()) return 0;
-  for (size_t k = 1; k < n; ++k) {
-    const unsigned char t = static_cast<unsigned char>(s[i + k]);
-    if ((t & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (t & 0x3F);
-  }
-  const bool overlong = (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000);
-  if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-  return n;
-}
 
 std::string terminalSafe(const std::string& s) {
   std::string out;
@@ -54,7 +32,7 @@ std::string terminalSafe(const std::string& s) {
       ++i;
     } else {
       unsigned cp = 0;
-      const size_t n = utf8At(s, i, cp);
+      const size_t n = core::utf8At(s, i, cp);
       if (n == 0) {
         out += byteEscape(c);
         ++i;

@@ -19,8 +19,5 @@ std::string shownUid(const std::string& untrusted);
 // to the same string.
 std::string jsonTerminalSafe(const std::string& json);
 
-// Length of the valid UTF-8 sequence at s[i] (0 when invalid: overlong, surrogate, beyond
-// U+10FFFF, truncated) and its code point.
-size_t utf8At(const std::string& s, size_t i, unsigned& cp);
 
 }  // namespace cli

@@ -2,32 +2,10 @@
 
 #include <cmath>
 
+#include "core/utf8.h"
+
 namespace ui {
 namespace {
-
-// Length of the valid UTF-8 sequence at s[i], 0 when it is not one (overlong, surrogate,
-// beyond U+10FFFF, truncated); cp gets the code point.
-size_t utf8Length(const std::string& s, size_t i, unsigned& cp) {
-  const auto byte = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned c = byte(i);
-  if (c < 0x80) {
-    cp = c;
-    return 1;
-  }
-  size_t n = 0;
-  unsigned min = 0;
-  if ((c & 0xE0) == 0xC0) n = 2, cp = c & 0x1F, min = 0x80;
-  else if ((c & 0xF0) == 0xE0) n = 3, cp = c & 0x0F, min = 0x800;
-  else if ((c & 0xF8) == 0xF0) n = 4, cp = c & 0x07, min = 0x10000;
-  else return 0;
-  if (i + n > s.size()) return 0;
-  for (size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (byte(i + k) & 0x3F);
-  }
-  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-  return n;
-}
 
 void append(QStringList& lines, const QString& line) {
   if (!line.trimmed().isEmpty()) lines << line;
@@ -39,7 +17,8 @@ QString untrustedText(const std::string& value) {
   QString out;
   for (size_t i = 0; i < value.size();) {
     unsigned cp = 0;
-    const size_t n = utf8Length(value, i, cp);
+    const size_t n = static_cast<unsigned char>(value[i]) < 0x80 ? (cp = static_cast<unsigned char>(value[i]), 1)
+                                                                 : core::utf8At(value, i, cp);
     if (n == 0) {
       out += QString("\\x%1").arg(static_cast<unsigned char>(value[i]), 2, 16, QChar('0'));
       ++i;
