@@ -45,10 +45,7 @@ PickArgs parse(const cli::Args& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--ray") {
-      if (i + 6 >= args.size()) throw std::runtime_error("--ray needs six numbers: OX OY OZ DX DY DZ");
-      for (int c = 0; c < 3; ++c) p.ray.originLps[c] = cli::parseNumber("--ray", args[++i]);
-      for (int c = 0; c < 3; ++c) p.ray.direction[c] = cli::parseNumber("--ray", args[++i]);
-      if (!(core::norm(p.ray.direction) > 0)) throw std::runtime_error("--ray direction must not be zero");
+      p.ray = cli::parseRay(args, i);
       p.haveRay = true;
     } else if (a == "--preset") {
       p.presetName = value(i);

@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "picking/ray.h"
 
 namespace cli {
 
@@ -24,6 +27,18 @@ inline long parseCount(const std::string& flag, const std::string& word) {
   if (word.empty() || end != word.c_str() + word.size() || errno == ERANGE || v < 1)
     throw std::runtime_error(flag + " expects a positive whole number, got '" + word + "'");
   return v;
+}
+
+// `--ray OX OY OZ DX DY DZ` at args[i] (the flag itself): the ray in LPS mm; i ends on the
+// last number. pick and segment read it alike.
+inline picking::Ray parseRay(const std::vector<std::string>& args, std::size_t& i) {
+  if (i + 6 >= args.size()) throw std::runtime_error("--ray needs six numbers: OX OY OZ DX DY DZ");
+  picking::Ray ray;
+  for (int c = 0; c < 3; ++c) ray.originLps[c] = parseNumber("--ray", args[++i]);
+  for (int c = 0; c < 3; ++c) ray.direction[c] = parseNumber("--ray", args[++i]);
+  if (!(ray.direction[0] != 0 || ray.direction[1] != 0 || ray.direction[2] != 0))
+    throw std::runtime_error("--ray direction must not be zero");
+  return ray;
 }
 
 }  // namespace cli
