@@ -71,11 +71,7 @@ void CurveEditor::syncFromDocument() {
   }
   const bool live = document_ && document_->inGesture() && dragPane_;
   // Most steps of the document are not the curve's: they must not cost a 3D frame here.
-  const bool same = shown.size() == points_.size() &&
-                    std::equal(shown.begin(), shown.end(), points_.begin(), [](const Vec3& a, const Vec3& b) {
-                      return a.x == b.x && a.y == b.y && a.z == b.z;
-                    });
-  if (same && !forceRedraw_) return;
+  if (samePoints(shown, points_) && !forceRedraw_) return;
   forceRedraw_ = false;
   points_ = std::move(shown);
   if (!live) {

@@ -14,12 +14,7 @@ bool same(const std::array<core::Vec3, N>& a, const std::array<core::Vec3, N>& b
   return true;
 }
 
-bool same(const picking::Polyline& a, const picking::Polyline& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (!same(a[i], b[i])) return false;
-  return true;
-}
+bool same(const picking::Polyline& a, const picking::Polyline& b) { return samePoints(a, b); }
 
 bool same(const markups::Point& a, const markups::Point& b) {
   return a.label == b.label && same(a.positionLps, b.positionLps) && a.description == b.description &&
@@ -44,6 +39,13 @@ bool sameList(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 }  // namespace
+
+bool samePoints(const picking::Polyline& a, const picking::Polyline& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (!same(a[i], b[i])) return false;
+  return true;
+}
 
 markups::Document markupsIn(const DocumentState& state, const std::string& frameOfReferenceUid) {
   const auto in = [&frameOfReferenceUid](const std::string& placedIn) {

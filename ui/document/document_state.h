@@ -62,6 +62,9 @@ struct DocumentState {
   }
 };
 
+// The same points, bit for bit (as the document's steps compare them).
+bool samePoints(const picking::Polyline& a, const picking::Polyline& b);
+
 // What of the state lies in one Frame of Reference (or in an unknown one): what a series in
 // it shows and exports. The edited curve comes first, named "Trace". No provenance is set.
 markups::Document markupsIn(const DocumentState& state, const std::string& frameOfReferenceUid);
