@@ -52,10 +52,10 @@
 #include "tests/pacs/pacs_fixture.h"
 #include "ui/document/document_library.h"
 #include "ui/main_window.h"
-#include "ui/measure_tool.h"
-#include "ui/mpr_view.h"
-#include "ui/pacs_cache.h"
-#include "ui/pacs_worker.h"
+#include "ui/measure/measure_tool.h"
+#include "ui/views/mpr_view.h"
+#include "ui/pacs/pacs_cache.h"
+#include "ui/pacs/pacs_worker.h"
 
 namespace fs = std::filesystem;
 using pacstest::OrthancServer;

@@ -23,7 +23,7 @@
 #include "bench/bench_timing.h"
 #include "picking/transfer_function.h"
 #include "phantom/voxelize.h"
-#include "ui/demo_volume.h"
+#include "ui/loading/demo_volume.h"
 #include "render/dvr_config.h"
 #include "render/vtk_volume.h"
 

@@ -34,12 +34,12 @@
 #include "render/dvr_config.h"
 #include "render/renderer_choice.h"
 #include "render/vtk_volume.h"
-#include "ui/rendering_panel.h"
-#include "ui/dvr_view.h"
+#include "ui/rendering/rendering_panel.h"
+#include "ui/views/dvr_view.h"
 #include "ui/main_window.h"
-#include "ui/open_series.h"
-#include "ui/mpr_view.h"
-#include "ui/pick_report.h"
+#include "ui/loading/open_series.h"
+#include "ui/views/mpr_view.h"
+#include "ui/pick/pick_report.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Corner annotations side by side at the top of a view (render/mpr_scene, ui/dvr_view): whether
+// Corner annotations side by side at the top of a view (render/mpr_scene, ui/views/dvr_view): whether
 // the two blocks would run into each other, so that a narrow view draws fewer lines.
 #pragma once
 #include <algorithm>

@@ -4,7 +4,7 @@
 // the GPU ray caster's shader runs on the CPU at a fraction of the speed of VTK's own
 // multi-threaded CPU ray caster (vtkFixedPointVolumeRayCastMapper, ~17x on 512^3 on the 2-core
 // VMs here), so Auto takes the CPU one there and the GPU one on hardware OpenGL. The picker
-// simulates whichever draws (picking::Scene::renderer). No Qt, no OpenGL: the caller reads GL_RENDERER (ui/rendering_panel.cpp).
+// simulates whichever draws (picking::Scene::renderer). No Qt, no OpenGL: the caller reads GL_RENDERER (ui/rendering/rendering_panel.cpp).
 #pragma once
 #include <optional>
 #include <string>

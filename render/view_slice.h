@@ -2,7 +2,7 @@
 // perpendicular to a normal (the viewing direction at the time of the pick). It shares the
 // volume's model->LPS matrix, so it lies exactly where the DVR draws the anatomy. Its
 // render::SlicePlane is the one geometry of the picked plane: the picked-plane pane reads it
-// from here (ui/picked_plane.h) instead of computing its own.
+// from here (ui/views/picked_plane.h) instead of computing its own.
 #pragma once
 #include <vtkImageResliceMapper.h>
 #include <vtkImageSlice.h>

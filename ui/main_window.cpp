@@ -28,42 +28,42 @@
 #include <algorithm>
 
 #include "markups/markups_file.h"
-#include "ui/click_to_slice.h"
-#include "ui/cpr_view.h"
-#include "ui/curve_editor.h"
+#include "ui/pick/click_to_slice.h"
+#include "ui/trace/cpr_view.h"
+#include "ui/trace/curve_editor.h"
 #include "ui/cuts/cut_tools.h"
-#include "ui/trace_tool.h"
-#include "ui/demo_volume.h"
+#include "ui/trace/trace_tool.h"
+#include "ui/loading/demo_volume.h"
 #include "ui/document/autosave.h"
 #include "ui/document/document_library.h"
 #include "ui/document/session_file.h"
 #include "ui/document/identity_text.h"
 #include "ui/document/report_import.h"
 #include "ui/document/study_document.h"
-#include "ui/dvr_view.h"
-#include "ui/open_series.h"
+#include "ui/views/dvr_view.h"
+#include "ui/loading/open_series.h"
 #include "pacs/servers_file.h"
-#include "ui/pacs_cache.h"
-#include "ui/pacs_dialog.h"
-#include "ui/pacs_store.h"
+#include "ui/pacs/pacs_cache.h"
+#include "ui/pacs/pacs_dialog.h"
+#include "ui/pacs/pacs_store.h"
 #include "ui/series/series_browser.h"
-#include "ui/sr_export.h"
-#include "ui/pick_method_choice.h"
+#include "ui/measure/sr_export.h"
+#include "ui/pick/pick_method_choice.h"
 #include "ui/help_text.h"
-#include "ui/load_worker.h"
-#include "ui/measure_tool.h"
-#include "ui/measurements_dock.h"
-#include "ui/mpr_view.h"
-#include "ui/oblique_mpr.h"
-#include "ui/picked_plane.h"
-#include "ui/slab_panel.h"
-#include "ui/profile_plot.h"
-#include "ui/recent_folders.h"
-#include "ui/rendering_panel.h"
+#include "ui/loading/load_worker.h"
+#include "ui/measure/measure_tool.h"
+#include "ui/measure/measurements_dock.h"
+#include "ui/views/mpr_view.h"
+#include "ui/views/oblique_mpr.h"
+#include "ui/views/picked_plane.h"
+#include "ui/rendering/slab_panel.h"
+#include "ui/measure/profile_plot.h"
+#include "ui/loading/recent_folders.h"
+#include "ui/rendering/rendering_panel.h"
 #include "ui/segment/segment_tool.h"
 #include "ui/segment/segments_dock.h"
 #include "render/window_level.h"
-#include "ui/window_level_dialog.h"
+#include "ui/rendering/window_level_dialog.h"
 
 namespace ui {
 
@@ -1011,7 +1011,7 @@ bool MainWindow::exportPicks(const QString& path, QString* error) const {
   // What is exported is what this series shows: the open study's markups in its Frame of
   // Reference, bound to its patient and study (markups::Provenance, the SR's own header).
   const markups::Document d = markupsOfSeries();
-  if (path.endsWith(".dcm", Qt::CaseInsensitive)) {  // DICOM SR (ui/sr_export.h)
+  if (path.endsWith(".dcm", Qt::CaseInsensitive)) {  // DICOM SR (ui/measure/sr_export.h)
     try {
       if (!series_) throw std::runtime_error("no series open");
       writePicksSr(*series_->data.volume, d.points, clickToSlice_->picksHow(), d.lines, path);

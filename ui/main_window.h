@@ -18,7 +18,7 @@
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
 #include "render/mpr_geometry.h"
-#include "ui/pick_report.h"
+#include "ui/pick/pick_report.h"
 
 class QAction;
 class QDialog;
@@ -87,7 +87,7 @@ class MainWindow : public QMainWindow {
   // quality (which sightline-cli uses by default), gradient opacity only when on.
   picking::TransferFunction transferFunctionInUse() const;
 
-  // Transfer-function files (ui/tf_file.h). Opening applies the file like a preset; a bad
+  // Transfer-function files (ui/rendering/tf_file.h). Opening applies the file like a preset; a bad
   // file opens the error dialog (objectName tfErrorDialog), keeps the TF in use and returns
   // false. Both need an open series.
   bool openTransferFunction(const QString& path);
@@ -248,7 +248,7 @@ class MainWindow : public QMainWindow {
   QAction* hideDvrAction_ = nullptr;
   QAction* hidePatientAction_ = nullptr;  // View > Hide Patient Details
   QDialog* help_ = nullptr;               // F1, one window
-  QAction* openPacsAction_ = nullptr;  // File > Open from PACS (ui/pacs_dialog.h)
+  QAction* openPacsAction_ = nullptr;  // File > Open from PACS (ui/pacs/pacs_dialog.h)
   PacsStore* pacsStore_ = nullptr;     // File > Store Picks to PACS
   QMenu* viewMenu_ = nullptr;
   QLabel* cursorLabel_ = nullptr;

@@ -1,7 +1,7 @@
 #include "cli/pick_scene.h"
 
 #include "cli/volume_loading.h"
-#include "ui/tf_file.h"
+#include "ui/rendering/tf_file.h"
 
 #include <cstdlib>
 #include <cstring>

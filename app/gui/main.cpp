@@ -15,8 +15,8 @@
 #include "render/renderer_choice.h"
 #include "ui/document/session_file.h"
 #include "ui/main_window.h"
-#include "ui/rendering_panel.h"
-#include "ui/tf_file.h"
+#include "ui/rendering/rendering_panel.h"
+#include "ui/rendering/tf_file.h"
 
 namespace {
 

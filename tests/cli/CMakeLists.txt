@@ -5,7 +5,7 @@ set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "^sightline-
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "sightline-cli pick")
 set_tests_properties(cli_help cli_version PROPERTIES LABELS unit)
 
-# The transfer-function file format shared by sightline-cli and the GUI (ui/tf_file; Qt Core
+# The transfer-function file format shared by sightline-cli and the GUI (ui/rendering/tf_file; Qt Core
 # only, built with or without the GUI, so it also runs under the sanitizers).
 sightline_add_test(NAME tf_file_test LABELS unit TIMEOUT 60
   SOURCES tf_file_test.cpp

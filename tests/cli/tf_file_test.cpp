@@ -1,4 +1,4 @@
-// The transfer-function file (ui/tf_file): hand-written JSON reads as the values it spells,
+// The transfer-function file (ui/rendering/tf_file): hand-written JSON reads as the values it spells,
 // what the writer writes reads back identical, and every kind of bad file is refused with a
 // message naming the file and the problem.
 #include <QByteArray>
@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "picking/transfer_function.h"
-#include "ui/tf_file.h"
+#include "ui/rendering/tf_file.h"
 
 namespace {
 

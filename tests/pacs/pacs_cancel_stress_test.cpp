@@ -35,8 +35,8 @@
 #include "pacs/client.h"
 #include "tests/pacs/orthanc_server.h"
 #include "tests/pacs/pacs_fixture.h"
-#include "ui/pacs_cache.h"
-#include "ui/pacs_worker.h"
+#include "ui/pacs/pacs_cache.h"
+#include "ui/pacs/pacs_worker.h"
 
 namespace fs = std::filesystem;
 using pacstest::OrthancServer;

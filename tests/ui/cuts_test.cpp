@@ -23,12 +23,12 @@
 #include "render/view_slice.h"
 #include "tests/ui/workstation_fixture.h"
 #include "ui/cuts/cut_tools.h"
-#include "ui/rendering_panel.h"
+#include "ui/rendering/rendering_panel.h"
 #include <QStatusBar>
 #include "ui/cuts/cuts_json.h"
 #include "ui/document/study_document.h"
-#include "ui/tf_editor.h"
-#include "ui/tf_file.h"
+#include "ui/rendering/tf_editor.h"
+#include "ui/rendering/tf_file.h"
 #include <QCheckBox>
 #include <QColorDialog>
 

@@ -20,12 +20,12 @@
 #include "tests/ui/measure_fixture.h"
 #include "tests/ui/mpr_test_support.h"
 #include "tests/ui/study_series.h"
-#include "ui/curve_editor.h"
+#include "ui/trace/curve_editor.h"
 #include "ui/document/document_library.h"
 #include "ui/document/study_document.h"
-#include "ui/oblique_mpr.h"
-#include "ui/tf_editor.h"
-#include "ui/tf_file.h"
+#include "ui/views/oblique_mpr.h"
+#include "ui/rendering/tf_editor.h"
+#include "ui/rendering/tf_file.h"
 
 namespace {
 

@@ -22,9 +22,9 @@
 #include "picking/transfer_function.h"
 #include "tests/reliability/broken_corpus.h"
 #include "tests/support/gui_app.h"
-#include "ui/dvr_view.h"
+#include "ui/views/dvr_view.h"
 #include "ui/main_window.h"
-#include "ui/mpr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace {
 

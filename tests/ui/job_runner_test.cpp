@@ -1,4 +1,4 @@
-// The workers' job runner (ui/job_runner.h) alone, without a window: one job at a time, the
+// The workers' job runner (ui/loading/job_runner.h) alone, without a window: one job at a time, the
 // job's result delivered after busy() turns false (so a slot may start the next job), each
 // exception mapped by the owner's handler, cancel() seen by the running job, and the
 // destructor waiting for a job that only ends when cancelled.
@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "ui/job_runner.h"
+#include "ui/loading/job_runner.h"
 
 namespace {
 

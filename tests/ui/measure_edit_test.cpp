@@ -1,4 +1,4 @@
-// Editing rulers and angles after they are placed (ui/measure_editing) in the real window, on
+// Editing rulers and angles after they are placed (ui/measure/measure_editing) in the real window, on
 // the oblique sphere of tests/ui/measure_fixture.h, with synthetic mouse events as the window
 // system delivers them. Truths: the pane's own widgetToLps of the release pixel and its slice
 // plane (sliceToLps), distances and angles computed here from the points, the analytic sphere

@@ -22,8 +22,8 @@
 #include "phantom/dicom_writer.h"
 #include "phantom/model.h"
 #include "tests/ui/workstation_fixture.h"
-#include "ui/measure_tool.h"
-#include "ui/mpr_view.h"
+#include "ui/measure/measure_tool.h"
+#include "ui/views/mpr_view.h"
 
 namespace measuretest {
 

@@ -18,9 +18,9 @@
 #include <cmath>
 #include <memory>
 
-#include "ui/dvr_view.h"
-#include "ui/mpr_view.h"
-#include "ui/oblique_mpr.h"
+#include "ui/views/dvr_view.h"
+#include "ui/views/mpr_view.h"
+#include "ui/views/oblique_mpr.h"
 #include "render/vtk_volume.h"
 
 namespace {

@@ -13,7 +13,7 @@
 
 #include "io/series.h"
 #include "tests/ui/mpr_test_support.h"
-#include "ui/mpr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace {
 

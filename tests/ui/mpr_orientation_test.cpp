@@ -12,7 +12,7 @@
 
 #include "tests/ui/mpr_test_support.h"
 #include "phantom/anatomy.h"
-#include "ui/mpr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace {
 

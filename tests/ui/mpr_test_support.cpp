@@ -12,7 +12,7 @@
 
 #include <vtkCamera.h>
 
-#include "ui/mpr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace mprtest {
 namespace {

@@ -11,7 +11,7 @@
 #include <vtkRenderer.h>
 
 #include "tests/ui/mpr_test_support.h"
-#include "ui/mpr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace {
 

@@ -20,9 +20,9 @@
 #include "render/plane_reslice.h"
 #include "render/vtk_volume.h"
 #include "tests/ui/mpr_test_support.h"
-#include "ui/dvr_view.h"
-#include "ui/mpr_view.h"
-#include "ui/oblique_mpr.h"
+#include "ui/views/dvr_view.h"
+#include "ui/views/mpr_view.h"
+#include "ui/views/oblique_mpr.h"
 
 namespace {
 

@@ -20,8 +20,8 @@
 #include "phantom/model.h"
 #include "render/view_slice.h"
 #include "tests/ui/workstation_fixture.h"
-#include "ui/mpr_view.h"
-#include "ui/oblique_mpr.h"
+#include "ui/views/mpr_view.h"
+#include "ui/views/oblique_mpr.h"
 
 namespace {
 

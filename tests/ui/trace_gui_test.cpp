@@ -39,11 +39,11 @@
 #include "tests/picking/trace_fixture.h"
 #include "tests/support/cli_run.h"
 #include "tests/ui/workstation_fixture.h"
-#include "ui/cpr_view.h"
-#include "ui/curve_editor.h"
-#include "ui/pane_grab.h"
-#include "ui/mpr_view.h"
-#include "ui/trace_tool.h"
+#include "ui/trace/cpr_view.h"
+#include "ui/trace/curve_editor.h"
+#include "ui/views/pane_grab.h"
+#include "ui/views/mpr_view.h"
+#include "ui/trace/trace_tool.h"
 
 namespace {
 

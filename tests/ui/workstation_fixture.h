@@ -13,9 +13,9 @@
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
 #include "phantom/voxelize.h"
-#include "ui/dvr_view.h"
+#include "ui/views/dvr_view.h"
 #include "ui/main_window.h"
-#include "ui/open_series.h"
+#include "ui/loading/open_series.h"
 #include "tests/support/gui_app.h"
 
 namespace wstest {

@@ -28,7 +28,7 @@
 #include "io/series.h"
 #include "tests/ui/workstation_fixture.h"
 #include "phantom/dicom_writer.h"
-#include "ui/mpr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace wstest {
 namespace {

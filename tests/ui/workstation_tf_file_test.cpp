@@ -21,9 +21,9 @@
 #include "picking/pick.h"
 #include "tests/ui/workstation_fixture.h"
 #include "tests/support/cli_run.h"
-#include "ui/tf_editor.h"
-#include "ui/tf_file.h"
-#include "ui/rendering_panel.h"
+#include "ui/rendering/tf_editor.h"
+#include "ui/rendering/tf_file.h"
+#include "ui/rendering/rendering_panel.h"
 
 namespace wstest {
 namespace {

@@ -42,8 +42,8 @@
 #include "render/surface_actor.h"
 #include "render/view_slice.h"
 #include "ui/document/study_document.h"
-#include "ui/dvr_view.h"
-#include "ui/open_series.h"
+#include "ui/views/dvr_view.h"
+#include "ui/loading/open_series.h"
 
 namespace ui {
 namespace {

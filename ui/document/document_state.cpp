@@ -1,6 +1,6 @@
 #include "ui/document/document_state.h"
 
-#include "ui/tf_file.h"
+#include "ui/rendering/tf_file.h"
 
 namespace ui {
 namespace {

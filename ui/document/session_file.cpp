@@ -8,7 +8,7 @@
 
 #include "markups/json_file.h"
 #include "ui/segment/segment_json.h"
-#include "ui/tf_file.h"
+#include "ui/rendering/tf_file.h"
 #include "ui/cuts/cuts_json.h"
 
 namespace ui {

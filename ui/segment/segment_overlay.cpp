@@ -18,7 +18,7 @@
 
 #include <cmath>
 
-#include "ui/mpr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace ui {
 

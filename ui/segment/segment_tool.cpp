@@ -24,9 +24,9 @@
 #include "segment/seg_dicom.h"
 #include "ui/document/identity_text.h"
 #include "ui/document/study_document.h"
-#include "ui/dvr_view.h"
-#include "ui/mpr_view.h"
-#include "ui/open_series.h"
+#include "ui/views/dvr_view.h"
+#include "ui/views/mpr_view.h"
+#include "ui/loading/open_series.h"
 #include "ui/segment/seg_identity.h"
 #include "ui/segment/segment_overlay.h"
 

@@ -1,0 +1,77 @@
+#include "ui/loading/load_worker.h"
+
+#include <QMetaType>
+#include <exception>
+#include <utility>
+
+Q_DECLARE_METATYPE(std::vector<io::SeriesInfo>)
+Q_DECLARE_METATYPE(std::shared_ptr<const io::Volume>)
+Q_DECLARE_METATYPE(ui::StudyListing)
+
+namespace ui {
+
+LoadWorker::LoadWorker(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<std::vector<io::SeriesInfo>>();
+  qRegisterMetaType<std::shared_ptr<const io::Volume>>();
+  qRegisterMetaType<ui::StudyListing>();
+}
+
+LoadWorker::~LoadWorker() { runner_.stop(); }
+
+io::Progress LoadWorker::progressReporter(const QString& stage) {
+  // Throttled to whole percents: a scan reports per file, the GUI needs far fewer updates.
+  auto lastPercent = std::make_shared<int>(-1);
+  return [this, stage, lastPercent](double fraction) {
+    const int percent = static_cast<int>(fraction * 100);
+    if (percent != *lastPercent) {
+      *lastPercent = percent;
+      emit progress(fraction, stage);
+    }
+    return !runner_.cancelRequested();
+  };
+}
+
+bool LoadWorker::start(const QString& what, JobRunner::Job job) {
+  return runner_.start(std::move(job), [this, what](std::exception_ptr error) -> JobRunner::Deliver {
+    try {
+      std::rethrow_exception(error);
+    } catch (const io::Cancelled&) {
+      return [this] { emit cancelled(); };
+    } catch (const std::exception& e) {
+      const QString message = QString::fromStdString(e.what());
+      return [this, what, message] { emit failed(message, QString("%1\n\n%2").arg(what, message)); };
+    }
+  });
+}
+
+bool LoadWorker::scan(const QString& path) {
+  return start(QString("While scanning the folder:\n%1").arg(path), [this, path]() -> JobRunner::Deliver {
+    StudyListing listing;
+    listing.series = io::scanFolder(path.toStdString(), progressReporter("Scanning"), &listing.objects);
+    for (const io::SeriesInfo& s : listing.series) {
+      io::Thumbnail t;
+      try {
+        if (!s.colour && !runner_.cancelRequested()) t = io::thumbnail(s);
+      } catch (const std::exception&) {  // no preview; the series itself may still load
+      }
+      listing.thumbnails.push_back(std::move(t));
+    }
+    return [this, path, listing] {
+      emit listed(path, listing);
+      emit scanned(path, listing.series);
+    };
+  });
+}
+
+bool LoadWorker::load(const io::SeriesInfo& series, const QString& label) {
+  const QString what = QString("While loading series %1 (%2 images) from:\n%3")
+                           .arg(QString::fromStdString(series.uid))
+                           .arg(series.images)
+                           .arg(label);
+  return start(what, [this, series, label]() -> JobRunner::Deliver {
+    std::shared_ptr<const io::Volume> volume = io::loadSeries(series, progressReporter("Loading"));
+    return [this, volume, label] { emit loaded(volume, label); };
+  });
+}
+
+}  // namespace ui

@@ -1,0 +1,428 @@
+#include "ui/pacs/pacs_dialog.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "pacs/password.h"
+#include "ui/pacs/pacs_cache.h"
+#include "ui/pacs/pacs_worker.h"
+#include "ui/pacs/servers_editor.h"
+
+namespace ui {
+
+namespace {
+
+const char* kCacheSetting = "pacs/cacheFolder";
+const char* kServerSetting = "pacs/server";
+
+QLineEdit* lineEdit(const char* name, const QString& placeholder, QWidget* parent) {
+  auto* edit = new QLineEdit(parent);
+  edit->setObjectName(name);
+  edit->setPlaceholderText(placeholder);
+  edit->setClearButtonEnabled(true);
+  return edit;
+}
+
+QTableWidget* table(const char* name, const QStringList& headers, QWidget* parent) {
+  auto* t = new QTableWidget(0, headers.size(), parent);
+  t->setObjectName(name);
+  t->setHorizontalHeaderLabels(headers);
+  t->setSelectionBehavior(QAbstractItemView::SelectRows);
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->verticalHeader()->hide();
+  t->horizontalHeader()->setStretchLastSection(true);
+  return t;
+}
+
+// Item text is never interpreted as rich text: untrusted server strings are safe here.
+QTableWidgetItem* cell(const QString& text) { return new QTableWidgetItem(text); }
+QTableWidgetItem* cell(const std::string& text) { return cell(QString::fromStdString(text)); }
+QTableWidgetItem* count(int n) {
+  auto* item = cell(n < 0 ? QString("?") : QString::number(n));
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+// YYYYMMDD -> YYYY-MM-DD for reading; anything else as it came.
+QString displayDate(const std::string& d) {
+  const QString s = QString::fromStdString(d);
+  return s.size() == 8 ? QString("%1-%2-%3").arg(s.left(4), s.mid(4, 2), s.right(2)) : s;
+}
+
+}  // namespace
+
+PacsDialog::PacsDialog(QString serversPath, QString cacheRoot, QWidget* parent)
+    : QDialog(parent), serversPath_(std::move(serversPath)), worker_(new PacsWorker(this)) {
+  setObjectName("pacsDialog");
+  setWindowTitle("Open from PACS");
+  buildUi();
+  QSettings settings;
+  cacheFolder_->setText(settings.value(kCacheSetting, cacheRoot).toString());
+  loadServers();
+
+  connect(worker_, &PacsWorker::studiesFound, this, [this](const std::vector<pacs::StudyRecord>& s) {
+    setBusy(false, QString("%1 studies").arg(s.size()));
+    showStudies(s);
+  });
+  connect(worker_, &PacsWorker::seriesFound, this, [this](const QString& study, const std::vector<pacs::SeriesRecord>& s) {
+    setBusy(false, QString("%1 series").arg(s.size()));
+    showSeries(study, s);
+  });
+  connect(worker_, &PacsWorker::progress, this, [this](int received, int expected) {
+    progress_->setRange(0, std::max(expected, 0));  // 0..0: busy indicator when the total is unknown
+    progress_->setValue(received);
+    progress_->setFormat(expected < 0 ? QString("%1 images").arg(received)
+                                      : QString("%1 / %2 images").arg(received).arg(expected));
+  });
+  connect(worker_, &PacsWorker::retrieved, this, [this](int images, int newImages) {
+    setBusy(false, QString("Retrieved: %1 images (%2 new) in %3").arg(images).arg(newImages).arg(pendingFolder_));
+    studySelected();  // the Cached column
+    const QString folder = pendingFolder_;
+    pendingFolder_.clear();
+    if (!closeWhenIdle_) emit folderReady(folder);
+  });
+  connect(worker_, &PacsWorker::cancelled, this, [this](int received) {
+    pendingFolder_.clear();
+    setBusy(false, QString("Cancelled after %1 images; the cache keeps them and Retrieve completes the rest. "
+                           "Nothing was opened.")
+                       .arg(received));
+  });
+  connect(worker_, &PacsWorker::failed, this, &PacsDialog::fail);
+}
+
+PacsDialog::~PacsDialog() = default;
+
+void PacsDialog::done(int result) {
+  if (!worker_->busy()) {
+    QDialog::done(result);
+    return;
+  }
+  closeWhenIdle_ = true;
+  worker_->cancel();
+  status_->setText("Cancelling, then closing...");
+}
+
+QString PacsDialog::cacheRoot() const { return QDir::cleanPath(cacheFolder_->text().trimmed()); }
+
+void PacsDialog::buildUi() {
+  auto* layout = new QVBoxLayout(this);
+
+  auto* serverRow = new QHBoxLayout;
+  serverCombo_ = new QComboBox(this);
+  serverCombo_->setObjectName("serverCombo");
+  serverCombo_->setMinimumWidth(220);
+  auto* edit = new QPushButton("Edit Servers...", this);
+  edit->setObjectName("editServersButton");
+  connect(edit, &QPushButton::clicked, this, &PacsDialog::editServers);
+  serverRow->addWidget(new QLabel("Server:", this));
+  serverRow->addWidget(serverCombo_, 1);
+  serverRow->addWidget(edit);
+  layout->addLayout(serverRow);
+
+  auto* form = new QFormLayout;
+  patientName_ = lineEdit("patientNameEdit", "e.g. Doe* (wildcards * and ?)", this);
+  patientId_ = lineEdit("patientIdEdit", "", this);
+  dateFrom_ = lineEdit("dateFromEdit", "YYYYMMDD", this);
+  dateTo_ = lineEdit("dateToEdit", "YYYYMMDD", this);
+  modality_ = lineEdit("modalityEdit", "e.g. CT", this);
+  accession_ = lineEdit("accessionEdit", "", this);
+  auto* dates = new QHBoxLayout;
+  dates->addWidget(dateFrom_);
+  dates->addWidget(new QLabel("to", this));
+  dates->addWidget(dateTo_);
+  form->addRow("Patient name:", patientName_);
+  form->addRow("Patient ID:", patientId_);
+  form->addRow("Study date:", dates);
+  form->addRow("Modality:", modality_);
+  form->addRow("Accession:", accession_);
+  layout->addLayout(form);
+  search_ = new QPushButton("Search", this);
+  search_->setObjectName("searchButton");
+  search_->setDefault(true);
+  connect(search_, &QPushButton::clicked, this, &PacsDialog::search);
+  for (QLineEdit* e : {patientName_, patientId_, dateFrom_, dateTo_, modality_, accession_})
+    connect(e, &QLineEdit::returnPressed, this, &PacsDialog::search);
+  layout->addWidget(search_, 0, Qt::AlignRight);
+
+  auto* split = new QSplitter(Qt::Vertical, this);
+  studies_ = table("studyTable", {"Patient name", "Patient ID", "Date", "Description", "Modalities", "Series", "Images"}, split);
+  studies_->setSelectionMode(QAbstractItemView::SingleSelection);
+  series_ = table("seriesTable", {"Number", "Modality", "Description", "Images", "Cache"}, split);
+  series_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  split->addWidget(studies_);
+  split->addWidget(series_);
+  layout->addWidget(split, 1);
+  connect(studies_, &QTableWidget::itemSelectionChanged, this, &PacsDialog::studySelected);
+  connect(series_, &QTableWidget::cellDoubleClicked, this, &PacsDialog::retrieve);
+
+  auto* cacheRow = new QHBoxLayout;
+  cacheFolder_ = new QLineEdit(this);
+  cacheFolder_->setObjectName("cacheFolderEdit");
+  connect(cacheFolder_, &QLineEdit::editingFinished, this,
+          [this] { QSettings().setValue(kCacheSetting, cacheRoot()); });
+  auto* browse = new QPushButton("Browse...", this);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, "PACS Cache Folder", cacheRoot());
+    if (dir.isEmpty()) return;
+    cacheFolder_->setText(dir);
+    QSettings().setValue(kCacheSetting, cacheRoot());
+  });
+  cacheRow->addWidget(new QLabel("Cache folder:", this));
+  cacheRow->addWidget(cacheFolder_, 1);
+  cacheRow->addWidget(browse);
+  layout->addLayout(cacheRow);
+
+  auto* actions = new QHBoxLayout;
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName("retrieveProgress");
+  progress_->setTextVisible(true);
+  progress_->setFormat(QString());  // "received / expected images" while retrieving
+  progress_->setValue(0);
+  retrieve_ = new QPushButton("Retrieve and Open", this);
+  retrieve_->setObjectName("retrieveButton");
+  retrieve_->setToolTip("Retrieve the selected series (none selected: the whole study) and open it");
+  connect(retrieve_, &QPushButton::clicked, this, &PacsDialog::retrieve);
+  cancel_ = new QPushButton("Cancel", this);
+  cancel_->setObjectName("cancelRetrieveButton");
+  cancel_->setEnabled(false);
+  connect(cancel_, &QPushButton::clicked, this, [this] {
+    worker_->cancel();
+    status_->setText("Cancelling...");
+  });
+  auto* close = new QPushButton("Close", this);
+  connect(close, &QPushButton::clicked, this, &QDialog::reject);
+  actions->addWidget(progress_, 1);
+  actions->addWidget(retrieve_);
+  actions->addWidget(cancel_);
+  actions->addWidget(close);
+  layout->addLayout(actions);
+  status_ = new QLabel(this);
+  status_->setObjectName("pacsStatusLabel");
+  status_->setTextFormat(Qt::PlainText);
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+  resize(900, 680);
+}
+
+void PacsDialog::loadServers() {
+  serverCombo_->clear();
+  servers_.clear();
+  if (!QFileInfo::exists(serversPath_)) {
+    status_->setText(QString("No servers file yet (%1): add a server with Edit Servers.").arg(serversPath_));
+    return;
+  }
+  try {
+    servers_ = pacs::readServersFile(serversPath_.toStdString());
+  } catch (const std::exception& e) {
+    status_->setText(QString::fromStdString(e.what()));
+    showError(this, "Servers File", QString::fromStdString(e.what()));
+    return;
+  }
+  for (const pacs::Server& s : servers_) serverCombo_->addItem(QString::fromStdString(s.name));
+  const int last = serverCombo_->findText(QSettings().value(kServerSetting).toString());
+  if (last >= 0) serverCombo_->setCurrentIndex(last);
+  status_->setText(QString("%1 servers from %2").arg(servers_.size()).arg(serversPath_));
+}
+
+void PacsDialog::editServers() {
+  ServersEditor editor(serversPath_, this);
+  if (editor.exec() == QDialog::Accepted) loadServers();
+}
+
+std::optional<pacs::Server> PacsDialog::currentServer() const {
+  const int i = serverCombo_->currentIndex();
+  if (i < 0 || i >= int(servers_.size())) return std::nullopt;
+  return servers_[size_t(i)];
+}
+
+std::optional<QString> PacsDialog::askPassword(const pacs::Server& server, QWidget* parent, bool* asked) {
+  bool declined = false;
+  const std::string password = pacs::passwordFor(server, [&](const std::string& question) {
+    if (asked) *asked = true;
+    QInputDialog ask(parent);
+    ask.setObjectName("pacsPasswordDialog");
+    ask.setWindowTitle("PACS Password");
+    ask.setLabelText(QString::fromStdString(question));
+    ask.setTextEchoMode(QLineEdit::Password);
+    declined = ask.exec() != QDialog::Accepted;
+    return ask.textValue().toStdString();
+  });
+  if (declined) return std::nullopt;
+  return QString::fromStdString(password);
+}
+
+std::optional<QString> PacsDialog::sessionPassword(const pacs::Server& server) {
+  if (auto it = passwords_.find(server.name); it != passwords_.end()) return it->second;
+  bool asked = false;
+  auto password = askPassword(server, this, &asked);
+  // Kept in memory while the dialog lives, so each search need not ask again; never written.
+  if (password && asked) passwords_[server.name] = *password;
+  return password;
+}
+
+void PacsDialog::setBusy(bool busy, const QString& status) {
+  if (!busy && closeWhenIdle_) QMetaObject::invokeMethod(this, [this] { QDialog::done(QDialog::Rejected); }, Qt::QueuedConnection);
+  search_->setEnabled(!busy);
+  retrieve_->setEnabled(!busy);
+  serverCombo_->setEnabled(!busy);
+  cancel_->setEnabled(busy);
+  if (!busy && progress_->maximum() == 0) progress_->setRange(0, 1);  // stop the busy indicator
+  status_->setText(status);
+}
+
+void PacsDialog::fail(const QString& message) {
+  pendingFolder_.clear();
+  if (auto s = currentServer()) passwords_.erase(s->name);  // a refused password is asked again
+  setBusy(false, "Error: " + message);
+  showError(this, "PACS Error", message);
+}
+
+void PacsDialog::showError(QWidget* parent, const QString& title, const QString& message) {
+  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, parent);
+  box->setObjectName("pacsErrorDialog");
+  box->setTextFormat(Qt::PlainText);  // the message may quote the server
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void PacsDialog::search() {
+  const auto server = currentServer();
+  if (!server || worker_->busy()) return;
+  QSettings().setValue(kServerSetting, QString::fromStdString(server->name));
+  pacs::StudyQuery q;
+  q.patientName = patientName_->text().trimmed().toStdString();
+  q.patientId = patientId_->text().trimmed().toStdString();
+  const QString from = dateFrom_->text().trimmed(), to = dateTo_->text().trimmed();
+  if (!from.isEmpty() || !to.isEmpty()) q.date = (from == to ? from : from + "-" + to).toStdString();
+  q.modality = modality_->text().trimmed().toStdString();
+  q.accession = accession_->text().trimmed().toStdString();
+  try {
+    pacs::checkStudyQuery(q);
+  } catch (const std::exception& e) {
+    showError(this, "Search", QString::fromStdString(e.what()));
+    return;
+  }
+  const auto password = sessionPassword(*server);
+  if (!password) return;
+  studies_->setRowCount(0);
+  series_->setRowCount(0);
+  setBusy(true, "Searching...");
+  worker_->findStudies(*server, *password, q);
+}
+
+void PacsDialog::showStudies(const std::vector<pacs::StudyRecord>& studies) {
+  studies_->setRowCount(int(studies.size()));
+  for (int r = 0; r < int(studies.size()); ++r) {
+    const pacs::StudyRecord& s = studies[size_t(r)];
+    QStringList modalities;
+    for (const std::string& m : s.modalities) modalities << QString::fromStdString(m);
+    QTableWidgetItem* first = cell(s.patientName);
+    first->setData(Qt::UserRole, QString::fromStdString(s.uid));
+    first->setToolTip(QString::fromStdString(s.uid));  // tooltips are plain text unless they look like rich text
+    studies_->setItem(r, 0, first);
+    studies_->setItem(r, 1, cell(s.patientId));
+    studies_->setItem(r, 2, cell(displayDate(s.date)));
+    studies_->setItem(r, 3, cell(s.description));
+    studies_->setItem(r, 4, cell(modalities.join(", ")));
+    studies_->setItem(r, 5, count(s.series));
+    studies_->setItem(r, 6, count(s.images));
+  }
+  studies_->resizeColumnsToContents();
+  if (!studies.empty()) studies_->selectRow(0);
+}
+
+QString PacsDialog::selectedStudyUid() const {
+  const auto rows = studies_->selectionModel()->selectedRows();
+  if (rows.isEmpty()) return {};
+  return studies_->item(rows.front().row(), 0)->data(Qt::UserRole).toString();
+}
+
+void PacsDialog::studySelected() {
+  const QString study = selectedStudyUid();
+  const auto server = currentServer();
+  series_->setRowCount(0);
+  if (study.isEmpty() || !server || worker_->busy()) return;
+  const auto password = sessionPassword(*server);
+  if (!password) return;
+  setBusy(true, "Listing the study's series...");
+  worker_->findSeries(*server, *password, study);
+}
+
+void PacsDialog::showSeries(const QString& studyUid, const std::vector<pacs::SeriesRecord>& series) {
+  if (studyUid != selectedStudyUid()) return;  // the selection moved on meanwhile
+  const PacsCache cache(cacheRoot());
+  series_->setRowCount(int(series.size()));
+  for (int r = 0; r < int(series.size()); ++r) {
+    const pacs::SeriesRecord& s = series[size_t(r)];
+    QTableWidgetItem* first = count(s.number);
+    first->setData(Qt::UserRole, QString::fromStdString(s.uid));
+    first->setToolTip(QString::fromStdString(s.uid));
+    series_->setItem(r, 0, first);
+    series_->setItem(r, 1, cell(s.modality));
+    series_->setItem(r, 2, cell(s.description));
+    series_->setItem(r, 3, count(s.images));
+    bool cached = false;
+    try {
+      cached = cache.isComplete(studyUid, QString::fromStdString(s.uid));
+    } catch (const std::invalid_argument&) {  // a UID that cannot name a folder: never cached
+    }
+    series_->setItem(r, 4, cell(cached ? QString("complete") : QString()));
+  }
+  series_->resizeColumnsToContents();
+}
+
+void PacsDialog::retrieve() {
+  const QString study = selectedStudyUid();
+  const auto server = currentServer();
+  if (study.isEmpty() || !server || worker_->busy()) return;
+  std::vector<PacsWorker::Item> items;
+  auto rows = series_->selectionModel()->selectedRows();
+  if (rows.isEmpty()) {  // the whole study
+    for (int r = 0; r < series_->rowCount(); ++r) rows << series_->model()->index(r, 0);
+  }
+  for (const QModelIndex& row : rows)
+    items.push_back({study, series_->item(row.row(), 0)->data(Qt::UserRole).toString()});
+  if (items.empty()) {
+    status_->setText("The study lists no series to retrieve");
+    return;
+  }
+  const PacsCache cache(cacheRoot());
+  QString folder;
+  std::vector<PacsWorker::Item> missing;
+  try {
+    folder = items.size() == 1 ? cache.seriesFolder(study, items.front().seriesUid) : cache.studyFolder(study);
+    for (const PacsWorker::Item& item : items)
+      if (!cache.isComplete(item.studyUid, item.seriesUid)) missing.push_back(item);
+  } catch (const std::exception& e) {
+    showError(this, "Retrieve", QString::fromStdString(e.what()));
+    return;
+  }
+  if (missing.empty()) {  // everything complete in the cache: no network needed
+    status_->setText("Opened from the cache: " + folder);
+    emit folderReady(folder);
+    return;
+  }
+  const auto password = sessionPassword(*server);
+  if (!password) return;
+  pendingFolder_ = folder;
+  progress_->setRange(0, 0);
+  setBusy(true, QString("Retrieving %1 series into %2...").arg(missing.size()).arg(folder));
+  worker_->retrieve(*server, *password, cacheRoot(), missing);
+}
+
+}  // namespace ui

@@ -1,0 +1,84 @@
+// File > Open from PACS (docs/pacs.md, GUI): pick a server from the servers file, query
+// studies (patient name with wildcards, ID, date range, modality, accession), browse a
+// study's series, and retrieve the selected series (or the whole study) into the local
+// cache on a worker thread (ui/pacs/pacs_worker.h) with progress and Cancel. A series already
+// complete in the cache opens with no network. Strings from the server are shown as plain
+// text. Children have objectNames so tests can drive the dialog.
+#pragma once
+#include <QDialog>
+#include <QString>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "pacs/query.h"
+#include "pacs/servers_file.h"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace ui {
+
+class PacsWorker;
+
+class PacsDialog : public QDialog {
+  Q_OBJECT
+ public:
+  PacsDialog(QString serversPath, QString cacheRoot, QWidget* parent = nullptr);
+  ~PacsDialog() override;
+
+  PacsWorker* worker() const { return worker_; }
+  QString cacheRoot() const;
+
+  // The server's password as pacs::passwordFor finds it ("" without a user, else its
+  // variable's value), asking (QInputDialog in password mode, objectName pacsPasswordDialog)
+  // when the variable is unset; nullopt when the user declined. *asked: whether it was typed.
+  // Also used by Store to PACS.
+  static std::optional<QString> askPassword(const pacs::Server& server, QWidget* parent, bool* asked = nullptr);
+  // One error dialog (objectName pacsErrorDialog), opened without blocking.
+  static void showError(QWidget* parent, const QString& title, const QString& message);
+
+  // Closing while a job runs cancels it and closes when the worker is done, so the GUI
+  // thread never waits for the network.
+  void done(int result) override;
+
+ signals:
+  // A retrieved (or already cached) series or study folder, complete: open it as a folder.
+  void folderReady(const QString& folder);
+
+ private:
+  void buildUi();
+  void loadServers();
+  void editServers();
+  void search();
+  void studySelected();
+  void retrieve();
+  void setBusy(bool busy, const QString& status);
+  std::optional<pacs::Server> currentServer() const;
+  std::optional<QString> sessionPassword(const pacs::Server& server);  // typed ones kept in passwords_
+  void fail(const QString& message);
+  void showStudies(const std::vector<pacs::StudyRecord>& studies);
+  void showSeries(const QString& studyUid, const std::vector<pacs::SeriesRecord>& series);
+  QString selectedStudyUid() const;
+
+  QString serversPath_;
+  std::vector<pacs::Server> servers_;
+  std::map<std::string, QString> passwords_;  // typed this session, in memory only
+  PacsWorker* worker_ = nullptr;
+  QString pendingFolder_;  // what a running retrieve opens when it completes
+  bool closeWhenIdle_ = false;
+
+  QComboBox* serverCombo_ = nullptr;
+  QLineEdit *patientName_ = nullptr, *patientId_ = nullptr, *dateFrom_ = nullptr, *dateTo_ = nullptr,
+            *modality_ = nullptr, *accession_ = nullptr, *cacheFolder_ = nullptr;
+  QPushButton *search_ = nullptr, *retrieve_ = nullptr, *cancel_ = nullptr;
+  QTableWidget *studies_ = nullptr, *series_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* status_ = nullptr;
+};
+
+}  // namespace ui
