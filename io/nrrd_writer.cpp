@@ -1,12 +1,11 @@
 #include "io/nrrd_writer.h"
 
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
 
 namespace io {
 namespace {
@@ -74,30 +73,13 @@ void writeNrrd(const std::string& path, const NrrdImage& image) {
     throw std::runtime_error(path + ": the image is empty or of the wrong size");
   const std::string text = header(path, image);
 
-  const std::filesystem::path target(path);
-  const std::filesystem::path partial = target.string() + ".part";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+  core::writeFileAtomically(path, [&](std::ostream& out) {
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     if (labels)
       out.write(reinterpret_cast<const char*>(image.labels.data()), static_cast<std::streamsize>(count));
     else
       out.write(reinterpret_cast<const char*>(image.values.data()), static_cast<std::streamsize>(count * sizeof(float)));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(partial, ignored);
-      throw std::runtime_error(path + ": writing failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, target, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(partial, ec);
-    throw std::runtime_error(path + ": cannot write (" + why + ")");
-  }
+  });
 }
 
 }  // namespace io

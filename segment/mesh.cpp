@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "core/atomic_file.h"
 
 namespace segment {
 namespace {
@@ -197,10 +198,7 @@ double maxDiameterMm(const Mesh& m) {
 }
 
 void writeStl(const std::string& path, const Mesh& mesh, const std::string& name) {
-  const std::filesystem::path target(path), partial = target.string() + ".part";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+  core::writeFileAtomically(path, [&](std::ostream& out) {
     char header[80] = {};
     const std::string h = ("SPACE=LPS " + name).substr(0, 79);
     std::memcpy(header, h.data(), h.size());
@@ -216,20 +214,7 @@ void writeStl(const std::string& path, const Mesh& mesh, const std::string& name
       const uint16_t attribute = 0;
       out.write(reinterpret_cast<const char*>(&attribute), 2);
     }
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(partial, ignored);
-      throw std::runtime_error(path + ": writing failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, target, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(partial, ec);
-    throw std::runtime_error(path + ": cannot write (" + why + ")");
-  }
+  });
 }
 
 Mesh readStl(const std::string& path) {

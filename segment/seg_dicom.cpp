@@ -23,6 +23,8 @@
 #include "dcmtk/dcmseg/segment.h"
 #include "dcmtk/dcmseg/segutils.h"
 
+#include "core/atomic_file.h"
+
 namespace segment {
 namespace {
 
@@ -162,19 +164,14 @@ void writeSegmentation(const std::string& path, const LabelMap& map, const std::
     if (seg->getCommonInstanceReference().addReferences(references, studyUid) == 0)
       throw std::runtime_error("cannot reference the series");
   }
-  const std::filesystem::path partial = path + ".part";
+  const std::filesystem::path partial = core::partFileOf(path);
   const OFCondition saved = seg->saveFile(partial.c_str(), EXS_LittleEndianExplicit);
-  std::error_code ec;
   if (saved.bad()) {
-    std::filesystem::remove(partial, ec);
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
     throw std::runtime_error(path + ": cannot write (" + saved.text() + ")");
   }
-  std::filesystem::rename(partial, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(partial, ec);
-    throw std::runtime_error(path + ": cannot write (" + why + ")");
-  }
+  core::commitPartFile(path);
 }
 
 LabelMap readSegmentation(const std::string& path, const core::Grid& grid) {

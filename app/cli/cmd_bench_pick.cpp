@@ -80,17 +80,13 @@ int cli::runBenchPick(const Args& args) {
   PickSweep sweep;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw std::runtime_error(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--rays") rays = parseCount(a, value());
-    else if (a == "--sample-distance") sampleDistanceMm = parseNumber(a, value());
-    else if (a == "--preset") presetName = value();
-    else if (a == "--series") seriesUid = value();
+    if (a == "--rays") rays = parseCount(a, cli::flagValue(args, i));
+    else if (a == "--sample-distance") sampleDistanceMm = parseNumber(a, cli::flagValue(args, i));
+    else if (a == "--preset") presetName = cli::flagValue(args, i);
+    else if (a == "--series") seriesUid = cli::flagValue(args, i);
     else if (a == "--json") json = true;
-    else if (a == "--sample-distances") sweep.sampleDistancesVoxels = parseDistanceList(a, value());  // bench_sweep.h
-    else if (a == "--neighbourhood-sizes") sweep.neighbourhoodSizes = parseNeighbourhoodList(a, value());
+    else if (a == "--sample-distances") sweep.sampleDistancesVoxels = parseDistanceList(a, cli::flagValue(args, i));  // bench_sweep.h
+    else if (a == "--neighbourhood-sizes") sweep.neighbourhoodSizes = parseNeighbourhoodList(a, cli::flagValue(args, i));
     else if (!a.empty() && a[0] == '-') throw std::runtime_error("unknown option '" + a + "' for bench-pick");
     else if (dir.empty()) dir = a;
     else throw std::runtime_error("unexpected argument '" + a + "' (one DIR only)");

@@ -24,30 +24,26 @@ struct CprArgs {
 CprArgs parse(const cli::Args& args) {
   CprArgs c;
   c.options.pixelMm = 0;  // 0: the volume's finest spacing
-  auto value = [&](std::size_t& i) -> const std::string& {
-    if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
-    return args[++i];
-  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--curve") {
-      c.curveFile = value(i);
+      c.curveFile = cli::flagValue(args, i);
     } else if (a == "--out") {
-      c.outFile = value(i);
+      c.outFile = cli::flagValue(args, i);
     } else if (a == "--width") {
-      c.options.widthMm = cli::parseNumber(a, value(i));
+      c.options.widthMm = cli::parseNumber(a, cli::flagValue(args, i));
       if (!(c.options.widthMm > 0)) throw std::runtime_error("--width must be a positive number of mm");
     } else if (a == "--pixel") {
-      c.options.pixelMm = cli::parseNumber(a, value(i));
+      c.options.pixelMm = cli::parseNumber(a, cli::flagValue(args, i));
       if (!(c.options.pixelMm >= 1e-3)) throw std::runtime_error("--pixel must be at least 0.001 mm");
     } else if (a == "--mode") {
-      const std::string& m = value(i);
+      const std::string& m = cli::flagValue(args, i);
       if (!reformat::cprModeFromName(m, c.options.mode))
         throw std::runtime_error("--mode must be straightened or stretched, got '" + m + "'");
     } else if (a == "--rotation") {
-      c.options.rotationDeg = cli::parseNumber(a, value(i));
+      c.options.rotationDeg = cli::parseNumber(a, cli::flagValue(args, i));
     } else if (a == "--series") {
-      c.seriesUid = value(i);
+      c.seriesUid = cli::flagValue(args, i);
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option '" + a + "' for cpr");
     } else if (c.dir.empty()) {

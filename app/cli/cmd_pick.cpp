@@ -38,49 +38,45 @@ struct PickArgs {
 
 PickArgs parse(const cli::Args& args) {
   PickArgs p;
-  auto value = [&](std::size_t& i) -> const std::string& {
-    if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
-    return args[++i];
-  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--ray") {
       p.ray = cli::parseRay(args, i);
       p.haveRay = true;
     } else if (a == "--preset") {
-      p.presetName = value(i);
+      p.presetName = cli::flagValue(args, i);
     } else if (a == "--tf") {
-      p.tfFile = value(i);
+      p.tfFile = cli::flagValue(args, i);
     } else if (a == "--method") {
-      const std::string& m = value(i);
+      const std::string& m = cli::flagValue(args, i);
       const auto method = picking::methodFromName(m);
       if (!method)
         throw std::runtime_error("unknown method '" + m +
                                  "' (wysiwyp, first-hit, threshold, isovalue, max-value, max-contribution)");
       p.options.method = *method;
     } else if (a == "--position") {
-      const std::string& v = value(i);
+      const std::string& v = cli::flagValue(args, i);
       if (v == "front") p.options.position = picking::Position::Front;
       else if (v == "centre" || v == "center") p.options.position = picking::Position::Centre;
       else throw std::runtime_error("--position must be front or centre, got '" + v + "'");
     } else if (a == "--sample-distance") {
-      p.sampleDistanceMm = cli::parseNumber(a, value(i));
+      p.sampleDistanceMm = cli::parseNumber(a, cli::flagValue(args, i));
       if (!(p.sampleDistanceMm >= 1e-3)) throw std::runtime_error("--sample-distance must be at least 0.001 mm");
     } else if (a == "--renderer") {
-      const std::string& v = value(i);
+      const std::string& v = cli::flagValue(args, i);
       if (v == "gpu") p.renderer = picking::Renderer::Gpu;
       else if (v == "cpu") p.renderer = picking::Renderer::Cpu;
       else throw std::runtime_error("--renderer must be gpu or cpu, got '" + v + "'");
     } else if (a == "--series") {
-      p.seriesUid = value(i);
+      p.seriesUid = cli::flagValue(args, i);
     } else if (a == "--json") {
       p.json = true;
     } else if (a == "--sr") {
-      p.srFile = value(i);
+      p.srFile = cli::flagValue(args, i);
     } else if (a == "--mesh") {
-      p.meshFiles.push_back(value(i));
+      p.meshFiles.push_back(cli::flagValue(args, i));
     } else if (a == "--mesh-opacity") {
-      const double alpha = cli::parseNumber(a, value(i));
+      const double alpha = cli::parseNumber(a, cli::flagValue(args, i));
       if (!(alpha >= 0 && alpha <= 1)) throw std::runtime_error("--mesh-opacity must be within [0, 1]");
       p.meshOpacities.push_back(alpha);
     } else if (!a.empty() && a[0] == '-') {

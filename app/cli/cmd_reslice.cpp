@@ -46,10 +46,6 @@ int parseSide(const std::string& flag, const std::string& word) {
 
 ResliceArgs parse(const cli::Args& args) {
   ResliceArgs r;
-  auto value = [&](std::size_t& i) -> const std::string& {
-    if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
-    return args[++i];
-  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--point") {
@@ -63,22 +59,22 @@ ResliceArgs parse(const cli::Args& args) {
       r.width = parseSide(a, args[++i]);
       r.height = parseSide(a, args[++i]);
     } else if (a == "--pixel") {
-      r.pixelMm = cli::parseNumber(a, value(i));
+      r.pixelMm = cli::parseNumber(a, cli::flagValue(args, i));
       if (!(r.pixelMm >= 1e-3)) throw std::runtime_error("--pixel must be at least 0.001 mm");
     } else if (a == "--slab") {
-      r.slab.thicknessMm = cli::parseNumber(a, value(i));
+      r.slab.thicknessMm = cli::parseNumber(a, cli::flagValue(args, i));
       if (!(r.slab.thicknessMm >= 0)) throw std::runtime_error("--slab must be zero (thin) or a positive thickness in mm");
     } else if (a == "--slab-mode") {
-      const std::string& m = value(i);
+      const std::string& m = cli::flagValue(args, i);
       if (m == "mip") r.slab.mode = render::SlabMode::Mip;
       else if (m == "minip") r.slab.mode = render::SlabMode::MinIp;
       else if (m == "mean") r.slab.mode = render::SlabMode::Mean;
       else throw std::runtime_error("--slab-mode must be mip, minip or mean, got '" + m + "'");
       r.haveSlabMode = true;
     } else if (a == "--series") {
-      r.seriesUid = value(i);
+      r.seriesUid = cli::flagValue(args, i);
     } else if (a == "--out") {
-      r.out = value(i);
+      r.out = cli::flagValue(args, i);
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option '" + a + "' for reslice");
     } else if (r.dir.empty()) {

@@ -42,10 +42,6 @@ struct SegmentArgs {
 
 SegmentArgs parse(const cli::Args& args) {
   SegmentArgs p;
-  auto value = [&](std::size_t& i) -> const std::string& {
-    if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
-    return args[++i];
-  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--ray") {
@@ -56,17 +52,17 @@ SegmentArgs parse(const cli::Args& args) {
       for (int c = 0; c < 3; ++c) p.seed[c] = cli::parseNumber("--seed", args[++i]);
       p.haveSeed = true;
     } else if (a == "--preset") {
-      p.presetName = value(i);
+      p.presetName = cli::flagValue(args, i);
     } else if (a == "--tf") {
-      p.tfFile = value(i);
+      p.tfFile = cli::flagValue(args, i);
     } else if (a == "--series") {
-      p.seriesUid = value(i);
+      p.seriesUid = cli::flagValue(args, i);
     } else if (a == "--out") {
-      p.labelOut = value(i);
+      p.labelOut = cli::flagValue(args, i);
     } else if (a == "--mesh") {
-      p.meshOut = value(i);
+      p.meshOut = cli::flagValue(args, i);
     } else if (a == "--seg") {
-      p.segOut = value(i);
+      p.segOut = cli::flagValue(args, i);
     } else if (a == "--json") {
       p.json = true;
     } else if (!a.empty() && a[0] == '-') {

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/json_text.h"
+#include "cli/number_args.h"
 #include "cli/terminal_text.h"
 #include "io/series.h"
 #include "markups/markups_file.h"
@@ -23,15 +24,11 @@ struct SrArgs {
 
 SrArgs parse(const cli::Args& args) {
   SrArgs s;
-  auto value = [&](std::size_t& i) -> const std::string& {
-    if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
-    return args[++i];
-  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--images") s.imagesDir = value(i);
-    else if (a == "--series") s.seriesUid = value(i);
-    else if (a == "--mrk") s.mrkFile = value(i);
+    if (a == "--images") s.imagesDir = cli::flagValue(args, i);
+    else if (a == "--series") s.seriesUid = cli::flagValue(args, i);
+    else if (a == "--mrk") s.mrkFile = cli::flagValue(args, i);
     else if (a == "--json") s.json = true;
     else if (!a.empty() && a[0] == '-') throw std::runtime_error("unknown option '" + a + "' for sr");
     else if (s.report.empty()) s.report = a;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "cli/number_args.h"
 #include "cli/study_output.h"
 #include "accuracy/cases.h"
 #include "accuracy/evaluation.h"
@@ -44,12 +45,8 @@ int cli::runStudy(const Args& args) {
   bool json = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw std::runtime_error(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--out") outDir = value();
-    else if (a == "--data") dataDir = value();
+    if (a == "--out") outDir = cli::flagValue(args, i);
+    else if (a == "--data") dataDir = cli::flagValue(args, i);
     else if (a == "--json") json = true;
     else throw std::runtime_error("unknown argument '" + a + "' for study");
   }

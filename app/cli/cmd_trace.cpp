@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "cli/number_args.h"
 #include "cli/pick_scene.h"
 #include "cli/rays_file.h"
 #include "cli/terminal_text.h"
@@ -25,17 +26,13 @@ struct TraceArgs {
 
 TraceArgs parse(const cli::Args& args) {
   TraceArgs t;
-  auto value = [&](std::size_t& i) -> const std::string& {
-    if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
-    return args[++i];
-  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--rays") t.raysFile = value(i);
-    else if (a == "--preset") t.presetName = value(i);
-    else if (a == "--tf") t.tfFile = value(i);
-    else if (a == "--series") t.seriesUid = value(i);
-    else if (a == "--mrk") t.mrkFile = value(i);
+    if (a == "--rays") t.raysFile = cli::flagValue(args, i);
+    else if (a == "--preset") t.presetName = cli::flagValue(args, i);
+    else if (a == "--tf") t.tfFile = cli::flagValue(args, i);
+    else if (a == "--series") t.seriesUid = cli::flagValue(args, i);
+    else if (a == "--mrk") t.mrkFile = cli::flagValue(args, i);
     else if (a == "--json") t.json = true;
     else if (!a.empty() && a[0] == '-') throw std::runtime_error("unknown option '" + a + "' for trace");
     else if (t.dir.empty()) t.dir = a;

@@ -1,4 +1,5 @@
-// Strict number parsing for command-line flags: the whole word must be a finite number.
+// Command-line flags: the value after a flag, and strict numbers (the whole word must be a
+// finite number).
 #pragma once
 #include <cerrno>
 #include <cmath>
@@ -10,6 +11,12 @@
 #include "picking/ray.h"
 
 namespace cli {
+
+// The word after the flag at args[i]; i ends on it. Every subcommand's flags read alike.
+inline const std::string& flagValue(const std::vector<std::string>& args, std::size_t& i) {
+  if (i + 1 >= args.size()) throw std::runtime_error(args[i] + " needs a value");
+  return args[++i];
+}
 
 inline double parseNumber(const std::string& flag, const std::string& word) {
   char* end = nullptr;
