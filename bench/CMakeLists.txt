@@ -38,6 +38,12 @@ if(SIGHTLINE_GUI)
   sightline_warnings(bench_workstation)
   add_test(NAME bench_workstation_smoke COMMAND bench_workstation --smoke)
   set_tests_properties(bench_workstation_smoke PROPERTIES LABELS bench-smoke TIMEOUT 180)
+  # What runs on the GUI thread for how long on a 512 x 512 x 140 CT (docs/performance.md,
+  # "Busy cursor and the GUI thread").
+  add_executable(bench_gui_thread gui_thread_work.cpp)
+  target_link_libraries(bench_gui_thread PRIVATE Sightline::ui Sightline::phantom Qt5::Test)
+  sightline_vtk_autoinit(bench_gui_thread)
+  sightline_warnings(bench_gui_thread)
 endif()
 
 # PACS retrieve: sightline-cli pacs get over DICOMweb and DIMSE beside curl and getscu, on

@@ -8,13 +8,17 @@
 // ray caster alone (the same mapper and property in a bare window of the 3D view's size, no
 // panes) is the baseline the issue-24 targets compare with. Drag frames: a left-button drag
 // across the 3D view (VTK's trackball style, the view's level of detail on), per move.
+// TF drag frames: the most opaque opacity point of the preset dragged in the TF editor, per
+// move (the 3D view at its level of detail), beside the same edits applied as still changes.
 // --json prints {"sizes": {"N": {frame_ms, drag_frame_ms, click_to_slice_ms, tf_change_ms,
-// renderer, cpu_mapper_frame_ms, cpu_mapper_drag_frame_ms}}} (medians).
+// tf_drag_frame_ms, tf_edit_still_ms, renderer, cpu_mapper_frame_ms, cpu_mapper_drag_frame_ms}}}
+// (medians).
 #include <QApplication>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +39,7 @@
 #include "render/renderer_choice.h"
 #include "render/vtk_volume.h"
 #include "ui/rendering/rendering_panel.h"
+#include "ui/rendering/tf_editor.h"
 #include "ui/views/dvr_view.h"
 #include "ui/main_window.h"
 #include "ui/loading/open_series.h"
@@ -136,6 +141,41 @@ std::vector<double> dragFrames(QVTKOpenGLNativeWidget* gl, int moves) {
   return out;
 }
 
+// The preset's most opaque opacity point moved up and down by a few editor pixels per move:
+// dragged with the mouse (interactive, the level of detail), then the same values applied as
+// still changes. Returns {drag frames, still edits}; the preset is restored.
+std::array<std::vector<double>, 2> tfEdits(ui::MainWindow& window, QVTKOpenGLNativeWidget* gl, int moves) {
+  auto* editor = window.findChild<ui::TfEditor*>();
+  const auto& points = editor->opacity().points;
+  size_t top = 0;
+  for (size_t i = 1; i < points.size(); ++i)
+    if (points[i][1] > points[top][1]) top = i;
+  const QPointF grab = editor->opacityPointAt(top);
+  const picking::TransferFunction before = window.series()->scene.tf;
+  std::array<std::vector<double>, 2> out;
+  std::vector<picking::TransferFunction> edits;
+  QTest::mousePress(editor, Qt::LeftButton, Qt::NoModifier, grab.toPoint());
+  for (int m = 1; m <= moves; ++m) {
+    const QPointF at = grab + QPointF(0, m % 2 ? 6 : 2);
+    QMouseEvent move(QEvent::MouseMove, at, editor->mapToGlobal(at.toPoint()), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    const auto t0 = Clock::now();
+    QApplication::sendEvent(editor, &move);
+    finish(gl);
+    out[0].push_back(msSince(t0));
+    edits.push_back(window.series()->scene.tf);
+  }
+  QTest::mouseRelease(editor, Qt::LeftButton, Qt::NoModifier, grab.toPoint());
+  finish(gl);
+  for (const picking::TransferFunction& tf : edits) {
+    const auto t0 = Clock::now();
+    window.setTransferFunction(tf);
+    finish(gl);
+    out[1].push_back(msSince(t0));
+  }
+  window.setTransferFunction(before);
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -189,8 +229,8 @@ int main(int argc, char** argv) {
   if (!json) {
     std::printf("renderer: %s (%s)\n", render::rendererName(decision.renderer).c_str(), decision.reason.c_str());
     std::printf("| volume | 3D view px | frame (3D view) | drag frame | pick, all methods | click-to-slice shown | "
-                "TF change | CPU mapper alone: frame | drag frame |\n");
-    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+                "TF change | TF drag frame | same edit, still | CPU mapper alone: frame | drag frame |\n");
+    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   }
   std::string jsonSizes;
   for (int n : sizes) {
@@ -240,21 +280,24 @@ int main(int argc, char** argv) {
       tfMs.push_back(msSince(t0));
     }
     window.setPreset("ct-bone");
+    const std::array<std::vector<double>, 2> tfEdit = tfEdits(window, gl, 3 * clicks);
     const int w = qRound(gl->width() * gl->devicePixelRatioF()), h = qRound(gl->height() * gl->devicePixelRatioF());
     const Baseline base = cpuMapperAlone(*window.series(), dvr->renderer(), w, h, clicks);
     const double frame = median(frames), click = median(clicksMs), drag = median(drags), tf = median(tfMs);
+    const double tfDrag = median(tfEdit[0]), tfStill = median(tfEdit[1]);
     if (json) {
-      char entry[512];
+      char entry[640];
       std::snprintf(entry, sizeof entry,
                     "%s\"%d\": {\"frame_ms\": %.1f, \"drag_frame_ms\": %.1f, \"click_to_slice_ms\": %.1f, "
-                    "\"tf_change_ms\": %.1f, \"renderer\": \"%s\", \"pick_ms\": %.3f, \"view_px\": [%d, %d], "
+                    "\"tf_change_ms\": %.1f, \"tf_drag_frame_ms\": %.1f, \"tf_edit_still_ms\": %.1f, "
+                    "\"renderer\": \"%s\", \"pick_ms\": %.3f, \"view_px\": [%d, %d], "
                     "\"cpu_mapper_frame_ms\": %.1f, \"cpu_mapper_drag_frame_ms\": %.1f}",
-                    jsonSizes.empty() ? "" : ", ", n, frame, drag, click, tf, rendererKey, median(picksMs), w, h,
-                    base.frameMs, base.dragFrameMs);
+                    jsonSizes.empty() ? "" : ", ", n, frame, drag, click, tf, tfDrag, tfStill, rendererKey,
+                    median(picksMs), w, h, base.frameMs, base.dragFrameMs);
       jsonSizes += entry;
     } else {
-      std::printf("| %d^3 int16 | %d x %d | %.0f ms | %.0f ms | %.2f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", n, w,
-                  h, frame, drag, median(picksMs), click, tf, base.frameMs, base.dragFrameMs);
+      std::printf("| %d^3 int16 | %d x %d | %.0f ms | %.0f ms | %.2f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n",
+                  n, w, h, frame, drag, median(picksMs), click, tf, tfDrag, tfStill, base.frameMs, base.dragFrameMs);
       std::fflush(stdout);
     }
   }

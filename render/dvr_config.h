@@ -55,10 +55,12 @@ DvrPipeline makeDvr(const render::VtkVolume& data, const picking::Scene& scene,
 
 void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene);
 
-// While the camera is dragged (on = true) the CPU ray caster adjusts its image sample distance
-// to the interactor's desired update rate and samples at twice the distance along the ray
-// (VTK's AutoAdjustSampleDistances / InteractiveSampleDistance); off restores the still scene.
-// The GPU ray caster casts one ray per 2x2 pixels instead. Picks follow a still render only.
+// While the camera is dragged or a TF / window-level edit runs (on = true; ui/views/dvr_view)
+// the CPU ray caster adjusts its image sample distance to the render window's desired update
+// rate and samples at twice the distance along the ray (VTK's AutoAdjustSampleDistances /
+// InteractiveSampleDistance); off restores the still scene. configureDvr sets the still scene,
+// so a caller editing during a drag applies this again after it. The GPU ray caster casts one
+// ray per 2x2 pixels instead. Picks read the scene, never this level of detail.
 void setInteractiveLod(DvrPipeline& dvr, bool on);
 
 // The TF pieces as VTK functions (colour white where the TF has none).

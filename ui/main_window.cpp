@@ -666,6 +666,8 @@ void MainWindow::showLoadError(const QString& message, const QString& details) {
 }
 
 void MainWindow::setLoadingUi(bool loading) {
+  if (!loading) loadingCursor_.reset();
+  else if (!loadingCursor_) loadingCursor_.emplace(Qt::BusyCursor);
   progress_->setVisible(loading);
   cancelButton_->setVisible(loading);
   progress_->setValue(0);
@@ -677,6 +679,7 @@ void MainWindow::openDemo() { openSeries(demoVolume(), "Demo study", kDemoPreset
 
 void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QString& label,
                            const std::string& presetName) {
+  const BusyCursor busy;  // the panes, the histogram and the first 3D frame (VTK's tables) are built here
   std::shared_ptr<OpenSeries> series = makeOpenSeries(volume, label);  // throws before anything changes
   if (!presetName.empty()) applyPreset(series->scene, presetName);
   // Another series of the open study keeps the window/level chosen for the study.
@@ -821,9 +824,9 @@ void MainWindow::recordViews(const QString& what) {
   else document_->change(next, what);
 }
 
-void MainWindow::sceneChanged() {
+void MainWindow::sceneChanged(bool interactive) {
   if (!series_) return;
-  dvr_->applyScene(series_->scene);
+  dvr_->applyScene(series_->scene, interactive ? DvrView::Redraw::Interactive : DvrView::Redraw::Still);
   clickToSlice_->forgetLastPick();  // the same click may now pick something else
   trace_->sceneChanged();
 }
@@ -847,12 +850,12 @@ void MainWindow::moveCrosshairs(const core::Vec3& lps, MprView* except) {
   if (picked_ != except) picked_->setCrosshair(lps);
 }
 
-void MainWindow::applyWindowLevel(double window, double level, MprView* except) {
+void MainWindow::applyWindowLevel(double window, double level, MprView* except, bool interactive) {
   autosave_->schedule();
   for (MprView* m : mpr_)
     if (m != except) m->setWindowLevel(window, level);
   if (picked_ != except) picked_->setWindowLevel(window, level);
-  dvr_->setSliceWindowLevel(window, level);
+  dvr_->setSliceWindowLevel(window, level, interactive ? DvrView::Redraw::Interactive : DvrView::Redraw::Still);
   cpr_->setWindowLevel(window, level);
 }
 
@@ -896,7 +899,7 @@ void MainWindow::connectPanes() {
   connect(clickToSlice_, &ClickToSlice::message, statusBar(), &QStatusBar::showMessage);
   connect(pickChoice_, &PickMethodChoice::methodChanged, clickToSlice_, &ClickToSlice::forgetLastPick);
   connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
-  connect(cuts_, &CutTools::sceneChanged, this, &MainWindow::sceneChanged);
+  connect(cuts_, &CutTools::sceneChanged, this, [this] { sceneChanged(); });
   connect(cuts_, &CutTools::message, statusBar(), &QStatusBar::showMessage);
   // Rendering, slab and oblique changes are steps of the study's document; a drag is one.
   connect(rendering_, &RenderingPanel::edited, this, &MainWindow::recordViews);
@@ -904,6 +907,7 @@ void MainWindow::connectPanes() {
     if (document_) document_->beginGesture();
   });
   connect(rendering_, &RenderingPanel::editFinished, this, [this] {
+    dvr_->refine();  // the drag's last frame at full quality at once
     if (document_) document_->endGesture("Edit Opacity");
   });
   for (MprView* pane : slabPanes())
@@ -931,7 +935,7 @@ void MainWindow::connectPanes() {
   connect(pickedPlane_, &PickedPlane::crosshairMoved, this, [this](const core::Vec3& p) { moveCrosshairs(p, picked_); });
   connect(picked_, &MprView::cursorMoved, this, &MainWindow::onCursorMoved);
   connect(picked_, &MprView::cursorLeft, cursorLabel_, &QLabel::clear);
-  connect(picked_, &MprView::windowLevelChanged, this, [this](double w, double l) { applyWindowLevel(w, l, picked_); });
+  connect(picked_, &MprView::windowLevelChanged, this, [this](double w, double l) { applyWindowLevel(w, l, picked_, true); });
   for (MprView* m : mpr_) {
     const auto follow = [this, m](const core::Vec3& p) {
       moveCrosshairs(p, m);
@@ -941,7 +945,7 @@ void MainWindow::connectPanes() {
     connect(m, &MprView::sliceChanged, this, follow);
     connect(m, &MprView::cursorMoved, this, &MainWindow::onCursorMoved);
     connect(m, &MprView::cursorLeft, cursorLabel_, &QLabel::clear);
-    connect(m, &MprView::windowLevelChanged, this, [this, m](double w, double l) { applyWindowLevel(w, l, m); });
+    connect(m, &MprView::windowLevelChanged, this, [this, m](double w, double l) { applyWindowLevel(w, l, m, true); });
     connect(m, &MprView::maximiseToggled, this, [this, m] { toggleMaximise(m); });
   }
 }

@@ -18,6 +18,7 @@
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
 #include "render/mpr_geometry.h"
+#include "ui/busy_cursor.h"
 #include "ui/pick/pick_report.h"
 
 class QAction;
@@ -187,7 +188,9 @@ class MainWindow : public QMainWindow {
   void showLoadError(const QString& message, const QString& details);
   void setLoadingUi(bool loading);
 
-  void sceneChanged();  // re-applies series_->scene to the renderer
+  // Re-applies series_->scene to the renderer; interactive: one of a run of edits, drawn at
+  // the level of detail until they pause (DvrView::Redraw).
+  void sceneChanged(bool interactive = false);
   // The document's rendering, slabs and oblique planes: set up when a series opens (a new
   // study's document starts from what it opens with), applied after every undo or redo, and
   // each change by the reader recorded as one step.
@@ -197,7 +200,8 @@ class MainWindow : public QMainWindow {
   std::array<MprView*, 4> slabPanes() const;  // ui::SlabPane order
   void moveCrosshairs(const core::Vec3& lps, MprView* except);
   void onCursorMoved(const core::Vec3& lps, bool inside, std::array<int, 3> ijk, double value);
-  void applyWindowLevel(double window, double level, MprView* except);
+  // interactive: a pane's drag or keys (the 3D view's slice drawn at the level of detail).
+  void applyWindowLevel(double window, double level, MprView* except, bool interactive = false);
   void showIdentity();
   std::optional<Session> currentSession() const;
   void applySession(const Session& session, const QString& stepText);
@@ -255,6 +259,7 @@ class MainWindow : public QMainWindow {
   QLabel* pickLabel_ = nullptr;
   QLabel* warningsLabel_ = nullptr;  // "N load warnings", all of them in its tooltip
   QProgressBar* progress_ = nullptr;
+  std::optional<BusyCursor> loadingCursor_;  // Qt::BusyCursor while the loader works
   QPushButton* cancelButton_ = nullptr;
 };
 

@@ -9,6 +9,7 @@
 #include <vtkRenderer.h>
 
 #include "render/view_slice.h"
+#include "ui/busy_cursor.h"
 #include "ui/pick/click_to_slice.h"
 #include "ui/document/autosave.h"
 #include "ui/document/identity_text.h"
@@ -98,6 +99,7 @@ bool MainWindow::saveSession(const QString& path, QString* error) {
 }
 
 bool MainWindow::openSession(const QString& path, const QString& folder) {
+  const BusyCursor busy;  // reading it, and opening its series when it is the one open
   Session s;
   try {
     s = readSessionFile(path.toStdString());

@@ -142,3 +142,9 @@ sightline_add_test(NAME cuts_test LABELS gui TIMEOUT 300
   SOURCES cuts_test.cpp workstation_fixture.cpp
   LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(cuts_test)
+# Interaction at full speed (issue 24): the 3D view's level of detail during TF and W/L edits
+# against a fresh still render, and the busy cursor during waits (and after errors).
+sightline_add_test(NAME interactive_quality_test LABELS gui TIMEOUT 300
+  SOURCES interactive_quality_test.cpp workstation_fixture.cpp mpr_test_support.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(interactive_quality_test)

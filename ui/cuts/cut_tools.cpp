@@ -41,6 +41,7 @@
 #include "render/scissors_shader.h"
 #include "render/surface_actor.h"
 #include "render/view_slice.h"
+#include "ui/busy_cursor.h"
 #include "ui/document/study_document.h"
 #include "ui/views/dvr_view.h"
 #include "ui/loading/open_series.h"
@@ -305,6 +306,7 @@ std::shared_ptr<const picking::TriangleMesh> CutTools::mesh(const std::string& p
 }
 
 bool CutTools::openSurface(const QString& path) {
+  const BusyCursor busy;  // the mesh is read, and the scene drawn with it, on the GUI thread
   QString error;
   if (!series_ || !document_) error = "open a study before its surfaces";
   const std::string p = QFileInfo(path).absoluteFilePath().toStdString();

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ui/busy_cursor.h"
 #include "ui/loading/open_series.h"
 #include "ui/rendering/tf_editor.h"
 #include "ui/rendering/tf_file.h"
@@ -87,7 +88,8 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
   const std::vector<std::string> presets = picking::presetNames();
   for (const std::string& name : presets) presetBox_->addItem(QString::fromStdString(name));
   connect(presetBox_, qOverload<int>(&QComboBox::activated), this, [this, presets](int i) {
-    if (i >= 0 && i < static_cast<int>(presets.size())) setPreset(presets[static_cast<size_t>(i)]);
+    // Interactive: scrubbing through the presets draws each at the level of detail.
+    if (i >= 0 && i < static_cast<int>(presets.size())) applyTransferFunction(picking::preset(presets[static_cast<size_t>(i)]), true);
   });
   form->addRow("Preset", presetBox_);
   auto* tfFileRow = new QHBoxLayout;
@@ -104,7 +106,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     series_->scene.tf.scalarOpacity = opacity;
     preset_.reset();
     showPreset();
-    emit sceneChanged();
+    emit sceneChanged(tfEditor_->dragging());
     emit edited("Edit Opacity");
   });
   connect(tfEditor_, &TfEditor::colourEdited, this, [this](const std::vector<std::array<double, 4>>& colour) {
@@ -122,7 +124,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
   connect(shadeBox_, &QCheckBox::toggled, this, [this](bool on) {
     if (!series_) return;
     series_->scene.tf.shade = on;
-    emit sceneChanged();
+    changeSceneAndWait();
     emit edited(on ? "Shading On" : "Shading Off");
   });
   form->addRow(shadeBox_);
@@ -135,7 +137,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     // flat, opaque from 100 units per mm (HU/mm for CT).
     if (on && series_->scene.tf.gradientOpacity.points.empty()) series_->scene.tf.gradientOpacity.points = {{0, 0}, {100, 1}};
     series_->scene.gradientOpacity = on;
-    emit sceneChanged();
+    changeSceneAndWait();
     emit edited(on ? "Gradient Opacity On" : "Gradient Opacity Off");
   });
   form->addRow(gradientBox_);
@@ -149,7 +151,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     quality_ = render::kQualities[static_cast<size_t>(i)];
     series_->scene.sampleDistanceMm = render::sampleDistanceMm(*quality_, series_->minSpacingMm);
     showQuality();  // drops the TF's own entry
-    emit sceneChanged();
+    changeSceneAndWait();
     emit edited("Quality");
   });
   form->addRow("Quality", qualityBox_);
@@ -158,7 +160,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
   connect(blendBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
     if (!series_) return;
     series_->scene.blend = i == 1 ? picking::BlendMode::MaximumIntensity : picking::BlendMode::Composite;
-    emit sceneChanged();
+    changeSceneAndWait();
     emit edited("Blend Mode");
   });
   form->addRow("Blend", blendBox_);
@@ -181,7 +183,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     // Back on the GPU ray caster, the TF's gradient opacity is drawn again.
     series_->scene.gradientOpacity = !series_->scene.tf.gradientOpacity.points.empty();
     refuseWhatTheRendererCannotDraw();
-    emit sceneChanged();
+    changeSceneAndWait();
   });
   form->addRow("Renderer", rendererBox_);
   setSeries(nullptr);
@@ -257,7 +259,12 @@ void RenderingPanel::apply(const RenderingChoice& choice) {
   s.blend = choice.blend;
   refuseWhatTheRendererCannotDraw();
   showChoice();
-  emit sceneChanged();
+  changeSceneAndWait();
+}
+
+void RenderingPanel::changeSceneAndWait(bool interactive) {
+  const BusyCursor busy;
+  emit sceneChanged(interactive);
 }
 
 void RenderingPanel::refuseWhatTheRendererCannotDraw() {
@@ -272,7 +279,9 @@ void RenderingPanel::refuseWhatTheRendererCannotDraw() {
 
 void RenderingPanel::setPreset(const std::string& name) { setTransferFunction(picking::preset(name)); }
 
-void RenderingPanel::setTransferFunction(const picking::TransferFunction& tf) {
+void RenderingPanel::setTransferFunction(const picking::TransferFunction& tf) { applyTransferFunction(tf, false); }
+
+void RenderingPanel::applyTransferFunction(const picking::TransferFunction& tf, bool interactive) {
   if (!series_) return;
   series_->scene.tf = tf;
   series_->scene.gradientOpacity = !tf.gradientOpacity.points.empty();
@@ -294,7 +303,7 @@ void RenderingPanel::setTransferFunction(const picking::TransferFunction& tf) {
     shadeBox_->setChecked(series_->scene.tf.shade);
     gradientBox_->setChecked(series_->scene.gradientOpacity);
   }
-  emit sceneChanged();
+  changeSceneAndWait(interactive);
   emit edited(preset_ ? QString("Preset %1").arg(QString::fromStdString(*preset_)) : QString("Transfer Function"));
 }
 

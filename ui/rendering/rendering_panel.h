@@ -1,7 +1,10 @@
 // The Rendering dock: transfer-function preset, TF file Open/Save, the opacity editor,
 // shading, quality, blend mode and the renderer (Auto / GPU / CPU ray caster). It is the one writer of the open series' scene: every
 // change updates the scene and emits sceneChanged, after which the window re-applies it to
-// the DVR, so the renderer and the picker never drift apart. What the boxes show is held
+// the DVR, so the renderer and the picker never drift apart (interactive: an opacity drag or a
+// preset chosen in the box, drawn at the level of detail until the edits pause). The changes
+// that make VTK rebuild its tables (preset, shading, gradient opacity, quality, blend,
+// renderer) show the busy cursor while the window draws them. What the boxes show is held
 // explicitly (the preset in use or none, the quality or none) rather than recovered by
 // comparing sample distances or transfer functions. Each change by the reader is also reported
 // as edited() (the study's document records it as an undoable step, an opacity drag as one);
@@ -64,7 +67,7 @@ class RenderingPanel : public QWidget {
   QAction* saveAction() const { return saveAction_; }
 
  signals:
-  void sceneChanged();
+  void sceneChanged(bool interactive = false);
   void edited(const QString& what);  // the reader changed the scene (after sceneChanged)
   void editStarted();                // an opacity point drag begins: its edits make one change
   void editFinished();
@@ -72,6 +75,8 @@ class RenderingPanel : public QWidget {
 
  private:
   void buildActions();
+  void applyTransferFunction(const picking::TransferFunction& tf, bool interactive);
+  void changeSceneAndWait(bool interactive = false);  // sceneChanged under the busy cursor
   void showPreset();   // the preset in use, or "Custom: NAME"
   void showQuality();  // the quality in use, or the TF's own sample distance
   void showError(const QString& message);

@@ -27,6 +27,7 @@ class TfEditor : public QWidget {
   void setHistogram(const Histogram& histogram);
   void setTransferFunction(const picking::TransferFunction& tf);
   const picking::PiecewiseLinear& opacity() const { return tf_.scalarOpacity; }
+  bool dragging() const { return dragged_ >= 0; }  // an opacity point follows the mouse
   QSize sizeHint() const override { return {320, 150}; }
 
  signals:
@@ -53,6 +54,7 @@ class TfEditor : public QWidget {
   QRectF colourStripRect() const;
   int colourStopNear(const QPointF& pos) const;
   double xOfValue(double value) const { return xAt(value); }
+  QPointF opacityPointAt(size_t index) const { return pointPx(tf_.scalarOpacity.points.at(index)); }  // drawn here
  private:
   void editColourStop(int index);
   void sortAndEmit();

@@ -22,6 +22,7 @@
 #include "segment/grow.h"
 #include "segment/mesh.h"
 #include "segment/seg_dicom.h"
+#include "ui/busy_cursor.h"
 #include "ui/document/identity_text.h"
 #include "ui/document/study_document.h"
 #include "ui/views/dvr_view.h"
@@ -288,6 +289,7 @@ bool SegmentTool::growAtDvr(const QPointF& logicalPos) {
     return false;
   }
   try {
+    const BusyCursor busy;  // the grow and its overlays run on the GUI thread
     return addGrown(segment::growFromPick(series_->scene, ray, pick), "Grow Segment");
   } catch (const std::exception& e) {
     emit message(QString("Segment: %1 - nothing grown").arg(e.what()), 6000);
@@ -302,6 +304,7 @@ bool SegmentTool::growAtSeed(const core::Vec3& seedLps) {
     return false;
   }
   try {
+    const BusyCursor busy;
     segment::GrowOptions options;
     options.tf = &series_->scene.tf;
     return addGrown(segment::grow(series_->scene.volume, seedLps, options), "Grow Segment");

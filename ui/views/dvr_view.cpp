@@ -2,6 +2,7 @@
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
@@ -71,6 +72,10 @@ DvrView::DvrView(QWidget* parent) : QWidget(parent), vtk_(std::make_unique<Vtk>(
   vtk_->renderer->SetBackground2(0.18, 0.2, 0.26);
   vtk_->renderer->GradientBackgroundOn();
   vtk_->window->AddRenderer(vtk_->renderer);
+  refineTimer_ = new QTimer(this);
+  refineTimer_->setSingleShot(true);
+  refineTimer_->setInterval(kRefineDelayMs);
+  connect(refineTimer_, &QTimer::timeout, this, &DvrView::refine);
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
   vtkWidget_->setRenderWindow(vtk_->window);
   vtkWidget_->setFocusPolicy(Qt::StrongFocus);
@@ -125,6 +130,8 @@ std::array<std::string, 2> DvrView::annotations() const { return vtk_->cornerTex
 vtkRenderer* DvrView::renderer() const { return vtk_->renderer; }
 
 void DvrView::setSeries(std::shared_ptr<const OpenSeries> series) {
+  refineTimer_->stop();
+  if (editLod_) setEditLod(false);  // the new pipeline starts still
   if (vtk_->dvr) vtk_->renderer->RemoveViewProp(vtk_->dvr->volume);
   vtk_->dvr.reset();
   series_ = std::move(series);
@@ -137,9 +144,12 @@ void DvrView::setSeries(std::shared_ptr<const OpenSeries> series) {
 
 void DvrView::clearSeries() { setSeries(nullptr); }
 
-void DvrView::applyScene(const picking::Scene& scene) {
-  if (vtk_->dvr && series_) render::configureDvr(*vtk_->dvr, series_->data, scene);
-  render();
+void DvrView::applyScene(const picking::Scene& scene, Redraw how) {
+  if (vtk_->dvr && series_) {
+    render::configureDvr(*vtk_->dvr, series_->data, scene);  // the still settings
+    if (editLod_ || cameraDragging_) render::setInteractiveLod(*vtk_->dvr, true);  // a run of edits goes on
+  }
+  redraw(how);
 }
 
 void DvrView::resetCamera() {
@@ -191,9 +201,9 @@ void DvrView::hideSlice() {
   render();
 }
 
-void DvrView::setSliceWindowLevel(double window, double level) {
+void DvrView::setSliceWindowLevel(double window, double level, Redraw how) {
   vtk_->slice.setWindowLevel(window, level);
-  if (vtk_->slice.shown()) render();
+  if (vtk_->slice.shown()) redraw(how);
 }
 
 void DvrView::setSliceSlab(const render::Slab& slab) {
@@ -224,14 +234,51 @@ void DvrView::render() {
 }
 
 void DvrView::onInteraction(vtkObject*, unsigned long event, void*) {
+  cameraDragging_ = event == vtkCommand::StartInteractionEvent;
   if (!vtk_->dvr) return;
-  const bool interacting = event == vtkCommand::StartInteractionEvent;
   // VTK's own level of detail while the camera is dragged (render::setInteractiveLod: the CPU
-  // ray caster meets the interactor's desired update rate, the GPU one casts one ray per 2x2
-  // pixels). A pick only follows a click without drag, after the full-quality still render,
-  // so what is picked is always what the still image shows.
-  render::setInteractiveLod(*vtk_->dvr, interacting);
-  if (!interacting) render();
+  // ray caster meets the interactor's desired update rate, which the interactor style sets on
+  // the render window for the drag, the GPU one casts one ray per 2x2 pixels). A pick only
+  // follows a click without drag and reads the scene, never the level of detail.
+  render::setInteractiveLod(*vtk_->dvr, cameraDragging_);
+  if (!cameraDragging_) {
+    // The drag's end is the still frame, whatever edit was refining too.
+    refineTimer_->stop();
+    editLod_ = false;
+    render();
+  }
+}
+
+void DvrView::redraw(Redraw how) {
+  if (how == Redraw::Interactive) renderInteractive();
+  else if (editLod_ && !cameraDragging_) refine();  // the still frame now, not after the timer
+  else render();
+}
+
+void DvrView::setEditLod(bool on) {
+  editLod_ = on;
+  render::setInteractiveLod(*vtk_->dvr, on);
+  // What the interactor style does for a camera drag: the render window's desired update rate
+  // is the time the CPU ray caster's AutoAdjustSampleDistances aims at (15 frames/s by default).
+  vtkRenderWindowInteractor* interactor = vtk_->window->GetInteractor();
+  vtk_->window->SetDesiredUpdateRate(on ? interactor->GetDesiredUpdateRate() : interactor->GetStillUpdateRate());
+}
+
+void DvrView::renderInteractive() {
+  if (vtk_->dvr && !editLod_ && !cameraDragging_) setEditLod(true);
+  render();
+  if (editLod_) refineTimer_->start();  // restarted by every edit: refines after the last
+}
+
+void DvrView::refine() {
+  refineTimer_->stop();
+  if (!editLod_ || !vtk_->dvr) return;
+  if (cameraDragging_) {  // the camera drag keeps its level of detail; its end draws the still frame
+    editLod_ = false;
+    return;
+  }
+  setEditLod(false);
+  render();
 }
 
 double DvrView::lastRenderSeconds() const { return vtk_->renderer->GetLastRenderTimeInSeconds(); }

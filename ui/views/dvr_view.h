@@ -3,6 +3,9 @@
 // pans, wheel zooms; a left click without drag emits clicked() for click-to-slice. While a
 // slice is shown, the wheel, PageUp/PageDown and Up/Down move it along its normal and
 // Shift+left-drag drags it (sliceMoved()). R resets the camera; double-click maximises.
+// While the camera is dragged, or a transfer function or window/level is being edited
+// (Redraw::Interactive), the DVR draws at VTK's interactive level of detail and refines to the
+// full-quality still frame kRefineDelayMs after the last such change: never left coarse.
 #pragma once
 #include <QPoint>
 #include <QPointF>
@@ -15,6 +18,7 @@
 #include "picking/ray.h"
 #include "picking/scene.h"
 
+class QTimer;
 class QVTKOpenGLNativeWidget;
 class vtkObject;
 class vtkRenderer;
@@ -34,9 +38,15 @@ class DvrView : public QWidget {
   explicit DvrView(QWidget* parent = nullptr);
   ~DvrView() override;
 
+  // Still: the full-quality frame at once. Interactive: one of a run of edits (an opacity
+  // drag, a preset scrub, a window/level drag) drawn at the level of detail, the still frame
+  // following kRefineDelayMs after the last one.
+  enum class Redraw { Still, Interactive };
+  static constexpr int kRefineDelayMs = 300;
+
   void setSeries(std::shared_ptr<const OpenSeries> series);  // frames the camera, hides the slice
   void clearSeries();
-  void applyScene(const picking::Scene& scene);        // after any scene change
+  void applyScene(const picking::Scene& scene, Redraw redraw = Redraw::Still);  // after any scene change
   void resetCamera();  // patient seen from the front (anterior), superior up
 
   void setVolumeShown(bool shown);
@@ -47,7 +57,7 @@ class DvrView : public QWidget {
   void moveSliceTo(const core::Vec3& pointLps);  // keeps the normal
   void hideSlice();
   const render::ViewSlice& slice() const;
-  void setSliceWindowLevel(double window, double level);
+  void setSliceWindowLevel(double window, double level, Redraw redraw = Redraw::Still);
   void setSliceSlab(const render::Slab& slab);  // the picked pane's slab, drawn in 3D too
   // Corner annotations: whose study (top left) and which study and series (top right), one
   // line per '\n', UTF-8 already made safe to show. Drawn with the next render.
@@ -60,6 +70,9 @@ class DvrView : public QWidget {
   bool rayAt(const QPointF& logicalPos, picking::Ray& ray) const;
 
   void render();
+  // The still frame now if an edit left the level of detail on (what the refine timer does;
+  // the end of an opacity drag calls it).
+  void refine();
   vtkRenderer* renderer() const;
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtkWidget_; }
   // Duration of the last render of this view, in seconds (for the benchmark).
@@ -78,6 +91,9 @@ class DvrView : public QWidget {
   bool handleKey(QEvent* event);
   void stepSlice(double slices);
   void onInteraction(vtkObject* caller, unsigned long event, void* data);  // drag LOD on/off
+  void redraw(Redraw how);
+  void renderInteractive();  // the level of detail on, rendered, the refine timer restarted
+  void setEditLod(bool on);
   double mmPerLogicalPixel() const;
   void fitAnnotations();
 
@@ -89,6 +105,10 @@ class DvrView : public QWidget {
   QPoint pressPos_;
   bool pressed_ = false, dragged_ = false, draggingSlice_ = false, ignoreRelease_ = false;
   QPoint lastPos_;
+  // The level of detail: while the camera is dragged (VTK's interaction events) and while an
+  // edit's refine timer runs.
+  bool cameraDragging_ = false, editLod_ = false;
+  QTimer* refineTimer_ = nullptr;
 };
 
 }  // namespace ui

@@ -1,0 +1,160 @@
+// What runs on the GUI thread, and for how long (issue 24: nothing over 100 ms there that could
+// run on a worker). In the real MainWindow, on the demo anatomy at a clinical matrix
+// (512 x 512 x 140 by default, int16 HU): opening the series (histogram, panes, first 3D
+// frame), the histogram alone, VTK's CPU ray caster computing its gradient tables (timed by
+// its own VolumeMapperComputeGradients events inside a render), a preset change, and a segment
+// grow from a seed in the liver. Medians of --repeats. Needs an X display.
+//   bench_gui_thread [--dims 512,512,140] [--repeats 3] [--renderer auto|gpu|cpu]
+#include <QApplication>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeCollection.h>
+#include <vtkVolumeMapper.h>
+
+#include "bench/bench_args.h"
+#include "bench/bench_timing.h"
+#include "phantom/anatomy.h"
+#include "render/renderer_choice.h"
+#include "ui/loading/demo_volume.h"
+#include "ui/loading/open_series.h"
+#include "ui/main_window.h"
+#include "ui/rendering/rendering_panel.h"
+#include "ui/rendering/tf_editor.h"
+#include "ui/segment/segment_tool.h"
+#include "ui/views/dvr_view.h"
+
+namespace {
+
+using bench::Clock;
+using bench::median;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+void finish(ui::DvrView* view) {
+  if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(view->vtkWidget()->renderWindow())) gl->WaitForCompletion();
+}
+
+// The span between the mapper's gradient start and end events (0 when it computed none).
+struct GradientTimer {
+  Clock::time_point start;
+  double ms = 0;
+  void attach(vtkVolumeMapper* mapper) {
+    auto command = vtkSmartPointer<vtkCallbackCommand>::New();
+    command->SetClientData(this);
+    command->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
+      auto* t = static_cast<GradientTimer*>(self);
+      if (event == vtkCommand::VolumeMapperComputeGradientsStartEvent) t->start = Clock::now();
+      else t->ms += msSince(t->start);
+    });
+    mapper->AddObserver(vtkCommand::VolumeMapperComputeGradientsStartEvent, command);
+    mapper->AddObserver(vtkCommand::VolumeMapperComputeGradientsEndEvent, command);
+  }
+};
+
+vtkVolumeMapper* dvrMapper(ui::DvrView* view) {
+  vtkVolumeCollection* volumes = view->renderer()->GetVolumes();
+  volumes->InitTraversal();
+  vtkVolume* v = volumes->GetNextVolume();
+  return v ? vtkVolumeMapper::SafeDownCast(v->GetMapper()) : nullptr;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::array<int, 3> dims{512, 512, 140};
+  int repeats = 3;
+  render::RendererChoice rendererChoice = render::RendererChoice::Auto;
+  try {
+    for (bench::Args args(argc, argv); args.next();) {
+      if (args.is("--dims")) {
+        const std::vector<double> d = bench::numberList(args.value());
+        if (d.size() != 3) throw std::runtime_error("--dims takes three numbers");
+        for (size_t i = 0; i < 3; ++i) dims[i] = static_cast<int>(d[i]);
+      } else if (args.is("--repeats")) {
+        repeats = std::max(1, std::stoi(args.value()));
+      } else if (args.is("--renderer")) {
+        const auto choice = render::parseRendererChoice(args.value());
+        if (!choice) throw std::runtime_error("--renderer must be auto, gpu or cpu");
+        rendererChoice = *choice;
+      } else {
+        args.unknown();
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\nusage: bench_gui_thread [--dims 512,512,140] [--repeats 3] [--renderer auto|gpu|cpu]\n",
+                 e.what());
+    return 2;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    std::fprintf(stderr, "error: bench_gui_thread needs an X display (e.g. Xvfb)\n");
+    return 2;
+  }
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  ui::setRendererChoice(rendererChoice);
+  const render::RendererDecision decision = ui::rendererDecision();
+  phantom::VoxelizeOptions options;
+  options.noiseSigma = 8;
+  std::fprintf(stderr, "voxelizing the demo anatomy at %d x %d x %d...\n", dims[0], dims[1], dims[2]);
+  const auto volume = ui::volumeFromVoxels(
+      phantom::voxelize(phantom::demoAnatomy(), phantom::demoFieldOfView(dims), options), "CT", "benchmark CT");
+  ui::MainWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  if (!QTest::qWaitForWindowExposed(&window)) {
+    std::fprintf(stderr, "error: the window was never shown\n");
+    return 1;
+  }
+  ui::DvrView* dvr = window.dvrView();
+  std::vector<double> openMs, histogramMs, gradientMs, gradientFrameMs, presetMs, growMs;
+  for (int r = 0; r < repeats; ++r) {
+    auto t0 = Clock::now();
+    window.openSeries(volume, "benchmark CT");  // ct-soft-tissue: shaded
+    finish(dvr);
+    openMs.push_back(msSince(t0));
+    t0 = Clock::now();
+    const ui::Histogram h = ui::computeHistogram(*volume);
+    histogramMs.push_back(msSince(t0));
+    if (h.counts.empty()) return 1;
+    // A new pipeline's first shaded frame: the gradient tables, inside Render.
+    dvr->setSeries(std::shared_ptr<const ui::OpenSeries>(window.series(), [](const ui::OpenSeries*) {}));  // the window owns it
+    GradientTimer gradients;
+    if (vtkVolumeMapper* m = dvrMapper(dvr)) gradients.attach(m);
+    t0 = Clock::now();
+    dvr->render();
+    finish(dvr);
+    gradientFrameMs.push_back(msSince(t0));
+    gradientMs.push_back(gradients.ms);
+    t0 = Clock::now();
+    window.setPreset(r % 2 ? "ct-soft-tissue" : "ct-bone");
+    finish(dvr);
+    presetMs.push_back(msSince(t0));
+    // Inside the liver (demoAnatomy: an ellipsoid about (-65, -10, 45), 60 HU), off its lesion.
+    t0 = Clock::now();
+    const bool grown = window.segmentTool()->growAtSeed({-40, 10, 60});
+    growMs.push_back(msSince(t0));
+    if (!grown) std::fprintf(stderr, "warning: the grow seed grew nothing\n");
+  }
+  std::printf("renderer: %s (%s); volume %d x %d x %d int16\n", render::rendererName(decision.renderer).c_str(),
+              decision.reason.c_str(), dims[0], dims[1], dims[2]);
+  std::printf("| open series (all) | histogram | first shaded frame | of it: gradient tables | preset change | segment grow |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs), median(histogramMs),
+              median(gradientFrameMs), median(gradientMs), median(presetMs), median(growMs));
+  return 0;
+}
