@@ -1,9 +1,10 @@
 // What runs on the GUI thread, and for how long (issue 24: nothing over 100 ms there that could
 // run on a worker). In the real MainWindow, on the demo anatomy at a clinical matrix
 // (512 x 512 x 140 by default, int16 HU): opening the series (histogram, panes, first 3D
-// frame), the histogram alone, VTK's CPU ray caster computing its gradient tables (timed by
-// its own VolumeMapperComputeGradients events inside a render), a preset change, and a segment
-// grow from a seed in the liver. Medians of --repeats. Needs an X display.
+// frame), the histogram alone, a new DVR pipeline's first frame (VTK's CPU ray caster builds
+// its gradient and shading tables inside Render) beside its next frame, a preset change, and
+// a segment grow from a seed in the liver (segment::grow alone, and the whole click in the
+// window). Medians of --repeats, a new window each. Needs an X display.
 //   bench_gui_thread [--dims 512,512,140] [--repeats 3] [--renderer auto|gpu|cpu]
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -17,18 +18,13 @@
 #include <string>
 #include <vector>
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkOpenGLRenderWindow.h>
-#include <vtkRenderer.h>
-#include <vtkVolume.h>
-#include <vtkVolumeCollection.h>
-#include <vtkVolumeMapper.h>
 
 #include "bench/bench_args.h"
 #include "bench/bench_timing.h"
 #include "phantom/anatomy.h"
 #include "render/renderer_choice.h"
+#include "segment/grow.h"
 #include "ui/loading/demo_volume.h"
 #include "ui/loading/open_series.h"
 #include "ui/main_window.h"
@@ -46,30 +42,6 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 void finish(ui::DvrView* view) {
   if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(view->vtkWidget()->renderWindow())) gl->WaitForCompletion();
-}
-
-// The span between the mapper's gradient start and end events (0 when it computed none).
-struct GradientTimer {
-  Clock::time_point start;
-  double ms = 0;
-  void attach(vtkVolumeMapper* mapper) {
-    auto command = vtkSmartPointer<vtkCallbackCommand>::New();
-    command->SetClientData(this);
-    command->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
-      auto* t = static_cast<GradientTimer*>(self);
-      if (event == vtkCommand::VolumeMapperComputeGradientsStartEvent) t->start = Clock::now();
-      else t->ms += msSince(t->start);
-    });
-    mapper->AddObserver(vtkCommand::VolumeMapperComputeGradientsStartEvent, command);
-    mapper->AddObserver(vtkCommand::VolumeMapperComputeGradientsEndEvent, command);
-  }
-};
-
-vtkVolumeMapper* dvrMapper(ui::DvrView* view) {
-  vtkVolumeCollection* volumes = view->renderer()->GetVolumes();
-  volumes->InitTraversal();
-  vtkVolume* v = volumes->GetNextVolume();
-  return v ? vtkVolumeMapper::SafeDownCast(v->GetMapper()) : nullptr;
 }
 
 }  // namespace
@@ -113,16 +85,17 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "voxelizing the demo anatomy at %d x %d x %d...\n", dims[0], dims[1], dims[2]);
   const auto volume = ui::volumeFromVoxels(
       phantom::voxelize(phantom::demoAnatomy(), phantom::demoFieldOfView(dims), options), "CT", "benchmark CT");
-  ui::MainWindow window;
-  window.resize(1600, 1000);
-  window.show();
-  if (!QTest::qWaitForWindowExposed(&window)) {
-    std::fprintf(stderr, "error: the window was never shown\n");
-    return 1;
-  }
-  ui::DvrView* dvr = window.dvrView();
-  std::vector<double> openMs, histogramMs, gradientMs, gradientFrameMs, presetMs, growMs;
+  std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs;
   for (int r = 0; r < repeats; ++r) {
+    // A new window each time: the study's document (and its grown segment) starts empty.
+    ui::MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) {
+      std::fprintf(stderr, "error: the window was never shown\n");
+      return 1;
+    }
+    ui::DvrView* dvr = window.dvrView();
     auto t0 = Clock::now();
     window.openSeries(volume, "benchmark CT");  // ct-soft-tissue: shaded
     finish(dvr);
@@ -131,30 +104,40 @@ int main(int argc, char** argv) {
     const ui::Histogram h = ui::computeHistogram(*volume);
     histogramMs.push_back(msSince(t0));
     if (h.counts.empty()) return 1;
-    // A new pipeline's first shaded frame: the gradient tables, inside Render.
+    // A new pipeline's first shaded frame (VTK's gradient and shading tables, inside Render),
+    // then the same pipeline's next frame (tables kept): the difference is the tables.
     dvr->setSeries(std::shared_ptr<const ui::OpenSeries>(window.series(), [](const ui::OpenSeries*) {}));  // the window owns it
-    GradientTimer gradients;
-    if (vtkVolumeMapper* m = dvrMapper(dvr)) gradients.attach(m);
     t0 = Clock::now();
     dvr->render();
     finish(dvr);
-    gradientFrameMs.push_back(msSince(t0));
-    gradientMs.push_back(gradients.ms);
+    firstFrameMs.push_back(msSince(t0));
     t0 = Clock::now();
-    window.setPreset(r % 2 ? "ct-soft-tissue" : "ct-bone");
+    dvr->render();
+    finish(dvr);
+    stillFrameMs.push_back(msSince(t0));
+    t0 = Clock::now();
+    window.setPreset("ct-bone");
     finish(dvr);
     presetMs.push_back(msSince(t0));
     // Inside the liver (demoAnatomy: an ellipsoid about (-65, -10, 45), 60 HU), off its lesion.
+    const core::Vec3 seed{-40, 10, 60};
+    segment::GrowOptions options;
+    options.tf = &window.series()->scene.tf;
     t0 = Clock::now();
-    const bool grown = window.segmentTool()->growAtSeed({-40, 10, 60});
+    const segment::GrowResult alone = segment::grow(window.series()->scene.volume, seed, options);
+    growAloneMs.push_back(msSince(t0));
+    t0 = Clock::now();
+    const bool grown = window.segmentTool()->growAtSeed(seed);
+    finish(dvr);
     growMs.push_back(msSince(t0));
-    if (!grown) std::fprintf(stderr, "warning: the grow seed grew nothing\n");
+    if (!grown || alone.voxels == 0) std::fprintf(stderr, "warning: the grow seed grew nothing\n");
   }
   std::printf("renderer: %s (%s); volume %d x %d x %d int16\n", render::rendererName(decision.renderer).c_str(),
               decision.reason.c_str(), dims[0], dims[1], dims[2]);
-  std::printf("| open series (all) | histogram | first shaded frame | of it: gradient tables | preset change | segment grow |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- |\n");
-  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs), median(histogramMs),
-              median(gradientFrameMs), median(gradientMs), median(presetMs), median(growMs));
+  std::printf("| open series (all) | histogram | new pipeline's first frame | its next frame | preset change | "
+              "segment::grow alone | segment grow in the window (surface, quantities, overlays, frame) |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs), median(histogramMs),
+              median(firstFrameMs), median(stillFrameMs), median(presetMs), median(growAloneMs), median(growMs));
   return 0;
 }
