@@ -95,7 +95,9 @@ In the 3D view, <b>Shift+click</b> moves the selected measurement's point neares
 <h3>Rendering dock</h3>
 <p>Transfer-function preset; the opacity editor over the histogram (drag a point, double-click to add,
 right-click to remove); shading; quality (sample distance 2x, 1x or 0.5x the smallest voxel spacing);
-composite or maximum-intensity blending. The picker always uses exactly these settings.</p>
+composite or maximum-intensity blending. The picker always uses exactly these settings. While a
+point is dragged (or presets are scrubbed, or W/L dragged) the 3D view draws coarsely and sharpens
+as soon as you pause; a pick always uses the full-quality scene.</p>
 
 <h3>Files</h3>
 <ul>
