@@ -162,6 +162,72 @@ int64_t openOrInconsistentEdges(const Mesh& m) {
   return bad;
 }
 
+namespace {
+
+// The vertices in a coarse grid of cells, each with its box: the vertex furthest along a
+// direction lies in a cell whose box reaches at least as far, so a search looks only into
+// the few cells on the side it faces (exactly the vertex a scan of all of them finds).
+class VertexCells {
+ public:
+  explicit VertexCells(const std::vector<core::Vec3>& v) : v_(v) {
+    core::Vec3 lo = v[0], hi = v[0];
+    for (const auto& p : v)
+      for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], p[c]), hi[c] = std::max(hi[c], p[c]);
+    // About 8 vertices a cell for a solid cloud, more for a surface's shell (whose cells are
+    // few of the grid's): a search's band of cells beyond the best so far stays thin.
+    const int n = std::clamp(int(std::cbrt(double(v.size()) / 8)), 16, 128);
+    std::unordered_map<int, size_t> index;
+    for (size_t i = 0; i < v.size(); ++i) {
+      int key = 0;
+      for (int c = 0; c < 3; ++c) {
+        const double extent = hi[c] - lo[c];
+        const int k = extent > 0 ? std::min(n - 1, int((v[i][c] - lo[c]) / extent * n)) : 0;
+        key = key * n + k;
+      }
+      auto [it, added] = index.try_emplace(key, cells_.size());
+      if (added) cells_.push_back({v[i], v[i], {}});
+      Cell& cell = cells_[it->second];
+      for (int c = 0; c < 3; ++c) cell.lo[c] = std::min(cell.lo[c], v[i][c]), cell.hi[c] = std::max(cell.hi[c], v[i][c]);
+      cell.members.push_back(int32_t(i));
+    }
+    reach_.resize(cells_.size());
+  }
+
+  // The index of a vertex with the largest dot(u, v).
+  int32_t furthest(const core::Vec3& u) {
+    size_t top = 0;
+    for (size_t k = 0; k < cells_.size(); ++k) {
+      const Cell& c = cells_[k];
+      reach_[k] = std::max(u.x * c.lo.x, u.x * c.hi.x) + std::max(u.y * c.lo.y, u.y * c.hi.y) +
+                  std::max(u.z * c.lo.z, u.z * c.hi.z);
+      if (reach_[k] > reach_[top]) top = k;
+    }
+    int32_t best = cells_[top].members[0];
+    double bestDot = core::dot(u, v_[size_t(best)]);
+    auto scan = [&](const Cell& c) {
+      for (int32_t i : c.members) {
+        const double x = core::dot(u, v_[size_t(i)]);
+        if (x > bestDot || (x == bestDot && i < best)) bestDot = x, best = i;
+      }
+    };
+    scan(cells_[top]);
+    for (size_t k = 0; k < cells_.size(); ++k)
+      if (k != top && reach_[k] >= bestDot) scan(cells_[k]);
+    return best;
+  }
+
+ private:
+  struct Cell {
+    core::Vec3 lo, hi;
+    std::vector<int32_t> members;
+  };
+  const std::vector<core::Vec3>& v_;
+  std::vector<Cell> cells_;
+  std::vector<double> reach_;
+};
+
+}  // namespace
+
 double maxDiameterMm(const Mesh& m) {
   const auto& v = m.verticesLps;
   if (v.size() < 2) return 0;
@@ -169,21 +235,15 @@ double maxDiameterMm(const Mesh& m) {
   if (v.size() <= 3000) {
     for (size_t i = 0; i < v.size(); ++i) candidates.push_back(int32_t(i));
   } else {
+    VertexCells cells(v);
     const int directions = 1000;  // a Fibonacci hemisphere; +/- gives both extremes
     const double golden = M_PI * (3 - std::sqrt(5.0));
     for (int d = 0; d < directions; ++d) {
       const double z = 1 - (d + 0.5) / directions;
       const double r = std::sqrt(1 - z * z);
       const core::Vec3 u{r * std::cos(golden * d), r * std::sin(golden * d), z};
-      size_t lo = 0, hi = 0;
-      double dlo = core::dot(u, v[0]), dhi = dlo;
-      for (size_t i = 1; i < v.size(); ++i) {
-        const double x = core::dot(u, v[i]);
-        if (x < dlo) dlo = x, lo = i;
-        if (x > dhi) dhi = x, hi = i;
-      }
-      candidates.push_back(int32_t(lo));
-      candidates.push_back(int32_t(hi));
+      candidates.push_back(cells.furthest(u));
+      candidates.push_back(cells.furthest(-1.0 * u));
     }
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());

@@ -115,6 +115,34 @@ TEST(Mesh, ClosedAndEnclosesTheLabelsVolume) {
   }
 }
 
+// The largest diameter of a large mesh (past the exhaustive 3000 vertices) against every
+// pair of its vertices: never longer, and within the 0.1 % the 1000 directions promise, for a
+// round cloud, a long thin one and a lattice whose ties are many.
+TEST(Mesh, LargestDiameterOfManyVerticesMatchesEveryPair) {
+  std::vector<std::vector<core::Vec3>> clouds(3);
+  uint32_t state = 12345;
+  auto uniform = [&state] { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+  for (int i = 0; i < 6000; ++i) {
+    const double z = 2 * uniform() - 1, a = 2 * M_PI * uniform(), r = std::sqrt(1 - z * z);
+    const double radius = 20 + 0.5 * uniform();
+    clouds[0].push_back({radius * r * std::cos(a) + 3, radius * r * std::sin(a) - 7, radius * z});
+    clouds[1].push_back({150 * uniform(), 4 * uniform() + 0.01 * i, 3 * uniform()});
+  }
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 20; ++y)
+      for (int z = 0; z < 12; ++z) clouds[2].push_back({0.7 * x, 0.7 * y, 1.5 * z});
+  for (const auto& cloud : clouds) {
+    segment::Mesh mesh;
+    mesh.verticesLps = cloud;
+    double exact = 0;
+    for (size_t a = 0; a < cloud.size(); ++a)
+      for (size_t b = a + 1; b < cloud.size(); ++b) exact = std::max(exact, core::norm(cloud[a] - cloud[b]));
+    const double found = segment::maxDiameterMm(mesh);
+    EXPECT_LE(found, exact + 1e-12);
+    EXPECT_GE(found, exact * (1 - 1e-3)) << cloud.size() << " vertices";
+  }
+}
+
 TEST(Edit, GrowShrinkSmoothIslandsBrush) {
   core::Grid g;
   g.dims = {60, 60, 30};
