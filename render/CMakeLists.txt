@@ -7,6 +7,7 @@ sightline_library(NAME render SOURCES
   scissors_shader.cpp  # the scissors cut as a per-sample test in the ray caster
   renderer_choice.cpp  # GPU or CPU ray caster: Auto takes the CPU one on software OpenGL
   texture_partitions.cpp  # volumes beyond GL_MAX_3D_TEXTURE_SIZE drawn in blocks
+  resident_blocks.cpp  # those blocks kept as one texture each, drawn back to front
   pick_camera.cpp
   mpr_geometry.cpp
   mpr_scene.cpp

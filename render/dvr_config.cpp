@@ -9,6 +9,7 @@
 #include <vtkPlaneCollection.h>
 #include <vtkShaderProperty.h>
 
+#include "render/resident_blocks.h"
 #include "render/scissors_shader.h"
 
 namespace render {
@@ -56,16 +57,23 @@ constexpr const char* kClippingInit = R"glsl(
   g_terminatePointMax = length(g_terminatePos.xyz - g_dataPos.xyz) / length(g_dirStep);
 )glsl";
 
-// Blocks only when the volume exceeds the texture limit, and SetPartitions only on a change:
-// it makes the mapper reload the texture.
+// Blocks only when the volume exceeds the texture limit. Beyond it along the slices only (the
+// long CTs), each block keeps its own texture (render/resident_blocks.h); wider or taller than
+// the limit, VTK's partitions stream the blocks through one texture. SetPartitions only on a
+// change: it makes the mapper reload the texture.
 void applyPartitions(DvrPipeline& dvr, const render::VtkVolume& data) {
+  auto* mapper = ResidentBlocksMapper::SafeDownCast(dvr.mapper);
+  if (mapper == nullptr) return;
   const std::array<int, 3> parts = texturePartitions(data.volume->grid.dims, dvr.max3dTextureSize);
-  if (parts == dvr.partitions) return;
-  if (auto* gl = vtkOpenGLGPUVolumeRayCastMapper::SafeDownCast(dvr.mapper)) {
-    gl->SetPartitions(static_cast<unsigned short>(parts[0]), static_cast<unsigned short>(parts[1]),
-                      static_cast<unsigned short>(parts[2]));
-    dvr.partitions = parts;
-  }
+  const auto streamedOf = [](const std::array<int, 3>& p) {
+    return p[0] == 1 && p[1] == 1 ? std::array<int, 3>{1, 1, 1} : p;
+  };
+  const std::array<int, 3> streamed = streamedOf(parts);
+  mapper->setBlocks(data, streamed == parts ? 1 : parts[2]);  // a no-op when unchanged
+  if (streamed != streamedOf(dvr.partitions))
+    mapper->SetPartitions(static_cast<unsigned short>(streamed[0]), static_cast<unsigned short>(streamed[1]),
+                          static_cast<unsigned short>(streamed[2]));
+  dvr.partitions = parts;
 }
 
 }  // namespace
@@ -166,7 +174,7 @@ void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking
     dvr.mapper = nullptr;  // releases the GPU textures with the mapper
     dvr.partitions = {1, 1, 1};
   } else if (!cpu && !dvr.mapper) {
-    dvr.mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    dvr.mapper = vtkSmartPointer<ResidentBlocksMapper>::New();
     dvr.cpuMapper = nullptr;
     dvr.partitions = {1, 1, 1};
   }

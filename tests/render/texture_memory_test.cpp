@@ -122,9 +122,10 @@ TEST(TextureMemory, SixteenBitVoxelsAreSixteenBitTexelsAndFloatThirtyTwo) {
   EXPECT_GE(max3d, 256);
 }
 
-// A volume longer than the limit along one axis: drawn at full resolution in blocks that each
-// fit, one block's texture at a time (VTK streams them), still 16 bits a texel. The control:
-// told the limit is not there, VTK refuses the texture and draws nothing.
+// A volume longer than the limit along its slices: drawn at full resolution in blocks that each
+// fit, each block in a texture of its own that stays after the frame (render/resident_blocks.h;
+// VTK's own partitions refill one texture per block and frame), still 16 bits a texel. The
+// control: told the limit is not there, VTK refuses the texture and draws nothing.
 TEST(TextureMemory, VolumeBeyondTheLimitIsDrawnInBlocksThatFit) {
   int max3d = 0;
   volumeTextureAfterRender(io::VoxelType::Int16, max3d);
@@ -139,6 +140,7 @@ TEST(TextureMemory, VolumeBeyondTheLimitIsDrawnInBlocksThatFit) {
   ASSERT_FALSE(volumeTextures.empty()) << "no 3D texture of the volume's cross-section";
   const std::array<int, 3> parts = render::texturePartitions(volume->grid.dims, max3d);
   EXPECT_EQ(parts[2], 2);
+  EXPECT_EQ(volumeTextures.size(), size_t(parts[2])) << "one resident texture per block";
   for (const Texture3d& t : volumeTextures) {
     std::printf("beyond the limit (%lld slices): block texture %dx%dx%d, %d red bits\n",
                 static_cast<long long>(length), t.width, t.height, t.depth, t.redBits);
