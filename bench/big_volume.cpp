@@ -5,7 +5,7 @@
 // texture blocks, and how far the picker's composited opacity is from the drawn pixels on a
 // grid of pixels (see = pick). Figures go to docs/performance.md ("Loading").
 //
-//   bench_big_volume [--dims X,Y,Z] [--root DIR] [--size PX] [--png FRAME.png]
+//   bench_big_volume [--dims X,Y,Z] [--root DIR] [--size PX] [--frames N] [--png FRAME.png]
 //   bench_big_volume --smoke          (ctest: 48 x 48 x 2100 in the build tree, 96 px)
 // The series (a body-like cylinder with a spine rod and vessels, int16 with intercept -1024)
 // is written once under --root (default $TMPDIR/sightline-bench-big), by a child process so
@@ -38,6 +38,7 @@
 #include "render/dvr_config.h"
 #include "render/pick_camera.h"
 #include "bench/bench_args.h"
+#include "bench/body_phantom.h"
 #include "bench/bench_timing.h"
 #include "render/plane_reslice.h"
 #include "render/texture_partitions.h"
@@ -60,6 +61,7 @@ struct Options {
   std::string root = (fs::temp_directory_path() / "sightline-bench-big").string();
   int sizePx = 512;
   std::string png;  // the drawn frame, to look at
+  int frames = 3;    // next frames timed after the first (the median is reported)
 };
 
 Options parse(int argc, char** argv) {
@@ -69,6 +71,7 @@ Options parse(int argc, char** argv) {
       o.dims = {48, 48, 2100};
       o.root = "bench-big-smoke";
       o.sizePx = 96;
+      o.frames = 1;
     } else if (args.is("--dims")) {
       const std::string v = args.value();
       if (std::sscanf(v.c_str(), "%ld,%ld,%ld", &o.dims[0], &o.dims[1], &o.dims[2]) != 3)
@@ -77,30 +80,16 @@ Options parse(int argc, char** argv) {
       o.root = args.value();
     } else if (args.is("--png")) {
       o.png = args.value();
+    } else if (args.is("--frames")) {
+      o.frames = std::stoi(args.value());
     } else if (args.is("--size")) {
       o.sizePx = std::stoi(args.value());
     } else {
       args.unknown();
     }
   }
-  if (o.dims[0] < 8 || o.dims[1] < 8 || o.dims[2] < 8 || o.sizePx < 16) throw std::runtime_error("bad --dims/--size");
+  if (o.dims[0] < 8 || o.dims[1] < 8 || o.dims[2] < 8 || o.sizePx < 16 || o.frames < 1) throw std::runtime_error("bad --dims/--size");
   return o;
-}
-
-// Air, a 60 HU body (an elliptic cylinder along the slices), a 700 HU spine rod and two
-// contrast vessels winding along the series: a different structure under each pixel.
-double huAt(double x, double y, double z, double width, double height) {
-  const double bx = (x - 0.5 * width) / (0.42 * width), by = (y - 0.5 * height) / (0.34 * height);
-  double hu = -1000;
-  if (bx * bx + by * by < 1) hu = 60;
-  const double sx = (x - 0.5 * width) / (0.06 * width), sy = (y - 0.68 * height) / (0.06 * height);
-  if (sx * sx + sy * sy < 1) hu = 700;
-  for (double phase : {0.0, M_PI}) {
-    const double vx = x - width * (0.5 + 0.22 * std::cos(z * 0.004 + phase));
-    const double vy = y - height * (0.45 + 0.1 * std::sin(z * 0.004 + phase));
-    if (vx * vx + vy * vy < std::pow(0.04 * width, 2)) hu = 300;
-  }
-  return hu;
 }
 
 void writeSeriesIfMissing(const Options& o, const std::string& dir) {
@@ -117,7 +106,7 @@ void writeSeriesIfMissing(const Options& o, const std::string& dir) {
     for (int64_t k = 0; k < o.dims[2]; ++k)
       for (int64_t j = 0; j < o.dims[1]; ++j)
         for (int64_t i = 0; i < o.dims[0]; ++i)
-          v.int16Voxels[n++] = int16_t(huAt(double(i), double(j), double(k), double(o.dims[0]), double(o.dims[1])));
+          v.int16Voxels[n++] = int16_t(bench::bodyHuAt(double(i), double(j), double(k), double(o.dims[0]), double(o.dims[1])));
     phantom::SeriesOptions so;  // the writer stores HU - intercept
     so.rescaleIntercept = -1024;
     so.signedPixels = false;  // 24..1724 stored, as many CTs write them
@@ -189,9 +178,14 @@ int run(const Options& o) {
   t0 = Clock::now();
   window->Render();
   std::printf("%-28s %9.3f s   peak %8.1f MiB\n", "DVR first frame (upload)", secondsSince(t0), peakMiB());
-  t0 = Clock::now();
-  window->Render();
-  std::printf("%-28s %9.3f s   peak %8.1f MiB\n", "DVR next frame", secondsSince(t0), peakMiB());
+  std::vector<double> next;
+  for (int f = 0; f < o.frames; ++f) {
+    t0 = Clock::now();
+    window->Render();
+    next.push_back(secondsSince(t0));
+  }
+  std::printf("%-28s %9.3f s   peak %8.1f MiB   (median of %d)\n", "DVR next frame", bench::median(next), peakMiB(),
+              o.frames);
 
   if (!o.png.empty()) {
     auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
