@@ -40,6 +40,19 @@ if(SIGHTLINE_GUI)
   set_tests_properties(bench_workstation_smoke PROPERTIES LABELS bench-smoke TIMEOUT 180)
 endif()
 
+# Launch to the first image: the real workstation started on a written CT series, timed to its
+# "first 3D image" log line beside the series's load alone, and its peak RSS
+# (docs/performance.md, "Launch to the first image"); needs an X display.
+if(SIGHTLINE_GUI)
+  add_executable(bench_launch launch_first_image.cpp)
+  target_link_libraries(bench_launch PRIVATE Sightline::phantom)
+  target_compile_definitions(bench_launch PRIVATE SIGHTLINE_APP="$<TARGET_FILE:sightline>")
+  add_dependencies(bench_launch sightline bench_load_child)
+  sightline_warnings(bench_launch)
+  add_test(NAME bench_launch_smoke COMMAND bench_launch --smoke WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(bench_launch_smoke PROPERTIES LABELS bench-smoke TIMEOUT 180)
+endif()
+
 # PACS retrieve: sightline-cli pacs get over DICOMweb and DIMSE beside curl and getscu, on
 # a local Orthanc the benchmark starts (docs/performance.md, "PACS retrieve").
 add_executable(bench_pacs_retrieve bench_pacs_retrieve.cpp)

@@ -4,6 +4,7 @@
 // --screenshot renders, optionally picks at 3D-view pixel (X, Y) (logical pixels from the
 // view's top-left, like a mouse click), writes the whole window and exits.
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -17,6 +18,7 @@
 #include "ui/main_window.h"
 #include "ui/rendering/rendering_panel.h"
 #include "ui/rendering/tf_file.h"
+#include "ui/views/dvr_view.h"
 
 namespace {
 
@@ -177,6 +179,8 @@ void runScripted(QApplication& app, ui::MainWindow& window, const Options& optio
 }  // namespace
 
 int main(int argc, char** argv) {
+  QElapsedTimer sinceStart;
+  sinceStart.start();
   Options options;
   if (const auto code = parse(argc, argv, options)) return *code;
 
@@ -195,6 +199,12 @@ int main(int argc, char** argv) {
     window.setChooseSeriesAutomatically(true);
     runScripted(app, window, options);
   }
+  // openSeries draws every pane (the 3D view at full quality) before seriesOpened: one line
+  // per series, for scripts and bench_launch (time from launch to the first image).
+  QObject::connect(&window, &ui::MainWindow::seriesOpened, &window, [&window, sinceStart] {
+    std::fprintf(stderr, "sightline: series shown, first 3D image %.3f s after start (the frame %.3f s)\n",
+                 double(sinceStart.nsecsElapsed()) * 1e-9, window.dvrView()->lastRenderSeconds());
+  });
   if (!options.preset.empty()) {
     QObject::connect(&window, &ui::MainWindow::seriesOpened, &window,
                      [&window, options] { window.setPreset(options.preset); });
