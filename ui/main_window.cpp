@@ -678,6 +678,9 @@ void MainWindow::openDemo() { openSeries(demoVolume(), "Demo study", kDemoPreset
 void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QString& label,
                            const std::string& presetName) {
   std::shared_ptr<OpenSeries> series = makeOpenSeries(volume, label);  // throws before anything changes
+  // The tools below redraw the 3D view as they take the series; it draws once, at renderAll.
+  std::unique_ptr<DvrView, void (*)(DvrView*)> oneDvrFrame(dvr_, [](DvrView* v) { v->holdRenders(false); });
+  dvr_->holdRenders(true);
   if (!presetName.empty()) applyPreset(series->scene, presetName);
   // Another series of the open study keeps the window/level chosen for the study.
   const bool sameStudy = series_ && document_ && documentKey(volume->identity, label) == document_->key();
@@ -735,6 +738,7 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   warningsLabel_->setVisible(!warnings.isEmpty());
   if (!warnings.isEmpty()) statusBar()->showMessage("warning: " + warnings.front(), 10000);
   renderAll();
+  oneDvrFrame.reset();  // the first 3D image of the series
   if (pendingSession_) {
     const std::unique_ptr<Session> session = std::move(pendingSession_);
     restoreOffered_.insert(document_->key());  // the session is what the reader asked for

@@ -215,12 +215,19 @@ bool DvrView::rayAt(const QPointF& logicalPos, picking::Ray& ray) const {
 }
 
 void DvrView::render() {
+  renderDue_ = rendersHeld_;
+  if (rendersHeld_) return;
   fitAnnotations();
   if (series_) {
     const std::array<double, 6> b = series_->data.volume->grid.boundsLps();
     vtk_->renderer->ResetCameraClippingRange(b.data());
   }
   vtk_->window->Render();
+}
+
+void DvrView::holdRenders(bool hold) {
+  rendersHeld_ = hold;
+  if (!hold && renderDue_) render();
 }
 
 void DvrView::onInteraction(vtkObject*, unsigned long event, void*) {

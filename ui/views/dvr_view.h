@@ -60,6 +60,9 @@ class DvrView : public QWidget {
   bool rayAt(const QPointF& logicalPos, picking::Ray& ray) const;
 
   void render();
+  // While held, render() only notes that a frame is due; the release draws it, once. Opening a
+  // series sets up every tool and several redraw the 3D view: one frame for all of them.
+  void holdRenders(bool hold);
   vtkRenderer* renderer() const;
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtkWidget_; }
   // Duration of the last render of this view, in seconds (for the benchmark).
@@ -88,6 +91,7 @@ class DvrView : public QWidget {
   // Click detection: a press and release closer than kClickSlopPx is a click.
   QPoint pressPos_;
   bool pressed_ = false, dragged_ = false, draggingSlice_ = false, ignoreRelease_ = false;
+  bool rendersHeld_ = false, renderDue_ = false;
   QPoint lastPos_;
 };
 
