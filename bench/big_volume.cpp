@@ -56,6 +56,12 @@ double peakMiB() {
   return double(u.ru_maxrss) / 1024.0;
 }
 
+double cpuSeconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+}
+
 struct Options {
   std::array<int64_t, 3> dims{512, 512, 2000};
   std::string root = (fs::temp_directory_path() / "sightline-bench-big").string();
@@ -178,14 +184,18 @@ int run(const Options& o) {
   t0 = Clock::now();
   window->Render();
   std::printf("%-28s %9.3f s   peak %8.1f MiB\n", "DVR first frame (upload)", secondsSince(t0), peakMiB());
-  std::vector<double> next;
+  // Wall and CPU (every thread of the process: llvmpipe draws on its own) per frame; on a shared
+  // machine the CPU time is the steadier figure.
+  std::vector<double> next, nextCpu;
   for (int f = 0; f < o.frames; ++f) {
+    const double cpu0 = cpuSeconds();
     t0 = Clock::now();
     window->Render();
     next.push_back(secondsSince(t0));
+    nextCpu.push_back(cpuSeconds() - cpu0);
   }
-  std::printf("%-28s %9.3f s   peak %8.1f MiB   (median of %d)\n", "DVR next frame", bench::median(next), peakMiB(),
-              o.frames);
+  std::printf("%-28s %9.3f s   peak %8.1f MiB   (median of %d; CPU %.3f s)\n", "DVR next frame", bench::median(next),
+              peakMiB(), o.frames, bench::median(nextCpu));
 
   if (!o.png.empty()) {
     auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
