@@ -51,6 +51,8 @@ TEST(SightlineExecutable, ScreenshotOfTheDemoWithAPick) {
   const QString png = dir.path() + "/demo.png";
   const ProcessResult r = runSightline({"--screenshot", png, "--pick", "300", "220"});
   ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  // The line bench_launch times the first image by: once, for the one series opened.
+  EXPECT_EQ(r.err.count("sightline: series shown, first 3D image "), 1) << r.err.toStdString();
   EXPECT_TRUE(r.out.contains("pick:")) << r.out.toStdString();
   EXPECT_TRUE(r.out.contains("wysiwyp")) << r.out.toStdString();
   const QImage image(png);

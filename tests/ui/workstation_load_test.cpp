@@ -18,6 +18,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
 
 #include <QLabel>
 #include <QStatusBar>
@@ -28,6 +32,7 @@
 #include "io/series.h"
 #include "tests/ui/workstation_fixture.h"
 #include "phantom/dicom_writer.h"
+#include "ui/views/dvr_view.h"
 #include "ui/views/mpr_view.h"
 
 namespace wstest {
@@ -55,6 +60,28 @@ TEST_F(LoadTest, GeneratedSeriesOpensWithItsGeometryAndBecomesRecent) {
   EXPECT_TRUE(QSettings().value("recentFolders").toStringList().contains(sphereSeriesFolder()));
   // The title names whose study it is (the phantom writer's patient), not where it came from.
   EXPECT_TRUE(window->windowTitle().contains("Phantom, Sightline (ID SIGHTLINE-PHANTOM)")) << window->windowTitle().toStdString();
+}
+
+// Opening a series draws the 3D view once, however many tools redraw it as they take the
+// series (six full frames before the launch-to-first-image work of issue 24), and that frame
+// is there when seriesOpened says so. The render window itself counts the frames.
+TEST_F(LoadTest, OpeningDrawsThe3DViewOnceBeforeSeriesOpened) {
+  vtkRenderWindow* dvrWindow = window->dvrView()->vtkWidget()->renderWindow();
+  int frames = 0, framesWhenOpened = -1;
+  vtkNew<vtkCallbackCommand> countFrame;
+  countFrame->SetClientData(&frames);
+  countFrame->SetCallback([](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+  QObject scope;
+  QObject::connect(window.get(), &ui::MainWindow::seriesOpened, &scope, [&] { framesWhenOpened = frames; });
+  for (int opening = 0; opening < 2; ++opening) {  // a first study, then the same one again
+    frames = 0;
+    framesWhenOpened = -1;
+    const unsigned long tag = dvrWindow->AddObserver(vtkCommand::EndEvent, countFrame);
+    window->openDemo();  // synchronous: no paint event can add a frame in between
+    dvrWindow->RemoveObserver(tag);
+    EXPECT_EQ(framesWhenOpened, 1) << "opening " << opening + 1;
+  }
+  EXPECT_TRUE(window->dvrView()->volumeShown());
 }
 
 TEST_F(LoadTest, DroppingAFolderOpensIt) {
