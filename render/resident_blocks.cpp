@@ -19,9 +19,10 @@ vtkStandardNewMacro(ResidentBlocksMapper);
 
 void ResidentBlocksMapper::setBlocks(const VtkVolume& data, int slabs) {
   if (slabs < 1) throw std::invalid_argument("block count below 1");
-  if (data.volume == voxels_ && (slabs == 1 ? blocks_.empty() : int(blocks_.size()) == slabs)) return;
+  if (data.volume == voxels_ && slabs == slabs_) return;
   blocks_.clear();
-  voxels_.reset();
+  voxels_ = data.volume;
+  slabs_ = slabs;
   if (slabs == 1) return;
   const int* dims = data.image->GetDimensions();
   vtkDataArray* scalars = data.image->GetPointData()->GetScalars();
@@ -46,7 +47,6 @@ void ResidentBlocksMapper::setBlocks(const VtkVolume& data, int slabs) {
     block->SetInputData(image);
     blocks_.push_back(block);
   }
-  voxels_ = data.volume;
 }
 
 void ResidentBlocksMapper::copySettingsTo(vtkOpenGLGPUVolumeRayCastMapper& block) {

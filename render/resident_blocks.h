@@ -42,6 +42,7 @@ class ResidentBlocksMapper : public vtkOpenGLGPUVolumeRayCastMapper {
   void copySettingsTo(vtkOpenGLGPUVolumeRayCastMapper& block);
 
   std::shared_ptr<const io::Volume> voxels_;  // the blocks' arrays point into its voxels
+  int slabs_ = 1;  // as last asked: a scene change with the same blocks keeps their textures
   std::vector<vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>> blocks_;
 
   ResidentBlocksMapper(const ResidentBlocksMapper&) = delete;
