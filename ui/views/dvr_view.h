@@ -73,6 +73,9 @@ class DvrView : public QWidget {
   // The still frame now if an edit left the level of detail on (what the refine timer does;
   // the end of an opacity drag calls it).
   void refine();
+  // While held, render() only notes that a frame is due; the release draws it, once. Opening a
+  // series sets up every tool and several redraw the 3D view: one frame for all of them.
+  void holdRenders(bool hold);
   vtkRenderer* renderer() const;
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtkWidget_; }
   // Duration of the last render of this view, in seconds (for the benchmark).
@@ -104,6 +107,7 @@ class DvrView : public QWidget {
   // Click detection: a press and release closer than kClickSlopPx is a click.
   QPoint pressPos_;
   bool pressed_ = false, dragged_ = false, draggingSlice_ = false, ignoreRelease_ = false;
+  bool rendersHeld_ = false, renderDue_ = false;
   QPoint lastPos_;
   // The level of detail: while the camera is dragged (VTK's interaction events) and while an
   // edit's refine timer runs.
