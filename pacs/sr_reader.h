@@ -75,7 +75,8 @@ MeasurementReport readMeasurementReport(const std::string& srPath, const std::ve
 
 // The Series Instance UIDs the report names in its evidence (Current Requested Procedure
 // Evidence and Pertinent Other Evidence), in order, without repeats; empty when it names
-// none (Sightline's own reports). Lets a caller choose among several series in a folder.
+// none. Lets a caller choose among several series in a folder, or which series to open
+// the report with (Sightline's own reports name the series they were made on).
 std::vector<std::string> reportEvidenceSeries(const std::string& srPath);
 
 }  // namespace pacs

@@ -124,6 +124,11 @@ void writeMeasurementReport(const std::string& sourceImage, const SrContent& con
   check(doc.setStudyDescription(attr(DCM_StudyDescription), OFFalse), "the study description");
   check(doc.setSeriesDescription("Sightline picks and rulers"), "the series description");
   check(doc.setManufacturer("Sightline"), "the manufacturer");
+  // The image the report was made on names its series, so a PACS browser can open the
+  // report with those images (pacs::reportEvidenceSeries).
+  const OFString seriesUid = attr(DCM_SeriesInstanceUID), sopClass = attr(DCM_SOPClassUID), sopInstance = attr(DCM_SOPInstanceUID);
+  if (!seriesUid.empty() && !sopClass.empty() && !sopInstance.empty())
+    check(doc.getCurrentRequestedProcedureEvidence().addItem(studyUid, seriesUid, sopClass, sopInstance), "the evidence");
 
   DSRDocumentTree& tree = doc.getTree();
   Builder b(tree);

@@ -2,7 +2,8 @@
 // each pick a measurement group holding a SCOORD3D POINT in the series' Frame of
 // Reference (LPS mm) and the picking method and position as its measurement method; each
 // ruler a group holding its length in mm (UCUM) inferred from a SCOORD3D POLYLINE of its
-// two ends. Patient and study come from an image of the source series; the report gets
+// two ends. Patient and study come from an image of the source series, which the report
+// names as its evidence (Current Requested Procedure Evidence); the report gets
 // new SOP Instance and Series UIDs, so it joins the study as a series of its own.
 #pragma once
 #include <array>
