@@ -32,6 +32,7 @@ sightline_library(NAME ui SOURCES
   document/report_import.cpp        # measurement reports (SR) into the document
   # the Series dock
   series/series_browser.cpp         # the Series dock: every series of the folder, one click to switch
+  series/series_kind.cpp            # volume, scout, report, segmentation: what a series row is
   # loading a folder or the demo
   loading/recent_folders.cpp
   loading/load_worker.cpp

@@ -40,6 +40,11 @@ SegHeader readSegHeader(const std::string& path) {
       h.segments.emplace_back(int(number), value(item, DCM_SegmentLabel));
     }
   if (h.segments.empty()) throw std::runtime_error(path + " lists no segment");
+  DcmSequenceOfItems* series = nullptr;
+  if (d->findAndGetSequence(DCM_ReferencedSeriesSequence, series).good() && series)
+    for (unsigned long i = 0; i < series->card(); ++i)
+      if (std::string uid = value(series->getItem(i), DCM_SeriesInstanceUID); !uid.empty())
+        h.referencedSeries.push_back(std::move(uid));
   return h;
 }
 

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "ui/document/identity_text.h"
+#include "ui/series/series_kind.h"
 
 namespace ui {
 namespace {
@@ -16,21 +17,6 @@ constexpr int kPreviewPx = 48;
 
 QString dateTime(const std::string& date, const std::string& time) {
   return (dicomDate(date) + " " + dicomTime(time)).trimmed();
-}
-
-QString objectKind(const std::string& modality) {
-  if (modality == "SR") return "report";
-  if (modality == "SEG") return "segmentation";
-  return "objects";
-}
-
-QString kindText(const QString& kind) {
-  if (kind == "scout") return "scout (not a volume)";
-  if (kind == "colour") return "colour images (not a volume)";
-  if (kind == "report") return "measurement report (double-click opens it)";
-  if (kind == "segmentation") return "segmentation (double-click opens it)";
-  if (kind == "objects") return "objects without pixels";
-  return "volume";
 }
 
 }  // namespace
@@ -111,7 +97,8 @@ void SeriesBrowser::setStudy(const QString& folder, const StudyListing& listing)
   for (size_t i = 0; i < listing_.objects.size(); ++i) {
     const io::ObjectSeries& o = listing_.objects[i];
     if (!seen.insert({o.uid, int(o.files.size()), o.description}).second) continue;
-    const QString kind = objectKind(o.modality);
+    QString kind = objectKind(o.modality);
+    if (kind.isEmpty()) kind = "objects";  // no pixels, whatever the modality says
     addRow({kind, -1, int(i)},
            {untrustedText(o.identity.seriesNumber), untrustedText(o.description) + " [" + kind + "]",
             untrustedText(o.modality), QString::number(o.files.size()),
