@@ -76,7 +76,8 @@ sightline_library(NAME ui SOURCES
   cuts/cut_tools.cpp                # ... in the 3D view and the Cuts dock
   # the PACS
   pacs/pacs_dialog.cpp              # File > Open from PACS: query, study/series tables, retrieve
-  pacs/pacs_store.cpp               # File > Store Picks to PACS
+  pacs/pacs_store.cpp               # File > Store Picks / Store Segment to PACS
+  pacs/study_objects.cpp            # a PACS study's reports and segmentations, opened with their series
   pacs/servers_editor.cpp)          # the servers file in the GUI
 target_link_libraries(sightline_ui PUBLIC Sightline::render Sightline::meshio Sightline::tf_file Sightline::markups Sightline::reformat Sightline::phantom
   Sightline::pacs Sightline::workers Sightline::segment Sightline::segment_dicom Qt5::Widgets VTK::GUISupportQt

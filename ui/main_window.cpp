@@ -46,6 +46,7 @@
 #include "ui/pacs/pacs_cache.h"
 #include "ui/pacs/pacs_dialog.h"
 #include "ui/pacs/pacs_store.h"
+#include "ui/pacs/study_objects.h"
 #include "ui/series/series_browser.h"
 #include "ui/measure/sr_export.h"
 #include "ui/pick/pick_method_choice.h"
@@ -198,15 +199,27 @@ void MainWindow::buildActions() {
     const QString dir = QFileDialog::getExistingDirectory(this, "Open DICOM Folder");
     if (!dir.isEmpty()) openFolder(dir);
   });
+  // The study's reports and segmentations open through the Series dock's paths once their series is.
+  auto* pending = new PendingObjects(this);
+  connect(this, &MainWindow::seriesOpened, pending, [this, pending] {
+    pending->seriesOpened(series_->data.volume->identity.studyUid, series_->data.volume->seriesUid);
+  });
+  connect(this, &MainWindow::loadFailed, pending, &PendingObjects::drop);
+  connect(this, &MainWindow::loadCancelled, pending, &PendingObjects::drop);
+  connect(pending, &PendingObjects::reportChosen, this, &MainWindow::openMeasurementReport);
+  connect(pending, &PendingObjects::segmentationChosen, this, &MainWindow::openSegmentation);
+  connect(pending, &PendingObjects::notOpened, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
   openPacsAction_ = new QAction("Open from &PACS...", this);
   openPacsAction_->setObjectName("openFromPacsAction");
-  connect(openPacsAction_, &QAction::triggered, this, [this] {
+  connect(openPacsAction_, &QAction::triggered, this, [this, pending] {
     auto* dialog = new PacsDialog(QString::fromStdString(pacs::defaultServersPath()), PacsCache::defaultRoot(), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
-    connect(dialog, &PacsDialog::folderReady, this, [this, dialog](const QString& folder) {
-      dialog->close();
-      openFolder(folder);
-    });
+    connect(dialog, &PacsDialog::folderReady, this,
+            [this, dialog, pending](const QString& folder, const std::vector<StudyObject>& objects) {
+              dialog->close();
+              pending->expect(objects);
+              openFolder(folder);
+            });
     dialog->show();
   });
   pacsStore_ = new PacsStore(QString::fromStdString(pacs::defaultServersPath()), this);
@@ -288,7 +301,7 @@ void MainWindow::buildMenus() {
       statusBar()->showMessage("No picks or rulers to store yet: click the 3D view first", 5000);
       return;
     }
-    pacsStore_->chooseServerAndStore([this](const QString& path) {
+    pacsStore_->chooseServerAndStore("the picks and rulers as a DICOM SR", "picks-sr.dcm", [this](const QString& path) {
       if (!series_) throw std::runtime_error("no series open");
       const markups::Document d = markupsOfSeries();
       writePicksSr(*series_->data.volume, d.points, clickToSlice_->picksHow(), d.lines, path);
@@ -317,7 +330,7 @@ void MainWindow::buildMenus() {
       statusBar()->showMessage("Select the segment to store in the Segments dock first", 5000);
       return;
     }
-    pacsStore_->chooseServerAndStore([this, row](const QString& path) {
+    pacsStore_->chooseServerAndStore("the segment as a DICOM SEG", "segment-seg.dcm", [this, row](const QString& path) {
       QString error;
       if (!segment_->exportSegment(row, path, &error)) throw std::runtime_error(error.toStdString());
     });

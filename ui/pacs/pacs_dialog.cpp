@@ -1,5 +1,6 @@
 #include "ui/pacs/pacs_dialog.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
@@ -17,11 +18,14 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "pacs/password.h"
+#include "ui/document/identity_text.h"
 #include "ui/pacs/pacs_cache.h"
 #include "ui/pacs/pacs_worker.h"
 #include "ui/pacs/servers_editor.h"
+#include "ui/series/series_kind.h"
 
 namespace ui {
 
@@ -29,6 +33,8 @@ namespace {
 
 const char* kCacheSetting = "pacs/cacheFolder";
 const char* kServerSetting = "pacs/server";
+constexpr int kKindRole = Qt::UserRole + 1;  // a series row's kind (rowKind)
+enum SeriesColumn { Number, Modality, Description, Images, Cache, Kind };
 
 QLineEdit* lineEdit(const char* name, const QString& placeholder, QWidget* parent) {
   auto* edit = new QLineEdit(parent);
@@ -70,6 +76,7 @@ PacsDialog::PacsDialog(QString serversPath, QString cacheRoot, QWidget* parent)
     : QDialog(parent), serversPath_(std::move(serversPath)), worker_(new PacsWorker(this)) {
   setObjectName("pacsDialog");
   setWindowTitle("Open from PACS");
+  qRegisterMetaType<std::vector<ui::StudyObject>>();
   buildUi();
   QSettings settings;
   cacheFolder_->setText(settings.value(kCacheSetting, cacheRoot).toString());
@@ -90,14 +97,13 @@ PacsDialog::PacsDialog(QString serversPath, QString cacheRoot, QWidget* parent)
                                       : QString("%1 / %2 images").arg(received).arg(expected));
   });
   connect(worker_, &PacsWorker::retrieved, this, [this](int images, int newImages) {
-    setBusy(false, QString("Retrieved: %1 images (%2 new) in %3").arg(images).arg(newImages).arg(pendingFolder_));
-    studySelected();  // the Cached column
-    const QString folder = pendingFolder_;
-    pendingFolder_.clear();
-    if (!closeWhenIdle_) emit folderReady(folder);
+    setBusy(false, QString("Retrieved: %1 images (%2 new)").arg(images).arg(newImages));
+    markCached();
+    if (closeWhenIdle_) plan_.reset();
+    else if (plan_) finish();
   });
   connect(worker_, &PacsWorker::cancelled, this, [this](int received) {
-    pendingFolder_.clear();
+    plan_.reset();
     setBusy(false, QString("Cancelled after %1 images; the cache keeps them and Retrieve completes the rest. "
                            "Nothing was opened.")
                        .arg(received));
@@ -162,11 +168,16 @@ void PacsDialog::buildUi() {
   auto* split = new QSplitter(Qt::Vertical, this);
   studies_ = table("studyTable", {"Patient name", "Patient ID", "Date", "Description", "Modalities", "Series", "Images"}, split);
   studies_->setSelectionMode(QAbstractItemView::SingleSelection);
-  series_ = table("seriesTable", {"Number", "Modality", "Description", "Images", "Cache"}, split);
+  series_ = table("seriesTable", {"Number", "Modality", "Description", "Images", "Cache", "Kind"}, split);
   series_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   split->addWidget(studies_);
   split->addWidget(series_);
   layout->addWidget(split, 1);
+  withObjects_ = new QCheckBox("Open the study's measurement reports and segmentations with its images", this);
+  withObjects_->setObjectName("openObjectsCheck");
+  withObjects_->setToolTip("Retrieve the study's SR and SEG series too, and open those made on the series that opens");
+  withObjects_->setChecked(true);
+  layout->addWidget(withObjects_);
   connect(studies_, &QTableWidget::itemSelectionChanged, this, &PacsDialog::studySelected);
   connect(series_, &QTableWidget::cellDoubleClicked, this, &PacsDialog::retrieve);
 
@@ -195,7 +206,8 @@ void PacsDialog::buildUi() {
   progress_->setValue(0);
   retrieve_ = new QPushButton("Retrieve and Open", this);
   retrieve_->setObjectName("retrieveButton");
-  retrieve_->setToolTip("Retrieve the selected series (none selected: the whole study) and open it");
+  retrieve_->setToolTip("Retrieve the selected series (none selected: the whole study) and open it; a report or "
+                        "segmentation opens with the images it was made on");
   connect(retrieve_, &QPushButton::clicked, this, &PacsDialog::retrieve);
   cancel_ = new QPushButton("Cancel", this);
   cancel_->setObjectName("cancelRetrieveButton");
@@ -286,7 +298,7 @@ void PacsDialog::setBusy(bool busy, const QString& status) {
 }
 
 void PacsDialog::fail(const QString& message) {
-  pendingFolder_.clear();
+  plan_.reset();
   if (auto s = currentServer()) passwords_.erase(s->name);  // a refused password is asked again
   setBusy(false, "Error: " + message);
   showError(this, "PACS Error", message);
@@ -365,64 +377,185 @@ void PacsDialog::studySelected() {
 
 void PacsDialog::showSeries(const QString& studyUid, const std::vector<pacs::SeriesRecord>& series) {
   if (studyUid != selectedStudyUid()) return;  // the selection moved on meanwhile
-  const PacsCache cache(cacheRoot());
+  listed_ = series;
   series_->setRowCount(int(series.size()));
   for (int r = 0; r < int(series.size()); ++r) {
     const pacs::SeriesRecord& s = series[size_t(r)];
+    // Reports and segmentations are listed and marked (greyed, their kind), not offered as volumes.
+    const QString kind = objectKind(s.modality);
     QTableWidgetItem* first = count(s.number);
     first->setData(Qt::UserRole, QString::fromStdString(s.uid));
+    first->setData(kKindRole, kind);
     first->setToolTip(QString::fromStdString(s.uid));
-    series_->setItem(r, 0, first);
-    series_->setItem(r, 1, cell(s.modality));
-    series_->setItem(r, 2, cell(s.description));
-    series_->setItem(r, 3, count(s.images));
+    series_->setItem(r, Number, first);
+    series_->setItem(r, Modality, cell(s.modality));
+    series_->setItem(r, Description, cell(s.description));
+    series_->setItem(r, Images, count(s.images));
+    series_->setItem(r, Kind, cell(kind.isEmpty() ? QString("images") : kindText(kind)));
+    if (!kind.isEmpty())
+      for (int c = Number; c <= Kind; ++c)
+        if (QTableWidgetItem* item = series_->item(r, c)) {
+          item->setForeground(QColor(140, 140, 140));
+          if (c != Number) item->setToolTip(kindText(kind));
+        }
+  }
+  markCached();
+  series_->resizeColumnsToContents();
+}
+
+void PacsDialog::markCached() {
+  const PacsCache cache(cacheRoot());
+  const QString study = selectedStudyUid();
+  for (int r = 0; r < series_->rowCount(); ++r) {
     bool cached = false;
     try {
-      cached = cache.isComplete(studyUid, QString::fromStdString(s.uid));
+      cached = cache.isComplete(study, series_->item(r, Number)->data(Qt::UserRole).toString());
     } catch (const std::invalid_argument&) {  // a UID that cannot name a folder: never cached
     }
-    series_->setItem(r, 4, cell(cached ? QString("complete") : QString()));
+    series_->setItem(r, Cache, cell(cached ? QString("complete") : QString()));
   }
-  series_->resizeColumnsToContents();
+}
+
+QString PacsDialog::rowKind(int row) const { return series_->item(row, Number)->data(kKindRole).toString(); }
+
+const pacs::SeriesRecord* PacsDialog::listed(const std::string& seriesUid) const {
+  for (const pacs::SeriesRecord& s : listed_)
+    if (s.uid == seriesUid) return &s;
+  return nullptr;
+}
+
+QString PacsDialog::describe(const std::string& seriesUid) const {
+  const pacs::SeriesRecord* s = listed(seriesUid);
+  if (!s) return QString("series %1").arg(untrustedText(seriesUid));
+  const QString kind = objectKind(s->modality);
+  const QString what = kind == "report" ? "measurement report"
+                       : kind == "segmentation" ? "segmentation"
+                       : kind.isEmpty() ? "image series" : "series of objects";
+  return QString("%1 '%2' (series %3)")
+      .arg(what, untrustedText(s->description), s->number < 0 ? QString("?") : QString::number(s->number));
 }
 
 void PacsDialog::retrieve() {
   const QString study = selectedStudyUid();
-  const auto server = currentServer();
-  if (study.isEmpty() || !server || worker_->busy()) return;
-  std::vector<PacsWorker::Item> items;
+  if (study.isEmpty() || !currentServer() || worker_->busy()) return;
   auto rows = series_->selectionModel()->selectedRows();
   if (rows.isEmpty()) {  // the whole study
     for (int r = 0; r < series_->rowCount(); ++r) rows << series_->model()->index(r, 0);
   }
-  for (const QModelIndex& row : rows)
-    items.push_back({study, series_->item(row.row(), 0)->data(Qt::UserRole).toString()});
-  if (items.empty()) {
-    status_->setText("The study lists no series to retrieve");
+  Plan plan{study, {}, {}};
+  QStringList listedOnly;
+  for (const QModelIndex& row : rows) {
+    const std::string uid = series_->item(row.row(), Number)->data(Qt::UserRole).toString().toStdString();
+    const QString kind = rowKind(row.row());
+    if (kind.isEmpty()) plan.images.push_back(uid);
+    else if (kind == "report" || kind == "segmentation") plan.objects.push_back(uid);
+    else listedOnly << describe(uid);
+  }
+  if (plan.images.empty() && plan.objects.empty()) {
+    status_->setText(listedOnly.isEmpty() ? QString("The study lists no series to retrieve")
+                                          : "Listed, not opened here: " + listedOnly.join("; "));
     return;
   }
+  // With its images, the study's reports and segmentations (small): those made on the
+  // series that opens open with it.
+  if (!plan.images.empty() && withObjects_->isChecked())
+    for (int r = 0; r < series_->rowCount(); ++r) {
+      const std::string uid = series_->item(r, Number)->data(Qt::UserRole).toString().toStdString();
+      const QString kind = rowKind(r);
+      if ((kind == "report" || kind == "segmentation") &&
+          std::find(plan.objects.begin(), plan.objects.end(), uid) == plan.objects.end())
+        plan.objects.push_back(uid);
+    }
+  plan_ = plan;
+  fetch();
+}
+
+void PacsDialog::fetch() {
+  const auto server = currentServer();
+  if (!server || !plan_) return;
   const PacsCache cache(cacheRoot());
-  QString folder;
   std::vector<PacsWorker::Item> missing;
   try {
-    folder = items.size() == 1 ? cache.seriesFolder(study, items.front().seriesUid) : cache.studyFolder(study);
-    for (const PacsWorker::Item& item : items)
-      if (!cache.isComplete(item.studyUid, item.seriesUid)) missing.push_back(item);
+    for (const auto* list : {&plan_->images, &plan_->objects})
+      for (const std::string& uid : *list)
+        if (!cache.isComplete(plan_->study, QString::fromStdString(uid)))
+          missing.push_back({plan_->study, QString::fromStdString(uid)});
   } catch (const std::exception& e) {
+    plan_.reset();
     showError(this, "Retrieve", QString::fromStdString(e.what()));
     return;
   }
   if (missing.empty()) {  // everything complete in the cache: no network needed
-    status_->setText("Opened from the cache: " + folder);
-    emit folderReady(folder);
+    finish();
     return;
   }
   const auto password = sessionPassword(*server);
-  if (!password) return;
-  pendingFolder_ = folder;
+  if (!password) {
+    plan_.reset();
+    return;
+  }
   progress_->setRange(0, 0);
-  setBusy(true, QString("Retrieving %1 series into %2...").arg(missing.size()).arg(folder));
+  setBusy(true, QString("Retrieving %1 series into %2...").arg(missing.size()).arg(cache.studyFolder(plan_->study)));
   worker_->retrieve(*server, *password, cacheRoot(), missing);
+}
+
+void PacsDialog::finish() {
+  const Plan plan = *plan_;
+  const PacsCache cache(cacheRoot());
+  std::vector<StudyObject> objects;
+  try {
+    for (const std::string& uid : plan.objects) {
+      const pacs::SeriesRecord* s = listed(uid);
+      for (StudyObject& o : readStudyObjects(s ? objectKind(s->modality) : QString(), cache.seriesFolder(plan.study, QString::fromStdString(uid)),
+                                             describe(uid), plan.study.toStdString()))
+        objects.push_back(std::move(o));
+    }
+  } catch (const std::exception& e) {
+    plan_.reset();
+    setBusy(false, "Error: " + untrustedText(e.what()));
+    showError(this, "Open from PACS", untrustedText(e.what()));
+    return;
+  }
+  if (plan.images.empty()) {
+    // A report or segmentation alone: the image series it was made on comes with it.
+    std::vector<std::string> images;
+    for (const pacs::SeriesRecord& s : listed_)
+      if (objectKind(s.modality).isEmpty()) images.push_back(s.uid);
+    const StudyObject& first = objects.front();
+    std::string madeOn;
+    for (const std::string& uid : first.referencedSeries)
+      if (std::find(images.begin(), images.end(), uid) != images.end()) madeOn = uid;
+    if (madeOn.empty() && first.referencedSeries.empty() && images.size() == 1) madeOn = images.front();
+    if (madeOn.empty()) {
+      plan_.reset();
+      const QString message =
+          first.referencedSeries.empty()
+              ? QString("The %1 names no image series, and the study has %2: select the image series to open it "
+                        "with as well, then Retrieve and Open. Nothing was opened.")
+                    .arg(first.description)
+                    .arg(images.empty() ? QString("none") : QString("%1").arg(images.size()))
+              : QString("The %1 was made on series %2, which the server does not list in this study: its images "
+                        "are missing. Nothing was opened.")
+                    .arg(first.description, untrustedText(first.referencedSeries.front()));
+      setBusy(false, message);
+      showError(this, "Open from PACS", message);
+      return;
+    }
+    plan_->images = {madeOn};
+    fetch();
+    return;
+  }
+  plan_.reset();
+  QString folder;
+  try {
+    folder = plan.images.size() == 1 ? cache.seriesFolder(plan.study, QString::fromStdString(plan.images.front()))
+                                     : cache.studyFolder(plan.study);
+  } catch (const std::exception& e) {
+    showError(this, "Retrieve", QString::fromStdString(e.what()));
+    return;
+  }
+  status_->setText("Opening " + folder);
+  emit folderReady(folder, objects);
 }
 
 }  // namespace ui

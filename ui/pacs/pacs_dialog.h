@@ -2,8 +2,12 @@
 // studies (patient name with wildcards, ID, date range, modality, accession), browse a
 // study's series, and retrieve the selected series (or the whole study) into the local
 // cache on a worker thread (ui/pacs/pacs_worker.h) with progress and Cancel. A series already
-// complete in the cache opens with no network. Strings from the server are shown as plain
-// text. Children have objectNames so tests can drive the dialog.
+// complete in the cache opens with no network. Reports (SR) and segmentations (SEG) are
+// listed and marked, never opened as volumes: retrieving image series brings the study's
+// reports and segmentations with them (ui/pacs/study_objects.h opens those made on the
+// series), and retrieving a report or segmentation alone brings the image series it was
+// made on. Strings from the server are shown as plain text. Children have objectNames so
+// tests can drive the dialog.
 #pragma once
 #include <QDialog>
 #include <QString>
@@ -13,7 +17,9 @@
 
 #include "pacs/query.h"
 #include "pacs/servers_file.h"
+#include "ui/pacs/study_objects.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -47,8 +53,9 @@ class PacsDialog : public QDialog {
   void done(int result) override;
 
  signals:
-  // A retrieved (or already cached) series or study folder, complete: open it as a folder.
-  void folderReady(const QString& folder);
+  // A retrieved (or already cached) series or study folder, complete: open it as a folder,
+  // then the objects made on the series that opens (ui/pacs/study_objects.h).
+  void folderReady(const QString& folder, const std::vector<ui::StudyObject>& objects);
 
  private:
   void buildUi();
@@ -57,6 +64,12 @@ class PacsDialog : public QDialog {
   void search();
   void studySelected();
   void retrieve();
+  void fetch();   // retrieves what of plan_ the cache lacks, then finish()
+  void finish();  // everything of plan_ cached: find the objects' images, or open
+  void markCached();
+  QString rowKind(int row) const;  // "" for images, else ui/series/series_kind.h's kind
+  const pacs::SeriesRecord* listed(const std::string& seriesUid) const;  // in listed_, else null
+  QString describe(const std::string& seriesUid) const;  // "segmentation 'Liver' (series 3)", for messages
   void setBusy(bool busy, const QString& status);
   std::optional<pacs::Server> currentServer() const;
   std::optional<QString> sessionPassword(const pacs::Server& server);  // typed ones kept in passwords_
@@ -69,7 +82,14 @@ class PacsDialog : public QDialog {
   std::vector<pacs::Server> servers_;
   std::map<std::string, QString> passwords_;  // typed this session, in memory only
   PacsWorker* worker_ = nullptr;
-  QString pendingFolder_;  // what a running retrieve opens when it completes
+  // What Retrieve and Open is getting: image series to open, and reports and segmentations
+  // (series UIDs) to open with them.
+  struct Plan {
+    QString study;
+    std::vector<std::string> images, objects;
+  };
+  std::optional<Plan> plan_;
+  std::vector<pacs::SeriesRecord> listed_;  // the selected study's series, as the table shows them
   bool closeWhenIdle_ = false;
 
   QComboBox* serverCombo_ = nullptr;
@@ -77,6 +97,7 @@ class PacsDialog : public QDialog {
             *modality_ = nullptr, *accession_ = nullptr, *cacheFolder_ = nullptr;
   QPushButton *search_ = nullptr, *retrieve_ = nullptr, *cancel_ = nullptr;
   QTableWidget *studies_ = nullptr, *series_ = nullptr;
+  QCheckBox* withObjects_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;
 };

@@ -17,7 +17,7 @@ PacsStore::PacsStore(QString serversPath, QWidget* window)
   connect(worker_, &PacsWorker::stored, this, [this](int accepted) {
     reportDir_.reset();
     auto* box = new QMessageBox(QMessageBox::Information, "Store to PACS",
-                                QString("The server accepted the report (%1 file).").arg(accepted), QMessageBox::Ok,
+                                QString("The server accepted %1 (%2 file).").arg(what_).arg(accepted), QMessageBox::Ok,
                                 window_);
     box->setObjectName("pacsStoreResultDialog");
     box->setAttribute(Qt::WA_DeleteOnClose);
@@ -33,7 +33,8 @@ PacsStore::PacsStore(QString serversPath, QWidget* window)
 
 bool PacsStore::busy() const { return worker_->busy(); }
 
-void PacsStore::chooseServerAndStore(const std::function<void(const QString& path)>& writeSr) {
+void PacsStore::chooseServerAndStore(const QString& what, const QString& fileName,
+                                     const std::function<void(const QString& path)>& write) {
   if (worker_->busy()) return;
   std::vector<pacs::Server> servers;
   try {
@@ -48,8 +49,8 @@ void PacsStore::chooseServerAndStore(const std::function<void(const QString& pat
   }
   QInputDialog ask(window_);
   ask.setObjectName("storeServerDialog");
-  ask.setWindowTitle("Store Picks to PACS");
-  ask.setLabelText("Send the picks as a DICOM SR to:");
+  ask.setWindowTitle("Store to PACS");
+  ask.setLabelText(QString("Send %1 to:").arg(what));
   QStringList names;
   for (const pacs::Server& s : servers) names << QString::fromStdString(s.name);
   ask.setComboBoxItems(names);
@@ -57,10 +58,11 @@ void PacsStore::chooseServerAndStore(const std::function<void(const QString& pat
   const pacs::Server& server = servers[size_t(std::max(0, int(names.indexOf(ask.textValue()))))];
 
   reportDir_ = std::make_unique<QTemporaryDir>();
-  const QString path = reportDir_->filePath("picks-sr.dcm");
+  what_ = what;
+  const QString path = reportDir_->filePath(fileName);
   try {
-    if (!reportDir_->isValid()) throw std::runtime_error("no temporary folder for the report");
-    writeSr(path);
+    if (!reportDir_->isValid()) throw std::runtime_error("no temporary folder for the file to send");
+    write(path);
   } catch (const std::exception& e) {
     reportDir_.reset();
     PacsDialog::showError(window_, "Store to PACS", QString::fromStdString(e.what()));

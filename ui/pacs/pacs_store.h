@@ -1,6 +1,7 @@
-// File > Store Picks to PACS: the session's picks as a DICOM SR (ui/measure/sr_export.h), and only
-// that file, sent to a server of the servers file (STOW-RS or C-STORE) on the worker thread;
-// a result dialog (objectName pacsStoreResultDialog) or the error dialog.
+// File > Store Picks to PACS and Store Segment to PACS: one file written for the purpose (the
+// picks as a DICOM SR, ui/measure/sr_export.h; a segment as a DICOM SEG), and only that file,
+// sent to a server of the servers file (STOW-RS or C-STORE) on the worker thread; a result
+// dialog (objectName pacsStoreResultDialog) or the error dialog.
 #pragma once
 #include <QObject>
 #include <QString>
@@ -17,10 +18,12 @@ class PacsStore : public QObject {
  public:
   PacsStore(QString serversPath, QWidget* window);
 
-  // Asks which server (QInputDialog, objectName storeServerDialog), then writes the report
-  // with writeSr(path) into a temporary folder of its own and sends that file there.
-  // writeSr throws std::exception (one line) when there is nothing to report.
-  void chooseServerAndStore(const std::function<void(const QString& path)>& writeSr);
+  // Asks which server (QInputDialog, objectName storeServerDialog; `what` says what is sent,
+  // e.g. "the picks as a DICOM SR"), then writes the file with write(path) into a temporary
+  // folder of its own under fileName and sends that file there. write throws std::exception
+  // (one line) when there is nothing to send.
+  void chooseServerAndStore(const QString& what, const QString& fileName,
+                            const std::function<void(const QString& path)>& write);
   bool busy() const;
 
  signals:
@@ -30,7 +33,8 @@ class PacsStore : public QObject {
   QString serversPath_;
   QWidget* window_;
   PacsWorker* worker_;
-  std::unique_ptr<QTemporaryDir> reportDir_;  // the report being sent
+  std::unique_ptr<QTemporaryDir> reportDir_;  // the file being sent
+  QString what_;
 };
 
 }  // namespace ui
