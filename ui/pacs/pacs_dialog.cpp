@@ -19,6 +19,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "pacs/password.h"
 #include "ui/document/identity_text.h"
@@ -173,6 +175,13 @@ void PacsDialog::buildUi() {
   split->addWidget(studies_);
   split->addWidget(series_);
   layout->addWidget(split, 1);
+  studyWarning_ = new QLabel(this);
+  studyWarning_->setObjectName("studyWarningLabel");
+  studyWarning_->setTextFormat(Qt::PlainText);
+  studyWarning_->setWordWrap(true);
+  studyWarning_->setStyleSheet("color: #c05000;");
+  studyWarning_->hide();
+  layout->addWidget(studyWarning_);
   withObjects_ = new QCheckBox("Open the study's measurement reports and segmentations with its images", this);
   withObjects_->setObjectName("openObjectsCheck");
   withObjects_->setToolTip("Retrieve the study's SR and SEG series too, and open those made on the series that opens");
@@ -355,6 +364,22 @@ void PacsDialog::showStudies(const std::vector<pacs::StudyRecord>& studies) {
     studies_->setItem(r, 6, count(s.images));
   }
   studies_->resizeColumnsToContents();
+  // One Study Instance UID under several patients (a mislabelled object, or a merge gone
+  // wrong): the server lists the series of all of them under that study.
+  std::map<std::string, std::set<std::string>> patientsOf;
+  for (const pacs::StudyRecord& s : studies) patientsOf[s.uid].insert(s.patientId);
+  QStringList shared;
+  for (const auto& [uid, ids] : patientsOf) {
+    if (ids.size() < 2) continue;
+    QStringList names;
+    for (const std::string& id : ids) names << untrustedText(id);
+    shared << QString("study %1 under patients %2").arg(untrustedText(uid), names.join(", "));
+  }
+  studyWarning_->setText(shared.isEmpty() ? QString()
+                                          : "The server lists one study under several patients (" + shared.join("; ") +
+                                                "): its series may belong to either. Whatever opens is checked against "
+                                                "the images' patient.");
+  studyWarning_->setVisible(!shared.isEmpty());
   if (!studies.empty()) studies_->selectRow(0);
 }
 

@@ -98,6 +98,7 @@ class PacsDialog : public QDialog {
   QPushButton *search_ = nullptr, *retrieve_ = nullptr, *cancel_ = nullptr;
   QTableWidget *studies_ = nullptr, *series_ = nullptr;
   QCheckBox* withObjects_ = nullptr;
+  QLabel* studyWarning_ = nullptr;  // one study UID listed under several patients
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;
 };
