@@ -40,6 +40,13 @@ if(SIGHTLINE_GUI)
     SOURCES pacs_gui_test.cpp
     LIBS sightline_pacs_testing Sightline::ui sightline_test_gui sightline_test_support Qt5::Test)
   sightline_vtk_autoinit(pacs_gui)
+  # A study's SR and SEG through the PACS (issues 21, 22): stored from segment mode and the
+  # ruler, listed and marked in File > Open from PACS, opened with the study's images.
+  sightline_add_test(NAME pacs_objects_gui LABELS pacs gui TIMEOUT 300
+    SOURCES pacs_objects_gui_test.cpp ../ui/workstation_fixture.cpp
+    LIBS sightline_pacs_testing Sightline::ui Sightline::segment_dicom sightline_test_gui sightline_test_support
+         Qt5::Test DCMTK::dcmdata)
+  sightline_vtk_autoinit(pacs_objects_gui)
 endif()
 
 # Measurement reports read back (pacs/sr_reader, `sightline-cli sr`): phantom series and
