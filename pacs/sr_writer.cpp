@@ -127,8 +127,9 @@ void writeMeasurementReport(const std::string& sourceImage, const SrContent& con
   // The image the report was made on names its series, so a PACS browser can open the
   // report with those images (pacs::reportEvidenceSeries).
   const OFString seriesUid = attr(DCM_SeriesInstanceUID), sopClass = attr(DCM_SOPClassUID), sopInstance = attr(DCM_SOPInstanceUID);
+  // A source whose UIDs DCMTK refuses (a hostile header) gets none: the report stands without it.
   if (!seriesUid.empty() && !sopClass.empty() && !sopInstance.empty())
-    check(doc.getCurrentRequestedProcedureEvidence().addItem(studyUid, seriesUid, sopClass, sopInstance), "the evidence");
+    (void)doc.getCurrentRequestedProcedureEvidence().addItem(studyUid, seriesUid, sopClass, sopInstance);
 
   DSRDocumentTree& tree = doc.getTree();
   Builder b(tree);
