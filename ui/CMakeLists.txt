@@ -21,6 +21,7 @@ sightline_library(NAME ui SOURCES
   # the window that wires the features below
   main_window.cpp
   main_window_session.cpp           # sessions and crash recovery: the views into a session and back
+  freed_heap.cpp                    # a closed window's freed heap handed back to the system
   help_text.cpp
   # the study as the document
   document/study_document.cpp       # the open study as the reader's document: state, undoable steps

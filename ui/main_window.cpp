@@ -49,6 +49,7 @@
 #include "ui/series/series_browser.h"
 #include "ui/measure/sr_export.h"
 #include "ui/pick/pick_method_choice.h"
+#include "ui/freed_heap.h"
 #include "ui/help_text.h"
 #include "ui/loading/load_worker.h"
 #include "ui/measure/measure_tool.h"
@@ -124,7 +125,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1600, 1000);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The panes (their GL contexts and VTK pipelines; before the tools that draw on them, as
+  // ~QWidget would delete them), the docks and the open series go first, so that the heap they
+  // freed goes back to the system before another window is made (ui/freed_heap.h).
+  delete centralWidget();
+  qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));
+  series_.reset();
+  returnFreedHeap();
+}
 
 // ---- layout ---------------------------------------------------------------------------
 

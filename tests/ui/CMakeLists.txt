@@ -6,6 +6,11 @@ sightline_add_test(NAME job_runner_test LABELS unit TIMEOUT 60
   SOURCES job_runner_test.cpp
   LIBS Sightline::ui)
 
+# A closed window's freed heap handed back (ui/freed_heap.h, docs/reliability.md "Soak").
+sightline_add_test(NAME freed_heap_test LABELS unit TIMEOUT 60
+  SOURCES freed_heap_test.cpp
+  LIBS Sightline::ui)
+
 # MPR panes (issue 5): the real widget driven by synthetic events.
 sightline_add_test(NAME mpr_view_test LABELS gui TIMEOUT 300
   SOURCES mpr_view_test.cpp mpr_orientation_test.cpp mpr_test_support.cpp
