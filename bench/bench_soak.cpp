@@ -180,6 +180,11 @@ class Soak {
       r_.rssPeakMiB = std::max(r_.rssPeakMiB, residentMiB());
       if (i == 4) r_.rssAfter5thMiB = residentMiB();
       r_.rssPerStudyMiB.push_back(residentMiB());
+      if (std::getenv("BENCH_SOAK_MALLINFO")) {  // glibc's counters: heap, in use, free, large blocks in own mappings
+        const struct mallinfo2 m = ::mallinfo2();
+        std::fprintf(stderr, "study %d rss %.1f arena %.1f inuse %.1f free %.1f mmap %.1f keep %.1f\n", i + 1, residentMiB(),
+                     m.arena / 1048576.0, m.uordblks / 1048576.0, m.fordblks / 1048576.0, m.hblkhd / 1048576.0, m.keepcost / 1048576.0);
+      }
       // A heap profile's cut (heaptrack --no-fork): what is allocated and not freed after study k.
       if (const char* exitAfter = std::getenv("BENCH_SOAK_EXIT_AFTER"); exitAfter && std::atoi(exitAfter) == i + 1) ::_exit(0);
       if (const char* smaps = std::getenv("BENCH_SOAK_SMAPS_DIR")) {  // where the resident memory lies, per study
