@@ -126,9 +126,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() {
-  // The panes (their GL contexts and VTK pipelines; before the tools that draw on them, as
-  // ~QWidget would delete them), the docks and the open series go first, so that the heap they
-  // freed goes back to the system before another window is made (ui/freed_heap.h).
+  // The tools that draw on the panes go before the panes (~QWidget alone would delete the panes
+  // first, made first, and SegmentTool's destructor would reach a deleted DvrView); then the
+  // panes (their GL contexts and VTK pipelines), the docks and the open series, so that the heap
+  // they freed goes back to the system before another window is made (ui/freed_heap.h).
+  for (QObject* tool : std::initializer_list<QObject*>{clickToSlice_, measure_, segment_, trace_, curve_, cuts_, oblique_, pickedPlane_})
+    delete tool;
   delete centralWidget();
   qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));
   series_.reset();

@@ -137,9 +137,12 @@ set_tests_properties(trace_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 300
 # Segment mode (ui/segment): grown from a 3D click within 3 % of the analytic sphere, brush
 # paint/erase by the ball's volume, every edit one exact undo step, NRRD/STL/SEG read back,
 # another patient's SEG refused, segments in autosave and sessions.
+# glibc fills freed memory with 0xa5: a window's teardown that reaches a deleted pane (a grown
+# segment's surface removed from a deleted 3D view) crashes here instead of passing unseen.
 sightline_add_test(NAME segment_gui_test LABELS gui TIMEOUT 300
   SOURCES segment_gui_test.cpp workstation_fixture.cpp mpr_test_support.cpp
-  LIBS Sightline::ui Sightline::phantom Sightline::segment_dicom sightline_test_gui Qt5::Test)
+  LIBS Sightline::ui Sightline::phantom Sightline::segment_dicom sightline_test_gui Qt5::Test
+  ENVIRONMENT MALLOC_PERTURB_=165)
 sightline_vtk_autoinit(segment_gui_test)
 # Cuts and surfaces (ui/cuts, issue 23): scissors and the crop box's handle driven by mouse
 # events, Clip in Front of the Slice, meshes picked through (faint) and picked (strong).
