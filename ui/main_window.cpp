@@ -50,6 +50,7 @@
 #include "ui/series/series_browser.h"
 #include "ui/measure/sr_export.h"
 #include "ui/pick/pick_method_choice.h"
+#include "ui/freed_heap.h"
 #include "ui/help_text.h"
 #include "ui/loading/load_worker.h"
 #include "ui/measure/measure_tool.h"
@@ -125,7 +126,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1600, 1000);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The tools that draw on the panes go before the panes (~QWidget alone would delete the panes
+  // first, made first, and SegmentTool's destructor would reach a deleted DvrView); then the
+  // panes (their GL contexts and VTK pipelines), the docks and the open series, so that the heap
+  // they freed goes back to the system before another window is made (ui/freed_heap.h).
+  for (QObject* tool : std::initializer_list<QObject*>{clickToSlice_, measure_, segment_, trace_, curve_, cuts_, oblique_, pickedPlane_})
+    delete tool;
+  delete centralWidget();
+  qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));
+  series_.reset();
+  returnFreedHeap();
+}
 
 // ---- layout ---------------------------------------------------------------------------
 
