@@ -1015,7 +1015,7 @@ void MainWindow::showIdentity() {
 }
 
 void MainWindow::renderAll() {
-  dvr_->render();
+  dvr_->renderStill();  // a screenshot never keeps an edit's coarse frame
   for (MprView* m : mpr_) m->vtkWidget()->renderWindow()->Render();
   if (picked_->isVisible()) picked_->vtkWidget()->renderWindow()->Render();
 }

@@ -70,6 +70,8 @@ class DvrView : public QWidget {
   bool rayAt(const QPointF& logicalPos, picking::Ray& ray) const;
 
   void render();
+  // The full-quality frame now, ending an edit's level of detail (screenshots, renderAll).
+  void renderStill() { redraw(Redraw::Still); }
   // The still frame now if an edit left the level of detail on (what the refine timer does;
   // the end of an opacity drag calls it).
   void refine();
