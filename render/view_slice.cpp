@@ -7,7 +7,8 @@ namespace render {
 ViewSlice::ViewSlice()
     : slice_(vtkSmartPointer<vtkImageSlice>::New()),
       mapper_(vtkSmartPointer<vtkImageResliceMapper>::New()),
-      vtkPlane_(vtkSmartPointer<vtkPlane>::New()) {
+      vtkPlane_(vtkSmartPointer<vtkPlane>::New()),
+      greys_(vtkSmartPointer<vtkLookupTable>::New()) {
   // The slice plane is given in world (LPS) coordinates; the mapper maps it through the
   // prop's user matrix into the image.
   mapper_->SetSlicePlane(vtkPlane_);
@@ -16,6 +17,21 @@ ViewSlice::ViewSlice()
   mapper_->AutoAdjustImageQualityOff();  // keep linear interpolation while rotating
   slice_->SetMapper(mapper_);
   slice_->GetProperty()->SetInterpolationTypeToLinear();
+  // A grey ramp over the window (the property's window/level set the table's range), values
+  // below it transparent: the slice is drawn in the opaque pass, whose polygon shader discards
+  // fragments of alpha 0, so no colour and no depth are written there and the ray caster
+  // (GPU or CPU) goes on behind the slice.
+  greys_->SetNumberOfTableValues(256);
+  greys_->SetHueRange(0, 0);
+  greys_->SetSaturationRange(0, 0);
+  greys_->SetValueRange(0, 1);
+  greys_->SetAlphaRange(1, 1);
+  greys_->SetRampToLinear();
+  greys_->Build();
+  greys_->SetBelowRangeColor(0, 0, 0, 0);
+  greys_->UseBelowRangeColorOn();
+  slice_->GetProperty()->SetLookupTable(greys_);
+  slice_->GetProperty()->UseLookupTableScalarRangeOff();
   setWindowLevel(windowLevel_.window, windowLevel_.level);
   slice_->VisibilityOff();
 }

@@ -2,10 +2,13 @@
 // perpendicular to a normal (the viewing direction at the time of the pick). It shares the
 // volume's model->LPS matrix, so it lies exactly where the DVR draws the anatomy. Its
 // render::SlicePlane is the one geometry of the picked plane: the picked-plane pane reads it
-// from here (ui/views/picked_plane.h) instead of computing its own.
+// from here (ui/views/picked_plane.h) instead of computing its own. What the window draws
+// black (at or below its bottom: the air and padding around the patient) is transparent, so
+// the slice hides only the anatomy's cut and the volume behind shows through the rest.
 #pragma once
 #include <vtkImageResliceMapper.h>
 #include <vtkImageSlice.h>
+#include <vtkLookupTable.h>
 #include <vtkPlane.h>
 #include <vtkSmartPointer.h>
 
@@ -45,6 +48,7 @@ class ViewSlice {
   vtkSmartPointer<vtkImageSlice> slice_;
   vtkSmartPointer<vtkImageResliceMapper> mapper_;
   vtkSmartPointer<vtkPlane> vtkPlane_;
+  vtkSmartPointer<vtkLookupTable> greys_;  // the window's grey ramp; below it transparent
   SlicePlane plane_;
   Slab slab_;
   WindowLevel windowLevel_;   // in values

@@ -119,6 +119,51 @@ TEST_F(PickTest, ClickOnEmptyAirSaysSoAndMovesNothing) {
   EXPECT_TRUE(window->dvrView()->volumeShown());
 }
 
+// Where the view-aligned slice shows air (the window draws it black) it is transparent: those
+// pixels of the 3D view are the same with and without the slice, as if it were not there; the
+// sphere's cut is drawn. Truth: the slice plane, the sphere and the grid's box, analytic, per
+// pixel along the camera's ray (cameraRay).
+TEST_F(PickTest, TheSliceIsTransparentWhereItShowsAir) {
+  openSphereSeries();
+  ui::DvrView& dvr = *window->dvrView();
+  click(dvrCentre());
+  ASSERT_TRUE(dvr.slice().shown());
+  ASSERT_TRUE(dvr.volumeShown());
+  window->renderAll();
+  const QImage with = dvr.vtkWidget()->grabFramebuffer();
+  const render::SlicePlane plane = dvr.slice().plane();
+  dvr.hideSlice();
+  window->renderAll();
+  const QImage without = dvr.vtkWidget()->grabFramebuffer();
+  dvr.showSlice(plane);
+  saveArtifact("slice_transparent_in_air");
+  const core::Grid g = sphereGrid();
+  const double dpr = dvr.vtkWidget()->devicePixelRatioF();
+  int air = 0, airSame = 0, disc = 0, discDrawn = 0;
+  for (int y = with.height() / 5; y < with.height(); y += 3)
+    for (int x = 0; x < with.width(); x += 3) {
+      const picking::Ray ray = cameraRay(dvr, QPointF((x + 0.5) / dpr, (y + 0.5) / dpr));
+      const Vec3 d = core::normalized(ray.direction);
+      const Vec3 p = ray.originLps + (dot(plane.centreLps - ray.originLps, plane.normalLps) / dot(d, plane.normalLps)) * d;
+      const Vec3 ijk = g.lpsToIndex(p);
+      const bool inBox = ijk.x > 1 && ijk.y > 1 && ijk.z > 1 && ijk.x < g.dims[0] - 2 && ijk.y < g.dims[1] - 2 &&
+                         ijk.z < g.dims[2] - 2;
+      const double r = core::norm(p - kSphere.centreLps);
+      const int grey = qGray(with.pixel(x, y)), greyWithout = qGray(without.pixel(x, y));
+      if (inBox && r > kSphere.radiusMm + 3) {
+        ++air;
+        airSame += std::abs(grey - greyWithout) <= 6;
+      } else if (r < kSphere.radiusMm - 3) {
+        ++disc;
+        discDrawn += std::abs(grey - greyWithout) > 30;
+      }
+    }
+  ASSERT_GT(air, 200);
+  ASSERT_GT(disc, 200);
+  EXPECT_GT(airSame, 0.98 * air) << "the slice hides what is behind it where it shows air";
+  EXPECT_GT(discDrawn, 0.9 * disc) << "the sphere's cut is not drawn";
+}
+
 TEST_F(PickTest, SecondClickOnTheSameSpotHidesThenShowsTheDvr) {
   openSphereSeries();
   ui::DvrView& dvr = *window->dvrView();
