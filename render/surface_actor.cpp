@@ -2,6 +2,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -30,7 +31,15 @@ vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh) 
 
 vtkSmartPointer<vtkActor> makeSurfaceActor(const picking::Surface& surface, const SurfaceLook& look) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  if (surface.mesh) mapper->SetInputData(surfacePolyData(*surface.mesh));
+  if (surface.mesh && look.smooth) {
+    auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+    normals->SetInputData(surfacePolyData(*surface.mesh));
+    normals->SplittingOff();
+    normals->ConsistencyOff();  // keep the mesh's own orientation
+    mapper->SetInputConnection(normals->GetOutputPort());
+  } else if (surface.mesh) {
+    mapper->SetInputData(surfacePolyData(*surface.mesh));
+  }
   mapper->ScalarVisibilityOff();
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
@@ -39,6 +48,7 @@ vtkSmartPointer<vtkActor> makeSurfaceActor(const picking::Surface& surface, cons
   p->SetOpacity(surface.opacity);
   p->BackfaceCullingOff();
   p->FrontfaceCullingOff();
+  if (look.smooth) p->SetSpecular(0.2);
   if (!look.lit) {
     p->SetAmbient(1.0);
     p->SetDiffuse(0.0);
@@ -53,7 +63,12 @@ void enableTranslucentSurfacesInVolume(vtkRenderer* renderer, int maxPeels) {
   renderer->SetUseDepthPeelingForVolumes(true);
   renderer->SetMaximumNumberOfPeels(maxPeels);
   renderer->SetOcclusionRatio(0.0);  // peel until done (or maxPeels), no early stop
-  if (vtkRenderWindow* w = renderer->GetRenderWindow()) w->SetAlphaBitPlanes(1);
+  if (vtkRenderWindow* w = renderer->GetRenderWindow()) {
+    w->SetAlphaBitPlanes(1);
+    // Peeling needs a single-sample framebuffer: in a multisampled one (the Qt widget's 4
+    // samples) VTK 9.1 drew neither the volume nor the surfaces, only the background.
+    w->SetMultiSamples(0);
+  }
 }
 
 }  // namespace render

@@ -16,6 +16,9 @@ vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh);
 
 struct SurfaceLook {
   bool lit = true;  // false: flat, unlit colour (ambient 1, diffuse 0): the consistency tests
+  // Vertex normals averaged over the triangles (a segment's voxel-made surface looks smooth
+  // instead of faceted); the triangles, and so what is picked, stay the same.
+  bool smooth = false;
 };
 // An actor for the surface: its opacity and colour, both faces drawn (no culling), as the
 // picker counts both.
@@ -25,6 +28,7 @@ vtkSmartPointer<vtkActor> makeSurfaceActor(const picking::Surface& surface, cons
 // surfaces and the ray-cast volume composited in depth order. Without it VTK 9.1 draws
 // translucent geometry first and the volume over it, cutting the rays at the surface's
 // depth (measured: docs/wysiwyp-consistency.md). maxPeels: layers of surface per pixel.
+// Turns the window's multisampling off, which peeling needs.
 void enableTranslucentSurfacesInVolume(vtkRenderer* renderer, int maxPeels = 16);
 
 }  // namespace render

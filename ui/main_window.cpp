@@ -897,6 +897,8 @@ void MainWindow::connectPanes() {
   connect(pickChoice_, &PickMethodChoice::methodChanged, clickToSlice_, &ClickToSlice::forgetLastPick);
   connect(rendering_, &RenderingPanel::sceneChanged, this, &MainWindow::sceneChanged);
   connect(cuts_, &CutTools::sceneChanged, this, &MainWindow::sceneChanged);
+  connect(segment_, &SegmentTool::surfacesChanged, cuts_,
+          [this] { cuts_->setSegmentSurfaces(segment_->series(), segment_->sceneSurfaces()); });
   connect(cuts_, &CutTools::message, statusBar(), &QStatusBar::showMessage);
   // Rendering, slab and oblique changes are steps of the study's document; a drag is one.
   connect(rendering_, &RenderingPanel::edited, this, &MainWindow::recordViews);

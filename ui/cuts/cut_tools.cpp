@@ -340,6 +340,14 @@ void CutTools::setSurfaceLook(int index, double opacity, std::array<double, 3> c
   }, "Surface Look");
 }
 
+void CutTools::setSegmentSurfaces(const OpenSeries* series, std::vector<picking::Surface> surfaces) {
+  segmentSeries_ = series;
+  segmentSurfaces_ = std::move(surfaces);
+  if (!series_ || series != series_.get() || !applied_) return;  // syncFromDocument applies them
+  applyToScene(*applied_);
+  emit sceneChanged();
+}
+
 void CutTools::removeSurface(int index) {
   if (!document_ || index < 0 || index >= int(document_->state().cuts.surfaces.size())) return;
   change([index](CutsState& c) { c.surfaces.erase(c.surfaces.begin() + index); }, "Remove Surface");
@@ -432,7 +440,15 @@ void CutTools::applyToScene(const CutsState& cuts) {
     s.colour = item.colour;
     s.name = item.name;
     scene.surfaces.push_back(s);
-    auto actor = render::makeSurfaceActor(s);
+  }
+  const size_t opened = scene.surfaces.size();
+  if (segmentSeries_ == series_.get())
+    scene.surfaces.insert(scene.surfaces.end(), segmentSurfaces_.begin(), segmentSurfaces_.end());
+  // Drawn from the scene's surfaces, as the picker reads them.
+  for (size_t i = 0; i < scene.surfaces.size(); ++i) {
+    render::SurfaceLook look;
+    look.smooth = i >= opened;  // a segment's voxel-made surface
+    auto actor = render::makeSurfaceActor(scene.surfaces[i], look);
     renderer->AddViewProp(actor);
     vtk_->surfaces.push_back(actor);
   }

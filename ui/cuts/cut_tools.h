@@ -5,7 +5,9 @@
 // 3D view, cutting away inside or outside it, along the view) and the Surfaces panel (File >
 // Open Surface: STL, OBJ, PLY, VTP; opacity, colour, visibility, remove). Everything lives in
 // the study's document (DocumentState::cuts) and reaches the one scene the renderer and the
-// picker read; the main window only wires.
+// picker read; the segments' surfaces (SegmentTool::sceneSurfaces) join the opened ones
+// there, so both are drawn from the scene's surfaces and picked from them. The main window
+// only wires.
 #pragma once
 #include <QObject>
 #include <QPointF>
@@ -62,6 +64,9 @@ class CutTools : public QObject {
   bool openSurface(const QString& path);
   void setSurfaceLook(int index, double opacity, std::array<double, 3> colour, bool visible);
   void removeSurface(int index);
+  // The shown segments' surfaces on `series` (they follow the opened ones in the scene); ignored
+  // while `series` is not this tool's (a series being switched to).
+  void setSegmentSurfaces(const OpenSeries* series, std::vector<picking::Surface> surfaces);
 
   // The box widget's representation (tests read its handles' screen positions from it).
   vtkBoxRepresentation* cropRepresentation() const;
@@ -107,6 +112,8 @@ class CutTools : public QObject {
   std::vector<QPointF> outline_;      // the scissors outline being drawn (logical px)
   bool drawing_ = false;
   std::map<std::string, std::shared_ptr<const picking::TriangleMesh>> meshes_;  // by path
+  const OpenSeries* segmentSeries_ = nullptr;      // the series segmentSurfaces_ are on
+  std::vector<picking::Surface> segmentSurfaces_;
   struct Vtk;
   std::unique_ptr<Vtk> vtk_;
 };

@@ -39,6 +39,8 @@ QJsonArray segmentsJson(const std::vector<Segment>& segments) {
         {"id", s.id},
         {"name", QString::fromStdString(s.name)},
         {"colour", QJsonArray{s.colour[0], s.colour[1], s.colour[2]}},
+        {"opacity", s.opacity},
+        {"visible", s.visible},
         {"frame_of_reference_uid", QString::fromStdString(s.frameOfReferenceUid)},
         {"grid", QJsonObject{{"dims", QJsonArray{double(m.grid.dims[0]), double(m.grid.dims[1]), double(m.grid.dims[2])}},
                              {"spacing_mm", triple(m.grid.spacingMm)},
@@ -63,6 +65,15 @@ std::vector<Segment> segmentsFromJson(const QJsonArray& json) {
     for (int i = 0; i < 3; ++i) {
       if (c[size_t(i)] < 0 || c[size_t(i)] > 255) bad("colour must be 0..255");
       s.colour[size_t(i)] = uint8_t(c[size_t(i)]);
+    }
+    // Sessions written before segments had a look hold neither: opaque and shown.
+    if (o.contains("opacity")) {
+      s.opacity = finite(o.value("opacity"), "opacity");
+      if (s.opacity < 0 || s.opacity > 1) bad("opacity must be 0..1");
+    }
+    if (o.contains("visible")) {
+      if (!o.value("visible").isBool()) bad("'visible' must be true or false");
+      s.visible = o.value("visible").toBool();
     }
     s.frameOfReferenceUid = o.value("frame_of_reference_uid").toString().toStdString();
     auto mask = std::make_shared<SegmentMask>();

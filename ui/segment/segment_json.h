@@ -1,5 +1,5 @@
 // Segments in a session or autosave (ui/document/session_file): per segment its name,
-// colour, Frame of Reference, grid, box and the box's voxels run-length coded
+// colour, opacity, visibility, Frame of Reference, grid, box and the box's voxels run-length coded
 // (ui/segment/segment_state.h) in base64. A 30 ml sphere on a 0.7 mm grid is ~2 KB.
 #pragma once
 #include <QJsonArray>

@@ -1,18 +1,11 @@
 #include "ui/segment/segment_overlay.h"
 
-#include <vtkActor.h>
-#include <vtkCellArray.h>
 #include <vtkImageActor.h>
 #include <vtkImageData.h>
 #include <vtkImageMapper3D.h>
 #include <vtkImageProperty.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -106,40 +99,6 @@ void SegmentSliceOverlay::show(const std::vector<const Segment*>& segments, int 
   image_->Modified();
   actor_->SetUserMatrix(toLps);
   actor_->SetVisibility(filled_ > 0);
-}
-
-vtkSmartPointer<vtkPolyData> meshPolyData(const segment::Mesh& mesh) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vtkIdType(mesh.verticesLps.size()));
-  for (size_t i = 0; i < mesh.verticesLps.size(); ++i) {
-    const core::Vec3& p = mesh.verticesLps[i];
-    points->SetPoint(vtkIdType(i), p.x, p.y, p.z);
-  }
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->AllocateExact(vtkIdType(mesh.triangles.size()), vtkIdType(3 * mesh.triangles.size()));
-  for (const auto& t : mesh.triangles) {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    cells->InsertNextCell(3, ids);
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  data->SetPolys(cells);
-  return data;
-}
-
-vtkSmartPointer<vtkActor> segmentSurfaceActor(vtkPolyData* surface, const std::array<uint8_t, 3>& colour) {
-  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();  // smooth shading over the cut
-  normals->SetInputData(surface);
-  normals->SplittingOff();
-  normals->ConsistencyOff();  // the mesh is consistently oriented already
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(normals->GetOutputPort());
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
-  actor->GetProperty()->SetSpecular(0.2);
-  return actor;
 }
 
 }  // namespace ui

@@ -23,7 +23,9 @@ bool sameGrid(const core::Grid& a, const core::Grid& b) {
 }
 
 bool Segment::operator==(const Segment& o) const {
-  if (id != o.id || name != o.name || colour != o.colour || frameOfReferenceUid != o.frameOfReferenceUid) return false;
+  if (id != o.id || name != o.name || colour != o.colour || opacity != o.opacity || visible != o.visible ||
+      frameOfReferenceUid != o.frameOfReferenceUid)
+    return false;
   if (mask == o.mask) return true;
   if (!mask || !o.mask) return false;
   return sameGrid(mask->grid, o.mask->grid) && mask->box.lo == o.mask->box.lo && mask->box.hi == o.mask->box.hi &&

@@ -30,6 +30,10 @@ struct Segment {
   int id = 0;  // stable while the document lives (a row is found again after undo)
   std::string name;
   std::array<uint8_t, 3> colour{230, 80, 60};
+  // How its surface is drawn in the 3D view and crossed by the pick (a scene surface,
+  // picking/surface.h): opacity per crossing; hidden is neither drawn (3D view, panes) nor picked.
+  double opacity = 1.0;
+  bool visible = true;
   std::string frameOfReferenceUid;
   std::shared_ptr<const SegmentMask> mask;  // never null in a document
 

@@ -5,9 +5,6 @@
 #include <QMouseEvent>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
-#include <vtkActor.h>
-#include <vtkPolyData.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -105,25 +102,22 @@ SegmentTool::SegmentTool(DvrView* dvr, std::array<MprView*, 4> panes, QWidget* w
     overlays_[i] = std::make_unique<SegmentSliceOverlay>(panes_[i]);
     panes_[i]->vtkWidget()->installEventFilter(this);
     connect(panes_[i], &MprView::planeChanged, this, [this, i] {
-      std::vector<const Segment*> shown;
+      std::vector<const Segment*> drawn;
       for (int r = 0; r < count(); ++r)
-        if (onSeries(r)) shown.push_back(&segments_[size_t(r)]);
-      overlays_[i]->show(shown, selected_ >= 0 ? segments_[size_t(selected_)].id : -1);
+        if (shown(r)) drawn.push_back(&segments_[size_t(r)]);
+      overlays_[i]->show(drawn, selected_ >= 0 ? segments_[size_t(selected_)].id : -1);
     });
   }
 }
 
-SegmentTool::~SegmentTool() {
-  for (auto& [id, d] : derived_)
-    if (d.actor) dvr_->renderer()->RemoveActor(d.actor);
-}
+SegmentTool::~SegmentTool() = default;
 
 void SegmentTool::setSeries(std::shared_ptr<const OpenSeries> series) {
   series_ = std::move(series);
   strokeMap_.reset();
-  for (auto& [id, d] : derived_)
-    if (d.actor) dvr_->renderer()->RemoveActor(d.actor);
   derived_.clear();  // quantities are of the series' values
+  announced_.clear();
+  emit surfacesChanged();  // none yet on the new series
 }
 
 void SegmentTool::setDocument(StudyDocument* document) {
@@ -196,11 +190,11 @@ void SegmentTool::commitMask(int row, std::shared_ptr<const SegmentMask> mask, c
 }
 
 void SegmentTool::redrawPanes() {
-  std::vector<const Segment*> shown;
+  std::vector<const Segment*> drawn;
   for (int r = 0; r < count(); ++r)
-    if (onSeries(r)) shown.push_back(&segments_[size_t(r)]);
+    if (shown(r)) drawn.push_back(&segments_[size_t(r)]);
   const int selectedId = selected_ >= 0 ? segments_[size_t(selected_)].id : -1;
-  for (auto& o : overlays_) o->show(shown, selectedId);
+  for (auto& o : overlays_) o->show(drawn, selectedId);
 }
 
 void SegmentTool::updateSurfaces() {
@@ -213,29 +207,47 @@ void SegmentTool::updateSurfaces() {
     if (it != derived_.end() && it->second.mask == s.mask) {
       d = it->second;
     } else {
-      if (it != derived_.end() && it->second.actor) dvr_->renderer()->RemoveActor(it->second.actor);
       d.mask = s.mask;
       if (!s.mask->box.empty()) {
         const segment::LabelMap map = labelMapOf(*s.mask);
-        const segment::Mesh mesh = segment::labelSurface(map, 1, 0.5, &s.mask->box);
+        segment::Mesh mesh = segment::labelSurface(map, 1, 0.5, &s.mask->box);
         if (sameGrid(s.mask->grid, series_->data.volume->grid))
           d.quantities = segment::measure(map, 1, series_->data.volume->view(), &mesh, &s.mask->box);
         else
           d.quantities.voxels = s.mask->voxelCount();  // on another grid: no values to read
-        d.surface = meshPolyData(mesh);
-        d.actor = segmentSurfaceActor(d.surface, s.colour);
-        dvr_->renderer()->AddActor(d.actor);
+        auto surface = std::make_shared<picking::TriangleMesh>();
+        surface->verticesLps = std::move(mesh.verticesLps);
+        surface->triangles.assign(mesh.triangles.begin(), mesh.triangles.end());
+        d.surface = std::move(surface);
       }
     }
-    if (d.actor && d.colour != s.colour)
-      d.actor->GetProperty()->SetColor(s.colour[0] / 255.0, s.colour[1] / 255.0, s.colour[2] / 255.0);
-    d.colour = s.colour;
     kept[s.id] = d;
-    derived_.erase(s.id);
   }
-  for (auto& [id, d] : derived_)
-    if (d.actor) dvr_->renderer()->RemoveActor(d.actor);
   derived_ = std::move(kept);
+  std::vector<picking::Surface> now = sceneSurfaces();
+  const auto same = [](const picking::Surface& a, const picking::Surface& b) {
+    return a.mesh == b.mesh && a.opacity == b.opacity && a.colour == b.colour && a.name == b.name;
+  };
+  if (std::equal(now.begin(), now.end(), announced_.begin(), announced_.end(), same)) return;
+  announced_ = std::move(now);
+  emit surfacesChanged();
+}
+
+std::vector<picking::Surface> SegmentTool::sceneSurfaces() const {
+  std::vector<picking::Surface> out;
+  for (int r = 0; r < count(); ++r) {
+    if (!shown(r)) continue;
+    const Segment& s = segments_[size_t(r)];
+    const auto it = derived_.find(s.id);
+    if (it == derived_.end() || !it->second.surface) continue;
+    picking::Surface surface;
+    surface.mesh = it->second.surface;
+    surface.opacity = s.opacity;
+    surface.colour = {s.colour[0] / 255.0, s.colour[1] / 255.0, s.colour[2] / 255.0};
+    surface.name = s.name;
+    out.push_back(std::move(surface));
+  }
+  return out;
 }
 
 const segment::Quantities* SegmentTool::quantitiesAt(int row) const {
@@ -246,12 +258,6 @@ const segment::Quantities* SegmentTool::quantitiesAt(int row) const {
 }
 
 int64_t SegmentTool::overlayPixels(int pane) const { return overlays_[size_t(pane)]->filledPixels(); }
-
-int SegmentTool::surfacesShown() const {
-  int n = 0;
-  for (const auto& [id, d] : derived_) n += d.actor ? 1 : 0;
-  return n;
-}
 
 void SegmentTool::scheduleRender() {
   if (renderPending_) return;
@@ -285,6 +291,12 @@ bool SegmentTool::growAtDvr(const QPointF& logicalPos) {
   const picking::PickResult pick = picking::Picker(series_->scene).pick(ray, options);
   if (!pick.hit) {
     emit message(QString("Segment: %1 - nothing grown").arg(picking::missReasonText(pick.reason)), 6000);
+    return false;
+  }
+  if (pick.kind == picking::PickResult::Kind::Surface) {
+    // What is seen there is a surface (a segment's or an opened mesh), not a structure of the volume.
+    emit message(QString("Segment: the click shows the surface %1 - hide it or lower its opacity to grow what lies "
+                         "behind it; nothing grown").arg(untrustedText(series_->scene.surfaces[size_t(pick.surface)].name)), 8000);
     return false;
   }
   try {
@@ -460,6 +472,17 @@ void SegmentTool::recolour(int row, const std::array<uint8_t, 3>& colour) {
   std::vector<Segment> next = segments_;
   next[size_t(row)].colour = colour;
   commit(next, "Recolour Segment");
+}
+
+void SegmentTool::setLook(int row, double opacity, bool visible) {
+  if (row < 0 || row >= count()) return;
+  std::vector<Segment> next = segments_;
+  Segment& s = next[size_t(row)];
+  if (s.opacity == std::clamp(opacity, 0.0, 1.0) && s.visible == visible) return;
+  const bool shownChanged = s.visible != visible;
+  s.opacity = std::clamp(opacity, 0.0, 1.0);
+  s.visible = visible;
+  commit(next, shownChanged ? (visible ? "Show Segment" : "Hide Segment") : "Segment Opacity");
 }
 
 void SegmentTool::remove(int row) {

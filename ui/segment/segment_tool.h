@@ -9,7 +9,9 @@
 // document (ui/document): each segment's mask is immutable and shared between the steps'
 // snapshots, an edit makes a new one (copy-on-write). Segments are drawn on a series in
 // their Frame of Reference only: their cut in every MPR pane (the picked plane's too) and
-// their surface in the 3D view; their quantities (segment::measure) follow each edit.
+// their surface in the 3D view, which is a surface of the one scene (sceneSurfaces: drawn
+// and picked alike, at the segment's opacity); their quantities (segment::measure) follow
+// each edit.
 #pragma once
 #include <QObject>
 #include <QPoint>
@@ -22,17 +24,14 @@
 #include <optional>
 #include <vector>
 
-#include <vtkSmartPointer.h>
-
 #include "segment/label_map.h"
 #include "segment/grow.h"
 #include "segment/measure.h"
+#include "picking/surface.h"
 #include "ui/segment/segment_state.h"
 
 class QAction;
 class QWidget;
-class vtkActor;
-class vtkPolyData;
 
 namespace ui {
 
@@ -80,6 +79,8 @@ class SegmentTool : public QObject {
   bool keepLargestIsland();
   void rename(int row, const QString& name);
   void recolour(int row, const std::array<uint8_t, 3>& colour);
+  // Its surface's opacity in the 3D view and the pick, and whether it is shown at all: one step.
+  void setLook(int row, double opacity, bool visible);
   void remove(int row);
 
   // Rows of the dock: the document's segments in order.
@@ -102,12 +103,19 @@ class SegmentTool : public QObject {
   // Reference, naming both; error: a file that cannot be read.
   bool openSegmentation(const QString& path, QString* error, QString* mismatch);
 
-  // Pixels the pane's overlay fills (tests), and the surface actors in the 3D view.
+  // Pixels the pane's overlay fills (tests), and the segment surfaces in the 3D view.
   int64_t overlayPixels(int pane) const;
-  int surfacesShown() const;
+  int surfacesShown() const { return int(sceneSurfaces().size()); }
+
+  // The surfaces of the shown segments on this series (closed meshes in LPS, the segment's
+  // colour and opacity), for the scene the renderer and the picker read (ui/cuts/cut_tools
+  // puts them there), and the series they belong to.
+  std::vector<picking::Surface> sceneSurfaces() const;
+  const OpenSeries* series() const { return series_.get(); }
 
  signals:
   void segmentsChanged();
+  void surfacesChanged();  // sceneSurfaces() differs from what it was
   void message(const QString& text, int timeoutMs);
 
  protected:
@@ -117,13 +125,12 @@ class SegmentTool : public QObject {
   struct Derived {
     std::shared_ptr<const SegmentMask> mask;  // what it was computed for
     segment::Quantities quantities;
-    vtkSmartPointer<vtkPolyData> surface;
-    vtkSmartPointer<vtkActor> actor;
-    std::array<uint8_t, 3> colour{};
+    std::shared_ptr<const picking::TriangleMesh> surface;  // null: no voxel
   };
   void syncFromDocument();
   void redrawPanes();
   void updateSurfaces();
+  bool shown(int row) const { return onSeries(row) && segments_[size_t(row)].visible; }
   void scheduleRender();
   bool addGrown(segment::GrowResult grown, const QString& how);
   // Replaces the selected segment's mask (a step, or the stroke's live update).
@@ -145,6 +152,7 @@ class SegmentTool : public QObject {
   std::vector<Segment> segments_;
   int selected_ = -1;
   std::map<int, Derived> derived_;  // by segment id
+  std::vector<picking::Surface> announced_;  // sceneSurfaces() at the last surfacesChanged
   std::array<std::unique_ptr<SegmentSliceOverlay>, 4> overlays_;
   // The stroke being drawn.
   std::optional<segment::LabelMap> strokeMap_;

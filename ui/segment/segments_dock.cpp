@@ -7,8 +7,10 @@
 #include <QLabel>
 #include <QPixmap>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "ui/segment/segment_tool.h"
 
@@ -61,6 +63,13 @@ SegmentsDock::SegmentsDock(SegmentTool* tool, QWidget* parent) : QDockWidget("Se
   auto* largest = button("Largest", "segmentKeepLargestButton", "Keep only the largest island of the selected segment");
   colourButton_ = button("Colour", "segmentColourButton", "Colour of the selected segment");
   deleteButton_ = button("Delete", "deleteSegmentButton", "Delete the selected segment");
+  opacity_ = new QSpinBox;
+  opacity_->setObjectName("segmentOpacity");
+  opacity_->setRange(0, 100);
+  opacity_->setSingleStep(10);
+  opacity_->setSuffix(" %");
+  opacity_->setKeyboardTracking(false);  // one step per value entered, not per digit
+  opacity_->setToolTip("Opacity of the selected segment's surface in the 3D view: a faint one is seen and picked through");
   auto* grid = new QGridLayout;
   grid->addWidget(new QLabel("Brush"), 0, 0);
   grid->addWidget(brush_, 0, 1);
@@ -74,6 +83,8 @@ SegmentsDock::SegmentsDock(SegmentTool* tool, QWidget* parent) : QDockWidget("Se
   grid->addWidget(largest, 2, 1);
   grid->addWidget(colourButton_, 2, 2);
   grid->addWidget(deleteButton_, 2, 3);
+  grid->addWidget(new QLabel("Opacity"), 3, 0);
+  grid->addWidget(opacity_, 3, 1);
   layout->addLayout(grid);
   setWidget(body);
 
@@ -98,9 +109,17 @@ SegmentsDock::SegmentsDock(SegmentTool* tool, QWidget* parent) : QDockWidget("Se
     const int row = ranges.isEmpty() ? -1 : ranges.first().topRow();
     if (row != tool_->selected()) tool_->select(row);
   });
+  connect(opacity_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int percent) {
+    const int row = tool_->selected();
+    if (refreshing_ || row < 0) return;
+    tool_->setLook(row, percent / 100.0, tool_->segmentAt(row).visible);
+  });
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (refreshing_ || item->column() != Name) return;
-    if (item->text().toStdString() != tool_->segmentAt(item->row()).name) tool_->rename(item->row(), item->text());
+    const Segment& s = tool_->segmentAt(item->row());
+    if (item->text().toStdString() != s.name) tool_->rename(item->row(), item->text());
+    else if ((item->checkState() == Qt::Checked) != s.visible)
+      tool_->setLook(item->row(), s.opacity, item->checkState() == Qt::Checked);
   });
   refresh();
 }
@@ -114,6 +133,9 @@ void SegmentsDock::refresh() {
     QPixmap swatch(12, 12);
     swatch.fill(QColor(s.colour[0], s.colour[1], s.colour[2]));
     name->setIcon(QIcon(swatch));
+    name->setFlags(name->flags() | Qt::ItemIsUserCheckable);
+    name->setCheckState(s.visible ? Qt::Checked : Qt::Unchecked);
+    name->setToolTip("Tick: shown in the panes and the 3D view, and picked");
     table_->setItem(row, Name, name);
     const segment::Quantities* q = tool_->quantitiesAt(row);
     const bool here = tool_->onSeries(row);
@@ -132,6 +154,8 @@ void SegmentsDock::refresh() {
   table_->clearSelection();
   if (tool_->selected() >= 0) table_->selectRow(tool_->selected());
   colourButton_->setEnabled(tool_->selected() >= 0);
+  opacity_->setEnabled(tool_->selected() >= 0);
+  if (tool_->selected() >= 0) opacity_->setValue(int(std::lround(tool_->segmentAt(tool_->selected()).opacity * 100)));
   deleteButton_->setEnabled(tool_->selected() >= 0);
   table_->resizeColumnsToContents();
   refreshing_ = false;
