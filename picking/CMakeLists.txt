@@ -17,6 +17,7 @@ sightline_library(NAME picking SOURCES
   trace.cpp
   pick.cpp
   scissors.cpp       # the view-extruded polygon cut (issue 23)
+  scissors_planes.cpp  # ... as clip planes where that is exact (the CPU ray caster)
   surface_bvh.cpp    # meshes in the scene: exact crossings, a BVH per mesh
   surface_pick.cpp)  # volume samples and surface crossings in one compositing
 target_link_libraries(sightline_picking PUBLIC Sightline::core)

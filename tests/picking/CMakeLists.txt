@@ -12,6 +12,7 @@ sightline_add_test(NAME picking_tests LABELS unit TIMEOUT 300
     properties_test.cpp
     noise_test.cpp
     rescale_test.cpp
+    scissors_planes_test.cpp  # scissors as clip planes for the CPU ray caster (issue 23)
   LIBS Sightline::picking Sightline::phantom_model)
 
 # The trace against analytic centrelines (helix, tortuous vessel, the demo's aorta).

@@ -38,6 +38,7 @@
 #include <vtkTransform.h>
 
 #include "meshio/mesh_file.h"
+#include "picking/scissors_planes.h"
 #include "render/scissors_shader.h"
 #include "render/surface_actor.h"
 #include "render/view_slice.h"
@@ -416,11 +417,24 @@ void CutTools::applyToScene(const CutsState& cuts) {
   if (cuts.clipPlane) scene.clipPlanes.push_back(*cuts.clipPlane);
   scene.scissors = cuts.scissors;
   if (scene.renderer == picking::Renderer::Cpu && !scene.scissors.empty()) {
-    // The per-sample scissors test is a GPU ray caster shader (render/scissors_shader); the CPU
-    // ray caster cannot draw it, so neither renderer nor picker cuts: see = pick holds.
+    // The per-sample scissors test is a GPU ray caster shader (render/scissors_shader). The CPU
+    // ray caster clips by planes, as the picker does: cuts of the outside of a convex outline
+    // are exactly such planes. Any other cut it cannot draw, so then neither renderer nor
+    // picker cuts at all: see = pick holds.
+    std::vector<picking::ClipPlane> planes;
+    bool all = true;
+    for (const picking::ScissorsCut& cut : scene.scissors) {
+      const auto kept = picking::keptByClipPlanes(cut);
+      if (!kept) all = false;
+      else planes.insert(planes.end(), kept->begin(), kept->end());
+    }
     scene.scissors.clear();
-    emit message("Scissors cuts are drawn by the GPU ray caster only: choose Renderer GPU in the Rendering dock "
-                 "to apply them (they are kept in the study)", 10000);
+    if (all) {
+      scene.clipPlanes.insert(scene.clipPlanes.end(), planes.begin(), planes.end());
+    } else {
+      emit message("Scissors cutting inside, or along an outline that is not convex, are drawn by the GPU ray caster "
+                   "only: choose Renderer GPU in the Rendering dock to apply them (they are kept in the study)", 10000);
+    }
   }
   scene.surfaces.clear();
   vtkRenderer* renderer = dvr_->renderer();
