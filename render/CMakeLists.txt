@@ -24,6 +24,8 @@ sightline_library(NAME render SOURCES
   curve_overlay.cpp  # a traced curve in the 3D view and cut by an MPR plane
   reformat_image_scene.cpp  # a CPR or cross-section image with window/level and markers
   plane_outline.cpp  # a plane's cut with the volume's box (standard library only)
+  crop_box_cut.cpp   # the crop box's cut by an MPR plane, and its faces moved (standard library only)
+  crop_box_overlay.cpp  # that cut drawn over a pane
   mpr_outlines.cpp)  # the MPR planes outlined in the 3D view
 target_link_libraries(sightline_render PUBLIC Sightline::io Sightline::picking Sightline::reformat ${SIGHTLINE_VTK_RENDER_LIBRARIES})
 sightline_vtk_autoinit(sightline_render)

@@ -73,6 +73,7 @@ sightline_library(NAME ui SOURCES
   cuts/cuts_state.cpp               # crop box, clip plane, scissors and surfaces in the document
   cuts/cuts_json.cpp                # ... in sessions
   cuts/cut_tools.cpp                # ... in the 3D view and the Cuts dock
+  cuts/crop_box_panes.cpp           # the crop box drawn and dragged in the MPR panes
   # the PACS
   pacs/pacs_dialog.cpp              # File > Open from PACS: query, study/series tables, retrieve
   pacs/pacs_store.cpp               # File > Store Picks to PACS

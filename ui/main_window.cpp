@@ -32,6 +32,7 @@
 #include "ui/trace/cpr_view.h"
 #include "ui/trace/curve_editor.h"
 #include "ui/cuts/cut_tools.h"
+#include "ui/cuts/crop_box_panes.h"
 #include "ui/trace/trace_tool.h"
 #include "ui/loading/demo_volume.h"
 #include "ui/document/autosave.h"
@@ -113,6 +114,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   cuts_ = new CutTools(dvr_, this);
   cpr_ = new CprView;
   oblique_ = new ObliqueMpr(mpr_, dvr_, this);
+  cropPanes_ = new CropBoxPanes({mpr_[0], mpr_[1], mpr_[2], picked_}, this);  // its filter first
   pickedPlane_ = new PickedPlane(picked_, dvr_, mpr_, this);
   buildActions();
   buildMenus();
@@ -717,6 +719,8 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   curve_->setDocument(document_);
   cuts_->setSeries(series_);
   cuts_->setDocument(document_);
+  cropPanes_->setSeries(series_);
+  cropPanes_->setDocument(document_);
   showIdentity();
   const core::Grid& g = volume->grid;
   pickLabel_->setText(QString("%1: %2 x %3 x %4 voxels of %5 x %6 x %7 mm. Click the 3D view to place a slice.")

@@ -39,6 +39,7 @@ struct Session;
 class CprView;
 class CurveEditor;
 class CutTools;
+class CropBoxPanes;
 class TraceTool;
 class DvrView;
 class LoadWorker;
@@ -102,6 +103,7 @@ class MainWindow : public QMainWindow {
   CprView* cprView() const { return cpr_; }
   // Crop box, clip in front of the slice, scissors and surfaces (ui/cuts/cut_tools.h).
   CutTools* cutTools() const { return cuts_; }
+  CropBoxPanes* cropBoxPanes() const { return cropPanes_; }
 
   bool saveScreenshot(const QString& path, QString* error);
   // File > Export Picks: the picks, rulers, angles and curves on this series as one Slicer
@@ -240,6 +242,7 @@ class MainWindow : public QMainWindow {
   CurveEditor* curve_ = nullptr;
   CprView* cpr_ = nullptr;
   CutTools* cuts_ = nullptr;
+  CropBoxPanes* cropPanes_ = nullptr;
   RecentFolders* recent_ = nullptr;
   LoadWorker* loader_ = nullptr;
   bool chooseSeriesAutomatically_ = false;

@@ -64,6 +64,9 @@ sightline_add_test(NAME render_oblique_frame LABELS unit TIMEOUT 60
 sightline_add_test(NAME render_plane_outline LABELS unit TIMEOUT 60
   SOURCES plane_outline_test.cpp
   LIBS Sightline::render)
+sightline_add_test(NAME render_crop_box_cut LABELS unit TIMEOUT 60
+  SOURCES crop_box_cut_test.cpp
+  LIBS Sightline::render)
 # What an MPR pane shows of a curve and edits on it (render/curve_overlay's slab clip).
 sightline_add_test(NAME render_curve_slab LABELS unit TIMEOUT 60
   SOURCES curve_slab_test.cpp

@@ -139,6 +139,6 @@ sightline_vtk_autoinit(segment_gui_test)
 # Cuts and surfaces (ui/cuts, issue 23): scissors and the crop box's handle driven by mouse
 # events, Clip in Front of the Slice, meshes picked through (faint) and picked (strong).
 sightline_add_test(NAME cuts_test LABELS gui TIMEOUT 300
-  SOURCES cuts_test.cpp workstation_fixture.cpp
+  SOURCES cuts_test.cpp workstation_fixture.cpp mpr_test_support.cpp
   LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(cuts_test)

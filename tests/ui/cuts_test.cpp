@@ -1,8 +1,10 @@
 // Cuts and surfaces in the real window (issue 23; ui/cuts): synthetic mouse events on the 3D
-// view drive the scissors and the crop box's handle, Clip in Front of the Slice follows a
-// click, and opened meshes are picked through. Truths: the analytic sphere (the ray's chord
-// through it, where the cut leaves it), an exact ray-triangle intersection written here (not
-// picking's), and the document's history (each cut one step, undone and redone exactly).
+// view drive the scissors and the crop box's handle, on an MPR pane the crop box's edge,
+// Clip in Front of the Slice follows a click, and opened meshes and segments' surfaces are
+// picked through. Truths: the analytic sphere (the ray's chord through it, where the cut
+// leaves it), an exact ray-triangle intersection written here (not picking's), the pane's
+// pixel -> LPS mapping from its camera alone (tests/ui/mpr_test_support), and the
+// document's history (each cut one step, undone and redone exactly).
 #include <QAction>
 #include <QApplication>
 #include <QFile>
@@ -21,6 +23,15 @@
 #include <vtkSmartPointer.h>
 
 #include "render/view_slice.h"
+#include "segment/mesh.h"
+#include "tests/ui/mpr_test_support.h"
+#include "ui/cuts/crop_box_panes.h"
+#include "ui/segment/segment_json.h"
+#include "ui/segment/segment_tool.h"
+#include "ui/views/mpr_view.h"
+#include <QSpinBox>
+#include <QTableWidget>
+#include <vtkCamera.h>
 #include "tests/ui/workstation_fixture.h"
 #include "ui/cuts/cut_tools.h"
 #include "ui/rendering/rendering_panel.h"
@@ -30,6 +41,7 @@
 #include "ui/rendering/tf_editor.h"
 #include "ui/rendering/tf_file.h"
 #include <QCheckBox>
+#include <QComboBox>
 #include <QColorDialog>
 
 namespace wstest {
@@ -99,6 +111,22 @@ std::optional<Vec3> firstCrossing(const Mesh& m, const picking::Ray& ray) {
   }
   if (best == 1e300) return std::nullopt;
   return ray.originLps + best * d;
+}
+
+// The segment's surface as the test's triangles (the mesh the segment module makes of its voxels).
+Mesh trianglesOf(const segment::Mesh& m) {
+  Mesh out;
+  for (const auto& t : m.triangles)
+    out.triangles.push_back({m.verticesLps[size_t(t[0])], m.verticesLps[size_t(t[1])], m.verticesLps[size_t(t[2])]});
+  return out;
+}
+
+// Bone-like: the sphere's 500 HU opaque within a millimetre, so the pick is its front.
+picking::TransferFunction boneTf() {
+  picking::TransferFunction tf = faintTf();
+  tf.name = "test-bone";
+  tf.scalarOpacity.points = {{-1000, 0.0}, {0, 0.0}, {300, 1.0}, {3000, 1.0}};
+  return tf;
 }
 
 // Whether the ray meets the sphere, and the middle of its chord (the faint TF's WYSIWYP centre).
@@ -201,6 +229,52 @@ TEST_F(CutsTest, TheCpuRayCasterLeavesScissorsOutOfTheSceneAndSaysSo) {
   window->clickDvr(QPointF(c + QPoint(30, 0)));  // a new spot: not the same-spot toggle
   window->clickDvr(QPointF(c));
   ASSERT_TRUE(window->lastPick() && window->lastPick()->result.hit) << "nothing cut: the pick still hits";
+}
+
+// What the CPU ray caster can cut exactly: the outside of a convex outline, as clip planes
+// through the eye and each edge (picking/scissors_planes) that the renderer and the picker
+// both clip by. The sphere stays inside the drawn square and is gone outside it.
+TEST_F(CutsTest, TheCpuRayCasterCutsOutsideAConvexOutlineByPlanes) {
+  ui::setRendererChoice(render::RendererChoice::Cpu);
+  openSphereSeries();
+  ASSERT_EQ(window->series()->scene.renderer, picking::Renderer::Cpu);
+  window->dvrView()->hideSlice();
+  auto* mode = window->findChild<QComboBox*>("scissorsMode");
+  ASSERT_NE(mode, nullptr);
+  mode->setCurrentIndex(1);  // cut outside
+  cuts().scissorsAction()->setChecked(true);
+  const QPoint c = dvrCentre();
+  std::vector<QPointF> outline;
+  const std::vector<QPointF> corners{{-20, -20}, {20, -20}, {20, 20}, {-20, 20}, {-20, -20}};
+  for (size_t k = 0; k + 1 < corners.size(); ++k)
+    for (int s = 0; s < 10; ++s) outline.push_back(QPointF(c) + corners[k] + (corners[k + 1] - corners[k]) * (s / 10.0));
+  drag(view(), outline);
+  ASSERT_EQ(window->document()->state().cuts.scissors.size(), 1u);
+  EXPECT_TRUE(window->series()->scene.scissors.empty()) << "no per-sample test on the CPU ray caster";
+  EXPECT_EQ(window->series()->scene.clipPlanes.size(), 4u) << "one plane per side of the square";
+  saveArtifact("cuts_scissors_cpu_planes");
+  // Inside the square: the uncut chord's middle; outside it (still through the sphere): nothing.
+  const QPoint in = c + QPoint(8, -6);
+  const picking::PickResult& r = pickAt(in);
+  ASSERT_TRUE(r.hit);
+  EXPECT_LT(core::norm(r.positionLps - nearestToCentre(cameraRay(*window->dvrView(), in))), 1.5);
+  for (const QPoint d : {QPoint(40, 0), QPoint(0, -45), QPoint(-30, 30)}) {
+    ASSERT_TRUE(crossesSphere(cameraRay(*window->dvrView(), c + d)));
+    EXPECT_FALSE(pickAt(c + d).hit) << "outside the outline at " << d.x() << ", " << d.y();
+  }
+  // Drawn as picked: just inside each side the sphere is drawn (brighter than the cut-away
+  // background just outside it) and picked.
+  window->dvrView()->hideSlice();
+  window->renderAll();
+  const QImage frame = window->dvrView()->vtkWidget()->grabFramebuffer();
+  const double dpr = view()->devicePixelRatioF();
+  const auto grey = [&](const QPoint& p) { return qGray(frame.pixel(int(p.x() * dpr), int(p.y() * dpr))); };
+  for (const QPoint side : {QPoint(1, 0), QPoint(-1, 0), QPoint(0, 1), QPoint(0, -1)}) {
+    const QPoint inside = c + 16 * side, outside = c + 24 * side;
+    EXPECT_GT(grey(inside), grey(outside) + 20) << "drawn inside the side " << side.x() << ", " << side.y();
+    EXPECT_TRUE(pickAt(inside).hit) << "picked inside the side " << side.x() << ", " << side.y();
+    window->dvrView()->hideSlice();
+  }
 }
 
 TEST_F(CutsTest, CropBoxHandleDragIsOneStepAndCropsWhatIsPicked) {
@@ -376,6 +450,170 @@ TEST_F(CutsTest, CutsReadBackBitEqualFromTheirJson) {
   s.scissors = {cut};
   s.surfaces = {{"/tmp/a.stl", "a.stl", 1.0 / 3, {0.1, 0.2, 0.3}, false}};
   EXPECT_TRUE(ui::cutsFromJson(ui::cutsJson(s)) == s);
+}
+
+}  // namespace
+}  // namespace wstest
+
+namespace wstest {
+namespace {
+
+// A segment (a ball painted with the brush) in front of the bone-like sphere: its surface is
+// a surface of the scene, drawn and picked alike. Strong, the click picks the segment's
+// surface on the exact crossing of the ray with its triangles; faint, the bone behind it;
+// hidden (its tick in the Segments dock), it is not in the ray at all.
+TEST_F(CutsTest, SegmentSurfacesArePickedAsTheyAreDrawn) {
+  openSphereSeries();
+  window->setTransferFunction(boneTf());
+  window->dvrView()->hideSlice();
+  const QPoint at = dvrCentre() + QPoint(6, -4);
+  const picking::Ray ray = cameraRay(*window->dvrView(), at);
+  const Vec3 d = core::normalized(ray.direction);
+  const Vec3 entry = sphereEntry(ray);
+  ui::SegmentTool& tool = *window->segmentTool();
+  tool.setBrushRadiusMm(5);
+  tool.beginStroke(false);
+  tool.strokeTo(entry - 3.0 * d);  // its front 8 mm in front of the bone, its back inside it
+  tool.endStroke();
+  ASSERT_EQ(tool.count(), 1);
+  ASSERT_EQ(window->series()->scene.surfaces.size(), 1u) << "the segment is a surface of the scene";
+  const Mesh segmentMesh = trianglesOf(segment::labelSurface(tool.labelMap(0), 1, 0.5));
+  const std::optional<Vec3> truth = firstCrossing(segmentMesh, ray);
+  ASSERT_TRUE(truth.has_value());
+  EXPECT_GT(dot(entry - *truth, d), 5.0) << "the segment's surface lies in front of the bone";
+
+  // Strong (opaque, as a new segment is): the surface, on the exact crossing.
+  picking::PickResult r = pickAt(at);
+  ASSERT_TRUE(r.hit);
+  EXPECT_EQ(r.kind, picking::PickResult::Kind::Surface);
+  EXPECT_EQ(window->series()->scene.surfaces[size_t(r.surface)].name, tool.segmentAt(0).name);
+  EXPECT_LT(core::norm(r.positionLps - *truth), 0.05);
+  window->dvrView()->hideSlice();
+  window->setDvrShown(true);
+  saveArtifact("cuts_segment_strong");
+  // Seen as picked: the pixel shows the segment's colour (red), not the white bone.
+  const auto pixel = [this](const QPoint& p) {
+    window->renderAll();
+    const QImage frame = window->dvrView()->vtkWidget()->grabFramebuffer();
+    const double dpr = window->dvrView()->vtkWidget()->devicePixelRatioF();
+    return frame.pixelColor(int(p.x() * dpr), int(p.y() * dpr));
+  };
+  QColor seen = pixel(at);
+  EXPECT_GT(seen.red() - seen.green(), 60) << "strong: the segment is drawn there";
+
+  // Faint (the dock's opacity box): the bone behind it is what is seen and picked.
+  auto* opacity = window->findChild<QSpinBox*>("segmentOpacity");
+  ASSERT_NE(opacity, nullptr);
+  tool.select(0);
+  QApplication::processEvents();
+  ASSERT_TRUE(opacity->isEnabled());
+  opacity->setValue(10);
+  EXPECT_EQ(history().undoText().toStdString(), "Segment Opacity");
+  EXPECT_EQ(tool.segmentAt(0).opacity, 0.1);
+  ASSERT_EQ(window->series()->scene.surfaces.size(), 1u);
+  EXPECT_EQ(window->series()->scene.surfaces[0].opacity, 0.1);
+  r = pickAt(at + QPoint(30, 0));  // a new spot: not the same-spot toggle
+  r = pickAt(at);
+  ASSERT_TRUE(r.hit);
+  EXPECT_EQ(r.kind, picking::PickResult::Kind::Volume);
+  EXPECT_GE(r.surfaceCrossings, 1);
+  EXPECT_LT(core::norm(r.frontLps - entry), 1.0) << "the bone's front, within half a voxel";
+  window->dvrView()->hideSlice();
+  window->setDvrShown(true);
+  saveArtifact("cuts_segment_faint");
+  seen = pixel(at);
+  EXPECT_GT(seen.green(), 150) << "faint: the white bone is seen through the segment";
+  EXPECT_GT(seen.red() - seen.green(), 3) << "faint: the segment tints it";
+
+  // Hidden (the tick): neither drawn nor in the ray.
+  auto* table = window->findChild<QTableWidget*>("segmentsTable");
+  ASSERT_NE(table, nullptr);
+  table->item(0, 0)->setCheckState(Qt::Unchecked);
+  EXPECT_EQ(history().undoText().toStdString(), "Hide Segment");
+  EXPECT_FALSE(tool.segmentAt(0).visible);
+  EXPECT_TRUE(window->series()->scene.surfaces.empty());
+  pickAt(at + QPoint(30, 0));
+  r = pickAt(at);
+  EXPECT_EQ(r.surfaceCrossings, 0);
+  EXPECT_EQ(r.kind, picking::PickResult::Kind::Volume);
+  window->dvrView()->hideSlice();
+  window->setDvrShown(true);
+  seen = pixel(at);
+  EXPECT_LE(std::abs(seen.red() - seen.green()), 3) << "hidden: the bone, untinted";
+  // Undo shows it again, at its faint opacity.
+  undoThrough("Hide Segment");
+  ASSERT_EQ(window->series()->scene.surfaces.size(), 1u);
+  EXPECT_EQ(window->series()->scene.surfaces[0].opacity, 0.1);
+  // Sessions keep the look: read back equal, hidden or shown.
+  std::vector<ui::Segment> segments = window->document()->state().segments;
+  EXPECT_EQ(ui::segmentsFromJson(ui::segmentsJson(segments)), segments);
+  segments[0].visible = false;
+  EXPECT_EQ(ui::segmentsFromJson(ui::segmentsJson(segments)), segments);
+}
+
+// The crop box in an MPR pane: its superior edge dragged with the mouse in the coronal pane
+// moves the box's superior face to the point under the release (the pane's camera says
+// where that is), as one step; undo gives the box before bit-equal; the 3D pick above the new
+// face no longer reaches the cropped part of the sphere.
+TEST_F(CutsTest, CropBoxEdgeDraggedInAPaneMovesItsFace) {
+  openSphereSeries();
+  cuts().cropBoxAction()->trigger();
+  window->renderAll();
+  QApplication::processEvents();
+  const std::array<double, 6> whole = *window->document()->state().cuts.cropIndex;
+  ui::MprView& pane = *window->mprView(render::PatientPlane::Coronal);
+  ui::CropBoxPanes& panes = *window->cropBoxPanes();
+  const render::CropBoxCut& cut = panes.cutIn(1);
+  ASSERT_EQ(cut.cornersLps.size(), 4u) << "the coronal plane cuts the whole-volume box in a rectangle";
+  // The superior edge (face 5: k high) and its middle on screen, from the pane's camera alone.
+  size_t top = 99;
+  for (size_t i = 0; i < cut.edgeFace.size(); ++i)
+    if (cut.edgeFace[i] == 5) top = i;
+  ASSERT_LT(top, 4u);
+  vtkCamera* camera = pane.renderer()->GetActiveCamera();
+  const int w = pane.vtkWidget()->width(), h = pane.vtkWidget()->height();
+  const Vec3 mid = 0.5 * (cut.cornersLps[top] + cut.cornersLps[(top + 1) % 4]);
+  const QPointF edge = mprtest::lpsToPixel(camera, w, h, mid);
+  ASSERT_GT(edge.y(), 2) << "the box's top edge is in view";
+  const QPoint from(int(std::lround(edge.x() + 30)), int(std::lround(edge.y())));
+  const QPoint to(from.x(), h / 2 - 25);
+  EXPECT_EQ(panes.facesAt(1, from), std::vector<int>{5});
+  const int before = history().count();
+  mprtest::sendLeftDrag(pane, from, to);
+  ASSERT_EQ(history().count(), before + 1) << "the drag is one step";
+  EXPECT_EQ(history().undoText().toStdString(), "Crop Box");
+  const std::array<double, 6> box = *window->document()->state().cuts.cropIndex;
+  const core::Grid& g = window->series()->data.volume->grid;
+  const Vec3 release = mprtest::pixelToLps(camera, w, h, to, pane.crosshair());
+  EXPECT_NEAR(box[5], g.lpsToIndex(release).z, 1e-6) << "the superior face is under the release point";
+  for (int f = 0; f < 5; ++f) EXPECT_EQ(box[size_t(f)], whole[size_t(f)]) << "face " << f << " stays";
+  EXPECT_LT(box[5], whole[5]);
+  // The pane draws the new box: its superior edge on the new face.
+  ASSERT_EQ(panes.cutIn(1).cornersLps.size(), 4u);
+  for (const Vec3& c : panes.cutIn(1).cornersLps) EXPECT_LE(g.lpsToIndex(c).z, box[5] + 1e-9);
+  const QImage shot = mprtest::grabPane(pane);
+  mprtest::saveScreenshot(shot, "cuts_crop_box_coronal");
+  saveArtifact("cuts_crop_box_pane");
+
+  // The 3D view: a ray through the sphere entirely above the new face picks nothing now.
+  const double topZ = g.indexToLps(0, 0, box[5]).z;
+  QPoint above = dvrCentre();
+  for (int dy = 0; dy < 300; ++dy) {
+    above = dvrCentre() - QPoint(0, dy);
+    if (nearestToCentre(cameraRay(*window->dvrView(), above)).z > topZ + 6) break;
+  }
+  const picking::Ray ray = cameraRay(*window->dvrView(), above);
+  ASSERT_TRUE(crossesSphere(ray));
+  ASSERT_GT(nearestToCentre(ray).z, topZ + 6);
+  EXPECT_FALSE(pickAt(above).hit) << "the sphere above the cropped face is cut away";
+  // Undo: the box before the drag, bit-equal, and the pick reaches the sphere there again.
+  undoThrough("Crop Box");
+  EXPECT_EQ(*window->document()->state().cuts.cropIndex, whole);
+  history().redo();
+  EXPECT_EQ(*window->document()->state().cuts.cropIndex, box);
+  history().undo();
+  window->clickDvr(QPointF(above + QPoint(2, 0)));
+  EXPECT_TRUE(pickAt(above).hit);
 }
 
 }  // namespace

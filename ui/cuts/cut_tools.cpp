@@ -39,6 +39,7 @@
 
 #include "meshio/mesh_file.h"
 #include "picking/scissors_planes.h"
+#include "render/crop_box_cut.h"
 #include "render/scissors_shader.h"
 #include "render/surface_actor.h"
 #include "render/view_slice.h"
@@ -179,7 +180,7 @@ CutTools::CutTools(DvrView* dvr, QWidget* window) : QObject(window), dvr_(dvr), 
   // The crop box widget in the 3D view: faces and the centre move, no rotation or scaling
   // (the right button zooms the camera).
   vtk_->rep->SetPlaceFactor(1.0);
-  vtk_->rep->GetOutlineProperty()->SetColor(1.0, 0.85, 0.2);
+  vtk_->rep->GetOutlineProperty()->SetColor(render::kCropColour[0], render::kCropColour[1], render::kCropColour[2]);
   vtk_->rep->HandlesOn();
   vtk_->box->SetRepresentation(vtk_->rep);
   vtk_->box->SetInteractor(dvr_->vtkWidget()->renderWindow()->GetInteractor());
