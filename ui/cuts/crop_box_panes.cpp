@@ -40,6 +40,7 @@ CropBoxPanes::~CropBoxPanes() = default;
 void CropBoxPanes::setSeries(std::shared_ptr<const OpenSeries> series) {
   series_ = std::move(series);
   dragPane_ = -1;
+  drawnBox_.reset();
 }
 
 void CropBoxPanes::setDocument(StudyDocument* document) {
@@ -47,6 +48,7 @@ void CropBoxPanes::setDocument(StudyDocument* document) {
   document_ = document;
   dragPane_ = -1;
   if (document_) connect(document_, &StudyDocument::changed, this, [this] {
+      if (box() == drawnBox_) return;  // another edit of the document: nothing to redraw
       redrawAll();
       for (MprView* p : panes_)
         if (p->isVisible()) p->vtkWidget()->renderWindow()->Render();
@@ -74,6 +76,7 @@ void CropBoxPanes::redraw(size_t pane) {
 
 void CropBoxPanes::redrawAll() {
   for (size_t i = 0; i < panes_.size(); ++i) redraw(i);
+  drawnBox_ = box();
 }
 
 std::vector<int> CropBoxPanes::facesAt(int pane, const QPoint& widgetPos) const {

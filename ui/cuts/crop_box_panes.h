@@ -53,6 +53,7 @@ class CropBoxPanes : public QObject {
   std::array<MprView*, 4> panes_;
   std::array<std::unique_ptr<render::CropBoxOverlay>, 4> overlays_;
   std::array<render::CropBoxCut, 4> cuts_;
+  std::optional<std::array<double, 6>> drawnBox_;  // the box the cuts were made of
   std::shared_ptr<const OpenSeries> series_;
   StudyDocument* document_ = nullptr;
   int dragPane_ = -1;
