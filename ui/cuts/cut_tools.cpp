@@ -38,6 +38,8 @@
 #include <vtkTransform.h>
 
 #include "meshio/mesh_file.h"
+#include "picking/scissors_planes.h"
+#include "render/crop_box_cut.h"
 #include "render/scissors_shader.h"
 #include "render/surface_actor.h"
 #include "render/view_slice.h"
@@ -179,7 +181,7 @@ CutTools::CutTools(DvrView* dvr, QWidget* window) : QObject(window), dvr_(dvr), 
   // The crop box widget in the 3D view: faces and the centre move, no rotation or scaling
   // (the right button zooms the camera).
   vtk_->rep->SetPlaceFactor(1.0);
-  vtk_->rep->GetOutlineProperty()->SetColor(1.0, 0.85, 0.2);
+  vtk_->rep->GetOutlineProperty()->SetColor(render::kCropColour[0], render::kCropColour[1], render::kCropColour[2]);
   vtk_->rep->HandlesOn();
   vtk_->box->SetRepresentation(vtk_->rep);
   vtk_->box->SetInteractor(dvr_->vtkWidget()->renderWindow()->GetInteractor());
@@ -342,6 +344,14 @@ void CutTools::setSurfaceLook(int index, double opacity, std::array<double, 3> c
   }, "Surface Look");
 }
 
+void CutTools::setSegmentSurfaces(const OpenSeries* series, std::vector<picking::Surface> surfaces) {
+  segmentSeries_ = series;
+  segmentSurfaces_ = std::move(surfaces);
+  if (!series_ || series != series_.get() || !applied_) return;  // syncFromDocument applies them
+  applyToScene(*applied_);
+  emit sceneChanged();
+}
+
 void CutTools::removeSurface(int index) {
   if (!document_ || index < 0 || index >= int(document_->state().cuts.surfaces.size())) return;
   change([index](CutsState& c) { c.surfaces.erase(c.surfaces.begin() + index); }, "Remove Surface");
@@ -410,11 +420,24 @@ void CutTools::applyToScene(const CutsState& cuts) {
   if (cuts.clipPlane) scene.clipPlanes.push_back(*cuts.clipPlane);
   scene.scissors = cuts.scissors;
   if (scene.renderer == picking::Renderer::Cpu && !scene.scissors.empty()) {
-    // The per-sample scissors test is a GPU ray caster shader (render/scissors_shader); the CPU
-    // ray caster cannot draw it, so neither renderer nor picker cuts: see = pick holds.
+    // The per-sample scissors test is a GPU ray caster shader (render/scissors_shader). The CPU
+    // ray caster clips by planes, as the picker does: cuts of the outside of a convex outline
+    // are exactly such planes. Any other cut it cannot draw, so then neither renderer nor
+    // picker cuts at all: see = pick holds.
+    std::vector<picking::ClipPlane> planes;
+    bool all = true;
+    for (const picking::ScissorsCut& cut : scene.scissors) {
+      const auto kept = picking::keptByClipPlanes(cut);
+      if (!kept) all = false;
+      else planes.insert(planes.end(), kept->begin(), kept->end());
+    }
     scene.scissors.clear();
-    emit message("Scissors cuts are drawn by the GPU ray caster only: choose Renderer GPU in the Rendering dock "
-                 "to apply them (they are kept in the study)", 10000);
+    if (all) {
+      scene.clipPlanes.insert(scene.clipPlanes.end(), planes.begin(), planes.end());
+    } else {
+      emit message("Scissors cutting inside, or along an outline that is not convex, are drawn by the GPU ray caster "
+                   "only: choose Renderer GPU in the Rendering dock to apply them (they are kept in the study)", 10000);
+    }
   }
   scene.surfaces.clear();
   vtkRenderer* renderer = dvr_->renderer();
@@ -434,7 +457,15 @@ void CutTools::applyToScene(const CutsState& cuts) {
     s.colour = item.colour;
     s.name = item.name;
     scene.surfaces.push_back(s);
-    auto actor = render::makeSurfaceActor(s);
+  }
+  const size_t opened = scene.surfaces.size();
+  if (segmentSeries_ == series_.get())
+    scene.surfaces.insert(scene.surfaces.end(), segmentSurfaces_.begin(), segmentSurfaces_.end());
+  // Drawn from the scene's surfaces, as the picker reads them.
+  for (size_t i = 0; i < scene.surfaces.size(); ++i) {
+    render::SurfaceLook look;
+    look.smooth = i >= opened;  // a segment's voxel-made surface
+    auto actor = render::makeSurfaceActor(scene.surfaces[i], look);
     renderer->AddViewProp(actor);
     vtk_->surfaces.push_back(actor);
   }
