@@ -324,5 +324,36 @@ TEST(SightlineTfOption, BadFileOrTwoTfsEndWithAnError) {
   EXPECT_TRUE(hasErrorLine(both.err, "not both")) << both.err;
 }
 
+// The editor's histogram of an int16 volume (counted per value) against the same voxels as
+// float32 (the generic path, binning each voxel): the same range and the same counts, and
+// every voxel counted once; the extreme values land in the first and last bins.
+TEST(Histogram, Int16CountsPerValueAsTheFloatPathBinsEachVoxel) {
+  io::Volume ints, floats;
+  ints.type = core::VoxelType::Int16;
+  floats.type = core::VoxelType::Float32;
+  ints.rescale = floats.rescale = io::Rescale{1, -1024};
+  uint32_t state = 7;
+  for (int n = 0; n < 200000; ++n) {
+    state = state * 1664525u + 1013904223u;
+    const int16_t v = n == 0 ? int16_t(-3000) : n == 1 ? int16_t(31000) : int16_t(int(state >> 20) - 2048);
+    ints.int16Voxels.push_back(v);
+    floats.floatVoxels.push_back(float(v));
+  }
+  for (int bins : {256, 97}) {
+    const ui::Histogram a = ui::computeHistogram(ints, bins), b = ui::computeHistogram(floats, bins);
+    EXPECT_EQ(a.minValue, -3000 - 1024);
+    EXPECT_EQ(a.maxValue, 31000 - 1024);
+    EXPECT_EQ(a.minValue, b.minValue);
+    EXPECT_EQ(a.maxValue, b.maxValue);
+    ASSERT_EQ(a.counts.size(), size_t(bins));
+    EXPECT_EQ(a.counts, b.counts);
+    double total = 0;
+    for (double c : a.counts) total += c;
+    EXPECT_EQ(total, 200000);
+    EXPECT_GE(a.counts.front(), 1);
+    EXPECT_GE(a.counts.back(), 1);
+  }
+}
+
 }  // namespace
 }  // namespace wstest
