@@ -14,6 +14,7 @@
 #include <QTest>
 #include <QTextStream>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cmath>
 
@@ -346,6 +347,48 @@ TEST_F(CutsTest, ClipInFrontOfTheSliceShowsTheSliceAndMarksThePick) {
   EXPECT_NEAR(dot(w.frontLps - first.positionLps, s.clipPlane->normal), 0.0, 1.5);
   undoThrough("Clip in Front of the Slice");
   EXPECT_FALSE(window->document()->state().cuts.clipPlane.has_value());
+}
+
+// The clip plane follows its slice: three wheel notches in the 3D view move the plane and the
+// marker with the slice (the plane's point bit-equal to the slice's, its normal kept, the
+// marker by the same distance along it), as one step once the slice rests; what is picked
+// then starts at the moved plane; undo puts the plane back bit-equal.
+TEST_F(CutsTest, TheClipPlaneFollowsItsSliceAsOneStep) {
+  openSphereSeries();
+  const QPoint c = dvrCentre();
+  ASSERT_TRUE(pickAt(c).hit);
+  window->setDvrShown(true);
+  ASSERT_TRUE(cuts().clipInFrontOfSlice());
+  const ui::CutsState before = window->document()->state().cuts;
+  const int steps = history().count();
+  QWidget* w = window->dvrView()->vtkWidget();
+  for (int k = 0; k < 3; ++k) {
+    QWheelEvent e(QPointF(c), QPointF(w->mapToGlobal(c)), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                  Qt::NoScrollPhase, false);
+    QApplication::sendEvent(w, &e);
+  }
+  EXPECT_EQ(history().count(), steps) << "no step while the slice moves";
+  QTest::qWait(ui::CutTools::kFollowRestMs + 300);
+  const ui::CutsState after = window->document()->state().cuts;
+  ASSERT_TRUE(after.clipPlane && after.markerLps);
+  const Vec3 slicePoint = window->dvrView()->slice().pointLps();
+  EXPECT_EQ(core::norm(after.clipPlane->pointLps - slicePoint), 0.0);
+  EXPECT_EQ(core::norm(after.clipPlane->normal - before.clipPlane->normal), 0.0);
+  const Vec3 n = core::normalized(before.clipPlane->normal);
+  const double moved = dot(slicePoint - before.clipPlane->pointLps, n);
+  EXPECT_GT(std::abs(moved), 1.0) << "three slices";
+  const Vec3 markerShift = *after.markerLps - *before.markerLps;
+  EXPECT_NEAR(core::norm(markerShift - moved * n), 0.0, 1e-9);
+  EXPECT_EQ(history().count(), steps + 1);
+  EXPECT_EQ(history().undoText().toStdString(), "Move the Clip Plane with the Slice");
+  window->dvrView()->hideSlice();
+  click(c + QPoint(10, 0));
+  ASSERT_TRUE(window->lastPick() && window->lastPick()->wysiwyp.hit);
+  EXPECT_NEAR(dot(window->lastPick()->wysiwyp.frontLps - slicePoint, n), 0.0, 1.5);
+  undoThrough("Move the Clip Plane with the Slice");  // the click's pick is a step after it
+  const ui::CutsState& undone = window->document()->state().cuts;
+  ASSERT_TRUE(undone.clipPlane);
+  EXPECT_EQ(core::norm(undone.clipPlane->pointLps - before.clipPlane->pointLps), 0.0);
 }
 
 TEST_F(CutsTest, SurfacesArePickedThroughWhenFaintAndPickedWhenStrong) {

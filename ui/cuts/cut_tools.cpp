@@ -13,6 +13,7 @@
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cmath>
@@ -95,6 +96,13 @@ CutTools::CutTools(DvrView* dvr, QWidget* window) : QObject(window), dvr_(dvr), 
       setCropIndex(std::nullopt);
     }
   });
+  followRest_ = new QTimer(this);
+  followRest_->setSingleShot(true);
+  followRest_->setInterval(kFollowRestMs);
+  connect(followRest_, &QTimer::timeout, this, [this] {
+    if (document_ && document_->inGesture()) document_->endGesture("Move the Clip Plane with the Slice");
+  });
+  connect(dvr_, &DvrView::sliceMoved, this, &CutTools::followSlice);
   connect(clipFrontAction_, &QAction::triggered, this, [this](bool on) {
     if (syncing_) return;
     if (on) {
@@ -257,6 +265,20 @@ bool CutTools::clipInFrontOfSlice() {
     c.markerLps = point;
   }, "Clip in Front of the Slice");
   return true;
+}
+
+void CutTools::followSlice(const core::Vec3& pointLps) {
+  if (!document_ || !series_ || !document_->state().cuts.clipPlane) return;
+  const picking::ClipPlane plane = *document_->state().cuts.clipPlane;
+  // Only the plane made from this slice: one of another orientation (a later pick) stays.
+  const core::Vec3 n = core::normalized(plane.normal);
+  if (std::abs(core::dot(core::normalized(dvr_->slice().normalLps()), n)) < 1 - 1e-9) return;
+  DocumentState next = document_->state();
+  next.cuts.clipPlane->pointLps = pointLps;
+  if (next.cuts.markerLps) *next.cuts.markerLps = *next.cuts.markerLps + core::dot(pointLps - plane.pointLps, n) * n;
+  if (!document_->inGesture()) document_->beginGesture();
+  document_->updateGesture(next);
+  followRest_->start();
 }
 
 bool CutTools::cutWithScissors(const std::vector<QPointF>& outline, bool cutInside) {

@@ -27,6 +27,7 @@ class vtkBoxRepresentation;
 class QComboBox;
 class QListWidget;
 class QSlider;
+class QTimer;
 class QPushButton;
 class QWidget;
 
@@ -60,6 +61,10 @@ class CutTools : public QObject {
   // The view-aligned slice's plane as a clip plane, keeping what lies behind it; false (and a
   // message) when no slice is shown.
   bool clipInFrontOfSlice();
+  // Moves of that slice along its normal (wheel, keys, Shift+drag in the 3D view) take the
+  // clip plane and the marker with them; a run of moves is one step, ended once the slice has
+  // rested kFollowRestMs.
+  static constexpr int kFollowRestMs = 500;
   // File > Open Surface: a bad file opens surfaceErrorDialog and returns false.
   bool openSurface(const QString& path);
   void setSurfaceLook(int index, double opacity, std::array<double, 3> colour, bool visible);
@@ -80,6 +85,7 @@ class CutTools : public QObject {
 
  private:
   void syncFromDocument();
+  void followSlice(const core::Vec3& pointLps);
   void change(const std::function<void(CutsState&)>& edit, const QString& text);
   void applyToScene(const CutsState& cuts);
   void placeBox(const std::array<double, 6>& index);
@@ -108,6 +114,7 @@ class CutTools : public QObject {
   QPushButton* colourButton_ = nullptr;
   QPushButton* removeButton_ = nullptr;
   bool syncing_ = false;
+  QTimer* followRest_ = nullptr;  // ends the run of slice moves the clip plane follows
   std::optional<CutsState> applied_;  // what the scene holds now
   std::vector<QPointF> outline_;      // the scissors outline being drawn (logical px)
   bool drawing_ = false;
