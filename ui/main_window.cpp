@@ -1170,6 +1170,7 @@ bool MainWindow::openMeasurementReport(const QString& path) {
   QString text = QString("Opened %1: %2 points, %3 rulers, %4 angles, %5 curves")
                      .arg(path).arg(added.points).arg(added.rulers).arg(added.angles).arg(added.curves);
   if (added.skipped) text += QString("; %1 shapes with no markup here (polygons, circles, ellipses) not shown").arg(added.skipped);
+  if (added.already) text += QString("; %1 already in the study, not added again").arg(added.already);
   statusBar()->showMessage(text, 10000);
   return true;
 }

@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QFile>
 #include <QMessageBox>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -378,6 +379,12 @@ TEST_F(DocumentTest, AMeasurementReportBecomesMeasurementsAndOneOfAnotherPatient
   EXPECT_EQ(s.picks[0].positionLps.z, double(float(pick[2])));
   EXPECT_EQ(s.lines[0].pointsLps[1].y, double(float(b[1])));
   EXPECT_EQ(s.lines[0].frameOfReferenceUid, studytest::kFrameA);
+  // The same report again (opened twice, or retrieved again with the study): nothing twice.
+  ASSERT_TRUE(window->openMeasurementReport(report));
+  EXPECT_EQ(document().state().picks.size(), 1u);
+  EXPECT_EQ(document().state().lines.size(), 1u);
+  EXPECT_TRUE(window->statusBar()->currentMessage().contains("2 already in the study"))
+      << window->statusBar()->currentMessage().toStdString();
   window->setDvrShown(false);
   window->renderAll();
   QApplication::processEvents();

@@ -319,12 +319,20 @@ TEST_F(SegmentGuiTest, ExportedAsNrrdStlAndSegReadsBackAndASegOfAnotherPatientIs
   for (size_t n = 0; n < label.voxels.size(); ++n) differ += (fromSeg.voxels[n] != 0) != (label.voxels[n] != 0);
   EXPECT_EQ(differ, 0);
 
-  // File > Open Segmentation on the same study: a new segment, the same voxels, one step.
-  const int steps = history().index();
+  // File > Open Segmentation on the same study while its segment is there: nothing added
+  // twice, no step. With the segment removed: it comes back, the same voxels, one step.
+  const Voxels grown = voxels(0);
+  int steps = history().index();
   ASSERT_TRUE(window->openSegmentation(seg));
-  ASSERT_EQ(tool().count(), 2);
+  EXPECT_EQ(tool().count(), 1);
+  EXPECT_EQ(history().index(), steps);
+  tool().remove(0);
+  ASSERT_EQ(tool().count(), 0);
+  steps = history().index();
+  ASSERT_TRUE(window->openSegmentation(seg));
+  ASSERT_EQ(tool().count(), 1);
   EXPECT_EQ(history().index(), steps + 1);
-  EXPECT_TRUE(voxels(1) == voxels(0));
+  EXPECT_TRUE(voxels(0) == grown);
 
   // Another patient's study: refused, naming both patients, nothing added.
   open("B");

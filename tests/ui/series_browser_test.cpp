@@ -148,6 +148,9 @@ TEST_F(SeriesBrowserTest, ASegmentationBesideTheImagesOpensByADoubleClick) {
     if (window->seriesBrowser()->kindAt(r) == "segmentation") seg = r;
   ASSERT_GE(seg, 0) << "the SEG is listed";
   EXPECT_EQ(table().item(seg, 3)->text(), "SEG");
+  // The study's document still holds the grown segment, which the SEG would only repeat
+  // (nothing is added twice): remove it, so the double-click brings it back.
+  tool.remove(0);
   const int before = tool.count();
   const QPoint on = table().visualItemRect(table().item(seg, 2)).center();
   QTest::mouseClick(table().viewport(), Qt::LeftButton, Qt::NoModifier, on);

@@ -588,11 +588,19 @@ bool SegmentTool::openSegmentation(const QString& path, QString* error, QString*
   int nextId = 0;
   for (const Segment& o : segments_) nextId = std::max(nextId, o.id);
   const segment::Box all{{0, 0, 0}, map.grid.dims};
-  int added = 0;
+  int added = 0, already = 0;
   for (const auto& [number, name] : header.segments) {
     if (number < 1 || number > 255) continue;
     std::shared_ptr<const SegmentMask> mask = maskOf(map, uint8_t(number), all);
     if (mask->box.empty()) continue;
+    // The same voxels already a segment of the study (the SEG opened or retrieved again): once.
+    if (std::any_of(segments_.begin(), segments_.end(), [&](const Segment& o) {
+          return o.mask && o.frameOfReferenceUid == id.frameOfReferenceUid && o.mask->box.lo == mask->box.lo &&
+                 o.mask->box.hi == mask->box.hi && o.mask->inside == mask->inside;
+        })) {
+      ++already;
+      continue;
+    }
     Segment s;
     s.id = ++nextId;
     s.name = name.empty() ? "Segment " + std::to_string(s.id) : name;
@@ -601,6 +609,10 @@ bool SegmentTool::openSegmentation(const QString& path, QString* error, QString*
     s.mask = std::move(mask);
     next.push_back(std::move(s));
     ++added;
+  }
+  if (added == 0 && already > 0) {
+    emit message(QString("%1: its %2 segment(s) are already in the study").arg(path).arg(already), 6000);
+    return true;
   }
   if (added == 0) {
     if (error) *error = "the segmentation holds no voxel on this series";
