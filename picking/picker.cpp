@@ -19,7 +19,7 @@ namespace picking {
 struct Picker::Prepared {
   IndexFrame frame;
   SampleClassifier classifier;
-  std::vector<SurfaceBvh> surfaces;  // one per Scene::surfaces entry
+  std::vector<std::shared_ptr<const SurfaceBvh>> surfaces;  // one per Scene::surfaces entry
 };
 
 namespace {

@@ -78,11 +78,14 @@ class SurfaceBvh {
 
 // One hierarchy per surface; throws std::invalid_argument for a surface without a mesh, an
 // opacity outside [0, 1] or a mesh SurfaceBvh refuses ("surface N: ...").
-std::vector<SurfaceBvh> prepareSurfaces(const std::vector<Surface>& surfaces);
+// Meshes are immutable and shared, so a mesh's hierarchy is built once and kept while the mesh
+// lives (a cache keyed by the mesh, safe across threads): a pick on a scene whose surfaces have
+// not changed builds nothing.
+std::vector<std::shared_ptr<const SurfaceBvh>> prepareSurfaces(const std::vector<Surface>& surfaces);
 
 // Every crossing of the ray (s >= 0) with every surface of non-zero opacity, front to back
 // (equal s: lower surface index first), opacity filled in. `bvhs` holds one per surface.
-void crossSurfaces(const std::vector<Surface>& surfaces, const std::vector<SurfaceBvh>& bvhs,
+void crossSurfaces(const std::vector<Surface>& surfaces, const std::vector<std::shared_ptr<const SurfaceBvh>>& bvhs,
                    Vec3 origin, Vec3 unitDirection, std::vector<SurfaceCrossing>& out);
 
 }  // namespace picking

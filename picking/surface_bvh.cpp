@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <list>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -155,8 +157,41 @@ void SurfaceBvh::crossings(Vec3 o, Vec3 d, double sMin, double sMax, int surface
   out.resize(w);
 }
 
-std::vector<SurfaceBvh> prepareSurfaces(const std::vector<Surface>& surfaces) {
-  std::vector<SurfaceBvh> out;
+namespace {
+
+// The hierarchy of a live mesh, or null: entries of meshes that have gone are dropped as the
+// cache is used (an address reused by a new mesh never finds the old one's hierarchy, whose
+// weak pointer has expired).
+class BvhCache {
+ public:
+  std::shared_ptr<const SurfaceBvh> of(const std::shared_ptr<const TriangleMesh>& mesh) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      for (auto it = entries_.begin(); it != entries_.end();)
+        it = it->mesh.expired() ? entries_.erase(it) : std::next(it);
+      for (const Entry& e : entries_)
+        if (e.mesh.lock() == mesh) return e.bvh;
+    }
+    auto bvh = std::make_shared<const SurfaceBvh>(*mesh);  // outside the lock: it may take a while
+    const std::lock_guard<std::mutex> lock(mutex_);
+    entries_.push_back({mesh, bvh});
+    return bvh;
+  }
+
+ private:
+  struct Entry {
+    std::weak_ptr<const TriangleMesh> mesh;
+    std::shared_ptr<const SurfaceBvh> bvh;
+  };
+  std::mutex mutex_;
+  std::list<Entry> entries_;
+};
+
+}  // namespace
+
+std::vector<std::shared_ptr<const SurfaceBvh>> prepareSurfaces(const std::vector<Surface>& surfaces) {
+  static BvhCache cache;
+  std::vector<std::shared_ptr<const SurfaceBvh>> out;
   out.reserve(surfaces.size());
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
     const std::string which = "surface " + std::to_string(i) + ": ";
@@ -164,7 +199,7 @@ std::vector<SurfaceBvh> prepareSurfaces(const std::vector<Surface>& surfaces) {
     if (!(surfaces[i].opacity >= 0 && surfaces[i].opacity <= 1))
       throw std::invalid_argument(which + "the opacity must be within [0, 1]");
     try {
-      out.emplace_back(*surfaces[i].mesh);
+      out.push_back(cache.of(surfaces[i].mesh));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(which + e.what());
     }
@@ -172,13 +207,13 @@ std::vector<SurfaceBvh> prepareSurfaces(const std::vector<Surface>& surfaces) {
   return out;
 }
 
-void crossSurfaces(const std::vector<Surface>& surfaces, const std::vector<SurfaceBvh>& bvhs, Vec3 origin,
+void crossSurfaces(const std::vector<Surface>& surfaces, const std::vector<std::shared_ptr<const SurfaceBvh>>& bvhs, Vec3 origin,
                    Vec3 unitDirection, std::vector<SurfaceCrossing>& out) {
   out.clear();
   for (std::size_t i = 0; i < surfaces.size() && i < bvhs.size(); ++i) {
     if (!(surfaces[i].opacity > 0)) continue;
     const std::size_t begin = out.size();
-    bvhs[i].crossings(origin, unitDirection, 0.0, std::numeric_limits<double>::infinity(), static_cast<int>(i), out);
+    bvhs[i]->crossings(origin, unitDirection, 0.0, std::numeric_limits<double>::infinity(), static_cast<int>(i), out);
     for (std::size_t k = begin; k < out.size(); ++k) out[k].opacity = std::min(1.0, surfaces[i].opacity);
   }
   std::stable_sort(out.begin(), out.end(), [](const SurfaceCrossing& x, const SurfaceCrossing& y) {

@@ -55,6 +55,28 @@ TEST(SurfaceIntersection, MollerTrumboreMatchesThePlane) {
   EXPECT_DOUBLE_EQ(behind.s, -4.0);
 }
 
+// A mesh's hierarchy is built once while the mesh lives: the same mesh prepared again (the
+// next click's picker) gets the same hierarchy object; another mesh of other triangles, even
+// one made after the first is gone (its address possibly reused), gets its own, whose
+// crossings are that mesh's (against a hierarchy built directly).
+TEST(SurfaceIntersection, AMeshsHierarchyIsKeptWhileTheMeshLives) {
+  auto first = std::make_shared<const picking::TriangleMesh>(icosphere({0, 0, 0}, 10, 2));
+  std::vector<picking::Surface> scene{{first, 0.5, {1, 1, 1}, "first"}};
+  const auto a = picking::prepareSurfaces(scene), b = picking::prepareSurfaces(scene);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].get(), b[0].get()) << "built once";
+  const picking::SurfaceBvh* firstBvh = a[0].get();
+  scene.clear();
+  first.reset();
+  for (int k = 0; k < 4; ++k) {
+    auto other = std::make_shared<const picking::TriangleMesh>(icosphere({0, 0, 3.0 * k}, 4 + k, 2));
+    const auto c = picking::prepareSurfaces({{other, 0.5, {1, 1, 1}, "other"}});
+    const picking::SurfaceBvh direct(*other);
+    EXPECT_EQ(bvhCrossings(*c[0], {0.1, 0.2, -50}, {0, 0, 1}), bvhCrossings(direct, {0.1, 0.2, -50}, {0, 0, 1})) << k;
+    if (c[0].get() == firstBvh) ADD_FAILURE() << "a gone mesh's hierarchy given to another";
+  }
+}
+
 // Random rays through an icosphere: the BVH finds exactly the brute-force crossings (after
 // merging duplicates on shared edges), two per ray through the inside, on the sphere to its sagitta.
 TEST(SurfaceIntersection, BvhMatchesBruteForceOnAnIcosphere) {
