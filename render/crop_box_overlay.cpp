@@ -9,6 +9,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "render/overlay_layer.h"
+
 namespace render {
 
 CropBoxOverlay::CropBoxOverlay(vtkRenderer* pane)
@@ -31,19 +33,11 @@ CropBoxOverlay::CropBoxOverlay(vtkRenderer* pane)
     a->VisibilityOff();
     renderer_->AddActor(a);
   }
-  renderer_->InteractiveOff();
-  renderer_->SetActiveCamera(pane->GetActiveCamera());
-  renderer_->SetViewport(pane->GetViewport());
-  if (vtkRenderWindow* window = pane->GetRenderWindow()) {
-    const int layer = window->GetNumberOfLayers();
-    window->SetNumberOfLayers(layer + 1);
-    renderer_->SetLayer(layer);
-    window->AddRenderer(renderer_);
-  }
+  render::stackOverPane(renderer_, pane);
 }
 
 CropBoxOverlay::~CropBoxOverlay() {
-  if (vtkRenderWindow* window = renderer_->GetRenderWindow()) window->RemoveRenderer(renderer_);
+  render::unstackFromPane(renderer_);
 }
 
 void CropBoxOverlay::show(const CropBoxCut& cut) {

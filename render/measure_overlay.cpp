@@ -12,6 +12,8 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "render/overlay_layer.h"
+
 namespace render {
 namespace {
 
@@ -62,19 +64,11 @@ MeasureOverlay::MeasureOverlay(vtkRenderer* pane)
   for (vtkActor* a : {lineActor_.Get(), selectedActor_.Get(), pointActor_.Get(), grabbedActor_.Get()})
     renderer_->AddActor(a);
 
-  renderer_->InteractiveOff();
-  renderer_->SetActiveCamera(pane->GetActiveCamera());
-  renderer_->SetViewport(pane->GetViewport());
-  if (vtkRenderWindow* window = pane->GetRenderWindow()) {
-    const int layer = window->GetNumberOfLayers();
-    window->SetNumberOfLayers(layer + 1);
-    renderer_->SetLayer(layer);
-    window->AddRenderer(renderer_);
-  }
+  render::stackOverPane(renderer_, pane);
 }
 
 MeasureOverlay::~MeasureOverlay() {
-  if (vtkRenderWindow* window = renderer_->GetRenderWindow()) window->RemoveRenderer(renderer_);
+  render::unstackFromPane(renderer_);
 }
 
 void MeasureOverlay::show(const std::vector<MeasureGeometry>& measures) {

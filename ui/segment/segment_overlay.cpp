@@ -11,6 +11,7 @@
 
 #include <cmath>
 
+#include "render/overlay_layer.h"
 #include "ui/views/mpr_view.h"
 
 namespace ui {
@@ -29,20 +30,11 @@ SegmentSliceOverlay::SegmentSliceOverlay(MprView* pane)
   actor_->GetProperty()->SetInterpolationTypeToNearest();
   actor_->VisibilityOff();
   renderer_->AddViewProp(actor_);
-  renderer_->InteractiveOff();
-  vtkRenderer* main = pane->renderer();
-  renderer_->SetActiveCamera(main->GetActiveCamera());
-  renderer_->SetViewport(main->GetViewport());
-  if (vtkRenderWindow* window = main->GetRenderWindow()) {
-    const int layer = window->GetNumberOfLayers();
-    window->SetNumberOfLayers(layer + 1);
-    renderer_->SetLayer(layer);
-    window->AddRenderer(renderer_);
-  }
+  render::stackOverPane(renderer_, pane->renderer());
 }
 
 SegmentSliceOverlay::~SegmentSliceOverlay() {
-  if (vtkRenderWindow* window = renderer_->GetRenderWindow()) window->RemoveRenderer(renderer_);
+  render::unstackFromPane(renderer_);
 }
 
 void SegmentSliceOverlay::show(const std::vector<const Segment*>& segments, int selectedId) {
