@@ -53,9 +53,9 @@
 #include "ui/document/document_library.h"
 #include "ui/main_window.h"
 #include "ui/measure/measure_tool.h"
-#include "ui/views/mpr_view.h"
 #include "ui/pacs/pacs_cache.h"
 #include "ui/pacs/pacs_worker.h"
+#include "ui/views/mpr_view.h"
 
 namespace fs = std::filesystem;
 using pacstest::OrthancServer;

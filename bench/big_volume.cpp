@@ -31,15 +31,15 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_args.h"
+#include "bench/bench_timing.h"
+#include "bench/body_phantom.h"
 #include "core/voxel_type.h"
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
 #include "picking/pick.h"
 #include "render/dvr_config.h"
 #include "render/pick_camera.h"
-#include "bench/bench_args.h"
-#include "bench/body_phantom.h"
-#include "bench/bench_timing.h"
 #include "render/plane_reslice.h"
 #include "render/texture_partitions.h"
 #include "render/vtk_volume.h"

@@ -21,11 +21,11 @@
 
 #include "bench/bench_args.h"
 #include "bench/bench_timing.h"
-#include "picking/transfer_function.h"
 #include "phantom/voxelize.h"
-#include "ui/loading/demo_volume.h"
+#include "picking/transfer_function.h"
 #include "render/dvr_config.h"
 #include "render/vtk_volume.h"
+#include "ui/loading/demo_volume.h"
 
 namespace {
 

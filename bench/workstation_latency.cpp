@@ -32,19 +32,19 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "bench/bench_timing.h"
 #include "bench/bench_args.h"
+#include "bench/bench_timing.h"
 #include "io/volume.h"
 #include "render/dvr_config.h"
 #include "render/renderer_choice.h"
 #include "render/vtk_volume.h"
+#include "ui/loading/open_series.h"
+#include "ui/main_window.h"
+#include "ui/pick/pick_report.h"
 #include "ui/rendering/rendering_panel.h"
 #include "ui/rendering/tf_editor.h"
 #include "ui/views/dvr_view.h"
-#include "ui/main_window.h"
-#include "ui/loading/open_series.h"
 #include "ui/views/mpr_view.h"
-#include "ui/pick/pick_report.h"
 
 namespace {
 

@@ -18,10 +18,10 @@
 #include "dcmtk/dcmfg/fgplanpo.h"
 #include "dcmtk/dcmfg/fgseg.h"
 #include "dcmtk/dcmiod/iodreferences.h"
-#include "dcmtk/oflog/oflog.h"
 #include "dcmtk/dcmseg/segdoc.h"
 #include "dcmtk/dcmseg/segment.h"
 #include "dcmtk/dcmseg/segutils.h"
+#include "dcmtk/oflog/oflog.h"
 
 #include "core/atomic_file.h"
 

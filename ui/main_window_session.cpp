@@ -10,16 +10,16 @@
 
 #include "render/view_slice.h"
 #include "ui/busy_cursor.h"
-#include "ui/pick/click_to_slice.h"
 #include "ui/document/autosave.h"
 #include "ui/document/identity_text.h"
 #include "ui/document/session_file.h"
 #include "ui/document/study_document.h"
-#include "ui/views/dvr_view.h"
-#include "ui/main_window.h"
-#include "ui/views/mpr_view.h"
 #include "ui/loading/open_series.h"
+#include "ui/main_window.h"
 #include "ui/pacs/pacs_cache.h"
+#include "ui/pick/click_to_slice.h"
+#include "ui/views/dvr_view.h"
+#include "ui/views/mpr_view.h"
 #include "ui/views/picked_plane.h"
 
 namespace ui {

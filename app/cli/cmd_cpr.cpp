@@ -10,8 +10,8 @@
 #include "cli/number_args.h"
 #include "cli/terminal_text.h"
 #include "cli/volume_loading.h"
-#include "markups/curve_markup.h"
 #include "io/nrrd_writer.h"
+#include "markups/curve_markup.h"
 #include "reformat/curved_reformat.h"
 
 namespace {

@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "accuracy/cases.h"
+#include "accuracy/evaluation.h"
 #include "cli/commands.h"
 #include "cli/number_args.h"
 #include "cli/study_output.h"
-#include "accuracy/cases.h"
-#include "accuracy/evaluation.h"
 
 namespace {
 

@@ -41,14 +41,14 @@
 #include "tests/pacs/pacs_fixture.h"
 #include "tests/support/gui_app.h"
 #include "tests/support/process_runner.h"
-#include "ui/views/dvr_view.h"
+#include "ui/loading/open_series.h"
 #include "ui/main_window.h"
 #include "ui/measure/measure_tool.h"
-#include "ui/loading/open_series.h"
 #include "ui/pacs/pacs_cache.h"
 #include "ui/pacs/pacs_dialog.h"
 #include "ui/pacs/pacs_worker.h"
 #include "ui/pacs/servers_editor.h"
+#include "ui/views/dvr_view.h"
 
 using pacstest::OrthancServer;
 namespace fs = std::filesystem;

@@ -21,12 +21,12 @@
 #include "tests/ui/measure_fixture.h"
 #include "tests/ui/mpr_test_support.h"
 #include "tests/ui/study_series.h"
-#include "ui/trace/curve_editor.h"
 #include "ui/document/document_library.h"
 #include "ui/document/study_document.h"
-#include "ui/views/oblique_mpr.h"
 #include "ui/rendering/tf_editor.h"
 #include "ui/rendering/tf_file.h"
+#include "ui/trace/curve_editor.h"
+#include "ui/views/oblique_mpr.h"
 
 namespace {
 

@@ -22,8 +22,8 @@
 #include "picking/transfer_function.h"
 #include "tests/reliability/broken_corpus.h"
 #include "tests/support/gui_app.h"
-#include "ui/views/dvr_view.h"
 #include "ui/main_window.h"
+#include "ui/views/dvr_view.h"
 #include "ui/views/mpr_view.h"
 
 namespace {

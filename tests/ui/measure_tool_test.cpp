@@ -28,8 +28,8 @@
 #include "markups/markups_file.h"
 #include "tests/ui/measure_fixture.h"
 #include "ui/measure/measure_tool.h"
-#include "ui/views/mpr_view.h"
 #include "ui/trace/trace_tool.h"
+#include "ui/views/mpr_view.h"
 
 namespace {
 

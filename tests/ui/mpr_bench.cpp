@@ -18,10 +18,10 @@
 #include <cmath>
 #include <memory>
 
+#include "render/vtk_volume.h"
 #include "ui/views/dvr_view.h"
 #include "ui/views/mpr_view.h"
 #include "ui/views/oblique_mpr.h"
-#include "render/vtk_volume.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "tests/ui/mpr_test_support.h"
 #include "phantom/anatomy.h"
+#include "tests/ui/mpr_test_support.h"
 #include "ui/views/mpr_view.h"
 
 namespace {

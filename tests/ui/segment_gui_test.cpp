@@ -29,9 +29,9 @@
 #include "ui/document/autosave.h"
 #include "ui/document/session_file.h"
 #include "ui/document/study_document.h"
-#include "ui/views/mpr_view.h"
 #include "ui/segment/segment_tool.h"
 #include "ui/segment/segments_dock.h"
+#include "ui/views/mpr_view.h"
 
 namespace {
 

@@ -17,9 +17,9 @@
 #include "tests/ui/workstation_fixture.h"
 #include "ui/document/study_document.h"
 #include "ui/measure/measure_tool.h"
-#include "ui/views/mpr_view.h"
 #include "ui/segment/segment_tool.h"
 #include "ui/series/series_browser.h"
+#include "ui/views/mpr_view.h"
 
 namespace {
 

@@ -15,11 +15,11 @@
 
 #include "phantom/anatomy.h"
 #include "picking/polyline.h"
+#include "ui/main_window.h"
 #include "ui/trace/cpr_view.h"
 #include "ui/trace/curve_editor.h"
-#include "ui/views/dvr_view.h"
-#include "ui/main_window.h"
 #include "ui/trace/trace_tool.h"
+#include "ui/views/dvr_view.h"
 
 namespace {
 

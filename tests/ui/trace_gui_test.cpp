@@ -41,9 +41,9 @@
 #include "tests/ui/workstation_fixture.h"
 #include "ui/trace/cpr_view.h"
 #include "ui/trace/curve_editor.h"
-#include "ui/views/pane_grab.h"
-#include "ui/views/mpr_view.h"
 #include "ui/trace/trace_tool.h"
+#include "ui/views/mpr_view.h"
+#include "ui/views/pane_grab.h"
 
 namespace {
 

@@ -10,13 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include "phantom/voxelize.h"
 #include "picking/ray.h"
 #include "picking/transfer_function.h"
-#include "phantom/voxelize.h"
-#include "ui/views/dvr_view.h"
-#include "ui/main_window.h"
-#include "ui/loading/open_series.h"
 #include "tests/support/gui_app.h"
+#include "ui/loading/open_series.h"
+#include "ui/main_window.h"
+#include "ui/views/dvr_view.h"
 
 namespace wstest {
 

@@ -30,8 +30,8 @@
 #include <filesystem>
 
 #include "io/series.h"
-#include "tests/ui/workstation_fixture.h"
 #include "phantom/dicom_writer.h"
+#include "tests/ui/workstation_fixture.h"
 #include "ui/views/dvr_view.h"
 #include "ui/views/mpr_view.h"
 

@@ -13,8 +13,8 @@
 
 #include "render/view_slice.h"
 #include "tests/ui/workstation_fixture.h"
-#include "ui/views/mpr_view.h"
 #include "ui/measure/profile_plot.h"
+#include "ui/views/mpr_view.h"
 
 namespace wstest {
 namespace {

@@ -19,11 +19,11 @@
 #include <cstdlib>
 
 #include "picking/pick.h"
-#include "tests/ui/workstation_fixture.h"
 #include "tests/support/cli_run.h"
+#include "tests/ui/workstation_fixture.h"
+#include "ui/rendering/rendering_panel.h"
 #include "ui/rendering/tf_editor.h"
 #include "ui/rendering/tf_file.h"
-#include "ui/rendering/rendering_panel.h"
 
 namespace wstest {
 namespace {

@@ -46,8 +46,8 @@
 #include "render/view_slice.h"
 #include "ui/busy_cursor.h"
 #include "ui/document/study_document.h"
-#include "ui/views/dvr_view.h"
 #include "ui/loading/open_series.h"
+#include "ui/views/dvr_view.h"
 
 namespace ui {
 namespace {

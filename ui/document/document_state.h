@@ -15,8 +15,8 @@
 #include "picking/scene.h"
 #include "render/oblique_frame.h"
 #include "render/plane_reslice.h"
-#include "ui/segment/segment_state.h"
 #include "ui/cuts/cuts_state.h"
+#include "ui/segment/segment_state.h"
 
 namespace ui {
 

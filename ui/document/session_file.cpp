@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "markups/json_file.h"
-#include "ui/segment/segment_json.h"
-#include "ui/rendering/tf_file.h"
 #include "ui/cuts/cuts_json.h"
+#include "ui/rendering/tf_file.h"
+#include "ui/segment/segment_json.h"
 
 namespace ui {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "io/volume.h"
 #include "picking/scene.h"
-#include "ui/rendering/tf_editor.h"
 #include "render/vtk_volume.h"
+#include "ui/rendering/tf_editor.h"
 
 namespace ui {
 

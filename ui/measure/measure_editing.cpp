@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "ui/views/dvr_view.h"
 #include "ui/measure/measure_tool.h"
+#include "ui/views/dvr_view.h"
 #include "ui/views/mpr_view.h"
 #include "ui/views/pane_grab.h"
 

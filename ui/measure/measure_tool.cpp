@@ -14,11 +14,11 @@
 
 #include "render/measure_overlay.h"
 #include "ui/document/study_document.h"
-#include "ui/views/dvr_view.h"
-#include "ui/measure/measure_editing.h"
-#include "ui/views/mpr_view.h"
 #include "ui/loading/open_series.h"
+#include "ui/measure/measure_editing.h"
 #include "ui/pick/pick_method_choice.h"
+#include "ui/views/dvr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace ui {
 namespace {

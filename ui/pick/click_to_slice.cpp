@@ -9,11 +9,11 @@
 #include "render/pick_camera.h"
 #include "render/pick_slab.h"
 #include "ui/document/study_document.h"
+#include "ui/loading/open_series.h"
+#include "ui/measure/profile_plot.h"
+#include "ui/pick/pick_method_choice.h"
 #include "ui/views/dvr_view.h"
 #include "ui/views/mpr_view.h"
-#include "ui/loading/open_series.h"
-#include "ui/pick/pick_method_choice.h"
-#include "ui/measure/profile_plot.h"
 
 namespace ui {
 

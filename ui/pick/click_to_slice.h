@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "render/click_spot.h"
 #include "markups/markups.h"
+#include "render/click_spot.h"
 #include "ui/document/document_state.h"
 #include "ui/pick/pick_report.h"
 

@@ -22,11 +22,11 @@
 #include "ui/busy_cursor.h"
 #include "ui/document/identity_text.h"
 #include "ui/document/study_document.h"
-#include "ui/views/dvr_view.h"
-#include "ui/views/mpr_view.h"
 #include "ui/loading/open_series.h"
 #include "ui/segment/seg_identity.h"
 #include "ui/segment/segment_overlay.h"
+#include "ui/views/dvr_view.h"
+#include "ui/views/mpr_view.h"
 
 namespace ui {
 namespace {

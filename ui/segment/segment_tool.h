@@ -24,10 +24,10 @@
 #include <optional>
 #include <vector>
 
-#include "segment/label_map.h"
-#include "segment/grow.h"
-#include "segment/measure.h"
 #include "picking/surface.h"
+#include "segment/grow.h"
+#include "segment/label_map.h"
+#include "segment/measure.h"
 #include "ui/segment/segment_state.h"
 
 class QAction;

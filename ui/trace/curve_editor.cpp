@@ -11,9 +11,9 @@
 #include "markups/curve_markup.h"
 #include "render/curve_overlay.h"
 #include "ui/document/study_document.h"
+#include "ui/loading/open_series.h"
 #include "ui/views/dvr_view.h"
 #include "ui/views/mpr_view.h"
-#include "ui/loading/open_series.h"
 #include "ui/views/pane_grab.h"
 
 namespace ui {

@@ -4,8 +4,8 @@
 #include <QMouseEvent>
 #include <QVTKOpenGLNativeWidget.h>
 
-#include "ui/views/dvr_view.h"
 #include "ui/loading/open_series.h"
+#include "ui/views/dvr_view.h"
 
 namespace ui {
 

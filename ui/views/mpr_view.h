@@ -16,9 +16,9 @@
 #include <memory>
 #include <string>
 
-#include "io/volume.h"
 #include "core/grid.h"
 #include "core/vec3.h"
+#include "io/volume.h"
 #include "render/mpr_geometry.h"
 #include "render/plane_reslice.h"
 #include "render/window_level.h"
