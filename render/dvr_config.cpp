@@ -141,7 +141,7 @@ void configureGpu(DvrPipeline& dvr, const render::VtkVolume& data, const picking
 // GPU one), one ray per pixel, all cores. Its sampling is what picking simulates for
 // Renderer::Cpu (docs/picking.md); it has no 3D texture limit, so no blocks.
 void configureCpu(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene) {
-  vtkFixedPointVolumeRayCastMapper& mapper = *dvr.cpuMapper;
+  CpuRayCaster& mapper = *dvr.cpuMapper;
   mapper.SetInputData(data.image);
   mapper.SetBlendMode(scene.blend == picking::BlendMode::MaximumIntensity
                           ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
@@ -154,6 +154,8 @@ void configureCpu(DvrPipeline& dvr, const render::VtkVolume& data, const picking
   mapper.SetMinimumImageSampleDistance(1.0f);
   mapper.SetMaximumImageSampleDistance(4.0f);
   mapper.SetIntermixIntersectingGeometry(1);  // the view-aligned slice and overlays end rays
+  // Its shading normals start on a worker now; the first frame waits only for what is left.
+  if (scene.tf.shade && scene.blend == picking::BlendMode::Composite) mapper.prepareNormals();
 }
 
 }  // namespace
@@ -170,7 +172,7 @@ void setInteractiveLod(DvrPipeline& dvr, bool on) {
 void configureDvr(DvrPipeline& dvr, const render::VtkVolume& data, const picking::Scene& scene) {
   const bool cpu = scene.renderer == picking::Renderer::Cpu;
   if (cpu && !dvr.cpuMapper) {
-    dvr.cpuMapper = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+    dvr.cpuMapper = vtkSmartPointer<CpuRayCaster>::New();
     dvr.mapper = nullptr;  // releases the GPU textures with the mapper
     dvr.partitions = {1, 1, 1};
   } else if (!cpu && !dvr.mapper) {

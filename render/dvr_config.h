@@ -6,7 +6,6 @@
 // distance changes, image sample distance 1 (one ray per pixel). See
 // docs/wysiwyp-consistency.md for the VTK conventions this matches.
 #pragma once
-#include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "picking/scene.h"
+#include "render/cpu_ray_caster.h"
 #include "render/texture_partitions.h"
 #include "render/vtk_volume.h"
 
@@ -25,9 +25,10 @@ namespace render {
 struct DvrPipeline {
   // The scene's renderer (picking::Scene::renderer) draws: `mapper` is the GPU ray caster
   // (null while the CPU one draws), `cpuMapper` VTK's CPU ray caster (null while the GPU one
-  // draws); active() is the one in use.
+  // draws, without the gradient-magnitude table it never reads: render/cpu_ray_caster.h);
+  // active() is the one in use.
   vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper;
-  vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> cpuMapper;
+  vtkSmartPointer<CpuRayCaster> cpuMapper;
   picking::Renderer renderer = picking::Renderer::Gpu;
   // What the scene asks for that this renderer does not draw (picking::refusedEffects), one
   // sentence each; the picker refuses the same scene, so callers show these instead.

@@ -719,6 +719,8 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   // The study's document: the same study (another series of it, or opened again) keeps its
   // picks, measurements and curve; another study has its own, and nothing of this one shows.
   document_ = documents_->open(volume->identity, label);
+  // First: the CPU ray caster's shading normals are computed on a worker while the rest is set up.
+  dvr_->setSeries(series_);
   clickToSlice_->setSeries(series_);
   clickToSlice_->setDocument(document_);
   measure_->setSeries(series_);
@@ -740,7 +742,6 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
   pickedLayoutAction_->setEnabled(false);  // until a pick in this series
   slabFromPickAction_->setEnabled(false);
   if (pickedLayout_) setPickedPlaneLayout(false);
-  dvr_->setSeries(series_);
   openDocumentViews();
   connect(document_, &StudyDocument::changed, autosave_, &Autosave::schedule, Qt::UniqueConnection);
   const render::WindowLevel wl = mpr_[0]->windowLevel();

@@ -22,6 +22,11 @@ if(SIGHTLINE_GUI)
     SOURCES surface_consistency_test.cpp smooth_phantom.cpp
     LIBS Sightline::render)
   sightline_vtk_autoinit(surface_consistency_test)
+  # The CPU ray caster with our normals and no magnitude table against VTK's own (issue 24).
+  sightline_add_test(NAME cpu_ray_caster_test LABELS gui TIMEOUT 120
+    SOURCES cpu_ray_caster_test.cpp
+    LIBS Sightline::render)
+  sightline_vtk_autoinit(cpu_ray_caster_test)
   # The DVR's 3D texture read back from OpenGL: 2 bytes per voxel for int16 volumes.
   sightline_add_test(NAME texture_memory_test LABELS gui
     SOURCES texture_memory_test.cpp

@@ -1,0 +1,118 @@
+#include "render/cpu_ray_caster.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkObjectFactory.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <cstring>
+
+#include "render/shading_normals.h"
+
+namespace render {
+
+vtkStandardNewMacro(CpuRayCaster);
+
+CpuRayCaster::~CpuRayCaster() {
+  if (pending_.valid()) pending_.wait();  // the worker reads the input the superclass releases
+}
+
+void CpuRayCaster::prepareNormals() {
+  vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
+  if (!input) return;
+  const vtkMTimeType time = input->GetMTime();
+  if ((installedFor_ == input && installedTime_ == time) ||
+      (pending_.valid() && pendingFor_ == input && pendingTime_ == time))
+    return;
+  const std::optional<ShadingNormalsInput> voxels = shadingNormalsInput(*input);
+  if (!voxels) return;
+  if (pending_.valid()) pending_.wait();
+  pendingFor_ = input;
+  pendingTime_ = time;
+  const int runs = GetNumberOfThreads();
+  vtkDirectionEncoder* encoder = DirectionEncoder;
+  vtkSmartPointer<vtkImageData> keep = input;  // its voxels stay while the worker reads them
+  pending_ = std::async(std::launch::async, [keep, voxels, runs, encoder] {
+    return computeShadingNormals(*voxels, runs, *encoder);
+  });
+}
+
+// VTK 9.1's test in UpdateGradients: a gradient opacity other than the constant 1.
+bool CpuRayCaster::ownNormalsServe(vtkVolume* volume) {
+  vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
+  if (!input || !shadingNormalsInput(*input)) return false;
+  vtkPiecewiseFunction* gradientOpacity = volume->GetProperty()->GetGradientOpacity(0);
+  return !std::strcmp(gradientOpacity->GetType(), "Constant") && gradientOpacity->GetValue(0.0) == 1.0;
+}
+
+void CpuRayCaster::Render(vtkRenderer* renderer, vtkVolume* volume) {
+  vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
+  if (input && ownNormalsServe(volume)) {
+    if (volume->GetProperty()->GetShade() && !(installedFor_ == input && installedTime_ == input->GetMTime())) {
+      prepareNormals();
+      installNormals(pending_.get());
+    }
+    if (installedFor_ == input) {
+      // PerVolumeInitialization moves CurrentScalars to PreviousScalars before it reads the
+      // input's: with both the input's scalars, UpdateGradients sees its tables current.
+      int cellScalars = 0;
+      CurrentScalars = GetScalars(input, ScalarMode, ArrayAccessMode, ArrayId, ArrayName, cellScalars);
+    }
+  } else if (installedFor_) {
+    // Gradient opacity reads real magnitudes: let VTK build its full tables.
+    freeGradientTables();
+    installedFor_ = nullptr;
+    SavedGradientsInput = nullptr;
+  }
+  Superclass::Render(renderer, volume);
+}
+
+void CpuRayCaster::installNormals(std::unique_ptr<unsigned short[]> normals) {
+  freeGradientTables();
+  vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
+  int dim[3];
+  input->GetDimensions(dim);
+  const vtkIdType sliceSize = static_cast<vtkIdType>(dim[0]) * dim[1];
+  NumberOfGradientSlices = dim[2];
+  // Owned as VTK owns its own (its destructor and ComputeGradients free them alike).
+  ContiguousGradientNormal = normals.release();
+  GradientNormal = new unsigned short*[dim[2]];
+  for (int z = 0; z < dim[2]; ++z) GradientNormal[z] = ContiguousGradientNormal + z * sliceSize;
+  ContiguousGradientMagnitude = new unsigned char[sliceSize]();
+  GradientMagnitude = new unsigned char*[dim[2]];
+  for (int z = 0; z < dim[2]; ++z) GradientMagnitude[z] = ContiguousGradientMagnitude;
+  SavedGradientsInput = input;
+  SavedGradientsMTime.Modified();
+  installedFor_ = pendingFor_;
+  installedTime_ = pendingTime_;
+}
+
+// As vtkFixedPointVolumeRayCastMapper::ComputeGradients frees the previous tables.
+void CpuRayCaster::freeGradientTables() {
+  if (GradientNormal) {
+    if (ContiguousGradientNormal) {
+      delete[] ContiguousGradientNormal;
+      ContiguousGradientNormal = nullptr;
+    } else {
+      for (int z = 0; z < NumberOfGradientSlices; ++z) delete[] GradientNormal[z];
+    }
+    delete[] GradientNormal;
+    GradientNormal = nullptr;
+  }
+  if (GradientMagnitude) {
+    if (ContiguousGradientMagnitude) {
+      delete[] ContiguousGradientMagnitude;
+      ContiguousGradientMagnitude = nullptr;
+    } else {
+      for (int z = 0; z < NumberOfGradientSlices; ++z) delete[] GradientMagnitude[z];
+    }
+    delete[] GradientMagnitude;
+    GradientMagnitude = nullptr;
+  }
+}
+
+}  // namespace render

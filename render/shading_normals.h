@@ -1,0 +1,38 @@
+// The encoded gradient normals VTK's CPU ray caster shades with, computed as VTK 9.1 does.
+//
+// vtkFixedPointVolumeRayCastMapper builds, whenever shading is on, a 2-byte encoded normal
+// and a 1-byte gradient magnitude per voxel (1.5x the voxels of a 16-bit volume). Only
+// gradient opacity reads the magnitudes, and the CPU path refuses gradient opacity, so
+// render/cpu_ray_caster hands the mapper these normals alone (1.0x). They are bit-equal to
+// VTK's own (vtkFixedPointVolumeRayCastMapperComputeCS1CGradients for one-component integer
+// data), including its split of the slices into one run per thread, where the last slice of
+// each run takes its z difference one-sided: tests/render compare with VTK's tables.
+#pragma once
+#include <vtkImageData.h>
+#include <vtkType.h>
+
+#include <memory>
+#include <optional>
+
+class vtkDirectionEncoder;
+
+namespace render {
+
+// What the normals are computed from, read from the image on the caller's thread.
+struct ShadingNormalsInput {
+  const void* voxels = nullptr;
+  int scalarType = 0;  // VTK_SHORT, ...
+  int dims[3] = {0, 0, 0};
+  double spacing[3] = {0, 0, 0};
+};
+
+// Null unless VTK computes `image`'s normals this way: one component of (unsigned) char or short.
+std::optional<ShadingNormalsInput> shadingNormalsInput(vtkImageData& image);
+
+// One encoded direction per voxel, x fastest. `runs` is the mapper's thread count, which
+// decides VTK's split of the slices; the work runs on that many threads. `encoder` must be
+// the mapper's (its encoding is a pure function, safe to call from several threads).
+std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInput& input, int runs,
+                                                        vtkDirectionEncoder& encoder);
+
+}  // namespace render
