@@ -6,6 +6,8 @@
 // Figures go to docs/performance.md ("Launch to the first image").
 //
 //   bench_launch [--series ct300|ct1200] [--runs N] [--renderers auto,gpu,cpu] [--root DIR]
+//                [--app PATH]...  (another build's sightline, launched beside this build's in
+//                                  every round: a baseline measured in the same conditions)
 //   bench_launch --smoke          (ctest: 64 x 64 x 20, one run, Auto)
 // The series (bench/body_phantom.h, int16 stored with intercept -1024, 0.7 x 0.7 x 1 mm) is
 // written once under --root (default $TMPDIR/sightline-bench-launch) by a child process. Every
@@ -49,6 +51,7 @@ struct Options {
   int runs = 3;
   std::vector<std::string> renderers{"auto"};
   std::string root = (fs::temp_directory_path() / "sightline-bench-launch").string();
+  std::vector<std::string> apps{SIGHTLINE_APP};  // --app: another build's sightline beside this one
 };
 
 Options parse(int argc, char** argv) {
@@ -75,6 +78,8 @@ Options parse(int argc, char** argv) {
       }
     } else if (args.is("--root")) {
       o.root = args.value();
+    } else if (args.is("--app")) {
+      o.apps.push_back(fs::canonical(args.value()).string());
     } else {
       args.unknown();
     }
@@ -192,40 +197,49 @@ int run(const Options& o) {
   const double storedMiB = double(o.dims[0] * o.dims[1] * o.dims[2]) * 2 / (1024.0 * 1024.0);
   const std::string self = fs::canonical("/proc/self/exe").string();
   const std::string loadChild = (fs::path(self).parent_path() / "bench_load_child").string();
-  auto appArgs = [&](const std::string& renderer) {
-    return std::vector<std::string>{SIGHTLINE_APP, dir, "--renderer", renderer};
+  auto appArgs = [&](const std::string& app, const std::string& renderer) {
+    return std::vector<std::string>{app, dir, "--renderer", renderer};
   };
+  // One row per app and renderer; the apps after this build's are named by their number.
+  std::vector<std::pair<std::string, std::string>> rows;  // (label, app) per renderer below
+  for (size_t a = 0; a < o.apps.size(); ++a) rows.emplace_back(a == 0 ? "" : " app" + std::to_string(a + 1), o.apps[a]);
 
   forgetSettings(home);
-  launch(appArgs(o.renderers.front()), home, kMarker);  // warms the page and shader caches
+  for (const auto& row : rows) launch(appArgs(row.second, o.renderers.front()), home, kMarker);  // warms the caches
   std::vector<double> load, loadPeak, loadCpu;
   std::map<std::string, std::vector<double>> first, frame, peak, cpu;
+  std::vector<std::string> labels;
   for (int round = 0; round < o.runs; ++round) {
     const Launch l = launch({loadChild, "--load", dir}, home, nullptr);
     load.push_back(l.seconds);
     loadPeak.push_back(l.peakMiB);
     loadCpu.push_back(l.cpuSeconds);
     for (const std::string& r : o.renderers) {
-      forgetSettings(home);
-      const Launch a = launch(appArgs(r), home, kMarker);
-      first[r].push_back(a.seconds);
-      frame[r].push_back(a.frameSeconds);
-      peak[r].push_back(a.peakMiB);
-      cpu[r].push_back(a.cpuSeconds);
-      std::fprintf(stderr, "round %d: load %.3f s, %s: first image %.3f s (CPU %.3f s), peak %.1f MiB\n", round + 1,
-                   l.seconds, r.c_str(), a.seconds, a.cpuSeconds, a.peakMiB);
+      for (const auto& row : rows) {
+        const std::string label = r + row.first;
+        if (round == 0) labels.push_back(label);
+        forgetSettings(home);
+        const Launch a = launch(appArgs(row.second, r), home, kMarker);
+        first[label].push_back(a.seconds);
+        frame[label].push_back(a.frameSeconds);
+        peak[label].push_back(a.peakMiB);
+        cpu[label].push_back(a.cpuSeconds);
+        std::fprintf(stderr, "round %d: load %.3f s, %s: first image %.3f s (CPU %.3f s), peak %.1f MiB\n", round + 1,
+                     l.seconds, label.c_str(), a.seconds, a.cpuSeconds, a.peakMiB);
+      }
     }
   }
   std::printf("series %s (%ldx%ldx%ld int16, %.1f MiB stored), %d run(s), medians\n", o.series.c_str(), o.dims[0],
               o.dims[1], o.dims[2], storedMiB, o.runs);
+  for (size_t a = 1; a < o.apps.size(); ++a) std::printf("app%zu: %s\n", a + 1, o.apps[a].c_str());
   std::printf("load alone (bench_load_child --load, process start to loaded): %.3f s (CPU %.3f s), peak %.1f MiB\n",
               median(load), median(loadCpu), median(loadPeak));
-  std::printf("%-8s %14s %10s %10s %12s %10s %14s\n", "renderer", "first image s", "- load s", "CPU s", "3D frame s",
+  std::printf("%-13s %14s %10s %10s %12s %10s %14s\n", "renderer", "first image s", "- load s", "CPU s", "3D frame s",
               "peak MiB", "peak / stored");
-  for (const std::string& r : o.renderers)
-    std::printf("%-8s %14.3f %10.3f %10.3f %12.3f %10.1f %14.2f\n", r.c_str(), median(first[r]),
-                median(first[r]) - median(load), median(cpu[r]), median(frame[r]), median(peak[r]),
-                median(peak[r]) / storedMiB);
+  for (const std::string& label : labels)
+    std::printf("%-13s %14.3f %10.3f %10.3f %12.3f %10.1f %14.2f\n", label.c_str(), median(first[label]),
+                median(first[label]) - median(load), median(cpu[label]), median(frame[label]), median(peak[label]),
+                median(peak[label]) / storedMiB);
   return 0;
 }
 
