@@ -942,9 +942,9 @@ void MainWindow::connectPanes() {
   connect(rendering_, &RenderingPanel::editStarted, this, [this] {
     if (document_) document_->beginGesture();
   });
-  connect(rendering_, &RenderingPanel::editFinished, this, [this] {
+  connect(rendering_, &RenderingPanel::editFinished, this, [this](const QString& what) {
     dvr_->refine();  // the drag's last frame at full quality at once
-    if (document_) document_->endGesture("Edit Opacity");
+    if (document_) document_->endGesture(what);
   });
   for (MprView* pane : slabPanes())
     connect(pane, &MprView::slabChanged, this, [this] { recordViews("Slab"); });

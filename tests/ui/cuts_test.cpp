@@ -479,6 +479,61 @@ TEST_F(CutsTest, TransferFunctionColoursAndGradientOpacityAreUndoableEdits) {
   EXPECT_TRUE(ui::sameTransferFunction(window->series()->scene.tf, before)) << "undo gives the TF back exactly";
 }
 
+// A colour stop dragged along the strip lands on the value under the release point (kept
+// between its neighbours) in one step; a colour previewed in its dialog and cancelled leaves
+// the transfer function and the history as they were.
+TEST_F(CutsTest, ColourStopDragIsOneStepAndACancelledColourChangesNothing) {
+  openSphereSeries();
+  auto* editor = window->findChild<ui::TfEditor*>();
+  ASSERT_NE(editor, nullptr);
+  // Three stops at 20, 45 and 70 % of the strip (the editor's axis is the series' range).
+  const QRectF strip = editor->colourStripRect();
+  const double x0 = editor->xOfValue(0), perValue = (editor->xOfValue(100) - x0) / 100;
+  const auto valueAtFraction = [&](double f) { return (strip.left() + f * strip.width() - x0) / perValue; };
+  picking::TransferFunction three = window->series()->scene.tf;
+  three.color = {{valueAtFraction(0.2), 0.1, 0.1, 0.6}, {valueAtFraction(0.45), 0.9, 0.5, 0.0},
+                 {valueAtFraction(0.7), 1.0, 1.0, 1.0}};
+  window->setTransferFunction(three);
+  const picking::TransferFunction before = window->series()->scene.tf;
+  ASSERT_EQ(before.color.size(), 3u);
+  const int steps = history().count();
+  const int y = int(strip.center().y());
+  const QPoint grab(int(std::lround(editor->xOfValue(before.color[1][0]))), y);
+  ASSERT_EQ(editor->colourStopNear(grab), 1);
+  // Halfway towards the next stop, then beyond it: the stop stops at its neighbour.
+  const double halfway = 0.5 * (editor->xOfValue(before.color[1][0]) + editor->xOfValue(before.color[2][0]));
+  const auto moveTo = [editor](const QPoint& at) {  // the button held (QTest::mouseMove sends none)
+    QMouseEvent move(QEvent::MouseMove, at, editor->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(editor, &move);
+  };
+  QTest::mousePress(editor, Qt::LeftButton, Qt::NoModifier, grab);
+  moveTo(QPoint(int(halfway), y));
+  const double movedTo = window->series()->scene.tf.color[1][0];
+  EXPECT_GT(movedTo, before.color[1][0]);
+  EXPECT_LT(movedTo, before.color[2][0]);
+  moveTo(QPoint(int(editor->xOfValue(before.color[2][0])) + 40, y));
+  QTest::mouseRelease(editor, Qt::LeftButton, Qt::NoModifier, QPoint(int(editor->xOfValue(before.color[2][0])) + 40, y));
+  const auto& c = window->series()->scene.tf.color;
+  EXPECT_EQ(c[1][0], before.color[2][0]) << "a stop never passes its neighbour";
+  EXPECT_EQ(c[1][1], before.color[1][1]) << "a drag moves the stop, not its colour";
+  EXPECT_EQ(history().count(), steps + 1);
+  EXPECT_EQ(history().undoText().toStdString(), "Edit Colour");
+  EXPECT_EQ(editor->findChild<QColorDialog*>("tfColourDialog"), nullptr) << "a drag opened the colour dialog";
+  history().undo();
+  EXPECT_TRUE(ui::sameTransferFunction(window->series()->scene.tf, before));
+  // The dialog: a colour previewed in the scene, then Cancel.
+  QTest::mouseClick(editor, Qt::LeftButton, Qt::NoModifier, grab);
+  auto* dialog = editor->findChild<QColorDialog*>("tfColourDialog");
+  ASSERT_NE(dialog, nullptr);
+  dialog->setCurrentColor(QColor(255, 0, 255));
+  EXPECT_EQ(window->series()->scene.tf.color[1][2], 0.0) << "the chosen colour is not previewed";
+  dialog->reject();
+  QApplication::processEvents();
+  EXPECT_TRUE(ui::sameTransferFunction(window->series()->scene.tf, before)) << "Cancel must put the colour back exactly";
+  EXPECT_EQ(history().index(), steps) << "a cancelled colour made a step";
+  EXPECT_TRUE(history().canRedo()) << "a step was pushed over the undone drag";
+}
+
 TEST_F(CutsTest, CutsReadBackBitEqualFromTheirJson) {
   ui::CutsState s;
   s.frameOfReferenceUid = "1.2.3";

@@ -3,6 +3,7 @@
 // what a fresh pipeline draws still (the truth: a new mapper that never saw the edit); the
 // busy cursor is on while the window waits and off after, on error paths too.
 #include <QApplication>
+#include <QColorDialog>
 #include <QComboBox>
 #include <QCursor>
 #include <QDir>
@@ -13,6 +14,7 @@
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <vtkCallbackCommand.h>
@@ -152,6 +154,48 @@ TEST_F(InteractiveQualityTest, OpacityDragDrawsCoarselyThenRefinesToTheStillFram
   refined.save(dir + "/tf_drag_refined.png");
   EXPECT_LE(maxChannelDifference(refined, truth), 1) << "the refined frame is not the still frame";
   EXPECT_GT(maxChannelDifference(coarse, truth), 8) << "the drag frame was not coarse, so the check above proves nothing";
+}
+
+// A colour stop dragged along the strip, and a colour previewed in the stop's dialog: both
+// drawn coarsely while they go on, then the still frame.
+TEST_F(InteractiveQualityTest, ColourStopDragAndColourPreviewDrawCoarselyThenRefine) {
+  openOnTheCpuRayCaster();
+  auto* editor = window->findChild<ui::TfEditor*>();
+  ASSERT_NE(editor, nullptr);
+  const auto& colour = window->series()->scene.tf.color;
+  ASSERT_GE(colour.size(), 2u);
+  const QRectF strip = editor->colourStripRect();
+  const QPoint grab(int(std::lround(editor->xOfValue(colour[1][0]))), int(strip.center().y()));
+  ASSERT_EQ(editor->colourStopNear(grab), 1);
+  QTest::mousePress(editor, Qt::LeftButton, Qt::NoModifier, grab);
+  for (int k = 1; k <= 4; ++k) {
+    const QPointF at(grab + QPoint(-(QApplication::startDragDistance() + 4) * k, 0));
+    QMouseEvent move(QEvent::MouseMove, at, editor->mapToGlobal(at.toPoint()), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(editor, &move);
+    ASSERT_TRUE(interactiveQuality(dvr())) << "move " << k << " of the colour stop was drawn at full quality";
+  }
+  const QImage coarse = dvr().vtkWidget()->grabFramebuffer();
+  ASSERT_LT(window->series()->scene.tf.color[1][0], 500) << "the drag did not move the stop";
+  QTest::mouseRelease(editor, Qt::LeftButton, Qt::NoModifier, grab);
+  EXPECT_FALSE(interactiveQuality(dvr())) << "the release draws the still frame";
+  const QImage truth = freshStillFrame();
+  EXPECT_LE(maxChannelDifference(dvr().vtkWidget()->grabFramebuffer(), truth), 1);
+  EXPECT_GT(maxChannelDifference(coarse, truth), 8) << "the drag frame was not coarse";
+
+  // A click on the stop: its dialog; choosing a colour previews it coarsely until it rests.
+  QTest::mouseClick(editor, Qt::LeftButton, Qt::NoModifier, QPoint(int(std::lround(editor->xOfValue(colour[1][0]))),
+                                                                   int(strip.center().y())));
+  auto* dialog = editor->findChild<QColorDialog*>("tfColourDialog");
+  ASSERT_NE(dialog, nullptr);
+  dialog->setCurrentColor(QColor(20, 220, 40));
+  EXPECT_TRUE(interactiveQuality(dvr())) << "the colour preview was drawn at full quality";
+  EXPECT_DOUBLE_EQ(window->series()->scene.tf.color[1][2], QColor(20, 220, 40).greenF()) << "no preview in the scene";
+  ASSERT_TRUE(waitFor([&] { return !interactiveQuality(dvr()); }, 5000)) << "left coarse while the dialog rests";
+  dialog->accept();
+  QApplication::processEvents();
+  EXPECT_FALSE(interactiveQuality(dvr()));
+  EXPECT_LE(maxChannelDifference(dvr().vtkWidget()->grabFramebuffer(), freshStillFrame()), 1);
 }
 
 TEST_F(InteractiveQualityTest, WindowLevelDragWithTheSliceShownRefinesToo) {

@@ -114,7 +114,7 @@ RenderingPanel::RenderingPanel(QWidget* parent) : QWidget(parent) {
     series_->scene.tf.color = colour;
     preset_.reset();
     showPreset();
-    emit sceneChanged();
+    emit sceneChanged(tfEditor_->dragging());
     emit edited("Edit Colour");
   });
   connect(tfEditor_, &TfEditor::dragStarted, this, &RenderingPanel::editStarted);

@@ -69,8 +69,8 @@ class RenderingPanel : public QWidget {
  signals:
   void sceneChanged(bool interactive = false);
   void edited(const QString& what);  // the reader changed the scene (after sceneChanged)
-  void editStarted();                // an opacity point drag begins: its edits make one change
-  void editFinished();
+  void editStarted();                // a drag in the TF editor begins: its edits make one change
+  void editFinished(const QString& what);  // ... named `what`
   void message(const QString& text, int timeoutMs);
 
  private:

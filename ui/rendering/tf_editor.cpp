@@ -1,5 +1,6 @@
 #include "ui/rendering/tf_editor.h"
 
+#include <QApplication>
 #include <QColorDialog>
 
 #include <QMouseEvent>
@@ -139,20 +140,48 @@ int TfEditor::colourStopNear(const QPointF& pos) const {
 }
 
 void TfEditor::editColourStop(int index) {
-  const auto& c = tf_.color[static_cast<size_t>(index)];
-  auto* dialog = new QColorDialog(QColor::fromRgbF(std::clamp(c[1], 0.0, 1.0), std::clamp(c[2], 0.0, 1.0),
-                                                   std::clamp(c[3], 0.0, 1.0)), this);
+  const std::array<double, 4> old = tf_.color[static_cast<size_t>(index)];
+  auto* dialog = new QColorDialog(QColor::fromRgbF(std::clamp(old[1], 0.0, 1.0), std::clamp(old[2], 0.0, 1.0),
+                                                   std::clamp(old[3], 0.0, 1.0)), this);
   dialog->setObjectName("tfColourDialog");
-  dialog->setWindowTitle("Colour at " + QString::number(c[0], 'g', 5));
+  dialog->setWindowTitle("Colour at " + QString::number(old[0], 'g', 5));
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog, &QColorDialog::colorSelected, this, [this, index](const QColor& q) {
+  const auto setColour = [this, index](const QColor& q) {
     if (index >= static_cast<int>(tf_.color.size())) return;
     auto& stop = tf_.color[static_cast<size_t>(index)];
     stop = {stop[0], q.redF(), q.greenF(), q.blueF()};
     update();
     emit colourEdited(tf_.color);
+  };
+  // The view follows the colour as it is chosen, coarsely; the visit is one edit.
+  previewing_ = true;
+  emit dragStarted();
+  connect(dialog, &QColorDialog::currentColorChanged, this, setColour);
+  connect(dialog, &QColorDialog::finished, this, [this, index, old, dialog](int result) {
+    previewing_ = false;
+    if (index < static_cast<int>(tf_.color.size())) {
+      auto& stop = tf_.color[static_cast<size_t>(index)];
+      const QColor q = dialog->selectedColor();
+      stop = result == QDialog::Accepted ? std::array<double, 4>{stop[0], q.redF(), q.greenF(), q.blueF()} : old;
+    }
+    update();
+    emit colourEdited(tf_.color);  // drawn still: the preview is over
+    emit dragFinished("Edit Colour");
   });
   dialog->open();
+}
+
+// The pressed stop follows the mouse between its neighbours (stops stay in value order).
+void TfEditor::moveColourStop(double xPx) {
+  auto& c = tf_.color;
+  const size_t i = static_cast<size_t>(pressedStop_);
+  const QRectF r = plotRect();
+  double value = valueAt(std::clamp(xPx, r.left(), r.right()));
+  if (i > 0) value = std::max(value, c[i - 1][0]);
+  if (i + 1 < c.size()) value = std::min(value, c[i + 1][0]);
+  c[i][0] = value;
+  update();
+  emit colourEdited(c);
 }
 
 void TfEditor::sortAndEmit() {
@@ -219,7 +248,8 @@ void TfEditor::mousePressEvent(QMouseEvent* e) {
       update();
       emit colourEdited(tf_.color);
     } else if (e->button() == Qt::LeftButton) {
-      editColourStop(stop);
+      pressedStop_ = stop;  // a click opens its colour, a drag moves it (on release / move)
+      pressedAt_ = e->localPos();
     }
     return;
   }
@@ -236,6 +266,15 @@ void TfEditor::mousePressEvent(QMouseEvent* e) {
 }
 
 void TfEditor::mouseMoveEvent(QMouseEvent* e) {
+  if (pressedStop_ >= 0) {
+    if (!colourDragging_ && std::abs(e->localPos().x() - pressedAt_.x()) < QApplication::startDragDistance()) return;
+    if (!colourDragging_) {
+      colourDragging_ = true;
+      emit dragStarted();
+    }
+    moveColourStop(e->localPos().x());
+    return;
+  }
   if (dragged_ < 0) return;
   const QRectF r = plotRect();
   auto& p = tf_.scalarOpacity.points[static_cast<size_t>(dragged_)];
@@ -250,7 +289,16 @@ void TfEditor::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void TfEditor::mouseReleaseEvent(QMouseEvent*) {
-  if (dragged_ >= 0) emit dragFinished();
+  const int stop = pressedStop_;
+  pressedStop_ = -1;
+  if (colourDragging_) {
+    colourDragging_ = false;
+    emit colourEdited(tf_.color);  // the last frame is drawn still
+    emit dragFinished("Edit Colour");
+  } else if (stop >= 0) {
+    editColourStop(stop);
+  }
+  if (dragged_ >= 0) emit dragFinished("Edit Opacity");
   dragged_ = -1;
 }
 
