@@ -82,8 +82,8 @@ Shot draw(vtkFixedPointVolumeRayCastMapper* mapper, vtkImageData* image, double 
   volume->SetMapper(mapper);
   volume->SetProperty(property);
   // One window and renderer for every frame, drawn once empty first, as the consistency
-  // tests do: a renderer's first frame in a fresh offscreen window was drawn now and then
-  // at aspect 1 here, by VTK's own mapper as by ours.
+  // tests do: a new renderer's first frame was drawn now and then at aspect 1 here, by VTK's
+  // own mapper as by ours (valgrind: vtkViewport::ComputeAspect reads an uninitialised value).
   static vtkSmartPointer<vtkRenderWindow> window;
   static vtkSmartPointer<vtkRenderer> renderer;
   if (!window) {
@@ -202,7 +202,8 @@ TEST(CpuRayCaster, NormalsPreparedAheadAndAfterAnEditMatchVtks) {
   EXPECT_EQ(differingPixels(ahead, reference), 0u);
   // New voxels: the next frame must not draw with the old normals. (Its pixels are not
   // compared: after an edit two of VTK's own mappers drew different second frames here now
-  // and then, so only the tables are.)
+  // and then -- valgrind: vtkVolumeRayCastSpaceLeapingImageFilter::FillScalarOpacityFlags
+  // reads uninitialised flags -- so only the tables are.)
   short* v = static_cast<short*>(image->GetScalarPointer());
   for (int i = 0; i < 41 * 33 * 8; ++i) v[i] = 1400;
   image->Modified();
