@@ -24,6 +24,10 @@ void normalsOfRun(const T* data, const int dim[3], const double spacing[3], int 
   const vtkIdType zinc = yinc * dim[1];
   const int xhigh = dim[0];
   std::vector<int> dx(static_cast<size_t>(dim[0])), dy(dx.size()), dz(dx.size());
+  // Uniform regions (air, padding outside the scanner's field of view) have no gradient: the
+  // encoder's code for the zero vector, without its trigonometry.
+  float zero[3] = {0, 0, 0};
+  const auto zeroCode = static_cast<unsigned short>(encoder.GetEncodedDirection(zero));
   for (int z = zStart; z < zLimit; ++z) {
     // VTK bounds the slice after by the run, not the volume: one-sided at each run's end.
     const int zBefore = z > 0 ? z - 1 : z;
@@ -42,6 +46,10 @@ void normalsOfRun(const T* data, const int dim[3], const double spacing[3], int 
       for (int x = 0; x < xhigh; ++x) dz[x] = below[x] - above[x];
       unsigned short* dir = out + z * zinc + y * yinc;
       for (int x = 0; x < xhigh; ++x) {
+        if (dx[x] == 0 && dy[x] == 0 && dz[x] == 0) {
+          dir[x] = zeroCode;
+          continue;
+        }
         float n[3] = {static_cast<float>(dx[x]), static_cast<float>(dy[x]), static_cast<float>(dz[x])};
         n[0] /= aspect[0];
         n[1] /= aspect[1];

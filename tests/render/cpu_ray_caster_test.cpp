@@ -25,7 +25,7 @@
 
 namespace {
 
-// A ball and a slab in noise on an anisotropic grid whose slice count splits unevenly
+// A ball and a slab in noise, beside a uniform band, on an anisotropic grid whose slice count splits unevenly
 // between threads, in the scalar type T.
 template <class T>
 vtkSmartPointer<vtkImageData> phantom(int scalarType, double lo, double hi) {
@@ -43,6 +43,7 @@ vtkSmartPointer<vtkImageData> phantom(int scalarType, double lo, double hi) {
         const double r = std::hypot((x - 20) * 0.7, (y - 15) * 0.9, (z - 11) * 2.5);
         double s = lo + (hi - lo) * (r < 9 ? 0.8 : (y > 26 ? 0.5 : 0.1)) + n(noise);
         s = std::min(hi, std::max(lo, s));
+        if (x < 8) s = lo + 0.3 * (hi - lo);  // a uniform band: no gradient there
         v[(z * ny + y) * nx + x] = static_cast<T>(std::lround(s));
       }
   return image;
