@@ -77,8 +77,8 @@ std::vector<Offset> ballOffsets(const core::Grid& g, double radiusMm, std::array
 
 class Grower {
  public:
-  Grower(const core::VolumeView& view, ValueRange range, double radiusMm)
-      : view_(view), d_(view.grid.dims), range_(range) {
+  Grower(const core::VolumeView& view, ValueRange range, double radiusMm, const std::atomic<bool>* cancel)
+      : view_(view), d_(view.grid.dims), range_(range), cancel_(cancel) {
     offsets_ = ballOffsets(view.grid, radiusMm, reach_);
     state_.reset(static_cast<uint8_t*>(std::calloc(size_t(view.grid.voxelCount()), 1)));
     if (!state_) throw std::runtime_error("not enough memory to grow a segment on this volume");
@@ -138,6 +138,7 @@ class Grower {
     st[start] |= kComponent;
     const int64_t plane = d_[0] * d_[1];
     for (size_t q = 0; q < component.size(); ++q) {
+      if (q % kPollEvery == 0) poll();
       const int64_t n = component[q];
       const int64_t k = n / plane, j = (n % plane) / d_[0], i = n % d_[0];
       const int64_t nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
@@ -158,7 +159,9 @@ class Grower {
       labelled.push_back(n);
     }
     if (!offsets_.empty()) {
-      for (const int64_t n : component) {
+      for (size_t q = 0; q < component.size(); ++q) {
+        if (q % kPollEvery == 0) poll();
+        const int64_t n = component[q];
         const int64_t k = n / plane, j = (n % plane) / d_[0], i = n % d_[0];
         bool boundary = false;
         const int64_t nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
@@ -180,6 +183,7 @@ class Grower {
     if (!offsets_.empty()) {
       const size_t grown = labelled.size();
       for (size_t q = 0; q < grown; ++q) {
+        if (q % kPollEvery == 0) poll();
         const int64_t n = labelled[q];
         const int64_t k = n / plane, j = (n % plane) / d_[0], i = n % d_[0];
         const int64_t nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
@@ -206,9 +210,15 @@ class Grower {
   const std::array<int64_t, 3>& reach() const { return reach_; }
 
  private:
+  static constexpr size_t kPollEvery = 1 << 16;  // voxels between two looks at the cancel flag
+  void poll() const {
+    if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw Cancelled();
+  }
+
   const core::VolumeView& view_;
   std::array<int64_t, 3> d_;
   ValueRange range_;
+  const std::atomic<bool>* cancel_;
   std::vector<Offset> offsets_;
   std::array<int64_t, 3> reach_{0, 0, 0};
   std::unique_ptr<uint8_t, FreeDeleter> state_;
@@ -360,7 +370,7 @@ GrowResult grow(const core::VolumeView& view, const core::Vec3& seedLps, const G
   double r = options.openingRadiusMm >= 0 ? options.openingRadiusMm : std::max({1.5, sp.x, sp.y, sp.z});
   // A structure thinner than the opening has no core at the seed: halve the radius until it has.
   for (;;) {
-    Grower g(view, out.estimate.range, r);
+    Grower g(view, out.estimate.range, r, options.cancel);
     const int64_t search = std::max({g.reach()[0], g.reach()[1], g.reach()[2]}) + 2;
     const int64_t start = g.startNear(c, search);
     if (start >= 0) {

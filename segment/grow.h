@@ -15,7 +15,9 @@
 //    and its fringe are visited, whatever the volume's size.
 // docs/segment.md has the reasoning and the measured accuracy.
 #pragma once
+#include <atomic>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,13 @@ struct GrowOptions {
   double openingRadiusMm = -1;      // < 0: automatic, max(1.5 mm, largest spacing); 0: no opening
   uint8_t label = 1;                // the label value written
   const picking::TransferFunction* tf = nullptr;  // limits the range to its visible run around m
+  // Polled while the structure grows (a grow off the GUI thread, issue 24): once set, the grow
+  // stops and throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 struct GrowResult {

@@ -210,3 +210,20 @@ TEST(Grow, WithoutTheOpeningTheRangeAloneLeaks) {
   }
 }
 }  // namespace
+
+// The cancel flag (a grow off the GUI thread): set, the grow stops with Cancelled; clear, the
+// same voxels as a grow without it.
+TEST(Grow, StopsWhenCancelledAndACleanFlagChangesNothing) {
+  const phantom::Phantom p = sphereTouchingBone();
+  const phantom::Voxels v = scannerLike(p, obliqueGrid({8, 0, 0}, 26, {0.5, 0.5, 0.5}, 0), kPsfMm, 20);
+  const segment::GrowResult plain = segment::grow(view(v), {-2, 1, 0.5});
+  ASSERT_GT(plain.voxels, 0);
+  std::atomic<bool> cancel{false};
+  segment::GrowOptions options;
+  options.cancel = &cancel;
+  const segment::GrowResult flagged = segment::grow(view(v), {-2, 1, 0.5}, options);
+  EXPECT_EQ(flagged.voxels, plain.voxels);
+  EXPECT_TRUE(flagged.labels.voxels == plain.labels.voxels);
+  cancel = true;
+  EXPECT_THROW(segment::grow(view(v), {-2, 1, 0.5}, options), segment::Cancelled);
+}
