@@ -82,6 +82,9 @@ class SurfaceBvh {
 // lives (a cache keyed by the mesh, safe across threads): a pick on a scene whose surfaces have
 // not changed builds nothing.
 std::vector<std::shared_ptr<const SurfaceBvh>> prepareSurfaces(const std::vector<Surface>& surfaces);
+// Whether the mesh's hierarchy is built and kept (prepareSurfaces then builds nothing for it).
+// A worker that makes a mesh calls prepareSurfaces on it, so the first pick after does not.
+bool surfacePrepared(const std::shared_ptr<const TriangleMesh>& mesh);
 
 // Every crossing of the ray (s >= 0) with every surface of non-zero opacity, front to back
 // (equal s: lower surface index first), opacity filled in. `bvhs` holds one per surface.

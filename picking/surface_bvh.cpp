@@ -165,17 +165,20 @@ namespace {
 class BvhCache {
  public:
   std::shared_ptr<const SurfaceBvh> of(const std::shared_ptr<const TriangleMesh>& mesh) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      for (auto it = entries_.begin(); it != entries_.end();)
-        it = it->mesh.expired() ? entries_.erase(it) : std::next(it);
-      for (const Entry& e : entries_)
-        if (e.mesh.lock() == mesh) return e.bvh;
-    }
+    if (auto built = find(mesh)) return built;
     auto bvh = std::make_shared<const SurfaceBvh>(*mesh);  // outside the lock: it may take a while
     const std::lock_guard<std::mutex> lock(mutex_);
     entries_.push_back({mesh, bvh});
     return bvh;
+  }
+
+  std::shared_ptr<const SurfaceBvh> find(const std::shared_ptr<const TriangleMesh>& mesh) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end();)
+      it = it->mesh.expired() ? entries_.erase(it) : std::next(it);
+    for (const Entry& e : entries_)
+      if (e.mesh.lock() == mesh) return e.bvh;
+    return nullptr;
   }
 
  private:
@@ -187,10 +190,16 @@ class BvhCache {
   std::list<Entry> entries_;
 };
 
+BvhCache& cache() {
+  static BvhCache theCache;
+  return theCache;
+}
+
 }  // namespace
 
+bool surfacePrepared(const std::shared_ptr<const TriangleMesh>& mesh) { return cache().find(mesh) != nullptr; }
+
 std::vector<std::shared_ptr<const SurfaceBvh>> prepareSurfaces(const std::vector<Surface>& surfaces) {
-  static BvhCache cache;
   std::vector<std::shared_ptr<const SurfaceBvh>> out;
   out.reserve(surfaces.size());
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
@@ -199,7 +208,7 @@ std::vector<std::shared_ptr<const SurfaceBvh>> prepareSurfaces(const std::vector
     if (!(surfaces[i].opacity >= 0 && surfaces[i].opacity <= 1))
       throw std::invalid_argument(which + "the opacity must be within [0, 1]");
     try {
-      out.push_back(cache.of(surfaces[i].mesh));
+      out.push_back(cache().of(surfaces[i].mesh));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(which + e.what());
     }

@@ -62,7 +62,10 @@ TEST(SurfaceIntersection, MollerTrumboreMatchesThePlane) {
 TEST(SurfaceIntersection, AMeshsHierarchyIsKeptWhileTheMeshLives) {
   auto first = std::make_shared<const picking::TriangleMesh>(icosphere({0, 0, 0}, 10, 2));
   std::vector<picking::Surface> scene{{first, 0.5, {1, 1, 1}, "first"}};
-  const auto a = picking::prepareSurfaces(scene), b = picking::prepareSurfaces(scene);
+  EXPECT_FALSE(picking::surfacePrepared(first));
+  const auto a = picking::prepareSurfaces(scene);
+  EXPECT_TRUE(picking::surfacePrepared(first));
+  const auto b = picking::prepareSurfaces(scene);
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].get(), b[0].get()) << "built once";
   const picking::SurfaceBvh* firstBvh = a[0].get();
@@ -70,6 +73,7 @@ TEST(SurfaceIntersection, AMeshsHierarchyIsKeptWhileTheMeshLives) {
   first.reset();
   for (int k = 0; k < 4; ++k) {
     auto other = std::make_shared<const picking::TriangleMesh>(icosphere({0, 0, 3.0 * k}, 4 + k, 2));
+    EXPECT_FALSE(picking::surfacePrepared(other)) << k;
     const auto c = picking::prepareSurfaces({{other, 0.5, {1, 1, 1}, "other"}});
     const picking::SurfaceBvh direct(*other);
     EXPECT_EQ(bvhCrossings(*c[0], {0.1, 0.2, -50}, {0, 0, 1}), bvhCrossings(direct, {0.1, 0.2, -50}, {0, 0, 1})) << k;
