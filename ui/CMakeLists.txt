@@ -69,6 +69,7 @@ sightline_library(NAME ui SOURCES
   segment/segment_json.cpp          # segments in sessions and autosave (run-length coded)
   segment/segment_overlay.cpp       # their cut in the MPR panes, their surface in 3D
   segment/segment_tool.cpp          # segment mode: grow from the pick, brush, edits, files
+  segment/segment_job.cpp           # a grow or edit with its surface and quantities, on the worker
   segment/segments_dock.cpp         # the Segments dock
   segment/seg_identity.cpp          # whose a DICOM SEG is, before it is opened
   # cuts and surfaces

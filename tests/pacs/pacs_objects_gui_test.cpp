@@ -208,6 +208,7 @@ class PacsObjectsGui : public wstest::WorkstationTest, public ::testing::WithPar
     openLocal("A");
     segments().growAction()->trigger();  // as G does
     click(dvrCentre());
+    ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
     ASSERT_EQ(segments().count(), 1) << window->statusBar()->currentMessage().toStdString();
     const segment::LabelMap grown = segments().labelMap(0);
     *voxels = voxelSet(grown);

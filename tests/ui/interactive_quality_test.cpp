@@ -202,6 +202,11 @@ TEST_F(InteractiveQualityTest, SegmentGrowAndSurfacesWaitUnderTheCursorAndRestor
     shapeDuringGrow = c ? c->shape() : -1;
   });
   ASSERT_TRUE(window->segmentTool()->growAtSeed(wstest::kSphere.centreLps));
+  // The worker grows, the window answers: the busy cursor; the commit (its surface drawn) is
+  // the GUI thread's work: the wait cursor.
+  ASSERT_NE(QApplication::overrideCursor(), nullptr);
+  EXPECT_EQ(QApplication::overrideCursor()->shape(), Qt::BusyCursor);
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
   EXPECT_EQ(shapeDuringGrow, Qt::WaitCursor);
   EXPECT_EQ(QApplication::overrideCursor(), nullptr);
   // A seed outside the volume and a surface file that is not a mesh: refused, cursor restored.

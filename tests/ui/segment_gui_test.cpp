@@ -13,15 +13,22 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QElapsedTimer>
 #include <QMessageBox>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 
 #include <vtkRenderer.h>
 
 #include "io/series.h"
+#include "picking/surface.h"
+#include "segment/grow.h"
+#include "segment/measure.h"
 #include "segment/mesh.h"
 #include "segment/seg_dicom.h"
 #include "tests/ui/mpr_test_support.h"
@@ -69,6 +76,9 @@ class SegmentGuiTest : public wstest::WorkstationTest {
     return tf;
   }
   SegmentTool& tool() { return *window->segmentTool(); }
+  // An edit started (what growAtSeed, growBy... returned) and its result arrived from the worker.
+  bool edited(bool started) { return started && wstest::waitForSegmentEdit(*window); }
+  bool grown(bool started) { return edited(started) && tool().count() > 0; }
   ui::MprView& axial() { return *window->mprView(render::PatientPlane::Axial); }
   ui::StudyDocument& document() { return *window->document(); }
   QUndoStack& history() { return *document().undoStack(); }
@@ -133,7 +143,7 @@ TEST_F(SegmentGuiTest, AClickOnTheSphereIn3DGrowsItWithinThreePercentAndUndoesEx
   tool().growAction()->trigger();  // as G does
   ASSERT_EQ(tool().mode(), SegmentTool::Mode::Grow);
   click(dvrCentre());
-  QApplication::processEvents();
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
   ASSERT_EQ(tool().count(), 1) << window->statusBar()->currentMessage().toStdString();
   EXPECT_EQ(history().index(), steps + 1);
   const double truthMl = ballMm3(wstest::kSphere.radiusMm) / 1000;
@@ -152,6 +162,8 @@ TEST_F(SegmentGuiTest, AClickOnTheSphereIn3DGrowsItWithinThreePercentAndUndoesEx
   EXPECT_GT(tool().overlayPixels(1), 0);
   EXPECT_GT(tool().overlayPixels(2), 0);
   EXPECT_EQ(tool().surfacesShown(), 1);
+  // The worker built the surface's pick hierarchy with it: the next pick builds none.
+  EXPECT_TRUE(picking::surfacePrepared(tool().sceneSurfaces().at(0).mesh));
   EXPECT_TRUE(document().state().picks.empty());
   // A step holds pointers: the mask is the only copy of the voxels, cropped to its box.
   const ui::SegmentMask& mask = *tool().segmentAt(0).mask;
@@ -175,10 +187,129 @@ TEST_F(SegmentGuiTest, AClickOnTheSphereIn3DGrowsItWithinThreePercentAndUndoesEx
   EXPECT_NEAR(dockVolumeMl(0), ml, 1e-9);
 }
 
+// The grow runs on the worker (held at its start by the test's gate): the event loop keeps
+// running (a timer fires, the panes redraw), a second grow is refused, the progress dialog
+// comes after a second; the result is the synchronous segment::grow's on the same seed,
+// voxel for voxel, with its quantities, in one step.
+TEST_F(SegmentGuiTest, AGrowOnTheWorkerLeavesTheWindowLiveAndEqualsTheSynchronousGrowInOneStep) {
+  open("A");
+  std::atomic<bool> gateOpen{false};
+  tool().setJobGate([&gateOpen] { return gateOpen.load(); });
+  const int steps = history().index();
+  int ticks = 0;
+  QTimer timer;
+  QObject::connect(&timer, &QTimer::timeout, [&ticks] { ++ticks; });
+  timer.start(10);
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  EXPECT_TRUE(tool().busy());
+  QProgressDialog* progress = window->findChild<QProgressDialog*>("segmentProgress");
+  ASSERT_NE(progress, nullptr);
+  ASSERT_TRUE(wstest::waitFor([&] { return progress->isVisible(); }, 10000)) << "no progress after a second";
+  EXPECT_GT(ticks, 10) << "the event loop stood still while the grow ran";
+  window->renderAll();  // the panes draw meanwhile
+  EXPECT_TRUE(tool().busy());
+  EXPECT_EQ(tool().count(), 0);
+  EXPECT_EQ(history().index(), steps);
+  EXPECT_FALSE(tool().growAtSeed(wstest::kSphere.centreLps + Vec3{5, 0, 0}));
+  EXPECT_TRUE(window->statusBar()->currentMessage().contains("still running")) << window->statusBar()->currentMessage().toStdString();
+  saveArtifact("segment_grow_running");
+  EXPECT_TRUE(progress->grab().save(QString(SIGHTLINE_BINARY_DIR) + "/tests/ui/artifacts/segment_grow_progress.png"));
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
+  EXPECT_FALSE(progress->isVisible());
+  ASSERT_EQ(tool().count(), 1);
+  EXPECT_EQ(history().index(), steps + 1);
+
+  segment::GrowOptions options;
+  options.tf = &window->series()->scene.tf;
+  const segment::GrowResult truth = segment::grow(window->series()->scene.volume, wstest::kSphere.centreLps, options);
+  ASSERT_GT(truth.voxels, 0);
+  const segment::LabelMap got = tool().labelMap(0);
+  int64_t differ = 0;
+  for (size_t n = 0; n < got.voxels.size(); ++n) differ += (got.voxels[n] != 0) != (truth.labels.voxels[n] != 0);
+  EXPECT_EQ(differ, 0) << "the worker's grow differs from the synchronous one";
+  EXPECT_EQ(count(0), truth.voxels);
+  const segment::Quantities q = segment::measure(truth.labels, 1, window->series()->data.volume->view());
+  ASSERT_NE(tool().quantitiesAt(0), nullptr);
+  EXPECT_EQ(tool().quantitiesAt(0)->voxels, q.voxels);
+  EXPECT_DOUBLE_EQ(tool().quantitiesAt(0)->mean, q.mean);
+  EXPECT_DOUBLE_EQ(tool().quantitiesAt(0)->surfaceMm2, q.surfaceMm2);
+  history().undo();
+  QApplication::processEvents();
+  EXPECT_EQ(tool().count(), 0);
+  EXPECT_EQ(history().index(), steps);
+}
+
+// Cancel (the progress dialog's button) and opening another study or series while a grow
+// runs discard its result: the documents are as they were (patient safety: a result never
+// lands on another study).
+TEST_F(SegmentGuiTest, CancelAndAnotherStudyOrSeriesDiscardTheRunningGrow) {
+  open("A");
+  std::atomic<bool> gateOpen{false};
+  tool().setJobGate([&gateOpen] { return gateOpen.load(); });
+  const ui::DocumentState before = document().state();
+  const int steps = history().index();
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  QProgressDialog* progress = window->findChild<QProgressDialog*>("segmentProgress");
+  ASSERT_NE(progress, nullptr);
+  ASSERT_TRUE(wstest::waitFor([&] { return progress->isVisible(); }, 10000));
+  QPushButton* cancel = progress->findChild<QPushButton*>();
+  ASSERT_NE(cancel, nullptr);
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window)) << "the cancelled grow never ended";
+  EXPECT_EQ(tool().count(), 0);
+  EXPECT_EQ(history().index(), steps);
+  EXPECT_TRUE(document().state() == before);
+  EXPECT_EQ(QApplication::overrideCursor(), nullptr);
+
+  // Another patient's study opened while the grow runs: nothing lands on it, nor on A.
+  ui::StudyDocument* studyA = &document();
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  open("B");
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
+  ASSERT_NE(&document(), studyA);
+  EXPECT_EQ(tool().count(), 0);
+  for (int i = 0; i < document().undoStack()->count(); ++i)
+    EXPECT_NE(document().undoStack()->text(i), "Grow Segment") << "a step of study B";
+  EXPECT_EQ(studyA->state().segments.size(), 0u);
+  EXPECT_EQ(studyA->undoStack()->index(), steps);
+
+  // Another series of the same study: the grow on A is not put on A2's grid either.
+  open("A");
+  gateOpen = false;
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  open("A2");
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
+  EXPECT_EQ(tool().count(), 0);
+  EXPECT_EQ(history().index(), steps);
+}
+
+// Closing the window while a grow runs (held at its start, or mid-grow) neither hangs nor
+// touches freed memory (MALLOC_PERTURB_ in this test's environment).
+TEST_F(SegmentGuiTest, ClosingTheWindowWhileAGrowRunsEndsCleanly) {
+  open("A");
+  std::atomic<bool> gateOpen{false};
+  tool().setJobGate([&gateOpen] { return gateOpen.load(); });
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  QTest::qWait(50);
+  window.reset();  // never opened the gate: the job ends by its cancel flag
+  window = std::make_unique<ui::MainWindow>();
+  window->resize(1100, 760);
+  window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  open("A");
+  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));  // ungated: closed mid-way
+  window.reset();
+  QApplication::processEvents();  // a result posted to the gone tool is dropped with it
+  SUCCEED();
+}
+
 TEST_F(SegmentGuiTest, BrushPaintAndEraseChangeTheVoxelsByTheBallAndEachDragIsOneExactStep) {
   open("A");
   showCentralAxialSlice();
-  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
   const int64_t sphere = count(0);
   const double radius = 8;
   tool().setBrushRadiusMm(radius);
@@ -229,14 +360,14 @@ TEST_F(SegmentGuiTest, BrushPaintAndEraseChangeTheVoxelsByTheBallAndEachDragIsOn
 TEST_F(SegmentGuiTest, GrowShrinkSmoothIslandRenameRecolourDeleteAreExactSteps) {
   open("A");
   showCentralAxialSlice();
-  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
   // The grown sphere's equivalent radius: d mm moves its surface to r + d, within 5 % in volume
   // (segment::dilate/erode measure between voxel centres: measured -3 % / +4 % at 3 mm).
   const double rGrown = std::cbrt(3 * count(0) * kVoxelMm3 / (4 * kPi));
 
   int steps = history().index();
   Voxels before = voxels(0);
-  ASSERT_TRUE(tool().growBy(3));
+  ASSERT_TRUE(edited(tool().growBy(3)));
   std::printf("grow 3 mm: %.1f ml, sphere of %.1f mm %.1f ml\n", dockVolumeMl(0), rGrown + 3, ballMm3(rGrown + 3) / 1000);
   EXPECT_NEAR(count(0) * kVoxelMm3, ballMm3(rGrown + 3), 0.05 * ballMm3(rGrown + 3));
   expectOneStepExact(steps, 0, before);
@@ -245,7 +376,7 @@ TEST_F(SegmentGuiTest, GrowShrinkSmoothIslandRenameRecolourDeleteAreExactSteps) 
 
   steps = history().index();
   before = voxels(0);
-  ASSERT_TRUE(tool().growBy(-3));
+  ASSERT_TRUE(edited(tool().growBy(-3)));
   std::printf("shrink 3 mm: %.1f ml, sphere of %.1f mm %.1f ml\n", dockVolumeMl(0), rGrown - 3, ballMm3(rGrown - 3) / 1000);
   EXPECT_NEAR(count(0) * kVoxelMm3, ballMm3(rGrown - 3), 0.05 * ballMm3(rGrown - 3));
   expectOneStepExact(steps, 0, before);
@@ -258,13 +389,13 @@ TEST_F(SegmentGuiTest, GrowShrinkSmoothIslandRenameRecolourDeleteAreExactSteps) 
   const int64_t withIsland = count(0);
   steps = history().index();
   before = voxels(0);
-  ASSERT_TRUE(tool().keepLargestIsland());
+  ASSERT_TRUE(edited(tool().keepLargestIsland()));
   EXPECT_LT(count(0), withIsland);
   expectOneStepExact(steps, 0, before);
 
   steps = history().index();
   before = voxels(0);
-  ASSERT_TRUE(tool().smooth(2));
+  ASSERT_TRUE(edited(tool().smooth(2)));
   expectOneStepExact(steps, 0, before);
 
   // Rename (through the dock's cell), recolour, delete: steps of the document too.
@@ -291,7 +422,7 @@ TEST_F(SegmentGuiTest, GrowShrinkSmoothIslandRenameRecolourDeleteAreExactSteps) 
 TEST_F(SegmentGuiTest, ExportedAsNrrdStlAndSegReadsBackAndASegOfAnotherPatientIsRefused) {
   open("A");
   showCentralAxialSlice();
-  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
   const segment::LabelMap label = tool().labelMap(0);
   const int64_t labelled = count(0);
   QString error;
@@ -350,7 +481,7 @@ TEST_F(SegmentGuiTest, ExportedAsNrrdStlAndSegReadsBackAndASegOfAnotherPatientIs
 TEST_F(SegmentGuiTest, SegmentsAreBoundToTheirFrameOfReferenceAndASessionReopensThemEqual) {
   open("A");
   showCentralAxialSlice();
-  ASSERT_TRUE(tool().growAtSeed(wstest::kSphere.centreLps));
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
   tool().setBrushRadiusMm(6);
   tool().paintAction()->trigger();
   stroke({Vec3{-20, -45, 35}, Vec3{-15, -48, 35}});

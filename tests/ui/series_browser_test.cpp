@@ -132,6 +132,7 @@ TEST_F(SeriesBrowserTest, ASegmentationBesideTheImagesOpensByADoubleClick) {
   ASSERT_TRUE(waitOpened([&] { window->openFolder(folder); }));
   ui::SegmentTool& tool = *window->segmentTool();
   ASSERT_TRUE(tool.growAtSeed(wstest::kSphere.centreLps));
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
   ASSERT_EQ(tool.count(), 1);
   QString error;
   ASSERT_TRUE(tool.exportSegment(0, folder + "/segmentation.dcm", &error)) << error.toStdString();

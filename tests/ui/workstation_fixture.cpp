@@ -16,6 +16,7 @@
 
 #include "phantom/dicom_writer.h"
 #include "phantom/model.h"
+#include "ui/segment/segment_tool.h"
 
 namespace wstest {
 
@@ -117,6 +118,10 @@ bool waitFor(const std::function<bool()>& condition, int timeoutMs) {
     QTest::qWait(10);
   }
   return true;
+}
+
+bool waitForSegmentEdit(ui::MainWindow& window, int timeoutMs) {
+  return waitFor([&window] { return !window.segmentTool()->busy(); }, timeoutMs);
 }
 
 void WorkstationTest::SetUp() {

@@ -61,4 +61,8 @@ class WorkstationTest : public ::testing::Test {
 
 bool waitFor(const std::function<bool()>& condition, int timeoutMs);
 
+// A segment grow or edit runs on the segment tool's worker: waits (the event loop running)
+// until its result has been committed or discarded. false: still running after timeoutMs.
+bool waitForSegmentEdit(ui::MainWindow& window, int timeoutMs = 60000);
+
 }  // namespace wstest

@@ -34,6 +34,8 @@ class JobRunner {
   void stop();
   // What the job polls: has cancel() been called since it started?
   bool cancelRequested() const { return cancel_.load(); }
+  // The same, for a job that hands the flag on (segment::GrowOptions::cancel).
+  const std::atomic<bool>* cancelFlag() const { return &cancel_; }
 
  private:
   void join();

@@ -3,14 +3,18 @@
 #include <QAction>
 #include <QEvent>
 #include <QMouseEvent>
+#include <QProgressDialog>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "io/nrrd_writer.h"
 #include "io/series.h"
@@ -19,7 +23,6 @@
 #include "segment/grow.h"
 #include "segment/mesh.h"
 #include "segment/seg_dicom.h"
-#include "ui/busy_cursor.h"
 #include "ui/document/identity_text.h"
 #include "ui/document/study_document.h"
 #include "ui/loading/open_series.h"
@@ -111,9 +114,12 @@ SegmentTool::SegmentTool(DvrView* dvr, std::array<MprView*, 4> panes, QWidget* w
   }
 }
 
-SegmentTool::~SegmentTool() = default;
+SegmentTool::~SegmentTool() {
+  runner_.stop();  // the job ends (cancelled) before the members it reports to go
+}
 
 void SegmentTool::setSeries(std::shared_ptr<const OpenSeries> series) {
+  if (series != series_) discardPending("another series was opened");
   series_ = std::move(series);
   strokeMap_.reset();
   derived_.clear();  // quantities are of the series' values
@@ -122,6 +128,7 @@ void SegmentTool::setSeries(std::shared_ptr<const OpenSeries> series) {
 }
 
 void SegmentTool::setDocument(StudyDocument* document) {
+  if (document != document_) discardPending("another study was opened");
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
   if (document_) connect(document_, &StudyDocument::changed, this, &SegmentTool::syncFromDocument);
@@ -208,19 +215,11 @@ void SegmentTool::updateSurfaces() {
     if (it != derived_.end() && it->second.mask == s.mask) {
       d = it->second;
     } else {
-      d.mask = s.mask;
-      if (!s.mask->box.empty()) {
-        const segment::LabelMap map = labelMapOf(*s.mask);
-        segment::Mesh mesh = segment::labelSurface(map, 1, 0.5, &s.mask->box);
-        if (sameGrid(s.mask->grid, series_->data.volume->grid))
-          d.quantities = segment::measure(map, 1, series_->data.volume->view(), &mesh, &s.mask->box);
-        else
-          d.quantities.voxels = s.mask->voxelCount();  // on another grid: no values to read
-        auto surface = std::make_shared<picking::TriangleMesh>();
-        surface->verticesLps = std::move(mesh.verticesLps);
-        surface->triangles.assign(mesh.triangles.begin(), mesh.triangles.end());
-        d.surface = std::move(surface);
-      }
+      // Not made by a job (undo, redo, a session, a brush stroke): derived here. The pick
+      // builds the surface's hierarchy when it first needs it.
+      const core::VolumeView values = series_->data.volume->view();
+      d = deriveSegment(s.mask, labelMapOf(*s.mask), sameGrid(s.mask->grid, series_->data.volume->grid) ? &values : nullptr,
+                        false);
     }
     kept[s.id] = d;
   }
@@ -260,12 +259,13 @@ const segment::Quantities* SegmentTool::quantitiesAt(int row) const {
 
 int64_t SegmentTool::overlayPixels(int pane) const { return overlays_[size_t(pane)]->filledPixels(); }
 
+// The panes' overlays. The 3D view draws segments only as scene surfaces, which
+// surfacesChanged redraws: a frame here would be a second one (0.6 s with a liver's surface).
 void SegmentTool::scheduleRender() {
   if (renderPending_) return;
   renderPending_ = true;
   QTimer::singleShot(0, this, [this] {
     renderPending_ = false;
-    dvr_->render();
     for (MprView* p : panes_)
       if (p->isVisible()) p->vtkWidget()->renderWindow()->Render();
   });
@@ -300,13 +300,13 @@ bool SegmentTool::growAtDvr(const QPointF& logicalPos) {
                          "behind it; nothing grown").arg(untrustedText(series_->scene.surfaces[size_t(pick.surface)].name)), 8000);
     return false;
   }
-  try {
-    const BusyCursor busy;  // the grow and its overlays run on the GUI thread
-    return addGrown(segment::growFromPick(series_->scene, ray, pick), "Grow Segment");
-  } catch (const std::exception& e) {
-    emit message(QString("Segment: %1 - nothing grown").arg(e.what()), 6000);
-    return false;
-  }
+  // The scene copied as it is now (the worker must not read the live one, which the GUI thread
+  // edits); the series held alive while the job runs.
+  Pending p;
+  p.what = "Grow Segment";
+  return startJob(p, [series = series_, scene = series_->scene, ray, pick](const std::atomic<bool>* cancel) {
+    return growFromPickJob(scene, ray, pick, cancel);
+  });
 }
 
 bool SegmentTool::growAtSeed(const core::Vec3& seedLps) {
@@ -315,19 +315,135 @@ bool SegmentTool::growAtSeed(const core::Vec3& seedLps) {
     emit message("Segment: the seed lies outside the volume - nothing grown", 6000);
     return false;
   }
-  try {
-    const BusyCursor busy;
-    segment::GrowOptions options;
-    options.tf = &series_->scene.tf;
-    return addGrown(segment::grow(series_->scene.volume, seedLps, options), "Grow Segment");
-  } catch (const std::exception& e) {
-    emit message(QString("Segment: %1 - nothing grown").arg(e.what()), 6000);
-    return false;
-  }
+  Pending p;
+  p.what = "Grow Segment";  // as growAtDvr: the scene copied, the series held
+  return startJob(p, [series = series_, scene = series_->scene, seedLps](const std::atomic<bool>* cancel) {
+    return growJob(scene, seedLps, cancel);
+  });
 }
 
-bool SegmentTool::addGrown(segment::GrowResult grown, const QString& how) {
-  if (grown.voxels == 0) {
+// ---- the worker -------------------------------------------------------------------------
+
+bool SegmentTool::startJob(Pending pending, std::function<SegmentEdit(const std::atomic<bool>*)> job) {
+  if (pending_) {
+    emit message(QString("Segment: %1 is still running - wait for it, or press Cancel; nothing started")
+                     .arg(pending_->discarded ? "a cancelled edit" : pending_->what),
+                 6000);
+    return false;
+  }
+  pending.document = document_;
+  pending.series = series_.get();
+  const std::function<bool()> gate = jobGate_;
+  const bool started = runner_.start(
+      [this, job = std::move(job), gate]() -> JobRunner::Deliver {
+        const std::atomic<bool>* cancel = runner_.cancelFlag();
+        while (gate && !gate()) {
+          if (cancel->load()) throw segment::Cancelled();
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        auto result = std::make_shared<SegmentEdit>(job(cancel));
+        return [this, result] {
+          QMetaObject::invokeMethod(this, [this, result] { finishJob(result, {}); }, Qt::QueuedConnection);
+        };
+      },
+      [this](std::exception_ptr e) -> JobRunner::Deliver {
+        QString error;
+        try {
+          std::rethrow_exception(e);
+        } catch (const segment::Cancelled&) {
+          error = "cancelled";
+        } catch (const std::exception& x) {
+          error = QString::fromStdString(x.what());
+        }
+        return [this, error] {
+          QMetaObject::invokeMethod(this, [this, error] { finishJob(nullptr, error); }, Qt::QueuedConnection);
+        };
+      });
+  if (!started) return false;
+  pending_ = std::move(pending);
+  busyCursor_.emplace(Qt::BusyCursor);  // the window answers; the edit is on its way
+  if (!progress_) {
+    progress_ = new QProgressDialog(dvr_->window());
+    progress_->setObjectName("segmentProgress");
+    progress_->setWindowTitle("Segment");
+    progress_->setRange(0, 0);  // busy: the grow cannot tell how far it is
+    progress_->setWindowModality(Qt::NonModal);  // the panes stay usable
+    progress_->setAutoReset(false);
+    progress_->setAutoClose(false);
+    progress_->setMinimumDuration(std::numeric_limits<int>::max());  // shown by progressDelay_ only
+    progress_->reset();
+    connect(progress_, &QProgressDialog::canceled, this, &SegmentTool::cancelEdit);
+    progressDelay_ = new QTimer(this);
+    progressDelay_->setSingleShot(true);
+    progressDelay_->setInterval(1000);
+    connect(progressDelay_, &QTimer::timeout, this, [this] {
+      if (pending_ && !pending_->discarded) progress_->show();
+    });
+  }
+  const io::Volume& volume = *series_->data.volume;
+  progress_->setLabelText(QString("%1 on series %2...")
+                              .arg(pending_->what, untrustedText(volume.description.empty() ? volume.modality : volume.description)));
+  progressDelay_->start();
+  emit message(pending_->what + ": running (the window stays usable; Cancel in its dialog after a second)", 4000);
+  return true;
+}
+
+void SegmentTool::cancelEdit() {
+  if (!pending_ || pending_->discarded) return;
+  discardPending("cancelled");
+}
+
+void SegmentTool::discardPending(const QString& why) {
+  if (!pending_ || pending_->discarded) return;
+  pending_->discarded = true;
+  runner_.cancel();
+  if (progressDelay_) progressDelay_->stop();
+  if (progress_) progress_->hide();
+  emit message(QString("%1: %2 - nothing changed").arg(pending_->what, why), 6000);
+}
+
+void SegmentTool::finishJob(std::shared_ptr<SegmentEdit> result, const QString& error) {
+  if (!pending_) return;
+  // Never into a gesture another tool is drawing (it would become part of that step).
+  if (!pending_->discarded && document_ && document_->inGesture()) {
+    QTimer::singleShot(50, this, [this, result, error] { finishJob(result, error); });
+    return;
+  }
+  const Pending p = *pending_;
+  pending_.reset();
+  busyCursor_.reset();
+  progressDelay_->stop();
+  progress_->hide();
+  const BusyCursor wait;  // the commit draws the new surface on the GUI thread
+  bool committed = false;
+  if (p.discarded) {
+    // Its message was given when it was discarded.
+  } else if (p.document != document_ || p.series != series_.get() || !document_) {
+    emit message(p.what + ": the study or series changed meanwhile - discarded", 6000);  // setSeries discards first
+  } else if (!result) {
+    emit message(QString("Segment: %1 - nothing %2").arg(error, p.segmentId < 0 ? "grown" : "changed"), 6000);
+  } else if (p.segmentId < 0) {
+    committed = addGrown(*result, p.what);
+  } else if (result->changed == 0) {
+    emit message(p.what + ": nothing changed", 5000);
+  } else {
+    int row = -1;
+    for (int r = 0; r < count(); ++r)
+      if (segments_[size_t(r)].id == p.segmentId) row = r;
+    if (row < 0 || segments_[size_t(row)].mask != p.from) {
+      emit message(p.what + ": the segment was changed meanwhile - discarded", 6000);
+    } else {
+      derived_[p.segmentId] = result->derived;  // updateSurfaces keeps it: the same mask
+      commitMask(row, result->derived.mask, p.what);
+      emit message(QString("%1: %2 voxels changed").arg(p.what).arg(result->changed), 5000);
+      committed = true;
+    }
+  }
+  emit editFinished(committed);
+}
+
+bool SegmentTool::addGrown(const SegmentEdit& grown, const QString& how) {
+  if (grown.changed == 0) {
     emit message("Segment: nothing grew from there", 6000);
     return false;
   }
@@ -338,13 +454,14 @@ bool SegmentTool::addGrown(segment::GrowResult grown, const QString& how) {
   s.name = "Segment " + std::to_string(s.id);
   s.colour = segmentColour(s.id - 1);
   s.frameOfReferenceUid = frameOfReference();
-  s.mask = maskOf(grown.labels, 1, grown.box);
+  s.mask = grown.derived.mask;
+  derived_[s.id] = grown.derived;  // its surface and quantities, made by the job
   next.push_back(s);
   selected_ = int(next.size()) - 1;
   commit(next, how);
   selected_ = int(segments_.size()) - 1;
   emit segmentsChanged();
-  const double ml = grown.voxels * segment::voxelVolumeMm3(grown.labels.grid) / 1000.0;
+  const double ml = grown.changed * segment::voxelVolumeMm3(s.mask->grid) / 1000.0;
   emit message(QString("%1: %2 ml grown in [%3, %4]")
                    .arg(QString::fromStdString(s.name))
                    .arg(ml, 0, 'f', 2)
@@ -423,23 +540,18 @@ void SegmentTool::endStroke() {
 
 // ---- edits of the selected segment ------------------------------------------------------
 
-bool SegmentTool::editSelected(const QString& what,
-                               const std::function<int64_t(segment::LabelMap&, segment::Box&)>& edit) {
+bool SegmentTool::editSelected(const QString& what, const MaskEdit& edit) {
   if (!editable(selected_)) {
     emit message(what + ": select a segment on this series first", 5000);
     return false;
   }
-  const SegmentMask& mask = *segments_[size_t(selected_)].mask;
-  segment::LabelMap map = labelMapOf(mask);
-  segment::Box within = mask.box;
-  const int64_t changed = edit(map, within);
-  if (changed == 0) {
-    emit message(what + ": nothing changed", 5000);
-    return false;
-  }
-  commitMask(selected_, maskOf(map, 1, within), what);
-  emit message(QString("%1: %2 voxels changed").arg(what).arg(changed), 5000);
-  return true;
+  Pending p;
+  p.what = what;
+  p.segmentId = segments_[size_t(selected_)].id;
+  p.from = segments_[size_t(selected_)].mask;
+  return startJob(p, [series = series_, mask = p.from, edit](const std::atomic<bool>* cancel) {
+    return editJob(*mask, edit, series->data.volume->view(), cancel);
+  });
 }
 
 bool SegmentTool::growBy(double mm) {

@@ -5,7 +5,13 @@
 // grow makes a new segment. Paint (D) / Erase (E): a left drag in an MPR pane paints or
 // erases a ball of the brush radius (LPS mm) along the stroke into the selected segment (one
 // drag, one step). Grow/shrink by mm, smoothing, keep the largest island, rename, recolour
-// and delete act on the selected segment. Every edit is one undoable step of the study's
+// and delete act on the selected segment. A grow and the edits of the selected segment run on
+// a worker thread (ui/segment/segment_job) with their surface and quantities, under the busy
+// cursor, with a progress dialog and Cancel after a second; the window stays live meanwhile.
+// Their result is committed when it arrives, only to the document and series it was started on
+// (another series or study opened meanwhile discards it, as does Cancel) and only if the edited
+// segment is still as it was; one such edit at a time (a second is refused with a message).
+// Every edit is one undoable step of the study's
 // document (ui/document): each segment's mask is immutable and shared between the steps'
 // snapshots, an edit makes a new one (copy-on-write). Segments are drawn on a series in
 // their Frame of Reference only: their cut in every MPR pane (the picked plane's too) and
@@ -26,11 +32,16 @@
 
 #include "picking/surface.h"
 #include "segment/grow.h"
+#include "ui/busy_cursor.h"
+#include "ui/loading/job_runner.h"
+#include "ui/segment/segment_job.h"
 #include "segment/label_map.h"
 #include "segment/measure.h"
 #include "ui/segment/segment_state.h"
 
 class QAction;
+class QProgressDialog;
+class QTimer;
 class QWidget;
 
 namespace ui {
@@ -62,10 +73,18 @@ class SegmentTool : public QObject {
   void setBrushRadiusMm(double mm) { brushRadiusMm_ = mm; }
 
   // Grow: a new segment from the pick at a 3D-view click (WYSIWYP centre) or from a seed
-  // (LPS mm). false, saying why in message(): nothing visible, a seed outside the volume, ...
+  // (LPS mm). true: the grow runs (its result arrives later, see busy()); false, saying why in
+  // message(): nothing visible, a seed outside the volume, another edit still running, ...
   bool takeDvrClick(const QPointF& logicalPos);  // false: not in grow mode (click-to-slice)
   bool growAtDvr(const QPointF& logicalPos);
   bool growAtSeed(const core::Vec3& seedLps);
+  // A grow or an edit of the selected segment is running on the worker (or its result is on
+  // its way to the GUI thread); editFinished follows when it is over, committed or not.
+  bool busy() const { return pending_.has_value(); }
+  void cancelEdit();  // the running edit's result is discarded; the document stays as it is
+  // Tests: each job waits at its start until `open` returns true (polled; Cancel still
+  // works), so that what happens while one runs can be driven deterministically.
+  void setJobGate(std::function<bool()> open) { jobGate_ = std::move(open); }
 
   // The brush along a stroke: begin, each point, end (one step). Paints into the selected
   // segment (a new one when none is selected), erases from it.
@@ -73,7 +92,8 @@ class SegmentTool : public QObject {
   void strokeTo(const core::Vec3& lps);
   void endStroke();
 
-  // Edits of the selected segment; false when none is selected (or it is not on this series).
+  // Edits of the selected segment, on the worker as a grow is (true: it runs); false when none
+  // is selected (or it is not on this series) or another edit is running.
   bool growBy(double mm);  // < 0: shrink
   bool smooth(double sigmaMm);
   bool keepLargestIsland();
@@ -117,26 +137,36 @@ class SegmentTool : public QObject {
   void segmentsChanged();
   void surfacesChanged();  // sceneSurfaces() differs from what it was
   void message(const QString& text, int timeoutMs);
+  void editFinished(bool committed);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
-  struct Derived {
-    std::shared_ptr<const SegmentMask> mask;  // what it was computed for
-    segment::Quantities quantities;
-    std::shared_ptr<const picking::TriangleMesh> surface;  // null: no voxel
+  // The edit on the worker: what it was started on, to check before its result is committed.
+  struct Pending {
+    QString what;
+    StudyDocument* document = nullptr;
+    const OpenSeries* series = nullptr;  // held alive by the job
+    int segmentId = -1;                  // the edited segment; -1: a grow (a new segment)
+    std::shared_ptr<const SegmentMask> from;  // its mask when the edit started
+    bool discarded = false;                   // cancelled, or the series or study changed
   };
+  using Derived = SegmentDerived;
+  // Starts job on the worker (false, saying why, while another runs).
+  bool startJob(Pending pending, std::function<SegmentEdit(const std::atomic<bool>*)> job);
+  void finishJob(std::shared_ptr<SegmentEdit> result, const QString& error);
+  void discardPending(const QString& why);
   void syncFromDocument();
   void redrawPanes();
   void updateSurfaces();
   bool shown(int row) const { return onSeries(row) && segments_[size_t(row)].visible; }
   void scheduleRender();
-  bool addGrown(segment::GrowResult grown, const QString& how);
+  bool addGrown(const SegmentEdit& grown, const QString& how);
   // Replaces the selected segment's mask (a step, or the stroke's live update).
   void commitMask(int row, std::shared_ptr<const SegmentMask> mask, const QString& what);
   void commit(const std::vector<Segment>& next, const QString& what);
-  bool editSelected(const QString& what, const std::function<int64_t(segment::LabelMap&, segment::Box&)>& edit);
+  bool editSelected(const QString& what, const MaskEdit& edit);
   std::string frameOfReference() const;
   bool editable(int row) const;  // on the series and on its grid
 
@@ -163,6 +193,13 @@ class SegmentTool : public QObject {
   std::array<bool, 4> pressed_{};
   std::array<QPoint, 4> pressPos_{};
   bool renderPending_ = false;
+  // The worker (declared last: its destructor waits for the job before the members go).
+  std::optional<Pending> pending_;
+  std::function<bool()> jobGate_;
+  std::optional<BusyCursor> busyCursor_;
+  QProgressDialog* progress_ = nullptr;
+  QTimer* progressDelay_ = nullptr;  // the dialog shows after a second
+  JobRunner runner_;
 };
 
 }  // namespace ui
