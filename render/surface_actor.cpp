@@ -1,15 +1,85 @@
 #include "render/surface_actor.h"
 
 #include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 
-namespace render {
+#include <array>
+#include <cmath>
+#include <list>
+#include <mutex>
+#include <vector>
 
-vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh) {
+namespace render {
+namespace {
+
+void addVertexNormals(vtkPolyData& poly, const picking::TriangleMesh& mesh) {
+  std::vector<double> sum(3 * mesh.verticesLps.size(), 0.0);
+  for (const auto& t : mesh.triangles) {
+    const core::Vec3 &a = mesh.verticesLps[size_t(t[0])], &b = mesh.verticesLps[size_t(t[1])],
+                     &c = mesh.verticesLps[size_t(t[2])];
+    const core::Vec3 n = core::cross(b - a, c - a);
+    const double length = core::norm(n);
+    if (!(length > 0)) continue;  // a degenerate triangle adds nothing, as in vtkPolyDataNormals
+    for (int v : t)
+      for (int k = 0; k < 3; ++k) sum[3 * size_t(v) + size_t(k)] += n[k] / length;
+  }
+  auto normals = vtkSmartPointer<vtkFloatArray>::New();
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(static_cast<vtkIdType>(mesh.verticesLps.size()));
+  for (size_t i = 0; i < mesh.verticesLps.size(); ++i) {
+    const double* s = &sum[3 * i];
+    const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    const double f = length > 0 ? 1 / length : 0;
+    normals->SetTypedTuple(static_cast<vtkIdType>(i), std::array<float, 3>{float(s[0] * f), float(s[1] * f), float(s[2] * f)}.data());
+  }
+  poly.GetPointData()->SetNormals(normals);
+}
+
+class SmoothSurfaceCache {
+ public:
+  vtkSmartPointer<vtkPolyData> find(const std::shared_ptr<const picking::TriangleMesh>& mesh) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end();)
+      it = it->mesh.expired() ? entries_.erase(it) : std::next(it);
+    for (const Entry& e : entries_)
+      if (e.mesh.lock() == mesh) return e.poly;
+    return nullptr;
+  }
+  void keep(const std::shared_ptr<const picking::TriangleMesh>& mesh, vtkSmartPointer<vtkPolyData> poly) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    entries_.push_back({mesh, std::move(poly)});
+  }
+
+ private:
+  struct Entry {
+    std::weak_ptr<const picking::TriangleMesh> mesh;
+    vtkSmartPointer<vtkPolyData> poly;
+  };
+  std::mutex mutex_;
+  std::list<Entry> entries_;
+};
+
+SmoothSurfaceCache& smoothCache() {
+  static SmoothSurfaceCache cache;
+  return cache;
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> prepareSmoothSurface(const std::shared_ptr<const picking::TriangleMesh>& mesh) {
+  if (auto kept = smoothCache().find(mesh)) return kept;
+  auto poly = surfacePolyData(*mesh, true);  // outside the lock: it may take a while
+  smoothCache().keep(mesh, poly);
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh, bool normals) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.verticesLps.size()));
@@ -26,17 +96,14 @@ vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh) 
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetPolys(polys);
+  if (normals) addVertexNormals(*poly, mesh);
   return poly;
 }
 
 vtkSmartPointer<vtkActor> makeSurfaceActor(const picking::Surface& surface, const SurfaceLook& look) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   if (surface.mesh && look.smooth) {
-    auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
-    normals->SetInputData(surfacePolyData(*surface.mesh));
-    normals->SplittingOff();
-    normals->ConsistencyOff();  // keep the mesh's own orientation
-    mapper->SetInputConnection(normals->GetOutputPort());
+    mapper->SetInputData(prepareSmoothSurface(surface.mesh));  // the mesh's own orientation kept
   } else if (surface.mesh) {
     mapper->SetInputData(surfacePolyData(*surface.mesh));
   }

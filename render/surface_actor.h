@@ -7,12 +7,22 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <memory>
+
 #include "picking/surface.h"
 
 namespace render {
 
-// The mesh as polydata in LPS (world coordinates: the actor needs no user matrix).
-vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh);
+// The mesh as polydata in LPS (world coordinates: the actor needs no user matrix). normals:
+// with vertex normals, each the normalised sum of the unit normals of the triangles at the
+// vertex (what vtkPolyDataNormals computes without splitting or consistency: the same shading).
+vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh, bool normals = false);
+
+// Builds the mesh's smooth polydata (with normals) ahead, e.g. on the worker that made the mesh
+// (data objects only, no pipeline: safe off the GUI thread), and keeps it while the mesh lives
+// (a cache keyed by the mesh's weak pointer, under a mutex), so that makeSurfaceActor with
+// SurfaceLook::smooth builds nothing on the GUI thread. Returns it.
+vtkSmartPointer<vtkPolyData> prepareSmoothSurface(const std::shared_ptr<const picking::TriangleMesh>& mesh);
 
 struct SurfaceLook {
   bool lit = true;  // false: flat, unlit colour (ambient 1, diffuse 0): the consistency tests

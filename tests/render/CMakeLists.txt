@@ -2,7 +2,7 @@
 # included. Label unit: no display needed (VTK objects are configured, never rendered).
 sightline_add_test(NAME render_test LABELS unit TIMEOUT 120
   SOURCES vtk_adapter_test.cpp dvr_property_test.cpp mpr_geometry_test.cpp sample_quality_test.cpp
-          click_spot_test.cpp texture_partitions_test.cpp
+          click_spot_test.cpp texture_partitions_test.cpp surface_normals_test.cpp
   LIBS Sightline::render)
 sightline_vtk_autoinit(render_test)
 # What a view draws of a ruler or angle (render/measure_geometry; standard library only).

@@ -1,5 +1,6 @@
 #include "ui/segment/segment_job.h"
 
+#include "render/surface_actor.h"
 #include "segment/mesh.h"
 
 namespace ui {
@@ -23,7 +24,7 @@ SegmentEdit grown(segment::GrowResult g, const core::VolumeView& values, const s
 }  // namespace
 
 SegmentDerived deriveSegment(std::shared_ptr<const SegmentMask> mask, const segment::LabelMap& map,
-                             const core::VolumeView* values, bool preparePick, const Cancelled& cancelled) {
+                             const core::VolumeView* values, bool prepare, const Cancelled& cancelled) {
   const auto check = [&cancelled] {
     if (cancelled && cancelled()) throw segment::Cancelled();
   };
@@ -41,10 +42,12 @@ SegmentDerived deriveSegment(std::shared_ptr<const SegmentMask> mask, const segm
   surface->verticesLps = std::move(mesh.verticesLps);
   surface->triangles.assign(mesh.triangles.begin(), mesh.triangles.end());
   d.surface = std::move(surface);
-  if (preparePick) {
+  if (prepare) {
     picking::Surface s;
     s.mesh = d.surface;
     picking::prepareSurfaces({s});
+    check();
+    render::prepareSmoothSurface(d.surface);
   }
   return d;
 }

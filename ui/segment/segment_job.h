@@ -1,7 +1,7 @@
 // What a segment edit computes on the segment tool's worker thread (issue 24: nothing over
 // 100 ms on the GUI thread that could run on a worker): the grown or edited mask and what is
-// derived from it, its quantities and its surface, with the surface's pick hierarchy built
-// there too. A job reads only what it was handed (immutable masks and voxels, a copy of the
+// derived from it, its quantities and its surface, with the surface's pick hierarchy and its
+// polydata for the 3D view (vertex normals included) built there too. A job reads only what it was handed (immutable masks and voxels, a copy of the
 // scene), never the tool, the series' live scene or the document; the GUI thread commits
 // the result.
 #pragma once
@@ -31,10 +31,11 @@ struct SegmentDerived {
 using Cancelled = std::function<bool()>;
 
 // map: the mask as a label map (label 1). values: the series' voxels when the mask lies on
-// their grid (null: only the voxel count). preparePick: build the surface's pick hierarchy
-// now (picking::prepareSurfaces keeps it while the surface lives), as a worker does.
+// their grid (null: only the voxel count). prepare: build the surface's pick hierarchy and its
+// smooth polydata now (picking::prepareSurfaces, render::prepareSmoothSurface: each kept while
+// the surface lives), as a worker does.
 SegmentDerived deriveSegment(std::shared_ptr<const SegmentMask> mask, const segment::LabelMap& map,
-                             const core::VolumeView* values, bool preparePick, const Cancelled& cancelled = {});
+                             const core::VolumeView* values, bool prepare, const Cancelled& cancelled = {});
 
 struct SegmentEdit {
   SegmentDerived derived;      // derived.mask: the new mask

@@ -216,7 +216,7 @@ void SegmentTool::updateSurfaces() {
       d = it->second;
     } else {
       // Not made by a job (undo, redo, a session, a brush stroke): derived here. The pick
-      // builds the surface's hierarchy when it first needs it.
+      // builds the surface's hierarchy when it first needs it, the 3D view its polydata.
       const core::VolumeView values = series_->data.volume->view();
       d = deriveSegment(s.mask, labelMapOf(*s.mask), sameGrid(s.mask->grid, series_->data.volume->grid) ? &values : nullptr,
                         false);
