@@ -4,11 +4,16 @@
 // frame), the histogram alone, a new DVR pipeline's first frame (VTK's CPU ray caster builds
 // its gradient and shading tables inside Render) beside its next frame, a preset change, and
 // a segment grow from a seed in the liver (segment::grow alone, and the whole click in the
-// window). Medians of --repeats, a new window each. Needs an X display.
+// window: it runs on the segment tool's worker, so beside its total time, until the frame with
+// its surface, the GUI thread's longest stall while it runs and its time in stalls over 100 ms,
+// seen by a 10 ms timer). Medians of --repeats, a new window each. Needs an X display.
 //   bench_gui_thread [--dims 512,512,140] [--repeats 3] [--renderer auto|gpu|cpu]
 #include <QApplication>
 #include <QSurfaceFormat>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTest>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <algorithm>
 #include <array>
@@ -85,7 +90,7 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "voxelizing the demo anatomy at %d x %d x %d...\n", dims[0], dims[1], dims[2]);
   const auto volume = ui::volumeFromVoxels(
       phantom::voxelize(phantom::demoAnatomy(), phantom::demoFieldOfView(dims), options), "CT", "benchmark CT");
-  std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs;
+  std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs, stallMs, stalledMs;
   for (int r = 0; r < repeats; ++r) {
     // A new window each time: the study's document (and its grown segment) starts empty.
     ui::MainWindow window;
@@ -126,18 +131,41 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     const segment::GrowResult alone = segment::grow(window.series()->scene.volume, seed, options);
     growAloneMs.push_back(msSince(t0));
+    // The GUI thread's stalls: the gaps between a 10 ms timer's ticks, from the click on.
+    double longest = 0, stalled = 0;
+    QElapsedTimer sinceTick;
+    QTimer ticker;
+    QObject::connect(&ticker, &QTimer::timeout, [&] {
+      const double gap = double(sinceTick.restart());
+      longest = std::max(longest, gap);
+      if (gap > 100) stalled += gap;
+    });
+    ticker.start(10);
+    sinceTick.start();
     t0 = Clock::now();
-    const bool grown = window.segmentTool()->growAtSeed(seed);
+    QEventLoop untilCommitted;  // blocks in the event loop (no spinning beside the worker)
+    QObject::connect(window.segmentTool(), &ui::SegmentTool::editFinished, &untilCommitted, &QEventLoop::quit);
+    const bool started = window.segmentTool()->growAtSeed(seed);
+    if (started) untilCommitted.exec();
     finish(dvr);
     growMs.push_back(msSince(t0));
-    if (!grown || alone.voxels == 0) std::fprintf(stderr, "warning: the grow seed grew nothing\n");
+    QApplication::processEvents();  // the frame's own events (a stall too)
+    const double gap = double(sinceTick.elapsed());
+    longest = std::max(longest, gap);
+    if (gap > 100) stalled += gap;
+    stallMs.push_back(longest);
+    stalledMs.push_back(stalled);
+    if (!started || window.segmentTool()->count() != 1 || alone.voxels == 0)
+      std::fprintf(stderr, "warning: the grow seed grew nothing\n");
   }
   std::printf("renderer: %s (%s); volume %d x %d x %d int16\n", render::rendererName(decision.renderer).c_str(),
               decision.reason.c_str(), dims[0], dims[1], dims[2]);
   std::printf("| open series (all) | histogram | new pipeline's first frame | its next frame | preset change | "
-              "segment::grow alone | segment grow in the window (surface, quantities, overlays, frame) |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- |\n");
-  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs), median(histogramMs),
-              median(firstFrameMs), median(stillFrameMs), median(presetMs), median(growAloneMs), median(growMs));
+              "segment::grow alone | segment grow in the window (surface, quantities, overlays, frame) | "
+              "GUI thread's longest stall during it | its time in stalls over 100 ms |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs),
+              median(histogramMs), median(firstFrameMs), median(stillFrameMs), median(presetMs), median(growAloneMs),
+              median(growMs), median(stallMs), median(stalledMs));
   return 0;
 }
