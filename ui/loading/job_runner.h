@@ -1,6 +1,6 @@
 // One job at a time on its own QThread, for the workers that keep slow work off the GUI
-// thread (ui/loading/load_worker, ui/pacs/pacs_worker). The job returns what to deliver (emitting the
-// owner's signals, which Qt queues to the GUI thread); an exception it throws is mapped by
+// thread (ui/loading/load_worker, ui/pacs/pacs_worker, ui/segment/segment_tool). The job returns
+// what to deliver (emitting the owner's signals, or a call queued to the GUI thread); an exception it throws is mapped by
 // the owner's own handler, because each worker has its own cancel exception and its own
 // failure signal. The result is delivered after the job counts as done, so a slot may start
 // the next job at once.
