@@ -286,6 +286,43 @@ TEST_F(SegmentGuiTest, CancelAndAnotherStudyOrSeriesDiscardTheRunningGrow) {
   EXPECT_EQ(history().index(), steps);
 }
 
+// An edit of the selected segment runs on the worker too; the segment recoloured meanwhile (its
+// voxels the same) takes the edit, one changed by a brush stroke meanwhile does not.
+TEST_F(SegmentGuiTest, AnEditIsCommittedOnlyIfItsSegmentsVoxelsAreStillThoseItStartedFrom) {
+  open("A");
+  showCentralAxialSlice();
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
+  std::atomic<bool> gateOpen{false};
+  tool().setJobGate([&gateOpen] { return gateOpen.load(); });
+  const Voxels sphere = voxels(0);
+  const int64_t sphereVoxels = count(0);
+  ASSERT_TRUE(tool().growBy(3));
+  tool().recolour(0, {10, 200, 30});
+  int steps = history().index();
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
+  EXPECT_EQ(history().index(), steps + 1);
+  EXPECT_GT(count(0), sphereVoxels) << "the grow by 3 mm was not committed";
+  EXPECT_EQ(tool().segmentAt(0).colour, (std::array<uint8_t, 3>{10, 200, 30}));
+  history().undo();
+  QApplication::processEvents();
+  EXPECT_TRUE(voxels(0) == sphere);
+
+  gateOpen = false;
+  ASSERT_TRUE(tool().growBy(3));
+  tool().setBrushRadiusMm(5);
+  tool().paintAction()->trigger();
+  stroke({Vec3{-25, -50, 35}});
+  tool().setMode(SegmentTool::Mode::None);
+  const Voxels painted = voxels(0);
+  steps = history().index();
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentEdit(*window));
+  EXPECT_EQ(history().index(), steps) << "an edit of voxels that changed meanwhile was committed";
+  EXPECT_TRUE(voxels(0) == painted);
+  EXPECT_TRUE(window->statusBar()->currentMessage().contains("changed meanwhile")) << window->statusBar()->currentMessage().toStdString();
+}
+
 // Closing the window while a grow runs (held at its start, or mid-grow) neither hangs nor
 // touches freed memory (MALLOC_PERTURB_ in this test's environment).
 TEST_F(SegmentGuiTest, ClosingTheWindowWhileAGrowRunsEndsCleanly) {
