@@ -5,40 +5,35 @@
 #include <vtkObjectFactory.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
-#include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
 #include <cstring>
 
-#include "render/shading_normals.h"
-
 namespace render {
 
 vtkStandardNewMacro(CpuRayCaster);
-
-CpuRayCaster::~CpuRayCaster() {
-  if (pending_.valid()) pending_.wait();  // the worker reads the input the superclass releases
-}
 
 void CpuRayCaster::prepareNormals() {
   vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
   if (!input) return;
   const vtkMTimeType time = input->GetMTime();
-  if ((installedFor_ == input && installedTime_ == time) ||
-      (pending_.valid() && pendingFor_ == input && pendingTime_ == time))
-    return;
+  if ((installedFor_ == input && installedTime_ == time) || (job_ && jobFor_ == input && jobTime_ == time)) return;
   const std::optional<ShadingNormalsInput> voxels = shadingNormalsInput(*input);
   if (!voxels) return;
-  if (pending_.valid()) pending_.wait();
-  pendingFor_ = input;
-  pendingTime_ = time;
-  const int runs = GetNumberOfThreads();
-  vtkDirectionEncoder* encoder = DirectionEncoder;
-  vtkSmartPointer<vtkImageData> keep = input;  // its voxels stay while the worker reads them
-  pending_ = std::async(std::launch::async, [keep, voxels, runs, encoder] {
-    return computeShadingNormals(*voxels, runs, *encoder);
-  });
+  job_ = std::make_shared<ShadingNormalsJob>(*voxels, GetNumberOfThreads());
+  jobFor_ = input;
+  jobTime_ = time;
+}
+
+void CpuRayCaster::adoptNormals(const std::shared_ptr<ShadingNormalsJob>& job) {
+  vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
+  if (!input || !job) return;
+  const std::optional<ShadingNormalsInput> voxels = shadingNormalsInput(*input);
+  if (!voxels || !job->isFor(*voxels, GetNumberOfThreads())) return;
+  job_ = job;
+  jobFor_ = input;
+  jobTime_ = input->GetMTime();
 }
 
 // VTK 9.1's test in UpdateGradients: a gradient opacity other than the constant 1.
@@ -54,7 +49,11 @@ void CpuRayCaster::Render(vtkRenderer* renderer, vtkVolume* volume) {
   if (input && ownNormalsServe(volume)) {
     if (volume->GetProperty()->GetShade() && !(installedFor_ == input && installedTime_ == input->GetMTime())) {
       prepareNormals();
-      installNormals(pending_.get());
+      std::unique_ptr<unsigned short[]> normals = job_->take();
+      job_.reset();
+      if (!normals)  // an adopted job another mapper took first
+        normals = computeShadingNormals(*shadingNormalsInput(*input), GetNumberOfThreads(), *DirectionEncoder);
+      installNormals(std::move(normals));
     }
     if (installedFor_ == input) {
       // PerVolumeInitialization moves CurrentScalars to PreviousScalars before it reads the
@@ -87,8 +86,8 @@ void CpuRayCaster::installNormals(std::unique_ptr<unsigned short[]> normals) {
   for (int z = 0; z < dim[2]; ++z) GradientMagnitude[z] = ContiguousGradientMagnitude;
   SavedGradientsInput = input;
   SavedGradientsMTime.Modified();
-  installedFor_ = pendingFor_;
-  installedTime_ = pendingTime_;
+  installedFor_ = jobFor_;
+  installedTime_ = jobTime_;
 }
 
 // As vtkFixedPointVolumeRayCastMapper::ComputeGradients frees the previous tables.

@@ -9,13 +9,15 @@
 // gradients up to date and builds none; with gradient opacity asked for, or data VTK's
 // one-component path does not cover, it builds its own as before.
 //
-// The normals can be computed ahead, off the GUI thread (prepareNormals), while the window
-// still sets up the panes; the first Render then only waits for what is left of that work.
+// The normals can be computed ahead, off the GUI thread (prepareNormals, or a job started
+// when the volume was loaded: adoptNormals), while the window still sets up; the first
+// Render then only waits for what is left of that work.
 #pragma once
 #include <vtkFixedPointVolumeRayCastMapper.h>
 
-#include <future>
 #include <memory>
+
+#include "render/shading_normals.h"
 
 namespace render {
 
@@ -27,6 +29,8 @@ class CpuRayCaster : public vtkFixedPointVolumeRayCastMapper {
   // Starts computing the normals of the current input on a worker thread (once per input
   // and modification). The input's voxels must not change until the next Render.
   void prepareNormals();
+  // Takes a job started elsewhere for these voxels (ignored when it is for others, or taken).
+  void adoptNormals(const std::shared_ptr<ShadingNormalsJob>& job);
   // Installs the normals (waiting for prepareNormals' work) when this frame shades without
   // gradient opacity, then renders as VTK does.
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
@@ -35,16 +39,16 @@ class CpuRayCaster : public vtkFixedPointVolumeRayCastMapper {
 
  protected:
   CpuRayCaster() = default;
-  ~CpuRayCaster() override;
+  ~CpuRayCaster() override = default;
 
  private:
   bool ownNormalsServe(vtkVolume* volume);
   void installNormals(std::unique_ptr<unsigned short[]> normals);
   void freeGradientTables();
 
-  std::future<std::unique_ptr<unsigned short[]>> pending_;
-  vtkImageData* pendingFor_ = nullptr;  // the input pending_ computes for, at pendingTime_
-  vtkMTimeType pendingTime_ = 0;
+  std::shared_ptr<ShadingNormalsJob> job_;
+  vtkImageData* jobFor_ = nullptr;  // the input job_ computes for, at jobTime_
+  vtkMTimeType jobTime_ = 0;
   vtkImageData* installedFor_ = nullptr;  // the input the installed tables were made from
   vtkMTimeType installedTime_ = 0;
 };

@@ -2,8 +2,12 @@
 
 #include <vtkDataArray.h>
 #include <vtkDirectionEncoder.h>
+#include <vtkMultiThreader.h>
 #include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphericalDirectionEncoder.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -97,6 +101,18 @@ std::optional<ShadingNormalsInput> shadingNormalsInput(vtkImageData& image) {
   return input;
 }
 
+std::optional<ShadingNormalsInput> shadingNormalsInput(const io::Volume& volume) {
+  if (volume.type != core::VoxelType::Int16 || !volume.data()) return std::nullopt;  // float: VTK's own
+  ShadingNormalsInput input;
+  input.voxels = volume.data();
+  input.scalarType = VTK_SHORT;
+  for (int a = 0; a < 3; ++a) {
+    input.dims[a] = static_cast<int>(volume.grid.dims[size_t(a)]);
+    input.spacing[a] = volume.grid.spacingMm[size_t(a)];
+  }
+  return input;
+}
+
 std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInput& input, int runs,
                                                         vtkDirectionEncoder& encoder) {
   const int* dim = input.dims;
@@ -120,5 +136,26 @@ std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInpu
   }
   return out;
 }
+
+ShadingNormalsJob::ShadingNormalsJob(const ShadingNormalsInput& input, int runs) : input_(input), runs_(runs) {
+  table_ = std::async(std::launch::async, [input, runs] {
+    // The mapper's encoder is of this class; its encoding is a fixed function of the direction.
+    auto encoder = vtkSmartPointer<vtkSphericalDirectionEncoder>::New();
+    return computeShadingNormals(input, runs, *encoder);
+  });
+}
+
+ShadingNormalsJob::~ShadingNormalsJob() {
+  if (table_.valid()) table_.wait();
+}
+
+bool ShadingNormalsJob::isFor(const ShadingNormalsInput& input, int runs) const {
+  return table_.valid() && runs == runs_ && input.voxels == input_.voxels && input.scalarType == input_.scalarType &&
+         std::equal(input.dims, input.dims + 3, input_.dims) && std::equal(input.spacing, input.spacing + 3, input_.spacing);
+}
+
+std::unique_ptr<unsigned short[]> ShadingNormalsJob::take() { return table_.valid() ? table_.get() : nullptr; }
+
+int defaultShadingRuns() { return vtkMultiThreader::GetGlobalDefaultNumberOfThreads(); }
 
 }  // namespace render

@@ -11,8 +11,11 @@
 #include <vtkImageData.h>
 #include <vtkType.h>
 
+#include <future>
 #include <memory>
 #include <optional>
+
+#include "io/volume.h"
 
 class vtkDirectionEncoder;
 
@@ -29,10 +32,35 @@ struct ShadingNormalsInput {
 // Null unless VTK computes `image`'s normals this way: one component of (unsigned) char or short.
 std::optional<ShadingNormalsInput> shadingNormalsInput(vtkImageData& image);
 
+// The same for a volume before it is wrapped (render::wrapVolume gives an image with this key).
+std::optional<ShadingNormalsInput> shadingNormalsInput(const io::Volume& volume);
+
 // One encoded direction per voxel, x fastest. `runs` is the mapper's thread count, which
 // decides VTK's split of the slices; the work runs on that many threads. `encoder` must be
 // the mapper's (its encoding is a pure function, safe to call from several threads).
 std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInput& input, int runs,
                                                         vtkDirectionEncoder& encoder);
+
+// Those normals computed on a thread of their own, for one set of voxels (which must stay
+// unchanged and alive until take) and one split into runs, with VTK's spherical encoding.
+class ShadingNormalsJob {
+ public:
+  ShadingNormalsJob(const ShadingNormalsInput& input, int runs);
+  ~ShadingNormalsJob();  // waits for the thread
+  ShadingNormalsJob(const ShadingNormalsJob&) = delete;
+  ShadingNormalsJob& operator=(const ShadingNormalsJob&) = delete;
+
+  bool isFor(const ShadingNormalsInput& input, int runs) const;
+  // The table, waiting for it; once (null afterwards).
+  std::unique_ptr<unsigned short[]> take();
+
+ private:
+  ShadingNormalsInput input_;
+  int runs_;
+  std::future<std::unique_ptr<unsigned short[]>> table_;
+};
+
+// VTK's default thread count, which the CPU ray caster splits the slices by.
+int defaultShadingRuns();
 
 }  // namespace render

@@ -22,6 +22,7 @@
 
 #include "render/cpu_ray_caster.h"
 #include "render/shading_normals.h"
+#include "render/vtk_volume.h"
 
 namespace {
 
@@ -188,6 +189,38 @@ TEST(CpuRayCaster, GradientOpacityGetsVtksFullTablesAndBackAgain) {
   const Shot again = draw(ours, image, -1024, 1500, false, 2);
   EXPECT_TRUE(ours->drawsWithOwnNormals());
   EXPECT_EQ(differingPixels(again, plain), 0u);
+}
+
+// A job started on the loaded volume, before it is wrapped for VTK, is what the first frame
+// draws with; a job for other voxels is passed over.
+TEST(CpuRayCaster, NormalsStartedOnTheLoadedVolumeAreTakenByTheFirstFrame) {
+  vtkSmartPointer<vtkImageData> image = phantom<short>(VTK_SHORT, -1024, 1500);
+  auto volume = std::make_shared<io::Volume>();
+  volume->grid.dims = {41, 33, 23};
+  volume->grid.spacingMm = {0.7, 0.9, 2.5};
+  const short* v = static_cast<const short*>(image->GetScalarPointer());
+  volume->int16Voxels.assign(v, v + 41 * 33 * 23);
+  render::VtkVolume data = render::wrapVolume(volume);
+  const auto key = render::shadingNormalsInput(*volume);
+  ASSERT_TRUE(key);
+  auto job = std::make_shared<render::ShadingNormalsJob>(*key, 2);
+  auto other = std::make_shared<render::ShadingNormalsJob>(*render::shadingNormalsInput(*image), 2);
+  EXPECT_FALSE(other->isFor(*render::shadingNormalsInput(*data.image), 2)) << "another copy of the voxels";
+  EXPECT_TRUE(job->isFor(*render::shadingNormalsInput(*data.image), 2));
+  EXPECT_FALSE(job->isFor(*render::shadingNormalsInput(*data.image), 3)) << "another split of the slices";
+
+  auto ours = vtkSmartPointer<render::CpuRayCaster>::New();
+  ours->SetInputData(data.image);
+  ours->SetNumberOfThreads(2);
+  ours->adoptNormals(other);  // passed over
+  ours->adoptNormals(job);
+  const Shot shot = draw(ours, data.image, -1024, 1500, false, 2);
+  EXPECT_FALSE(job->isFor(*key, 2)) << "the frame did not take the job's table";
+  EXPECT_TRUE(other->isFor(*render::shadingNormalsInput(*image), 2)) << "the other job was taken";
+  auto vtkOwn = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  const Shot reference = draw(vtkOwn, data.image, -1024, 1500, false, 2);
+  EXPECT_EQ(shot.normals, reference.normals);
+  EXPECT_EQ(differingPixels(shot, reference), 0u);
 }
 
 TEST(CpuRayCaster, NormalsPreparedAheadAndAfterAnEditMatchVtks) {
