@@ -37,6 +37,8 @@ sightline_library(NAME ui SOURCES
   # loading a folder or the demo
   loading/recent_folders.cpp
   loading/load_worker.cpp
+  loading/folder_listing.cpp        # a folder's listing and the series that opens unasked
+  loading/folder_prefetch.cpp       # the command line's folder read from process start
   loading/open_series.cpp
   loading/demo_volume.cpp
   # the 3D view and the MPR panes

@@ -41,6 +41,8 @@
 #include "ui/freed_heap.h"
 #include "ui/help_text.h"
 #include "ui/loading/demo_volume.h"
+#include "ui/loading/folder_listing.h"
+#include "ui/loading/folder_prefetch.h"
 #include "ui/loading/load_worker.h"
 #include "ui/loading/open_series.h"
 #include "ui/loading/recent_folders.h"
@@ -619,6 +621,8 @@ void MainWindow::connectLoader() {
 
 bool MainWindow::loading() const { return loader_->busy(); }
 
+void MainWindow::setFolderPrefetch(std::unique_ptr<FolderPrefetch> prefetch) { loader_->setPrefetch(std::move(prefetch)); }
+
 void MainWindow::openFolder(const QString& path) {
   if (loader_->busy()) {
     statusBar()->showMessage("Still loading; cancel first to open another folder", 5000);
@@ -638,9 +642,7 @@ void MainWindow::chooseAndLoad(const QString& path, const std::vector<io::Series
     showLoadError(QString("no image series in %1").arg(path), path);
     return;
   }
-  size_t chosen = 0;
-  for (size_t i = 1; i < series.size(); ++i)
-    if (series[i].images > series[chosen].images) chosen = i;
+  size_t chosen = largestSeries(series);
   if (!pendingSeriesUid_.isEmpty()) {  // a session names its series
     const QString uid = pendingSeriesUid_;
     pendingSeriesUid_.clear();

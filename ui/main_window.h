@@ -43,6 +43,7 @@ class CutTools;
 class CropBoxPanes;
 class TraceTool;
 class DvrView;
+class FolderPrefetch;
 class LoadWorker;
 class MeasureTool;
 class MprView;
@@ -72,6 +73,9 @@ class MainWindow : public QMainWindow {
   bool loading() const;
   // For scripted starts: take the series with the most images instead of asking.
   void setChooseSeriesAutomatically(bool automatic) { chooseSeriesAutomatically_ = automatic; }
+  // What app/gui/main.cpp began reading before the window existed (ui/loading/folder_prefetch):
+  // the first openFolder of that folder takes it instead of reading the folder again.
+  void setFolderPrefetch(std::unique_ptr<FolderPrefetch> prefetch);
 
   // Click-to-slice, exactly as a click at logicalPos (Qt logical pixels) in the 3D view.
   void clickDvr(const QPointF& logicalPos);

@@ -9,12 +9,15 @@
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "picking/transfer_function.h"
 #include "render/renderer_choice.h"
 #include "ui/document/session_file.h"
+#include "ui/loading/folder_prefetch.h"
 #include "ui/main_window.h"
 #include "ui/rendering/rendering_panel.h"
 #include "ui/rendering/tf_file.h"
@@ -183,6 +186,11 @@ int main(int argc, char** argv) {
   sinceStart.start();
   Options options;
   if (const auto code = parse(argc, argv, options)) return *code;
+  const bool scripted = !options.screenshot.isEmpty();
+  // The folder is read on a worker while Qt, the GL probe and the window start (issue 24).
+  std::unique_ptr<ui::FolderPrefetch> prefetch;
+  if (!options.folder.isEmpty() && options.session.isEmpty())
+    prefetch = std::make_unique<ui::FolderPrefetch>(options.folder, scripted);
 
   // Must precede QApplication so every QVTKOpenGLNativeWidget gets a matching GL context.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
@@ -194,7 +202,7 @@ int main(int argc, char** argv) {
   ui::setRendererChoice(options.renderer);
   ui::rendererDecision();  // decided (and logged) before the first series opens
   ui::MainWindow window;
-  const bool scripted = !options.screenshot.isEmpty();
+  window.setFolderPrefetch(std::move(prefetch));
   if (scripted) {
     window.setChooseSeriesAutomatically(true);
     runScripted(app, window, options);

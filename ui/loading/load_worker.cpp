@@ -2,7 +2,10 @@
 
 #include <QMetaType>
 #include <exception>
+#include <optional>
 #include <utility>
+
+#include "ui/loading/folder_listing.h"
 
 Q_DECLARE_METATYPE(std::vector<io::SeriesInfo>)
 Q_DECLARE_METATYPE(std::shared_ptr<const io::Volume>)
@@ -45,17 +48,13 @@ bool LoadWorker::start(const QString& what, JobRunner::Job job) {
 }
 
 bool LoadWorker::scan(const QString& path) {
-  return start(QString("While scanning the folder:\n%1").arg(path), [this, path]() -> JobRunner::Deliver {
-    StudyListing listing;
-    listing.series = io::scanFolder(path.toStdString(), progressReporter("Scanning"), &listing.objects);
-    for (const io::SeriesInfo& s : listing.series) {
-      io::Thumbnail t;
-      try {
-        if (!s.colour && !runner_.cancelRequested()) t = io::thumbnail(s);
-      } catch (const std::exception&) {  // no preview; the series itself may still load
-      }
-      listing.thumbnails.push_back(std::move(t));
-    }
+  if (busy()) return false;
+  if (prefetch_ && !prefetch_->isFor(path)) prefetch_.reset();  // another folder: not read twice at once
+  return start(QString("While scanning the folder:\n%1").arg(path), [this, path, prefetch = prefetch_]() -> JobRunner::Deliver {
+    const io::Progress progress = progressReporter("Scanning");
+    std::optional<StudyListing> taken = prefetch ? prefetch->takeListing(progress) : std::nullopt;
+    StudyListing listing = taken ? std::move(*taken)
+                                 : listFolder(path.toStdString(), progress, [this] { return runner_.cancelRequested(); });
     return [this, path, listing] {
       emit listed(path, listing);
       emit scanned(path, listing.series);
@@ -64,12 +63,17 @@ bool LoadWorker::scan(const QString& path) {
 }
 
 bool LoadWorker::load(const io::SeriesInfo& series, const QString& label) {
+  if (busy()) return false;
+  std::shared_ptr<FolderPrefetch> prefetch = std::move(prefetch_);  // offered to this one load only
+  if (prefetch && !prefetch->isFor(label)) prefetch.reset();
   const QString what = QString("While loading series %1 (%2 images) from:\n%3")
                            .arg(QString::fromStdString(series.uid))
                            .arg(series.images)
                            .arg(label);
-  return start(what, [this, series, label]() -> JobRunner::Deliver {
-    std::shared_ptr<const io::Volume> volume = io::loadSeries(series, progressReporter("Loading"));
+  return start(what, [this, series, label, prefetch]() -> JobRunner::Deliver {
+    const io::Progress progress = progressReporter("Loading");
+    std::shared_ptr<const io::Volume> volume = prefetch ? prefetch->takeVolume(series.uid, progress) : nullptr;
+    if (!volume) volume = io::loadSeries(series, progress);
     return [this, volume, label] { emit loaded(volume, label); };
   });
 }

@@ -1,13 +1,16 @@
 // Loads DICOM folders off the GUI thread: scan a folder, then load one series, reporting
 // progress and honouring Cancel. Results come back as queued signals on the GUI thread;
-// one job at a time.
+// one job at a time. A start-up prefetch (ui/loading/folder_prefetch), when given, answers
+// the first scan of its folder and the load after it with what it read already.
 #pragma once
 #include <QObject>
 #include <QString>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "io/series.h"
+#include "ui/loading/folder_prefetch.h"
 #include "ui/loading/job_runner.h"
 #include "ui/series/study_listing.h"
 
@@ -24,6 +27,9 @@ class LoadWorker : public QObject {
   bool scan(const QString& path);
   bool load(const io::SeriesInfo& series, const QString& label);
   void cancel() { runner_.cancel(); }
+  // Held until the next scan, which takes it when it is for the same folder (else it is
+  // dropped, its reading cancelled), and the load after that scan, whatever it loads.
+  void setPrefetch(std::unique_ptr<FolderPrefetch> prefetch) { prefetch_ = std::move(prefetch); }
 
  signals:
   void progress(double fraction, const QString& stage);
@@ -39,6 +45,7 @@ class LoadWorker : public QObject {
   io::Progress progressReporter(const QString& stage);
 
   JobRunner runner_;
+  std::shared_ptr<FolderPrefetch> prefetch_;  // shared with the job that takes it
 };
 
 }  // namespace ui
