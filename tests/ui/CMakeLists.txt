@@ -156,3 +156,10 @@ sightline_add_test(NAME interactive_quality_test LABELS gui TIMEOUT 300
   SOURCES interactive_quality_test.cpp workstation_fixture.cpp mpr_test_support.cpp
   LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
 sightline_vtk_autoinit(interactive_quality_test)
+# The start-up prefetch (issue 24): the window takes what ui/loading/folder_prefetch read at
+# process start; the same volume as the normal path, the files opened once (inotify counts),
+# Cancel, the same errors, another folder ignoring it, closing while it reads.
+sightline_add_test(NAME folder_prefetch_test LABELS gui TIMEOUT 300
+  SOURCES folder_prefetch_test.cpp workstation_fixture.cpp
+  LIBS Sightline::ui Sightline::phantom sightline_test_gui Qt5::Test)
+sightline_vtk_autoinit(folder_prefetch_test)
