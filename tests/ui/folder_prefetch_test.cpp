@@ -9,6 +9,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -18,11 +19,13 @@
 #include <QTest>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
 #include "tests/ui/study_series.h"
 #include "tests/ui/workstation_fixture.h"
+#include "ui/loading/folder_listing.h"
 #include "ui/loading/folder_prefetch.h"
 #include "ui/series/series_browser.h"
 
@@ -202,6 +205,37 @@ TEST_F(PrefetchTest, ScriptedRunTakesTheChosenSeriesAndListsTheStudy) {
   expectSameVolume(*normal, *window->series()->data.volume);
   EXPECT_EQ(window->seriesBrowser()->table()->rowCount(), normalRows);
   EXPECT_TRUE(window->seriesBrowser()->isVisible());
+}
+
+// Several series and no automatic choice: the reader will be asked, so only the scan is read
+// ahead. Truth: the opens of the listing alone (ui::listFolder), and the window's normal path.
+TEST_F(PrefetchTest, WhereTheReaderIsAskedOnlyTheScanIsPrefetched) {
+  QTemporaryDir tmp;
+  const QString folder = tmp.path() + "/study";
+  QDir().mkpath(folder);
+  for (const char* which : {"A", "B"}) {
+    const QDir source(studytest::seriesFolder(which));
+    for (const QString& name : source.entryList(QDir::Files))
+      ASSERT_TRUE(QFile::copy(source.filePath(name), folder + "/" + which + "_" + name));
+  }
+  OpenCounter opens(folder);
+  const ui::StudyListing truth = ui::listFolder(QFileInfo(folder).absoluteFilePath().toStdString(), {}, [] { return false; });
+  ASSERT_EQ(truth.series.size(), 2u);
+  const int listingOpens = opens.count();
+  opens.reset();
+  ui::FolderPrefetch prefetch(folder, false);
+  const std::optional<ui::StudyListing> listing = prefetch.takeListing({});
+  ASSERT_TRUE(listing.has_value());
+  ASSERT_EQ(listing->series.size(), truth.series.size());
+  for (size_t i = 0; i < truth.series.size(); ++i) {
+    EXPECT_EQ(listing->series[i].uid, truth.series[i].uid);
+    EXPECT_EQ(listing->series[i].files, truth.series[i].files);
+    EXPECT_EQ(listing->thumbnails[i].pixels, truth.thumbnails[i].pixels);
+  }
+  // It loaded nothing (returns once its thread is done), so it read what the listing reads.
+  EXPECT_EQ(prefetch.takeVolume(listing->series[0].uid, {}), nullptr);
+  EXPECT_EQ(opens.count(), listingOpens);
+  EXPECT_FALSE(prefetch.takeListing({}).has_value()) << "the listing is given once";
 }
 
 TEST_F(PrefetchTest, CancelDuringThePrefetchedLoadCancels) {
