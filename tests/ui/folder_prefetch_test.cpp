@@ -1,7 +1,8 @@
 // The start-up prefetch (ui/loading/folder_prefetch, issue 24) in the real window, handed over
 // as app/gui/main.cpp does: the volume it gives is bit-identical to the normal path's, the
 // folder's files are opened as often as one normal open does (the kernel counts the opens,
-// inotify), the Series dock gets its listing, Cancel cancels, a bad folder gives the error
+// inotify), the Series dock gets its listing, only the scan is read ahead where the reader
+// will be asked which series, Cancel cancels, a bad folder gives the error
 // the normal path gives, another folder ignores it, and closing or dropping it while it reads
 // stops its reading at once. Truths: the normal path in the same binary, and the kernel.
 #include <sys/inotify.h>
