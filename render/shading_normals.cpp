@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace render {
@@ -137,7 +138,8 @@ std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInpu
   return out;
 }
 
-ShadingNormalsJob::ShadingNormalsJob(const ShadingNormalsInput& input, int runs) : input_(input), runs_(runs) {
+ShadingNormalsJob::ShadingNormalsJob(const ShadingNormalsInput& input, int runs, std::shared_ptr<const void> keepAlive)
+    : keepAlive_(std::move(keepAlive)), input_(input), runs_(runs) {
   table_ = std::async(std::launch::async, [input, runs] {
     // The mapper's encoder is of this class; its encoding is a fixed function of the direction.
     auto encoder = vtkSmartPointer<vtkSphericalDirectionEncoder>::New();

@@ -45,7 +45,8 @@ std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInpu
 // unchanged and alive until take) and one split into runs, with VTK's spherical encoding.
 class ShadingNormalsJob {
  public:
-  ShadingNormalsJob(const ShadingNormalsInput& input, int runs);
+  // keepAlive: what owns the voxels, held while the job lives.
+  ShadingNormalsJob(const ShadingNormalsInput& input, int runs, std::shared_ptr<const void> keepAlive = nullptr);
   ~ShadingNormalsJob();  // waits for the thread
   ShadingNormalsJob(const ShadingNormalsJob&) = delete;
   ShadingNormalsJob& operator=(const ShadingNormalsJob&) = delete;
@@ -55,6 +56,7 @@ class ShadingNormalsJob {
   std::unique_ptr<unsigned short[]> take();
 
  private:
+  std::shared_ptr<const void> keepAlive_;  // first: released after the thread has ended
   ShadingNormalsInput input_;
   int runs_;
   std::future<std::unique_ptr<unsigned short[]>> table_;

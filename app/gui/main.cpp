@@ -18,6 +18,7 @@
 #include "render/renderer_choice.h"
 #include "ui/document/session_file.h"
 #include "ui/loading/folder_prefetch.h"
+#include "ui/loading/open_series.h"
 #include "ui/main_window.h"
 #include "ui/rendering/rendering_panel.h"
 #include "ui/rendering/tf_file.h"
@@ -202,6 +203,9 @@ int main(int argc, char** argv) {
   ui::setRendererChoice(options.renderer);
   ui::rendererDecision();  // decided (and logged) before the first series opens
   ui::MainWindow window;
+  // On the CPU ray caster the first frame's shading normals start as soon as the folder is read.
+  if (prefetch && ui::rendererDecision().renderer == picking::Renderer::Cpu)
+    prefetch->startShadingNormals([](const io::Volume& v) { return picking::preset(ui::defaultPresetName(v)).shade; });
   window.setFolderPrefetch(std::move(prefetch));
   if (scripted) {
     window.setChooseSeriesAutomatically(true);

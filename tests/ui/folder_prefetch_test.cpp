@@ -4,7 +4,8 @@
 // inotify), the Series dock gets its listing, only the scan is read ahead where the reader
 // will be asked which series, Cancel cancels, a bad folder gives the error
 // the normal path gives, another folder ignores it, and closing or dropping it while it reads
-// stops its reading at once. Truths: the normal path in the same binary, and the kernel.
+// stops its reading at once; on the CPU ray caster its shading normals start with the load.
+// Truths: the normal path in the same binary, and the kernel.
 #include <sys/inotify.h>
 #include <unistd.h>
 
@@ -24,10 +25,12 @@
 
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
+#include "render/shading_normals.h"
 #include "tests/ui/study_series.h"
 #include "tests/ui/workstation_fixture.h"
 #include "ui/loading/folder_listing.h"
 #include "ui/loading/folder_prefetch.h"
+#include "ui/rendering/rendering_panel.h"
 #include "ui/series/series_browser.h"
 
 namespace {
@@ -181,6 +184,35 @@ TEST_F(PrefetchTest, GivesTheNormalPathsVolumeAndReadsTheFolderOnce) {
 
 // Several series with the automatic choice (a scripted run): the prefetch loads the one the
 // window picks, and the Series dock still lists every series.
+// On the CPU ray caster the shading normals start with the prefetched load (asked whether the
+// volume is shaded once it is in) and are what the first 3D frame takes; where the answer is
+// no, none are started.
+TEST_F(PrefetchTest, ShadingNormalsStartWithTheLoadAndTheFirstFrameTakesThem) {
+  const QString folder = wstest::sphereSeriesFolder();
+  ASSERT_FALSE(folder.isEmpty());
+  ui::setRendererChoice(render::RendererChoice::Cpu);
+  for (const bool shaded : {true, false}) {
+    SCOPED_TRACE(shaded ? "shaded" : "not shaded");
+    int asked = 0;
+    auto prefetch = std::make_unique<ui::FolderPrefetch>(folder, false);
+    prefetch->startShadingNormals([&asked, shaded](const io::Volume& v) {
+      asked += v.voxelCount() > 0;
+      return shaded;
+    });
+    rebuildWindow(std::move(prefetch));
+    ASSERT_EQ(open(folder), "");
+    ASSERT_EQ(window->series()->scene.renderer, picking::Renderer::Cpu);
+    EXPECT_EQ(asked, 1) << "asked once, with the loaded volume";
+    const auto& job = window->series()->data.shadingNormals;
+    ASSERT_EQ(job != nullptr, shaded);
+    if (shaded) {
+      EXPECT_FALSE(job->isFor(*render::shadingNormalsInput(*window->series()->data.image), render::defaultShadingRuns()))
+          << "the first frame did not take the prefetch's normals";
+    }
+  }
+  ui::setRendererChoice(render::RendererChoice::Auto);  // the fixture's
+}
+
 TEST_F(PrefetchTest, ScriptedRunTakesTheChosenSeriesAndListsTheStudy) {
   QTemporaryDir tmp;
   const QString folder = tmp.path() + "/study";

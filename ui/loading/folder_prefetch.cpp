@@ -63,6 +63,7 @@ void FolderPrefetch::run(const std::string& path) {
     if (!cancel_) volume_ = std::move(volume);
     loadError_ = error;
     finished_ = true;
+    startShadingNormalsLocked();
   }
   changed_.notify_all();
 }
@@ -84,6 +85,24 @@ void FolderPrefetch::stop(std::unique_lock<std::mutex>& lock) {
   cancel_ = true;
   changed_.wait(lock, [this] { return finished_; });
   volume_.reset();
+  normals_.reset();
+}
+
+void FolderPrefetch::startShadingNormals(std::function<bool(const io::Volume&)> wanted) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  normalsWanted_ = std::move(wanted);
+  startShadingNormalsLocked();  // the volume may be in already
+}
+
+void FolderPrefetch::startShadingNormalsLocked() {
+  if (!finished_ || !volume_ || normals_ || !normalsWanted_ || !normalsWanted_(*volume_)) return;
+  if (const auto voxels = render::shadingNormalsInput(*volume_))
+    normals_ = std::make_shared<render::ShadingNormalsJob>(*voxels, render::defaultShadingRuns(), volume_);
+}
+
+std::shared_ptr<render::ShadingNormalsJob> FolderPrefetch::takeShadingNormals() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::move(normals_);
 }
 
 std::optional<StudyListing> FolderPrefetch::takeListing(const io::Progress& progress) {

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -19,6 +20,7 @@
 #include <thread>
 
 #include "io/series.h"
+#include "render/shading_normals.h"
 #include "ui/series/study_listing.h"
 
 namespace ui {
@@ -42,12 +44,20 @@ class FolderPrefetch {
   // it, and then it stops and lets go of what it loaded.
   std::shared_ptr<const io::Volume> takeVolume(const std::string& uid, const io::Progress& progress);
 
+  // Where the CPU ray caster will draw the volume and `wanted` says it shades it (asked on
+  // the prefetch's thread, once the volume is in): its shading normals start as soon as it
+  // is loaded (render::ShadingNormalsJob), while the window still starts, and go with it.
+  void startShadingNormals(std::function<bool(const io::Volume&)> wanted);
+  // The job for the volume takeVolume handed out, once; null where none was started.
+  std::shared_ptr<render::ShadingNormalsJob> takeShadingNormals();
+
  private:
   void run(const std::string& path);
   io::Progress reporter(std::atomic<double>& fraction);
   void await(std::unique_lock<std::mutex>& lock, const bool& ready, const std::atomic<double>& fraction,
              const io::Progress& progress);
   void stop(std::unique_lock<std::mutex>& lock);
+  void startShadingNormalsLocked();
 
   const QString canonicalPath_;
   const bool chooseAutomatically_;
@@ -61,6 +71,8 @@ class FolderPrefetch {
   std::exception_ptr scanError_, loadError_;
   std::string loadUid_;  // the series it loads; empty when it loads none
   std::shared_ptr<const io::Volume> volume_;
+  std::function<bool(const io::Volume&)> normalsWanted_;
+  std::shared_ptr<render::ShadingNormalsJob> normals_;
 
   std::thread thread_;  // last: starts once the members above exist
 };
