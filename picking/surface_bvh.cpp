@@ -2,11 +2,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <list>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
+#include "picking/mesh_keyed_cache.h"
 #include "picking/surface.h"
 
 namespace picking {
@@ -159,35 +158,19 @@ void SurfaceBvh::crossings(Vec3 o, Vec3 d, double sMin, double sMax, int surface
 
 namespace {
 
-// The hierarchy of a live mesh, or null: entries of meshes that have gone are dropped as the
-// cache is used (an address reused by a new mesh never finds the old one's hierarchy, whose
-// weak pointer has expired).
+// The hierarchy of each live mesh (picking/mesh_keyed_cache.h), built on first use.
 class BvhCache {
  public:
   std::shared_ptr<const SurfaceBvh> of(const std::shared_ptr<const TriangleMesh>& mesh) {
-    if (auto built = find(mesh)) return built;
-    auto bvh = std::make_shared<const SurfaceBvh>(*mesh);  // outside the lock: it may take a while
-    const std::lock_guard<std::mutex> lock(mutex_);
-    entries_.push_back({mesh, bvh});
+    if (auto built = kept_.find(mesh)) return built;
+    auto bvh = std::make_shared<const SurfaceBvh>(*mesh);  // outside the cache's lock: it may take a while
+    kept_.keep(mesh, bvh);
     return bvh;
   }
-
-  std::shared_ptr<const SurfaceBvh> find(const std::shared_ptr<const TriangleMesh>& mesh) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    for (auto it = entries_.begin(); it != entries_.end();)
-      it = it->mesh.expired() ? entries_.erase(it) : std::next(it);
-    for (const Entry& e : entries_)
-      if (e.mesh.lock() == mesh) return e.bvh;
-    return nullptr;
-  }
+  std::shared_ptr<const SurfaceBvh> find(const std::shared_ptr<const TriangleMesh>& mesh) { return kept_.find(mesh); }
 
  private:
-  struct Entry {
-    std::weak_ptr<const TriangleMesh> mesh;
-    std::shared_ptr<const SurfaceBvh> bvh;
-  };
-  std::mutex mutex_;
-  std::list<Entry> entries_;
+  MeshKeyedCache<std::shared_ptr<const SurfaceBvh>> kept_;
 };
 
 BvhCache& cache() {

@@ -90,28 +90,28 @@ void CpuRayCaster::installNormals(std::unique_ptr<unsigned short[]> normals) {
   installedTime_ = jobTime_;
 }
 
-// As vtkFixedPointVolumeRayCastMapper::ComputeGradients frees the previous tables.
+namespace {
+
+// As vtkFixedPointVolumeRayCastMapper::ComputeGradients frees a previous table: one block, or
+// one allocation per slice where it could not get one block.
+template <class T>
+void freeTable(T**& slices, T*& contiguous, int sliceCount) {
+  if (!slices) return;
+  if (contiguous) {
+    delete[] contiguous;
+    contiguous = nullptr;
+  } else {
+    for (int z = 0; z < sliceCount; ++z) delete[] slices[z];
+  }
+  delete[] slices;
+  slices = nullptr;
+}
+
+}  // namespace
+
 void CpuRayCaster::freeGradientTables() {
-  if (GradientNormal) {
-    if (ContiguousGradientNormal) {
-      delete[] ContiguousGradientNormal;
-      ContiguousGradientNormal = nullptr;
-    } else {
-      for (int z = 0; z < NumberOfGradientSlices; ++z) delete[] GradientNormal[z];
-    }
-    delete[] GradientNormal;
-    GradientNormal = nullptr;
-  }
-  if (GradientMagnitude) {
-    if (ContiguousGradientMagnitude) {
-      delete[] ContiguousGradientMagnitude;
-      ContiguousGradientMagnitude = nullptr;
-    } else {
-      for (int z = 0; z < NumberOfGradientSlices; ++z) delete[] GradientMagnitude[z];
-    }
-    delete[] GradientMagnitude;
-    GradientMagnitude = nullptr;
-  }
+  freeTable(GradientNormal, ContiguousGradientNormal, NumberOfGradientSlices);
+  freeTable(GradientMagnitude, ContiguousGradientMagnitude, NumberOfGradientSlices);
 }
 
 }  // namespace render

@@ -10,9 +10,9 @@
 
 #include <array>
 #include <cmath>
-#include <list>
-#include <mutex>
 #include <vector>
+
+#include "picking/mesh_keyed_cache.h"
 
 namespace render {
 namespace {
@@ -41,29 +41,7 @@ void addVertexNormals(vtkPolyData& poly, const picking::TriangleMesh& mesh) {
   poly.GetPointData()->SetNormals(normals);
 }
 
-class SmoothSurfaceCache {
- public:
-  vtkSmartPointer<vtkPolyData> find(const std::shared_ptr<const picking::TriangleMesh>& mesh) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    for (auto it = entries_.begin(); it != entries_.end();)
-      it = it->mesh.expired() ? entries_.erase(it) : std::next(it);
-    for (const Entry& e : entries_)
-      if (e.mesh.lock() == mesh) return e.poly;
-    return nullptr;
-  }
-  void keep(const std::shared_ptr<const picking::TriangleMesh>& mesh, vtkSmartPointer<vtkPolyData> poly) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    entries_.push_back({mesh, std::move(poly)});
-  }
-
- private:
-  struct Entry {
-    std::weak_ptr<const picking::TriangleMesh> mesh;
-    vtkSmartPointer<vtkPolyData> poly;
-  };
-  std::mutex mutex_;
-  std::list<Entry> entries_;
-};
+using SmoothSurfaceCache = picking::MeshKeyedCache<vtkSmartPointer<vtkPolyData>>;
 
 SmoothSurfaceCache& smoothCache() {
   static SmoothSurfaceCache cache;
