@@ -74,15 +74,19 @@ void normalsOfRun(const T* data, const int dim[3], const double spacing[3], int 
 }
 
 template <class T>
-void normalsOf(const T* data, const int dim[3], const double spacing[3], int runs, vtkDirectionEncoder& encoder,
-               unsigned short* out) {
-  std::vector<std::thread> threads;
-  for (int id = 0; id < runs; ++id) {
+void normalsOf(const T* data, const int dim[3], const double spacing[3], int runs, int threadCount,
+               vtkDirectionEncoder& encoder, unsigned short* out) {
+  const auto run = [=, &encoder](int id) {
     // VTK's split (in float, as it computes it).
     const int zStart = static_cast<int>((static_cast<float>(id) / static_cast<float>(runs)) * dim[2]);
     const int zLimit = static_cast<int>((static_cast<float>(id + 1) / static_cast<float>(runs)) * dim[2]);
-    threads.emplace_back([=, &encoder] { normalsOfRun(data, dim, spacing, zStart, zLimit, encoder, out); });
-  }
+    normalsOfRun(data, dim, spacing, zStart, zLimit, encoder, out);
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < threadCount; ++t)
+    threads.emplace_back([=] {
+      for (int id = t; id < runs; id += threadCount) run(id);
+    });
   for (std::thread& t : threads) t.join();
 }
 
@@ -115,35 +119,37 @@ std::optional<ShadingNormalsInput> shadingNormalsInput(const io::Volume& volume)
 }
 
 std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInput& input, int runs,
-                                                        vtkDirectionEncoder& encoder) {
+                                                        vtkDirectionEncoder& encoder, int threads) {
   const int* dim = input.dims;
   const double* spacing = input.spacing;
   std::unique_ptr<unsigned short[]> out(new unsigned short[static_cast<size_t>(dim[0]) * dim[1] * dim[2]]);
   const void* data = input.voxels;
   runs = runs < 1 ? 1 : runs;
+  threads = threads < 1 || threads > runs ? runs : threads;
   switch (input.scalarType) {
     case VTK_UNSIGNED_CHAR:
-      normalsOf(static_cast<const unsigned char*>(data), dim, spacing, runs, encoder, out.get());
+      normalsOf(static_cast<const unsigned char*>(data), dim, spacing, runs, threads, encoder, out.get());
       break;
     case VTK_CHAR:
-      normalsOf(static_cast<const char*>(data), dim, spacing, runs, encoder, out.get());
+      normalsOf(static_cast<const char*>(data), dim, spacing, runs, threads, encoder, out.get());
       break;
     case VTK_UNSIGNED_SHORT:
-      normalsOf(static_cast<const unsigned short*>(data), dim, spacing, runs, encoder, out.get());
+      normalsOf(static_cast<const unsigned short*>(data), dim, spacing, runs, threads, encoder, out.get());
       break;
     default:
-      normalsOf(static_cast<const short*>(data), dim, spacing, runs, encoder, out.get());
+      normalsOf(static_cast<const short*>(data), dim, spacing, runs, threads, encoder, out.get());
       break;
   }
   return out;
 }
 
-ShadingNormalsJob::ShadingNormalsJob(const ShadingNormalsInput& input, int runs, std::shared_ptr<const void> keepAlive)
+ShadingNormalsJob::ShadingNormalsJob(const ShadingNormalsInput& input, int runs, int threads,
+                                     std::shared_ptr<const void> keepAlive)
     : keepAlive_(std::move(keepAlive)), input_(input), runs_(runs) {
-  table_ = std::async(std::launch::async, [input, runs] {
+  table_ = std::async(std::launch::async, [input, runs, threads] {
     // The mapper's encoder is of this class; its encoding is a fixed function of the direction.
     auto encoder = vtkSmartPointer<vtkSphericalDirectionEncoder>::New();
-    return computeShadingNormals(input, runs, *encoder);
+    return computeShadingNormals(input, runs, *encoder, threads);
   });
 }
 

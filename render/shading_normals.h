@@ -36,17 +36,19 @@ std::optional<ShadingNormalsInput> shadingNormalsInput(vtkImageData& image);
 std::optional<ShadingNormalsInput> shadingNormalsInput(const io::Volume& volume);
 
 // One encoded direction per voxel, x fastest. `runs` is the mapper's thread count, which
-// decides VTK's split of the slices; the work runs on that many threads. `encoder` must be
-// the mapper's (its encoding is a pure function, safe to call from several threads).
+// decides VTK's split of the slices; the work runs on `threads` threads (0: one per run),
+// with the same result. `encoder` must be the mapper's (its encoding is a pure function,
+// safe to call from several threads).
 std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInput& input, int runs,
-                                                        vtkDirectionEncoder& encoder);
+                                                        vtkDirectionEncoder& encoder, int threads = 0);
 
 // Those normals computed on a thread of their own, for one set of voxels (which must stay
 // unchanged and alive until take) and one split into runs, with VTK's spherical encoding.
 class ShadingNormalsJob {
  public:
-  // keepAlive: what owns the voxels, held while the job lives.
-  ShadingNormalsJob(const ShadingNormalsInput& input, int runs, std::shared_ptr<const void> keepAlive = nullptr);
+  // threads as computeShadingNormals'; keepAlive: what owns the voxels, held while the job lives.
+  ShadingNormalsJob(const ShadingNormalsInput& input, int runs, int threads = 0,
+                    std::shared_ptr<const void> keepAlive = nullptr);
   ~ShadingNormalsJob();  // waits for the thread
   ShadingNormalsJob(const ShadingNormalsJob&) = delete;
   ShadingNormalsJob& operator=(const ShadingNormalsJob&) = delete;

@@ -16,6 +16,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -172,6 +173,12 @@ TEST(CpuRayCaster, NormalsDependOnTheThreadSplitAsVtksDo) {
   }
   EXPECT_GT(differing, 0u);
   EXPECT_EQ(outsideTheSeam, 0u);
+  // The split is VTK's whatever number of threads does the work.
+  const auto twoRunsOnOneThread = render::computeShadingNormals(*input, 2, *encoder, 1);
+  const auto threeRuns = render::computeShadingNormals(*input, 3, *encoder);
+  const auto threeRunsOnTwoThreads = render::computeShadingNormals(*input, 3, *encoder, 2);
+  EXPECT_TRUE(std::equal(two.get(), two.get() + total, twoRunsOnOneThread.get()));
+  EXPECT_TRUE(std::equal(threeRuns.get(), threeRuns.get() + total, threeRunsOnTwoThreads.get()));
 }
 
 TEST(CpuRayCaster, GradientOpacityGetsVtksFullTablesAndBackAgain) {
@@ -203,7 +210,7 @@ TEST(CpuRayCaster, NormalsStartedOnTheLoadedVolumeAreTakenByTheFirstFrame) {
   render::VtkVolume data = render::wrapVolume(volume);
   const auto key = render::shadingNormalsInput(*volume);
   ASSERT_TRUE(key);
-  auto job = std::make_shared<render::ShadingNormalsJob>(*key, 2);
+  auto job = std::make_shared<render::ShadingNormalsJob>(*key, 2, 1);  // one thread, as the prefetch's
   auto other = std::make_shared<render::ShadingNormalsJob>(*render::shadingNormalsInput(*image), 2);
   EXPECT_FALSE(other->isFor(*render::shadingNormalsInput(*data.image), 2)) << "another copy of the voxels";
   EXPECT_TRUE(job->isFor(*render::shadingNormalsInput(*data.image), 2));

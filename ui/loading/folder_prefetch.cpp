@@ -97,7 +97,9 @@ void FolderPrefetch::startShadingNormals(std::function<bool(const io::Volume&)> 
 void FolderPrefetch::startShadingNormalsLocked() {
   if (!finished_ || !volume_ || normals_ || !normalsWanted_ || !normalsWanted_(*volume_)) return;
   if (const auto voxels = render::shadingNormalsInput(*volume_))
-    normals_ = std::make_shared<render::ShadingNormalsJob>(*voxels, render::defaultShadingRuns(), volume_);
+    // One thread: the other core is the GUI thread's, still starting the window (measured:
+    // 0.09 s sooner to the first image than two).
+    normals_ = std::make_shared<render::ShadingNormalsJob>(*voxels, render::defaultShadingRuns(), 1, volume_);
 }
 
 std::shared_ptr<render::ShadingNormalsJob> FolderPrefetch::takeShadingNormals() {
