@@ -32,7 +32,8 @@ CurveEditor::CurveEditor(DvrView* dvr, std::array<MprView*, 3> mpr, QObject* par
   dvrOverlay_ = std::make_unique<render::CurveOverlay>(dvr_->renderer(), render::CurveOverlay::Style::Volume);
   for (int i = 0; i < 3; ++i) {
     mprOverlays_[i] = std::make_unique<render::CurveOverlay>(mpr_[i]->renderer(), render::CurveOverlay::Style::Slice);
-    connect(mpr_[i], &MprView::planeChanged, this, [this, i] { redrawPane(i); });
+    // The pane renders itself for a plane change (once per event-loop turn): only the cut moves.
+    connect(mpr_[i], &MprView::planeChanged, this, [this, i] { cutPane(i); });
     mpr_[i]->vtkWidget()->installEventFilter(this);
   }
 }
@@ -139,12 +140,16 @@ void CurveEditor::redraw() {
   dvr_->render();
 }
 
-void CurveEditor::redrawPane(int i) {
+bool CurveEditor::cutPane(int i) {
   MprView* pane = mpr_[i];
-  if (!pane->hasVolume()) return;
+  if (!pane->hasVolume()) return false;
   mprOverlays_[i]->setHighlighted(pane == dragPane_ ? dragIndex_ : -1);
   mprOverlays_[i]->setPlane(pane->crosshair(), towardsViewer(*pane), kSlabHalfMm);
-  pane->vtkWidget()->renderWindow()->Render();
+  return true;
+}
+
+void CurveEditor::redrawPane(int i) {
+  if (cutPane(i)) mpr_[i]->vtkWidget()->renderWindow()->Render();
 }
 
 int CurveEditor::paneIndex(const MprView* pane) const {

@@ -93,7 +93,8 @@ class CurveEditor : public QObject {
   void commit(const picking::Polyline& points, const QString& what);  // a step, or a gesture's update
   std::string frameOfReference() const;  // the series'
   void redraw();
-  void redrawPane(int pane);
+  bool cutPane(int pane);  // the overlay cut by the pane's plane; false without a volume
+  void redrawPane(int pane);  // ... and the pane drawn now (after a curve edit)
   MprView* paneOf(QObject* widget) const;
 
   DvrView* dvr_;
