@@ -1,10 +1,8 @@
 #include "render/cpu_ray_caster.h"
 
-#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkObjectFactory.h>
 #include <vtkPiecewiseFunction.h>
-#include <vtkPointData.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
@@ -14,11 +12,15 @@ namespace render {
 
 vtkStandardNewMacro(CpuRayCaster);
 
+bool CpuRayCaster::installedFor(vtkImageData* input) const {
+  return installedFor_ == input && installedTime_ == input->GetMTime();
+}
+
 void CpuRayCaster::prepareNormals() {
   vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
   if (!input) return;
   const vtkMTimeType time = input->GetMTime();
-  if ((installedFor_ == input && installedTime_ == time) || (job_ && jobFor_ == input && jobTime_ == time)) return;
+  if (installedFor(input) || (job_ && jobFor_ == input && jobTime_ == time)) return;
   const std::optional<ShadingNormalsInput> voxels = shadingNormalsInput(*input);
   if (!voxels) return;
   job_ = std::make_shared<ShadingNormalsJob>(*voxels, GetNumberOfThreads());
@@ -47,7 +49,7 @@ bool CpuRayCaster::ownNormalsServe(vtkVolume* volume) {
 void CpuRayCaster::Render(vtkRenderer* renderer, vtkVolume* volume) {
   vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
   if (input && ownNormalsServe(volume)) {
-    if (volume->GetProperty()->GetShade() && !(installedFor_ == input && installedTime_ == input->GetMTime())) {
+    if (volume->GetProperty()->GetShade() && !installedFor(input)) {
       prepareNormals();
       std::unique_ptr<unsigned short[]> normals = job_->take();
       job_.reset();

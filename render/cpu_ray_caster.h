@@ -42,6 +42,7 @@ class CpuRayCaster : public vtkFixedPointVolumeRayCastMapper {
   ~CpuRayCaster() override = default;
 
  private:
+  bool installedFor(vtkImageData* input) const;  // the tables in use were made from it as it is
   bool ownNormalsServe(vtkVolume* volume);
   void installNormals(std::unique_ptr<unsigned short[]> normals);
   void freeGradientTables();

@@ -2,6 +2,7 @@
 
 #include <vtkDataArray.h>
 #include <vtkDirectionEncoder.h>
+#include <vtkImageData.h>
 #include <vtkMultiThreader.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>

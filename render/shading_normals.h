@@ -8,9 +8,6 @@
 // data), including its split of the slices into one run per thread, where the last slice of
 // each run takes its z difference one-sided: tests/render compare with VTK's tables.
 #pragma once
-#include <vtkImageData.h>
-#include <vtkType.h>
-
 #include <future>
 #include <memory>
 #include <optional>
@@ -18,6 +15,7 @@
 #include "io/volume.h"
 
 class vtkDirectionEncoder;
+class vtkImageData;
 
 namespace render {
 
