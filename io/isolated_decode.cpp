@@ -171,6 +171,7 @@ void IsolatedDecoder::start(const std::string& failed) {
     throw Error(failed + "cannot create shared memory: " + std::strerror(errno));
   }
   const pid_t parent = ::getpid();
+  forker_ = pid_t(::syscall(SYS_gettid));
   pid_ = ::fork();
   if (pid_ < 0) {
     ::close(pair[0]), ::close(pair[1]);
@@ -185,12 +186,16 @@ void IsolatedDecoder::start(const std::string& failed) {
   pidFd_ = int(::syscall(SYS_pidfd_open, pid_, 0));  // -1 before Linux 5.3: then we poll
 }
 
+bool IsolatedDecoder::orphaned() const {
+  return ::syscall(SYS_tgkill, ::getpid(), forker_, 0) != 0 && errno == ESRCH;
+}
+
 void IsolatedDecoder::ensureStarted() {
   if (pid_ > 0) {
     int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) != pid_) return;  // still running
-    pid_ = -1;  // it died between requests (e.g. with the thread that forked it): reaped
-    stop();
+    // Still running, and not about to be killed for the end of the thread that forked it.
+    if (!orphaned() && ::waitpid(pid_, &status, WNOHANG) != pid_) return;
+    stop();  // it died between requests (e.g. with that thread), or is dying: reaped
   }
   start("");
 }
@@ -223,6 +228,7 @@ void IsolatedDecoder::reserve(std::size_t bytes, const std::string& failed) {
 const unsigned char* IsolatedDecoder::decode(const std::string& request, std::size_t bytes, const std::string& file,
                                              const std::string& codec, double timeoutS) {
   const std::string failed = "cannot decode '" + file + "' (" + codec + "): ";
+  if (pid_ > 0 && orphaned()) stop();  // doomed with its thread: it fails no request
   if (pid_ < 0) start(failed);  // after a crash: normally prepare() has started it already
   reserve(bytes, failed);
   auto* report = reinterpret_cast<Report*>(shared_);

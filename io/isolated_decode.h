@@ -45,9 +45,13 @@ class IsolatedDecoder {
   void start(const std::string& failed);
   void stop(int* status = nullptr);  // kills and reaps the child (its wait status to *status)
   void reserve(std::size_t bytes, const std::string& failed);
+  // The child dies with the thread that forked it (PR_SET_PDEATHSIG), a loading thread that
+  // may have finished since (the start-up prefetch's, say): true once that thread has ended.
+  bool orphaned() const;
 
   Work work_;
   pid_t pid_ = -1;
+  pid_t forker_ = -1;  // the thread that forked pid_
   int pidFd_ = -1, socketFd_ = -1, stderrFd_ = -1, sharedFd_ = -1;  // socketFd_: requests and replies
   unsigned char* shared_ = nullptr;
   std::size_t sharedBytes_ = 0;

@@ -69,6 +69,17 @@ TEST(CodecIsolation, BytesWrittenByTheChildReachTheParentRequestAfterRequest) {
   EXPECT_TRUE(filled(d, 9, 100));      // and shrinks back
 }
 
+// The child dies with the thread that forked it (a loading thread that has finished, as the
+// start-up prefetch's does): the next request gets a new child, not an error.
+TEST(CodecIsolation, AChildWhoseThreadHasEndedIsReplacedNotAnError) {
+  io::detail::IsolatedDecoder d(testWork());
+  std::thread([&] { EXPECT_TRUE(filled(d, 4, 64)); }).join();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its SIGKILL has arrived
+  bool ok = false;
+  EXPECT_EQ(errorOf([&] { ok = filled(d, 6, 64); }), "(no error)");
+  EXPECT_TRUE(ok);
+}
+
 TEST(CodecIsolation, AnAbortBecomesAnErrorNamingFileCodecAndAssertion) {
   io::detail::IsolatedDecoder d(testWork());
   const std::string e = errorOf(d, "abort");

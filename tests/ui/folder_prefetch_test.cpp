@@ -294,7 +294,7 @@ TEST_F(PrefetchTest, CancelDuringThePrefetchedLoadCancels) {
   EXPECT_FALSE(window->loading());
   // The cancelled prefetch offers nothing more: opening again reads the folder afresh.
   OpenCounter opens(folder);
-  ASSERT_EQ(open(folder), "");
+  ASSERT_EQ(open(folder).toStdString(), "");
   EXPECT_GE(opens.count(), 2 * fileCount(folder)) << "not read again: scan and load open every file";
   const std::vector<io::SeriesInfo> scan = io::scanFolder(folder.toStdString());
   expectSameVolume(*io::loadSeries(scan.at(0)), *window->series()->data.volume);
