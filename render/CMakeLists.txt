@@ -4,8 +4,11 @@
 sightline_library(NAME render SOURCES
   vtk_volume.cpp
   dvr_config.cpp
-  cpu_ray_caster.cpp   # VTK's CPU ray caster with our shading normals and no magnitude table
-  shading_normals.cpp  # those normals, bit-equal to VTK 9.1's
+  cpu_ray_caster.cpp   # VTK's CPU ray caster with its tables built ahead, no magnitude table
+  ray_cast_tables.cpp  # those tables built on threads of our own, in slabs
+  ray_cast_voxels.cpp  # the voxels they are built from
+  shading_normals.cpp  # its shading normals, bit-equal to VTK 9.1's
+  space_leap_min_max.cpp  # its space-leaping min-max volume, bit-equal to VTK 9.1's
   scissors_shader.cpp  # the scissors cut as a per-sample test in the ray caster
   renderer_choice.cpp  # GPU or CPU ray caster: Auto takes the CPU one on software OpenGL
   texture_partitions.cpp  # volumes beyond GL_MAX_3D_TEXTURE_SIZE drawn in blocks

@@ -3,73 +3,143 @@
 #include <vtkImageData.h>
 #include <vtkObjectFactory.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedShortArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
+#include <vtkVolumeRayCastSpaceLeapingImageFilter.h>
 
 #include <cstring>
 
 namespace render {
+namespace {
+
+// VTK's space-leaping filter, told that its min-max volume is built: it then only sets the
+// flags for the transfer function in place (its output must already hold a table of its
+// extent and three components, or it would allocate a new, unset one).
+class AdoptingSpaceLeapFilter : public vtkVolumeRayCastSpaceLeapingImageFilter {
+ public:
+  static AdoptingSpaceLeapFilter* New();
+  vtkTypeMacro(AdoptingSpaceLeapFilter, vtkVolumeRayCastSpaceLeapingImageFilter)
+
+  void adoptMinMax(vtkImageData& table) {
+    GetOutput()->SetExtent(table.GetExtent());
+    GetOutput()->GetPointData()->SetScalars(table.GetPointData()->GetScalars());
+    LastMinMaxBuildTime.Modified();
+    LastMinMaxFlagTime = vtkTimeStamp();  // never: the next update sets them
+  }
+
+ protected:
+  AdoptingSpaceLeapFilter() = default;
+};
+
+vtkStandardNewMacro(AdoptingSpaceLeapFilter);
+
+}  // namespace
 
 vtkStandardNewMacro(CpuRayCaster);
 
-bool CpuRayCaster::installedFor(vtkImageData* input) const {
-  return installedFor_ == input && installedTime_ == input->GetMTime();
+CpuRayCaster::CpuRayCaster() {
+  SpaceLeapFilter->Delete();
+  SpaceLeapFilter = AdoptingSpaceLeapFilter::New();
 }
 
-void CpuRayCaster::prepareNormals() {
+bool CpuRayCaster::normalsCurrent(vtkImageData* input) const {
+  return normalsFor_ == input && normalsTime_ == input->GetMTime();
+}
+
+bool CpuRayCaster::minMaxCurrent(vtkImageData* input) const {
+  return SavedMinMaxInput == input && input->GetMTime() <= SpaceLeapFilter->GetLastMinMaxBuildTime();
+}
+
+bool CpuRayCaster::drawsWithOwnMinMax() const {
+  return minMaxBuilt_ != 0 && MinMaxVolume && SpaceLeapFilter->GetLastMinMaxBuildTime() == minMaxBuilt_;
+}
+
+void CpuRayCaster::startJobs(vtkImageData* input, bool normals, bool minMax, int threads) {
+  if (jobsFor_ != input || jobsTime_ != input->GetMTime()) {
+    jobs_.clear();
+    jobsFor_ = input;
+    jobsTime_ = input->GetMTime();
+  }
+  for (const auto& job : jobs_) {
+    normals = normals && !job->hasNormals();
+    minMax = minMax && !job->hasMinMax();
+  }
+  const std::optional<RayCastVoxels> voxels = rayCastVoxels(*input);
+  if ((normals || minMax) && voxels)
+    jobs_.push_back(std::make_shared<RayCastTablesJob>(*voxels, normals, minMax, GetNumberOfThreads(), threads));
+}
+
+void CpuRayCaster::prepareTables(bool shaded) {
   vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
-  if (!input) return;
-  const vtkMTimeType time = input->GetMTime();
-  if (installedFor(input) || (job_ && jobFor_ == input && jobTime_ == time)) return;
-  const std::optional<ShadingNormalsInput> voxels = shadingNormalsInput(*input);
-  if (!voxels) return;
-  job_ = std::make_shared<ShadingNormalsJob>(*voxels, GetNumberOfThreads());
-  jobFor_ = input;
-  jobTime_ = time;
+  if (input) startJobs(input, shaded && !normalsCurrent(input), !minMaxCurrent(input), GetNumberOfThreads());
 }
 
-void CpuRayCaster::adoptNormals(const std::shared_ptr<ShadingNormalsJob>& job) {
+void CpuRayCaster::adoptTables(const std::shared_ptr<RayCastTablesJob>& job) {
   vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
   if (!input || !job) return;
-  const std::optional<ShadingNormalsInput> voxels = shadingNormalsInput(*input);
+  const std::optional<RayCastVoxels> voxels = rayCastVoxels(*input);
   if (!voxels || !job->isFor(*voxels, GetNumberOfThreads())) return;
-  job_ = job;
-  jobFor_ = input;
-  jobTime_ = input->GetMTime();
+  startJobs(input, false, false, 0);  // drops jobs for other voxels
+  jobs_.push_back(job);
 }
 
 // VTK 9.1's test in UpdateGradients: a gradient opacity other than the constant 1.
-bool CpuRayCaster::ownNormalsServe(vtkVolume* volume) {
+bool CpuRayCaster::ownTablesServe(vtkVolume* volume) {
   vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
-  if (!input || !shadingNormalsInput(*input)) return false;
+  if (!input || !rayCastVoxels(*input)) return false;
   vtkPiecewiseFunction* gradientOpacity = volume->GetProperty()->GetGradientOpacity(0);
   return !std::strcmp(gradientOpacity->GetType(), "Constant") && gradientOpacity->GetValue(0.0) == 1.0;
 }
 
 void CpuRayCaster::Render(vtkRenderer* renderer, vtkVolume* volume) {
   vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
-  if (input && ownNormalsServe(volume)) {
-    if (volume->GetProperty()->GetShade() && !installedFor(input)) {
-      prepareNormals();
-      std::unique_ptr<unsigned short[]> normals = job_->take();
-      job_.reset();
-      if (!normals)  // an adopted job another mapper took first
-        normals = computeShadingNormals(*shadingNormalsInput(*input), GetNumberOfThreads(), *DirectionEncoder);
-      installNormals(std::move(normals));
-    }
-    if (installedFor_ == input) {
-      // PerVolumeInitialization moves CurrentScalars to PreviousScalars before it reads the
-      // input's: with both the input's scalars, UpdateGradients sees its tables current.
-      int cellScalars = 0;
-      CurrentScalars = GetScalars(input, ScalarMode, ArrayAccessMode, ArrayId, ArrayName, cellScalars);
-    }
-  } else if (installedFor_) {
+  if (input && ownTablesServe(volume)) {
+    const bool normals = volume->GetProperty()->GetShade() && !normalsCurrent(input);
+    const bool minMax = !minMaxCurrent(input);
+    if (normals || minMax) installTables(input, normals, minMax);
+    // PerVolumeInitialization moves CurrentScalars to PreviousScalars before it reads the
+    // input's: with both the input's scalars, VTK sees the tables made from them current.
+    int cellScalars = 0;
+    CurrentScalars = GetScalars(input, ScalarMode, ArrayAccessMode, ArrayId, ArrayName, cellScalars);
+  } else if (normalsFor_) {
     // Gradient opacity reads real magnitudes: let VTK build its full tables.
     freeGradientTables();
-    installedFor_ = nullptr;
+    normalsFor_ = nullptr;
     SavedGradientsInput = nullptr;
   }
   Superclass::Render(renderer, volume);
+}
+
+void CpuRayCaster::installTables(vtkImageData* input, bool normals, bool minMax) {
+  // The calling thread is one of the mapper's threads: it takes the work left.
+  startJobs(input, normals, minMax, GetNumberOfThreads() - 1);
+  RayCastTables tables;
+  for (const auto& job : jobs_) {
+    std::optional<RayCastTables> taken = job->take();
+    if (!taken) continue;  // an adopted job another mapper took first
+    if (taken->normals) tables.normals = std::move(taken->normals);
+    if (taken->minMax) tables.minMax = std::move(taken->minMax);
+  }
+  jobs_.clear();
+  if ((normals && !tables.normals) || (minMax && !tables.minMax)) {
+    startJobs(input, normals && !tables.normals, minMax && !tables.minMax, GetNumberOfThreads() - 1);
+    std::optional<RayCastTables> rest = jobs_.back()->take();
+    if (rest->normals) tables.normals = std::move(rest->normals);
+    if (rest->minMax) tables.minMax = std::move(rest->minMax);
+    jobs_.clear();
+  }
+  if (normals) {
+    installNormals(std::move(tables.normals));
+    normalsFor_ = input;
+    normalsTime_ = input->GetMTime();
+  }
+  if (minMax) {
+    installMinMax(std::move(*tables.minMax));
+    SavedMinMaxInput = input;
+  }
 }
 
 void CpuRayCaster::installNormals(std::unique_ptr<unsigned short[]> normals) {
@@ -88,8 +158,20 @@ void CpuRayCaster::installNormals(std::unique_ptr<unsigned short[]> normals) {
   for (int z = 0; z < dim[2]; ++z) GradientMagnitude[z] = ContiguousGradientMagnitude;
   SavedGradientsInput = input;
   SavedGradientsMTime.Modified();
-  installedFor_ = jobFor_;
-  installedTime_ = jobTime_;
+}
+
+void CpuRayCaster::installMinMax(SpaceLeapTable table) {
+  const int* d = table.dims;
+  auto values = vtkSmartPointer<vtkUnsignedShortArray>::New();
+  values->SetNumberOfComponents(3);
+  values->SetArray(table.values.release(), 3 * static_cast<vtkIdType>(d[0]) * d[1] * d[2], 0,
+                   vtkAbstractArray::VTK_DATA_ARRAY_DELETE);
+  // Where VTK keeps the table between frames, and its filter's output, which it updates.
+  MinMaxVolumeCache->Initialize();
+  MinMaxVolumeCache->SetExtent(0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1);
+  MinMaxVolumeCache->GetPointData()->SetScalars(values);
+  static_cast<AdoptingSpaceLeapFilter*>(SpaceLeapFilter)->adoptMinMax(*MinMaxVolumeCache);
+  minMaxBuilt_ = SpaceLeapFilter->GetLastMinMaxBuildTime();
 }
 
 namespace {

@@ -154,12 +154,10 @@ void configureCpu(DvrPipeline& dvr, const render::VtkVolume& data, const picking
   mapper.SetMinimumImageSampleDistance(1.0f);
   mapper.SetMaximumImageSampleDistance(4.0f);
   mapper.SetIntermixIntersectingGeometry(1);  // the view-aligned slice and overlays end rays
-  // Its shading normals: those started when the voxels were read, or started on a worker now;
-  // the first frame waits only for what is left.
-  if (scene.tf.shade && scene.blend == picking::BlendMode::Composite) {
-    mapper.adoptNormals(data.shadingNormals);
-    mapper.prepareNormals();
-  }
+  // Its tables (space leaping; the shading normals where it shades): those started when the
+  // voxels were read, or started on workers now; the first frame takes what is left.
+  mapper.adoptTables(data.rayCastTables);
+  mapper.prepareTables(scene.tf.shade && scene.blend == picking::BlendMode::Composite);
 }
 
 }  // namespace

@@ -8,61 +8,25 @@
 // data), including its split of the slices into one run per thread, where the last slice of
 // each run takes its z difference one-sided: tests/render compare with VTK's tables.
 #pragma once
-#include <future>
 #include <memory>
-#include <optional>
 
-#include "io/volume.h"
+#include "render/ray_cast_voxels.h"
 
 class vtkDirectionEncoder;
-class vtkImageData;
 
 namespace render {
 
-// What the normals are computed from, read from the image on the caller's thread.
-struct ShadingNormalsInput {
-  const void* voxels = nullptr;
-  int scalarType = 0;  // VTK_SHORT, ...
-  int dims[3] = {0, 0, 0};
-  double spacing[3] = {0, 0, 0};
-};
+// The first slice of run `run` of `runs` in VTK's split of `slices` slices (run == runs: the end).
+int shadingRunStart(int run, int runs, int slices);
 
-// Null unless VTK computes `image`'s normals this way: one component of (unsigned) char or short.
-std::optional<ShadingNormalsInput> shadingNormalsInput(vtkImageData& image);
+// Slices [zBegin, zEnd) of the table (one encoded direction per voxel, x fastest; `out` is the
+// whole table), as VTK computes them in a run of slices that ends before runEnd. Disjoint
+// slices may be computed on several threads at once: `encoder` must be the mapper's kind
+// (its encoding is a pure function, safe to call from several threads).
+void shadingNormalsOfSlices(const RayCastVoxels& input, int zBegin, int zEnd, int runEnd, vtkDirectionEncoder& encoder,
+                            unsigned short* out);
 
-// The same for a volume before it is wrapped (render::wrapVolume gives an image with this key).
-std::optional<ShadingNormalsInput> shadingNormalsInput(const io::Volume& volume);
-
-// One encoded direction per voxel, x fastest. `runs` is the mapper's thread count, which
-// decides VTK's split of the slices; the work runs on `threads` threads (0: one per run),
-// with the same result. `encoder` must be the mapper's (its encoding is a pure function,
-// safe to call from several threads).
-std::unique_ptr<unsigned short[]> computeShadingNormals(const ShadingNormalsInput& input, int runs,
-                                                        vtkDirectionEncoder& encoder, int threads = 0);
-
-// Those normals computed on a thread of their own, for one set of voxels (which must stay
-// unchanged and alive until take) and one split into runs, with VTK's spherical encoding.
-class ShadingNormalsJob {
- public:
-  // threads as computeShadingNormals'; keepAlive: what owns the voxels, held while the job lives.
-  ShadingNormalsJob(const ShadingNormalsInput& input, int runs, int threads = 0,
-                    std::shared_ptr<const void> keepAlive = nullptr);
-  ~ShadingNormalsJob();  // waits for the thread
-  ShadingNormalsJob(const ShadingNormalsJob&) = delete;
-  ShadingNormalsJob& operator=(const ShadingNormalsJob&) = delete;
-
-  bool isFor(const ShadingNormalsInput& input, int runs) const;
-  // The table, waiting for it; once (null afterwards).
-  std::unique_ptr<unsigned short[]> take();
-
- private:
-  std::shared_ptr<const void> keepAlive_;  // first: released after the thread has ended
-  ShadingNormalsInput input_;
-  int runs_;
-  std::future<std::unique_ptr<unsigned short[]>> table_;
-};
-
-// VTK's default thread count, which the CPU ray caster splits the slices by.
-int defaultShadingRuns();
+// The whole table on the calling thread, for a mapper with `runs` threads.
+std::unique_ptr<unsigned short[]> computeShadingNormals(const RayCastVoxels& input, int runs, vtkDirectionEncoder& encoder);
 
 }  // namespace render

@@ -17,16 +17,16 @@
 
 namespace render {
 
-class ShadingNormalsJob;  // render/shading_normals.h
+class RayCastTablesJob;  // render/ray_cast_tables.h
 
 struct VtkVolume {
   std::shared_ptr<const io::Volume> volume;
   vtkSmartPointer<vtkImageData> image;       // shares volume's voxels; keeps it alive
   vtkSmartPointer<vtkMatrix4x4> modelToLps;  // M
   vtkSmartPointer<vtkMatrix4x4> lpsToModel;  // M^-1
-  // The CPU ray caster's shading normals, started when the voxels were read (null: none); the
-  // mapper takes them (render/cpu_ray_caster). Last: destroyed, waiting for it, before the voxels.
-  std::shared_ptr<ShadingNormalsJob> shadingNormals;
+  // The CPU ray caster's tables, started when the voxels were read (null: none); the mapper
+  // takes them (render/cpu_ray_caster). Last: destroyed, joining its threads, before the voxels.
+  std::shared_ptr<RayCastTablesJob> rayCastTables;
 };
 
 // Wraps the voxels as the image's point scalars (vtkShortArray / vtkFloatArray over the same

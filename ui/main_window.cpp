@@ -710,7 +710,7 @@ void MainWindow::openSeries(std::shared_ptr<const io::Volume> volume, const QStr
                            const std::string& presetName) {
   const BusyCursor busy;  // the panes, the histogram and the first 3D frame (VTK's tables) are built here
   std::shared_ptr<OpenSeries> series = makeOpenSeries(volume, label);  // throws before anything changes
-  series->data.shadingNormals = loader_->takeShadingNormals();  // a start-up prefetch's (only if for these voxels)
+  series->data.rayCastTables = loader_->takeRayCastTables();  // a start-up prefetch's (only if for these voxels)
   // The tools below redraw the 3D view as they take the series; it draws once, at renderAll.
   std::unique_ptr<DvrView, void (*)(DvrView*)> oneDvrFrame(dvr_, [](DvrView* v) { v->holdRenders(false); });
   dvr_->holdRenders(true);

@@ -203,9 +203,9 @@ int main(int argc, char** argv) {
   ui::setRendererChoice(options.renderer);
   ui::rendererDecision();  // decided (and logged) before the first series opens
   ui::MainWindow window;
-  // On the CPU ray caster the first frame's shading normals start as soon as the folder is read.
+  // On the CPU ray caster the first frame's tables start as soon as the folder is read.
   if (prefetch && ui::rendererDecision().renderer == picking::Renderer::Cpu)
-    prefetch->startShadingNormals([](const io::Volume& v) { return picking::preset(ui::defaultPresetName(v)).shade; });
+    prefetch->startRayCastTables([](const io::Volume& v) { return picking::preset(ui::defaultPresetName(v)).shade; });
   window.setFolderPrefetch(std::move(prefetch));
   if (scripted) {
     window.setChooseSeriesAutomatically(true);

@@ -5,6 +5,12 @@ sightline_add_test(NAME render_test LABELS unit TIMEOUT 120
           click_spot_test.cpp texture_partitions_test.cpp surface_normals_test.cpp
   LIBS Sightline::render)
 sightline_vtk_autoinit(render_test)
+# The CPU ray caster's tables built on our threads against VTK's own (issue 24); label
+# threads: they are built on several at once.
+sightline_add_test(NAME ray_cast_tables_test LABELS unit threads TIMEOUT 120
+  SOURCES ray_cast_tables_test.cpp
+  LIBS Sightline::render)
+sightline_vtk_autoinit(ray_cast_tables_test)
 # What a view draws of a ruler or angle (render/measure_geometry; standard library only).
 sightline_add_test(NAME render_measure_geometry LABELS unit TIMEOUT 60
   SOURCES measure_geometry_test.cpp

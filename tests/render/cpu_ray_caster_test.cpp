@@ -1,6 +1,7 @@
 // render::CpuRayCaster against VTK's own CPU ray caster: the same normals bit for bit (the
-// ones VTK builds inside its first shaded frame), the same pixels, and the gradient-magnitude
-// table reduced to one slice; with gradient opacity asked for, VTK's own full tables again.
+// tables VTK builds inside its first frame; the min-max volume's are compared in
+// ray_cast_tables_test), the same pixels, and the gradient-magnitude table reduced to one
+// slice; with gradient opacity asked for, VTK's own full tables again.
 #include <gtest/gtest.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
@@ -11,7 +12,6 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
-#include <vtkSphericalDirectionEncoder.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -19,37 +19,15 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "render/cpu_ray_caster.h"
-#include "render/shading_normals.h"
+#include "render/ray_cast_tables.h"
 #include "render/vtk_volume.h"
+#include "tests/render/ray_cast_phantom.h"
 
 namespace {
-
-// A ball and a slab in noise, beside a uniform band, on an anisotropic grid whose slice count splits unevenly
-// between threads, in the scalar type T.
-template <class T>
-vtkSmartPointer<vtkImageData> phantom(int scalarType, double lo, double hi) {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  const int nx = 41, ny = 33, nz = 23;
-  image->SetDimensions(nx, ny, nz);
-  image->SetSpacing(0.7, 0.9, 2.5);
-  image->AllocateScalars(scalarType, 1);
-  T* v = static_cast<T*>(image->GetScalarPointer());
-  std::mt19937 noise(7);
-  std::normal_distribution<double> n(0.0, 0.04 * (hi - lo));
-  for (int z = 0; z < nz; ++z)
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x) {
-        const double r = std::hypot((x - 20) * 0.7, (y - 15) * 0.9, (z - 11) * 2.5);
-        double s = lo + (hi - lo) * (r < 9 ? 0.8 : (y > 26 ? 0.5 : 0.1)) + n(noise);
-        s = std::min(hi, std::max(lo, s));
-        if (x < 8) s = lo + 0.3 * (hi - lo);  // a uniform band: no gradient there
-        v[(z * ny + y) * nx + x] = static_cast<T>(std::lround(s));
-      }
-  return image;
-}
 
 struct Shot {
   std::vector<unsigned char> rgb;
@@ -59,7 +37,7 @@ struct Shot {
 
 // One shaded frame of `image` by `mapper` in an offscreen window.
 Shot draw(vtkFixedPointVolumeRayCastMapper* mapper, vtkImageData* image, double lo, double hi, bool gradientOpacity,
-          int threads) {
+          int threads, bool shade = true) {
   mapper->SetInputData(image);
   mapper->SetNumberOfThreads(threads);
   mapper->SetAutoAdjustSampleDistances(0);
@@ -74,7 +52,7 @@ Shot draw(vtkFixedPointVolumeRayCastMapper* mapper, vtkImageData* image, double 
   property->SetColor(colour);
   property->SetScalarOpacity(opacity);
   property->SetInterpolationTypeToLinear();
-  property->ShadeOn();
+  property->SetShade(shade);
   if (gradientOpacity) {
     auto g = vtkSmartPointer<vtkPiecewiseFunction>::New();
     g->AddPoint(0, 0.2);
@@ -142,6 +120,7 @@ void expectSameAsVtk(int scalarType, double lo, double hi, int threads) {
   const Shot shot = draw(ours, image, lo, hi, false, threads);
   ASSERT_GT(litPixels(reference), 500u) << "the phantom must show";
   EXPECT_TRUE(ours->drawsWithOwnNormals());
+  EXPECT_TRUE(ours->drawsWithOwnMinMax());
   EXPECT_EQ(shot.normals, reference.normals) << "normals differ from VTK's, " << threads << " threads";
   EXPECT_EQ(differingPixels(shot, reference), 0u);
   EXPECT_TRUE(shot.oneMagnitudeSlice) << "the magnitude table should be one shared slice";
@@ -153,32 +132,24 @@ TEST(CpuRayCaster, NormalsAndPixelsEqualVtksForShortOnOneThread) { expectSameAsV
 TEST(CpuRayCaster, NormalsAndPixelsEqualVtksForUnsignedShortOnThreeThreads) {
   expectSameAsVtk<unsigned short>(VTK_UNSIGNED_SHORT, 0, 4000, 3);
 }
+// Past 32,767 values VTK scales the values to its tables' indices: so do the min-max blocks.
+TEST(CpuRayCaster, NormalsAndPixelsEqualVtksForAWideUnsignedShortRange) {
+  expectSameAsVtk<unsigned short>(VTK_UNSIGNED_SHORT, 0, 60000, 2);
+}
 // (Not on one thread: there VTK's own frames of this one differ between two fresh mappers.)
 TEST(CpuRayCaster, NormalsAndPixelsEqualVtksForUnsignedChar) { expectSameAsVtk<unsigned char>(VTK_UNSIGNED_CHAR, 0, 255, 2); }
 
-// The split matters: the last slice of every thread's run is one-sided in VTK's tables.
-TEST(CpuRayCaster, NormalsDependOnTheThreadSplitAsVtksDo) {
+// Unshaded, a frame needs no normals but still the min-max volume, and the picture is VTK's.
+TEST(CpuRayCaster, UnshadedFramesDrawWithOwnMinMaxAndNoNormals) {
   vtkSmartPointer<vtkImageData> image = phantom<short>(VTK_SHORT, -1024, 1500);
-  auto encoder = vtkSmartPointer<vtkSphericalDirectionEncoder>::New();
-  const auto input = render::shadingNormalsInput(*image);
-  ASSERT_TRUE(input);
-  const auto one = render::computeShadingNormals(*input, 1, *encoder);
-  const auto two = render::computeShadingNormals(*input, 2, *encoder);
-  const size_t slice = 41 * 33, total = slice * 23;
-  size_t differing = 0, outsideTheSeam = 0;
-  for (size_t i = 0; i < total; ++i) {
-    if (one[i] == two[i]) continue;
-    ++differing;
-    outsideTheSeam += i / slice != 10;  // thread 0 of 2 runs over slices 0-10
-  }
-  EXPECT_GT(differing, 0u);
-  EXPECT_EQ(outsideTheSeam, 0u);
-  // The split is VTK's whatever number of threads does the work.
-  const auto twoRunsOnOneThread = render::computeShadingNormals(*input, 2, *encoder, 1);
-  const auto threeRuns = render::computeShadingNormals(*input, 3, *encoder);
-  const auto threeRunsOnTwoThreads = render::computeShadingNormals(*input, 3, *encoder, 2);
-  EXPECT_TRUE(std::equal(two.get(), two.get() + total, twoRunsOnOneThread.get()));
-  EXPECT_TRUE(std::equal(threeRuns.get(), threeRuns.get() + total, threeRunsOnTwoThreads.get()));
+  auto vtkOwn = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  auto ours = vtkSmartPointer<render::CpuRayCaster>::New();
+  const Shot reference = draw(vtkOwn, image, -1024, 1500, false, 2, false);
+  const Shot shot = draw(ours, image, -1024, 1500, false, 2, false);
+  EXPECT_TRUE(ours->drawsWithOwnMinMax());
+  EXPECT_FALSE(ours->drawsWithOwnNormals());
+  EXPECT_EQ(differingPixels(shot, reference), 0u);
+  ASSERT_GT(litPixels(reference), 500u);
 }
 
 TEST(CpuRayCaster, GradientOpacityGetsVtksFullTablesAndBackAgain) {
@@ -190,6 +161,7 @@ TEST(CpuRayCaster, GradientOpacityGetsVtksFullTablesAndBackAgain) {
   const Shot reference = draw(vtkOwn, image, -1024, 1500, true, 2);
   const Shot shot = draw(ours, image, -1024, 1500, true, 2);
   EXPECT_FALSE(ours->drawsWithOwnNormals());
+  EXPECT_FALSE(ours->drawsWithOwnMinMax()) << "gradient opacity: VTK's own space leaping";
   EXPECT_FALSE(shot.oneMagnitudeSlice);
   EXPECT_EQ(differingPixels(shot, reference), 0u);
   EXPECT_GT(differingPixels(shot, plain), 100u) << "gradient opacity must change the picture";
@@ -200,7 +172,7 @@ TEST(CpuRayCaster, GradientOpacityGetsVtksFullTablesAndBackAgain) {
 
 // A job started on the loaded volume, before it is wrapped for VTK, is what the first frame
 // draws with; a job for other voxels is passed over.
-TEST(CpuRayCaster, NormalsStartedOnTheLoadedVolumeAreTakenByTheFirstFrame) {
+TEST(CpuRayCaster, TablesStartedOnTheLoadedVolumeAreTakenByTheFirstFrame) {
   vtkSmartPointer<vtkImageData> image = phantom<short>(VTK_SHORT, -1024, 1500);
   auto volume = std::make_shared<io::Volume>();
   volume->grid.dims = {41, 33, 23};
@@ -208,35 +180,36 @@ TEST(CpuRayCaster, NormalsStartedOnTheLoadedVolumeAreTakenByTheFirstFrame) {
   const short* v = static_cast<const short*>(image->GetScalarPointer());
   volume->int16Voxels.assign(v, v + 41 * 33 * 23);
   render::VtkVolume data = render::wrapVolume(volume);
-  const auto key = render::shadingNormalsInput(*volume);
+  const auto key = render::rayCastVoxels(*volume);
   ASSERT_TRUE(key);
-  auto job = std::make_shared<render::ShadingNormalsJob>(*key, 2, 1);  // one thread, as the prefetch's
-  auto other = std::make_shared<render::ShadingNormalsJob>(*render::shadingNormalsInput(*image), 2);
-  EXPECT_FALSE(other->isFor(*render::shadingNormalsInput(*data.image), 2)) << "another copy of the voxels";
-  EXPECT_TRUE(job->isFor(*render::shadingNormalsInput(*data.image), 2));
-  EXPECT_FALSE(job->isFor(*render::shadingNormalsInput(*data.image), 3)) << "another split of the slices";
+  auto job = std::make_shared<render::RayCastTablesJob>(*key, true, true, 2, 1);  // one thread, as the prefetch's
+  auto other = std::make_shared<render::RayCastTablesJob>(*render::rayCastVoxels(*image), true, true, 2, 2);
+  EXPECT_FALSE(other->isFor(*render::rayCastVoxels(*data.image), 2)) << "another copy of the voxels";
+  EXPECT_TRUE(job->isFor(*render::rayCastVoxels(*data.image), 2));
+  EXPECT_FALSE(job->isFor(*render::rayCastVoxels(*data.image), 3)) << "another split of the slices";
 
   auto ours = vtkSmartPointer<render::CpuRayCaster>::New();
   ours->SetInputData(data.image);
   ours->SetNumberOfThreads(2);
-  ours->adoptNormals(other);  // passed over
-  ours->adoptNormals(job);
+  ours->adoptTables(other);  // passed over
+  ours->adoptTables(job);
   const Shot shot = draw(ours, data.image, -1024, 1500, false, 2);
   EXPECT_FALSE(job->isFor(*key, 2)) << "the frame did not take the job's table";
-  EXPECT_TRUE(other->isFor(*render::shadingNormalsInput(*image), 2)) << "the other job was taken";
+  EXPECT_TRUE(other->isFor(*render::rayCastVoxels(*image), 2)) << "the other job was taken";
+  EXPECT_TRUE(ours->drawsWithOwnMinMax());
   auto vtkOwn = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
   const Shot reference = draw(vtkOwn, data.image, -1024, 1500, false, 2);
   EXPECT_EQ(shot.normals, reference.normals);
   EXPECT_EQ(differingPixels(shot, reference), 0u);
 }
 
-TEST(CpuRayCaster, NormalsPreparedAheadAndAfterAnEditMatchVtks) {
+TEST(CpuRayCaster, TablesPreparedAheadAndAfterAnEditMatchVtks) {
   vtkSmartPointer<vtkImageData> image = phantom<short>(VTK_SHORT, -1024, 1500);
   auto ours = vtkSmartPointer<render::CpuRayCaster>::New();
   auto vtkOwn = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
   ours->SetInputData(image);
   ours->SetNumberOfThreads(2);
-  ours->prepareNormals();  // on a worker, picked up by the first frame
+  ours->prepareTables(true);  // on workers, picked up by the first frame
   const Shot ahead = draw(ours, image, -1024, 1500, false, 2);
   const Shot reference = draw(vtkOwn, image, -1024, 1500, false, 2);
   EXPECT_EQ(ahead.normals, reference.normals);
@@ -253,6 +226,7 @@ TEST(CpuRayCaster, NormalsPreparedAheadAndAfterAnEditMatchVtks) {
   EXPECT_EQ(edited.normals, editedReference.normals);
   EXPECT_NE(edited.normals, ahead.normals);
   EXPECT_TRUE(edited.oneMagnitudeSlice);
+  EXPECT_TRUE(ours->drawsWithOwnMinMax()) << "the edited voxels' min-max volume is ours too";
   EXPECT_GT(differingPixels(edited, ahead), 100u);
 }
 

@@ -25,6 +25,7 @@
 
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
+#include "render/ray_cast_tables.h"
 #include "render/shading_normals.h"
 #include "tests/ui/study_series.h"
 #include "tests/ui/workstation_fixture.h"
@@ -184,10 +185,9 @@ TEST_F(PrefetchTest, GivesTheNormalPathsVolumeAndReadsTheFolderOnce) {
 
 // Several series with the automatic choice (a scripted run): the prefetch loads the one the
 // window picks, and the Series dock still lists every series.
-// On the CPU ray caster the shading normals start with the prefetched load (asked whether the
-// volume is shaded once it is in) and are what the first 3D frame takes; where the answer is
-// no, none are started.
-TEST_F(PrefetchTest, ShadingNormalsStartWithTheLoadAndTheFirstFrameTakesThem) {
+// On the CPU ray caster its tables start with the prefetched load (asked once it is in
+// whether the volume is shaded: the normals only then) and are what the first 3D frame takes.
+TEST_F(PrefetchTest, RayCastTablesStartWithTheLoadAndTheFirstFrameTakesThem) {
   const QString folder = wstest::sphereSeriesFolder();
   ASSERT_FALSE(folder.isEmpty());
   ui::setRendererChoice(render::RendererChoice::Cpu);
@@ -195,7 +195,7 @@ TEST_F(PrefetchTest, ShadingNormalsStartWithTheLoadAndTheFirstFrameTakesThem) {
     SCOPED_TRACE(shaded ? "shaded" : "not shaded");
     int asked = 0;
     auto prefetch = std::make_unique<ui::FolderPrefetch>(folder, false);
-    prefetch->startShadingNormals([&asked, shaded](const io::Volume& v) {
+    prefetch->startRayCastTables([&asked, shaded](const io::Volume& v) {
       asked += v.voxelCount() > 0;
       return shaded;
     });
@@ -203,12 +203,11 @@ TEST_F(PrefetchTest, ShadingNormalsStartWithTheLoadAndTheFirstFrameTakesThem) {
     ASSERT_EQ(open(folder), "");
     ASSERT_EQ(window->series()->scene.renderer, picking::Renderer::Cpu);
     EXPECT_EQ(asked, 1) << "asked once, with the loaded volume";
-    const auto& job = window->series()->data.shadingNormals;
-    ASSERT_EQ(job != nullptr, shaded);
-    if (shaded) {
-      EXPECT_FALSE(job->isFor(*render::shadingNormalsInput(*window->series()->data.image), render::defaultShadingRuns()))
-          << "the first frame did not take the prefetch's normals";
-    }
+    const auto& job = window->series()->data.rayCastTables;
+    ASSERT_NE(job, nullptr);
+    EXPECT_EQ(job->hasNormals(), shaded);
+    EXPECT_FALSE(job->isFor(*render::rayCastVoxels(*window->series()->data.image), render::defaultRayCastThreads()))
+        << "the first frame did not take the prefetch's tables";
   }
   ui::setRendererChoice(render::RendererChoice::Auto);  // the fixture's
 }

@@ -63,7 +63,7 @@ void FolderPrefetch::run(const std::string& path) {
     if (!cancel_) volume_ = std::move(volume);
     loadError_ = error;
     finished_ = true;
-    startShadingNormalsLocked();
+    startRayCastTablesLocked();
   }
   changed_.notify_all();
 }
@@ -85,26 +85,27 @@ void FolderPrefetch::stop(std::unique_lock<std::mutex>& lock) {
   cancel_ = true;
   changed_.wait(lock, [this] { return finished_; });
   volume_.reset();
-  normals_.reset();
+  tables_.reset();
 }
 
-void FolderPrefetch::startShadingNormals(std::function<bool(const io::Volume&)> wanted) {
+void FolderPrefetch::startRayCastTables(std::function<bool(const io::Volume&)> shaded) {
   std::lock_guard<std::mutex> lock(mutex_);
-  normalsWanted_ = std::move(wanted);
-  startShadingNormalsLocked();  // the volume may be in already
+  shaded_ = std::move(shaded);
+  startRayCastTablesLocked();  // the volume may be in already
 }
 
-void FolderPrefetch::startShadingNormalsLocked() {
-  if (!finished_ || !volume_ || normals_ || !normalsWanted_ || !normalsWanted_(*volume_)) return;
-  if (const auto voxels = render::shadingNormalsInput(*volume_))
+void FolderPrefetch::startRayCastTablesLocked() {
+  if (!finished_ || !volume_ || tables_ || !shaded_) return;
+  if (const auto voxels = render::rayCastVoxels(*volume_))
     // One thread: the other core is the GUI thread's, still starting the window (measured:
-    // 0.09 s sooner to the first image than two).
-    normals_ = std::make_shared<render::ShadingNormalsJob>(*voxels, render::defaultShadingRuns(), 1, volume_);
+    // 0.09 s sooner to the first image than two); the first frame takes what is left.
+    tables_ = std::make_shared<render::RayCastTablesJob>(*voxels, shaded_(*volume_), true, render::defaultRayCastThreads(), 1,
+                                                         volume_);
 }
 
-std::shared_ptr<render::ShadingNormalsJob> FolderPrefetch::takeShadingNormals() {
+std::shared_ptr<render::RayCastTablesJob> FolderPrefetch::takeRayCastTables() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return std::move(normals_);
+  return std::move(tables_);
 }
 
 std::optional<StudyListing> FolderPrefetch::takeListing(const io::Progress& progress) {

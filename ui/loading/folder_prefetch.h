@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "io/series.h"
-#include "render/shading_normals.h"
+#include "render/ray_cast_tables.h"
 #include "ui/series/study_listing.h"
 
 namespace ui {
@@ -44,12 +44,13 @@ class FolderPrefetch {
   // it, and then it stops and lets go of what it loaded.
   std::shared_ptr<const io::Volume> takeVolume(const std::string& uid, const io::Progress& progress);
 
-  // Where the CPU ray caster will draw the volume and `wanted` says it shades it (asked on
-  // the prefetch's thread, once the volume is in): its shading normals start as soon as it
-  // is loaded (render::ShadingNormalsJob), while the window still starts, and go with it.
-  void startShadingNormals(std::function<bool(const io::Volume&)> wanted);
+  // Where the CPU ray caster will draw the volume: its tables (render::RayCastTablesJob: space
+  // leaping, and the shading normals where `shaded` says so, asked on the prefetch's thread
+  // once the volume is in) start as soon as it is loaded, while the window still starts, and
+  // go with it.
+  void startRayCastTables(std::function<bool(const io::Volume&)> shaded);
   // The job for the volume takeVolume handed out, once; null where none was started.
-  std::shared_ptr<render::ShadingNormalsJob> takeShadingNormals();
+  std::shared_ptr<render::RayCastTablesJob> takeRayCastTables();
 
  private:
   void run(const std::string& path);
@@ -57,7 +58,7 @@ class FolderPrefetch {
   void await(std::unique_lock<std::mutex>& lock, const bool& ready, const std::atomic<double>& fraction,
              const io::Progress& progress);
   void stop(std::unique_lock<std::mutex>& lock);
-  void startShadingNormalsLocked();
+  void startRayCastTablesLocked();
 
   const QString canonicalPath_;
   const bool chooseAutomatically_;
@@ -71,8 +72,8 @@ class FolderPrefetch {
   std::exception_ptr scanError_, loadError_;
   std::string loadUid_;  // the series it loads; empty when it loads none
   std::shared_ptr<const io::Volume> volume_;
-  std::function<bool(const io::Volume&)> normalsWanted_;
-  std::shared_ptr<render::ShadingNormalsJob> normals_;
+  std::function<bool(const io::Volume&)> shaded_;  // set: the tables are wanted
+  std::shared_ptr<render::RayCastTablesJob> tables_;
 
   std::thread thread_;  // last: starts once the members above exist
 };

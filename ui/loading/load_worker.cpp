@@ -73,10 +73,10 @@ bool LoadWorker::load(const io::SeriesInfo& series, const QString& label) {
   return start(what, [this, series, label, prefetch]() -> JobRunner::Deliver {
     const io::Progress progress = progressReporter("Loading");
     std::shared_ptr<const io::Volume> volume = prefetch ? prefetch->takeVolume(series.uid, progress) : nullptr;
-    std::shared_ptr<render::ShadingNormalsJob> normals = volume ? prefetch->takeShadingNormals() : nullptr;
+    std::shared_ptr<render::RayCastTablesJob> tables = volume ? prefetch->takeRayCastTables() : nullptr;
     if (!volume) volume = io::loadSeries(series, progress);
-    return [this, volume, label, normals] {
-      shadingNormals_ = normals;
+    return [this, volume, label, tables] {
+      rayCastTables_ = tables;
       emit loaded(volume, label);
     };
   });

@@ -30,9 +30,9 @@ class LoadWorker : public QObject {
   // Held until the next scan, which takes it when it is for the same folder (else it is
   // dropped, its reading cancelled), and the load after that scan, whatever it loads.
   void setPrefetch(std::unique_ptr<FolderPrefetch> prefetch) { prefetch_ = std::move(prefetch); }
-  // The shading normals the prefetch started for the volume `loaded` just handed out (null:
-  // none), for the series' VTK data (render::VtkVolume::shadingNormals); once.
-  std::shared_ptr<render::ShadingNormalsJob> takeShadingNormals() { return std::move(shadingNormals_); }
+  // The CPU ray caster's tables the prefetch started for the volume `loaded` just handed out
+  // (null: none), for the series' VTK data (render::VtkVolume::rayCastTables); once.
+  std::shared_ptr<render::RayCastTablesJob> takeRayCastTables() { return std::move(rayCastTables_); }
 
  signals:
   void progress(double fraction, const QString& stage);
@@ -49,7 +49,7 @@ class LoadWorker : public QObject {
 
   JobRunner runner_;
   std::shared_ptr<FolderPrefetch> prefetch_;  // shared with the job that takes it
-  std::shared_ptr<render::ShadingNormalsJob> shadingNormals_;
+  std::shared_ptr<render::RayCastTablesJob> rayCastTables_;
 };
 
 }  // namespace ui
