@@ -81,7 +81,7 @@ std::optional<RayCastTables> RayCastTablesJob::take() {
   finished_.wait(lock, [this] { return done_ == slabs_.size(); });
   RayCastTables tables;
   tables.normals = std::move(normals_);
-  if (minMax_) tables.minMax = minMax_->table();
+  if (minMax_) tables.minMax = minMax_->take();
   minMax_.reset();
   return tables;
 }

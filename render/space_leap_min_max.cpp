@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace render {
 namespace {
@@ -16,34 +18,51 @@ int blockCount(int voxels) { return voxels < 2 ? 1 : (voxels - 2) / 4 + 1; }
 int firstVoxel(int block) { return 4 * block; }
 int lastVoxel(int block, int voxels) { return std::min(4 * block + 4, voxels - 1); }
 
+// Values offset by the type's lowest, so that every type's fits an unsigned short in order.
 template <class T>
-void minMaxOfSlabs(const T* data, const int dim[3], const int blocks[3], int begin, int end, int32_t* lowest,
-                   int32_t* highest) {
+unsigned short offset(T v) {
+  return static_cast<unsigned short>(static_cast<int>(v) - static_cast<int>(std::numeric_limits<T>::min()));
+}
+
+template <class T>
+int lowestOf() {
+  return std::numeric_limits<T>::min();
+}
+
+int typeLowest(int scalarType) {
+  switch (scalarType) {
+    case VTK_UNSIGNED_CHAR: return lowestOf<unsigned char>();
+    case VTK_CHAR: return lowestOf<char>();
+    case VTK_UNSIGNED_SHORT: return lowestOf<unsigned short>();
+    default: return lowestOf<short>();
+  }
+}
+
+template <class T>
+void minMaxOfSlabs(const T* data, const int dim[3], const int blocks[3], int begin, int end, unsigned short* table) {
   const size_t rowBlocks = size_t(blocks[0]), sliceBlocks = rowBlocks * size_t(blocks[1]);
-  std::vector<int32_t> rowLow(rowBlocks), rowHigh(rowBlocks);
+  std::vector<unsigned short> rowLow(rowBlocks), rowHigh(rowBlocks);
   for (int bz = begin; bz < end; ++bz) {
-    int32_t* low = lowest + size_t(bz) * sliceBlocks;
-    int32_t* high = highest + size_t(bz) * sliceBlocks;
+    unsigned short* layer = table + 3 * size_t(bz) * sliceBlocks;
     for (int z = firstVoxel(bz); z <= lastVoxel(bz, dim[2]); ++z)
       for (int y = 0; y < dim[1]; ++y) {
         const T* row = data + (size_t(z) * size_t(dim[1]) + size_t(y)) * size_t(dim[0]);
         for (int bx = 0; bx < blocks[0]; ++bx) {
-          int32_t lo = row[firstVoxel(bx)], hi = lo;
+          T lo = row[firstVoxel(bx)], hi = lo;
           for (int x = firstVoxel(bx) + 1; x <= lastVoxel(bx, dim[0]); ++x) {
-            lo = std::min<int32_t>(lo, row[x]);
-            hi = std::max<int32_t>(hi, row[x]);
+            lo = std::min(lo, row[x]);
+            hi = std::max(hi, row[x]);
           }
-          rowLow[size_t(bx)] = lo;
-          rowHigh[size_t(bx)] = hi;
+          rowLow[size_t(bx)] = offset(lo);
+          rowHigh[size_t(bx)] = offset(hi);
         }
         // The blocks whose rows hold y: (y-1)/4 .. y/4, within the volume's blocks.
         const int byFirst = y < 1 ? 0 : (y - 1) / 4, byLast = std::min(y / 4, blocks[1] - 1);
         for (int by = byFirst; by <= byLast; ++by) {
-          int32_t* l = low + size_t(by) * rowBlocks;
-          int32_t* h = high + size_t(by) * rowBlocks;
-          for (size_t bx = 0; bx < rowBlocks; ++bx) {
-            l[bx] = std::min(l[bx], rowLow[bx]);
-            h[bx] = std::max(h[bx], rowHigh[bx]);
+          unsigned short* b = layer + 3 * size_t(by) * rowBlocks;
+          for (size_t bx = 0; bx < rowBlocks; ++bx, b += 3) {
+            b[0] = std::min(b[0], rowLow[bx]);
+            b[1] = std::max(b[1], rowHigh[bx]);
           }
         }
       }
@@ -52,52 +71,60 @@ void minMaxOfSlabs(const T* data, const int dim[3], const int blocks[3], int beg
 
 }  // namespace
 
-SpaceLeapMinMax::SpaceLeapMinMax(const RayCastVoxels& input)
-    : input_(input), blocks_{blockCount(input.dims[0]), blockCount(input.dims[1]), blockCount(input.dims[2])} {
-  const size_t n = size_t(blocks_[0]) * size_t(blocks_[1]) * size_t(blocks_[2]);
-  lowest_.assign(n, std::numeric_limits<int32_t>::max());
-  highest_.assign(n, std::numeric_limits<int32_t>::min());
+SpaceLeapMinMax::SpaceLeapMinMax(const RayCastVoxels& input) : input_(input) {
+  for (int a = 0; a < 3; ++a) table_.dims[a] = blockCount(input.dims[a]);
+  const size_t n = size_t(table_.dims[0]) * size_t(table_.dims[1]) * size_t(table_.dims[2]);
+  table_.values.reset(new unsigned short[3 * n]);
+  for (size_t b = 0; b < n; ++b) {  // as VTK clears its output
+    table_.values[3 * b] = 0xffff;
+    table_.values[3 * b + 1] = 0;
+    table_.values[3 * b + 2] = 0;
+  }
 }
 
 void SpaceLeapMinMax::computeSlabs(int begin, int end) {
   const void* data = input_.voxels;
   const int* dim = input_.dims;
+  unsigned short* table = table_.values.get();
   switch (input_.scalarType) {
     case VTK_UNSIGNED_CHAR:
-      minMaxOfSlabs(static_cast<const unsigned char*>(data), dim, blocks_, begin, end, lowest_.data(), highest_.data());
+      minMaxOfSlabs(static_cast<const unsigned char*>(data), dim, table_.dims, begin, end, table);
       break;
     case VTK_CHAR:
-      minMaxOfSlabs(static_cast<const char*>(data), dim, blocks_, begin, end, lowest_.data(), highest_.data());
+      minMaxOfSlabs(static_cast<const char*>(data), dim, table_.dims, begin, end, table);
       break;
     case VTK_UNSIGNED_SHORT:
-      minMaxOfSlabs(static_cast<const unsigned short*>(data), dim, blocks_, begin, end, lowest_.data(), highest_.data());
+      minMaxOfSlabs(static_cast<const unsigned short*>(data), dim, table_.dims, begin, end, table);
       break;
     default:
-      minMaxOfSlabs(static_cast<const short*>(data), dim, blocks_, begin, end, lowest_.data(), highest_.data());
+      minMaxOfSlabs(static_cast<const short*>(data), dim, table_.dims, begin, end, table);
       break;
   }
 }
 
-SpaceLeapTable SpaceLeapMinMax::table() const {
-  const double low = *std::min_element(lowest_.begin(), lowest_.end());
-  const double high = *std::max_element(highest_.begin(), highest_.end());
+SpaceLeapTable SpaceLeapMinMax::take() {
+  const size_t n = size_t(table_.dims[0]) * size_t(table_.dims[1]) * size_t(table_.dims[2]);
+  unsigned short* v = table_.values.get();
+  unsigned short lowest = 0xffff, highest = 0;
+  for (size_t b = 0; b < n; ++b) {
+    lowest = std::min(lowest, v[3 * b]);
+    highest = std::max(highest, v[3 * b + 1]);
+  }
+  const int bias = typeLowest(input_.scalarType);
+  const double low = lowest + bias, high = highest + bias;
   // UpdateColorTable's mapping for integer data: a shift, and a scale only past 32,767 values.
   const float shift = static_cast<float>(-low);
   const float scale = high - low > 32767 ? static_cast<float>(32767.0 / (high - low)) : 1.0f;
   // The index of each voxel is monotonic in its value, so a block's lowest and highest index
   // are those of its lowest and highest value (VTK converts every voxel: the same result).
-  const auto index = [shift, scale](int32_t v) {
-    return static_cast<unsigned short>((static_cast<float>(v) + shift) * scale);
+  const auto index = [shift, scale, bias](unsigned short offsetValue) {
+    return static_cast<unsigned short>((static_cast<float>(offsetValue + bias) + shift) * scale);
   };
-  SpaceLeapTable table;
-  std::copy(blocks_, blocks_ + 3, table.dims);
-  table.values.reset(new unsigned short[3 * lowest_.size()]);
-  for (size_t b = 0; b < lowest_.size(); ++b) {
-    table.values[3 * b] = index(lowest_[b]);
-    table.values[3 * b + 1] = index(highest_[b]);
-    table.values[3 * b + 2] = 0;
+  for (size_t b = 0; b < n; ++b) {
+    v[3 * b] = index(v[3 * b]);
+    v[3 * b + 1] = index(v[3 * b + 1]);
   }
-  return table;
+  return std::move(table_);
 }
 
 }  // namespace render

@@ -8,9 +8,7 @@
 // Computed here ahead, in slabs any thread can take, and handed to the mapper
 // (render/cpu_ray_caster), which then only sets the flags. Tests compare with VTK's filter.
 #pragma once
-#include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "render/ray_cast_voxels.h"
 
@@ -26,19 +24,18 @@ class SpaceLeapMinMax {
  public:
   explicit SpaceLeapMinMax(const RayCastVoxels& input);
 
-  int slabs() const { return blocks_[2]; }  // layers of blocks along z: the unit of work
+  int slabs() const { return table_.dims[2]; }  // layers of blocks along z: the unit of work
   // The voxels' lowest and highest value in each block of layers [begin, end). Disjoint
   // ranges may be computed on several threads at once.
   void computeSlabs(int begin, int end);
-  // Once every layer is computed: the indices VTK's colour table maps the values to, with the
-  // shift and scale it takes from the data's range (vtkFixedPointVolumeRayCastMapper::
-  // UpdateColorTable).
-  SpaceLeapTable table() const;
+  // Once every layer is computed, the table, once: the indices VTK's colour table maps the
+  // values to, with the shift and scale it takes from the data's range
+  // (vtkFixedPointVolumeRayCastMapper::UpdateColorTable).
+  SpaceLeapTable take();
 
  private:
   RayCastVoxels input_;
-  int blocks_[3];
-  std::vector<int32_t> lowest_, highest_;  // raw values per block
+  SpaceLeapTable table_;  // until take: each block's lowest and highest value, offset to unsigned
 };
 
 }  // namespace render
