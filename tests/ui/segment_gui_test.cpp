@@ -121,6 +121,23 @@ class SegmentGuiTest : public wstest::WorkstationTest {
       if (box->objectName() == objectName && box->isVisible()) return box;
     return nullptr;
   }
+  // The row's quantities, as the tool holds and the dock shows them, are segment::measure's
+  // on its current mask (the independent truth: measured here from the voxels).
+  void expectQuantitiesOfItsMask(int row) {
+    const segment::Quantities truth = segment::measure(tool().labelMap(row), 1, window->series()->data.volume->view());
+    const segment::Quantities* q = tool().quantitiesAt(row);
+    ASSERT_NE(q, nullptr) << "no quantities for the current mask";
+    EXPECT_EQ(q->voxels, truth.voxels);
+    EXPECT_DOUBLE_EQ(q->mean, truth.mean);
+    EXPECT_DOUBLE_EQ(q->surfaceMm2, truth.surfaceMm2);
+    EXPECT_DOUBLE_EQ(q->maxDiameterMm, truth.maxDiameterMm);
+    EXPECT_NEAR(dockVolumeMl(row), truth.volumeMl, 0.005);
+  }
+  std::shared_ptr<const picking::TriangleMesh> meshOf(int row) {
+    for (const picking::Surface& s : tool().sceneSurfaces())
+      if (s.name == tool().segmentAt(row).name) return s.mesh;
+    return nullptr;
+  }
   // The edit must be one step; undo gives `before` back bit-equal, redo `after`.
   void expectOneStepExact(int stepsBefore, int row, const Voxels& before) {
     ASSERT_EQ(history().index(), stepsBefore + 1);
@@ -341,6 +358,131 @@ TEST_F(SegmentGuiTest, ClosingTheWindowWhileAGrowRunsEndsCleanly) {
   window.reset();
   QApplication::processEvents();  // a result posted to the gone tool is dropped with it
   SUCCEED();
+}
+
+// What was derived from a mask is found again at undo and redo: the same surface object (no
+// mesh, BVH or polydata built anew) and the quantities of the restored mask, at once.
+TEST_F(SegmentGuiTest, UndoAndRedoFindTheDerivedSurfaceAndQuantitiesAgainAtOnce) {
+  open("A");
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
+  const auto grownMesh = meshOf(0);
+  ASSERT_NE(grownMesh, nullptr);
+  ASSERT_TRUE(edited(tool().growBy(3)));
+  const auto dilatedMesh = meshOf(0);
+  ASSERT_NE(dilatedMesh, nullptr);
+  ASSERT_NE(dilatedMesh, grownMesh);
+  const auto expectNow = [&](const std::shared_ptr<const picking::TriangleMesh>& mesh, const char* step) {
+    QApplication::processEvents();
+    EXPECT_FALSE(tool().deriving()) << step << ": derived anew";
+    EXPECT_EQ(meshOf(0), mesh) << step << ": another surface object";
+    expectQuantitiesOfItsMask(0);
+  };
+  history().undo();
+  expectNow(grownMesh, "undo of the dilation");
+  history().redo();
+  expectNow(dilatedMesh, "redo of the dilation");
+  history().undo();
+  history().undo();  // the grow: no segment
+  QApplication::processEvents();
+  ASSERT_EQ(tool().count(), 0);
+  history().redo();
+  ASSERT_EQ(tool().count(), 1);
+  expectNow(grownMesh, "redo of the grow");
+}
+
+// A brush stroke's end is derived on the worker (held by the gate): the window stays live
+// (a 10 ms timer fires), the dock says "computing...", the previous surface stays drawn; the
+// result is the painted mask's. Undone before its derive finished, the result is not
+// installed (the restored mask's quantities and surface stay), and the redo finds it.
+TEST_F(SegmentGuiTest, AStrokesEndIsDerivedOnTheWorkerAndAnUndoneResultIsNotInstalled) {
+  open("A");
+  showCentralAxialSlice();
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
+  const auto grownMesh = meshOf(0);
+  std::atomic<bool> gateOpen{false};
+  tool().setJobGate([&gateOpen] { return gateOpen.load(); });
+  int ticks = 0;
+  QTimer timer;
+  QObject::connect(&timer, &QTimer::timeout, [&ticks] { ++ticks; });
+  timer.start(10);
+  tool().setBrushRadiusMm(8);
+  tool().paintAction()->trigger();
+  stroke({Vec3{-20, -45, 35}, Vec3{-18, -46, 35}});
+  EXPECT_TRUE(tool().deriving());
+  EXPECT_TRUE(tool().derivePending(0));
+  EXPECT_EQ(tool().quantitiesAt(0), nullptr) << "the stroke's end was derived on the GUI thread";
+  QApplication::processEvents();
+  EXPECT_EQ(table().item(0, ui::SegmentsDock::Volume)->text(), "computing...");
+  EXPECT_EQ(meshOf(0), grownMesh) << "the previous surface is no longer drawn";
+  const int before = ticks;
+  EXPECT_TRUE(wstest::waitFor([&] { return ticks > before + 10; }, 5000)) << "the event loop stood still";
+  EXPECT_TRUE(tool().deriving());
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));
+  expectQuantitiesOfItsMask(0);
+  const auto paintedMesh = meshOf(0);
+  ASSERT_NE(paintedMesh, nullptr);
+  EXPECT_NE(paintedMesh, grownMesh);
+  EXPECT_EQ(paintedMesh->triangles.size(), segment::labelSurface(tool().labelMap(0), 1, 0.5).triangles.size());
+  EXPECT_TRUE(picking::surfacePrepared(paintedMesh)) << "the worker built no pick hierarchy";
+
+  // Another stroke, undone while its derive is held.
+  gateOpen = false;
+  stroke({Vec3{-10, -52, 35}});
+  const Voxels stroked = voxels(0);
+  ASSERT_TRUE(tool().deriving());
+  history().undo();
+  QApplication::processEvents();
+  EXPECT_EQ(meshOf(0), paintedMesh);
+  expectQuantitiesOfItsMask(0);
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));  // the undone stroke's result arrived
+  EXPECT_EQ(meshOf(0), paintedMesh) << "the undone stroke's surface was installed";
+  expectQuantitiesOfItsMask(0);
+  history().redo();
+  QApplication::processEvents();
+  ASSERT_TRUE(voxels(0) == stroked);
+  EXPECT_FALSE(tool().deriving()) << "the redo derived the stroke again";
+  expectQuantitiesOfItsMask(0);
+}
+
+// Undo past the states whose derived data is kept (the last four masks): the restored mask is
+// derived on the worker while the window stays live; of a chain of undos the newest state wins.
+TEST_F(SegmentGuiTest, AnUndoToAStateNoLongerKeptIsDerivedOnTheWorkerAndTheNewestWins) {
+  open("A");
+  showCentralAxialSlice();
+  ASSERT_TRUE(grown(tool().growAtSeed(wstest::kSphere.centreLps)));
+  tool().setBrushRadiusMm(4);
+  tool().paintAction()->trigger();
+  for (int n = 0; n < 5; ++n) {
+    stroke({Vec3{-25.0 + 4 * n, -45, 35}});
+    ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));
+  }
+  tool().setMode(SegmentTool::Mode::None);
+  std::atomic<bool> gateOpen{false};
+  tool().setJobGate([&gateOpen] { return gateOpen.load(); });
+  int ticks = 0;
+  QTimer timer;
+  QObject::connect(&timer, &QTimer::timeout, [&ticks] { ++ticks; });
+  timer.start(10);
+  for (int n = 0; n < 3; ++n) {  // the last four masks: found again
+    history().undo();
+    QApplication::processEvents();
+    EXPECT_FALSE(tool().deriving()) << "undo " << n + 1;
+  }
+  history().undo();  // the first stroke's mask: no longer kept
+  QApplication::processEvents();
+  EXPECT_TRUE(tool().deriving());
+  history().undo();  // the grow's: the newest state, derived after the first stroke's
+  QApplication::processEvents();
+  EXPECT_EQ(tool().quantitiesAt(0), nullptr);
+  const int before = ticks;
+  EXPECT_TRUE(wstest::waitFor([&] { return ticks > before + 10; }, 5000)) << "the event loop stood still";
+  gateOpen = true;
+  ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));
+  EXPECT_EQ(tool().count(), 1);
+  expectQuantitiesOfItsMask(0);
+  EXPECT_EQ(meshOf(0)->triangles.size(), segment::labelSurface(tool().labelMap(0), 1, 0.5).triangles.size());
 }
 
 TEST_F(SegmentGuiTest, BrushPaintAndEraseChangeTheVoxelsByTheBallAndEachDragIsOneExactStep) {
@@ -564,7 +706,9 @@ TEST_F(SegmentGuiTest, SegmentsAreBoundToTheirFrameOfReferenceAndASessionReopens
   EXPECT_TRUE(document().state().segments == made.segments);
   EXPECT_TRUE(tool().onSeries(0));
   EXPECT_GT(tool().overlayPixels(0), 0);
-  EXPECT_NE(tool().quantitiesAt(0), nullptr);
+  ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));  // a session's masks: derived on the worker
+  expectQuantitiesOfItsMask(0);
+  EXPECT_EQ(tool().surfacesShown(), 1);
   window->renderAll();
   saveArtifact("segment_session_reopened");
 }

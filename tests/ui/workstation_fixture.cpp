@@ -124,6 +124,10 @@ bool waitForSegmentEdit(ui::MainWindow& window, int timeoutMs) {
   return waitFor([&window] { return !window.segmentTool()->busy(); }, timeoutMs);
 }
 
+bool waitForSegmentsDerived(ui::MainWindow& window, int timeoutMs) {
+  return waitFor([&window] { return !window.segmentTool()->deriving(); }, timeoutMs);
+}
+
 void WorkstationTest::SetUp() {
   SIGHTLINE_REQUIRE_DISPLAY();
   window = std::make_unique<ui::MainWindow>();

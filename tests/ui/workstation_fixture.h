@@ -64,5 +64,8 @@ bool waitFor(const std::function<bool()>& condition, int timeoutMs);
 // A segment grow or edit runs on the segment tool's worker: waits (the event loop running)
 // until its result has been committed or discarded. false: still running after timeoutMs.
 bool waitForSegmentEdit(ui::MainWindow& window, int timeoutMs = 60000);
+// The surfaces and quantities of masks no edit made (undo, redo, a session, a stroke's end) are
+// derived on the segment tool's worker: waits until none is being derived.
+bool waitForSegmentsDerived(ui::MainWindow& window, int timeoutMs = 60000);
 
 }  // namespace wstest

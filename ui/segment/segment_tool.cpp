@@ -69,6 +69,18 @@ segment::Box unite(const segment::Box& a, const segment::Box& b) {
   return u;
 }
 
+QString errorText(std::exception_ptr e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const segment::Cancelled&) {
+    return "cancelled";
+  } catch (const std::exception& x) {
+    return QString::fromStdString(x.what());
+  } catch (...) {
+    return "unknown error";
+  }
+}
+
 std::array<int64_t, 3> marginFor(const core::Grid& g, double mm) {
   return {int64_t(std::ceil(mm / g.spacingMm.x)) + 2, int64_t(std::ceil(mm / g.spacingMm.y)) + 2,
           int64_t(std::ceil(mm / g.spacingMm.z)) + 2};
@@ -115,20 +127,29 @@ SegmentTool::SegmentTool(DvrView* dvr, std::array<MprView*, 4> panes, QWidget* w
 }
 
 SegmentTool::~SegmentTool() {
-  runner_.stop();  // the job ends (cancelled) before the members it reports to go
+  runner_.stop();  // the jobs end (cancelled) before the members they report to go
+  deriveRunner_.stop();
 }
 
 void SegmentTool::setSeries(std::shared_ptr<const OpenSeries> series) {
-  if (series != series_) discardPending("another series was opened");
+  if (series != series_) {
+    discardPending("another series was opened");
+    derivedByMask_.clear();  // quantities are of the series' values
+    deriveFailed_.clear();
+    deriveRunner_.cancel();  // finishDerive drops what it had: another series
+  }
   series_ = std::move(series);
   strokeMap_.reset();
-  derived_.clear();  // quantities are of the series' values
+  derived_.clear();
   announced_.clear();
   emit surfacesChanged();  // none yet on the new series
 }
 
 void SegmentTool::setDocument(StudyDocument* document) {
-  if (document != document_) discardPending("another study was opened");
+  if (document != document_) {
+    discardPending("another study was opened");
+    deriveRunner_.cancel();  // finishDerive drops what it had: another document
+  }
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
   if (document_) connect(document_, &StudyDocument::changed, this, &SegmentTool::syncFromDocument);
@@ -207,23 +228,27 @@ void SegmentTool::redrawPanes() {
 
 void SegmentTool::updateSurfaces() {
   std::map<int, Derived> kept;
+  std::vector<std::shared_ptr<const SegmentMask>> missing;
   for (int r = 0; r < count(); ++r) {
     if (!onSeries(r)) continue;
     const Segment& s = segments_[size_t(r)];
-    auto it = derived_.find(s.id);
-    Derived d;
+    const auto it = derived_.find(s.id);
     if (it != derived_.end() && it->second.mask == s.mask) {
-      d = it->second;
+      kept[s.id] = it->second;
+    } else if (std::optional<Derived> found = derivedByMask_.find(s.mask)) {  // undo, redo
+      found->mask = s.mask;
+      kept[s.id] = *found;
+    } else if (s.mask->box.empty()) {  // a paint's new segment: nothing to derive
+      kept[s.id] = deriveSegment(s.mask, {}, nullptr, false);
     } else {
-      // Not made by a job (undo, redo, a session, a brush stroke): derived here. The pick
-      // builds the surface's hierarchy when it first needs it, the 3D view its polydata.
-      const core::VolumeView values = series_->data.volume->view();
-      d = deriveSegment(s.mask, labelMapOf(*s.mask), sameGrid(s.mask->grid, series_->data.volume->grid) ? &values : nullptr,
-                        false);
+      // Not made by an edit (a brush stroke, a session, a redo to a state never derived): on
+      // the worker. Its previous surface, if any, stays drawn until the new one arrives.
+      if (!failed(s.mask)) missing.push_back(s.mask);
+      if (it != derived_.end()) kept[s.id] = it->second;
     }
-    kept[s.id] = d;
   }
   derived_ = std::move(kept);
+  startDerive(std::move(missing));
   std::vector<picking::Surface> now = sceneSurfaces();
   const auto same = [](const picking::Surface& a, const picking::Surface& b) {
     return a.mesh == b.mesh && a.opacity == b.opacity && a.colour == b.colour && a.name == b.name;
@@ -248,6 +273,25 @@ std::vector<picking::Surface> SegmentTool::sceneSurfaces() const {
     out.push_back(std::move(surface));
   }
   return out;
+}
+
+bool SegmentTool::derivePending(int row) const {
+  if (!onSeries(row) || (strokeMap_ && row == strokeRow_)) return false;
+  const Segment& s = segments_[size_t(row)];
+  const auto it = derived_.find(s.id);
+  return (it == derived_.end() || it->second.mask != s.mask) && !failed(s.mask);
+}
+
+bool SegmentTool::failed(const std::shared_ptr<const SegmentMask>& mask) const {
+  return std::any_of(deriveFailed_.begin(), deriveFailed_.end(),
+                     [&mask](const std::weak_ptr<const SegmentMask>& f) { return f.lock() == mask; });
+}
+
+void SegmentTool::remember(const Derived& d) {
+  if (!d.mask) return;
+  Derived kept = d;
+  kept.mask = nullptr;  // the cache's weak key: the mask lives no longer than the undo stack holds it
+  derivedByMask_.keep(d.mask, kept);
 }
 
 const segment::Quantities* SegmentTool::quantitiesAt(int row) const {
@@ -347,14 +391,7 @@ bool SegmentTool::startJob(Pending pending, std::function<SegmentEdit(const std:
         };
       },
       [this](std::exception_ptr e) -> JobRunner::Deliver {
-        QString error;
-        try {
-          std::rethrow_exception(e);
-        } catch (const segment::Cancelled&) {
-          error = "cancelled";
-        } catch (const std::exception& x) {
-          error = QString::fromStdString(x.what());
-        }
+        const QString error = errorText(e);
         return [this, error] {
           QMetaObject::invokeMethod(this, [this, error] { finishJob(nullptr, error); }, Qt::QueuedConnection);
         };
@@ -434,12 +471,70 @@ void SegmentTool::finishJob(std::shared_ptr<SegmentEdit> result, const QString& 
       emit message(p.what + ": the segment was changed meanwhile - discarded", 6000);
     } else {
       derived_[p.segmentId] = result->derived;  // updateSurfaces keeps it: the same mask
+      remember(result->derived);
       commitMask(row, result->derived.mask, p.what);
       emit message(QString("%1: %2 voxels changed").arg(p.what).arg(result->changed), 5000);
       committed = true;
     }
   }
   emit editFinished(committed);
+}
+
+// ---- deriving masks no edit made ----------------------------------------------------------
+
+void SegmentTool::startDerive(std::vector<std::shared_ptr<const SegmentMask>> masks) {
+  // One at a time: finishDerive starts the next for what is missing then, so the newest state
+  // wins. A running derive is not cancelled when its mask is undone: the redo finds it derived.
+  if (derive_ || masks.empty() || !series_) return;
+  const std::function<bool()> gate = jobGate_;
+  const bool started = deriveRunner_.start(
+      [this, series = series_, masks, gate]() -> JobRunner::Deliver {
+        const std::atomic<bool>* cancel = deriveRunner_.cancelFlag();
+        while (gate && !gate()) {
+          if (cancel->load()) throw segment::Cancelled();
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        auto results = std::make_shared<std::vector<Derived>>();
+        const core::VolumeView values = series->data.volume->view();
+        for (const auto& mask : masks) {
+          if (cancel->load()) throw segment::Cancelled();
+          // As an edit's: the surface's BVH and polydata too, so the frame and the first pick build none.
+          results->push_back(deriveSegment(mask, labelMapOf(*mask),
+                                           sameGrid(mask->grid, series->data.volume->grid) ? &values : nullptr, true,
+                                           [cancel] { return cancel->load(); }));
+        }
+        return [this, results] {
+          QMetaObject::invokeMethod(this, [this, results] { finishDerive(results, {}); }, Qt::QueuedConnection);
+        };
+      },
+      [this](std::exception_ptr e) -> JobRunner::Deliver {
+        const QString error = errorText(e);
+        return [this, error] {
+          QMetaObject::invokeMethod(this, [this, error] { finishDerive(nullptr, error); }, Qt::QueuedConnection);
+        };
+      });
+  if (started) derive_ = Derive{document_, series_.get(), std::move(masks)};
+}
+
+void SegmentTool::finishDerive(std::shared_ptr<std::vector<Derived>> results, const QString& error) {
+  if (!derive_) return;
+  const Derive d = std::move(*derive_);
+  derive_.reset();
+  if (d.document == document_ && d.series == series_.get()) {
+    if (results) {
+      for (const Derived& r : *results) {
+        remember(r);  // a mask undone meanwhile may come back by redo
+        for (const Segment& s : segments_)
+          if (s.mask == r.mask) derived_[s.id] = r;  // installed only where it is still the current mask
+      }
+    } else if (error != "cancelled") {
+      deriveFailed_.insert(deriveFailed_.end(), d.masks.begin(), d.masks.end());
+      emit message("Segment: its surface and quantities could not be computed: " + error, 8000);
+    }
+  }
+  if (strokeMap_) return;  // the stroke's end derives what is then missing
+  updateSurfaces();  // announces the surfaces, derives what is still missing
+  emit segmentsChanged();
 }
 
 bool SegmentTool::addGrown(const SegmentEdit& grown, const QString& how) {
@@ -456,6 +551,7 @@ bool SegmentTool::addGrown(const SegmentEdit& grown, const QString& how) {
   s.frameOfReferenceUid = frameOfReference();
   s.mask = grown.derived.mask;
   derived_[s.id] = grown.derived;  // its surface and quantities, made by the job
+  remember(grown.derived);
   next.push_back(s);
   selected_ = int(next.size()) - 1;
   commit(next, how);
@@ -617,6 +713,8 @@ bool SegmentTool::exportSegment(int row, const QString& path, QString* error) co
   };
   if (!series_ || row < 0 || row >= count()) return fail("no segment to export: grow one first (G)");
   if (!editable(row)) return fail("the segment is not on this series' grid");
+  // Every export is made from the mask itself (the STL's surface meshed here), never from
+  // derived_: a derive still on the worker can make no file stale or leave it without a value.
   const Segment& s = segments_[size_t(row)];
   const segment::LabelMap map = labelMapOf(*s.mask);
   try {

@@ -13,7 +13,11 @@
 // segment is still as it was; one such edit at a time (a second is refused with a message).
 // Every edit is one undoable step of the study's
 // document (ui/document): each segment's mask is immutable and shared between the steps'
-// snapshots, an edit makes a new one (copy-on-write). Segments are drawn on a series in
+// snapshots, an edit makes a new one (copy-on-write). What is derived from a mask (surface,
+// quantities) is kept while the mask lives, so undo and redo find it again; a mask derived by
+// no edit (a brush stroke's end, a session, a redo to a state never derived) is derived on a
+// second worker with the same job machinery, without blocking the edits, and installed only
+// if it is still its segment's mask on the same document and series. Segments are drawn on a series in
 // their Frame of Reference only: their cut in every MPR pane (the picked plane's too) and
 // their surface in the 3D view, which is a surface of the one scene (sceneSurfaces: drawn
 // and picked alike, at the segment's opacity); their quantities (segment::measure) follow
@@ -30,6 +34,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/weak_keyed_cache.h"
 #include "picking/surface.h"
 #include "segment/grow.h"
 #include "ui/busy_cursor.h"
@@ -82,8 +87,13 @@ class SegmentTool : public QObject {
   // its way to the GUI thread); editFinished follows when it is over, committed or not.
   bool busy() const { return pending_.has_value(); }
   void cancelEdit();  // the running edit's result is discarded; the document stays as it is
-  // Tests: each job waits at its start until `open` returns true (polled; Cancel still
-  // works), so that what happens while one runs can be driven deterministically.
+  // The surface and quantities of a mask no edit made are being derived on the worker
+  // (deriving(): any; derivePending(row): that segment's current mask). Meanwhile its previous
+  // surface stays drawn (none before the first) and quantitiesAt(row) is null.
+  bool deriving() const { return derive_.has_value(); }
+  bool derivePending(int row) const;
+  // Tests: each job (an edit's or a derive's) waits at its start until `open` returns true
+  // (polled; Cancel still works), so that what happens while one runs can be driven deterministically.
   void setJobGate(std::function<bool()> open) { jobGate_ = std::move(open); }
 
   // The brush along a stroke: begin, each point, end (one step). Paints into the selected
@@ -108,7 +118,7 @@ class SegmentTool : public QObject {
   const Segment& segmentAt(int row) const { return segments_[size_t(row)]; }
   bool onSeries(int row) const;  // its Frame of Reference is the series' (drawn, editable)
   // Its quantities (volume, surface, values, diameter), as of its current mask; null while a
-  // stroke is being drawn or when it is not on this series.
+  // stroke is being drawn, while they are derived (derivePending) or when it is not on this series.
   const segment::Quantities* quantitiesAt(int row) const;
   int selected() const { return selected_; }
   void select(int row);
@@ -153,9 +163,21 @@ class SegmentTool : public QObject {
     bool discarded = false;                   // cancelled, or the series or study changed
   };
   using Derived = SegmentDerived;
+  // The derive on its worker: the masks it derives and what they were taken from.
+  struct Derive {
+    StudyDocument* document = nullptr;
+    const OpenSeries* series = nullptr;  // held alive by the job
+    std::vector<std::shared_ptr<const SegmentMask>> masks;
+  };
   // Starts job on the worker (false, saying why, while another runs).
   bool startJob(Pending pending, std::function<SegmentEdit(const std::atomic<bool>*)> job);
   void finishJob(std::shared_ptr<SegmentEdit> result, const QString& error);
+  // Derives masks on the derive worker (nothing while one runs: finishDerive starts the next
+  // for what is then missing).
+  void startDerive(std::vector<std::shared_ptr<const SegmentMask>> masks);
+  void finishDerive(std::shared_ptr<std::vector<Derived>> results, const QString& error);
+  void remember(const Derived& d);  // kept for its mask while the mask lives
+  bool failed(const std::shared_ptr<const SegmentMask>& mask) const;
   void discardPending(const QString& why);
   void syncFromDocument();
   void redrawPanes();
@@ -181,7 +203,12 @@ class SegmentTool : public QObject {
   double brushRadiusMm_ = 5;
   std::vector<Segment> segments_;
   int selected_ = -1;
-  std::map<int, Derived> derived_;  // by segment id
+  std::map<int, Derived> derived_;  // by segment id: of its current mask, or its last derived one while derivePending
+  // The derived data of masks the undo stack still holds (Derived::mask null: the key is weak),
+  // beside the current ones in derived_. Four: a liver's surface with its BVH and polydata is
+  // some 450 MB; undo and redo of the last steps are instant, older ones derive on the worker.
+  core::WeakKeyedCache<SegmentMask, std::optional<Derived>> derivedByMask_{4};
+  std::vector<std::weak_ptr<const SegmentMask>> deriveFailed_;  // not retried
   std::vector<picking::Surface> announced_;  // sceneSurfaces() at the last surfacesChanged
   std::array<std::unique_ptr<SegmentSliceOverlay>, 4> overlays_;
   // The stroke being drawn.
@@ -200,6 +227,8 @@ class SegmentTool : public QObject {
   QProgressDialog* progress_ = nullptr;
   QTimer* progressDelay_ = nullptr;  // the dialog shows after a second
   JobRunner runner_;
+  std::optional<Derive> derive_;
+  JobRunner deriveRunner_;  // its own thread: an undo's derive never holds up the next edit
 };
 
 }  // namespace ui

@@ -139,12 +139,14 @@ void SegmentsDock::refresh() {
     table_->setItem(row, Name, name);
     const segment::Quantities* q = tool_->quantitiesAt(row);
     const bool here = tool_->onSeries(row);
+    // Being derived on the worker (after undo, redo, a session, a stroke): said, never a stale value.
+    const QString none = tool_->derivePending(row) ? QString("computing...") : QString("...");
     const double values[] = {q ? q->volumeMl : 0, q ? q->surfaceMm2 : 0, q ? q->mean : 0, q ? q->sd : 0,
                              q ? q->min : 0,      q ? q->max : 0,        q ? q->maxDiameterMm : 0};
     const int decimals[] = {2, 0, 1, 1, 0, 0, 1};
     for (int c = Volume; c < Columns; ++c) {
       auto* item = new QTableWidgetItem(!here ? (c == Volume ? QString("not on this series") : QString())
-                                              : (q ? QString::number(values[c - 1], 'f', decimals[c - 1]) : QString("...")));
+                                              : (q ? QString::number(values[c - 1], 'f', decimals[c - 1]) : none));
       item->setFlags(item->flags() & ~Qt::ItemIsEditable);
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       if (!here) item->setForeground(QColor(128, 128, 128));
