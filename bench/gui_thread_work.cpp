@@ -6,7 +6,9 @@
 // a segment grow from a seed in the liver (segment::grow alone, and the whole click in the
 // window: it runs on the segment tool's worker, so beside its total time, until the frame with
 // its surface, the GUI thread's longest stall while it runs and its time in stalls over 100 ms,
-// seen by a 10 ms timer). Medians of --repeats, a new window each. Needs an X display.
+// seen by a 10 ms timer), then the same for the undo of that grow, its redo, and the end of a
+// brush stroke (an erase in the liver) on it, each until the frame with the surfaces it leaves.
+// Medians of --repeats, a new window each. Needs an X display.
 //   bench_gui_thread [--dims 512,512,140] [--repeats 3] [--renderer auto|gpu|cpu]
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -20,15 +22,18 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include <QUndoStack>
 #include <vtkOpenGLRenderWindow.h>
 
 #include "bench/bench_args.h"
 #include "bench/bench_timing.h"
 #include "phantom/anatomy.h"
 #include "render/renderer_choice.h"
+#include "ui/document/study_document.h"
 #include "segment/grow.h"
 #include "ui/loading/demo_volume.h"
 #include "ui/loading/open_series.h"
@@ -47,6 +52,40 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 void finish(ui::DvrView* view) {
   if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(view->vtkWidget()->renderWindow())) gl->WaitForCompletion();
+}
+
+// The GUI thread's stalls (the gaps between a 10 ms timer's ticks) from act() until sender's
+// signal and the 3D frame after it: the time, the longest gap, the time in gaps over 100 ms.
+struct Stalls {
+  double ms = 0, longest = 0, over100 = 0;
+};
+template <class Signal>
+Stalls stallsUntil(ui::SegmentTool* sender, Signal signal, const std::function<bool()>& act, ui::DvrView* dvr) {
+  Stalls s;
+  QElapsedTimer sinceTick;
+  const auto gap = [&s, &sinceTick] {
+    const double ms = double(sinceTick.restart());
+    s.longest = std::max(s.longest, ms);
+    if (ms > 100) s.over100 += ms;
+  };
+  QTimer ticker;
+  QObject::connect(&ticker, &QTimer::timeout, gap);
+  bool over = false;
+  QEventLoop untilOver;  // blocks in the event loop (no spinning beside the worker)
+  QObject::connect(sender, signal, &untilOver, [&] {
+    over = true;
+    untilOver.quit();
+  });
+  QTimer::singleShot(600000, &untilOver, &QEventLoop::quit);  // never hangs
+  ticker.start(10);
+  sinceTick.start();
+  const auto t0 = Clock::now();
+  if (act() && !over) untilOver.exec();
+  finish(dvr);
+  s.ms = msSince(t0);
+  QApplication::processEvents();  // the frame's own events (a stall too)
+  gap();
+  return s;
 }
 
 }  // namespace
@@ -91,6 +130,8 @@ int main(int argc, char** argv) {
   const auto volume = ui::volumeFromVoxels(
       phantom::voxelize(phantom::demoAnatomy(), phantom::demoFieldOfView(dims), options), "CT", "benchmark CT");
   std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs, stallMs, stalledMs;
+  const char* const stepNames[] = {"undo of the grow", "redo of the grow", "a brush stroke's end (erase) on it"};
+  std::array<std::array<std::vector<double>, 3>, 3> stepStalls;  // [step][ms, longest, over 100 ms]
   for (int r = 0; r < repeats; ++r) {
     // A new window each time: the study's document (and its grown segment) starts empty.
     ui::MainWindow window;
@@ -131,32 +172,44 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     const segment::GrowResult alone = segment::grow(window.series()->scene.volume, seed, options);
     growAloneMs.push_back(msSince(t0));
-    // The GUI thread's stalls: the gaps between a 10 ms timer's ticks, from the click on.
-    double longest = 0, stalled = 0;
-    QElapsedTimer sinceTick;
-    QTimer ticker;
-    QObject::connect(&ticker, &QTimer::timeout, [&] {
-      const double gap = double(sinceTick.restart());
-      longest = std::max(longest, gap);
-      if (gap > 100) stalled += gap;
-    });
-    ticker.start(10);
-    sinceTick.start();
-    t0 = Clock::now();
-    QEventLoop untilCommitted;  // blocks in the event loop (no spinning beside the worker)
-    QObject::connect(window.segmentTool(), &ui::SegmentTool::editFinished, &untilCommitted, &QEventLoop::quit);
-    const bool started = window.segmentTool()->growAtSeed(seed);
-    if (started) untilCommitted.exec();
-    finish(dvr);
-    growMs.push_back(msSince(t0));
-    QApplication::processEvents();  // the frame's own events (a stall too)
-    const double gap = double(sinceTick.elapsed());
-    longest = std::max(longest, gap);
-    if (gap > 100) stalled += gap;
-    stallMs.push_back(longest);
-    stalledMs.push_back(stalled);
-    if (!started || window.segmentTool()->count() != 1 || alone.voxels == 0)
-      std::fprintf(stderr, "warning: the grow seed grew nothing\n");
+    // The GUI thread's stalls from the click on.
+    ui::SegmentTool* tool = window.segmentTool();
+    bool started = false;
+    const Stalls grow = stallsUntil(tool, &ui::SegmentTool::editFinished, [&] { return started = tool->growAtSeed(seed); }, dvr);
+    growMs.push_back(grow.ms);
+    stallMs.push_back(grow.longest);
+    stalledMs.push_back(grow.over100);
+    if (!started || tool->count() != 1 || alone.voxels == 0) {
+      std::fprintf(stderr, "error: the grow seed grew nothing\n");
+      return 1;
+    }
+    // Undo, redo, and a stroke's end: each until the 3D view has the surfaces it leaves.
+    QUndoStack* history = window.document()->undoStack();
+    const auto undo = [&] {
+      history->undo();
+      return true;
+    };
+    const auto redo = [&] {
+      history->redo();
+      return true;
+    };
+    const auto endStroke = [&] {
+      tool->endStroke();
+      return true;
+    };
+    const std::array<std::function<bool()>, 3> steps{undo, redo, endStroke};
+    for (size_t n = 0; n < steps.size(); ++n) {
+      if (n == 2) {  // the stroke up to its end, untimed
+        tool->select(0);
+        tool->setBrushRadiusMm(10);
+        tool->beginStroke(true);
+        tool->strokeTo(seed);
+      }
+      const Stalls st = stallsUntil(tool, &ui::SegmentTool::surfacesChanged, steps[n], dvr);
+      stepStalls[n][0].push_back(st.ms);
+      stepStalls[n][1].push_back(st.longest);
+      stepStalls[n][2].push_back(st.over100);
+    }
   }
   std::printf("renderer: %s (%s); volume %d x %d x %d int16\n", render::rendererName(decision.renderer).c_str(),
               decision.reason.c_str(), dims[0], dims[1], dims[2]);
@@ -167,5 +220,10 @@ int main(int argc, char** argv) {
   std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs),
               median(histogramMs), median(firstFrameMs), median(stillFrameMs), median(presetMs), median(growAloneMs),
               median(growMs), median(stallMs), median(stalledMs));
+  std::printf("\n| step on the grown segment | until the frame with its surfaces | GUI thread's longest stall | its time in stalls over 100 ms |\n");
+  std::printf("| --- | --- | --- | --- |\n");
+  for (size_t n = 0; n < stepStalls.size(); ++n)
+    std::printf("| %s | %.0f ms | %.0f ms | %.0f ms |\n", stepNames[n], median(stepStalls[n][0]), median(stepStalls[n][1]),
+                median(stepStalls[n][2]));
   return 0;
 }
