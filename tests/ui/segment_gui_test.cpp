@@ -459,8 +459,13 @@ TEST_F(SegmentGuiTest, AnUndoToAStateNoLongerKeptIsDerivedOnTheWorkerAndTheNewes
     ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));
   }
   tool().setMode(SegmentTool::Mode::None);
-  std::atomic<bool> gateOpen{false};
-  tool().setJobGate([&gateOpen] { return gateOpen.load(); });
+  std::atomic<int> jobsLetThrough{0};  // each job that starts takes one
+  tool().setJobGate([&jobsLetThrough] {
+    int n = jobsLetThrough.load();
+    while (n > 0 && !jobsLetThrough.compare_exchange_weak(n, n - 1)) {
+    }
+    return n > 0;
+  });
   int ticks = 0;
   QTimer timer;
   QObject::connect(&timer, &QTimer::timeout, [&ticks] { ++ticks; });
@@ -470,6 +475,7 @@ TEST_F(SegmentGuiTest, AnUndoToAStateNoLongerKeptIsDerivedOnTheWorkerAndTheNewes
     QApplication::processEvents();
     EXPECT_FALSE(tool().deriving()) << "undo " << n + 1;
   }
+  const auto shownMesh = meshOf(0);  // the second stroke's
   history().undo();  // the first stroke's mask: no longer kept
   QApplication::processEvents();
   EXPECT_TRUE(tool().deriving());
@@ -478,7 +484,16 @@ TEST_F(SegmentGuiTest, AnUndoToAStateNoLongerKeptIsDerivedOnTheWorkerAndTheNewes
   EXPECT_EQ(tool().quantitiesAt(0), nullptr);
   const int before = ticks;
   EXPECT_TRUE(wstest::waitFor([&] { return ticks > before + 10; }, 5000)) << "the event loop stood still";
-  gateOpen = true;
+  // The first stroke's derive finishes: its mask is no longer the segment's, so nothing changes.
+  int changes = 0;
+  QObject scope;
+  QObject::connect(&tool(), &SegmentTool::segmentsChanged, &scope, [&changes] { ++changes; });
+  jobsLetThrough = 1;
+  ASSERT_TRUE(wstest::waitFor([&] { return changes > 0; }, 30000));
+  EXPECT_TRUE(tool().deriving()) << "the grow's mask is not being derived";
+  EXPECT_EQ(tool().quantitiesAt(0), nullptr);
+  EXPECT_EQ(meshOf(0), shownMesh) << "the first stroke's surface was installed over the grow's mask";
+  jobsLetThrough = 1;
   ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));
   EXPECT_EQ(tool().count(), 1);
   expectQuantitiesOfItsMask(0);
