@@ -573,6 +573,7 @@ TEST_F(CutsTest, SegmentSurfacesArePickedAsTheyAreDrawn) {
   tool.beginStroke(false);
   tool.strokeTo(entry - 3.0 * d);  // its front 8 mm in front of the bone, its back inside it
   tool.endStroke();
+  ASSERT_TRUE(wstest::waitForSegmentsDerived(*window));  // the stroke's surface comes from the worker
   ASSERT_EQ(tool.count(), 1);
   ASSERT_EQ(window->series()->scene.surfaces.size(), 1u) << "the segment is a surface of the scene";
   const Mesh segmentMesh = trianglesOf(segment::labelSurface(tool.labelMap(0), 1, 0.5));
