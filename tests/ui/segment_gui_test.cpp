@@ -413,6 +413,7 @@ TEST_F(SegmentGuiTest, AStrokesEndIsDerivedOnTheWorkerAndAnUndoneResultIsNotInst
   EXPECT_EQ(tool().quantitiesAt(0), nullptr) << "the stroke's end was derived on the GUI thread";
   QApplication::processEvents();
   EXPECT_EQ(table().item(0, ui::SegmentsDock::Volume)->text(), "computing...");
+  EXPECT_TRUE(table().grab().save(QString(SIGHTLINE_BINARY_DIR) + "/tests/ui/artifacts/segment_dock_computing.png"));
   EXPECT_EQ(meshOf(0), grownMesh) << "the previous surface is no longer drawn";
   const int before = ticks;
   EXPECT_TRUE(wstest::waitFor([&] { return ticks > before + 10; }, 5000)) << "the event loop stood still";
