@@ -635,9 +635,13 @@ TEST_F(SegmentGuiTest, ExportedAsNrrdStlAndSegReadsBackAndASegOfAnotherPatientIs
   int64_t differ = 0;
   for (int64_t n = 0; n < back->voxelCount(); ++n) differ += (back->valueAt(n) != 0) != (label.voxels[size_t(n)] != 0);
   EXPECT_EQ(differ, 0);
-  // STL: closed, enclosing the label's volume within 3 %.
+  // STL: closed, enclosing the label's volume within 3 %, and the surface the 3D view draws.
   const segment::Mesh mesh = segment::readStl(stl.toStdString());
   EXPECT_EQ(segment::openOrInconsistentEdges(mesh), 0);
+  const segment::Mesh meshed = segment::labelSurface(label, 1, 0.5);
+  EXPECT_EQ(mesh.triangles.size(), meshed.triangles.size());
+  ASSERT_EQ(tool().sceneSurfaces().size(), 1u);
+  EXPECT_EQ(mesh.triangles.size(), tool().sceneSurfaces()[0].mesh->triangles.size());
   EXPECT_NEAR(segment::enclosedVolumeMm3(mesh), labelled * kVoxelMm3, 0.03 * labelled * kVoxelMm3);
   // SEG read back by dcmseg onto the grid: the same voxels.
   const segment::LabelMap fromSeg = segment::readSegmentation(seg.toStdString(), label.grid);

@@ -713,9 +713,23 @@ bool SegmentTool::exportSegment(int row, const QString& path, QString* error) co
   };
   if (!series_ || row < 0 || row >= count()) return fail("no segment to export: grow one first (G)");
   if (!editable(row)) return fail("the segment is not on this series' grid");
-  // Every export is made from the mask itself (the STL's surface meshed here), never from
-  // derived_: a derive still on the worker can make no file stale or leave it without a value.
+  // Every export is made from the mask as it is now: the label map, or the surface the 3D view
+  // draws when it is derived from this very mask (else meshed here, as its derive would), so a
+  // derive still on the worker can make no file stale or leave it without a value.
   const Segment& s = segments_[size_t(row)];
+  const auto derived = derived_.find(s.id);
+  if (path.endsWith(".stl", Qt::CaseInsensitive) && derived != derived_.end() && derived->second.mask == s.mask &&
+      derived->second.surface) {
+    segment::Mesh mesh;
+    mesh.verticesLps = derived->second.surface->verticesLps;
+    mesh.triangles.assign(derived->second.surface->triangles.begin(), derived->second.surface->triangles.end());
+    try {
+      segment::writeStl(path.toStdString(), mesh, s.name);
+    } catch (const std::exception& e) {
+      return fail(QString::fromStdString(e.what()));
+    }
+    return true;
+  }
   const segment::LabelMap map = labelMapOf(*s.mask);
   try {
     if (path.endsWith(".nrrd", Qt::CaseInsensitive)) {
