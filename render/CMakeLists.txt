@@ -14,6 +14,7 @@ sightline_library(NAME render SOURCES
   mpr_geometry.cpp
   mpr_scene.cpp
   surface_actor.cpp  # meshes (picking::Surface) drawn translucent inside the DVR
+  surface_mapper.cpp  # their OpenGL mapper, handed the buffers VTK would build
   view_slice.cpp
   window_level.cpp
   sample_quality.cpp

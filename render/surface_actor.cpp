@@ -4,15 +4,16 @@
 #include <vtkFloatArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
-#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
+#include <vtkTypeInt32Array.h>
 
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "picking/mesh_keyed_cache.h"
+#include "render/surface_mapper.h"
 
 namespace render {
 namespace {
@@ -58,28 +59,49 @@ vtkSmartPointer<vtkPolyData> prepareSmoothSurface(const std::shared_ptr<const pi
 }
 
 vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh, bool normals) {
+  // Float points and 32-bit triangles: the buffers SurfaceMapper uploads as they are.
+  auto coordinates = vtkSmartPointer<vtkFloatArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(mesh.verticesLps.size()));
+  float* xyz = coordinates->GetPointer(0);
+  for (const core::Vec3& p : mesh.verticesLps) {
+    *xyz++ = float(p.x);
+    *xyz++ = float(p.y);
+    *xyz++ = float(p.z);
+  }
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.verticesLps.size()));
-  for (std::size_t i = 0; i < mesh.verticesLps.size(); ++i) {
-    const core::Vec3& p = mesh.verticesLps[i];
-    points->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, p.z);
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  polys->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()), static_cast<vtkIdType>(3 * mesh.triangles.size()));
+  points->SetData(coordinates);
+  // A triangle whose corners coincide (in float) is left out, as VTK's index buffer leaves it:
+  // it was never drawn.
+  const float* f = coordinates->GetPointer(0);
+  const auto same = [f](int a, int b) {
+    return f[3 * a] == f[3 * b] && f[3 * a + 1] == f[3 * b + 1] && f[3 * a + 2] == f[3 * b + 2];
+  };
+  auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * mesh.triangles.size()));
+  vtkTypeInt32* ids = connectivity->GetPointer(0);
   for (const auto& t : mesh.triangles) {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    polys->InsertNextCell(3, ids);
+    if (same(t[0], t[1]) || same(t[1], t[2]) || same(t[0], t[2])) continue;
+    for (int v : t) *ids++ = v;
   }
+  const vtkIdType kept = static_cast<vtkIdType>(ids - connectivity->GetPointer(0)) / 3;
+  if (3 * kept != connectivity->GetNumberOfValues()) connectivity->Resize(3 * kept);
+  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+  offsets->SetNumberOfValues(kept + 1);
+  for (vtkIdType i = 0; i <= kept; ++i) offsets->SetValue(i, static_cast<vtkTypeInt32>(3 * i));
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetPolys(polys);
   if (normals) addVertexNormals(*poly, mesh);
+  double bounds[6];
+  poly->GetCellsBounds(bounds);  // kept with the data: the first frame asks the mapper for them
   return poly;
 }
 
 vtkSmartPointer<vtkActor> makeSurfaceActor(const picking::Surface& surface, const SurfaceLook& look) {
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  auto mapper = vtkSmartPointer<SurfaceMapper>::New();
   if (surface.mesh && look.smooth) {
     mapper->SetInputData(prepareSmoothSurface(surface.mesh));  // the mesh's own orientation kept
   } else if (surface.mesh) {

@@ -22,6 +22,11 @@ if(SIGHTLINE_GUI)
     SOURCES surface_consistency_test.cpp smooth_phantom.cpp
     LIBS Sightline::render)
   sightline_vtk_autoinit(surface_consistency_test)
+  # The surface's buffers handed to VTK (render/surface_mapper) against VTK's own mapper (issue 24).
+  sightline_add_test(NAME surface_upload_test LABELS gui TIMEOUT 120
+    SOURCES surface_upload_test.cpp smooth_phantom.cpp
+    LIBS Sightline::render)
+  sightline_vtk_autoinit(surface_upload_test)
   # The CPU ray caster with our normals and no magnitude table against VTK's own (issue 24).
   sightline_add_test(NAME cpu_ray_caster_test LABELS gui TIMEOUT 120
     SOURCES cpu_ray_caster_test.cpp
