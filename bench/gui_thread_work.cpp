@@ -5,8 +5,10 @@
 // its gradient and shading tables inside Render) beside its next frame, a preset change, and
 // a segment grow from a seed in the liver (segment::grow alone, and the whole click in the
 // window: it runs on the segment tool's worker, so beside its total time, until the frame with
-// its surface, the GUI thread's longest stall while it runs and its time in stalls over 100 ms,
-// seen by a 10 ms timer). Medians of --repeats, a new window each. Needs an X display.
+// its surface, the GUI thread's longest stall while it runs, that thread's own CPU time in it,
+// and its time in stalls over 100 ms, seen by a 10 ms timer), then the same scene's next 3D
+// frame (the surface drawn again, its buffers uploaded already). Medians of --repeats, a new
+// window each. Needs an X display.
 //   bench_gui_thread [--dims 512,512,140] [--repeats 3] [--renderer auto|gpu|cpu]
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -20,6 +22,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -42,6 +45,12 @@ namespace {
 
 using bench::Clock;
 using bench::median;
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
@@ -90,7 +99,8 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "voxelizing the demo anatomy at %d x %d x %d...\n", dims[0], dims[1], dims[2]);
   const auto volume = ui::volumeFromVoxels(
       phantom::voxelize(phantom::demoAnatomy(), phantom::demoFieldOfView(dims), options), "CT", "benchmark CT");
-  std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs, stallMs, stalledMs;
+  std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs, stallMs, stalledMs,
+      stallCpuMs, surfaceFrameMs;
   for (int r = 0; r < repeats; ++r) {
     // A new window each time: the study's document (and its grown segment) starts empty.
     ui::MainWindow window;
@@ -132,12 +142,18 @@ int main(int argc, char** argv) {
     const segment::GrowResult alone = segment::grow(window.series()->scene.volume, seed, options);
     growAloneMs.push_back(msSince(t0));
     // The GUI thread's stalls: the gaps between a 10 ms timer's ticks, from the click on.
-    double longest = 0, stalled = 0;
+    // Beside each gap, the GUI thread's own CPU time in it: what the stall costs that thread,
+    // whatever else the machine runs.
+    double longest = 0, stalled = 0, longestCpu = 0, cpuAtTick = threadCpuMs();
     QElapsedTimer sinceTick;
     QTimer ticker;
     QObject::connect(&ticker, &QTimer::timeout, [&] {
-      const double gap = double(sinceTick.restart());
-      longest = std::max(longest, gap);
+      const double gap = double(sinceTick.restart()), cpu = threadCpuMs();
+      if (gap > longest) {
+        longest = gap;
+        longestCpu = cpu - cpuAtTick;
+      }
+      cpuAtTick = cpu;
       if (gap > 100) stalled += gap;
     });
     ticker.start(10);
@@ -150,11 +166,20 @@ int main(int argc, char** argv) {
     finish(dvr);
     growMs.push_back(msSince(t0));
     QApplication::processEvents();  // the frame's own events (a stall too)
-    const double gap = double(sinceTick.elapsed());
-    longest = std::max(longest, gap);
+    const double gap = double(sinceTick.elapsed()), cpu = threadCpuMs();
+    if (gap > longest) {
+      longest = gap;
+      longestCpu = cpu - cpuAtTick;
+    }
     if (gap > 100) stalled += gap;
     stallMs.push_back(longest);
+    stallCpuMs.push_back(longestCpu);
     stalledMs.push_back(stalled);
+    // The same scene's next frame: the surface drawn again, its buffers uploaded already.
+    t0 = Clock::now();
+    dvr->renderStill();
+    finish(dvr);
+    surfaceFrameMs.push_back(msSince(t0));
     if (!started || window.segmentTool()->count() != 1 || alone.voxels == 0)
       std::fprintf(stderr, "warning: the grow seed grew nothing\n");
   }
@@ -162,10 +187,12 @@ int main(int argc, char** argv) {
               decision.reason.c_str(), dims[0], dims[1], dims[2]);
   std::printf("| open series (all) | histogram | new pipeline's first frame | its next frame | preset change | "
               "segment::grow alone | segment grow in the window (surface, quantities, overlays, frame) | "
-              "GUI thread's longest stall during it | its time in stalls over 100 ms |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
-  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs),
-              median(histogramMs), median(firstFrameMs), median(stillFrameMs), median(presetMs), median(growAloneMs),
-              median(growMs), median(stallMs), median(stalledMs));
+              "GUI thread's longest stall during it | the GUI thread's CPU time in it | its time in stalls over 100 ms | "
+              "next 3D frame with the surface |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n",
+              median(openMs), median(histogramMs), median(firstFrameMs), median(stillFrameMs), median(presetMs),
+              median(growAloneMs), median(growMs), median(stallMs), median(stallCpuMs), median(stalledMs),
+              median(surfaceFrameMs));
   return 0;
 }

@@ -13,7 +13,9 @@
 
 namespace render {
 
-// The mesh as polydata in LPS (world coordinates: the actor needs no user matrix). normals:
+// The mesh as polydata in LPS (world coordinates: the actor needs no user matrix), laid out
+// as render::SurfaceMapper uploads it: float points, triangles in 32-bit storage without those
+// whose corners coincide in float (VTK never drew them), the cells' bounds computed. normals:
 // with vertex normals, each the normalised sum of the unit normals of the triangles at the
 // vertex (what vtkPolyDataNormals computes without splitting or consistency: the same shading).
 vtkSmartPointer<vtkPolyData> surfacePolyData(const picking::TriangleMesh& mesh, bool normals = false);
