@@ -5,10 +5,11 @@
 // its gradient and shading tables inside Render) beside its next frame, a preset change, and
 // a segment grow from a seed in the liver (segment::grow alone, and the whole click in the
 // window: it runs on the segment tool's worker, so beside its total time, until the frame with
-// its surface, the GUI thread's longest stall while it runs and its time in stalls over 100 ms,
-// seen by a 10 ms timer), then the same for the undo of that grow, its redo, and the end of a
-// brush stroke (an erase in the liver) on it, each until the frame with the surfaces it leaves.
-// Medians of --repeats, a new window each. Needs an X display.
+// its surface, the GUI thread's longest stall while it runs, that thread's own CPU time in it,
+// and its time in stalls over 100 ms, seen by a 10 ms timer), the same scene's next 3D frame
+// (the surface drawn again, its buffers uploaded already), then the same for the undo of that
+// grow, its redo, and the end of a brush stroke (an erase in the liver) on it, each until the
+// frame with the surfaces it leaves. Medians of --repeats, a new window each. Needs an X display.
 //   bench_gui_thread [--dims 512,512,140] [--repeats 3] [--renderer auto|gpu|cpu]
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -48,6 +50,12 @@ namespace {
 using bench::Clock;
 using bench::median;
 
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 void finish(ui::DvrView* view) {
@@ -55,17 +63,24 @@ void finish(ui::DvrView* view) {
 }
 
 // The GUI thread's stalls (the gaps between a 10 ms timer's ticks) from act() until sender's
-// signal and the 3D frame after it: the time, the longest gap, the time in gaps over 100 ms.
+// signal and the 3D frame after it: the time, the longest gap and the GUI thread's own CPU
+// time in it (what the stall costs that thread, whatever else the machine runs), the time in
+// gaps over 100 ms.
 struct Stalls {
-  double ms = 0, longest = 0, over100 = 0;
+  double ms = 0, longest = 0, longestCpu = 0, over100 = 0;
 };
 template <class Signal>
 Stalls stallsUntil(ui::SegmentTool* sender, Signal signal, const std::function<bool()>& act, ui::DvrView* dvr) {
   Stalls s;
   QElapsedTimer sinceTick;
-  const auto gap = [&s, &sinceTick] {
-    const double ms = double(sinceTick.restart());
-    s.longest = std::max(s.longest, ms);
+  double cpuAtTick = threadCpuMs();
+  const auto gap = [&s, &sinceTick, &cpuAtTick] {
+    const double ms = double(sinceTick.restart()), cpu = threadCpuMs();
+    if (ms > s.longest) {
+      s.longest = ms;
+      s.longestCpu = cpu - cpuAtTick;
+    }
+    cpuAtTick = cpu;
     if (ms > 100) s.over100 += ms;
   };
   QTimer ticker;
@@ -129,9 +144,10 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "voxelizing the demo anatomy at %d x %d x %d...\n", dims[0], dims[1], dims[2]);
   const auto volume = ui::volumeFromVoxels(
       phantom::voxelize(phantom::demoAnatomy(), phantom::demoFieldOfView(dims), options), "CT", "benchmark CT");
-  std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs, stallMs, stalledMs;
+  std::vector<double> openMs, histogramMs, firstFrameMs, stillFrameMs, presetMs, growAloneMs, growMs, stallMs, stalledMs,
+      stallCpuMs, surfaceFrameMs;
   const char* const stepNames[] = {"undo of the grow", "redo of the grow", "a brush stroke's end (erase) on it"};
-  std::array<std::array<std::vector<double>, 3>, 3> stepStalls;  // [step][ms, longest, over 100 ms]
+  std::array<std::array<std::vector<double>, 4>, 3> stepStalls;  // [step][ms, longest, its CPU, over 100 ms]
   for (int r = 0; r < repeats; ++r) {
     // A new window each time: the study's document (and its grown segment) starts empty.
     ui::MainWindow window;
@@ -178,11 +194,17 @@ int main(int argc, char** argv) {
     const Stalls grow = stallsUntil(tool, &ui::SegmentTool::editFinished, [&] { return started = tool->growAtSeed(seed); }, dvr);
     growMs.push_back(grow.ms);
     stallMs.push_back(grow.longest);
+    stallCpuMs.push_back(grow.longestCpu);
     stalledMs.push_back(grow.over100);
     if (!started || tool->count() != 1 || alone.voxels == 0) {
       std::fprintf(stderr, "error: the grow seed grew nothing\n");
       return 1;
     }
+    // The same scene's next frame: the surface drawn again, its buffers uploaded already.
+    t0 = Clock::now();
+    dvr->renderStill();
+    finish(dvr);
+    surfaceFrameMs.push_back(msSince(t0));
     // Undo, redo, and a stroke's end: each until the 3D view has the surfaces it leaves.
     QUndoStack* history = window.document()->undoStack();
     const auto undo = [&] {
@@ -208,22 +230,26 @@ int main(int argc, char** argv) {
       const Stalls st = stallsUntil(tool, &ui::SegmentTool::surfacesChanged, steps[n], dvr);
       stepStalls[n][0].push_back(st.ms);
       stepStalls[n][1].push_back(st.longest);
-      stepStalls[n][2].push_back(st.over100);
+      stepStalls[n][2].push_back(st.longestCpu);
+      stepStalls[n][3].push_back(st.over100);
     }
   }
   std::printf("renderer: %s (%s); volume %d x %d x %d int16\n", render::rendererName(decision.renderer).c_str(),
               decision.reason.c_str(), dims[0], dims[1], dims[2]);
   std::printf("| open series (all) | histogram | new pipeline's first frame | its next frame | preset change | "
               "segment::grow alone | segment grow in the window (surface, quantities, overlays, frame) | "
-              "GUI thread's longest stall during it | its time in stalls over 100 ms |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
-  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", median(openMs),
-              median(histogramMs), median(firstFrameMs), median(stillFrameMs), median(presetMs), median(growAloneMs),
-              median(growMs), median(stallMs), median(stalledMs));
-  std::printf("\n| step on the grown segment | until the frame with its surfaces | GUI thread's longest stall | its time in stalls over 100 ms |\n");
-  std::printf("| --- | --- | --- | --- |\n");
+              "GUI thread's longest stall during it | the GUI thread's CPU time in it | its time in stalls over 100 ms | "
+              "next 3D frame with the surface |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n",
+              median(openMs), median(histogramMs), median(firstFrameMs), median(stillFrameMs), median(presetMs),
+              median(growAloneMs), median(growMs), median(stallMs), median(stallCpuMs), median(stalledMs),
+              median(surfaceFrameMs));
+  std::printf("\n| step on the grown segment | until the frame with its surfaces | GUI thread's longest stall | "
+              "its CPU time in it | its time in stalls over 100 ms |\n");
+  std::printf("| --- | --- | --- | --- | --- |\n");
   for (size_t n = 0; n < stepStalls.size(); ++n)
-    std::printf("| %s | %.0f ms | %.0f ms | %.0f ms |\n", stepNames[n], median(stepStalls[n][0]), median(stepStalls[n][1]),
-                median(stepStalls[n][2]));
+    std::printf("| %s | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", stepNames[n], median(stepStalls[n][0]),
+                median(stepStalls[n][1]), median(stepStalls[n][2]), median(stepStalls[n][3]));
   return 0;
 }
