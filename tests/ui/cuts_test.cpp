@@ -437,6 +437,45 @@ TEST_F(CutsTest, SurfacesArePickedThroughWhenFaintAndPickedWhenStrong) {
   ASSERT_EQ(window->document()->state().cuts.surfaces.size(), 1u);
 }
 
+// VTK's CPU ray caster cannot composite translucent geometry inside its volume (with depth
+// peeling it drew garbage that changed every frame): there surfaces are opaque for renderer
+// and picker alike, the study keeps their opacity, and the status bar says why.
+TEST_F(CutsTest, TheCpuRayCasterDrawsSurfacesOpaqueAndSaysSo) {
+  ui::setRendererChoice(render::RendererChoice::Cpu);
+  openSphereSeries();
+  ASSERT_EQ(window->series()->scene.renderer, picking::Renderer::Cpu);
+  QTemporaryDir dir;
+  const Mesh shell = uvSphere(kSphere.centreLps, kSphere.radiusMm + 8);
+  ASSERT_TRUE(writeStl(shell, dir.filePath("shell.stl")));
+  ASSERT_TRUE(cuts().openSurface(dir.filePath("shell.stl")));
+  cuts().setSurfaceLook(0, 0.1, {0.3, 0.8, 1.0}, true);
+  EXPECT_EQ(window->document()->state().cuts.surfaces[0].opacity, 0.1) << "the study keeps the opacity";
+  ASSERT_EQ(window->series()->scene.surfaces.size(), 1u);
+  EXPECT_EQ(window->series()->scene.surfaces[0].opacity, 1.0);
+  EXPECT_TRUE(window->statusBar()->currentMessage().contains("GPU")) << window->statusBar()->currentMessage().toStdString();
+  const QPoint at = dvrCentre() + QPoint(8, -5);
+  const std::optional<Vec3> truth = firstCrossing(shell, cameraRay(*window->dvrView(), at));
+  ASSERT_TRUE(truth.has_value());
+  // Picked where it is drawn: the shell's front (faint at 0.1, the sphere behind would win).
+  const picking::PickResult r = pickAt(at);
+  ASSERT_TRUE(r.hit);
+  EXPECT_EQ(r.kind, picking::PickResult::Kind::Surface);
+  EXPECT_LT(core::norm(r.positionLps - *truth), 0.05);
+  window->dvrView()->hideSlice();
+  window->setDvrShown(true);
+  const auto frame = [this] {
+    window->renderAll();
+    return window->dvrView()->vtkWidget()->grabFramebuffer();
+  };
+  const QImage first = frame(), second = frame();
+  EXPECT_TRUE(first == second) << "two frames of the same scene differ";
+  saveArtifact("cuts_cpu_surface_opaque");
+  const double dpr = window->dvrView()->vtkWidget()->devicePixelRatioF();
+  const QColor seen = first.pixelColor(int(at.x() * dpr), int(at.y() * dpr));
+  EXPECT_GT(seen.blue() - seen.red(), 60) << "the shell's colour is what is seen there";
+  ui::setRendererChoice(render::RendererChoice::Gpu);  // the fixture's
+}
+
 TEST_F(CutsTest, TransferFunctionColoursAndGradientOpacityAreUndoableEdits) {
   openSphereSeries();
   auto* editor = window->findChild<ui::TfEditor*>();

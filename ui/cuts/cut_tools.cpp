@@ -16,6 +16,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
+#include <algorithm>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -219,6 +220,27 @@ CutTools::CutTools(DvrView* dvr, QWidget* window) : QObject(window), dvr_(dvr), 
 CutTools::~CutTools() = default;
 
 vtkBoxRepresentation* CutTools::cropRepresentation() const { return vtk_->rep; }
+
+// VTK 9.1's CPU ray caster composites no translucent geometry inside its volume: with depth
+// peeling it draws blocks of garbage, different each frame (and peels a large surface up to 16
+// times a frame), without it the volume lands over the surface whatever the depth. It ends its
+// rays at opaque geometry, as the picker ends them at an opaque surface: so there every surface
+// is opaque, for renderer and picker alike (the study keeps its opacity), and one of opacity 0
+// is not there at all.
+void CutTools::drawOpaqueOnTheCpuRayCaster(std::vector<picking::Surface>& surfaces) {
+  const size_t before = surfaces.size();
+  surfaces.erase(std::remove_if(surfaces.begin(), surfaces.end(), [](const picking::Surface& s) { return !(s.opacity > 0); }),
+                 surfaces.end());
+  bool translucent = surfaces.size() != before;
+  for (picking::Surface& s : surfaces) {
+    translucent = translucent || s.opacity < 1;
+    s.opacity = 1;
+  }
+  if (translucent)
+    emit message("Translucent surfaces are drawn opaque by the CPU ray caster: choose Renderer GPU in the Rendering dock "
+                 "to see through them (their opacity is kept in the study)",
+                 10000);
+}
 
 void CutTools::setSeries(std::shared_ptr<OpenSeries> series) {
   series_ = std::move(series);
@@ -483,6 +505,7 @@ void CutTools::applyToScene(const CutsState& cuts) {
   const size_t opened = scene.surfaces.size();
   if (segmentSeries_ == series_.get())
     scene.surfaces.insert(scene.surfaces.end(), segmentSurfaces_.begin(), segmentSurfaces_.end());
+  if (scene.renderer == picking::Renderer::Cpu) drawOpaqueOnTheCpuRayCaster(scene.surfaces);
   // Drawn from the scene's surfaces, as the picker reads them.
   for (size_t i = 0; i < scene.surfaces.size(); ++i) {
     render::SurfaceLook look;

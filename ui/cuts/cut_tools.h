@@ -88,6 +88,7 @@ class CutTools : public QObject {
   void followSlice(const core::Vec3& pointLps);
   void change(const std::function<void(CutsState&)>& edit, const QString& text);
   void applyToScene(const CutsState& cuts);
+  void drawOpaqueOnTheCpuRayCaster(std::vector<picking::Surface>& surfaces);
   void placeBox(const std::array<double, 6>& index);
   std::array<double, 6> boxIndex() const;
   void onBoxInteraction(unsigned long event);
