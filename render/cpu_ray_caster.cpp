@@ -114,21 +114,16 @@ void CpuRayCaster::Render(vtkRenderer* renderer, vtkVolume* volume) {
 }
 
 void CpuRayCaster::installTables(vtkImageData* input, bool normals, bool minMax) {
-  // The calling thread is one of the mapper's threads: it takes the work left.
-  startJobs(input, normals, minMax, GetNumberOfThreads() - 1);
   RayCastTables tables;
-  for (const auto& job : jobs_) {
-    std::optional<RayCastTables> taken = job->take();
-    if (!taken) continue;  // an adopted job another mapper took first
-    if (taken->normals) tables.normals = std::move(taken->normals);
-    if (taken->minMax) tables.minMax = std::move(taken->minMax);
-  }
-  jobs_.clear();
-  if ((normals && !tables.normals) || (minMax && !tables.minMax)) {
+  // Twice at most: the second time for what an adopted job another mapper took first held.
+  while ((normals && !tables.normals) || (minMax && !tables.minMax)) {
+    // The calling thread is one of the mapper's threads: it takes the work left.
     startJobs(input, normals && !tables.normals, minMax && !tables.minMax, GetNumberOfThreads() - 1);
-    std::optional<RayCastTables> rest = jobs_.back()->take();
-    if (rest->normals) tables.normals = std::move(rest->normals);
-    if (rest->minMax) tables.minMax = std::move(rest->minMax);
+    for (const auto& job : jobs_) {
+      std::optional<RayCastTables> taken = job->take();
+      if (taken && taken->normals) tables.normals = std::move(taken->normals);
+      if (taken && taken->minMax) tables.minMax = std::move(taken->minMax);
+    }
     jobs_.clear();
   }
   if (normals) {

@@ -25,16 +25,17 @@ RayCastTablesJob::RayCastTablesJob(const RayCastVoxels& input, bool normals, boo
       runs_(std::max(1, runs)),
       withNormals_(normals),
       withMinMax_(minMax) {
-  if (minMax) minMax_.emplace(input);
   const int perSlab = slicesPerSlab(input);
-  // The min-max first: every frame needs it, shaded or not. Its layers are 4 slices each.
-  const int layers = std::max(1, perSlab / 4);
-  for (int b = 0; minMax && b < minMax_->slabs(); b += layers)
-    slabs_.push_back({b, std::min(b + layers, minMax_->slabs()), -1});
+  if (minMax) {
+    // The min-max first: every frame needs it, shaded or not. Its layers are 4 slices each.
+    minMax_.emplace(input);
+    const int layers = std::max(1, perSlab / 4);
+    for (int b = 0; b < minMax_->slabs(); b += layers) slabs_.push_back({b, std::min(b + layers, minMax_->slabs()), -1});
+  }
   if (normals) {
     normals_.reset(new unsigned short[static_cast<size_t>(input.dims[0]) * input.dims[1] * input.dims[2]]);
     // The mapper's encoder is of this class; its encoding is a fixed function of the direction.
-    encoder_ = vtkSphericalDirectionEncoder::New();
+    encoder_ = vtkSmartPointer<vtkSphericalDirectionEncoder>::New();
     for (int run = 0; run < runs_; ++run) {
       const int end = shadingRunStart(run + 1, runs_, input.dims[2]);
       for (int z = shadingRunStart(run, runs_, input.dims[2]); z < end; z += perSlab)
@@ -47,7 +48,6 @@ RayCastTablesJob::RayCastTablesJob(const RayCastVoxels& input, bool normals, boo
 RayCastTablesJob::~RayCastTablesJob() {
   stop_ = true;
   for (std::thread& t : threads_) t.join();
-  if (encoder_) encoder_->Delete();
 }
 
 bool RayCastTablesJob::isFor(const RayCastVoxels& input, int runs) const {

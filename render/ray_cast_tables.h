@@ -16,7 +16,8 @@
 #include "render/ray_cast_voxels.h"
 #include "render/space_leap_min_max.h"
 
-class vtkDirectionEncoder;
+#include <vtkDirectionEncoder.h>
+#include <vtkSmartPointer.h>
 
 namespace render {
 
@@ -58,7 +59,7 @@ class RayCastTablesJob {
   const bool withNormals_, withMinMax_;
   std::unique_ptr<unsigned short[]> normals_;
   std::optional<SpaceLeapMinMax> minMax_;  // its blocks' raw values, until take
-  vtkDirectionEncoder* encoder_ = nullptr;  // VTK's spherical encoding, shared by the threads
+  vtkSmartPointer<vtkDirectionEncoder> encoder_;  // VTK's spherical encoding, shared by the threads
   std::vector<Slab> slabs_;
   std::atomic<size_t> next_{0};
   std::atomic<bool> stop_{false}, taken_{false};

@@ -2,6 +2,8 @@
 // the data our tables are bit-equal to VTK 9.1's on (render/ray_cast_tables): one component
 // of (unsigned) char or short. Other data gets VTK's own tables.
 #pragma once
+#include <vtkType.h>
+
 #include <optional>
 
 #include "io/volume.h"
@@ -24,5 +26,16 @@ std::optional<RayCastVoxels> rayCastVoxels(vtkImageData& image);
 
 // The same for a volume before it is wrapped (render::wrapVolume gives an image with this key).
 std::optional<RayCastVoxels> rayCastVoxels(const io::Volume& volume);
+
+// f(const T* voxels) with T the voxels' scalar type.
+template <class F>
+void visitVoxels(const RayCastVoxels& input, F&& f) {
+  switch (input.scalarType) {
+    case VTK_UNSIGNED_CHAR: f(static_cast<const unsigned char*>(input.voxels)); break;
+    case VTK_CHAR: f(static_cast<const char*>(input.voxels)); break;
+    case VTK_UNSIGNED_SHORT: f(static_cast<const unsigned short*>(input.voxels)); break;
+    default: f(static_cast<const short*>(input.voxels)); break;
+  }
+}
 
 }  // namespace render

@@ -75,34 +75,9 @@ int shadingRunStart(int run, int runs, int slices) {
 
 void shadingNormalsOfSlices(const RayCastVoxels& input, int zBegin, int zEnd, int runEnd, vtkDirectionEncoder& encoder,
                             unsigned short* out) {
-  const int* dim = input.dims;
-  const double* spacing = input.spacing;
-  const void* data = input.voxels;
-  switch (input.scalarType) {
-    case VTK_UNSIGNED_CHAR:
-      normalsOfSlices(static_cast<const unsigned char*>(data), dim, spacing, zBegin, zEnd, runEnd, encoder, out);
-      break;
-    case VTK_CHAR:
-      normalsOfSlices(static_cast<const char*>(data), dim, spacing, zBegin, zEnd, runEnd, encoder, out);
-      break;
-    case VTK_UNSIGNED_SHORT:
-      normalsOfSlices(static_cast<const unsigned short*>(data), dim, spacing, zBegin, zEnd, runEnd, encoder, out);
-      break;
-    default:
-      normalsOfSlices(static_cast<const short*>(data), dim, spacing, zBegin, zEnd, runEnd, encoder, out);
-      break;
-  }
-}
-
-std::unique_ptr<unsigned short[]> computeShadingNormals(const RayCastVoxels& input, int runs, vtkDirectionEncoder& encoder) {
-  const int* dim = input.dims;
-  std::unique_ptr<unsigned short[]> out(new unsigned short[static_cast<size_t>(dim[0]) * dim[1] * dim[2]]);
-  runs = runs < 1 ? 1 : runs;
-  for (int run = 0; run < runs; ++run) {
-    const int begin = shadingRunStart(run, runs, dim[2]), end = shadingRunStart(run + 1, runs, dim[2]);
-    shadingNormalsOfSlices(input, begin, end, end, encoder, out.get());
-  }
-  return out;
+  visitVoxels(input, [&](const auto* data) {
+    normalsOfSlices(data, input.dims, input.spacing, zBegin, zEnd, runEnd, encoder, out);
+  });
 }
 
 }  // namespace render

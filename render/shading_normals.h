@@ -8,8 +8,6 @@
 // data), including its split of the slices into one run per thread, where the last slice of
 // each run takes its z difference one-sided: tests/render compare with VTK's tables.
 #pragma once
-#include <memory>
-
 #include "render/ray_cast_voxels.h"
 
 class vtkDirectionEncoder;
@@ -25,8 +23,5 @@ int shadingRunStart(int run, int runs, int slices);
 // (its encoding is a pure function, safe to call from several threads).
 void shadingNormalsOfSlices(const RayCastVoxels& input, int zBegin, int zEnd, int runEnd, vtkDirectionEncoder& encoder,
                             unsigned short* out);
-
-// The whole table on the calling thread, for a mapper with `runs` threads.
-std::unique_ptr<unsigned short[]> computeShadingNormals(const RayCastVoxels& input, int runs, vtkDirectionEncoder& encoder);
 
 }  // namespace render

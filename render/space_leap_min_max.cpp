@@ -1,9 +1,8 @@
 #include "render/space_leap_min_max.h"
 
-#include <vtkType.h>
-
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -22,20 +21,6 @@ int lastVoxel(int block, int voxels) { return std::min(4 * block + 4, voxels - 1
 template <class T>
 unsigned short offset(T v) {
   return static_cast<unsigned short>(static_cast<int>(v) - static_cast<int>(std::numeric_limits<T>::min()));
-}
-
-template <class T>
-int lowestOf() {
-  return std::numeric_limits<T>::min();
-}
-
-int typeLowest(int scalarType) {
-  switch (scalarType) {
-    case VTK_UNSIGNED_CHAR: return lowestOf<unsigned char>();
-    case VTK_CHAR: return lowestOf<char>();
-    case VTK_UNSIGNED_SHORT: return lowestOf<unsigned short>();
-    default: return lowestOf<short>();
-  }
 }
 
 template <class T>
@@ -83,23 +68,9 @@ SpaceLeapMinMax::SpaceLeapMinMax(const RayCastVoxels& input) : input_(input) {
 }
 
 void SpaceLeapMinMax::computeSlabs(int begin, int end) {
-  const void* data = input_.voxels;
-  const int* dim = input_.dims;
-  unsigned short* table = table_.values.get();
-  switch (input_.scalarType) {
-    case VTK_UNSIGNED_CHAR:
-      minMaxOfSlabs(static_cast<const unsigned char*>(data), dim, table_.dims, begin, end, table);
-      break;
-    case VTK_CHAR:
-      minMaxOfSlabs(static_cast<const char*>(data), dim, table_.dims, begin, end, table);
-      break;
-    case VTK_UNSIGNED_SHORT:
-      minMaxOfSlabs(static_cast<const unsigned short*>(data), dim, table_.dims, begin, end, table);
-      break;
-    default:
-      minMaxOfSlabs(static_cast<const short*>(data), dim, table_.dims, begin, end, table);
-      break;
-  }
+  visitVoxels(input_, [&](const auto* data) {
+    minMaxOfSlabs(data, input_.dims, table_.dims, begin, end, table_.values.get());
+  });
 }
 
 SpaceLeapTable SpaceLeapMinMax::take() {
@@ -110,7 +81,10 @@ SpaceLeapTable SpaceLeapMinMax::take() {
     lowest = std::min(lowest, v[3 * b]);
     highest = std::max(highest, v[3 * b + 1]);
   }
-  const int bias = typeLowest(input_.scalarType);
+  int bias = 0;  // offset()'s
+  visitVoxels(input_, [&bias](const auto* data) {
+    bias = std::numeric_limits<std::remove_cv_t<std::remove_pointer_t<decltype(data)>>>::min();
+  });
   const double low = lowest + bias, high = highest + bias;
   // UpdateColorTable's mapping for integer data: a shift, and a scale only past 32,767 values.
   const float shift = static_cast<float>(-low);

@@ -9,6 +9,7 @@
 #include <vtkVolumeRayCastSpaceLeapingImageFilter.h>
 
 #include <algorithm>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -18,14 +19,25 @@
 
 namespace {
 
+// The whole table on one thread, run by run as VTK splits it: the reference for the job's slabs.
+std::unique_ptr<unsigned short[]> normalsByRuns(const render::RayCastVoxels& input, int runs, vtkDirectionEncoder& encoder) {
+  const int* dim = input.dims;
+  std::unique_ptr<unsigned short[]> out(new unsigned short[static_cast<size_t>(dim[0]) * dim[1] * dim[2]]);
+  for (int run = 0; run < runs; ++run) {
+    const int begin = render::shadingRunStart(run, runs, dim[2]), end = render::shadingRunStart(run + 1, runs, dim[2]);
+    render::shadingNormalsOfSlices(input, begin, end, end, encoder, out.get());
+  }
+  return out;
+}
+
 // The split matters: the last slice of every thread's run is one-sided in VTK's tables.
 TEST(RayCastTables, NormalsDependOnTheThreadSplitAsVtksDo) {
   vtkSmartPointer<vtkImageData> image = phantom<short>(VTK_SHORT, -1024, 1500);
   auto encoder = vtkSmartPointer<vtkSphericalDirectionEncoder>::New();
   const auto input = render::rayCastVoxels(*image);
   ASSERT_TRUE(input);
-  const auto one = render::computeShadingNormals(*input, 1, *encoder);
-  const auto two = render::computeShadingNormals(*input, 2, *encoder);
+  const auto one = normalsByRuns(*input, 1, *encoder);
+  const auto two = normalsByRuns(*input, 2, *encoder);
   const size_t slice = 41 * 33, total = slice * 23;
   size_t differing = 0, outsideTheSeam = 0;
   for (size_t i = 0; i < total; ++i) {
@@ -37,7 +49,7 @@ TEST(RayCastTables, NormalsDependOnTheThreadSplitAsVtksDo) {
   EXPECT_EQ(outsideTheSeam, 0u);
   // The split is VTK's whatever threads do the work, in whatever slabs: the job's own, or the
   // caller of take alone.
-  const auto threeRuns = render::computeShadingNormals(*input, 3, *encoder);
+  const auto threeRuns = normalsByRuns(*input, 3, *encoder);
   for (int threads : {0, 1, 3}) {
     EXPECT_TRUE(std::equal(two.get(), two.get() + total, render::RayCastTablesJob(*input, true, false, 2, threads).take()->normals.get()))
         << threads << " threads";

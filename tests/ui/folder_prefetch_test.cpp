@@ -26,7 +26,6 @@
 #include "io/series.h"
 #include "phantom/dicom_writer.h"
 #include "render/ray_cast_tables.h"
-#include "render/shading_normals.h"
 #include "tests/ui/study_series.h"
 #include "tests/ui/workstation_fixture.h"
 #include "ui/loading/folder_listing.h"

@@ -81,6 +81,32 @@ QString errorText(std::exception_ptr e) {
   }
 }
 
+// Runs work on runner once the tests' gate opens (a cancel while it waits ends it) and hands
+// its result, or the text of what it threw, to finish on context's thread.
+template <class Result>
+bool startGated(JobRunner& runner, QObject* context, const std::function<bool()>& gate,
+                std::function<Result(const std::atomic<bool>*)> work,
+                std::function<void(std::shared_ptr<Result>, const QString&)> finish) {
+  return runner.start(
+      [&runner, context, gate, work = std::move(work), finish]() -> JobRunner::Deliver {
+        const std::atomic<bool>* cancel = runner.cancelFlag();
+        while (gate && !gate()) {
+          if (cancel->load()) throw segment::Cancelled();
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        auto result = std::make_shared<Result>(work(cancel));
+        return [context, finish, result] {
+          QMetaObject::invokeMethod(context, [finish, result] { finish(result, {}); }, Qt::QueuedConnection);
+        };
+      },
+      [context, finish](std::exception_ptr e) -> JobRunner::Deliver {
+        const QString error = errorText(e);
+        return [context, finish, error] {
+          QMetaObject::invokeMethod(context, [finish, error] { finish(nullptr, error); }, Qt::QueuedConnection);
+        };
+      });
+}
+
 std::array<int64_t, 3> marginFor(const core::Grid& g, double mm) {
   return {int64_t(std::ceil(mm / g.spacingMm.x)) + 2, int64_t(std::ceil(mm / g.spacingMm.y)) + 2,
           int64_t(std::ceil(mm / g.spacingMm.z)) + 2};
@@ -377,25 +403,9 @@ bool SegmentTool::startJob(Pending pending, std::function<SegmentEdit(const std:
   }
   pending.document = document_;
   pending.series = series_.get();
-  const std::function<bool()> gate = jobGate_;
-  const bool started = runner_.start(
-      [this, job = std::move(job), gate]() -> JobRunner::Deliver {
-        const std::atomic<bool>* cancel = runner_.cancelFlag();
-        while (gate && !gate()) {
-          if (cancel->load()) throw segment::Cancelled();
-          std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        }
-        auto result = std::make_shared<SegmentEdit>(job(cancel));
-        return [this, result] {
-          QMetaObject::invokeMethod(this, [this, result] { finishJob(result, {}); }, Qt::QueuedConnection);
-        };
-      },
-      [this](std::exception_ptr e) -> JobRunner::Deliver {
-        const QString error = errorText(e);
-        return [this, error] {
-          QMetaObject::invokeMethod(this, [this, error] { finishJob(nullptr, error); }, Qt::QueuedConnection);
-        };
-      });
+  const bool started = startGated<SegmentEdit>(
+      runner_, this, jobGate_, std::move(job),
+      [this](std::shared_ptr<SegmentEdit> result, const QString& error) { finishJob(std::move(result), error); });
   if (!started) return false;
   pending_ = std::move(pending);
   busyCursor_.emplace(Qt::BusyCursor);  // the window answers; the edit is on its way
@@ -486,32 +496,22 @@ void SegmentTool::startDerive(std::vector<std::shared_ptr<const SegmentMask>> ma
   // One at a time: finishDerive starts the next for what is missing then, so the newest state
   // wins. A running derive is not cancelled when its mask is undone: the redo finds it derived.
   if (derive_ || masks.empty() || !series_) return;
-  const std::function<bool()> gate = jobGate_;
-  const bool started = deriveRunner_.start(
-      [this, series = series_, masks, gate]() -> JobRunner::Deliver {
-        const std::atomic<bool>* cancel = deriveRunner_.cancelFlag();
-        while (gate && !gate()) {
-          if (cancel->load()) throw segment::Cancelled();
-          std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        }
-        auto results = std::make_shared<std::vector<Derived>>();
+  const bool started = startGated<std::vector<Derived>>(
+      deriveRunner_, this, jobGate_,
+      [series = series_, masks](const std::atomic<bool>* cancel) {
+        std::vector<Derived> results;
         const core::VolumeView values = series->data.volume->view();
         for (const auto& mask : masks) {
           if (cancel->load()) throw segment::Cancelled();
           // As an edit's: the surface's BVH and polydata too, so the frame and the first pick build none.
-          results->push_back(deriveSegment(mask, labelMapOf(*mask),
-                                           sameGrid(mask->grid, series->data.volume->grid) ? &values : nullptr, true,
-                                           [cancel] { return cancel->load(); }));
+          results.push_back(deriveSegment(mask, labelMapOf(*mask),
+                                          sameGrid(mask->grid, series->data.volume->grid) ? &values : nullptr, true,
+                                          [cancel] { return cancel->load(); }));
         }
-        return [this, results] {
-          QMetaObject::invokeMethod(this, [this, results] { finishDerive(results, {}); }, Qt::QueuedConnection);
-        };
+        return results;
       },
-      [this](std::exception_ptr e) -> JobRunner::Deliver {
-        const QString error = errorText(e);
-        return [this, error] {
-          QMetaObject::invokeMethod(this, [this, error] { finishDerive(nullptr, error); }, Qt::QueuedConnection);
-        };
+      [this](std::shared_ptr<std::vector<Derived>> results, const QString& error) {
+        finishDerive(std::move(results), error);
       });
   if (started) derive_ = Derive{document_, series_.get(), std::move(masks)};
 }
